@@ -1,0 +1,234 @@
+/*
+ * mrt — multi-robot tracker: raw Bayer frames in, robot poses out, on OpenCL.
+ *
+ * Public C API. Everything is reached through opaque handles made by a
+ * *_create call and released by the matching *_destroy call. Every call that
+ * can fail returns an mrt_status; mrt_status_string() names it and
+ * mrt_last_error() gives the detailed message of the calling thread's last
+ * failure (for instance the list of OpenCL devices found when a device spec
+ * matched none).
+ *
+ * Thread safety:
+ *  - mrt_status_string, mrt_version*, mrt_params_default, mrt_bayer_* are
+ *    pure and may be called from any thread at any time.
+ *  - mrt_last_error() is per thread (thread-local storage).
+ *  - An mrt_context may be shared by several threads: creating and destroying
+ *    trackers on one context from several threads at once is safe.
+ *  - An mrt_tracker is NOT thread-safe: use one tracker per thread, or
+ *    serialise calls on it yourself. Separate trackers (on the same or on
+ *    different contexts) may be used from separate threads at once.
+ *  - A context must outlive every tracker made from it.
+ *
+ * Coordinates follow shared/MARKER.md: x right, y down, centre of the
+ * top-left pixel at (0, 0); heading = atan2(fy, fx) in (-pi, pi].
+ */
+#ifndef MRT_MRT_H
+#define MRT_MRT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define MRT_VERSION_MAJOR 0
+#define MRT_VERSION_MINOR 1
+#define MRT_VERSION_PATCH 0
+#define MRT_VERSION_STRING "0.1.0"
+
+#if defined(_WIN32)
+#define MRT_API __declspec(dllexport)
+#elif defined(__GNUC__)
+#define MRT_API __attribute__((visibility("default")))
+#else
+#define MRT_API
+#endif
+
+/* Status codes. Values that mean the same as an OpenCL error code have that
+ * code's value (as CLBlast does), so a CL error seen inside the library is
+ * passed on unchanged; mrt's own codes live at -2000 and below. */
+typedef enum mrt_status {
+  MRT_SUCCESS = 0,
+  MRT_DEVICE_NOT_FOUND = -1,        /* CL_DEVICE_NOT_FOUND: no device matched the spec */
+  MRT_DEVICE_NOT_AVAILABLE = -2,    /* CL_DEVICE_NOT_AVAILABLE */
+  MRT_OUT_OF_RESOURCES = -5,        /* CL_OUT_OF_RESOURCES */
+  MRT_OUT_OF_HOST_MEMORY = -6,      /* CL_OUT_OF_HOST_MEMORY */
+  MRT_BUILD_PROGRAM_FAILURE = -11,  /* CL_BUILD_PROGRAM_FAILURE: kernels failed to build */
+  MRT_INVALID_VALUE = -30,          /* CL_INVALID_VALUE: a NULL pointer or bad argument */
+  MRT_INVALID_BINARY = -42,         /* CL_INVALID_BINARY: a program binary that does not fit */
+  MRT_INVALID_BUFFER_SIZE = -61,    /* CL_INVALID_BUFFER_SIZE: buffer smaller than stride x height */
+  MRT_OPENCL_ERROR = -2000,         /* another OpenCL failure (see mrt_last_error) */
+  MRT_INVALID_DIMENSIONS = -2001,   /* width/height zero, odd, too large, or stride < width */
+  MRT_INVALID_BAYER_PATTERN = -2002,/* not one of GRBG, RGGB, BGGR, GBRG */
+  MRT_INVALID_PARAMETER = -2003,    /* a tracker parameter out of range (see mrt_last_error) */
+  MRT_CAPACITY_TOO_SMALL = -2004,   /* the pose array is too small; *count says how many are needed */
+  MRT_IO_ERROR = -2005,             /* a file could not be read or written */
+  MRT_INTERNAL_ERROR = -2006        /* a bug in mrt: please report it with mrt_last_error() */
+} mrt_status;
+
+/* The name of a status ("MRT_INVALID_VALUE") followed by a short meaning.
+ * Never NULL; unknown values give "unknown mrt_status". */
+MRT_API const char *mrt_status_string(mrt_status status);
+
+/* Detailed message of the calling thread's last failed call ("" if none). */
+MRT_API const char *mrt_last_error(void);
+
+/* Version of the library actually linked (compare with MRT_VERSION_*). */
+MRT_API void mrt_version(int *major, int *minor, int *patch);
+MRT_API const char *mrt_version_string(void);
+
+/* ----------------------------------------------------------------------- */
+/* Frames                                                                   */
+
+/* Bayer mosaic layout, named by the colours of the top-left 2x2 block read
+ * row by row. GRBG is the reference design's "G1 R / B G2". */
+typedef enum mrt_bayer {
+  MRT_BAYER_GRBG = 0,
+  MRT_BAYER_RGGB = 1,
+  MRT_BAYER_BGGR = 2,
+  MRT_BAYER_GBRG = 3
+} mrt_bayer;
+
+/* "GRBG" etc. (case-insensitive) -> enum. MRT_INVALID_BAYER_PATTERN if unknown. */
+MRT_API mrt_status mrt_bayer_parse(const char *name, mrt_bayer *out);
+/* enum -> "GRBG" etc.; NULL for values outside the enum. */
+MRT_API const char *mrt_bayer_name(mrt_bayer bayer);
+
+typedef enum mrt_color { MRT_COLOR_RED = 0, MRT_COLOR_BLUE = 1 } mrt_color;
+
+typedef enum mrt_detector {
+  MRT_DETECTOR_CSW = 0, /* circle scanning window: cost independent of robot count */
+  MRT_DETECTOR_CHT = 1  /* circular Hough transform: cost grows with edge pixels */
+} mrt_detector;
+
+/* An 8-bit HSV box in OpenCV's convention: H 0..179 (degrees / 2),
+ * S 0..255, V 0..255. A hue range with h_low > h_high wraps through 0
+ * (red: h_low = 170, h_high = 10 accepts 170..179 and 0..10). */
+typedef struct mrt_hsv_range {
+  uint8_t h_low, h_high;
+  uint8_t s_low, s_high;
+  uint8_t v_low, v_high;
+} mrt_hsv_range;
+
+/* Tracker parameters. Always start from mrt_params_default(), which sets the
+ * defaults given after each field, then change what differs. */
+typedef struct mrt_params {
+  int width;            /* arena frame width in px; no default (0): must be set, even */
+  int height;           /* arena frame height in px; no default (0): must be set, even */
+  int stride;           /* bytes per row of the frame; 0 (default) means width */
+  mrt_bayer bayer;      /* MRT_BAYER_GRBG */
+  float radius_px;      /* outer ring radius R at full resolution: 13.0 */
+  int num_colors;       /* ring colours to look for, 1 (red) or 2 (red, blue): 1 */
+  mrt_hsv_range colors[2]; /* red {170,10, 90,255, 60,255}; blue {100,130, 90,255, 60,255} */
+  int downscale;        /* 1: detect on the 2x downscaled frame (faster), 0: full res: 1 */
+  mrt_detector detector;/* MRT_DETECTOR_CSW */
+  int votes;            /* points on the detection circle, 16 or 32: 16 */
+  int vote_threshold;   /* votes needed for a centre candidate; 0 = 62.5 % of votes: 0 */
+  int sobel_threshold;  /* edge where the 1/8-normalised gradient >= this (1..255): 32 */
+  int sobel_exact;      /* 1: sqrt(Gx^2+Gy^2), 0: |Gx|+|Gy|: 0 */
+  float cluster_distance; /* Chebyshev linking distance in full-res px; 0 = 0.8 R: 0 */
+  int max_robots;       /* most poses one call reports (1..65536): 1024 */
+  int max_candidates;   /* centre candidates kept per frame (1024..16M): 262144 */
+  int decode_threads;   /* threads for per-robot decoding; 0 = all cores: 0 */
+} mrt_params;
+
+MRT_API void mrt_params_default(mrt_params *params);
+
+/* ----------------------------------------------------------------------- */
+/* Context: one OpenCL device, its queue and its built kernels.             */
+
+typedef struct mrt_context mrt_context;
+
+/* spec picks the device:
+ *   "cpu", "gpu", "accelerator"  first device of that type;
+ *   "pocl"                        the PoCL platform;
+ *   "N" or "N:M"                  platform N (device M) in enumeration order;
+ *   any other text                a case-insensitive substring of the
+ *                                 platform or device name;
+ *   a path to an existing file    a program binary (an .aocx for FPGAs).
+ * NULL or "" reads the environment variable MRT_DEVICE, and if that is unset
+ * takes the first GPU, else the first device found.
+ * When nothing matches: MRT_DEVICE_NOT_FOUND, and mrt_last_error() lists the
+ * platforms and devices that were found. */
+MRT_API mrt_status mrt_context_create(const char *spec, mrt_context **out);
+MRT_API void mrt_context_destroy(mrt_context *ctx);
+/* "platform / device" of the context; valid while the context lives. */
+MRT_API const char *mrt_context_device_name(const mrt_context *ctx);
+
+/* ----------------------------------------------------------------------- */
+/* Tracker                                                                  */
+
+typedef struct mrt_tracker mrt_tracker;
+
+typedef struct mrt_pose {
+  float x, y;        /* ring centre, arena pixels, sub-pixel */
+  float heading;     /* radians in (-pi, pi], MARKER.md convention */
+  int id;            /* 0..63 for red rings, 64..127 for blue rings */
+  mrt_color color;   /* ring colour */
+  float confidence;  /* 0..1: how well the marker model fits (1 = perfect) */
+} mrt_pose;
+
+/* Flags of the last tracking call (mrt_frame_info.flags). */
+#define MRT_FLAG_CANDIDATES_SATURATED 0x1u /* more candidates than max_candidates: some were dropped */
+#define MRT_FLAG_ROBOTS_TRUNCATED 0x2u     /* more robots than max_robots: the least confident were dropped */
+
+typedef struct mrt_frame_info {
+  uint32_t flags;          /* MRT_FLAG_* */
+  uint32_t candidates;     /* centre candidates the detector found (may exceed max_candidates) */
+  uint32_t clusters;       /* candidate clusters examined */
+  uint32_t robots;         /* robots decoded (before the caller's capacity) */
+} mrt_frame_info;
+
+/* Per-stage times of the last tracking call, in milliseconds. Device stages
+ * come from OpenCL profiling events; host stages from a steady clock. */
+typedef struct mrt_timings {
+  double upload_ms;     /* host -> device copy of the mosaic */
+  double segment_ms;    /* debayer + HSV + colour mask (+ downscale) */
+  double sobel_ms;      /* Sobel + threshold */
+  double detect_ms;     /* CSW or CHT votes */
+  double compact_ms;    /* candidate list compaction */
+  double readback_ms;   /* candidate list device -> host */
+  double cluster_ms;    /* host: graph clustering */
+  double decode_ms;     /* host: pose decoding of every cluster */
+  double total_ms;      /* wall time of the whole call */
+} mrt_timings;
+
+/* Creates a tracker on ctx. Builds (or fetches from the program cache) the
+ * kernels on first use of the context. Bad parameters give
+ * MRT_INVALID_DIMENSIONS, MRT_INVALID_BAYER_PATTERN or MRT_INVALID_PARAMETER
+ * with a message naming the field. */
+MRT_API mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params,
+                                      mrt_tracker **out);
+MRT_API void mrt_tracker_destroy(mrt_tracker *tracker);
+
+/* Tracks one arena frame: `frame` holds height rows of `stride` bytes
+ * (params.stride), `size` is the number of bytes readable at `frame`
+ * (at least stride * (height - 1) + width).
+ * Fills poses[0 .. min(*count, capacity)) sorted by id then x, and sets
+ * *count to the number of robots found. If capacity < *count the call
+ * returns MRT_CAPACITY_TOO_SMALL after filling `capacity` poses (the most
+ * confident ones), so the caller can grow its array and knows by how much.
+ * poses may be NULL when capacity is 0. info may be NULL. */
+MRT_API mrt_status mrt_track_frame(mrt_tracker *tracker, const uint8_t *frame, size_t size,
+                                   mrt_pose *poses, size_t capacity, size_t *count,
+                                   mrt_frame_info *info);
+
+/* As mrt_track_frame, for four camera tiles laid 2 x 2 (0 top-left,
+ * 1 top-right, 2 bottom-left, 3 bottom-right), each width/2 x height/2 of
+ * the tracker's parameters, with `tile_stride` bytes per row and `tile_size`
+ * readable bytes each. The caller does not merge them: the tiles are copied
+ * straight into their quadrant of the device frame, so robots on a seam are
+ * seen whole, once. width/2 and height/2 must be even. */
+MRT_API mrt_status mrt_track_tiles(mrt_tracker *tracker, const uint8_t *const tiles[4],
+                                   size_t tile_stride, size_t tile_size, mrt_pose *poses,
+                                   size_t capacity, size_t *count, mrt_frame_info *info);
+
+/* Per-stage times of the tracker's last successful tracking call. */
+MRT_API mrt_status mrt_tracker_timings(const mrt_tracker *tracker, mrt_timings *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* MRT_MRT_H */

@@ -1,0 +1,114 @@
+// First file of the mrt program: tuning defaults and helpers shared by the
+// kernels that follow. The host always passes every MRT_* tuning macro with
+// -D (src/cl/device_tuning.hpp); the defaults below only let a file be
+// checked offline on its own (clang -include kernels/prelude.cl).
+//
+// Portable OpenCL C 1.2: no double, no printf, no OpenCL 2.0 features, so the
+// same source builds for GPUs, PoCL CPUs and Intel FPGAs.
+
+#ifndef MRT_PIXEL_LX
+#define MRT_PIXEL_LX 64
+#endif
+#ifndef MRT_PIXEL_LY
+#define MRT_PIXEL_LY 4
+#endif
+#ifndef MRT_CHT_TILE_X
+#define MRT_CHT_TILE_X 64
+#endif
+#ifndef MRT_CHT_TILE_Y
+#define MRT_CHT_TILE_Y 16
+#endif
+#ifndef MRT_CHT_LOCAL
+#define MRT_CHT_LOCAL 256
+#endif
+#ifndef MRT_COMPACT_LOCAL
+#define MRT_COMPACT_LOCAL 256
+#endif
+
+// Helpers are forced inline: a call left in a kernel body keeps PoCL from
+// vectorising the work-item loop around it (FPGA and GPU compilers inline
+// anyway).
+#if defined(__clang__)
+#define MRT_INLINE static inline __attribute__((always_inline))
+#else
+#define MRT_INLINE static inline
+#endif
+
+// Bayer site colours.
+#define MRT_SITE_RED 0
+#define MRT_SITE_GREEN 1
+#define MRT_SITE_BLUE 2
+
+// Where the red site sits in the 2x2 Bayer cell, by mrt_bayer value
+// (GRBG = 0, RGGB = 1, BGGR = 2, GBRG = 3). Blue is always diagonal to red,
+// so this one position describes the whole pattern.
+MRT_INLINE int2 mrt_bayer_red_site(int bayer) {
+  int rx = (bayer == 0 || bayer == 2) ? 1 : 0;
+  int ry = (bayer == 2 || bayer == 3) ? 1 : 0;
+  return (int2)(rx, ry);
+}
+
+MRT_INLINE int mrt_bayer_site(int bayer, int x, int y) {
+  int2 red = mrt_bayer_red_site(bayer);
+  int off_x = (x & 1) != red.x;
+  int off_y = (y & 1) != red.y;
+  if (!off_x && !off_y) return MRT_SITE_RED;
+  if (off_x && off_y) return MRT_SITE_BLUE;
+  return MRT_SITE_GREEN;
+}
+
+// Mirror without repeating the edge sample (OpenCV's BORDER_REFLECT_101):
+// -1 -> 1, n -> n - 2. For offsets of one pixel this keeps the parity of the
+// index, so a mirrored neighbour has the Bayer colour the debayer expects.
+MRT_INLINE int mrt_reflect101(int i, int n) {
+  return i < 0 ? -i : (i >= n ? 2 * n - 2 - i : i);
+}
+
+// round(num / den) >= k, rounding halves up, for num >= 0, den > 0, without
+// dividing: floor((2 num + den) / (2 den)) >= k <=> 2 num + den >= 2 den k.
+// Division is slow on CPUs' vector units and costly on FPGAs.
+MRT_INLINE int mrt_round_ratio_at_least(int num, int den, int k) {
+  return 2 * num + den >= 2 * den * k;
+}
+
+// An HSV range packed as lo = h | s << 8 | v << 16 (hi likewise), in
+// OpenCV's 8-bit convention: H 0..179 (degrees / 2), S, V 0..255. A hue
+// range with h_lo > h_hi wraps through 0. The colour is given as RGB and HSV
+// is never materialised: with V = max, d = max - min,
+//   S = round(255 d / V)          (0 when V = 0),
+//   H = round(30 n / d) mod 180   (0 when d = 0),
+// where n in [0, 6 d) is the hue sextant numerator (see mrt_hue_numerator),
+// each comparison is made on the rounded ratio by cross-multiplying.
+MRT_INLINE int mrt_hue_numerator(int r, int g, int b, int v, int d) {
+  // Ties between channels pick red, then green, as OpenCV does.
+  if (v == r) return (g >= b) ? g - b : g - b + 6 * d;
+  if (v == g) return b - r + 2 * d;
+  return r - g + 4 * d;
+}
+
+// H >= k for k in 0..180, H as above (raw value 180 wraps to 0).
+MRT_INLINE int mrt_hue_at_least(int n, int d, int k) {
+  if (k <= 0) return 1;
+  if (d == 0) return 0;
+  // raw >= k and raw != 180 (raw = 180 means H = 0)
+  return mrt_round_ratio_at_least(30 * n, d, k) && !mrt_round_ratio_at_least(30 * n, d, 180);
+}
+
+MRT_INLINE int mrt_rgb_in_range(int r, int g, int b, uint lo, uint hi) {
+  int v = max(r, max(g, b));
+  int d = v - min(r, min(g, b));
+  int h_lo = (int)(lo & 0xffu), s_lo = (int)((lo >> 8) & 0xffu), v_lo = (int)((lo >> 16) & 0xffu);
+  int h_hi = (int)(hi & 0xffu), s_hi = (int)((hi >> 8) & 0xffu), v_hi = (int)((hi >> 16) & 0xffu);
+
+  int v_ok = v >= v_lo && v <= v_hi;
+  // S >= k: S = 0 when V = 0, so only k = 0 passes there.
+  int s_ge_lo = (v == 0) ? (s_lo == 0) : mrt_round_ratio_at_least(255 * d, v, s_lo);
+  int s_gt_hi = (v == 0) ? 0 : mrt_round_ratio_at_least(255 * d, v, s_hi + 1);
+  int s_ok = s_ge_lo && !s_gt_hi;
+
+  int n = mrt_hue_numerator(r, g, b, v, d);
+  int h_ge_lo = mrt_hue_at_least(n, d, h_lo);
+  int h_le_hi = !mrt_hue_at_least(n, d, h_hi + 1);
+  int h_ok = (h_lo <= h_hi) ? (h_ge_lo && h_le_hi) : (h_ge_lo || h_le_hi);
+  return v_ok && s_ok && h_ok;
+}

@@ -1,0 +1,28 @@
+// What the opaque handles of mrt.h hold. Internal: never in a public header.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "cl/runtime.hpp"
+#include "decode/pose_decoder.hpp"
+#include "detect/detection_pipeline.hpp"
+#include "mrt/mrt.h"
+
+struct mrt_context {
+  std::unique_ptr<mrt::cl::Runtime> runtime;
+};
+
+struct mrt_tracker {
+  mrt_context *ctx = nullptr;
+  mrt_params params{};
+  std::unique_ptr<mrt::detect::DetectionPipeline> pipeline;
+  mrt::decode::DecoderConfig decoder{};
+  float link_distance = 0;
+  int decode_threads = 0;
+  mrt_timings timings{};
+  bool has_timings = false;
+  // Reused from call to call so that steady-state tracking does not allocate.
+  std::vector<mrt::detect::RawCandidate> raw;
+  std::vector<mrt::decode::Candidate> candidates;
+};

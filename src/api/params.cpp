@@ -1,0 +1,111 @@
+#include "api/params.hpp"
+
+#include <cmath>
+
+namespace mrt {
+
+namespace {
+// Largest frame side: candidate coordinates are 16 bit and the buffers of a
+// 16k x 16k frame are already 256 MiB each.
+constexpr int kMaxSide = 16384;
+
+bool hsv_ok(const mrt_hsv_range &r) {
+  return r.h_low < 180 && r.h_high < 180 && r.s_low <= r.s_high && r.v_low <= r.v_high;
+}
+}  // namespace
+
+int effective_stride(const mrt_params &p) { return p.stride ? p.stride : p.width; }
+
+int effective_vote_threshold(const mrt_params &p) {
+  // 62.5 % of the votes, the reference design's threshold (10 of 16).
+  return p.vote_threshold ? p.vote_threshold : (p.votes * 5 + 7) / 8;
+}
+
+float effective_cluster_distance(const mrt_params &p) {
+  return p.cluster_distance > 0 ? p.cluster_distance : 0.8f * p.radius_px;
+}
+
+mrt_status validate_params(const mrt_params &p, std::string &m) {
+  if (p.width <= 0 || p.height <= 0 || p.width > kMaxSide || p.height > kMaxSide) {
+    m = "width and height must be 1.." + std::to_string(kMaxSide) + " (got " + std::to_string(p.width) + " x " +
+        std::to_string(p.height) + ")";
+    return MRT_INVALID_DIMENSIONS;
+  }
+  if (p.width % 2 || p.height % 2) {
+    m = "width and height must be even: a Bayer mosaic repeats every 2 pixels (got " + std::to_string(p.width) +
+        " x " + std::to_string(p.height) + ")";
+    return MRT_INVALID_DIMENSIONS;
+  }
+  if (p.stride != 0 && p.stride < p.width) {
+    m = "stride (" + std::to_string(p.stride) + ") is smaller than width (" + std::to_string(p.width) + ")";
+    return MRT_INVALID_DIMENSIONS;
+  }
+  if (p.bayer < MRT_BAYER_GRBG || p.bayer > MRT_BAYER_GBRG) {
+    m = "bayer must be MRT_BAYER_GRBG, RGGB, BGGR or GBRG (got " + std::to_string(int(p.bayer)) + ")";
+    return MRT_INVALID_BAYER_PATTERN;
+  }
+  auto bad = [&m](const std::string &what) {
+    m = what;
+    return MRT_INVALID_PARAMETER;
+  };
+  if (!std::isfinite(p.radius_px) || p.radius_px < 4.0f || p.radius_px > 200.0f)
+    return bad("radius_px must be 4..200 px (got " + std::to_string(p.radius_px) + ")");
+  if (p.downscale != 0 && p.downscale != 1) return bad("downscale must be 0 or 1");
+  if (p.downscale && p.radius_px < 8.0f)
+    return bad("radius_px below 8 px leaves too few pixels after the 2x downscale: set downscale = 0");
+  if (p.num_colors != 1 && p.num_colors != 2) return bad("num_colors must be 1 or 2");
+  for (int c = 0; c < p.num_colors; ++c)
+    if (!hsv_ok(p.colors[c]))
+      return bad("colors[" + std::to_string(c) + "]: hue must be 0..179 and low <= high for S and V");
+  if (p.detector != MRT_DETECTOR_CSW && p.detector != MRT_DETECTOR_CHT)
+    return bad("detector must be MRT_DETECTOR_CSW or MRT_DETECTOR_CHT");
+  if (p.votes != 16 && p.votes != 32) return bad("votes must be 16 or 32");
+  if (p.vote_threshold < 0 || p.vote_threshold > p.votes)
+    return bad("vote_threshold must be 0 (automatic) or 1..votes");
+  if (p.sobel_threshold < 1 || p.sobel_threshold > 255) return bad("sobel_threshold must be 1..255");
+  if (p.sobel_exact != 0 && p.sobel_exact != 1) return bad("sobel_exact must be 0 or 1");
+  if (!std::isfinite(p.cluster_distance) || p.cluster_distance < 0 || p.cluster_distance > 4 * p.radius_px)
+    return bad("cluster_distance must be 0 (automatic) or up to 4 R");
+  if (p.max_robots < 1 || p.max_robots > 65536) return bad("max_robots must be 1..65536");
+  if (p.max_candidates < 1024 || p.max_candidates > (1 << 24)) return bad("max_candidates must be 1024..16777216");
+  if (p.decode_threads < 0 || p.decode_threads > 256) return bad("decode_threads must be 0..256");
+  return MRT_SUCCESS;
+}
+
+detect::DetectionConfig detection_config(const mrt_params &p) {
+  detect::DetectionConfig c;
+  c.width = p.width;
+  c.height = p.height;
+  c.bayer = p.bayer;
+  c.step = p.downscale ? 2 : 1;
+  c.num_colors = p.num_colors;
+  c.colors[0] = p.colors[0];
+  c.colors[1] = p.colors[1];
+  c.detector = p.detector;
+  c.votes = p.votes;
+  c.vote_threshold = effective_vote_threshold(p);
+  c.sobel_threshold = p.sobel_threshold;
+  c.sobel_exact = p.sobel_exact != 0;
+  // The Sobel band of the thin ring is centred near its mid-line, 0.92 R.
+  c.circle_radius = 0.92f * p.radius_px / c.step;
+  c.max_candidates = uint32_t(p.max_candidates);
+  return c;
+}
+
+}  // namespace mrt
+
+extern "C" void mrt_params_default(mrt_params *p) {
+  if (!p) return;
+  *p = mrt_params{};
+  p->bayer = MRT_BAYER_GRBG;
+  p->radius_px = 13.0f;
+  p->num_colors = 1;
+  p->colors[0] = mrt_hsv_range{170, 10, 90, 255, 60, 255};
+  p->colors[1] = mrt_hsv_range{100, 130, 90, 255, 60, 255};
+  p->downscale = 1;
+  p->detector = MRT_DETECTOR_CSW;
+  p->votes = 16;
+  p->sobel_threshold = 32;
+  p->max_robots = 1024;
+  p->max_candidates = 262144;
+}

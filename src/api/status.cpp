@@ -1,0 +1,55 @@
+// Status strings, the thread-local last-error message and version calls.
+#include <string>
+
+#include "api/error_state.hpp"
+#include "mrt/mrt.h"
+
+namespace mrt {
+namespace {
+thread_local std::string last_error_message;
+}
+
+mrt_status fail(mrt_status status, const std::string &msg) {
+  last_error_message = msg;
+  return status;
+}
+
+void clear_error() { last_error_message.clear(); }
+
+}  // namespace mrt
+
+extern "C" {
+
+const char *mrt_status_string(mrt_status status) {
+  switch (status) {
+    case MRT_SUCCESS: return "MRT_SUCCESS: success";
+    case MRT_DEVICE_NOT_FOUND: return "MRT_DEVICE_NOT_FOUND: no OpenCL device matched the spec";
+    case MRT_DEVICE_NOT_AVAILABLE: return "MRT_DEVICE_NOT_AVAILABLE: the OpenCL device is not available";
+    case MRT_OUT_OF_RESOURCES: return "MRT_OUT_OF_RESOURCES: the device ran out of resources";
+    case MRT_OUT_OF_HOST_MEMORY: return "MRT_OUT_OF_HOST_MEMORY: out of host memory";
+    case MRT_BUILD_PROGRAM_FAILURE: return "MRT_BUILD_PROGRAM_FAILURE: the kernels failed to build";
+    case MRT_INVALID_VALUE: return "MRT_INVALID_VALUE: a NULL pointer or an invalid argument";
+    case MRT_INVALID_BINARY: return "MRT_INVALID_BINARY: the program binary does not fit this device or source";
+    case MRT_INVALID_BUFFER_SIZE: return "MRT_INVALID_BUFFER_SIZE: the buffer is smaller than the frame";
+    case MRT_OPENCL_ERROR: return "MRT_OPENCL_ERROR: an OpenCL call failed";
+    case MRT_INVALID_DIMENSIONS: return "MRT_INVALID_DIMENSIONS: width, height or stride are invalid";
+    case MRT_INVALID_BAYER_PATTERN: return "MRT_INVALID_BAYER_PATTERN: unknown Bayer pattern";
+    case MRT_INVALID_PARAMETER: return "MRT_INVALID_PARAMETER: a tracker parameter is out of range";
+    case MRT_CAPACITY_TOO_SMALL: return "MRT_CAPACITY_TOO_SMALL: the pose array is too small";
+    case MRT_IO_ERROR: return "MRT_IO_ERROR: a file could not be read or written";
+    case MRT_INTERNAL_ERROR: return "MRT_INTERNAL_ERROR: internal error in mrt";
+  }
+  return "unknown mrt_status";
+}
+
+const char *mrt_last_error(void) { return mrt::last_error_message.c_str(); }
+
+void mrt_version(int *major, int *minor, int *patch) {
+  if (major) *major = MRT_VERSION_MAJOR;
+  if (minor) *minor = MRT_VERSION_MINOR;
+  if (patch) *patch = MRT_VERSION_PATCH;
+}
+
+const char *mrt_version_string(void) { return MRT_VERSION_STRING; }
+
+}  // extern "C"

@@ -1,0 +1,46 @@
+// Graph clustering of detector centre candidates (REFERENCE.md step 7): two
+// candidates of one colour link when their Chebyshev distance is below the
+// linking distance, links chain transitively, and each connected component
+// is one cluster, reported at its score-weighted mean.
+#ifndef MRT_DECODE_CLUSTERING_HPP
+#define MRT_DECODE_CLUSTERING_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mrt {
+namespace decode {
+
+// One centre candidate in detection-grid pixels.
+struct Candidate {
+  uint16_t x, y;
+  uint8_t score;
+  uint8_t color;
+};
+
+// A connected component, in full-resolution pixels.
+struct Cluster {
+  float x, y;     // score-weighted mean (plain mean when all scores are 0)
+  int color;
+  int support;    // number of candidates
+  int score_sum;
+};
+
+// `scale` maps grid -> full resolution (x_full = x * scale; 1 or 2, values
+// < 1 are taken as 1). `link_distance_px` is in full-resolution pixels; two
+// candidates link when max(|dx|, |dy|) * scale < link_distance_px.
+// Expected O(n): grid hashing and union-find. The result depends only on the
+// set of candidates, not their order, and is sorted by (color, y, x).
+std::vector<Cluster> cluster_candidates(const Candidate* candidates, size_t count, int scale,
+                                        float link_distance_px);
+
+inline std::vector<Cluster> cluster_candidates(const std::vector<Candidate>& candidates,
+                                               int scale, float link_distance_px) {
+  return cluster_candidates(candidates.data(), candidates.size(), scale, link_distance_px);
+}
+
+}  // namespace decode
+}  // namespace mrt
+
+#endif

@@ -1,0 +1,49 @@
+#include "decode/decode_all.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+#include <tuple>
+
+#include "decode/duplicate_filter.hpp"
+
+namespace mrt {
+namespace decode {
+
+std::vector<DecodedPose> decode_all(const MosaicSource& src, const DecoderConfig& cfg,
+                                    const std::vector<Cluster>& clusters, int threads) {
+  const size_t n = clusters.size();
+  std::vector<DecodedPose> slots(n);
+  std::vector<char> ok(n, 0);
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(n, 1)));
+
+  // Each cluster writes only its own slot, so the result is the same for
+  // any thread count; an atomic counter balances uneven per-cluster costs.
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < n;) ok[i] = decode_pose(src, cfg, clusters[i], slots[i]);
+  };
+  if (threads <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(threads - 1);
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+  }
+
+  std::vector<DecodedPose> poses;
+  poses.reserve(n);
+  for (size_t i = 0; i < n; ++i)
+    if (ok[i]) poses.push_back(slots[i]);
+  remove_duplicates(poses, cfg.radius_px);
+  std::sort(poses.begin(), poses.end(), [](const DecodedPose& a, const DecodedPose& b) {
+    return std::tie(a.id, a.x, a.y, a.heading) < std::tie(b.id, b.x, b.y, b.heading);
+  });
+  return poses;
+}
+
+}  // namespace decode
+}  // namespace mrt

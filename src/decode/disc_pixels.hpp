@@ -1,0 +1,31 @@
+// The raw mosaic pixels inside a marker's white disc. Inside the ring the
+// marker is neutral (black or white), so the raw mosaic is a full-resolution
+// grey image there: no demosaic, no colour interpolation error.
+#ifndef MRT_DECODE_DISC_PIXELS_HPP
+#define MRT_DECODE_DISC_PIXELS_HPP
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace mrt {
+namespace decode {
+
+struct DiscPixels {
+  std::vector<float> dx, dy, value;  // offset from the centre (px), raw value
+  double black = 0, white = 0;       // robust levels over the whole disc
+};
+
+// Pixels of `raw` (CV_8UC1) within `max_r` px of (cx, cy) and inside
+// `valid`, with percentile black/white levels (the pentagon covers about a
+// quarter of the disc, white well over half).
+void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, double cx, double cy,
+                         double max_r, DiscPixels& out);
+
+// Bilinear sample of a CV_8UC1 image, clamped to the image.
+float sample_raw(const cv::Mat& raw, double x, double y);
+
+}  // namespace decode
+}  // namespace mrt
+
+#endif

@@ -1,0 +1,21 @@
+// Two decoded poses closer than 0.5 R are one robot seen twice (e.g. a
+// cluster split in two): only the more confident one is kept.
+#ifndef MRT_DECODE_DUPLICATE_FILTER_HPP
+#define MRT_DECODE_DUPLICATE_FILTER_HPP
+
+#include <vector>
+
+#include "decode/pose_decoder.hpp"
+
+namespace mrt {
+namespace decode {
+
+// Removes duplicates in place; survivors keep their relative order. Ties in
+// confidence go to the pose earlier in the vector, so the result is
+// deterministic for a deterministic input order.
+void remove_duplicates(std::vector<DecodedPose>& poses, float radius_px);
+
+}  // namespace decode
+}  // namespace mrt
+
+#endif

@@ -1,0 +1,121 @@
+#include "decode/pose_decoder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "decode/barcode_reader.hpp"
+#include "decode/disc_pixels.hpp"
+#include "decode/heading_fit.hpp"
+#include "decode/ring_fit.hpp"
+
+namespace mrt {
+namespace decode {
+
+namespace {
+
+// Per-thread scratch: decode_pose runs once per robot per frame.
+struct Scratch {
+  cv::Mat raw, bgr, ringness;
+  DiscPixels disc;
+};
+
+Scratch& scratch() {
+  static thread_local Scratch s;
+  return s;
+}
+
+bool reject(DecodeDiagnostics* diag, const char* why) {
+  if (diag) diag->reject = why;
+  return false;
+}
+
+int floor_even(double v) {
+  const int i = static_cast<int>(std::floor(v));
+  return i - (i & 1);
+}
+
+}  // namespace
+
+bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluster& cluster,
+                 DecodedPose& out) {
+  return decode_pose(src, cfg, cluster, out, nullptr);
+}
+
+bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluster& cluster,
+                 DecodedPose& out, DecodeDiagnostics* diag) {
+  const double R = cfg.radius_px;
+  if (src.empty()) return reject(diag, "empty source");
+  if (!(R >= 3 && R <= 500)) return reject(diag, "radius out of range");
+  if (!std::isfinite(cluster.x) || !std::isfinite(cluster.y)) return reject(diag, "non-finite centre");
+  if (cluster.color < 0 || cluster.color >= std::clamp(cfg.num_colors, 1, 2))
+    return reject(diag, "colour not configured");
+  if (cluster.x < -R || cluster.y < -R || cluster.x > src.width() - 1 + R ||
+      cluster.y > src.height() - 1 + R)
+    return reject(diag, "centre outside the frame");
+
+  // Even crop origin: the crop has the frame's Bayer pattern.
+  Scratch& s = scratch();
+  const int half = static_cast<int>(std::ceil(1.85 * R)) + 3;
+  const int x0 = floor_even(cluster.x - half), y0 = floor_even(cluster.y - half);
+  const int size = 2 * half + 2;
+  src.copy_crop(x0, y0, size, size, s.raw);
+  const cv::Rect valid = cv::Rect(-x0, -y0, src.width(), src.height()) & cv::Rect(0, 0, size, size);
+  cv::cvtColor(s.raw, s.bgr, opencv_bayer_to_bgr(cfg.bayer));
+  ringness_image(s.bgr, cluster.color, s.ringness);
+
+  // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
+  const cv::Rect inner = valid & cv::Rect(1, 1, size - 2, size - 2);
+  const RingFit ring = fit_ring(s.ringness, inner, R, cluster.x - x0, cluster.y - y0);
+  if (diag) {
+    diag->ring_level = ring.level;
+    diag->ring_residual = ring.residual;
+    diag->r_inner = ring.r_inner;
+    diag->r_outer = ring.r_outer;
+    diag->interior = ring.interior;
+    diag->rays_visible = ring.rays_visible;
+    diag->rays_good = ring.rays_good;
+  }
+  if (!ring.ok) return reject(diag, "no ring");
+  // Ring colour against the channel noise: real rings reach ~150 of 255.
+  if (ring.level < 30) return reject(diag, "ring too faint");
+  if (ring.rays_visible < ring.rays_total * 3 / 8) return reject(diag, "ring mostly outside the frame");
+  if (ring.rays_good < ring.rays_visible * 6 / 10) return reject(diag, "too few ring edges");
+  if (ring.r_inner < 0.72 * R || ring.r_inner > 0.95 * R) return reject(diag, "inner radius off");
+  if (ring.r_outer > 0 && (ring.r_outer < 0.9 * R || ring.r_outer > 1.12 * R))
+    return reject(diag, "outer radius off");
+  if (ring.residual > 0.06 * R + 0.2) return reject(diag, "ring not circular");
+  if (ring.interior > 0.25) return reject(diag, "disc not neutral");
+
+  collect_disc_pixels(s.raw, valid, ring.cx, ring.cy, 0.78 * R, s.disc);
+  if (diag) {
+    diag->black = s.disc.black;
+    diag->white = s.disc.white;
+  }
+  if (s.disc.value.size() < 16 || s.disc.white - s.disc.black < 40)
+    return reject(diag, "no black/white contrast in the disc");
+  const HeadingFit head = fit_heading(s.disc, R);
+  if (diag) diag->pentagon_score = head.score;
+  if (!head.ok || head.score < 0.45) return reject(diag, "no pentagon");
+
+  const BarcodeRead code = read_barcode(s.raw, s.disc, R, ring.cx, ring.cy, head.heading);
+  if (diag) diag->id_margin = code.margin;
+  if (!code.ok) return reject(diag, "barcode unreadable");
+
+  out.x = static_cast<float>(ring.cx + x0);
+  out.y = static_cast<float>(ring.cy + y0);
+  out.heading = static_cast<float>(head.heading);
+  out.color = cluster.color == 1 ? MRT_COLOR_BLUE : MRT_COLOR_RED;
+  out.id = code.id + (cluster.color == 1 ? 64 : 0);
+  const double ring_q = static_cast<double>(ring.rays_good) / std::max(1, ring.rays_visible) *
+                        std::exp(-std::pow(ring.residual / (0.03 * R + 0.1), 2));
+  const double pent_q = std::clamp(head.score, 0.0, 1.0);
+  const double id_q = std::clamp(code.margin / 0.25, 0.0, 1.0);
+  out.confidence = static_cast<float>(std::clamp(ring_q * pent_q * (0.5 + 0.5 * id_q), 0.0, 1.0));
+  if (diag) diag->reject = "";
+  return true;
+}
+
+}  // namespace decode
+}  // namespace mrt

@@ -1,0 +1,37 @@
+// Sub-pixel ring centre from a "ringness" image (ring colour minus the other
+// channels: the ring is a bright annulus, white, black and grey floor are ~0).
+#ifndef MRT_DECODE_RING_FIT_HPP
+#define MRT_DECODE_RING_FIT_HPP
+
+#include <opencv2/core.hpp>
+
+namespace mrt {
+namespace decode {
+
+struct RingFit {
+  double cx = 0, cy = 0;        // centre, crop pixels
+  double r_inner = 0, r_outer = 0;  // fitted half-level radii, px
+  double residual = 0;          // RMS of the inlier points, px
+  double level = 0;             // typical ring ringness
+  double interior = 0;          // mean ringness well inside the disc / level
+  int rays_visible = 0;         // rays that stay in the frame up to the ring
+  int rays_good = 0;            // visible rays that gave an inlier inner edge
+  int rays_total = 0;
+  bool ok = false;              // a consistent ring was found
+};
+
+// `ringness` is CV_32F; `valid` is the rectangle of it that holds frame
+// pixels (rays stop at its border so mirrored pixels never count);
+// (cx, cy) is the coarse centre in crop pixels, `radius` the outer ring
+// radius R in px.
+RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, double cx,
+                 double cy);
+
+// R - max(G, B) (colour 0, red) or B - max(R, G) (colour 1, blue) of a BGR
+// crop, as CV_32F.
+void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out);
+
+}  // namespace decode
+}  // namespace mrt
+
+#endif

@@ -1,0 +1,148 @@
+#include "detect/detection_pipeline.hpp"
+
+#include <algorithm>
+
+#include "detect/circle_offsets.hpp"
+
+namespace mrt::detect {
+
+namespace {
+
+double event_ms(const cl::Event &ev) {
+  if (!ev) return 0.0;
+  cl_ulong t0 = 0, t1 = 0;
+  if (clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_START, sizeof(t0), &t0, nullptr) != CL_SUCCESS ||
+      clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_END, sizeof(t1), &t1, nullptr) != CL_SUCCESS)
+    return 0.0;
+  return t1 > t0 ? (t1 - t0) * 1e-6 : 0.0;
+}
+
+}  // namespace
+
+DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfig &cfg)
+    : rt_(rt), cfg_(cfg), queue_(rt.make_queue()) {
+  const cl_context ctx = rt.context();
+  const size_t full = size_t(cfg.width) * cfg.height;
+  const size_t grid = size_t(cfg.grid_width()) * cfg.grid_height();
+  mosaic_ = cl::make_buffer(ctx, CL_MEM_READ_ONLY, full);
+  mask_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, grid);
+  edges_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, grid);
+  scores_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, grid * cfg.num_colors);
+  counter_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, sizeof(cl_uint));
+  list_ = cl::make_buffer(ctx, CL_MEM_WRITE_ONLY, sizeof(cl_uint2) * cfg.max_candidates);
+
+  std::vector<cl_short2> offsets = circle_offsets(cfg.circle_radius, cfg.votes);
+  max_offset_ = max_offset(offsets);
+  offsets_ = cl::make_buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(cl_short2) * offsets.size(),
+                             offsets.data());
+
+  const cl_program prog = rt.program();
+  segment_ = cl::make_kernel(prog, "segment_colors");
+  sobel_ = cl::make_kernel(prog, "sobel_edges");
+  votes_ = cl::make_kernel(prog, cfg.detector == MRT_DETECTOR_CHT ? "cht_votes" : "csw_votes");
+  compact_ = cl::make_kernel(prog, "compact_candidates");
+
+  const cl_int W = cfg.width, H = cfg.height, gw = cfg.grid_width(), gh = cfg.grid_height();
+  const cl_int bayer = cfg.bayer, step = cfg.step, nc = cfg.num_colors;
+  const mrt_hsv_range &c0 = cfg.colors[0];
+  const mrt_hsv_range &c1 = cfg.num_colors > 1 ? cfg.colors[1] : cfg.colors[0];
+  cl::set_args(segment_.get(), mosaic_, W, W, H, bayer, step, gw, gh, cl_uint(pack_hsv_low(c0)),
+               cl_uint(pack_hsv_high(c0)), cl_uint(pack_hsv_low(c1)), cl_uint(pack_hsv_high(c1)), nc, mask_);
+  cl::set_args(sobel_.get(), mask_, gw, gh, cl_int(cfg.sobel_threshold), cl_int(cfg.sobel_exact ? 1 : 0), edges_);
+  if (cfg.detector == MRT_DETECTOR_CHT)
+    cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), cl_int(max_offset_), nc, scores_);
+  else
+    cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), nc, scores_);
+  cl::set_args(compact_.get(), scores_, gw, gh, nc, cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates),
+               counter_, list_);
+}
+
+void DetectionPipeline::upload_frame(const uint8_t *frame, size_t stride) {
+  upload_events_ = 1;
+  const size_t origin[3] = {0, 0, 0};
+  const size_t region[3] = {size_t(cfg_.width), size_t(cfg_.height), 1};
+  cl::cl_check(clEnqueueWriteBufferRect(queue_.get(), mosaic_.get(), CL_FALSE, origin, origin, region,
+                                        size_t(cfg_.width), 0, stride, 0, frame, 0, nullptr,
+                                        upload_ev_[0].out()),
+               "upload frame");
+}
+
+void DetectionPipeline::upload_tiles(const uint8_t *const tiles[4], size_t tile_stride) {
+  upload_events_ = 4;
+  const size_t tw = size_t(cfg_.width) / 2, th = size_t(cfg_.height) / 2;
+  const size_t region[3] = {tw, th, 1};
+  const size_t host_origin[3] = {0, 0, 0};
+  for (int i = 0; i < 4; ++i) {
+    const size_t dev_origin[3] = {(i & 1) * tw, (i >> 1) * th, 0};
+    cl::cl_check(clEnqueueWriteBufferRect(queue_.get(), mosaic_.get(), CL_FALSE, dev_origin, host_origin,
+                                          region, size_t(cfg_.width), 0, tile_stride, 0, tiles[i], 0,
+                                          nullptr, upload_ev_[i].out()),
+                 "upload tile");
+  }
+}
+
+void DetectionPipeline::enqueue_2d(cl_kernel k, size_t w, size_t h, cl::Event &ev) {
+  const auto &t = rt_.tuning();
+  const size_t local[2] = {t.pixel_local_x, t.pixel_local_y};
+  const size_t global[2] = {cl::round_up(w, local[0]), cl::round_up(h, local[1])};
+  cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), k, 2, nullptr, global, local, 0, nullptr, ev.out()),
+               "enqueue kernel");
+}
+
+void DetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times) {
+  const auto &t = rt_.tuning();
+  const size_t gw = size_t(cfg_.grid_width()), gh = size_t(cfg_.grid_height());
+  cl::Event seg_ev, sob_ev, vote_ev, zero_ev, comp_ev, count_ev, list_ev;
+  enqueue_2d(segment_.get(), gw, gh, seg_ev);
+  enqueue_2d(sobel_.get(), gw, gh, sob_ev);
+  if (cfg_.detector == MRT_DETECTOR_CHT) {
+    const size_t tiles = ((gw + t.cht_tile_x - 1) / t.cht_tile_x) * ((gh + t.cht_tile_y - 1) / t.cht_tile_y);
+    const size_t global = tiles * t.cht_local, local = t.cht_local;
+    cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), votes_.get(), 1, nullptr, &global, &local, 0, nullptr,
+                                        vote_ev.out()),
+                 "enqueue cht_votes");
+  } else {
+    enqueue_2d(votes_.get(), gw, gh, vote_ev);
+  }
+  const cl_uint zero = 0;
+  cl::cl_check(clEnqueueWriteBuffer(queue_.get(), counter_.get(), CL_FALSE, 0, sizeof(zero), &zero, 0, nullptr,
+                                    zero_ev.out()),
+               "reset candidate counter");
+  {
+    // Each work-item of compaction scans MRT_COMPACT_LOCAL-strided pixels of
+    // one row chunk; one group covers compact_local * 8 pixels.
+    const size_t per_group = t.compact_local * 8;
+    const size_t pixels = gw * gh * size_t(cfg_.num_colors);
+    const size_t groups = (pixels + per_group - 1) / per_group;
+    const size_t global = groups * t.compact_local, local = t.compact_local;
+    cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), compact_.get(), 1, nullptr, &global, &local, 0, nullptr,
+                                        comp_ev.out()),
+                 "enqueue compact_candidates");
+  }
+  cl_uint found = 0;
+  cl::cl_check(clEnqueueReadBuffer(queue_.get(), counter_.get(), CL_TRUE, 0, sizeof(found), &found, 0, nullptr,
+                                   count_ev.out()),
+               "read candidate count");
+  const uint32_t n = std::min<uint32_t>(found, cfg_.max_candidates);
+  staging_.resize(n);
+  if (n)
+    cl::cl_check(clEnqueueReadBuffer(queue_.get(), list_.get(), CL_TRUE, 0, sizeof(cl_uint2) * n, staging_.data(),
+                                     0, nullptr, list_ev.out()),
+                 "read candidates");
+  out.resize(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    const cl_uint2 e = staging_[i];
+    out[i] = RawCandidate{uint16_t(e.s[0] & 0xFFFF), uint16_t(e.s[0] >> 16), uint8_t(e.s[1] & 0xFF),
+                          uint8_t((e.s[1] >> 8) & 0xFF)};
+  }
+  total = found;
+  times.upload_ms = 0;
+  for (int i = 0; i < upload_events_; ++i) times.upload_ms += event_ms(upload_ev_[i]);
+  times.segment_ms = event_ms(seg_ev);
+  times.sobel_ms = event_ms(sob_ev);
+  times.detect_ms = event_ms(vote_ev);
+  times.compact_ms = event_ms(comp_ev) + event_ms(zero_ev);
+  times.readback_ms = event_ms(count_ev) + event_ms(list_ev);
+}
+
+}  // namespace mrt::detect

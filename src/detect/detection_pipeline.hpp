@@ -1,0 +1,58 @@
+// The device half of the tracker: mosaic upload, then segment -> Sobel ->
+// CSW or CHT -> compaction on one in-order queue, and the candidate list back.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cl/cl_handles.hpp"
+#include "cl/runtime.hpp"
+#include "detect/detection_config.hpp"
+
+namespace mrt::detect {
+
+// One centre candidate in detection-grid pixels, as compact.cl writes it.
+struct RawCandidate {
+  uint16_t x, y;
+  uint8_t score, color;
+};
+
+struct DeviceTimes {
+  double upload_ms = 0, segment_ms = 0, sobel_ms = 0, detect_ms = 0, compact_ms = 0, readback_ms = 0;
+};
+
+class DetectionPipeline {
+ public:
+  DetectionPipeline(const cl::Runtime &rt, const DetectionConfig &cfg);
+
+  // Copies one frame (height rows of `stride` bytes) into the device mosaic.
+  void upload_frame(const uint8_t *frame, size_t stride);
+  // Copies four 2 x 2 camera tiles straight into their quadrants.
+  void upload_tiles(const uint8_t *const tiles[4], size_t tile_stride);
+  // Runs the kernels on the uploaded mosaic. `total` is the number of
+  // candidates found, which exceeds out.size() when the list saturated.
+  void run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times);
+
+  const DetectionConfig &config() const { return cfg_; }
+  cl_command_queue queue() const { return queue_.get(); }
+  // Device buffers, for tests and tools that look at intermediate images.
+  cl_mem mask_buffer() const { return mask_.get(); }
+  cl_mem edge_buffer() const { return edges_.get(); }
+  cl_mem score_buffer() const { return scores_.get(); }
+
+ private:
+  void enqueue_2d(cl_kernel k, size_t w, size_t h, cl::Event &ev);
+
+  const cl::Runtime &rt_;
+  DetectionConfig cfg_;
+  cl::Queue queue_;
+  cl::Kernel segment_, sobel_, votes_, compact_;
+  cl::Buffer mosaic_, mask_, edges_, scores_, offsets_, counter_, list_;
+  int max_offset_ = 0;
+  cl::Event upload_ev_[4];
+  int upload_events_ = 0;
+  double host_upload_ms_ = 0;
+  std::vector<cl_uint2> staging_;
+};
+
+}  // namespace mrt::detect

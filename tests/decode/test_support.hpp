@@ -1,0 +1,56 @@
+// Shared helpers of the decode tests: sample frames with their truth, and
+// error statistics.
+#ifndef MRT_TESTS_DECODE_TEST_SUPPORT_HPP
+#define MRT_TESTS_DECODE_TEST_SUPPORT_HPP
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mrt/mrt.h"
+
+namespace mrt_test {
+
+struct TruthRobot {
+  int id;
+  double x, y, heading;
+  int color;  // 0 red, 1 blue
+};
+
+struct Frame {
+  std::string name;
+  int width = 0, height = 0;
+  mrt_bayer bayer = MRT_BAYER_GRBG;
+  double radius = 13;
+  std::vector<uint8_t> pixels;  // width * height
+  std::vector<TruthRobot> robots;
+};
+
+// $MRT_TESTDATA, or the shared folder next to the source tree.
+std::string testdata_dir();
+// All frames NAME.pgm + NAME.json of one set, sorted by name; empty if missing.
+std::vector<Frame> load_set(const std::string& set);
+
+inline double wrap_angle(double a) { return std::remainder(a, 2 * M_PI); }
+
+struct ErrorStats {
+  int n = 0, id_ok = 0, found = 0;
+  double pos2 = 0, head2 = 0, pos_max = 0, head_max = 0;
+  void add(double dpos, double dhead_rad, bool id_good) {
+    ++found;
+    ++n;
+    pos2 += dpos * dpos;
+    const double dh = std::abs(wrap_angle(dhead_rad)) * 180 / M_PI;
+    head2 += dh * dh;
+    pos_max = std::max(pos_max, dpos);
+    head_max = std::max(head_max, dh);
+    id_ok += id_good;
+  }
+  double pos_rms() const { return n ? std::sqrt(pos2 / n) : 0; }
+  double head_rms_deg() const { return n ? std::sqrt(head2 / n) : 0; }
+  double id_rate() const { return n ? static_cast<double>(id_ok) / n : 0; }
+};
+
+}  // namespace mrt_test
+
+#endif

@@ -1,0 +1,14 @@
+# Every kernel against the plain host reference (tests/reference), on PoCL.
+kernel_reference = static_library('kernel_reference',
+  files('../reference/reference_kernels.cpp'),
+  include_directories : [public_inc],
+  dependencies : [mrt_base_dep])
+kernel_reference_dep = declare_dependency(link_with : kernel_reference,
+  include_directories : include_directories('../reference'))
+
+test_kernels = executable('test_kernels',
+  files(
+    'test_segment_kernel.cpp',
+  ),
+  dependencies : [catch_dep, mrt_core_dep, kernel_reference_dep, opencv, opencl])
+test('kernels', test_kernels, env : test_env, timeout : 600)

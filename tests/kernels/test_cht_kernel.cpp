@@ -1,0 +1,67 @@
+// cht_votes: the tile-local Hough voting must give exactly the CSW score map
+// (same offset table), and the voting reference.
+#include <catch2/catch.hpp>
+
+#include "detect/circle_offsets.hpp"
+#include "kernel_fixture.hpp"
+#include "test_images.hpp"
+
+using namespace mrt;
+using namespace mrt::test;
+
+namespace {
+
+std::vector<uint8_t> run_votes(const char *kernel, const std::vector<uint8_t> &edges, int w, int h,
+                               const std::vector<cl_short2> &offsets, int num_colors) {
+  size_t n = static_cast<size_t>(w) * h * num_colors;
+  cl::Kernel k = cl::make_kernel(runtime().program(), kernel);
+  cl::Buffer in = upload(edges);
+  cl::Buffer table = upload(offsets);
+  cl::Buffer out = filled_buffer<cl_uchar>(n);
+  if (std::string(kernel) == "cht_votes") {
+    const cl::DeviceTuning &t = runtime().tuning();
+    size_t tiles = ((w + t.cht_tile_x - 1) / t.cht_tile_x) * ((h + t.cht_tile_y - 1) / t.cht_tile_y);
+    cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
+                 cl_int(detect::max_offset(offsets)), cl_int(num_colors), out);
+    size_t global = tiles * t.cht_local, local = t.cht_local;
+    launch(k.get(), 1, &global, &local);
+  } else {
+    cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
+                 cl_int(num_colors), out);
+    launch_pixels(k.get(), w, h);
+  }
+  return download<uint8_t>(out, n);
+}
+
+}  // namespace
+
+TEST_CASE("cht_votes equals csw_votes and the voting reference", "[kernels][cht]") {
+  struct Size {
+    int w, h;
+  };
+  // Sizes off the tile grid, smaller than one tile, and smaller than the
+  // circle itself.
+  for (Size sz : {Size{130, 66}, Size{200, 97}, Size{20, 17}, Size{8, 6}})
+    for (int points : {16, 32})
+      for (float radius : {3.0f, 6.0f, 13.0f})
+        for (int num_colors : {1, 2}) {
+          INFO(sz.w << "x" << sz.h << " points " << points << " radius " << radius << " colours "
+                    << num_colors);
+          auto offsets = detect::circle_offsets(radius, points);
+          auto rings = ring_edges(sz.w, sz.h, radius, num_colors, 5);
+          auto cht = run_votes("cht_votes", rings, sz.w, sz.h, offsets, num_colors);
+          CHECK(cht == run_votes("csw_votes", rings, sz.w, sz.h, offsets, num_colors));
+          CHECK(cht == reference::cht(rings, sz.w, sz.h, to_reference(offsets), num_colors));
+          // Dense edges: many votes per cell, contended local atomics.
+          auto dense = random_edges(sz.w, sz.h, 60, num_colors, 6);
+          CHECK(run_votes("cht_votes", dense, sz.w, sz.h, offsets, num_colors) ==
+                run_votes("csw_votes", dense, sz.w, sz.h, offsets, num_colors));
+        }
+}
+
+TEST_CASE("reference CHT equals reference CSW", "[kernels][cht][reference]") {
+  const int w = 70, h = 45;
+  auto offsets = to_reference(detect::circle_offsets(6.0f, 16));
+  auto edges = random_edges(w, h, 20, 2, 7);
+  CHECK(reference::cht(edges, w, h, offsets, 2) == reference::csw(edges, w, h, offsets, 2));
+}

@@ -1,0 +1,65 @@
+// csw_votes against the host reference, for the circle tables the tracker
+// uses (16 and 32 points, several radii).
+#include <catch2/catch.hpp>
+
+#include "detect/circle_offsets.hpp"
+#include "kernel_fixture.hpp"
+#include "test_images.hpp"
+
+using namespace mrt;
+using namespace mrt::test;
+
+namespace {
+
+std::vector<uint8_t> run_csw(const std::vector<uint8_t> &edges, int w, int h,
+                             const std::vector<cl_short2> &offsets, int num_colors) {
+  size_t n = static_cast<size_t>(w) * h * num_colors;
+  cl::Kernel k = cl::make_kernel(runtime().program(), "csw_votes");
+  cl::Buffer in = upload(edges);
+  cl::Buffer table = upload(offsets);
+  cl::Buffer out = filled_buffer<cl_uchar>(n);
+  cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
+               cl_int(num_colors), out);
+  launch_pixels(k.get(), w, h);
+  return download<uint8_t>(out, n);
+}
+
+}  // namespace
+
+TEST_CASE("csw_votes equals the reference", "[kernels][csw]") {
+  struct Size {
+    int w, h;
+  };
+  for (Size sz : {Size{130, 66}, Size{20, 17}})
+    for (int points : {16, 32})
+      for (float radius : {3.0f, 6.0f, 6.5f, 13.0f})
+        for (int num_colors : {1, 2}) {
+          INFO(sz.w << "x" << sz.h << " points " << points << " radius " << radius << " colours "
+                    << num_colors);
+          auto offsets = detect::circle_offsets(radius, points);
+          auto ref_offsets = to_reference(offsets);
+          auto rings = ring_edges(sz.w, sz.h, radius, num_colors, 3);
+          auto want = reference::csw(rings, sz.w, sz.h, ref_offsets, num_colors);
+          CHECK(run_csw(rings, sz.w, sz.h, offsets, num_colors) == want);
+          auto noise = random_edges(sz.w, sz.h, 30, num_colors, 4);
+          CHECK(run_csw(noise, sz.w, sz.h, offsets, num_colors) ==
+                reference::csw(noise, sz.w, sz.h, ref_offsets, num_colors));
+        }
+}
+
+TEST_CASE("csw_votes peaks at ring centres", "[kernels][csw]") {
+  // One ring of radius 6 (the downscaled marker): its centre must reach the
+  // 62.5 % threshold the tracker uses.
+  const int w = 64, h = 48;
+  const reference::Rgb red{220, 40, 40};
+  auto img = ring_image(w, h, {{30, 20, 6.5, red}}, 8);
+  const mrt_hsv_range ranges[2] = {kRed, kBlue};
+  auto m = mosaic(img, w, h, w, MRT_BAYER_GRBG, 9);
+  auto edges = reference::sobel(reference::segment(m, w, w, h, MRT_BAYER_GRBG, 1, ranges, 1), w,
+                                h, 32, false);
+  auto scores = run_csw(edges, w, h, detect::circle_offsets(6.0f, 16), 1);
+  int best = 0;
+  for (int y = 18; y <= 22; ++y)
+    for (int x = 28; x <= 32; ++x) best = std::max<int>(best, scores[static_cast<size_t>(y) * w + x]);
+  CHECK(best >= 10);
+}

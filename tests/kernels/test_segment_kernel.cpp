@@ -1,0 +1,213 @@
+// segment_colors and debayer_rgb against the host reference (exact) and the
+// debayer against OpenCV's bilinear demosaic.
+#include <catch2/catch.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include "kernel_fixture.hpp"
+#include "test_images.hpp"
+
+using namespace mrt;
+using namespace mrt::test;
+
+namespace {
+
+const mrt_bayer kPatterns[] = {MRT_BAYER_GRBG, MRT_BAYER_RGGB, MRT_BAYER_BGGR, MRT_BAYER_GBRG};
+
+std::vector<reference::Rgb> run_debayer(const std::vector<uint8_t> &mosaic, int stride, int w,
+                                        int h, mrt_bayer bayer) {
+  cl::Kernel k = cl::make_kernel(runtime().program(), "debayer_rgb");
+  cl::Buffer in = upload(mosaic);
+  cl::Buffer out = filled_buffer<cl_uchar4>(static_cast<size_t>(w) * h);
+  cl::set_args(k.get(), in, cl_int(stride), cl_int(w), cl_int(h), cl_int(bayer), out);
+  launch_pixels(k.get(), w, h);
+  auto px = download<cl_uchar4>(out, static_cast<size_t>(w) * h);
+  std::vector<reference::Rgb> rgb;
+  for (const cl_uchar4 &p : px) rgb.push_back({p.s[0], p.s[1], p.s[2]});
+  return rgb;
+}
+
+std::vector<uint8_t> run_segment(const std::vector<uint8_t> &mosaic, int stride, int w, int h,
+                                 mrt_bayer bayer, int step, const mrt_hsv_range ranges[2],
+                                 int num_colors) {
+  int ow = w / step, oh = h / step;
+  cl::Kernel k = cl::make_kernel(runtime().program(), "segment_colors");
+  cl::Buffer in = upload(mosaic);
+  cl::Buffer out = filled_buffer<cl_uchar>(static_cast<size_t>(ow) * oh);
+  cl::set_args(k.get(), in, cl_int(stride), cl_int(w), cl_int(h), cl_int(bayer), cl_int(step),
+               cl_int(ow), cl_int(oh), pack_lo(ranges[0]), pack_hi(ranges[0]), pack_lo(ranges[1]),
+               pack_hi(ranges[1]), cl_int(num_colors), out);
+  launch_pixels(k.get(), ow, oh);
+  return download<uint8_t>(out, static_cast<size_t>(ow) * oh);
+}
+
+// Index of the first differing pixel, -1 when the images are equal.
+long first_mismatch(const std::vector<reference::Rgb> &a, const std::vector<reference::Rgb> &b) {
+  if (a.size() != b.size()) return 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].r != b[i].r || a[i].g != b[i].g || a[i].b != b[i].b) return static_cast<long>(i);
+  return -1;
+}
+
+// OpenCV names a pattern by the second row's second and third pixels.
+int opencv_code(mrt_bayer bayer) {
+  switch (bayer) {
+    case MRT_BAYER_GRBG: return cv::COLOR_BayerGB2RGB;
+    case MRT_BAYER_RGGB: return cv::COLOR_BayerBG2RGB;
+    case MRT_BAYER_BGGR: return cv::COLOR_BayerRG2RGB;
+    case MRT_BAYER_GBRG: return cv::COLOR_BayerGR2RGB;
+  }
+  return -1;
+}
+
+// A range whose bounds sit exactly on HSV values present in the image, so
+// that the inclusive ends and the hue wrap are exercised.
+mrt_hsv_range range_on_values(const std::vector<reference::Rgb> &rgb, std::mt19937 &rng,
+                              bool wrapped) {
+  std::uniform_int_distribution<size_t> pick(0, rgb.size() - 1);
+  reference::Hsv a = reference::rgb_to_hsv(rgb[pick(rng)]);
+  reference::Hsv b = reference::rgb_to_hsv(rgb[pick(rng)]);
+  auto lo_hi = [](int p, int q) { return std::make_pair(std::min(p, q), std::max(p, q)); };
+  auto [s_lo, s_hi] = lo_hi(a.s, b.s);
+  auto [v_lo, v_hi] = lo_hi(a.v, b.v);
+  auto [h_lo, h_hi] = lo_hi(a.h, b.h);
+  if (wrapped && h_lo < h_hi) std::swap(h_lo, h_hi);
+  mrt_hsv_range r;
+  r.h_low = static_cast<uint8_t>(h_lo);
+  r.h_high = static_cast<uint8_t>(h_hi);
+  r.s_low = static_cast<uint8_t>(s_lo / 2);  // wider S and V keep many pixels in
+  r.s_high = static_cast<uint8_t>(std::max(s_hi, 200));
+  r.v_low = static_cast<uint8_t>(v_lo / 2);
+  r.v_high = static_cast<uint8_t>(std::max(v_hi, 200));
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("debayer_rgb equals the reference everywhere, borders included", "[kernels][segment]") {
+  const int w = 130, h = 66, stride = 137;
+  for (mrt_bayer bayer : kPatterns) {
+    INFO("bayer " << mrt_bayer_name(bayer));
+    auto random = random_bytes(static_cast<size_t>(stride) * h, 11 + bayer);
+    auto rings = mosaic(ring_image(w, h, some_rings(w, h, 13, 3), 4), w, h, stride, bayer, 5);
+    for (const auto *m : {&random, &rings}) {
+      auto got = run_debayer(*m, stride, w, h, bayer);
+      auto want = reference::debayer(*m, stride, w, h, bayer);
+      long bad = first_mismatch(got, want);
+      INFO("first mismatch at x=" << bad % w << " y=" << bad / w);
+      CHECK(bad == -1);
+    }
+  }
+}
+
+TEST_CASE("debayer_rgb equals OpenCV's bilinear demosaic inside the frame", "[kernels][segment]") {
+  const int w = 130, h = 66;
+  for (mrt_bayer bayer : kPatterns) {
+    INFO("bayer " << mrt_bayer_name(bayer));
+    auto m = random_bytes(static_cast<size_t>(w) * h, 21 + bayer);
+    auto got = run_debayer(m, w, w, h, bayer);
+    cv::Mat raw(h, w, CV_8UC1, m.data()), rgb;
+    cv::cvtColor(raw, rgb, opencv_code(bayer));
+    // OpenCV fills the outermost pixels its own way; compare inside them.
+    int mismatches = 0;
+    for (int y = 1; y < h - 1; ++y)
+      for (int x = 1; x < w - 1; ++x) {
+        const cv::Vec3b &c = rgb.at<cv::Vec3b>(y, x);
+        const reference::Rgb &g = got[static_cast<size_t>(y) * w + x];
+        mismatches += g.r != c[0] || g.g != c[1] || g.b != c[2];
+      }
+    CHECK(mismatches == 0);
+  }
+}
+
+TEST_CASE("reference HSV follows OpenCV's 8-bit convention", "[kernels][segment][reference]") {
+  // OpenCV's table-based 12-bit fixed point lands one off exact rounding on
+  // about 2 % of random colours (H and S); V and the convention (scales, hue
+  // origin, wrap, tie order) must agree.
+  auto bytes = random_bytes(3 * 20000, 7);
+  cv::Mat rgb(1, 20000, CV_8UC3, bytes.data()), hsv;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  int exact_h = 0, exact_s = 0, max_diff = 0;
+  for (int i = 0; i < 20000; ++i) {
+    reference::Hsv r = reference::rgb_to_hsv({bytes[3 * i], bytes[3 * i + 1], bytes[3 * i + 2]});
+    const cv::Vec3b &c = hsv.at<cv::Vec3b>(0, i);
+    int dh = std::abs(r.h - c[0]);
+    dh = std::min(dh, 180 - dh);
+    max_diff = std::max({max_diff, dh, std::abs(r.s - c[1])});
+    exact_h += dh == 0;
+    exact_s += r.s == c[1];
+    CHECK(r.v == c[2]);
+  }
+  CHECK(max_diff <= 1);
+  CHECK(exact_h >= 19000);
+  CHECK(exact_s >= 19000);
+}
+
+TEST_CASE("segment_colors equals the reference", "[kernels][segment]") {
+  struct Size {
+    int w, h, stride;
+  };
+  const Size sizes[] = {{130, 66, 130}, {130, 66, 141}, {34, 18, 40}};
+  const mrt_hsv_range red_blue[2] = {kRed, kBlue};
+  for (const Size &sz : sizes)
+    for (mrt_bayer bayer : kPatterns)
+      for (int step : {1, 2})
+        for (int num_colors : {1, 2}) {
+          INFO(sz.w << "x" << sz.h << " stride " << sz.stride << " bayer " << mrt_bayer_name(bayer)
+                    << " step " << step << " colours " << num_colors);
+          auto img = ring_image(sz.w, sz.h, some_rings(sz.w, sz.h, 13, bayer), 9);
+          auto rings = mosaic(img, sz.w, sz.h, sz.stride, bayer, 10);
+          auto want = reference::segment(rings, sz.stride, sz.w, sz.h, bayer, step, red_blue,
+                                         num_colors);
+          CHECK(run_segment(rings, sz.stride, sz.w, sz.h, bayer, step, red_blue, num_colors) ==
+                want);
+          // Both colours really occur, so the test is not vacuous.
+          int found = 0;
+          for (uint8_t b : want) found |= b;
+          CHECK(found == (num_colors == 2 ? 3 : 1));
+
+          auto random = random_bytes(static_cast<size_t>(sz.stride) * sz.h, 12 + step);
+          CHECK(run_segment(random, sz.stride, sz.w, sz.h, bayer, step, red_blue, num_colors) ==
+                reference::segment(random, sz.stride, sz.w, sz.h, bayer, step, red_blue,
+                                   num_colors));
+        }
+}
+
+TEST_CASE("segment_colors matches at range bounds, wrapped or not", "[kernels][segment]") {
+  const int w = 130, h = 66;
+  std::mt19937 rng(77);
+  for (mrt_bayer bayer : kPatterns) {
+    auto m = random_bytes(static_cast<size_t>(w) * h, 30 + bayer);
+    auto rgb = reference::debayer(m, w, w, h, bayer);
+    for (int trial = 0; trial < 12; ++trial) {
+      mrt_hsv_range ranges[2] = {range_on_values(rgb, rng, trial % 2 == 0),
+                                 range_on_values(rgb, rng, trial % 3 == 0)};
+      INFO("bayer " << mrt_bayer_name(bayer) << " trial " << trial << " h0 "
+                    << int(ranges[0].h_low) << ".." << int(ranges[0].h_high));
+      for (int step : {1, 2}) {
+        auto want = reference::segment(m, w, w, h, bayer, step, ranges, 2);
+        CHECK(run_segment(m, w, w, h, bayer, step, ranges, 2) == want);
+      }
+    }
+  }
+}
+
+TEST_CASE("segment_colors covers the corners of the HSV box", "[kernels][segment]") {
+  // Grey (S = 0, H = 0), black (V = 0) and saturated colours with full-range
+  // and degenerate boxes.
+  const int w = 64, h = 32;
+  auto m = random_bytes(static_cast<size_t>(w) * h, 41);
+  for (int i = 0; i < w * h; i += 3) m[i] = 0;                 // dark and black areas
+  for (int i = 0; i < w * 4; ++i) m[i] = 128;                  // a flat grey band
+  const mrt_hsv_range boxes[][2] = {
+      {{0, 179, 0, 255, 0, 255}, {0, 0, 0, 0, 0, 0}},          // all; only H=S=V=0
+      {{0, 0, 0, 0, 0, 255}, {179, 0, 0, 255, 0, 255}},        // greys; wrap 179..0
+      {{90, 90, 255, 255, 0, 255}, {1, 0, 1, 255, 1, 255}},    // one hue; wrap 1..0 = all
+  };
+  for (const auto &b : boxes)
+    for (mrt_bayer bayer : kPatterns)
+      for (int step : {1, 2}) {
+        auto want = reference::segment(m, w, w, h, bayer, step, b, 2);
+        CHECK(run_segment(m, w, w, h, bayer, step, b, 2) == want);
+      }
+}

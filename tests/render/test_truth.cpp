@@ -1,0 +1,109 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "test_util.hpp"
+#include "truth_json.hpp"
+
+using mrt::tools::Truth;
+
+TEST_CASE("truth JSON round trip", "[truth]") {
+  mrt_test::ScratchDir dir("truth");
+  Truth t;
+  t.width = 1024;
+  t.height = 512;
+  t.bayer = MRT_BAYER_BGGR;
+  t.radius_px = 17.5;
+  t.robots = {{5, 812.25, 100.5, 1.5708, MRT_COLOR_RED}, {63, 1.0001, 2.5, -3.14159, MRT_COLOR_BLUE}};
+  std::string err;
+  REQUIRE(mrt::tools::write_truth(dir.file("t.json"), t, err));
+  Truth r;
+  REQUIRE(mrt::tools::read_truth(dir.file("t.json"), r, err));
+  CHECK(r.width == 1024);
+  CHECK(r.height == 512);
+  CHECK(r.bayer == MRT_BAYER_BGGR);
+  CHECK(r.radius_px == 17.5);
+  REQUIRE(r.robots.size() == 2);
+  CHECK(r.robots[0].id == 5);
+  CHECK(r.robots[0].x == 812.25);
+  CHECK(r.robots[0].heading == 1.5708);
+  CHECK(r.robots[1].id == 63);
+  CHECK(r.robots[1].x == 1.0001);
+  CHECK(r.robots[1].color == MRT_COLOR_BLUE);
+}
+
+TEST_CASE("truth is written in MARKER.md's layout", "[truth]") {
+  Truth t;
+  t.width = 2048;
+  t.height = 2048;
+  t.radius_px = 13.0;
+  t.robots = {{5, 812.25, 100.5, 1.5708, MRT_COLOR_RED}};
+  CHECK(mrt::tools::format_truth(t) ==
+        "{\"width\": 2048, \"height\": 2048, \"bayer\": \"GRBG\", \"radius_px\": 13.0, \"robots\": "
+        "[{\"id\": 5, \"x\": 812.25, \"y\": 100.5, \"heading\": 1.5708, \"color\": \"red\"}]}");
+}
+
+TEST_CASE("the shared truth files re-serialise byte for byte", "[truth]") {
+  for (const char* set : {"small16", "arena64", "rggb-r17"}) {
+    const auto p = mrt_test::testdata_dir() / set / "000000.json";
+    INFO(p);
+    Truth t;
+    std::string err;
+    REQUIRE(mrt::tools::read_truth(p.string(), t, err));
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    CHECK(mrt::tools::format_truth(t) == text);
+  }
+}
+
+TEST_CASE("bad truth JSON fails with a message naming the problem", "[truth]") {
+  const std::string head = "{\"width\": 64, \"height\": 64, \"bayer\": \"GRBG\", \"radius_px\": 13.0, \"robots\": ";
+  struct Case {
+    std::string text;
+    const char* expect;
+  };
+  const std::vector<Case> cases = {
+      {"", "not valid JSON"},
+      {"{\"width\": 64,", "not valid JSON"},
+      {"[1, 2]", "not a JSON object"},
+      {"{\"height\": 64, \"bayer\": \"GRBG\", \"radius_px\": 13, \"robots\": []}", "width"},
+      {"{\"width\": -3, \"height\": 64, \"bayer\": \"GRBG\", \"radius_px\": 13, \"robots\": []}", "width"},
+      {"{\"width\": 6.5, \"height\": 64, \"bayer\": \"GRBG\", \"radius_px\": 13, \"robots\": []}", "width"},
+      {"{\"width\": 64, \"height\": 64, \"bayer\": \"XXXX\", \"radius_px\": 13, \"robots\": []}", "bayer"},
+      {"{\"width\": 64, \"height\": 64, \"bayer\": 3, \"radius_px\": 13, \"robots\": []}", "bayer"},
+      {"{\"width\": 64, \"height\": 64, \"bayer\": \"GRBG\", \"radius_px\": 0, \"robots\": []}", "radius_px"},
+      {head + "{}}", "robots"},
+      {head + "[3]}", "robot 0"},
+      {head + "[{\"id\": 128, \"x\": 1, \"y\": 1, \"heading\": 0}]}", "id"},
+      {head + "[{\"id\": 1, \"x\": \"1\", \"y\": 1, \"heading\": 0}]}", "\"x\""},
+      {head + "[{\"id\": 1, \"x\": 1, \"y\": 1}]}", "heading"},
+      {head + "[{\"id\": 1, \"x\": 1, \"y\": 1, \"heading\": 0, \"color\": \"green\"}]}", "color"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.text);
+    Truth t;
+    t.width = 7;
+    std::string err;
+    CHECK_FALSE(mrt::tools::parse_truth(c.text, t, err));
+    CHECK(err.find(c.expect) != std::string::npos);
+    CHECK(t.width == 7);
+  }
+  Truth t;
+  std::string err;
+  CHECK_FALSE(mrt::tools::read_truth("/nonexistent/x.json", t, err));
+  CHECK(err.find("cannot open") != std::string::npos);
+}
+
+TEST_CASE("write_truth refuses numbers JSON cannot hold", "[truth]") {
+  mrt_test::ScratchDir dir("truthw");
+  Truth t;
+  t.width = t.height = 64;
+  t.robots = {{1, std::nan(""), 1, 0, MRT_COLOR_RED}};
+  std::string err;
+  CHECK_FALSE(mrt::tools::write_truth(dir.file("t.json"), t, err));
+  CHECK_FALSE(std::filesystem::exists(dir.file("t.json")));
+}

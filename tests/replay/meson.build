@@ -1,0 +1,1 @@
+# tests of mrt-replay (filled in below)

@@ -1,0 +1,130 @@
+#include <catch2/catch.hpp>
+
+#include "replay_options.hpp"
+
+using namespace mrt::replay;
+
+namespace {
+ParseResult parse(std::vector<std::string> args) { return parse_replay_options(args); }
+}  // namespace
+
+TEST_CASE("no options keeps the library defaults", "[replay][options]") {
+  ParseResult r = parse({"frames/"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  mrt_params d;
+  mrt_params_default(&d);
+  CHECK(r.options.inputs == std::vector<std::string>{"frames/"});
+  CHECK(r.options.params.radius_px == d.radius_px);
+  CHECK(r.options.params.bayer == d.bayer);
+  CHECK(r.options.params.num_colors == d.num_colors);
+  CHECK(r.options.params.detector == d.detector);
+  CHECK(r.options.params.votes == d.votes);
+  CHECK(r.options.params.downscale == d.downscale);
+  CHECK(r.options.params.sobel_threshold == d.sobel_threshold);
+  CHECK(r.options.params.decode_threads == d.decode_threads);
+  CHECK(r.options.device.empty());
+  CHECK(r.options.output.empty());
+  CHECK_FALSE(r.options.csv);
+  CHECK_FALSE(r.options.tiles);
+  CHECK_FALSE(r.options.quiet);
+}
+
+TEST_CASE("every tracker option reaches mrt_params", "[replay][options]") {
+  ParseResult r = parse({"--radius", "17", "--bayer", "rggb", "--colors=red,blue", "--detector",
+                         "cht", "--votes", "32", "--no-downscale", "--device", "pocl",
+                         "--sobel-threshold", "40", "--threads", "3", "in"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  const mrt_params& p = r.options.params;
+  CHECK(p.radius_px == 17.0f);
+  CHECK(p.bayer == MRT_BAYER_RGGB);
+  CHECK(p.num_colors == 2);
+  CHECK(p.detector == MRT_DETECTOR_CHT);
+  CHECK(p.votes == 32);
+  CHECK(p.downscale == 0);
+  CHECK(p.sobel_threshold == 40);
+  CHECK(p.decode_threads == 3);
+  CHECK(r.options.device == "pocl");
+}
+
+TEST_CASE("output options", "[replay][options]") {
+  ParseResult r = parse({"a", "--output", "o.json", "--csv", "--overlay", "ov", "--overlay-crop",
+                         "10,20,300,200", "--truth", "t", "--truth-json", "s.json", "--quiet", "b"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.inputs == std::vector<std::string>{"a", "b"});
+  CHECK(r.options.output == "o.json");
+  CHECK(r.options.csv);
+  CHECK(r.options.overlay == "ov");
+  REQUIRE(r.options.overlay_crop);
+  CHECK(r.options.overlay_crop->x == 10);
+  CHECK(r.options.overlay_crop->y == 20);
+  CHECK(r.options.overlay_crop->width == 300);
+  CHECK(r.options.overlay_crop->height == 200);
+  CHECK(r.options.truth_dir == "t");
+  CHECK(r.options.truth_json == "s.json");
+  CHECK(r.options.quiet);
+}
+
+TEST_CASE("--tiles needs four inputs", "[replay][options]") {
+  CHECK(parse({"--tiles", "a", "b", "c", "d"}).outcome == ParseOutcome::kRun);
+  ParseResult r = parse({"--tiles", "a", "b", "c"});
+  CHECK(r.outcome == ParseOutcome::kError);
+  CHECK_THAT(r.error, Catch::Contains("four"));
+}
+
+TEST_CASE("bad command lines give one reason", "[replay][options]") {
+  struct Case {
+    std::vector<std::string> args;
+    const char* says;
+  } cases[] = {
+      {{}, "no INPUT"},
+      {{"--frobnicate", "x"}, "unknown option '--frobnicate'"},
+      {{"--bayer", "XYZW", "x"}, "GRBG, RGGB, BGGR or GBRG"},
+      {{"--votes", "24", "x"}, "16 or 32"},
+      {{"--votes", "16x", "x"}, "16 or 32"},
+      {{"--radius", "-3", "x"}, "radius"},
+      {{"--radius", "", "x"}, "radius"},
+      {{"--colors", "green", "x"}, "red,blue"},
+      {{"--detector", "sift", "x"}, "csw"},
+      {{"--sobel-threshold", "0", "x"}, "1..255"},
+      {{"--threads", "many", "x"}, "0..1024"},
+      {{"--overlay-crop", "1,2,3", "--overlay", "o", "x"}, "X,Y,W,H"},
+      {{"--overlay-crop", "1,2,3,4", "x"}, "needs --overlay"},
+      {{"--truth-json", "s", "x"}, "needs --truth"},
+      {{"x", "--radius"}, "needs a value"},
+      {{"--csv=yes", "x"}, "takes no value"},
+  };
+  for (const Case& c : cases) {
+    ParseResult r = parse(c.args);
+    INFO("args: " << Catch::Detail::stringify(c.args));
+    CHECK(r.outcome == ParseOutcome::kError);
+    CHECK_THAT(r.error, Catch::Contains(c.says));
+    CHECK(r.error.find('\n') == std::string::npos);
+  }
+}
+
+TEST_CASE("help and version win over the rest", "[replay][options]") {
+  CHECK(parse({"--help"}).outcome == ParseOutcome::kHelp);
+  CHECK(parse({"-h", "--bogus"}).outcome == ParseOutcome::kHelp);
+  CHECK(parse({"--version"}).outcome == ParseOutcome::kVersion);
+}
+
+TEST_CASE("after -- everything is an input", "[replay][options]") {
+  ParseResult r = parse({"--", "--odd-name", "-x"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.inputs == std::vector<std::string>{"--odd-name", "-x"});
+}
+
+TEST_CASE("help lists the library defaults", "[replay][options]") {
+  mrt_params d;
+  mrt_params_default(&d);
+  const std::string h = replay_help_text();
+  CHECK_THAT(h, Catch::Contains("Usage: mrt-replay"));
+  CHECK_THAT(h, Catch::Contains(std::string("[") + mrt_bayer_name(d.bayer) + "]"));
+  CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.votes) + "]"));
+  CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.sobel_threshold) + "]"));
+  for (const char* opt : {"--radius", "--bayer", "--colors", "--detector", "--votes",
+                          "--no-downscale", "--device", "--sobel-threshold", "--threads",
+                          "--tiles", "--output", "--csv", "--overlay", "--truth", "--truth-json",
+                          "--quiet"})
+    CHECK_THAT(h, Catch::Contains(opt));
+}

@@ -1,0 +1,55 @@
+#include "bench_frames.hpp"
+
+#include <chrono>
+
+#include "marker_renderer.hpp"
+#include "scene_layout.hpp"
+#include "scene_truth.hpp"
+
+namespace mrt::bench {
+
+FrameSet render_frame_set(const SetSpec& spec, int count, unsigned long long seed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FrameSet set;
+  set.spec = spec;
+  for (int i = 0; i < count; ++i) {
+    mrt::render::LayoutSpec l;
+    l.width = l.height = spec.size;
+    l.robots = spec.robots;
+    l.blue_fraction = spec.two_colors ? 0.5 : 0.0;
+    // Distinct per set and frame, so no two sets time the very same scene.
+    l.seed = seed * 1000003ull + static_cast<unsigned long long>(spec.size) * 7919ull +
+             static_cast<unsigned long long>(spec.robots) * 131ull + (spec.two_colors ? 17ull : 0ull) +
+             static_cast<unsigned long long>(i);
+    mrt::render::SceneSpec scene = mrt::render::random_scene(l);
+    mrt::render::RenderedFrame rf = mrt::render::render_scene(scene);
+    BenchFrame f;
+    f.mosaic = std::move(rf.mosaic);
+    f.truth = mrt::render::truth_from_scene(scene);
+    // Truth files keep the colour apart; the tracker folds it into the id.
+    for (auto& r : f.truth.robots)
+      if (r.color == MRT_COLOR_BLUE) r.id += 64;
+    set.width = rf.width;
+    set.height = rf.height;
+    set.bayer = scene.bayer;
+    set.radius_px = scene.radius_px;
+    set.frames.push_back(std::move(f));
+  }
+  set.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return set;
+}
+
+mrt_params params_for(const FrameSet& set) {
+  mrt_params p;
+  mrt_params_default(&p);
+  p.width = set.width;
+  p.height = set.height;
+  p.bayer = set.bayer;
+  p.radius_px = static_cast<float>(set.radius_px);
+  p.num_colors = set.spec.two_colors ? 2 : 1;
+  // Room for every robot of the largest sets without truncation.
+  if (p.max_robots < 2 * set.spec.robots) p.max_robots = 2 * set.spec.robots;
+  return p;
+}
+
+}  // namespace mrt::bench

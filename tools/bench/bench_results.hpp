@@ -1,0 +1,86 @@
+// What one run measured, as plain data shared by the runners and the report.
+#pragma once
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "bench_options.hpp"
+#include "pose_score.hpp"
+
+namespace mrt::bench {
+
+struct Stat {
+  double mean = 0, median = 0, min = 0, max = 0;
+  int n = 0;
+};
+
+inline Stat summarize(std::vector<double> v) {
+  Stat s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+  s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  s.min = v.front();
+  s.max = v.back();
+  return s;
+}
+
+struct Throughput {
+  int inflight = 1;
+  int frames = 0;      // frames tracked over all threads
+  double wall_s = 0;   // from the common start to the last thread's end
+  double fps = 0;
+};
+
+struct MrtResult {
+  // Means over the timed frames of mrt_tracker_timings.
+  double upload_ms = 0, segment_ms = 0, sobel_ms = 0, detect_ms = 0, compact_ms = 0, readback_ms = 0;
+  double cluster_ms = 0, decode_ms = 0, total_ms = 0;
+  double device_ms() const {
+    return upload_ms + segment_ms + sobel_ms + detect_ms + compact_ms + readback_ms;
+  }
+  Stat latency_ms;  // wall time of mrt_track_frame, one tracker, one frame at a time
+  std::vector<Throughput> throughput;
+  double candidates = 0, clusters = 0;  // means per frame
+  unsigned flags = 0;                   // MRT_FLAG_* seen on any timed frame
+  mrt::tools::Summary accuracy;
+};
+
+struct OpenCvResult {
+  double debayer_ms = 0, hsv_ms = 0, mask_ms = 0, downscale_ms = 0, sobel_ms = 0, hough_ms = 0,
+         decode_ms = 0;
+  double segment_ms() const { return debayer_ms + hsv_ms + mask_ms + downscale_ms; }
+  Stat total_ms;
+  double circles = 0;  // mean per frame
+  mrt::tools::Summary accuracy;
+};
+
+struct SetResult {
+  SetSpec spec;
+  int frames = 0;  // distinct rendered frames
+  double render_s = 0;
+  MrtResult mrt;
+  bool has_opencv = false;
+  OpenCvResult opencv;
+};
+
+struct MachineInfo {
+  std::string device;       // mrt_context_device_name
+  std::string library_version;
+  unsigned cores = 0;       // std::thread::hardware_concurrency
+  int opencv_threads = 0;   // cv::getNumThreads after setting it
+  std::string opencv_version;
+  std::string pocl_max_pthread_count;  // "" when unset
+  std::string mrt_device_env;          // "" when unset
+};
+
+struct BenchRun {
+  MachineInfo machine;
+  BenchOptions options;
+  std::vector<SetResult> sets;
+};
+
+}  // namespace mrt::bench

@@ -1,0 +1,7 @@
+subdir('common')
+subdir('render')
+# mrt-render: synthetic frames + ground truth (tools/render).
+mrt_render_exe = executable('mrt-render', files('mrt-render.cpp'),
+  dependencies : [render_dep, tools_common_dep], install : true)
+subdir('replay')
+subdir('bench')

@@ -1,0 +1,35 @@
+// mrt-replay: offline replay of recorded sessions through libmrt.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "mrt/mrt.h"
+#include "replay_options.hpp"
+#include "replay_run.hpp"
+
+int main(int argc, char** argv) {
+  using namespace mrt::replay;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  ParseResult parsed = parse_replay_options(args);
+  switch (parsed.outcome) {
+    case ParseOutcome::kHelp:
+      std::fputs(replay_help_text().c_str(), stdout);
+      return 0;
+    case ParseOutcome::kVersion:
+      std::printf("mrt-replay %s (libmrt %s)\n", MRT_VERSION_STRING, mrt_version_string());
+      return 0;
+    case ParseOutcome::kError:
+      std::fprintf(stderr, "mrt-replay: error: %s (see mrt-replay --help)\n", parsed.error.c_str());
+      return 2;
+    case ParseOutcome::kRun:
+      break;
+  }
+  try {
+    return run_replay(parsed.options, stderr);
+  } catch (const std::exception& e) {
+    // Out of memory or an OpenCV failure deep in a decoder: still one line.
+    std::fprintf(stderr, "mrt-replay: error: %s\n", e.what());
+    return 1;
+  }
+}

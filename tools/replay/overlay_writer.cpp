@@ -1,0 +1,177 @@
+#include "overlay_writer.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace fs = std::filesystem;
+
+namespace mrt::replay {
+namespace {
+
+// The ring itself is red: outlines in green and yellow stand out against it
+// and against the white disc; magenta marks poses not to trust.
+const cv::Scalar kRingColor(60, 220, 60);
+const cv::Scalar kArrowColor(0, 230, 255);
+const cv::Scalar kLowColor(255, 0, 255);
+constexpr int kShift = 4;  // sub-pixel drawing: coordinates in 1/16 px
+constexpr double kOne = 1 << kShift;
+
+cv::Point subpixel(double x, double y) {
+  return {static_cast<int>(std::lround(x * kOne)), static_cast<int>(std::lround(y * kOne))};
+}
+
+void dashed_circle(cv::Mat& img, cv::Point2d c, double r, const cv::Scalar& color, int thickness) {
+  constexpr int kDashes = 16;
+  for (int i = 0; i < kDashes; ++i) {
+    double a0 = 2 * M_PI * i / kDashes, a1 = a0 + M_PI / kDashes;
+    cv::line(img, subpixel(c.x + r * std::cos(a0), c.y + r * std::sin(a0)),
+             subpixel(c.x + r * std::cos(a1), c.y + r * std::sin(a1)), color, thickness,
+             cv::LINE_AA, kShift);
+  }
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+int opencv_bayer_code(mrt_bayer bayer) {
+  switch (bayer) {
+    case MRT_BAYER_RGGB: return cv::COLOR_BayerBG2BGR;
+    case MRT_BAYER_BGGR: return cv::COLOR_BayerRG2BGR;
+    case MRT_BAYER_GBRG: return cv::COLOR_BayerGR2BGR;
+    case MRT_BAYER_GRBG:
+    default: return cv::COLOR_BayerGB2BGR;
+  }
+}
+
+cv::Mat demosaic_frame(const Frame& frame, mrt_bayer bayer) {
+  cv::Mat mosaic(frame.arena_height(), frame.arena_width(), CV_8UC1);
+  if (frame.tiled()) {
+    const int tw = frame.parts[0].width, th = frame.parts[0].height;
+    for (int c = 0; c < 4; ++c) {
+      cv::Mat tile(th, tw, CV_8UC1, const_cast<uint8_t*>(frame.parts[c].pixels.data()));
+      tile.copyTo(mosaic(cv::Rect((c % 2) * tw, (c / 2) * th, tw, th)));
+    }
+  } else {
+    cv::Mat(mosaic.rows, mosaic.cols, CV_8UC1, const_cast<uint8_t*>(frame.parts[0].pixels.data()))
+        .copyTo(mosaic);
+  }
+  cv::Mat bgr;
+  cv::cvtColor(mosaic, bgr, opencv_bayer_code(bayer));
+  return bgr;
+}
+
+cv::Mat draw_overlay(const cv::Mat& bgr, const std::vector<mrt_pose>& poses, float radius_px,
+                     const std::optional<CropRect>& crop) {
+  cv::Rect roi(0, 0, bgr.cols, bgr.rows);
+  if (crop) roi &= cv::Rect(crop->x, crop->y, crop->width, crop->height);
+  if (roi.empty()) roi = cv::Rect(0, 0, bgr.cols, bgr.rows);
+  // Small crops are blown up (nearest neighbour: the pixels as they are)
+  // until the longer side reaches ~512 px, so rings and labels are readable.
+  const int scale = std::max(1, 512 / std::max(roi.width, roi.height));
+  cv::Mat out;
+  cv::resize(bgr(roi), out, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  const int thick = std::max(1, static_cast<int>(std::lround(radius_px * scale / 10.0)));
+  for (const mrt_pose& p : poses) {
+    // Pixel centres: source pixel (0, 0) covers [0, scale) in the output.
+    const cv::Point2d c((p.x - roi.x + 0.5) * scale - 0.5, (p.y - roi.y + 0.5) * scale - 0.5);
+    const double r = radius_px * scale;
+    if (c.x < -2 * r || c.y < -2 * r || c.x > out.cols + 2 * r || c.y > out.rows + 2 * r) continue;
+    const bool low = p.confidence < kLowConfidence;
+    const cv::Scalar ring = low ? kLowColor : kRingColor;
+    if (low) dashed_circle(out, c, r, ring, thick);
+    else cv::circle(out, subpixel(c.x, c.y), static_cast<int>(std::lround(r * kOne)), ring, thick,
+                    cv::LINE_AA, kShift);
+    const cv::Point2d tip(c.x + 1.4 * r * std::cos(p.heading), c.y + 1.4 * r * std::sin(p.heading));
+    cv::arrowedLine(out, subpixel(c.x, c.y), subpixel(tip.x, tip.y), low ? kLowColor : kArrowColor,
+                    thick, cv::LINE_AA, kShift, 0.25);
+    std::string label = std::to_string(p.id);
+    if (low) {
+      char b[16];
+      std::snprintf(b, sizeof b, " (%.2f)", static_cast<double>(p.confidence));
+      label += b;
+    }
+    const double font = std::max(0.4, r / 25.0);
+    const cv::Point at(static_cast<int>(c.x + 0.8 * r), static_cast<int>(c.y - 0.8 * r));
+    // A dark outline under the label keeps it readable on white discs.
+    cv::putText(out, label, at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 0, 0), thick + 2,
+                cv::LINE_AA);
+    cv::putText(out, label, at, cv::FONT_HERSHEY_SIMPLEX, font,
+                low ? kLowColor : cv::Scalar(255, 255, 255), thick, cv::LINE_AA);
+  }
+  return out;
+}
+
+bool OverlayWriter::open(const std::string& path, mrt_bayer bayer, float radius_px,
+                         std::optional<CropRect> crop, std::string& error) {
+  path_ = path;
+  bayer_ = bayer;
+  radius_px_ = radius_px;
+  crop_ = crop;
+  const std::string ext = lower_extension(path);
+  if (ext == ".mkv" || ext == ".avi") {
+    video_ = true;
+    fourcc_ = ext == ".mkv" ? cv::VideoWriter::fourcc('F', 'F', 'V', '1')
+                            : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+    return true;  // the video is opened on the first frame, when its size is known
+  }
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec || !fs::is_directory(path)) {
+    error = path + ": cannot create overlay folder" + (ec ? ": " + ec.message() : "");
+    return false;
+  }
+  return true;
+}
+
+bool OverlayWriter::write(const Frame& frame, const std::vector<mrt_pose>& poses,
+                          std::string& error) {
+  cv::Mat img = draw_overlay(demosaic_frame(frame, bayer_), poses, radius_px_, crop_);
+  if (!video_) {
+    const std::string name = fs::path(frame.source).stem().string() + ".png";
+    const fs::path target = fs::path(path_) / name;
+    try {
+      if (cv::imwrite(target.string(), img)) return true;
+    } catch (const cv::Exception& e) {
+      error = target.string() + ": cannot write overlay: " + e.what();
+      return false;
+    }
+    error = target.string() + ": cannot write overlay";
+    return false;
+  }
+  if (!writer_.isOpened()) {
+    video_size_ = img.size();
+    // 30 fps is only the playback rate; every recorded frame is kept.
+    if (!writer_.open(path_, cv::CAP_FFMPEG, fourcc_, 30.0, video_size_, true)) {
+      error = path_ + ": cannot open overlay video for writing (OpenCV without FFmpeg?)";
+      return false;
+    }
+  }
+  writer_.write(img);
+  return true;
+}
+
+bool OverlayWriter::finish(std::string& error) {
+  if (!video_ || !writer_.isOpened()) return true;
+  writer_.release();
+  // VideoWriter reports no encoder errors: an empty file is the only sign.
+  std::error_code ec;
+  if (fs::file_size(path_, ec) == 0 || ec) {
+    error = path_ + ": the overlay video came out empty (encoder failed)";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace mrt::replay

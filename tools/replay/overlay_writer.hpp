@@ -1,0 +1,53 @@
+// --overlay: the frames in colour with every tracked robot drawn on them,
+// as a folder of PNGs or one video.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "frame_source.hpp"
+#include "mrt/mrt.h"
+#include "replay_options.hpp"
+
+namespace mrt::replay {
+
+// Below this a pose is drawn dashed, in the warning colour.
+constexpr float kLowConfidence = 0.5f;
+
+// OpenCV's demosaic code for a MARKER.md pattern (OpenCV names a pattern by
+// the second row's second and third pixels, not by the top-left block).
+int opencv_bayer_code(mrt_bayer bayer);
+
+// The arena mosaic (tiles put back in their quadrants) demosaiced to BGR.
+cv::Mat demosaic_frame(const Frame& frame, mrt_bayer bayer);
+
+// Crops `bgr` (clipped to the frame) and scales small crops up so markers
+// stay legible, then draws ring, heading arrow and ID of each pose.
+cv::Mat draw_overlay(const cv::Mat& bgr, const std::vector<mrt_pose>& poses, float radius_px,
+                     const std::optional<CropRect>& crop);
+
+class OverlayWriter {
+ public:
+  // A path ending in .mkv (FFV1, lossless) or .avi (MJPG) is a video; any
+  // other path is a folder (created if missing) that gets NAME.png per frame.
+  bool open(const std::string& path, mrt_bayer bayer, float radius_px,
+            std::optional<CropRect> crop, std::string& error);
+  bool write(const Frame& frame, const std::vector<mrt_pose>& poses, std::string& error);
+  bool finish(std::string& error);
+
+ private:
+  std::string path_;
+  bool video_ = false;
+  int fourcc_ = 0;
+  cv::VideoWriter writer_;
+  cv::Size video_size_;
+  mrt_bayer bayer_ = MRT_BAYER_GRBG;
+  float radius_px_ = 13.0f;
+  std::optional<CropRect> crop_;
+};
+
+}  // namespace mrt::replay

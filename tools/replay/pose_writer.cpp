@@ -1,0 +1,128 @@
+#include "pose_writer.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+namespace mrt::replay {
+namespace {
+
+const char* color_name(mrt_color c) { return c == MRT_COLOR_BLUE ? "blue" : "red"; }
+
+// Fixed decimals keep lines short and stable: 1/1000 px is far below the
+// tracker's accuracy, and floats printed in full would pretend otherwise.
+std::string fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return "null";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
+  return b;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + "\"";
+}
+
+}  // namespace
+
+std::string format_json_line(const FrameResult& r) {
+  std::string s = "{\"frame\": " + std::to_string(r.frame) +
+                  ", \"source\": " + nlohmann::json(r.source).dump(-1, ' ', false,
+                                                    nlohmann::json::error_handler_t::replace) +
+                  ", \"robots\": [";
+  for (size_t i = 0; i < r.poses.size(); ++i) {
+    const mrt_pose& p = r.poses[i];
+    if (i) s += ", ";
+    s += "{\"id\": " + std::to_string(p.id) + ", \"x\": " + fixed(p.x, 3) +
+         ", \"y\": " + fixed(p.y, 3) + ", \"heading\": " + fixed(p.heading, 4) +
+         ", \"confidence\": " + fixed(p.confidence, 3) + ", \"color\": \"" +
+         color_name(p.color) + "\"}";
+  }
+  s += "], \"flags\": " + std::to_string(r.flags) + ", \"ms\": " + fixed(r.total_ms, 3) + "}\n";
+  return s;
+}
+
+std::string csv_header() { return "frame,source,id,x,y,heading,confidence\n"; }
+
+std::string format_csv_rows(const FrameResult& r) {
+  std::string s;
+  const std::string src = csv_field(r.source);
+  for (const mrt_pose& p : r.poses)
+    s += std::to_string(r.frame) + "," + src + "," + std::to_string(p.id) + "," + fixed(p.x, 3) +
+         "," + fixed(p.y, 3) + "," + fixed(p.heading, 4) + "," + fixed(p.confidence, 3) + "\n";
+  return s;
+}
+
+PoseWriter::~PoseWriter() {
+  if (owns_file_ && out_) {
+    std::fclose(out_);
+    std::remove(temp_path_.c_str());
+  }
+}
+
+bool PoseWriter::open(const std::string& path, bool csv, std::string& error) {
+  csv_ = csv;
+  if (path.empty()) {
+    out_ = stdout;
+  } else {
+    path_ = path;
+    temp_path_ = path + ".tmp." + std::to_string(::getpid());
+    out_ = std::fopen(temp_path_.c_str(), "wb");
+    if (!out_) {
+      error = path + ": cannot write: " + std::strerror(errno);
+      return false;
+    }
+    owns_file_ = true;
+  }
+  return !csv_ || put(csv_header(), error);
+}
+
+bool PoseWriter::put(const std::string& text, std::string& error) {
+  if (std::fwrite(text.data(), 1, text.size(), out_) == text.size()) return true;
+  error = (path_.empty() ? std::string("stdout") : path_) + ": write failed: " + std::strerror(errno);
+  return false;
+}
+
+bool PoseWriter::write(const FrameResult& r, std::string& error) {
+  if (!put(csv_ ? format_csv_rows(r) : format_json_line(r), error)) return false;
+  // On stdout each line goes out as soon as it is complete, for pipes that
+  // consume poses live; a file is flushed once at the end.
+  if (!owns_file_ && std::fflush(out_) != 0) {
+    error = std::string("stdout: write failed: ") + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+bool PoseWriter::commit(std::string& error) {
+  if (!owns_file_) {
+    if (std::fflush(out_) == 0) return true;
+    error = std::string("stdout: write failed: ") + std::strerror(errno);
+    return false;
+  }
+  const bool flushed = std::fflush(out_) == 0;
+  const bool closed = std::fclose(out_) == 0;
+  out_ = nullptr;
+  owns_file_ = false;
+  if (!flushed || !closed) {
+    error = path_ + ": write failed: " + std::strerror(errno);
+    std::remove(temp_path_.c_str());
+    return false;
+  }
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    error = path_ + ": cannot rename " + temp_path_ + " to it: " + std::strerror(errno);
+    std::remove(temp_path_.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace mrt::replay

@@ -1,0 +1,51 @@
+// Pose output: JSON lines (shared/MARKER.md) or CSV, to stdout or to a file
+// that appears under its name only once the replay succeeded.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "mrt/mrt.h"
+
+namespace mrt::replay {
+
+struct FrameResult {
+  size_t frame = 0;
+  std::string source;
+  std::vector<mrt_pose> poses;
+  uint32_t flags = 0;
+  double total_ms = 0;
+};
+
+// {"frame": 0, "source": "000000.pgm", "robots": [...], "flags": 0, "ms": 1.234}
+std::string format_json_line(const FrameResult& r);
+// One row per robot; a frame without robots gives no rows.
+std::string format_csv_rows(const FrameResult& r);
+std::string csv_header();
+
+class PoseWriter {
+ public:
+  PoseWriter() = default;
+  PoseWriter(const PoseWriter&) = delete;
+  PoseWriter& operator=(const PoseWriter&) = delete;
+  // Removes the temporary file unless commit() succeeded.
+  ~PoseWriter();
+
+  // path "" writes to stdout. A file is written as PATH.tmp.PID first.
+  bool open(const std::string& path, bool csv, std::string& error);
+  bool write(const FrameResult& r, std::string& error);
+  // Flushes, and renames the temporary file to its final name.
+  bool commit(std::string& error);
+
+ private:
+  bool put(const std::string& text, std::string& error);
+
+  FILE* out_ = nullptr;
+  bool owns_file_ = false;
+  bool csv_ = false;
+  std::string path_, temp_path_;
+};
+
+}  // namespace mrt::replay

@@ -1,0 +1,258 @@
+#include "replay_options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <sstream>
+
+namespace mrt::replay {
+namespace {
+
+// Whole-string numbers only: "16x" or "" must not silently become 16 or 0.
+bool parse_int(const std::string& text, long lo, long hi, long& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  long v = std::strtol(text.c_str(), &end, 10);
+  if (errno || *end != '\0' || v < lo || v > hi) return false;
+  out = v;
+  return true;
+}
+
+bool parse_float(const std::string& text, double lo, double hi, double& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(text.c_str(), &end);
+  if (errno || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) return false;
+  out = v;
+  return true;
+}
+
+bool parse_crop(const std::string& text, CropRect& out) {
+  long v[4];
+  std::stringstream in(text);
+  std::string part;
+  for (int i = 0; i < 4; ++i) {
+    if (!std::getline(in, part, ',')) return false;
+    if (!parse_int(part, i < 2 ? 0 : 1, 1 << 20, v[i])) return false;
+  }
+  if (std::getline(in, part, ',')) return false;
+  out = {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]),
+         static_cast<int>(v[3])};
+  return true;
+}
+
+const char* detector_name(mrt_detector d) { return d == MRT_DETECTOR_CHT ? "cht" : "csw"; }
+
+// An option's handler returns "" when the value is fine, or why it is not.
+using Handler = std::function<std::string(const std::string&, ReplayOptions&)>;
+
+struct OptionSpec {
+  bool takes_value;
+  Handler handle;
+};
+
+std::map<std::string, OptionSpec> option_table() {
+  std::map<std::string, OptionSpec> t;
+  t["--radius"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                     double r;
+                     if (!parse_float(v, 1.0, 1000.0, r)) return "expects a radius in px (1..1000)";
+                     o.params.radius_px = static_cast<float>(r);
+                     return "";
+                   }};
+  t["--bayer"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                    if (mrt_bayer_parse(v.c_str(), &o.params.bayer) != MRT_SUCCESS)
+                      return "expects GRBG, RGGB, BGGR or GBRG";
+                    return "";
+                  }};
+  t["--colors"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                     if (v == "red") o.params.num_colors = 1;
+                     else if (v == "red,blue") o.params.num_colors = 2;
+                     else return "expects 'red' or 'red,blue'";
+                     return "";
+                   }};
+  t["--detector"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                       if (v == "csw") o.params.detector = MRT_DETECTOR_CSW;
+                       else if (v == "cht") o.params.detector = MRT_DETECTOR_CHT;
+                       else return "expects 'csw' or 'cht'";
+                       return "";
+                     }};
+  t["--votes"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                    long n;
+                    if (!parse_int(v, 16, 32, n) || (n != 16 && n != 32)) return "expects 16 or 32";
+                    o.params.votes = static_cast<int>(n);
+                    return "";
+                  }};
+  t["--no-downscale"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
+                           o.params.downscale = 0;
+                           return "";
+                         }};
+  t["--device"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                     o.device = v;
+                     return "";
+                   }};
+  t["--sobel-threshold"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                              long n;
+                              if (!parse_int(v, 1, 255, n)) return "expects a number in 1..255";
+                              o.params.sobel_threshold = static_cast<int>(n);
+                              return "";
+                            }};
+  t["--threads"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                      long n;
+                      if (!parse_int(v, 0, 1024, n)) return "expects a number in 0..1024 (0 = all cores)";
+                      o.params.decode_threads = static_cast<int>(n);
+                      return "";
+                    }};
+  t["--tiles"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
+                    o.tiles = true;
+                    return "";
+                  }};
+  t["--output"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                     if (v.empty()) return "expects a file name";
+                     o.output = v;
+                     return "";
+                   }};
+  t["--csv"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
+                  o.csv = true;
+                  return "";
+                }};
+  t["--overlay"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                      if (v.empty()) return "expects a folder or a .mkv/.avi file";
+                      o.overlay = v;
+                      return "";
+                    }};
+  t["--overlay-crop"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                           CropRect c;
+                           if (!parse_crop(v, c)) return "expects X,Y,W,H in pixels (W, H >= 1)";
+                           o.overlay_crop = c;
+                           return "";
+                         }};
+  t["--truth"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                    if (v.empty()) return "expects a folder of NAME.json files";
+                    o.truth_dir = v;
+                    return "";
+                  }};
+  t["--truth-json"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                         if (v.empty()) return "expects a file name";
+                         o.truth_json = v;
+                         return "";
+                       }};
+  t["--quiet"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
+                    o.quiet = true;
+                    return "";
+                  }};
+  return t;
+}
+
+}  // namespace
+
+ParseResult parse_replay_options(const std::vector<std::string>& args) {
+  ParseResult r;
+  mrt_params_default(&r.options.params);
+  auto fail = [&](const std::string& why) {
+    r.outcome = ParseOutcome::kError;
+    r.error = why;
+    return r;
+  };
+  const auto table = option_table();
+  bool options_done = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (options_done || arg.size() < 2 || arg[0] != '-' ) {
+      r.options.inputs.push_back(arg);
+      continue;
+    }
+    if (arg == "--") {
+      options_done = true;
+      continue;
+    }
+    if (arg == "-h" || arg == "--help") {
+      r.outcome = ParseOutcome::kHelp;
+      return r;
+    }
+    if (arg == "--version") {
+      r.outcome = ParseOutcome::kVersion;
+      return r;
+    }
+    std::string name = arg, value;
+    bool inline_value = false;
+    if (size_t eq = arg.find('='); eq != std::string::npos && arg.rfind("--", 0) == 0) {
+      name = arg.substr(0, eq);
+      value = arg.substr(eq + 1);
+      inline_value = true;
+    }
+    auto it = table.find(name);
+    if (it == table.end()) return fail("unknown option '" + name + "'");
+    if (it->second.takes_value && !inline_value) {
+      if (i + 1 >= args.size()) return fail(name + " needs a value");
+      value = args[++i];
+    } else if (!it->second.takes_value && inline_value) {
+      return fail(name + " takes no value");
+    }
+    std::string why = it->second.handle(value, r.options);
+    if (!why.empty()) return fail(name + " '" + value + "': " + why);
+  }
+  const ReplayOptions& o = r.options;
+  if (o.inputs.empty()) return fail("no INPUT given");
+  if (o.tiles && o.inputs.size() != 4)
+    return fail("--tiles needs exactly four inputs (cameras 0..3), got " +
+                std::to_string(o.inputs.size()));
+  if (o.overlay_crop && o.overlay.empty()) return fail("--overlay-crop needs --overlay");
+  if (!o.truth_json.empty() && o.truth_dir.empty()) return fail("--truth-json needs --truth");
+  r.outcome = ParseOutcome::kRun;
+  return r;
+}
+
+std::string replay_help_text() {
+  mrt_params d;
+  mrt_params_default(&d);
+  const char* bayer = mrt_bayer_name(d.bayer);
+  char radius[32];
+  std::snprintf(radius, sizeof radius, "%g", static_cast<double>(d.radius_px));
+  std::ostringstream h;
+  h << "Usage: mrt-replay [options] INPUT...\n"
+       "Tracks recorded raw Bayer frames offline and prints one JSON line of poses\n"
+       "per frame (shared/MARKER.md).\n"
+       "\n"
+       "INPUT is a folder of .pgm/.png frames (taken in name order), a single image\n"
+       "file, or a lossless video of 8-bit mosaics (FFV1 in .mkv). Several INPUTs\n"
+       "are replayed one after the other.\n"
+       "\n"
+       "Tracker (defaults from the library):\n"
+       "  --radius R            outer ring radius in px at full resolution ["
+    << radius << "]\n"
+       "  --bayer PATTERN       GRBG, RGGB, BGGR or GBRG [" << (bayer ? bayer : "?") << "]\n"
+       "  --colors LIST         ring colours: red, or red,blue [" << (d.num_colors == 2 ? "red,blue" : "red") << "]\n"
+       "  --detector NAME       csw (circle scanning window) or cht (Hough) [" << detector_name(d.detector) << "]\n"
+       "  --votes N             points on the detection circle, 16 or 32 [" << d.votes << "]\n"
+       "  --no-downscale        detect at full resolution [" << (d.downscale ? "downscale 2x" : "full resolution") << "]\n"
+       "  --sobel-threshold N   edge threshold 1..255 [" << d.sobel_threshold << "]\n"
+       "  --threads N           pose decoding threads, 0 = all cores [" << d.decode_threads << "]\n"
+       "  --device SPEC         OpenCL device: cpu, gpu, pocl, N[:M], a name part, or a\n"
+       "                        program binary [$MRT_DEVICE, else the first GPU]\n"
+       "\n"
+       "Input:\n"
+       "  --tiles               the four INPUTs are cameras 0..3 tiled 2 x 2 (0 top-left,\n"
+       "                        1 top-right, 2 bottom-left, 3 bottom-right)\n"
+       "\n"
+       "Output:\n"
+       "  --output FILE         poses to FILE instead of stdout (complete only on success)\n"
+       "  --csv                 CSV rows (frame,source,id,x,y,heading,confidence)\n"
+       "  --overlay DIR|FILE    draw the poses on colour frames: PNGs in DIR, or a\n"
+       "                        video if FILE ends in .mkv (FFV1) or .avi (MJPG)\n"
+       "  --overlay-crop X,Y,W,H  draw only this region of each frame\n"
+       "  --truth DIR           score against DIR/NAME.json like shared/tools/score.py\n"
+       "  --truth-json FILE     write the score as one JSON line to FILE\n"
+       "  --quiet               no progress or summary on stderr\n"
+       "  --help, --version\n"
+       "\n"
+       "Exit status: 0 on success, 1 on bad input or a tracking failure, 2 on a bad\n"
+       "command line.\n";
+  return h.str();
+}
+
+}  // namespace mrt::replay

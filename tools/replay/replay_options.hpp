@@ -1,0 +1,45 @@
+// Command line of mrt-replay: what to read, how to track, where to write.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrt/mrt.h"
+
+namespace mrt::replay {
+
+struct CropRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+struct ReplayOptions {
+  std::vector<std::string> inputs;
+  bool tiles = false;        // four per-camera inputs, tiled 2 x 2
+  mrt_params params{};       // mrt_params_default() plus the tracker options given
+  std::string device;        // "" = MRT_DEVICE or the library's choice
+  std::string output;        // "" = stdout
+  bool csv = false;
+  std::string overlay;       // folder of PNGs, or a .mkv/.avi video
+  std::optional<CropRect> overlay_crop;
+  std::string truth_dir;
+  std::string truth_json;
+  bool quiet = false;
+};
+
+enum class ParseOutcome { kRun, kHelp, kVersion, kError };
+
+struct ParseResult {
+  ParseOutcome outcome = ParseOutcome::kError;
+  ReplayOptions options;
+  std::string error;  // one line, set when outcome == kError
+};
+
+// args excludes the program name. Accepts "--opt VALUE" and "--opt=VALUE";
+// "--" ends the options.
+ParseResult parse_replay_options(const std::vector<std::string>& args);
+
+// The --help text, with the library's defaults read from mrt_params_default.
+std::string replay_help_text();
+
+}  // namespace mrt::replay

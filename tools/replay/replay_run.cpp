@@ -1,0 +1,243 @@
+#include "replay_run.hpp"
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <unistd.h>
+
+#include "bounded_queue.hpp"
+#include "frame_stream.hpp"
+#include "overlay_writer.hpp"
+#include "pose_writer.hpp"
+#include "progress.hpp"
+#include "truth_scoring.hpp"
+
+namespace mrt::replay {
+namespace {
+
+// A few frames of read-ahead hide file reading and decoding behind tracking;
+// more would only cost memory (a 2048 x 2048 frame is 4 MiB).
+constexpr size_t kReadAhead = 4;
+constexpr size_t kOutputQueue = 4;
+
+struct ReadItem {
+  Frame frame;
+  std::string error;  // set: the reader stopped here
+};
+
+struct TrackedItem {
+  Frame frame;
+  FrameResult result;
+  mrt_timings timings{};
+};
+
+// The first failure of any stage; later ones are consequences of it.
+class FirstError {
+ public:
+  void set(const std::string& e) {
+    std::lock_guard<std::mutex> lock(m_);
+    if (error_.empty()) error_ = e;
+  }
+  std::string get() {
+    std::lock_guard<std::mutex> lock(m_);
+    return error_;
+  }
+
+ private:
+  std::mutex m_;
+  std::string error_;
+};
+
+std::string mrt_error(const std::string& what, mrt_status s) {
+  std::string e = what + ": " + mrt_status_string(s);
+  const char* detail = mrt_last_error();
+  if (detail && *detail) e += ": " + std::string(detail);
+  return e;
+}
+
+void read_frames(FrameStream& stream, BoundedQueue<ReadItem>& queue) {
+  for (;;) {
+    ReadItem item;
+    ReadStatus s = stream.next(item.frame, item.error);
+    if (s == ReadStatus::kEnd) break;
+    if (s == ReadStatus::kError && item.error.empty()) item.error = "unreadable frame";
+    const bool stop = s == ReadStatus::kError;
+    if (!queue.push(std::move(item)) || stop) break;
+  }
+  queue.close();
+}
+
+// Everything after tracking runs on one thread, in frame order.
+struct OutputStage {
+  PoseWriter poses;
+  std::unique_ptr<OverlayWriter> overlay;
+  std::unique_ptr<TruthScoring> truth;
+  std::unique_ptr<Progress> progress;
+
+  void run(BoundedQueue<TrackedItem>& queue, FirstError& failure) {
+    while (auto item = queue.pop()) {
+      std::string e;
+      bool ok = poses.write(item->result, e);
+      if (ok && overlay) ok = overlay->write(item->frame, item->result.poses, e);
+      if (ok && truth) ok = truth->add(item->result.source, item->result.poses, e);
+      if (!ok) {
+        failure.set(e);
+        queue.cancel();
+        return;
+      }
+      progress->frame_done(item->timings);
+    }
+  }
+};
+
+class TrackerHandles {
+ public:
+  ~TrackerHandles() {
+    if (tracker) mrt_tracker_destroy(tracker);
+    if (context) mrt_context_destroy(context);
+  }
+  mrt_context* context = nullptr;
+  mrt_tracker* tracker = nullptr;
+};
+
+bool track(mrt_tracker* tracker, const Frame& frame, std::vector<mrt_pose>& poses,
+           mrt_frame_info& info, std::string& error) {
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    size_t count = 0;
+    mrt_status s;
+    if (frame.tiled()) {
+      const uint8_t* tiles[4];
+      for (int c = 0; c < 4; ++c) tiles[c] = frame.parts[c].pixels.data();
+      s = mrt_track_tiles(tracker, tiles, frame.parts[0].width, frame.parts[0].pixels.size(),
+                          poses.data(), poses.size(), &count, &info);
+    } else {
+      s = mrt_track_frame(tracker, frame.parts[0].pixels.data(), frame.parts[0].pixels.size(),
+                          poses.data(), poses.size(), &count, &info);
+    }
+    if (s == MRT_SUCCESS) {
+      poses.resize(count);
+      return true;
+    }
+    // The array starts at max_robots, so this should not happen; if it does,
+    // track again with room for all rather than silently drop robots.
+    if (s == MRT_CAPACITY_TOO_SMALL && attempt == 0) {
+      poses.resize(count);
+      continue;
+    }
+    error = mrt_error(frame.source + ": tracking failed", s);
+    return false;
+  }
+  error = frame.source + ": tracking failed: the robot count kept growing";
+  return false;
+}
+
+}  // namespace
+
+int run_replay(const ReplayOptions& options, FILE* err) {
+  auto fail = [&](const std::string& e) {
+    std::fprintf(err, "mrt-replay: error: %s\n", e.c_str());
+    return 1;
+  };
+  std::string error;
+  auto stream = FrameStream::open(options.inputs, options.tiles, error);
+  if (!stream) return fail(error);
+
+  OutputStage out;
+  if (!options.truth_dir.empty()) {
+    out.truth = std::make_unique<TruthScoring>();
+    if (!out.truth->open(options.truth_dir, error)) return fail(error);
+  }
+  if (!options.overlay.empty()) {
+    out.overlay = std::make_unique<OverlayWriter>();
+    if (!out.overlay->open(options.overlay, options.params.bayer, options.params.radius_px,
+                           options.overlay_crop, error))
+      return fail(error);
+  }
+  if (!out.poses.open(options.output, options.csv, error)) return fail(error);
+
+  const std::optional<size_t> total = stream->frame_count();
+  BoundedQueue<ReadItem> read_queue(kReadAhead);
+  std::thread reader([&] { read_frames(*stream, read_queue); });
+  // Joins the reader on every way out, after telling it to stop.
+  struct ReaderJoin {
+    BoundedQueue<ReadItem>& q;
+    std::thread& t;
+    ~ReaderJoin() {
+      q.cancel();
+      if (t.joinable()) t.join();
+    }
+  } reader_join{read_queue, reader};
+
+  // The context (kernel build) is made while the reader fetches frame 0.
+  TrackerHandles h;
+  const char* spec = options.device.empty() ? nullptr : options.device.c_str();
+  mrt_status s = mrt_context_create(spec, &h.context);
+  if (s != MRT_SUCCESS)
+    return fail(mrt_error("cannot open OpenCL device '" +
+                              (options.device.empty() ? std::string("default") : options.device) +
+                              "'", s));
+
+  std::optional<ReadItem> first = read_queue.pop();
+  if (!first) return fail("the input holds no frames");
+  if (!first->error.empty()) return fail(first->error);
+
+  mrt_params params = options.params;
+  params.width = first->frame.arena_width();
+  params.height = first->frame.arena_height();
+  params.stride = params.width;
+  s = mrt_tracker_create(h.context, &params, &h.tracker);
+  if (s != MRT_SUCCESS)
+    return fail(mrt_error("cannot create a tracker for " + std::to_string(params.width) + " x " +
+                              std::to_string(params.height) + " frames",
+                          s));
+
+  out.progress = std::make_unique<Progress>(err, ::isatty(::fileno(err)) == 1, options.quiet, total);
+  FirstError failure;
+  BoundedQueue<TrackedItem> out_queue(kOutputQueue);
+  std::thread writer([&] { out.run(out_queue, failure); });
+
+  std::vector<mrt_pose> poses;
+  for (std::optional<ReadItem> item = std::move(first); item; item = read_queue.pop()) {
+    if (!item->error.empty()) {
+      failure.set(item->error);
+      break;
+    }
+    TrackedItem t;
+    poses.assign(static_cast<size_t>(params.max_robots), mrt_pose{});
+    mrt_frame_info info{};
+    std::string e;
+    if (!track(h.tracker, item->frame, poses, info, e)) {
+      failure.set(e);
+      break;
+    }
+    mrt_tracker_timings(h.tracker, &t.timings);
+    t.result.frame = item->frame.index;
+    t.result.source = item->frame.source;
+    t.result.poses = poses;
+    t.result.flags = info.flags;
+    t.result.total_ms = t.timings.total_ms;
+    // Without an overlay the pixels are not needed downstream.
+    if (out.overlay) t.frame = std::move(item->frame);
+    if (!out_queue.push(std::move(t))) break;  // the output stage failed
+  }
+  out_queue.close();
+  writer.join();
+
+  error = failure.get();
+  if (!error.empty()) return fail(error);
+  if (out.overlay && !out.overlay->finish(error)) return fail(error);
+  if (!out.poses.commit(error)) return fail(error);
+  out.progress->finish();
+  if (out.truth) {
+    tools::Summary summary;
+    if (!out.truth->finish(summary, error)) return fail(error);
+    if (!options.quiet) std::fprintf(err, "%s", format_score_text(summary).c_str());
+    if (!options.truth_json.empty() && !write_score_json(options.truth_json, summary, error))
+      return fail(error);
+  }
+  return 0;
+}
+
+}  // namespace mrt::replay
