@@ -5,6 +5,10 @@
 // that edge pixels within max_offset of a tile are read by its neighbours too.
 // With the same offset table the result equals csw_votes exactly.
 
+// Launch: 1-D, local MRT_CHT_LOCAL, global = tiles * MRT_CHT_LOCAL with
+// tiles = ceil(width / MRT_CHT_TILE_X) * ceil(height / MRT_CHT_TILE_Y);
+// max_offset = the largest |dx| or |dy| of the table (detect::max_offset).
+
 #define MRT_CHT_CELLS (MRT_CHT_TILE_X * MRT_CHT_TILE_Y)
 
 __kernel __attribute__((reqd_work_group_size(MRT_CHT_LOCAL, 1, 1)))
@@ -27,10 +31,10 @@ void cht_votes(__global const uchar* edges, int width, int height, __constant sh
   barrier(CLK_LOCAL_MEM_FENCE);
 
   // The edge pixels that can vote into this tile, clipped to the frame.
-  int x0 = max(tx0 - max_offset, 0);
-  int y0 = max(ty0 - max_offset, 0);
-  int x1 = min(tx0 + MRT_CHT_TILE_X + max_offset, width);
-  int y1 = min(ty0 + MRT_CHT_TILE_Y + max_offset, height);
+  int x0 = mrt_max(tx0 - max_offset, 0);
+  int y0 = mrt_max(ty0 - max_offset, 0);
+  int x1 = mrt_min(tx0 + MRT_CHT_TILE_X + max_offset, width);
+  int y1 = mrt_min(ty0 + MRT_CHT_TILE_Y + max_offset, height);
   int rw = x1 - x0;
   int n = rw * (y1 - y0);
   uint colour_mask = (num_colors == 2) ? 3u : 1u;
@@ -67,8 +71,8 @@ void cht_votes(__global const uchar* edges, int width, int height, __constant sh
     int y = ty0 + i / MRT_CHT_TILE_X;
     if (x < width && y < height) {
       uint a = acc[i];
-      scores[y * width + x] = (uchar)min(a & 0xffffu, 255u);
-      if (num_colors == 2) scores[plane + y * width + x] = (uchar)min(a >> 16, 255u);
+      scores[y * width + x] = (uchar)mrt_minu(a & 0xffffu, 255u);
+      if (num_colors == 2) scores[plane + y * width + x] = (uchar)mrt_minu(a >> 16, 255u);
     }
   }
 }

@@ -7,6 +7,8 @@
 // num_colors score planes are split into one contiguous chunk per group.
 // counter[0] ends as the total found, even beyond capacity, so the host can
 // tell that the list saturated; entries past capacity are not written.
+// Launch: 1-D, local MRT_COMPACT_LOCAL, counter[0] zeroed beforehand. A few
+// pixels per item (8 to 16) keeps the per-group cost small on CPUs.
 
 __kernel __attribute__((reqd_work_group_size(MRT_COMPACT_LOCAL, 1, 1)))
 void compact_candidates(__global const uchar* scores, int width, int height, int num_colors,
@@ -23,7 +25,7 @@ void compact_candidates(__global const uchar* scores, int width, int height, int
   uint chunk = (total + groups - 1) / groups;
   chunk = (chunk + MRT_COMPACT_LOCAL - 1) / MRT_COMPACT_LOCAL * MRT_COMPACT_LOCAL;
   uint begin = get_group_id(0) * chunk;
-  uint end = min(begin + chunk, total);
+  uint end = mrt_minu(begin + chunk, total);
 
   // Pass 1: how many candidates each item has.
   uint mine = 0;

@@ -34,6 +34,15 @@
 #define MRT_INLINE static inline
 #endif
 
+// Integer min/max/clamp/abs as plain selects. PoCL 3.1 implements the
+// builtins as library calls that LLVM cannot vectorise, which leaves a whole
+// work-group running one lane at a time.
+MRT_INLINE int mrt_min(int a, int b) { return a < b ? a : b; }
+MRT_INLINE int mrt_max(int a, int b) { return a > b ? a : b; }
+MRT_INLINE uint mrt_minu(uint a, uint b) { return a < b ? a : b; }
+MRT_INLINE int mrt_clamp(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
+MRT_INLINE int mrt_abs(int v) { return v < 0 ? -v : v; }
+
 // Bayer site colours.
 #define MRT_SITE_RED 0
 #define MRT_SITE_GREEN 1
@@ -48,13 +57,13 @@ MRT_INLINE int2 mrt_bayer_red_site(int bayer) {
   return (int2)(rx, ry);
 }
 
+// Selects, not branches, here and in the debayer: a branchy body becomes a
+// switch that keeps PoCL from vectorising the work-group.
 MRT_INLINE int mrt_bayer_site(int bayer, int x, int y) {
   int2 red = mrt_bayer_red_site(bayer);
   int off_x = (x & 1) != red.x;
   int off_y = (y & 1) != red.y;
-  if (!off_x && !off_y) return MRT_SITE_RED;
-  if (off_x && off_y) return MRT_SITE_BLUE;
-  return MRT_SITE_GREEN;
+  return (off_x == off_y) ? (off_x ? MRT_SITE_BLUE : MRT_SITE_RED) : MRT_SITE_GREEN;
 }
 
 // Mirror without repeating the edge sample (OpenCV's BORDER_REFLECT_101):
@@ -95,8 +104,8 @@ MRT_INLINE int mrt_hue_at_least(int n, int d, int k) {
 }
 
 MRT_INLINE int mrt_rgb_in_range(int r, int g, int b, uint lo, uint hi) {
-  int v = max(r, max(g, b));
-  int d = v - min(r, min(g, b));
+  int v = mrt_max(r, mrt_max(g, b));
+  int d = v - mrt_min(r, mrt_min(g, b));
   int h_lo = (int)(lo & 0xffu), s_lo = (int)((lo >> 8) & 0xffu), v_lo = (int)((lo >> 16) & 0xffu);
   int h_hi = (int)(hi & 0xffu), s_hi = (int)((hi >> 8) & 0xffu), v_hi = (int)((hi >> 16) & 0xffu);
 

@@ -5,7 +5,7 @@
 // mirror != 0 mirrors out-of-frame indices; 0 is for sites known to have
 // all neighbours inside, where plain indices let CPUs use vector loads.
 MRT_INLINE int mrt_mosaic_at(__global const uchar* mosaic, int stride, int width, int height,
-                                int mirror, int x, int y) {
+                             int mirror, int x, int y) {
   if (mirror) return mosaic[mrt_reflect101(y, height) * stride + mrt_reflect101(x, width)];
   return mosaic[y * stride + x];
 }
@@ -13,7 +13,7 @@ MRT_INLINE int mrt_mosaic_at(__global const uchar* mosaic, int stride, int width
 // Bilinear debayer of one site (REFERENCE.md step 1), rounded to integers.
 // Out-of-frame neighbours are mirrored reflect-101 so they keep their colour.
 MRT_INLINE int3 mrt_debayer_at(__global const uchar* mosaic, int stride, int width, int height,
-                                  int bayer, int mirror, int x, int y) {
+                               int bayer, int mirror, int x, int y) {
   int c = mrt_mosaic_at(mosaic, stride, width, height, mirror, x, y);
   int l = mrt_mosaic_at(mosaic, stride, width, height, mirror, x - 1, y);
   int r = mrt_mosaic_at(mosaic, stride, width, height, mirror, x + 1, y);
@@ -30,12 +30,15 @@ MRT_INLINE int3 mrt_debayer_at(__global const uchar* mosaic, int stride, int wid
   int col = (u + d + 1) >> 1;
 
   int site = mrt_bayer_site(bayer, x, y);
-  if (site == MRT_SITE_RED) return (int3)(c, cross, diag);
-  if (site == MRT_SITE_BLUE) return (int3)(diag, cross, c);
   int red_row = (y & 1) == mrt_bayer_red_site(bayer).y;
-  return red_row ? (int3)(row, c, col) : (int3)(col, c, row);
+  int r_val = site == MRT_SITE_RED ? c : (site == MRT_SITE_BLUE ? diag : (red_row ? row : col));
+  int g_val = site == MRT_SITE_GREEN ? c : cross;
+  int b_val = site == MRT_SITE_BLUE ? c : (site == MRT_SITE_RED ? diag : (red_row ? col : row));
+  return (int3)(r_val, g_val, b_val);
 }
 
+// Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
+// (out_width, out_height) rounded up to it; out_width = width / step.
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void segment_colors(__global const uchar* mosaic, int stride, int width, int height, int bayer,
                     int step, int out_width, int out_height, uint range0_lo, uint range0_hi,

@@ -7,7 +7,8 @@
 #include "api/guard.hpp"
 #include "api/handles.hpp"
 #include "api/params.hpp"
-#include "decode/clustering.hpp"
+#include "decode/cluster_split.hpp"
+#include "decode/decode_all.hpp"
 #include "decode/mosaic_source.hpp"
 
 namespace {
@@ -41,7 +42,7 @@ mrt_status track_uploaded(mrt_tracker *t, const mrt::decode::MosaicSource &sourc
     t->candidates[i] = mrt::decode::Candidate{r.x, r.y, r.score, r.color};
   }
   std::vector<mrt::decode::Cluster> clusters =
-      mrt::decode::cluster_candidates(t->candidates, scale, t->link_distance);
+      mrt::decode::cluster_and_split(t->candidates, scale, t->link_distance, t->params.radius_px);
   const double cluster_ms = ms_since(t_cluster);
 
   const auto t_decode = Clock::now();

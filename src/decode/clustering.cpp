@@ -189,6 +189,7 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
   struct Acc {
     int64_t wx = 0, wy = 0, x = 0, y = 0, w = 0, n = 0;
     int color = 0;
+    int x0 = 65535, y0 = 65535, x1 = 0, y1 = 0, max_score = 0;
   };
   std::vector<int64_t> slot_of_root(cells, -1);
   std::vector<Acc> acc;
@@ -206,6 +207,11 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
     a.y += cand[i].y;
     a.w += cand[i].score;
     ++a.n;
+    a.x0 = std::min<int>(a.x0, cand[i].x);
+    a.x1 = std::max<int>(a.x1, cand[i].x);
+    a.y0 = std::min<int>(a.y0, cand[i].y);
+    a.y1 = std::max<int>(a.y1, cand[i].y);
+    a.max_score = std::max<int>(a.max_score, cand[i].score);
   }
   out.reserve(acc.size());
   for (const Acc& a : acc) {
@@ -217,6 +223,11 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
     c.color = a.color;
     c.support = static_cast<int>(std::min<int64_t>(a.n, INT32_MAX));
     c.score_sum = static_cast<int>(std::min<int64_t>(a.w, INT32_MAX));
+    c.grid_x0 = a.x0;
+    c.grid_y0 = a.y0;
+    c.grid_x1 = a.x1;
+    c.grid_y1 = a.y1;
+    c.max_score = a.max_score;
     out.push_back(c);
   }
   std::sort(out.begin(), out.end(), [](const Cluster& a, const Cluster& b) {

@@ -25,6 +25,10 @@ struct Cluster {
   int color;
   int support;    // number of candidates
   int score_sum;
+  // Bounding box of the members in detection-grid pixels, and their best
+  // score: what split_wide_clusters needs to take a chain apart.
+  int grid_x0 = 0, grid_y0 = 0, grid_x1 = 0, grid_y1 = 0;
+  int max_score = 0;
 };
 
 // `scale` maps grid -> full resolution (x_full = x * scale; 1 or 2, values

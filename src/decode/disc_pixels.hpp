@@ -11,8 +11,13 @@
 namespace mrt {
 namespace decode {
 
+constexpr size_t kPad = 4;
+
 struct DiscPixels {
-  std::vector<float> dx, dy, value;  // offset from the centre (px), raw value
+  // Offset from the centre (px), raw value, weight (1, or 0 for the padding
+  // that makes the size a multiple of kPad for SIMD loops).
+  std::vector<float> dx, dy, value, weight;
+  size_t count = 0;  // real pixels
   double black = 0, white = 0;       // robust levels over the whole disc
 };
 
@@ -22,8 +27,8 @@ struct DiscPixels {
 void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, double cx, double cy,
                          double max_r, DiscPixels& out);
 
-// Bilinear sample of a CV_8UC1 image, clamped to the image.
-float sample_raw(const cv::Mat& raw, double x, double y);
+// Every `step`-th real pixel of `in`, padded again.
+void subsample(const DiscPixels& in, int step, DiscPixels& out);
 
 }  // namespace decode
 }  // namespace mrt

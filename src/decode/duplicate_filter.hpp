@@ -12,7 +12,8 @@ namespace decode {
 
 // Removes duplicates in place; survivors keep their relative order. Ties in
 // confidence go to the pose earlier in the vector, so the result is
-// deterministic for a deterministic input order.
+// deterministic for a deterministic input order. Poses with a non-finite
+// position are dropped.
 void remove_duplicates(std::vector<DecodedPose>& poses, float radius_px);
 
 }  // namespace decode

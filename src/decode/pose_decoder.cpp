@@ -93,26 +93,52 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
     diag->black = s.disc.black;
     diag->white = s.disc.white;
   }
-  if (s.disc.value.size() < 16 || s.disc.white - s.disc.black < 40)
+  if (s.disc.count < 16 || s.disc.white - s.disc.black < 40)
     return reject(diag, "no black/white contrast in the disc");
   const HeadingFit head = fit_heading(s.disc, R);
   if (diag) diag->pentagon_score = head.score;
   if (!head.ok || head.score < 0.45) return reject(diag, "no pentagon");
 
-  const BarcodeRead code = read_barcode(s.raw, s.disc, R, ring.cx, ring.cy, head.heading);
-  if (diag) diag->id_margin = code.margin;
+  const MarkerLevels levels = measure_levels(s.disc, R, head.heading);
+  BarcodeRead code = read_barcode(s.disc, R, head.heading, levels);
   if (!code.ok) return reject(diag, "barcode unreadable");
+  // The whole marker pins the heading better than the pentagon alone; a
+  // cell read differently at the better heading is read again.
+  HeadingFit fine = refine_heading(s.disc, R, head.heading, code.id);
+  if (fine.ok) {
+    const BarcodeRead again = read_barcode(s.disc, R, fine.heading, levels);
+    if (again.ok && again.id != code.id) {
+      const HeadingFit other = refine_heading(s.disc, R, fine.heading, again.id);
+      if (other.ok && other.score > fine.score) fine = other;
+      code = read_barcode(s.disc, R, fine.heading, levels);
+      if (!code.ok) return reject(diag, "barcode unreadable");
+    } else if (again.ok) {
+      code = again;
+    }
+  } else {
+    fine = head;
+  }
+  if (diag) {
+    diag->id_margin = code.margin;
+    diag->marker_score = fine.score;
+  }
+  if (fine.score < 0.5) return reject(diag, "marker model does not fit");
+  const double ncc = marker_correlation(s.disc, R, fine.heading, code.id);
+  if (diag) diag->correlation = ncc;
+  // Clean markers correlate at >= 0.95 with their model even in noise and
+  // blur; anything that got this far without being one does not.
+  if (ncc < 0.75) return reject(diag, "marker model does not correlate");
 
   out.x = static_cast<float>(ring.cx + x0);
   out.y = static_cast<float>(ring.cy + y0);
-  out.heading = static_cast<float>(head.heading);
+  out.heading = static_cast<float>(fine.heading);
   out.color = cluster.color == 1 ? MRT_COLOR_BLUE : MRT_COLOR_RED;
   out.id = code.id + (cluster.color == 1 ? 64 : 0);
   const double ring_q = static_cast<double>(ring.rays_good) / std::max(1, ring.rays_visible) *
                         std::exp(-std::pow(ring.residual / (0.03 * R + 0.1), 2));
-  const double pent_q = std::clamp(head.score, 0.0, 1.0);
+  const double model_q = std::clamp((ncc - 0.5) / 0.5, 0.0, 1.0);
   const double id_q = std::clamp(code.margin / 0.25, 0.0, 1.0);
-  out.confidence = static_cast<float>(std::clamp(ring_q * pent_q * (0.5 + 0.5 * id_q), 0.0, 1.0));
+  out.confidence = static_cast<float>(std::clamp(ring_q * model_q * (0.5 + 0.5 * id_q), 0.0, 1.0));
   if (diag) diag->reject = "";
   return true;
 }

@@ -29,7 +29,7 @@ struct DecodedPose {
 struct DecodeDiagnostics {
   double ring_level = 0, ring_residual = 0, r_inner = 0, r_outer = 0, interior = 0;
   int rays_visible = 0, rays_good = 0;
-  double pentagon_score = 0, id_margin = 0, black = 0, white = 0;
+  double pentagon_score = 0, marker_score = 0, correlation = 0, id_margin = 0, black = 0, white = 0;
   const char* reject = "";  // why it returned false ("" when it did not)
 };
 

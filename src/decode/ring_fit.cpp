@@ -13,7 +13,6 @@ namespace decode {
 namespace {
 
 constexpr int kRays = 64;
-constexpr double kStep = 0.5;  // px between profile samples
 
 struct EdgePoint {
   double x, y;  // relative to the fit origin
@@ -29,6 +28,17 @@ struct Circle {
   bool ok = false;
 };
 
+struct RayTable {
+  double dx[kRays], dy[kRays];
+  RayTable() {
+    for (int k = 0; k < kRays; ++k) {
+      dx[k] = std::cos(2 * CV_PI * k / kRays);
+      dy[k] = std::sin(2 * CV_PI * k / kRays);
+    }
+  }
+};
+const RayTable kRayDir;
+
 inline float bilinear(const cv::Mat& img, double x, double y) {
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
@@ -37,7 +47,7 @@ inline float bilinear(const cv::Mat& img, double x, double y) {
   return (r0[0] * (1 - fx) + r0[1] * fx) * (1 - fy) + (r1[0] * (1 - fx) + r1[1] * fx) * fy;
 }
 
-double median_of(std::vector<double> v) {
+double median_of(std::vector<double>& v) {
   if (v.empty()) return 0;
   const size_t m = v.size() / 2;
   std::nth_element(v.begin(), v.begin() + m, v.end());
@@ -47,7 +57,7 @@ double median_of(std::vector<double> v) {
 // Concentric circles through the inlier points: an algebraic (Kasa) fit
 // x^2 + y^2 = 2ax + 2by + c_k gives the start, a few Gauss-Newton steps on
 // the geometric distances remove the Kasa bias on partly visible rings.
-Circle fit_concentric(const std::vector<EdgePoint>& pts) {
+Circle fit_concentric(const std::vector<EdgePoint>& pts, int gauss_newton_steps) {
   Circle c;
   int n[2] = {0, 0};
   for (const EdgePoint& p : pts)
@@ -79,13 +89,13 @@ Circle fit_concentric(const std::vector<EdgePoint>& pts) {
     c.r[k] = r2 > 0 ? std::sqrt(r2) : 0;
   }
 
-  for (int it = 0; it < 3; ++it) {
+  for (int it = 0; it < gauss_newton_steps; ++it) {
     cv::Matx44d J = cv::Matx44d::zeros();
     cv::Vec4d g(0, 0, 0, 0);
     for (const EdgePoint& p : pts) {
       if (!p.inlier || !c.has[p.kind]) continue;
       const double dx = p.x - c.a, dy = p.y - c.b;
-      const double d = std::hypot(dx, dy);
+      const double d = std::sqrt(dx * dx + dy * dy);
       if (d < 1e-9) continue;
       const double res = d - c.r[p.kind];
       const double row[4] = {-dx / d, -dy / d, p.kind == 0 ? -1.0 : 0.0, p.kind == 1 ? -1.0 : 0.0};
@@ -109,7 +119,7 @@ Circle fit_concentric(const std::vector<EdgePoint>& pts) {
 }
 
 double residual_of(const EdgePoint& p, const Circle& c) {
-  return std::hypot(p.x - c.a, p.y - c.b) - c.r[p.kind];
+  return std::sqrt((p.x - c.a) * (p.x - c.a) + (p.y - c.b) * (p.y - c.b)) - c.r[p.kind];
 }
 
 struct Pass {
@@ -119,29 +129,30 @@ struct Pass {
   int visible = 0;
 };
 
-// Rays from (ox, oy) between radii rmin and rmax: on each, the first run of
+// Rays (every `ray_step`-th of kRays) from (ox, oy) between radii rmin and
+// rmax, sampled every `step` px: on each, the first run of
 // ringness above half the ring level is this ring (the origin lies inside
 // the white disc, so a neighbour's ring or a distractor can only come after
 // it); its rising and falling half-level crossings are the edge points.
 Pass cast_rays(const cv::Mat& img, const cv::Rect& valid, double radius, double ox, double oy,
-               double rmin, double rmax) {
+               double rmin, double rmax, int ray_step, double step) {
   Pass pass;
-  const int samples = std::max(4, static_cast<int>((rmax - rmin) / kStep) + 1);
-  std::vector<float> prof(static_cast<size_t>(kRays) * samples);
+  const int samples = std::max(4, static_cast<int>((rmax - rmin) / step) + 1);
+  static thread_local std::vector<float> prof;
+  prof.resize(static_cast<size_t>(kRays) * samples);
   std::array<int, kRays> len{};
-  std::vector<double> maxima;
-  maxima.reserve(kRays);
+  static thread_local std::vector<double> maxima;
+  maxima.clear();
   // Bilinear sampling reads (x+1, y+1): keep one pixel inside `valid`.
   const double xlo = valid.x, ylo = valid.y;
   const double xhi = valid.x + valid.width - 1.001, yhi = valid.y + valid.height - 1.001;
-  for (int k = 0; k < kRays; ++k) {
-    const double ang = 2 * CV_PI * k / kRays;
-    const double dx = std::cos(ang), dy = std::sin(ang);
+  for (int k = 0; k < kRays; k += ray_step) {
+    const double dx = kRayDir.dx[k], dy = kRayDir.dy[k];
     float* p = &prof[static_cast<size_t>(k) * samples];
     float mx = -1e9f;
     int j = 0;
     for (; j < samples; ++j) {
-      const double r = rmin + j * kStep;
+      const double r = rmin + j * step;
       const double x = ox + r * dx, y = oy + r * dy;
       if (!(x >= xlo && y >= ylo && x < xhi && y < yhi)) break;
       p[j] = bilinear(img, x, y);
@@ -150,16 +161,16 @@ Pass cast_rays(const cv::Mat& img, const cv::Rect& valid, double radius, double 
     len[k] = j;
     if (j == samples) maxima.push_back(mx);
   }
-  if (maxima.size() < kRays / 4) {
-    for (int k = 0; k < kRays; ++k)
+  if (maxima.size() < static_cast<size_t>(kRays / 4 / ray_step)) {
+    for (int k = 0; k < kRays; k += ray_step)
       if (len[k] > 0) maxima.push_back(*std::max_element(&prof[k * samples], &prof[k * samples] + len[k]));
   }
-  pass.level = median_of(std::vector<double>(maxima.begin(), maxima.end()));
+  pass.level = median_of(maxima);
   if (!(pass.level > 0)) return pass;
   const float half = static_cast<float>(0.5 * pass.level);
   const double max_width = 0.42 * radius;
 
-  for (int k = 0; k < kRays; ++k) {
+  for (int k = 0; k < kRays; k += ray_step) {
     const float* p = &prof[static_cast<size_t>(k) * samples];
     const int n = len[k];
     if (n == samples) ++pass.visible;
@@ -168,14 +179,13 @@ Pass cast_rays(const cv::Mat& img, const cv::Rect& valid, double radius, double 
     while (j < n && p[j] < half) ++j;
     if (j >= n) continue;
     if (n < samples) ++pass.visible;  // cut by the frame border, but after the ring began
-    const double ang = 2 * CV_PI * k / kRays;
-    const double dx = std::cos(ang), dy = std::sin(ang);
-    const double r_in = rmin + (j - 1 + (half - p[j - 1]) / (p[j] - p[j - 1])) * kStep;
+    const double dx = kRayDir.dx[k], dy = kRayDir.dy[k];
+    const double r_in = rmin + (j - 1 + (half - p[j - 1]) / (p[j] - p[j - 1])) * step;
     pass.pts.push_back({ox + r_in * dx, oy + r_in * dy, 0, k, true});
     int m = j + 1;
     while (m < n && p[m] >= half) ++m;
     if (m >= n) continue;
-    const double r_out = rmin + (m - 1 + (p[m - 1] - half) / (p[m - 1] - p[m])) * kStep;
+    const double r_out = rmin + (m - 1 + (p[m - 1] - half) / (p[m - 1] - p[m])) * step;
     // A touching neighbour's ring or a distractor fused to this ring
     // makes the run too wide: its outer edge is not ours.
     if (r_out - r_in <= max_width) pass.pts.push_back({ox + r_out * dx, oy + r_out * dy, 1, k, true});
@@ -190,14 +200,16 @@ void robust_fit(Pass& pass, double radius, double ox, double oy) {
     p.x -= ox;
     p.y -= oy;
   }
-  for (int it = 0; it < 4; ++it) {
-    Circle c = fit_concentric(pass.pts);
+  // Algebraic fits while the inliers settle, geometric steps once they have.
+  for (int it = 0; it < 5; ++it) {
+    Circle c = fit_concentric(pass.pts, 0);
     if (!c.ok) {
       pass.circle = c;
       break;
     }
     pass.circle = c;
-    std::vector<double> abs_res;
+    static thread_local std::vector<double> abs_res;
+    abs_res.clear();
     for (const EdgePoint& p : pass.pts)
       if (p.inlier && c.has[p.kind]) abs_res.push_back(std::abs(residual_of(p, c)));
     const double sigma = 1.4826 * median_of(abs_res);
@@ -211,6 +223,10 @@ void robust_fit(Pass& pass, double radius, double ox, double oy) {
       p.inlier = in;
     }
     if (!changed) break;
+  }
+  if (pass.circle.ok) {
+    const Circle c = fit_concentric(pass.pts, 2);
+    if (c.ok) pass.circle = c;
   }
   pass.circle.a += ox;
   pass.circle.b += oy;
@@ -245,19 +261,21 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, 
   if (inside.width < 4 || inside.height < 4) return fit;
 
   // Wide first pass: the coarse centre may be ~0.4 R off.
-  Pass pass = cast_rays(ringness, inside, radius, cx, cy, 0.3 * radius, 1.8 * radius);
+  Pass pass = cast_rays(ringness, inside, radius, cx, cy, 0.3 * radius, 1.8 * radius, 2, 0.8);
   robust_fit(pass, radius, cx, cy);
   if (!pass.circle.ok) return fit;
   // Narrow passes from the fitted centre: rays now cross the ring at right
   // angles and see less of any neighbour.
-  for (int it = 0; it < 3; ++it) {
+  for (int it = 0; it < 2; ++it) {
     const double ox = pass.circle.a, oy = pass.circle.b;
     if (std::hypot(ox - cx, oy - cy) > 1.2 * radius) return fit;
-    Pass next = cast_rays(ringness, inside, radius, ox, oy, 0.55 * radius, 1.4 * radius);
+    Pass next = cast_rays(ringness, inside, radius, ox, oy, 0.6 * radius, 1.35 * radius, 1, 0.5);
     robust_fit(next, radius, ox, oy);
     if (!next.circle.ok) return fit;
     pass = std::move(next);
-    if (std::hypot(pass.circle.a - ox, pass.circle.b - oy) < 0.05) break;
+    // Rays need not start exactly at the centre: edge points lie on the
+    // circle from any origin inside it, so a small shift needs no new pass.
+    if (std::hypot(pass.circle.a - ox, pass.circle.b - oy) < 0.3) break;
   }
 
   const Circle& c = pass.circle;

@@ -1,7 +1,12 @@
 # Decode tests: clustering, mosaic access, the pose decoder on the shared
-# sample frames and (when the renderer is there) on rendered markers.
-decode_test_src = files('test_support.cpp', 'test_decoder_samples.cpp')
+# sample frames and, with our renderer, on every ID at many headings.
+decode_test_src = files('test_support.cpp', 'test_clustering.cpp', 'test_mosaic_source.cpp',
+                        'test_duplicates.cpp', 'test_decoder_samples.cpp')
 decode_test_deps = [catch_dep, mrt_decode_dep, json]
+if is_variable('render_dep')
+  decode_test_src += files('test_decoder_rendered.cpp')
+  decode_test_deps += render_dep
+endif
 test_decode = executable('test_decode', decode_test_src,
   dependencies : decode_test_deps)
 test('decode', test_decode, env : test_env, timeout : 600)

@@ -6,9 +6,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cl/cl_handles.hpp"
+#include "cl/device_tuning.hpp"
+#include "cl/kernel_sources.hpp"
 #include "cl/runtime.hpp"
 
 namespace mrt::test {
@@ -23,6 +26,44 @@ inline cl::Runtime &runtime() {
     }
   }();
   return *rt;
+}
+
+// The kernels built with one set of tuning values (work-group shapes, CHT
+// tile); the launches of the tests follow it as the host code would.
+struct Build {
+  std::string name;
+  cl_program program;
+  cl::DeviceTuning tuning;
+};
+
+// The runtime's own build first, then the same source with the GPU shapes
+// and with the prelude's defaults, so that every shape the kernels may meet
+// is checked on this device too (tile edges, 2-D groups, group sizes).
+inline const std::vector<Build> &builds() {
+  static std::vector<cl::Program> owned;
+  static const std::vector<Build> all = [] {
+    std::vector<Build> b{{"runtime", runtime().program(), runtime().tuning()}};
+    cl::DeviceTuning gpu;
+    gpu.pixel_local_x = 32, gpu.pixel_local_y = 8, gpu.cht_tile_x = 32, gpu.cht_tile_y = 32;
+    gpu.cht_local = 256, gpu.compact_local = 256;
+    cl::DeviceTuning defaults;  // 64 x 4, 64 x 16 tiles, 256, 256: the prelude's values
+    for (const auto &[name, t] :
+         {std::make_pair("gpu-shapes", gpu), std::make_pair("defaults", defaults)}) {
+      const char *src = kernels::kSource;
+      size_t len = kernels::kSourceSize;
+      cl_int err = CL_SUCCESS;
+      cl::Program p(clCreateProgramWithSource(runtime().context(), 1, &src, &len, &err));
+      cl::cl_check(err, "clCreateProgramWithSource");
+      cl_device_id dev = runtime().device();
+      std::string options = "-cl-std=CL1.2 " + cl::tuning_defines(t);
+      cl::cl_check(clBuildProgram(p.get(), 1, &dev, options.c_str(), nullptr, nullptr),
+                   "clBuildProgram");
+      b.push_back({name, p.get(), t});
+      owned.push_back(std::move(p));
+    }
+    return b;
+  }();
+  return all;
 }
 
 template <typename T>
@@ -68,9 +109,8 @@ inline double launch(cl_kernel k, cl_uint dims, const size_t *global, const size
   return (t1 - t0) * 1e-6;
 }
 
-// A per-pixel kernel over w x h, in the runtime's pixel work-group shape.
-inline double launch_pixels(cl_kernel k, int w, int h) {
-  const cl::DeviceTuning &t = runtime().tuning();
+// A per-pixel kernel over w x h, in the build's pixel work-group shape.
+inline double launch_pixels(const cl::DeviceTuning &t, cl_kernel k, int w, int h) {
   size_t local[2] = {t.pixel_local_x, t.pixel_local_y};
   size_t global[2] = {cl::round_up(static_cast<size_t>(w), local[0]),
                       cl::round_up(static_cast<size_t>(h), local[1])};

@@ -9,6 +9,11 @@ kernel_reference_dep = declare_dependency(link_with : kernel_reference,
 test_kernels = executable('test_kernels',
   files(
     'test_segment_kernel.cpp',
+    'test_sobel_kernel.cpp',
+    'test_csw_kernel.cpp',
+    'test_cht_kernel.cpp',
+    'test_compact_kernel.cpp',
+    'test_kernel_timings.cpp',
   ),
   dependencies : [catch_dep, mrt_core_dep, kernel_reference_dep, opencv, opencl])
 test('kernels', test_kernels, env : test_env, timeout : 600)

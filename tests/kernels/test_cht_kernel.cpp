@@ -11,16 +11,18 @@ using namespace mrt::test;
 
 namespace {
 
-std::vector<uint8_t> run_votes(const char *kernel, const std::vector<uint8_t> &edges, int w, int h,
+std::vector<uint8_t> run_votes(const Build &b, const char *kernel,
+                               const std::vector<uint8_t> &edges, int w, int h,
                                const std::vector<cl_short2> &offsets, int num_colors) {
   size_t n = static_cast<size_t>(w) * h * num_colors;
-  cl::Kernel k = cl::make_kernel(runtime().program(), kernel);
+  cl::Kernel k = cl::make_kernel(b.program, kernel);
   cl::Buffer in = upload(edges);
   cl::Buffer table = upload(offsets);
   cl::Buffer out = filled_buffer<cl_uchar>(n);
   if (std::string(kernel) == "cht_votes") {
-    const cl::DeviceTuning &t = runtime().tuning();
-    size_t tiles = ((w + t.cht_tile_x - 1) / t.cht_tile_x) * ((h + t.cht_tile_y - 1) / t.cht_tile_y);
+    const cl::DeviceTuning &t = b.tuning;
+    size_t tiles =
+        ((w + t.cht_tile_x - 1) / t.cht_tile_x) * ((h + t.cht_tile_y - 1) / t.cht_tile_y);
     cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
                  cl_int(detect::max_offset(offsets)), cl_int(num_colors), out);
     size_t global = tiles * t.cht_local, local = t.cht_local;
@@ -28,7 +30,7 @@ std::vector<uint8_t> run_votes(const char *kernel, const std::vector<uint8_t> &e
   } else {
     cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
                  cl_int(num_colors), out);
-    launch_pixels(k.get(), w, h);
+    launch_pixels(b.tuning, k.get(), w, h);
   }
   return download<uint8_t>(out, n);
 }
@@ -49,13 +51,17 @@ TEST_CASE("cht_votes equals csw_votes and the voting reference", "[kernels][cht]
                     << num_colors);
           auto offsets = detect::circle_offsets(radius, points);
           auto rings = ring_edges(sz.w, sz.h, radius, num_colors, 5);
-          auto cht = run_votes("cht_votes", rings, sz.w, sz.h, offsets, num_colors);
-          CHECK(cht == run_votes("csw_votes", rings, sz.w, sz.h, offsets, num_colors));
-          CHECK(cht == reference::cht(rings, sz.w, sz.h, to_reference(offsets), num_colors));
+          auto want = reference::cht(rings, sz.w, sz.h, to_reference(offsets), num_colors);
           // Dense edges: many votes per cell, contended local atomics.
           auto dense = random_edges(sz.w, sz.h, 60, num_colors, 6);
-          CHECK(run_votes("cht_votes", dense, sz.w, sz.h, offsets, num_colors) ==
-                run_votes("csw_votes", dense, sz.w, sz.h, offsets, num_colors));
+          for (const Build &b : builds()) {
+            INFO(b.name);
+            auto cht = run_votes(b, "cht_votes", rings, sz.w, sz.h, offsets, num_colors);
+            CHECK(cht == run_votes(b, "csw_votes", rings, sz.w, sz.h, offsets, num_colors));
+            CHECK(cht == want);
+            CHECK(run_votes(b, "cht_votes", dense, sz.w, sz.h, offsets, num_colors) ==
+                  run_votes(b, "csw_votes", dense, sz.w, sz.h, offsets, num_colors));
+          }
         }
 }
 

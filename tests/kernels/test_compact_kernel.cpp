@@ -1,8 +1,7 @@
 // compact_candidates: the exact set of candidates, the counter, and
 // saturation without writing past the capacity.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <set>
 
 #include "kernel_fixture.hpp"
@@ -21,15 +20,15 @@ struct Compacted {
 
 const size_t kGuard = 64;
 
-Compacted run_compact(const std::vector<uint8_t> &scores, int w, int h, int num_colors,
-                      int threshold, cl_uint capacity, size_t groups) {
-  cl::Kernel k = cl::make_kernel(runtime().program(), "compact_candidates");
+Compacted run_compact(const Build &b, const std::vector<uint8_t> &scores, int w, int h,
+                      int num_colors, int threshold, cl_uint capacity, size_t groups) {
+  cl::Kernel k = cl::make_kernel(b.program, "compact_candidates");
   cl::Buffer in = upload(scores);
   cl::Buffer counter = upload(std::vector<cl_uint>{0});
   cl::Buffer list = filled_buffer<cl_uint2>(capacity + kGuard, 0xFF);
   cl::set_args(k.get(), in, cl_int(w), cl_int(h), cl_int(num_colors), cl_int(threshold), capacity,
                counter, list);
-  size_t local = runtime().tuning().compact_local, global = groups * local;
+  size_t local = b.tuning.compact_local, global = groups * local;
   launch(k.get(), 1, &global, &local);
   Compacted out;
   out.counter = download<cl_uint>(counter, 1)[0];
@@ -37,8 +36,8 @@ Compacted run_compact(const std::vector<uint8_t> &scores, int w, int h, int num_
   size_t written = std::min<size_t>(out.counter, capacity);
   for (size_t i = 0; i < written; ++i) {
     const cl_uint2 &e = out.raw[i];
-    out.entries.push_back({int(e.s[0] & 0xffff), int(e.s[0] >> 16), int(e.s[1] & 0xff),
-                           int(e.s[1] >> 8)});
+    out.entries.push_back(
+        {int(e.s[0] & 0xffff), int(e.s[0] >> 16), int(e.s[1] & 0xff), int(e.s[1] >> 8)});
   }
   std::sort(out.entries.begin(), out.entries.end());
   return out;
@@ -72,10 +71,14 @@ TEST_CASE("compact_candidates lists exactly the scores above threshold", "[kerne
           auto scores = score_map(sz.w, sz.h, num_colors, 17 + threshold);
           auto want = reference::compact(scores, sz.w, sz.h, num_colors, threshold);
           const cl_uint capacity = 1u << 16;
-          Compacted got = run_compact(scores, sz.w, sz.h, num_colors, threshold, capacity, groups);
-          CHECK(got.counter == want.size());
-          CHECK(got.entries == want);
-          CHECK(guard_intact(got, capacity));
+          for (const Build &b : builds()) {
+            INFO(b.name);
+            Compacted got =
+                run_compact(b, scores, sz.w, sz.h, num_colors, threshold, capacity, groups);
+            CHECK(got.counter == want.size());
+            CHECK(got.entries == want);
+            CHECK(guard_intact(got, capacity));
+          }
         }
 }
 
@@ -88,7 +91,7 @@ TEST_CASE("compact_candidates saturates without overflowing", "[kernels][compact
     for (cl_uint capacity : {cl_uint(0), cl_uint(1), cl_uint(want.size() / 3),
                              cl_uint(want.size() - 1), cl_uint(want.size())}) {
       INFO("capacity " << capacity << " of " << want.size() << ", groups " << groups);
-      Compacted got = run_compact(scores, w, h, 2, 5, capacity, groups);
+      Compacted got = run_compact(builds()[0], scores, w, h, 2, 5, capacity, groups);
       CHECK(got.counter == want.size());  // counts past the capacity too
       CHECK(got.entries.size() == capacity);
       CHECK(guard_intact(got, capacity));
@@ -100,7 +103,7 @@ TEST_CASE("compact_candidates saturates without overflowing", "[kernels][compact
 
 TEST_CASE("compact_candidates finds nothing in an empty map", "[kernels][compact]") {
   std::vector<uint8_t> zeros(64 * 32, 0);
-  Compacted got = run_compact(zeros, 64, 32, 1, 1, 16, 4);
+  Compacted got = run_compact(builds()[0], zeros, 64, 32, 1, 1, 16, 4);
   CHECK(got.counter == 0);
   CHECK(guard_intact(got, 0));
 }

@@ -11,16 +11,16 @@ using namespace mrt::test;
 
 namespace {
 
-std::vector<uint8_t> run_csw(const std::vector<uint8_t> &edges, int w, int h,
+std::vector<uint8_t> run_csw(const Build &b, const std::vector<uint8_t> &edges, int w, int h,
                              const std::vector<cl_short2> &offsets, int num_colors) {
   size_t n = static_cast<size_t>(w) * h * num_colors;
-  cl::Kernel k = cl::make_kernel(runtime().program(), "csw_votes");
+  cl::Kernel k = cl::make_kernel(b.program, "csw_votes");
   cl::Buffer in = upload(edges);
   cl::Buffer table = upload(offsets);
   cl::Buffer out = filled_buffer<cl_uchar>(n);
-  cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
-               cl_int(num_colors), out);
-  launch_pixels(k.get(), w, h);
+  cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()), cl_int(num_colors),
+               out);
+  launch_pixels(b.tuning, k.get(), w, h);
   return download<uint8_t>(out, n);
 }
 
@@ -40,9 +40,12 @@ TEST_CASE("csw_votes equals the reference", "[kernels][csw]") {
           auto ref_offsets = to_reference(offsets);
           auto rings = ring_edges(sz.w, sz.h, radius, num_colors, 3);
           auto want = reference::csw(rings, sz.w, sz.h, ref_offsets, num_colors);
-          CHECK(run_csw(rings, sz.w, sz.h, offsets, num_colors) == want);
+          for (const Build &b : builds()) {
+            INFO(b.name);
+            CHECK(run_csw(b, rings, sz.w, sz.h, offsets, num_colors) == want);
+          }
           auto noise = random_edges(sz.w, sz.h, 30, num_colors, 4);
-          CHECK(run_csw(noise, sz.w, sz.h, offsets, num_colors) ==
+          CHECK(run_csw(builds()[0], noise, sz.w, sz.h, offsets, num_colors) ==
                 reference::csw(noise, sz.w, sz.h, ref_offsets, num_colors));
         }
 }
@@ -55,11 +58,12 @@ TEST_CASE("csw_votes peaks at ring centres", "[kernels][csw]") {
   auto img = ring_image(w, h, {{30, 20, 6.5, red}}, 8);
   const mrt_hsv_range ranges[2] = {kRed, kBlue};
   auto m = mosaic(img, w, h, w, MRT_BAYER_GRBG, 9);
-  auto edges = reference::sobel(reference::segment(m, w, w, h, MRT_BAYER_GRBG, 1, ranges, 1), w,
-                                h, 32, false);
-  auto scores = run_csw(edges, w, h, detect::circle_offsets(6.0f, 16), 1);
+  auto edges = reference::sobel(reference::segment(m, w, w, h, MRT_BAYER_GRBG, 1, ranges, 1), w, h,
+                                32, false);
+  auto scores = run_csw(builds()[0], edges, w, h, detect::circle_offsets(6.0f, 16), 1);
   int best = 0;
   for (int y = 18; y <= 22; ++y)
-    for (int x = 28; x <= 32; ++x) best = std::max<int>(best, scores[static_cast<size_t>(y) * w + x]);
+    for (int x = 28; x <= 32; ++x)
+      best = std::max<int>(best, scores[static_cast<size_t>(y) * w + x]);
   CHECK(best >= 10);
 }

@@ -63,8 +63,9 @@ inline std::vector<uint8_t> mosaic(const std::vector<reference::Rgb> &img, int w
     for (int x = 0; x < w; ++x) {
       const reference::Rgb &c = img[static_cast<size_t>(y) * w + x];
       char site = reference::bayer_color(bayer, x, y);
-      out[static_cast<size_t>(y) * stride + x] =
-          static_cast<uint8_t>(site == 'R' ? c.r : site == 'G' ? c.g : c.b);
+      out[static_cast<size_t>(y) * stride + x] = static_cast<uint8_t>(site == 'R'   ? c.r
+                                                                      : site == 'G' ? c.g
+                                                                                    : c.b);
     }
   return out;
 }

@@ -2,9 +2,8 @@
 // arena frame with 64 markers, full resolution and downscaled, as PoCL
 // profiling reports them. Also checks on this large frame that CHT == CSW and
 // that every marker yields candidates.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdio>
 
 #include "detect/circle_offsets.hpp"
@@ -30,7 +29,8 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
   const int w = 2048, h = 2048;
   const reference::Rgb red{220, 40, 40};
   std::vector<Ring> rings;
-  for (int i = 0; i < 64; ++i) rings.push_back({128.0 + 256 * (i % 8), 128.0 + 256 * (i / 8), 13, red});
+  for (int i = 0; i < 64; ++i)
+    rings.push_back({128.0 + 256 * (i % 8), 128.0 + 256 * (i / 8), 13, red});
   auto frame = mosaic(ring_image(w, h, rings, 1), w, h, w, MRT_BAYER_GRBG, 2);
   const cl::DeviceTuning &t = runtime().tuning();
   cl_program prog = runtime().program();
@@ -49,8 +49,8 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
 
     cl::Kernel seg = cl::make_kernel(prog, "segment_colors");
     cl::set_args(seg.get(), mosaic_buf, cl_int(w), cl_int(w), cl_int(h), cl_int(MRT_BAYER_GRBG),
-                 cl_int(step), cl_int(ow), cl_int(oh), pack_lo(kRed), pack_hi(kRed),
-                 pack_lo(kBlue), pack_hi(kBlue), cl_int(1), mask);
+                 cl_int(step), cl_int(ow), cl_int(oh), pack_lo(kRed), pack_hi(kRed), pack_lo(kBlue),
+                 pack_hi(kBlue), cl_int(1), mask);
     cl::Kernel sob = cl::make_kernel(prog, "sobel_edges");
     cl::set_args(sob.get(), mask, cl_int(ow), cl_int(oh), cl_int(32), cl_int(0), edges);
     cl::Kernel kcsw = cl::make_kernel(prog, "csw_votes");
@@ -62,10 +62,11 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
     cl::set_args(kcmp.get(), csw, cl_int(ow), cl_int(oh), cl_int(1), cl_int(10), capacity, counter,
                  list);
 
-    double t_seg = best_ms([&] { return launch_pixels(seg.get(), ow, oh); });
-    double t_sob = best_ms([&] { return launch_pixels(sob.get(), ow, oh); });
-    double t_csw = best_ms([&] { return launch_pixels(kcsw.get(), ow, oh); });
-    size_t tiles = ((ow + t.cht_tile_x - 1) / t.cht_tile_x) * ((oh + t.cht_tile_y - 1) / t.cht_tile_y);
+    double t_seg = best_ms([&] { return launch_pixels(t, seg.get(), ow, oh); });
+    double t_sob = best_ms([&] { return launch_pixels(t, sob.get(), ow, oh); });
+    double t_csw = best_ms([&] { return launch_pixels(t, kcsw.get(), ow, oh); });
+    size_t tiles =
+        ((ow + t.cht_tile_x - 1) / t.cht_tile_x) * ((oh + t.cht_tile_y - 1) / t.cht_tile_y);
     size_t cht_global = tiles * t.cht_local, cht_local = t.cht_local;
     double t_cht = best_ms([&] { return launch(kcht.get(), 1, &cht_global, &cht_local); });
     // About 16 pixels per work-item: enough work per group to hide its cost.
@@ -74,14 +75,16 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
     cl_uint found = 0;
     double t_cmp = best_ms([&] {
       cl_uint zero = 0;
-      clEnqueueWriteBuffer(runtime().queue(), counter.get(), CL_TRUE, 0, 4, &zero, 0, nullptr, nullptr);
+      clEnqueueWriteBuffer(runtime().queue(), counter.get(), CL_TRUE, 0, 4, &zero, 0, nullptr,
+                           nullptr);
       double ms = launch(kcmp.get(), 1, &cmp_global, &cmp_local);
       found = download<cl_uint>(counter, 1)[0];
       return ms;
     });
-    std::printf("step %d (%dx%d): segment %.2f ms, sobel %.2f ms, csw %.2f ms, cht %.2f ms, "
-                "compact %.2f ms (%u candidates)\n",
-                step, ow, oh, t_seg, t_sob, t_csw, t_cht, t_cmp, found);
+    std::printf(
+        "step %d (%dx%d): segment %.2f ms, sobel %.2f ms, csw %.2f ms, cht %.2f ms, "
+        "compact %.2f ms (%u candidates)\n",
+        step, ow, oh, t_seg, t_sob, t_csw, t_cht, t_cmp, found);
     CHECK(download<uint8_t>(cht, plane) == download<uint8_t>(csw, plane));
     CHECK(found >= 64);
   }

@@ -1,7 +1,6 @@
 // segment_colors and debayer_rgb against the host reference (exact) and the
 // debayer against OpenCV's bilinear demosaic.
 #include <catch2/catch.hpp>
-
 #include <opencv2/imgproc.hpp>
 
 #include "kernel_fixture.hpp"
@@ -14,30 +13,30 @@ namespace {
 
 const mrt_bayer kPatterns[] = {MRT_BAYER_GRBG, MRT_BAYER_RGGB, MRT_BAYER_BGGR, MRT_BAYER_GBRG};
 
-std::vector<reference::Rgb> run_debayer(const std::vector<uint8_t> &mosaic, int stride, int w,
-                                        int h, mrt_bayer bayer) {
-  cl::Kernel k = cl::make_kernel(runtime().program(), "debayer_rgb");
+std::vector<reference::Rgb> run_debayer(const Build &b, const std::vector<uint8_t> &mosaic,
+                                        int stride, int w, int h, mrt_bayer bayer) {
+  cl::Kernel k = cl::make_kernel(b.program, "debayer_rgb");
   cl::Buffer in = upload(mosaic);
   cl::Buffer out = filled_buffer<cl_uchar4>(static_cast<size_t>(w) * h);
   cl::set_args(k.get(), in, cl_int(stride), cl_int(w), cl_int(h), cl_int(bayer), out);
-  launch_pixels(k.get(), w, h);
+  launch_pixels(b.tuning, k.get(), w, h);
   auto px = download<cl_uchar4>(out, static_cast<size_t>(w) * h);
   std::vector<reference::Rgb> rgb;
   for (const cl_uchar4 &p : px) rgb.push_back({p.s[0], p.s[1], p.s[2]});
   return rgb;
 }
 
-std::vector<uint8_t> run_segment(const std::vector<uint8_t> &mosaic, int stride, int w, int h,
-                                 mrt_bayer bayer, int step, const mrt_hsv_range ranges[2],
-                                 int num_colors) {
+std::vector<uint8_t> run_segment(const Build &b, const std::vector<uint8_t> &mosaic, int stride,
+                                 int w, int h, mrt_bayer bayer, int step,
+                                 const mrt_hsv_range ranges[2], int num_colors) {
   int ow = w / step, oh = h / step;
-  cl::Kernel k = cl::make_kernel(runtime().program(), "segment_colors");
+  cl::Kernel k = cl::make_kernel(b.program, "segment_colors");
   cl::Buffer in = upload(mosaic);
   cl::Buffer out = filled_buffer<cl_uchar>(static_cast<size_t>(ow) * oh);
   cl::set_args(k.get(), in, cl_int(stride), cl_int(w), cl_int(h), cl_int(bayer), cl_int(step),
                cl_int(ow), cl_int(oh), pack_lo(ranges[0]), pack_hi(ranges[0]), pack_lo(ranges[1]),
                pack_hi(ranges[1]), cl_int(num_colors), out);
-  launch_pixels(k.get(), ow, oh);
+  launch_pixels(b.tuning, k.get(), ow, oh);
   return download<uint8_t>(out, static_cast<size_t>(ow) * oh);
 }
 
@@ -52,10 +51,14 @@ long first_mismatch(const std::vector<reference::Rgb> &a, const std::vector<refe
 // OpenCV names a pattern by the second row's second and third pixels.
 int opencv_code(mrt_bayer bayer) {
   switch (bayer) {
-    case MRT_BAYER_GRBG: return cv::COLOR_BayerGB2RGB;
-    case MRT_BAYER_RGGB: return cv::COLOR_BayerBG2RGB;
-    case MRT_BAYER_BGGR: return cv::COLOR_BayerRG2RGB;
-    case MRT_BAYER_GBRG: return cv::COLOR_BayerGR2RGB;
+    case MRT_BAYER_GRBG:
+      return cv::COLOR_BayerGB2RGB;
+    case MRT_BAYER_RGGB:
+      return cv::COLOR_BayerBG2RGB;
+    case MRT_BAYER_BGGR:
+      return cv::COLOR_BayerRG2RGB;
+    case MRT_BAYER_GBRG:
+      return cv::COLOR_BayerGR2RGB;
   }
   return -1;
 }
@@ -91,11 +94,12 @@ TEST_CASE("debayer_rgb equals the reference everywhere, borders included", "[ker
     auto random = random_bytes(static_cast<size_t>(stride) * h, 11 + bayer);
     auto rings = mosaic(ring_image(w, h, some_rings(w, h, 13, 3), 4), w, h, stride, bayer, 5);
     for (const auto *m : {&random, &rings}) {
-      auto got = run_debayer(*m, stride, w, h, bayer);
       auto want = reference::debayer(*m, stride, w, h, bayer);
-      long bad = first_mismatch(got, want);
-      INFO("first mismatch at x=" << bad % w << " y=" << bad / w);
-      CHECK(bad == -1);
+      for (const Build &b : builds()) {
+        long bad = first_mismatch(run_debayer(b, *m, stride, w, h, bayer), want);
+        INFO(b.name << ": first mismatch at x=" << bad % w << " y=" << bad / w);
+        CHECK(bad == -1);
+      }
     }
   }
 }
@@ -105,7 +109,7 @@ TEST_CASE("debayer_rgb equals OpenCV's bilinear demosaic inside the frame", "[ke
   for (mrt_bayer bayer : kPatterns) {
     INFO("bayer " << mrt_bayer_name(bayer));
     auto m = random_bytes(static_cast<size_t>(w) * h, 21 + bayer);
-    auto got = run_debayer(m, w, w, h, bayer);
+    auto got = run_debayer(builds()[0], m, w, w, h, bayer);
     cv::Mat raw(h, w, CV_8UC1, m.data()), rgb;
     cv::cvtColor(raw, rgb, opencv_code(bayer));
     // OpenCV fills the outermost pixels its own way; compare inside them.
@@ -127,7 +131,7 @@ TEST_CASE("reference HSV follows OpenCV's 8-bit convention", "[kernels][segment]
   auto bytes = random_bytes(3 * 20000, 7);
   cv::Mat rgb(1, 20000, CV_8UC3, bytes.data()), hsv;
   cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
-  int exact_h = 0, exact_s = 0, max_diff = 0;
+  int exact_h = 0, exact_s = 0, max_diff = 0, v_mismatches = 0;
   for (int i = 0; i < 20000; ++i) {
     reference::Hsv r = reference::rgb_to_hsv({bytes[3 * i], bytes[3 * i + 1], bytes[3 * i + 2]});
     const cv::Vec3b &c = hsv.at<cv::Vec3b>(0, i);
@@ -136,8 +140,9 @@ TEST_CASE("reference HSV follows OpenCV's 8-bit convention", "[kernels][segment]
     max_diff = std::max({max_diff, dh, std::abs(r.s - c[1])});
     exact_h += dh == 0;
     exact_s += r.s == c[1];
-    CHECK(r.v == c[2]);
+    v_mismatches += r.v != c[2];
   }
+  CHECK(v_mismatches == 0);
   CHECK(max_diff <= 1);
   CHECK(exact_h >= 19000);
   CHECK(exact_s >= 19000);
@@ -147,7 +152,8 @@ TEST_CASE("segment_colors equals the reference", "[kernels][segment]") {
   struct Size {
     int w, h, stride;
   };
-  const Size sizes[] = {{130, 66, 130}, {130, 66, 141}, {34, 18, 40}};
+  // Odd sizes too: the kernel must not rely on the tracker's even frames.
+  const Size sizes[] = {{130, 66, 130}, {130, 66, 141}, {34, 18, 40}, {131, 67, 131}};
   const mrt_hsv_range red_blue[2] = {kRed, kBlue};
   for (const Size &sz : sizes)
     for (mrt_bayer bayer : kPatterns)
@@ -157,19 +163,22 @@ TEST_CASE("segment_colors equals the reference", "[kernels][segment]") {
                     << " step " << step << " colours " << num_colors);
           auto img = ring_image(sz.w, sz.h, some_rings(sz.w, sz.h, 13, bayer), 9);
           auto rings = mosaic(img, sz.w, sz.h, sz.stride, bayer, 10);
-          auto want = reference::segment(rings, sz.stride, sz.w, sz.h, bayer, step, red_blue,
-                                         num_colors);
-          CHECK(run_segment(rings, sz.stride, sz.w, sz.h, bayer, step, red_blue, num_colors) ==
-                want);
+          auto want =
+              reference::segment(rings, sz.stride, sz.w, sz.h, bayer, step, red_blue, num_colors);
+          for (const Build &b : builds()) {
+            INFO(b.name);
+            CHECK(run_segment(b, rings, sz.stride, sz.w, sz.h, bayer, step, red_blue, num_colors) ==
+                  want);
+          }
           // Both colours really occur, so the test is not vacuous.
           int found = 0;
           for (uint8_t b : want) found |= b;
           CHECK(found == (num_colors == 2 ? 3 : 1));
 
           auto random = random_bytes(static_cast<size_t>(sz.stride) * sz.h, 12 + step);
-          CHECK(run_segment(random, sz.stride, sz.w, sz.h, bayer, step, red_blue, num_colors) ==
-                reference::segment(random, sz.stride, sz.w, sz.h, bayer, step, red_blue,
-                                   num_colors));
+          CHECK(run_segment(builds()[0], random, sz.stride, sz.w, sz.h, bayer, step, red_blue,
+                            num_colors) == reference::segment(random, sz.stride, sz.w, sz.h, bayer,
+                                                              step, red_blue, num_colors));
         }
 }
 
@@ -182,11 +191,11 @@ TEST_CASE("segment_colors matches at range bounds, wrapped or not", "[kernels][s
     for (int trial = 0; trial < 12; ++trial) {
       mrt_hsv_range ranges[2] = {range_on_values(rgb, rng, trial % 2 == 0),
                                  range_on_values(rgb, rng, trial % 3 == 0)};
-      INFO("bayer " << mrt_bayer_name(bayer) << " trial " << trial << " h0 "
-                    << int(ranges[0].h_low) << ".." << int(ranges[0].h_high));
+      INFO("bayer " << mrt_bayer_name(bayer) << " trial " << trial << " h0 " << int(ranges[0].h_low)
+                    << ".." << int(ranges[0].h_high));
       for (int step : {1, 2}) {
         auto want = reference::segment(m, w, w, h, bayer, step, ranges, 2);
-        CHECK(run_segment(m, w, w, h, bayer, step, ranges, 2) == want);
+        CHECK(run_segment(builds()[0], m, w, w, h, bayer, step, ranges, 2) == want);
       }
     }
   }
@@ -197,17 +206,20 @@ TEST_CASE("segment_colors covers the corners of the HSV box", "[kernels][segment
   // and degenerate boxes.
   const int w = 64, h = 32;
   auto m = random_bytes(static_cast<size_t>(w) * h, 41);
-  for (int i = 0; i < w * h; i += 3) m[i] = 0;                 // dark and black areas
-  for (int i = 0; i < w * 4; ++i) m[i] = 128;                  // a flat grey band
+  for (int i = 0; i < w * h; i += 3) m[i] = 0;  // dark and black areas
+  for (int i = 0; i < w * 4; ++i) m[i] = 128;   // a flat grey band
   const mrt_hsv_range boxes[][2] = {
-      {{0, 179, 0, 255, 0, 255}, {0, 0, 0, 0, 0, 0}},          // all; only H=S=V=0
-      {{0, 0, 0, 0, 0, 255}, {179, 0, 0, 255, 0, 255}},        // greys; wrap 179..0
-      {{90, 90, 255, 255, 0, 255}, {1, 0, 1, 255, 1, 255}},    // one hue; wrap 1..0 = all
+      {{0, 179, 0, 255, 0, 255}, {0, 0, 0, 0, 0, 0}},        // all; only H=S=V=0
+      {{0, 0, 0, 0, 0, 255}, {179, 0, 0, 255, 0, 255}},      // greys; wrap 179..0
+      {{90, 90, 255, 255, 0, 255}, {1, 0, 1, 255, 1, 255}},  // one hue; wrap 1..0 = all
   };
   for (const auto &b : boxes)
     for (mrt_bayer bayer : kPatterns)
       for (int step : {1, 2}) {
         auto want = reference::segment(m, w, w, h, bayer, step, b, 2);
-        CHECK(run_segment(m, w, w, h, bayer, step, b, 2) == want);
+        for (const Build &build : builds()) {
+          INFO(build.name);
+          CHECK(run_segment(build, m, w, w, h, bayer, step, b, 2) == want);
+        }
       }
 }

@@ -9,13 +9,13 @@ using namespace mrt::test;
 
 namespace {
 
-std::vector<uint8_t> run_sobel(const std::vector<uint8_t> &mask, int w, int h, int threshold,
-                               bool exact) {
-  cl::Kernel k = cl::make_kernel(runtime().program(), "sobel_edges");
+std::vector<uint8_t> run_sobel(const Build &b, const std::vector<uint8_t> &mask, int w, int h,
+                               int threshold, bool exact) {
+  cl::Kernel k = cl::make_kernel(b.program, "sobel_edges");
   cl::Buffer in = upload(mask);
   cl::Buffer out = filled_buffer<cl_uchar>(mask.size());
   cl::set_args(k.get(), in, cl_int(w), cl_int(h), cl_int(threshold), cl_int(exact ? 1 : 0), out);
-  launch_pixels(k.get(), w, h);
+  launch_pixels(b.tuning, k.get(), w, h);
   return download<uint8_t>(out, mask.size());
 }
 
@@ -29,7 +29,8 @@ std::vector<uint8_t> blob_mask(int w, int h, uint32_t seed) {
     int cx = ux(rng), cy = uy(rng), r = ur(rng), b = bit(rng);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
-        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) m[static_cast<size_t>(y) * w + x] ^= b;
+        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r)
+          m[static_cast<size_t>(y) * w + x] ^= b;
   }
   return m;
 }
@@ -46,19 +47,22 @@ TEST_CASE("sobel_edges equals the reference", "[kernels][sobel]") {
         INFO(sz.w << "x" << sz.h << " exact " << exact << " threshold " << threshold);
         auto blobs = blob_mask(sz.w, sz.h, 5 + threshold);
         auto want = reference::sobel(blobs, sz.w, sz.h, threshold, exact);
-        CHECK(run_sobel(blobs, sz.w, sz.h, threshold, exact) == want);
+        for (const Build &b : builds()) {
+          INFO(b.name);
+          CHECK(run_sobel(b, blobs, sz.w, sz.h, threshold, exact) == want);
+        }
         // Random bits give every 3x3 configuration of both bits, so all
         // gradient values meet the threshold comparison.
         auto noise = random_bytes(static_cast<size_t>(sz.w) * sz.h, 6 + threshold);
         for (auto &b : noise) b &= 3;
-        CHECK(run_sobel(noise, sz.w, sz.h, threshold, exact) ==
+        CHECK(run_sobel(builds()[0], noise, sz.w, sz.h, threshold, exact) ==
               reference::sobel(noise, sz.w, sz.h, threshold, exact));
       }
 }
 
 TEST_CASE("sobel_edges keeps only outlines of filled areas", "[kernels][sobel]") {
   const int w = 64, h = 40;
-  auto edges = run_sobel(blob_mask(w, h, 99), w, h, 32, false);
+  auto edges = run_sobel(builds()[0], blob_mask(w, h, 99), w, h, 32, false);
   int set0 = 0, set1 = 0;
   for (uint8_t e : edges) set0 += e & 1, set1 += (e >> 1) & 1;
   CHECK(set0 > 0);
@@ -66,5 +70,5 @@ TEST_CASE("sobel_edges keeps only outlines of filled areas", "[kernels][sobel]")
   CHECK(set0 < w * h / 2);
   // A uniform mask has no gradient anywhere, borders included.
   std::vector<uint8_t> flat(static_cast<size_t>(w) * h, 3);
-  CHECK(run_sobel(flat, w, h, 1, true) == std::vector<uint8_t>(flat.size(), 0));
+  CHECK(run_sobel(builds()[0], flat, w, h, 1, true) == std::vector<uint8_t>(flat.size(), 0));
 }

@@ -118,7 +118,8 @@ std::vector<uint8_t> sobel(const std::vector<uint8_t> &mask, int width, int heig
             gy += ky[j + 1][i + 1] * p;
           }
         }
-        double g = exact ? std::sqrt(double(gx) * gx + double(gy) * gy) : std::abs(gx) + std::abs(gy);
+        double g =
+            exact ? std::sqrt(double(gx) * gx + double(gy) * gy) : std::abs(gx) + std::abs(gy);
         if (g / 8.0 >= threshold) bits |= static_cast<uint8_t>(1 << c);
       }
       edges[static_cast<size_t>(y) * width + x] = bits;

@@ -1,1 +1,17 @@
-# tests of mrt-replay (filled in below)
+# mrt-replay: unit tests of its parts, and end-to-end runs of the binary.
+test_replay_units = executable('test_replay_units',
+  files('test_replay_options.cpp', 'test_frame_sources.cpp', 'test_writers.cpp',
+        'test_progress.cpp'),
+  dependencies : [catch_dep, replay_dep, tools_common_dep, opencv, json, threads])
+test('replay-units', test_replay_units, env : test_env, timeout : 120)
+
+test_replay_cli = executable('test_replay_cli', files('test_replay_cli.cpp'),
+  dependencies : [catch_dep, tools_common_dep, opencv, json])
+# Its own environment rather than a modified test_env, which other areas share.
+replay_cli_env = environment({
+  'MRT_TESTDATA' : testdata_dir,
+  'POCL_CACHE_DIR' : meson.project_build_root() / 'pocl-cache',
+  'MRT_REPLAY_BIN' : mrt_replay_exe.full_path(),
+})
+test('replay-cli', test_replay_cli, env : replay_cli_env, depends : [mrt_replay_exe],
+  timeout : 900)

@@ -2,6 +2,9 @@
 // built binary (its path comes from the MRT_REPLAY_BIN environment variable).
 #pragma once
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cstdint>
 #include <cstdlib>
@@ -10,8 +13,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace replay_test {
 

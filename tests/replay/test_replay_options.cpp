@@ -47,8 +47,9 @@ TEST_CASE("every tracker option reaches mrt_params", "[replay][options]") {
 }
 
 TEST_CASE("output options", "[replay][options]") {
-  ParseResult r = parse({"a", "--output", "o.json", "--csv", "--overlay", "ov", "--overlay-crop",
-                         "10,20,300,200", "--truth", "t", "--truth-json", "s.json", "--quiet", "b"});
+  ParseResult r =
+      parse({"a", "--output", "o.json", "--csv", "--overlay", "ov", "--overlay-crop",
+             "10,20,300,200", "--truth", "t", "--truth-json", "s.json", "--quiet", "b"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
   CHECK(r.options.inputs == std::vector<std::string>{"a", "b"});
   CHECK(r.options.output == "o.json");
@@ -81,8 +82,8 @@ TEST_CASE("bad command lines give one reason", "[replay][options]") {
       {{"--bayer", "XYZW", "x"}, "GRBG, RGGB, BGGR or GBRG"},
       {{"--votes", "24", "x"}, "16 or 32"},
       {{"--votes", "16x", "x"}, "16 or 32"},
-      {{"--radius", "-3", "x"}, "radius"},
-      {{"--radius", "", "x"}, "radius"},
+      {{"--radius", "-3", "x"}, "expects a radius"},
+      {{"--radius", "", "x"}, "expects a radius"},
       {{"--colors", "green", "x"}, "red,blue"},
       {{"--detector", "sift", "x"}, "csw"},
       {{"--sobel-threshold", "0", "x"}, "1..255"},
@@ -123,8 +124,7 @@ TEST_CASE("help lists the library defaults", "[replay][options]") {
   CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.votes) + "]"));
   CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.sobel_threshold) + "]"));
   for (const char* opt : {"--radius", "--bayer", "--colors", "--detector", "--votes",
-                          "--no-downscale", "--device", "--sobel-threshold", "--threads",
-                          "--tiles", "--output", "--csv", "--overlay", "--truth", "--truth-json",
-                          "--quiet"})
+                          "--no-downscale", "--device", "--sobel-threshold", "--threads", "--tiles",
+                          "--output", "--csv", "--overlay", "--truth", "--truth-json", "--quiet"})
     CHECK_THAT(h, Catch::Contains(opt));
 }

@@ -1,6 +1,7 @@
 #include "bench_frames.hpp"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "marker_renderer.hpp"
 #include "scene_layout.hpp"
@@ -21,14 +22,32 @@ FrameSet render_frame_set(const SetSpec& spec, int count, unsigned long long see
     l.seed = seed * 1000003ull + static_cast<unsigned long long>(spec.size) * 7919ull +
              static_cast<unsigned long long>(spec.robots) * 131ull + (spec.two_colors ? 17ull : 0ull) +
              static_cast<unsigned long long>(i);
-    mrt::render::SceneSpec scene = mrt::render::random_scene(l);
+    mrt::render::SceneSpec scene;
+    // The renderer puts robots/8 of them on the camera seams, a third of those
+    // near the four-camera corner, which has no room for that many beyond ~100
+    // robots: other seeds first, then a layout without forced seam robots.
+    for (int attempt = 0;; ++attempt) {
+      try {
+        scene = mrt::render::random_scene(l);
+        break;
+      } catch (const std::runtime_error&) {
+        if (attempt == 4 && l.across_seams) {
+          l.across_seams = false;
+        } else if (attempt >= 8) {
+          throw;
+        }
+        l.seed += 7777;
+      }
+    }
+    if (!l.across_seams) set.forced_seams = false;
     mrt::render::RenderedFrame rf = mrt::render::render_scene(scene);
     BenchFrame f;
     f.mosaic = std::move(rf.mosaic);
     f.truth = mrt::render::truth_from_scene(scene);
-    // Truth files keep the colour apart; the tracker folds it into the id.
-    for (auto& r : f.truth.robots)
-      if (r.color == MRT_COLOR_BLUE) r.id += 64;
+    // Set from the scene's 6-bit barcode value, so the tracker's convention
+    // (id + 64 for blue rings) holds whatever truth_from_scene does with it.
+    for (size_t k = 0; k < f.truth.robots.size(); ++k)
+      f.truth.robots[k].id = scene.robots[k].id + (scene.robots[k].color == MRT_COLOR_BLUE ? 64 : 0);
     set.width = rf.width;
     set.height = rf.height;
     set.bayer = scene.bayer;

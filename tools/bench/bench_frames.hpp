@@ -23,6 +23,7 @@ struct FrameSet {
   mrt_bayer bayer = MRT_BAYER_GRBG;
   double radius_px = 13.0;
   std::vector<BenchFrame> frames;
+  bool forced_seams = true;  // false when some frame's layout had to do without seam robots
   double render_s = 0;  // wall time spent rendering, reported so slow sets are explained
 };
 

@@ -95,6 +95,7 @@ void print_table(std::ostream& out, const BenchRun& run) {
              m.opencv_version.c_str(), m.opencv_threads,
              m.pocl_max_pthread_count.empty() ? "unset" : m.pocl_max_pthread_count.c_str(),
              m.mrt_device_env.empty() ? "unset" : m.mrt_device_env.c_str());
+  out << fmt("load:    %.2f before, %.2f after (1-minute load average)\n", m.load_before, m.load_after);
   out << fmt("run:     %d timed frames per measurement after %d warm-up, %d distinct frames per set, seed %llu\n\n",
              o.reps, o.warmup, o.frames, o.seed);
 
@@ -109,6 +110,9 @@ void print_table(std::ostream& out, const BenchRun& run) {
                r.latency_ms.max);
   }
 
+  for (const SetResult& s : run.sets)
+    if (!s.seam_robots)
+      out << "  (" << s.spec.name() << ": the renderer could not force robots onto the camera seams; laid out without)\n";
   out << "\nmrt: throughput (frames/s, K trackers on one context, one thread each) and accuracy (%)\n";
   std::string head = fmt("%-11s", "set");
   const size_t k_max = run.sets.empty() ? 0 : run.sets.front().mrt.throughput.size();
@@ -175,7 +179,9 @@ std::string format_json(const BenchRun& run) {
                   {"opencv_threads", m.opencv_threads},
                   {"pocl_max_pthread_count", m.pocl_max_pthread_count.empty() ? json(nullptr)
                                                                               : json(m.pocl_max_pthread_count)},
-                  {"mrt_device_env", m.mrt_device_env.empty() ? json(nullptr) : json(m.mrt_device_env)}};
+                  {"mrt_device_env", m.mrt_device_env.empty() ? json(nullptr) : json(m.mrt_device_env)},
+                  {"load_before", m.load_before},
+                  {"load_after", m.load_after}};
   j["options"] = {{"reps", o.reps},         {"warmup", o.warmup}, {"frames", o.frames},
                   {"inflight", o.inflight}, {"seed", o.seed},     {"opencv", o.opencv},
                   {"quick", o.quick},       {"device", o.device}};
@@ -190,7 +196,8 @@ std::string format_json(const BenchRun& run) {
                {"robots", s.spec.robots},
                {"colors", s.spec.two_colors ? 2 : 1},
                {"frames", s.frames},
-               {"render_s", s.render_s}};
+               {"render_s", s.render_s},
+               {"seam_robots", s.seam_robots}};
     js["mrt"] = {{"stages_ms",
                   {{"upload", r.upload_ms},
                    {"segment", r.segment_ms},

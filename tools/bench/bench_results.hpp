@@ -62,6 +62,7 @@ struct SetResult {
   SetSpec spec;
   int frames = 0;  // distinct rendered frames
   double render_s = 0;
+  bool seam_robots = true;  // false when the layout could not force robots onto the camera seams
   MrtResult mrt;
   bool has_opencv = false;
   OpenCvResult opencv;
@@ -75,6 +76,9 @@ struct MachineInfo {
   std::string opencv_version;
   std::string pocl_max_pthread_count;  // "" when unset
   std::string mrt_device_env;          // "" when unset
+  // 1-minute load averages (/proc/loadavg; -1 where unreadable) before and
+  // after the run: other work on the machine skews every time reported.
+  double load_before = -1, load_after = -1;
 };
 
 struct BenchRun {

@@ -30,6 +30,13 @@ std::string env_or_empty(const char* name) {
   return v ? v : "";
 }
 
+double load_average() {
+  std::ifstream f("/proc/loadavg");
+  double v = -1;
+  if (!(f >> v)) return -1;
+  return v;
+}
+
 // The worker count PoCL's pthread device uses: its cap if set, else all cores.
 int cpu_threads() {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -65,6 +72,7 @@ int run(const BenchOptions& o) {
   m.opencv_version = CV_VERSION;
   m.pocl_max_pthread_count = env_or_empty("POCL_MAX_PTHREAD_COUNT");
   m.mrt_device_env = env_or_empty("MRT_DEVICE");
+  m.load_before = load_average();
   std::fprintf(stderr, "mrt-bench: device %s, %d CPU threads\n", m.device.c_str(), threads);
 
   for (const SetSpec& spec : o.sets) {
@@ -74,6 +82,7 @@ int run(const BenchOptions& o) {
     r.spec = spec;
     r.frames = static_cast<int>(set.frames.size());
     r.render_s = set.render_s;
+    r.seam_robots = set.forced_seams;
     std::fprintf(stderr, "mrt-bench: %s: mrt, %d reps, K = 1..%d in flight\n", spec.name().c_str(), o.reps,
                  o.inflight);
     r.mrt = run_mrt_set(ctx.get(), set, o);
@@ -85,6 +94,7 @@ int run(const BenchOptions& o) {
     bench.sets.push_back(std::move(r));
   }
 
+  m.load_after = load_average();
   const bool json_stdout = o.json == "-";
   // stdout stays pure JSON when the JSON goes there.
   print_table(json_stdout ? std::cerr : std::cout, bench);

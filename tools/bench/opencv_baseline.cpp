@@ -84,7 +84,9 @@ std::vector<mrt::decode::DecodedPose> OpenCvPipeline::run(const uint8_t* mosaic,
     // On the edge image, as the reference design votes on Sobel edges; the
     // Canny inside HOUGH_GRADIENT then finds both sides of each outline, whose
     // gradients still point through the ring centre. Markers are >= 2R apart.
-    cv::HoughCircles(edges_[c], circles, cv::HOUGH_GRADIENT, 1.0, 1.2 * r, 100.0, 12.0,
+    // Accumulator threshold 8: on rendered 1024..4096 px sets it found every
+    // marker (10 and up began to miss some), and the decoder rejects the extras.
+    cv::HoughCircles(edges_[c], circles, cv::HOUGH_GRADIENT, 1.0, 1.2 * r, 100.0, 8.0,
                      static_cast<int>(std::floor(0.7 * r)), static_cast<int>(std::ceil(1.3 * r)));
     for (const cv::Vec3f& ci : circles)
       clusters.push_back({ci[0] * scale, ci[1] * scale, c, 1, 0});

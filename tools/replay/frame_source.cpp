@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <system_error>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <system_error>
 
 #include "common/pgm_io.hpp"
 
@@ -44,7 +43,8 @@ class ImageListSource : public FrameSource {
 class VideoSource : public FrameSource {
  public:
   VideoSource(std::string path, cv::VideoCapture capture)
-      : path_(std::move(path)), label_(fs::path(path_).filename().string()),
+      : path_(std::move(path)),
+        label_(fs::path(path_).filename().string()),
         capture_(std::move(capture)) {
     double n = capture_.get(cv::CAP_PROP_FRAME_COUNT);
     if (n > 0) estimated_total_ = static_cast<size_t>(n);
@@ -70,7 +70,8 @@ class VideoSource : public FrameSource {
     image.height = gray.rows;
     image.pixels.resize(static_cast<size_t>(gray.cols) * gray.rows);
     for (int y = 0; y < gray.rows; ++y)
-      std::copy_n(gray.ptr<uint8_t>(y), gray.cols, image.pixels.data() + static_cast<size_t>(y) * gray.cols);
+      std::copy_n(gray.ptr<uint8_t>(y), gray.cols,
+                  image.pixels.data() + static_cast<size_t>(y) * gray.cols);
     char num[16];
     std::snprintf(num, sizeof num, "%06zu", index_);
     // The basename is the frame number, so score.py and --truth find
@@ -94,7 +95,8 @@ class VideoSource : public FrameSource {
 
 class ConcatSource : public FrameSource {
  public:
-  explicit ConcatSource(std::vector<std::unique_ptr<FrameSource>> parts) : parts_(std::move(parts)) {}
+  explicit ConcatSource(std::vector<std::unique_ptr<FrameSource>> parts)
+      : parts_(std::move(parts)) {}
 
   ReadStatus next(std::string& name, Mosaic& image, std::string& error) override {
     while (current_ < parts_.size()) {
@@ -122,12 +124,21 @@ class ConcatSource : public FrameSource {
 
 std::unique_ptr<FrameSource> open_video(const std::string& path, std::string& error) {
   cv::VideoCapture cap;
-  // Ask for the decoded planes as they are; a mosaic must not be colour
-  // converted. Backends that ignore the flag give BGR with equal channels.
-  if (!cap.open(path, cv::CAP_ANY, {cv::CAP_PROP_CONVERT_RGB, 0}) || !cap.isOpened()) {
-    error = path + ": not a .pgm/.png image and not a video OpenCV can read";
+  // FFmpeg only: it decodes FFV1 losslessly, and the other backends
+  // (GStreamer, image sequences) would print their own failures to stderr.
+  try {
+    if (!cap.open(path, cv::CAP_FFMPEG) || !cap.isOpened()) {
+      error = path + ": not a .pgm/.png image and not a video OpenCV's FFmpeg can read";
+      return nullptr;
+    }
+  } catch (const cv::Exception& e) {
+    error = path + ": cannot open video: " + e.what();
     return nullptr;
   }
+  // Ask for the decoded planes as they are: a mosaic must not be colour
+  // converted. Where the backend ignores this, gray video comes back as BGR
+  // with three equal channels, and next() takes one of them.
+  cap.set(cv::CAP_PROP_CONVERT_RGB, 0);
   return std::make_unique<VideoSource>(path, std::move(cap));
 }
 
@@ -165,8 +176,8 @@ bool read_mosaic_image(const std::string& path, Mosaic& out, std::string& error)
   }
   if (m.depth() != CV_8U || m.channels() != 1) {
     error = path + ": a Bayer mosaic must be an 8-bit single-channel image (this one has " +
-            std::to_string(m.channels()) + " channel(s) of " +
-            std::to_string(8 * m.elemSize1()) + " bits)";
+            std::to_string(m.channels()) + " channel(s) of " + std::to_string(8 * m.elemSize1()) +
+            " bits)";
     return false;
   }
   out.width = m.cols;
@@ -207,7 +218,8 @@ std::unique_ptr<FrameSource> open_input(const std::string& path, std::string& er
     });
     return std::make_unique<ImageListSource>(std::move(files));
   }
-  if (is_image_file_name(path)) return std::make_unique<ImageListSource>(std::vector<std::string>{path});
+  if (is_image_file_name(path))
+    return std::make_unique<ImageListSource>(std::vector<std::string>{path});
   return open_video(path, error);
 }
 

@@ -36,8 +36,8 @@ bool FrameStream::check_size(const Frame& frame, const std::string& part_name, c
   }
   if (m.width == first_width_ && m.height == first_height_) return true;
   error = part_name + " (frame " + std::to_string(frame.index) + ") is " +
-          size_text(m.width, m.height) + " but the first frame" +
-          (frame.tiled() ? " tile" : "") + " was " + size_text(first_width_, first_height_);
+          size_text(m.width, m.height) + " but the first frame" + (frame.tiled() ? " tile" : "") +
+          " was " + size_text(first_width_, first_height_);
   return false;
 }
 

@@ -1,6 +1,8 @@
 // mrt-replay: offline replay of recorded sessions through libmrt.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <opencv2/core/utils/logger.hpp>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,10 @@ int main(int argc, char** argv) {
     case ParseOutcome::kRun:
       break;
   }
+  // OpenCV's own warnings (video backends probing a file) would bury the
+  // one error line this tool promises; its failures reach us as results.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);  // AV_LOG_QUIET for FFmpeg's own log
   try {
     return run_replay(parsed.options, stderr);
   } catch (const std::exception& e) {

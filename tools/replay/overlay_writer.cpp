@@ -4,10 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <system_error>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <system_error>
 
 namespace fs = std::filesystem;
 
@@ -47,11 +46,15 @@ std::string lower_extension(const std::string& path) {
 
 int opencv_bayer_code(mrt_bayer bayer) {
   switch (bayer) {
-    case MRT_BAYER_RGGB: return cv::COLOR_BayerBG2BGR;
-    case MRT_BAYER_BGGR: return cv::COLOR_BayerRG2BGR;
-    case MRT_BAYER_GBRG: return cv::COLOR_BayerGR2BGR;
+    case MRT_BAYER_RGGB:
+      return cv::COLOR_BayerBG2BGR;
+    case MRT_BAYER_BGGR:
+      return cv::COLOR_BayerRG2BGR;
+    case MRT_BAYER_GBRG:
+      return cv::COLOR_BayerGR2BGR;
     case MRT_BAYER_GRBG:
-    default: return cv::COLOR_BayerGB2BGR;
+    default:
+      return cv::COLOR_BayerGB2BGR;
   }
 }
 
@@ -90,9 +93,11 @@ cv::Mat draw_overlay(const cv::Mat& bgr, const std::vector<mrt_pose>& poses, flo
     if (c.x < -2 * r || c.y < -2 * r || c.x > out.cols + 2 * r || c.y > out.rows + 2 * r) continue;
     const bool low = p.confidence < kLowConfidence;
     const cv::Scalar ring = low ? kLowColor : kRingColor;
-    if (low) dashed_circle(out, c, r, ring, thick);
-    else cv::circle(out, subpixel(c.x, c.y), static_cast<int>(std::lround(r * kOne)), ring, thick,
-                    cv::LINE_AA, kShift);
+    if (low)
+      dashed_circle(out, c, r, ring, thick);
+    else
+      cv::circle(out, subpixel(c.x, c.y), static_cast<int>(std::lround(r * kOne)), ring, thick,
+                 cv::LINE_AA, kShift);
     const cv::Point2d tip(c.x + 1.4 * r * std::cos(p.heading), c.y + 1.4 * r * std::sin(p.heading));
     cv::arrowedLine(out, subpixel(c.x, c.y), subpixel(tip.x, tip.y), low ? kLowColor : kArrowColor,
                     thick, cv::LINE_AA, kShift, 0.25);
@@ -103,7 +108,13 @@ cv::Mat draw_overlay(const cv::Mat& bgr, const std::vector<mrt_pose>& poses, flo
       label += b;
     }
     const double font = std::max(0.4, r / 25.0);
-    const cv::Point at(static_cast<int>(c.x + 0.8 * r), static_cast<int>(c.y - 0.8 * r));
+    // The label sits just behind the robot, where its heading arrow never is.
+    int baseline = 0;
+    const cv::Size ts = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, font, thick, &baseline);
+    const double bx = c.x - 1.3 * r * std::cos(p.heading),
+                 by = c.y - 1.3 * r * std::sin(p.heading);
+    const cv::Point at(static_cast<int>(bx - ts.width / 2.0),
+                       static_cast<int>(by + ts.height / 2.0));
     // A dark outline under the label keeps it readable on white discs.
     cv::putText(out, label, at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 0, 0), thick + 2,
                 cv::LINE_AA);

@@ -2,12 +2,11 @@
 // as a folder of PNGs or one video.
 #pragma once
 
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "frame_source.hpp"
 #include "mrt/mrt.h"
@@ -34,8 +33,8 @@ class OverlayWriter {
  public:
   // A path ending in .mkv (FFV1, lossless) or .avi (MJPG) is a video; any
   // other path is a folder (created if missing) that gets NAME.png per frame.
-  bool open(const std::string& path, mrt_bayer bayer, float radius_px,
-            std::optional<CropRect> crop, std::string& error);
+  bool open(const std::string& path, mrt_bayer bayer, float radius_px, std::optional<CropRect> crop,
+            std::string& error);
   bool write(const Frame& frame, const std::vector<mrt_pose>& poses, std::string& error);
   bool finish(std::string& error);
 

@@ -1,10 +1,11 @@
 #include "pose_writer.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstring>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 namespace mrt::replay {
@@ -33,18 +34,24 @@ std::string csv_field(const std::string& s) {
 
 }  // namespace
 
+double as_written(double value, int decimals) {
+  const std::string text = fixed(value, decimals);
+  return text == "null" ? value : std::strtod(text.c_str(), nullptr);
+}
+
 std::string format_json_line(const FrameResult& r) {
-  std::string s = "{\"frame\": " + std::to_string(r.frame) +
-                  ", \"source\": " + nlohmann::json(r.source).dump(-1, ' ', false,
-                                                    nlohmann::json::error_handler_t::replace) +
-                  ", \"robots\": [";
+  std::string s =
+      "{\"frame\": " + std::to_string(r.frame) + ", \"source\": " +
+      nlohmann::json(r.source).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
+      ", \"robots\": [";
   for (size_t i = 0; i < r.poses.size(); ++i) {
     const mrt_pose& p = r.poses[i];
     if (i) s += ", ";
-    s += "{\"id\": " + std::to_string(p.id) + ", \"x\": " + fixed(p.x, 3) +
-         ", \"y\": " + fixed(p.y, 3) + ", \"heading\": " + fixed(p.heading, 4) +
-         ", \"confidence\": " + fixed(p.confidence, 3) + ", \"color\": \"" +
-         color_name(p.color) + "\"}";
+    s += "{\"id\": " + std::to_string(p.id) + ", \"x\": " + fixed(p.x, kPositionDecimals) +
+         ", \"y\": " + fixed(p.y, kPositionDecimals) +
+         ", \"heading\": " + fixed(p.heading, kHeadingDecimals) +
+         ", \"confidence\": " + fixed(p.confidence, 3) + ", \"color\": \"" + color_name(p.color) +
+         "\"}";
   }
   s += "], \"flags\": " + std::to_string(r.flags) + ", \"ms\": " + fixed(r.total_ms, 3) + "}\n";
   return s;
@@ -56,8 +63,9 @@ std::string format_csv_rows(const FrameResult& r) {
   std::string s;
   const std::string src = csv_field(r.source);
   for (const mrt_pose& p : r.poses)
-    s += std::to_string(r.frame) + "," + src + "," + std::to_string(p.id) + "," + fixed(p.x, 3) +
-         "," + fixed(p.y, 3) + "," + fixed(p.heading, 4) + "," + fixed(p.confidence, 3) + "\n";
+    s += std::to_string(r.frame) + "," + src + "," + std::to_string(p.id) + "," +
+         fixed(p.x, kPositionDecimals) + "," + fixed(p.y, kPositionDecimals) + "," +
+         fixed(p.heading, kHeadingDecimals) + "," + fixed(p.confidence, 3) + "\n";
   return s;
 }
 
@@ -87,7 +95,8 @@ bool PoseWriter::open(const std::string& path, bool csv, std::string& error) {
 
 bool PoseWriter::put(const std::string& text, std::string& error) {
   if (std::fwrite(text.data(), 1, text.size(), out_) == text.size()) return true;
-  error = (path_.empty() ? std::string("stdout") : path_) + ": write failed: " + std::strerror(errno);
+  error =
+      (path_.empty() ? std::string("stdout") : path_) + ": write failed: " + std::strerror(errno);
   return false;
 }
 

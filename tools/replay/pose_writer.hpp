@@ -19,6 +19,12 @@ struct FrameResult {
   double total_ms = 0;
 };
 
+// Decimals of the written coordinates and headings. Scoring uses the values
+// as written (as_written) so --truth agrees with score.py run on the output.
+constexpr int kPositionDecimals = 3;
+constexpr int kHeadingDecimals = 4;
+double as_written(double value, int decimals);
+
 // {"frame": 0, "source": "000000.pgm", "robots": [...], "flags": 0, "ms": 1.234}
 std::string format_json_line(const FrameResult& r);
 // One row per robot; a frame without robots gives no rows.

@@ -7,9 +7,12 @@ namespace {
 
 std::string duration_text(double s) {
   char b[32];
-  if (s < 60) std::snprintf(b, sizeof b, "%.0f s", s);
-  else if (s < 3600) std::snprintf(b, sizeof b, "%d min %02d s", int(s) / 60, int(s) % 60);
-  else std::snprintf(b, sizeof b, "%d h %02d min", int(s) / 3600, int(s) % 3600 / 60);
+  if (s < 60)
+    std::snprintf(b, sizeof b, "%.0f s", s);
+  else if (s < 3600)
+    std::snprintf(b, sizeof b, "%d min %02d s", int(s) / 60, int(s) % 60);
+  else
+    std::snprintf(b, sizeof b, "%d h %02d min", int(s) / 3600, int(s) % 3600 / 60);
   return b;
 }
 
@@ -18,8 +21,10 @@ std::string duration_text(double s) {
 std::string format_progress(size_t done, std::optional<size_t> total, double elapsed_s) {
   const double fps = elapsed_s > 0 ? done / elapsed_s : 0.0;
   char b[96];
-  if (total) std::snprintf(b, sizeof b, "%zu/%zu frames  %.1f fps", done, *total, fps);
-  else std::snprintf(b, sizeof b, "%zu frames  %.1f fps", done, fps);
+  if (total)
+    std::snprintf(b, sizeof b, "%zu/%zu frames  %.1f fps", done, *total, fps);
+  else
+    std::snprintf(b, sizeof b, "%zu frames  %.1f fps", done, fps);
   std::string s = b;
   if (total && fps > 0 && *total >= done) s += "  ETA " + duration_text((*total - done) / fps);
   return s;
@@ -54,7 +59,11 @@ std::string format_summary(const StageTotals& totals, double elapsed_s) {
 }
 
 Progress::Progress(FILE* out, bool live, bool quiet, std::optional<size_t> total)
-    : out_(out), live_(live), quiet_(quiet), total_(total), start_(Clock::now()),
+    : out_(out),
+      live_(live),
+      quiet_(quiet),
+      total_(total),
+      start_(Clock::now()),
       last_print_(start_) {}
 
 double Progress::elapsed_s() const {

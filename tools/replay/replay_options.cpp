@@ -70,15 +70,21 @@ std::map<std::string, OptionSpec> option_table() {
                     return "";
                   }};
   t["--colors"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
-                     if (v == "red") o.params.num_colors = 1;
-                     else if (v == "red,blue") o.params.num_colors = 2;
-                     else return "expects 'red' or 'red,blue'";
+                     if (v == "red")
+                       o.params.num_colors = 1;
+                     else if (v == "red,blue")
+                       o.params.num_colors = 2;
+                     else
+                       return "expects 'red' or 'red,blue'";
                      return "";
                    }};
   t["--detector"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
-                       if (v == "csw") o.params.detector = MRT_DETECTOR_CSW;
-                       else if (v == "cht") o.params.detector = MRT_DETECTOR_CHT;
-                       else return "expects 'csw' or 'cht'";
+                       if (v == "csw")
+                         o.params.detector = MRT_DETECTOR_CSW;
+                       else if (v == "cht")
+                         o.params.detector = MRT_DETECTOR_CHT;
+                       else
+                         return "expects 'csw' or 'cht'";
                        return "";
                      }};
   t["--votes"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
@@ -103,7 +109,8 @@ std::map<std::string, OptionSpec> option_table() {
                             }};
   t["--threads"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
                       long n;
-                      if (!parse_int(v, 0, 1024, n)) return "expects a number in 0..1024 (0 = all cores)";
+                      if (!parse_int(v, 0, 1024, n))
+                        return "expects a number in 0..1024 (0 = all cores)";
                       o.params.decode_threads = static_cast<int>(n);
                       return "";
                     }};
@@ -162,7 +169,7 @@ ParseResult parse_replay_options(const std::vector<std::string>& args) {
   bool options_done = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
-    if (options_done || arg.size() < 2 || arg[0] != '-' ) {
+    if (options_done || arg.size() < 2 || arg[0] != '-') {
       r.options.inputs.push_back(arg);
       continue;
     }
@@ -224,14 +231,29 @@ std::string replay_help_text() {
        "\n"
        "Tracker (defaults from the library):\n"
        "  --radius R            outer ring radius in px at full resolution ["
-    << radius << "]\n"
-       "  --bayer PATTERN       GRBG, RGGB, BGGR or GBRG [" << (bayer ? bayer : "?") << "]\n"
-       "  --colors LIST         ring colours: red, or red,blue [" << (d.num_colors == 2 ? "red,blue" : "red") << "]\n"
-       "  --detector NAME       csw (circle scanning window) or cht (Hough) [" << detector_name(d.detector) << "]\n"
-       "  --votes N             points on the detection circle, 16 or 32 [" << d.votes << "]\n"
-       "  --no-downscale        detect at full resolution [" << (d.downscale ? "downscale 2x" : "full resolution") << "]\n"
-       "  --sobel-threshold N   edge threshold 1..255 [" << d.sobel_threshold << "]\n"
-       "  --threads N           pose decoding threads, 0 = all cores [" << d.decode_threads << "]\n"
+    << radius
+    << "]\n"
+       "  --bayer PATTERN       GRBG, RGGB, BGGR or GBRG ["
+    << (bayer ? bayer : "?")
+    << "]\n"
+       "  --colors LIST         ring colours: red, or red,blue ["
+    << (d.num_colors == 2 ? "red,blue" : "red")
+    << "]\n"
+       "  --detector NAME       csw (circle scanning window) or cht (Hough) ["
+    << detector_name(d.detector)
+    << "]\n"
+       "  --votes N             points on the detection circle, 16 or 32 ["
+    << d.votes
+    << "]\n"
+       "  --no-downscale        detect at full resolution ["
+    << (d.downscale ? "downscale 2x" : "full resolution")
+    << "]\n"
+       "  --sobel-threshold N   edge threshold 1..255 ["
+    << d.sobel_threshold
+    << "]\n"
+       "  --threads N           pose decoding threads, 0 = all cores ["
+    << d.decode_threads
+    << "]\n"
        "  --device SPEC         OpenCL device: cpu, gpu, pocl, N[:M], a name part, or a\n"
        "                        program binary [$MRT_DEVICE, else the first GPU]\n"
        "\n"

@@ -15,12 +15,12 @@ struct CropRect {
 
 struct ReplayOptions {
   std::vector<std::string> inputs;
-  bool tiles = false;        // four per-camera inputs, tiled 2 x 2
-  mrt_params params{};       // mrt_params_default() plus the tracker options given
-  std::string device;        // "" = MRT_DEVICE or the library's choice
-  std::string output;        // "" = stdout
+  bool tiles = false;   // four per-camera inputs, tiled 2 x 2
+  mrt_params params{};  // mrt_params_default() plus the tracker options given
+  std::string device;   // "" = MRT_DEVICE or the library's choice
+  std::string output;   // "" = stdout
   bool csv = false;
-  std::string overlay;       // folder of PNGs, or a .mkv/.avi video
+  std::string overlay;  // folder of PNGs, or a .mkv/.avi video
   std::optional<CropRect> overlay_crop;
   std::string truth_dir;
   std::string truth_json;

@@ -1,11 +1,12 @@
 #include "replay_run.hpp"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
-#include <unistd.h>
 
 #include "bounded_queue.hpp"
 #include "frame_stream.hpp"
@@ -177,7 +178,8 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   if (s != MRT_SUCCESS)
     return fail(mrt_error("cannot open OpenCL device '" +
                               (options.device.empty() ? std::string("default") : options.device) +
-                              "'", s));
+                              "'",
+                          s));
 
   std::optional<ReadItem> first = read_queue.pop();
   if (!first) return fail("the input holds no frames");
@@ -193,7 +195,8 @@ int run_replay(const ReplayOptions& options, FILE* err) {
                               std::to_string(params.height) + " frames",
                           s));
 
-  out.progress = std::make_unique<Progress>(err, ::isatty(::fileno(err)) == 1, options.quiet, total);
+  out.progress =
+      std::make_unique<Progress>(err, ::isatty(::fileno(err)) == 1, options.quiet, total);
   FirstError failure;
   BoundedQueue<TrackedItem> out_queue(kOutputQueue);
   std::thread writer([&] { out.run(out_queue, failure); });

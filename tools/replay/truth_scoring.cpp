@@ -5,9 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <system_error>
 
-#include <nlohmann/json.hpp>
+#include "pose_writer.hpp"
 
 namespace fs = std::filesystem;
 
@@ -44,7 +45,9 @@ bool TruthScoring::add(const std::string& source, const std::vector<mrt_pose>& p
   seen_.insert(stem);
   std::vector<tools::ScoredPose> scored;
   scored.reserve(poses.size());
-  for (const mrt_pose& p : poses) scored.push_back({p.id, p.x, p.y, p.heading, true});
+  for (const mrt_pose& p : poses)
+    scored.push_back({p.id, as_written(p.x, kPositionDecimals), as_written(p.y, kPositionDecimals),
+                      as_written(p.heading, kHeadingDecimals), true});
   scorer_.add_frame(truth, scored);
   return true;
 }
@@ -77,8 +80,8 @@ std::string format_score_text(const tools::Summary& s) {
   std::snprintf(b, sizeof b,
                 "truth: %d frames: precision %.3f %%, recall %.3f %% (pooled %.3f %%, %.3f %%), "
                 "ID accuracy %.3f %%, position RMS %.3f px, heading RMS %s (tp %d, fp %d, fn %d)\n",
-                s.frames, s.precision, s.recall, s.pooled_precision, s.pooled_recall,
-                s.id_accuracy, s.pos_rms_px, heading, s.tp, s.fp, s.fn);
+                s.frames, s.precision, s.recall, s.pooled_precision, s.pooled_recall, s.id_accuracy,
+                s.pos_rms_px, heading, s.tp, s.fp, s.fn);
   return b;
 }
 

@@ -1,0 +1,92 @@
+#include "decode/cluster_split.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+namespace mrt {
+namespace decode {
+
+namespace {
+
+// Candidates bucketed by coarse cell, so that the members of a box are found
+// without scanning the whole list (clutter frames have 100k+ candidates).
+class CandidateIndex {
+ public:
+  CandidateIndex(const std::vector<Candidate>& c, int cell) : c_(c), cell_(std::max(cell, 1)) {
+    for (const auto& k : c) {
+      cols_ = std::max(cols_, k.x / cell_ + 1);
+      rows_ = std::max(rows_, k.y / cell_ + 1);
+    }
+    start_.assign(size_t(cols_) * rows_ + 1, 0);
+    for (const auto& k : c) ++start_[bucket(k) + 1];
+    for (size_t i = 1; i < start_.size(); ++i) start_[i] += start_[i - 1];
+    order_.resize(c.size());
+    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (uint32_t i = 0; i < c.size(); ++i) order_[fill[bucket(c[i])]++] = i;
+  }
+
+  // Members of colour `color` inside the grid box with score >= min_score.
+  void query(const Cluster& box, int min_score, std::vector<Candidate>& out) const {
+    out.clear();
+    for (int cy = box.grid_y0 / cell_; cy <= box.grid_y1 / cell_ && cy < rows_; ++cy)
+      for (int cx = box.grid_x0 / cell_; cx <= box.grid_x1 / cell_ && cx < cols_; ++cx) {
+        const size_t b = size_t(cy) * cols_ + cx;
+        for (uint32_t i = start_[b]; i < start_[b + 1]; ++i) {
+          const Candidate& k = c_[order_[i]];
+          if (k.color == box.color && k.score >= min_score && k.x >= box.grid_x0 && k.x <= box.grid_x1 &&
+              k.y >= box.grid_y0 && k.y <= box.grid_y1)
+            out.push_back(k);
+        }
+      }
+  }
+
+ private:
+  size_t bucket(const Candidate& k) const { return size_t(k.y / cell_) * cols_ + k.x / cell_; }
+  const std::vector<Candidate>& c_;
+  int cell_;
+  int cols_ = 0, rows_ = 0;
+  std::vector<uint32_t> start_, order_;
+};
+
+}  // namespace
+
+std::vector<Cluster> cluster_and_split(const std::vector<Candidate>& candidates, int scale,
+                                       float link_distance_px, float max_extent_px) {
+  scale = std::max(scale, 1);
+  std::vector<Cluster> out;
+  struct Pending {
+    Cluster c;
+    int threshold;  // the members all have score >= threshold
+  };
+  std::vector<Pending> work;
+  for (const Cluster& c : cluster_candidates(candidates, scale, link_distance_px)) work.push_back({c, 0});
+  if (work.empty()) return out;
+
+  const int cell = std::max(1, int(max_extent_px / scale));
+  const CandidateIndex index(candidates, cell);
+  std::vector<Candidate> members;
+  while (!work.empty()) {
+    Pending p = work.back();
+    work.pop_back();
+    const int extent = std::max(p.c.grid_x1 - p.c.grid_x0, p.c.grid_y1 - p.c.grid_y0) * scale;
+    if (extent <= max_extent_px || p.threshold >= p.c.max_score) {
+      out.push_back(p.c);
+      continue;
+    }
+    // Raise the threshold past the weakest score present, so each level
+    // removes at least one candidate and the loop ends.
+    index.query(p.c, p.threshold, members);
+    int weakest = 255;
+    for (const auto& k : members) weakest = std::min<int>(weakest, k.score);
+    const int next = std::max(p.threshold, weakest) + 1;
+    index.query(p.c, next, members);
+    for (const Cluster& c : cluster_candidates(members, scale, link_distance_px)) work.push_back({c, next});
+  }
+  std::sort(out.begin(), out.end(), [](const Cluster& a, const Cluster& b) {
+    return std::tie(a.color, a.y, a.x, a.support) < std::tie(b.color, b.y, b.x, b.support);
+  });
+  return out;
+}
+
+}  // namespace decode
+}  // namespace mrt

@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""Runs mrt-bench's quick set and checks its JSON: every field the report
+promises is there, times are positive, accuracies are percentages, and the
+tracker actually found the rendered robots. Also checks that bad options fail."""
+import json
+import math
+import subprocess
+import sys
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def number(obj, key, where, lo=-math.inf, hi=math.inf):
+    if key not in obj:
+        fail(f"{where}: missing '{key}'")
+    v = obj[key]
+    if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
+        fail(f"{where}.{key}: not a finite number: {v!r}")
+    if not lo <= v <= hi:
+        fail(f"{where}.{key} = {v} outside [{lo}, {hi}]")
+    return v
+
+
+def check_accuracy(acc, where, min_pct, robots):
+    """Percentages in 0..100; precision and ID accuracy (over matches) at
+    least min_pct, which catches id-convention or scoring mistakes without
+    making the smoke test a recall test (tests/api covers detection)."""
+    for k in ("precision", "recall", "id_accuracy"):
+        number(acc, k, where, 0.0, 100.0)
+    for k in ("precision", "id_accuracy"):
+        if acc[k] < min_pct:
+            fail(f"{where}.{k} = {acc[k]} below {min_pct}")
+    number(acc, "pos_rms_px", where, 0.0)
+    for k in ("tp", "fp", "fn", "frames"):
+        number(acc, k, where, 0)
+    if acc["frames"] < 1:
+        fail(f"{where}: no frame scored")
+    if acc["tp"] < 1:
+        fail(f"{where}: no robot found")
+    if acc["tp"] + acc["fn"] != robots * acc["frames"]:
+        fail(f"{where}: tp + fn = {acc['tp'] + acc['fn']}, expected {robots} robots x {acc['frames']} frames")
+
+
+def main():
+    exe = sys.argv[1]
+    run = subprocess.run([exe, "--quick", "--sets", "1024x16", "--reps", "2", "--json", "-"],
+                         capture_output=True, text=True, timeout=580)
+    if run.returncode != 0:
+        fail(f"exit {run.returncode}\n{run.stderr}")
+    lines = [l for l in run.stdout.splitlines() if l.strip()]
+    if len(lines) != 1:
+        fail(f"stdout should be one JSON line, got {len(lines)} lines")
+    doc = json.loads(lines[0])
+
+    for k in ("tool", "library_version", "machine", "options", "sets", "ratios"):
+        if k not in doc:
+            fail(f"missing top-level '{k}'")
+    m = doc["machine"]
+    if not isinstance(m.get("device"), str) or not m["device"]:
+        fail("machine.device empty")
+    number(m, "cores", "machine", 1)
+    number(m, "opencv_threads", "machine", 1)
+    if doc["options"].get("reps") != 2:
+        fail("options.reps should be 2")
+
+    sets = doc["sets"]
+    if [s.get("name") for s in sets] != ["1024x16"]:
+        fail(f"sets should be exactly 1024x16, got {[s.get('name') for s in sets]}")
+    s = sets[0]
+    if s["size"] != 1024 or s["robots"] != 16:
+        fail("set size/robots wrong")
+    mrt = s["mrt"]
+    st = mrt["stages_ms"]
+    for k in ("upload", "segment", "sobel", "detect", "compact", "readback", "cluster", "decode"):
+        number(st, k, "mrt.stages_ms", 0.0)
+    # Profiling events must have measured something on the device.
+    if number(mrt, "device_ms", "mrt", 0.0) <= 0:
+        fail("mrt.device_ms is 0: no profiling times")
+    lat = mrt["latency_ms"]
+    if number(lat, "mean", "mrt.latency_ms", 0.0) <= 0 or lat["n"] != 2:
+        fail("mrt.latency_ms: mean must be > 0 over 2 reps")
+    if not lat["min"] <= lat["median"] <= lat["max"]:
+        fail("mrt.latency_ms: min <= median <= max violated")
+    tp = mrt["throughput"]
+    if [t["inflight"] for t in tp] != [1, 2]:
+        fail(f"throughput should be for K = 1, 2, got {tp}")
+    for t in tp:
+        if number(t, "fps", "throughput", 0.0) <= 0:
+            fail("throughput fps must be > 0")
+        if t["frames"] != 2 * t["inflight"]:
+            fail("throughput frames != reps * K")
+    check_accuracy(mrt["accuracy"], "mrt.accuracy", 90.0, 16)
+
+    cv = s["opencv"]
+    if cv is None:
+        fail("opencv result missing")
+    for k in ("debayer", "hsv", "mask", "downscale", "sobel", "hough", "decode"):
+        number(cv["stages_ms"], k, "opencv.stages_ms", 0.0)
+    if number(cv["total_ms"], "mean", "opencv.total_ms", 0.0) <= 0:
+        fail("opencv total must be > 0")
+    # The baseline only has to be a valid measurement, not a good tracker.
+    check_accuracy(cv["accuracy"], "opencv.accuracy", 0.0, 16)
+    if number(s, "speedup", "set", 0.0) <= 0:
+        fail("speedup must be > 0")
+
+    # The quick set has none of the ratio sets: they must be null, not invented.
+    r = doc["ratios"]
+    for k in ("robots_256_over_64", "size_4096_over_2048", "fpga"):
+        if k not in r:
+            fail(f"ratios.{k} missing")
+        if r[k] is not None:
+            fail(f"ratios.{k} should be null without its sets")
+
+    for bad in (["--reps", "0"], ["--sets", "2048y64"], ["--frobnicate"], ["--reps"]):
+        b = subprocess.run([exe] + bad, capture_output=True, text=True, timeout=60)
+        if b.returncode == 0 or not b.stderr.strip():
+            fail(f"{bad}: should fail with a message")
+    print("ok:", s["name"], "mrt", lat["mean"], "ms, OpenCV", cv["total_ms"]["mean"], "ms")
+
+
+if __name__ == "__main__":
+    main()

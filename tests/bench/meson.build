@@ -1,0 +1,8 @@
+# mrt-bench smoke tests: the quick run succeeds, and its JSON holds every
+# field with plausible values (tests/bench/check_bench_json.py).
+test('bench-smoke', mrt_bench_exe,
+  args : ['--quick', '--sets', '1024x16', '--reps', '2', '--json', '-'],
+  env : test_env, timeout : 600)
+test('bench-json', python,
+  args : [files('check_bench_json.py'), mrt_bench_exe],
+  env : test_env, timeout : 600)

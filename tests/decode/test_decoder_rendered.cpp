@@ -1,0 +1,401 @@
+// The decoder on frames from our own renderer (tools/render): every ID at
+// many headings, both radii, all Bayer patterns, touching pairs, rings cut
+// by the frame border, tiled sources, blue rings and distractors.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <string>
+#include <random>
+
+#include "decode/decode_all.hpp"
+#include "decode/pose_decoder.hpp"
+#include "marker_renderer.hpp"
+#include "test_support.hpp"
+
+using namespace mrt::decode;
+namespace render = mrt::render;
+
+namespace {
+
+Cluster cluster_at(double x, double y, int color = 0) {
+  Cluster c;
+  c.x = static_cast<float>(x);
+  c.y = static_cast<float>(y);
+  c.color = color;
+  c.support = 1;
+  c.score_sum = 1;
+  return c;
+}
+
+struct Outcome {
+  mrt_test::ErrorStats stats;
+  int trials = 0, misses = 0;
+  std::vector<std::string> notes;  // misses and bad decodes, printed by report()
+  void note(const std::string& s) { notes.push_back(s); }
+};
+
+// Decodes every robot of `scene` from a start off by up to `offset_r` R.
+void decode_scene(const render::SceneSpec& scene, int num_colors, double offset_r, std::mt19937& rng,
+                  Outcome& out) {
+  const render::RenderedFrame frame = render::render_scene(scene);
+  const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
+  DecoderConfig cfg;
+  cfg.radius_px = static_cast<float>(scene.radius_px);
+  cfg.bayer = scene.bayer;
+  cfg.num_colors = num_colors;
+  std::uniform_real_distribution<double> off(-offset_r * scene.radius_px, offset_r * scene.radius_px);
+  for (const render::RobotSpec& r : scene.robots) {
+    const int color = r.color == MRT_COLOR_BLUE ? 1 : 0;
+    DecodedPose p;
+    DecodeDiagnostics diag;
+    ++out.trials;
+    if (!decode_pose(src, cfg, cluster_at(r.x + off(rng), r.y + off(rng), color), p, &diag)) {
+      ++out.misses;
+      out.note("id " + std::to_string(r.id) + " at (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
+               ") rejected: " + diag.reject);
+      continue;
+    }
+    const int want = r.id + (color ? 64 : 0);
+    CHECK(std::abs(p.heading) <= static_cast<float>(M_PI));
+    CHECK(p.confidence > 0.0f);
+    CHECK(p.confidence <= 1.0f);
+    const double dpos = std::hypot(p.x - r.x, p.y - r.y);
+    out.stats.add(dpos, p.heading - r.heading, p.id == want && p.color == r.color);
+    if (p.id != want || dpos > 0.5)
+      out.note("id " + std::to_string(want) + " at (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
+               ") got " + std::to_string(p.id) + " dpos " + std::to_string(dpos) + " dhead " +
+               std::to_string(mrt_test::wrap_angle(p.heading - r.heading) * 180 / M_PI) + " margin " +
+               std::to_string(diag.id_margin));
+  }
+}
+
+// All 64 IDs on a grid, 4R apart, headings spread by the golden angle.
+render::SceneSpec id_grid(double radius, mrt_bayer bayer, int variant) {
+  render::SceneSpec s;
+  s.radius_px = radius;
+  s.bayer = bayer;
+  const int pitch = static_cast<int>(std::ceil(4 * radius));
+  s.width = s.height = (8 * pitch + 2 * pitch + 3) & ~3;
+  s.seed = 100 + variant;
+  for (int id = 0; id < 64; ++id) {
+    render::RobotSpec r;
+    r.id = id;
+    r.x = pitch * (1.5 + id % 8) + 0.37 * variant;
+    r.y = pitch * (1.5 + id / 8) + 0.21 * variant;
+    r.heading = mrt_test::wrap_angle(id * 2.399963 + variant * 1.7 + 0.05);
+    s.robots.push_back(r);
+  }
+  return s;
+}
+
+void report(const char* what, const Outcome& o) {
+  std::printf("[decode] rendered %-26s robots %4d  misses %d  pos RMS %.3f px (max %.3f)  heading RMS %.3f deg (max %.2f)  ID %.2f %%\n",
+              what, o.trials, o.misses, o.stats.pos_rms(), o.stats.pos_max, o.stats.head_rms_deg(),
+              o.stats.head_max, 100 * o.stats.id_rate());
+  for (size_t i = 0; i < o.notes.size() && i < 12; ++i) std::printf("    %s\n", o.notes[i].c_str());
+}
+
+void check_accuracy(const Outcome& o, double pos_rms = 0.3, double head_rms = 1.5) {
+  CHECK(o.misses == 0);
+  CHECK(o.stats.pos_rms() <= pos_rms);
+  CHECK(o.stats.head_rms_deg() <= head_rms);
+  CHECK(o.stats.id_ok == o.stats.n);
+}
+
+}  // namespace
+
+TEST_CASE("rendered: all IDs at many headings, R = 13 and 17, every Bayer pattern", "[decode][rendered]") {
+  struct Case {
+    double radius;
+    mrt_bayer bayer;
+    const char* name;
+  };
+  const Case cases[] = {{13, MRT_BAYER_GRBG, "R=13 GRBG"}, {17, MRT_BAYER_RGGB, "R=17 RGGB"},
+                        {13, MRT_BAYER_BGGR, "R=13 BGGR"}, {17, MRT_BAYER_GBRG, "R=17 GBRG"}};
+  for (const Case& c : cases) {
+    std::mt19937 rng(static_cast<unsigned>(c.radius * 10 + c.bayer));
+    Outcome o;
+    for (int variant = 0; variant < 4; ++variant) decode_scene(id_grid(c.radius, c.bayer, variant), 1, 0.3, rng, o);
+    report(c.name, o);
+    check_accuracy(o);
+  }
+}
+
+TEST_CASE("rendered: noisier, blurrier frames with uneven camera gains", "[decode][rendered]") {
+  std::mt19937 rng(77);
+  Outcome o;
+  for (int variant = 0; variant < 2; ++variant) {
+    render::SceneSpec s = id_grid(13, MRT_BAYER_GRBG, variant + 10);
+    s.noise_sigma = 6;
+    s.blur_sigma = 1.0;
+    s.light_gradient = 0.3;
+    const double gains[4] = {0.75, 1.2, 0.9, 1.05};
+    std::copy(gains, gains + 4, s.camera_gain);
+    decode_scene(s, 1, 0.3, rng, o);
+  }
+  report("R=13 noise 6 blur 1.0", o);
+  check_accuracy(o);
+}
+
+TEST_CASE("rendered: touching pairs, starts pushed towards the neighbour", "[decode][rendered]") {
+  for (double radius : {13.0, 17.0}) {
+    render::SceneSpec s;
+    s.radius_px = radius;
+    s.width = s.height = 1024;
+    s.seed = 9;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> ang(-M_PI, M_PI);
+    const double pitch = 6 * radius;
+    int id = 0;
+    for (double y = 2 * radius; y + 2 * radius < s.height; y += pitch)
+      for (double x = 2 * radius; x + 4 * radius < s.width; x += pitch) {
+        const double a = ang(rng);
+        render::RobotSpec r1, r2;
+        r1.id = id++ % 64;
+        r2.id = id++ % 64;
+        r1.x = x;
+        r1.y = y;
+        r2.x = x + 2.0 * radius * std::cos(a) * 1.0;
+        r2.y = y + 2.0 * radius * std::sin(a) * 1.0;
+        r1.heading = ang(rng);
+        r2.heading = ang(rng);
+        if (r2.x < 2 * radius || r2.y < 2 * radius || r2.x > s.width - 2 * radius || r2.y > s.height - 2 * radius) continue;
+        s.robots.push_back(r1);
+        s.robots.push_back(r2);
+      }
+    const render::RenderedFrame frame = render::render_scene(s);
+    const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
+    DecoderConfig cfg;
+    cfg.radius_px = static_cast<float>(radius);
+    Outcome o;
+    for (size_t i = 0; i < s.robots.size(); ++i) {
+      const render::RobotSpec& r = s.robots[i];
+      const render::RobotSpec& n = s.robots[i ^ 1];
+      // 0.35 R towards the neighbour: the worst coarse centre.
+      const double ux = (n.x - r.x) / (2 * radius), uy = (n.y - r.y) / (2 * radius);
+      DecodedPose p;
+      DecodeDiagnostics diag;
+      ++o.trials;
+      if (!decode_pose(src, cfg, cluster_at(r.x + 0.35 * radius * ux, r.y + 0.35 * radius * uy), p, &diag)) {
+        ++o.misses;
+        o.note("touching id " + std::to_string(r.id) + " rejected: " + diag.reject);
+        continue;
+      }
+      o.stats.add(std::hypot(p.x - r.x, p.y - r.y), p.heading - r.heading, p.id == r.id);
+    }
+    report(radius == 13 ? "touching pairs R=13" : "touching pairs R=17", o);
+    CHECK(o.trials > 60);
+    check_accuracy(o);
+  }
+}
+
+TEST_CASE("rendered: rings cut by the frame border", "[decode][rendered]") {
+  render::SceneSpec s;
+  s.radius_px = 13;
+  s.width = 1280;
+  s.height = 960;
+  s.seed = 4;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> ang(-M_PI, M_PI);
+  int id = 0;
+  // Centres 0.9 R .. 1.3 R from an edge: part of the ring is outside.
+  const double dists[4] = {0.9, 1.0, 1.15, 1.3};
+  for (int j = 0; j < 4; ++j) {
+    const double d = dists[j];
+    for (int k = 0; k < 6; ++k) {
+      const double along = 40 + 50 * (6 * j + k);
+      const double e = d * s.radius_px;
+      const double xs[4] = {e, s.width - 1 - e, along, along};
+      const double ys[4] = {along * 0.7, along * 0.7, e, s.height - 1 - e};
+      for (int side = 0; side < 4; ++side) {
+        render::RobotSpec r;
+        r.id = id++ % 64;
+        r.x = xs[side];
+        r.y = ys[side];
+        r.heading = ang(rng);
+        s.robots.push_back(r);
+      }
+    }
+  }
+  Outcome o;
+  decode_scene(s, 1, 0.2, rng, o);
+  report("border-cut rings R=13", o);
+  CHECK(o.misses == 0);
+  CHECK(o.stats.id_ok == o.stats.n);
+  CHECK(o.stats.pos_rms() <= 0.3);
+  CHECK(o.stats.head_rms_deg() <= 1.5);
+}
+
+TEST_CASE("rendered: blue rings with two colours, and colour mismatch rejected", "[decode][rendered]") {
+  render::SceneSpec s = id_grid(13, MRT_BAYER_GRBG, 3);
+  for (size_t i = 0; i < s.robots.size(); ++i)
+    if (i % 2) s.robots[i].color = MRT_COLOR_BLUE;
+  std::mt19937 rng(12);
+  Outcome o;
+  decode_scene(s, 2, 0.3, rng, o);
+  report("red + blue R=13", o);
+  check_accuracy(o);
+
+  const render::RenderedFrame frame = render::render_scene(s);
+  const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
+  DecoderConfig cfg;
+  cfg.num_colors = 2;
+  int wrong = 0;
+  for (const auto& r : s.robots) {
+    DecodedPose p;
+    // A cluster of the other colour on this robot is no marker of that colour.
+    wrong += decode_pose(src, cfg, cluster_at(r.x, r.y, r.color == MRT_COLOR_BLUE ? 0 : 1), p);
+  }
+  CHECK(wrong == 0);
+  cfg.num_colors = 1;
+  int blue_with_one_colour = 0;
+  for (const auto& r : s.robots) {
+    DecodedPose p;
+    blue_with_one_colour += decode_pose(src, cfg, cluster_at(r.x, r.y, 1), p);
+  }
+  CHECK(blue_with_one_colour == 0);
+}
+
+TEST_CASE("rendered: tiled source decodes robots on the camera seams", "[decode][rendered]") {
+  render::SceneSpec s;
+  s.width = s.height = 2048;
+  s.radius_px = 13;
+  s.seed = 21;
+  s.camera_gain[1] = 1.15;
+  s.camera_gain[2] = 0.85;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> ang(-M_PI, M_PI), jitter(-9, 9);
+  for (int k = 0; k < 32; ++k) {
+    render::RobotSpec r;
+    r.id = (k * 5) % 64;
+    const bool vertical_seam = k % 2 == 0;
+    r.x = vertical_seam ? 1024 + jitter(rng) : 100 + 60 * k;
+    r.y = vertical_seam ? 100 + 60 * k : 1024 + jitter(rng);
+    r.heading = ang(rng);
+    s.robots.push_back(r);
+  }
+  const render::RenderedFrame frame = render::render_scene(s);
+  std::vector<uint8_t> tiles[4];
+  for (int t = 0; t < 4; ++t) {
+    tiles[t].resize(1024 * 1024);
+    for (int y = 0; y < 1024; ++y)
+      std::copy_n(&frame.mosaic[static_cast<size_t>(y + (t / 2) * 1024) * 2048 + (t % 2) * 1024], 1024,
+                  &tiles[t][static_cast<size_t>(y) * 1024]);
+  }
+  const uint8_t* ptrs[4] = {tiles[0].data(), tiles[1].data(), tiles[2].data(), tiles[3].data()};
+  const MosaicSource one(frame.mosaic.data(), 2048, 2048, 2048), four(ptrs, 2048, 2048, 1024);
+  std::vector<Cluster> clusters;
+  for (const auto& r : s.robots) clusters.push_back(cluster_at(r.x + jitter(rng) * 0.4, r.y + jitter(rng) * 0.4));
+  DecoderConfig cfg;
+  const auto a = decode_all(one, cfg, clusters, 2);
+  const auto b = decode_all(four, cfg, clusters, 0);
+  REQUIRE(a.size() == s.robots.size());
+  REQUIRE(b.size() == a.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].x == b[i].x);
+    CHECK(a[i].y == b[i].y);
+    CHECK(a[i].heading == b[i].heading);
+    CHECK(a[i].id == b[i].id);
+  }
+}
+
+TEST_CASE("rendered: distractors are rejected", "[decode][rendered]") {
+  for (double radius : {13.0, 17.0}) {
+    render::SceneSpec s;
+    s.radius_px = radius;
+    s.width = s.height = 1024;
+    s.seed = 31;
+    const double R = radius;
+    std::vector<std::pair<double, double>> points;
+    double x = 3 * R, y = 3 * R;
+    auto next = [&] {
+      x += 6 * R;
+      if (x > s.width - 3 * R) {
+        x = 3 * R;
+        y += 6 * R;
+      }
+    };
+    // Discs of every size near the ring's, a ring-width line, rectangles.
+    for (double a : {0.6, 0.84, 0.92, 1.0, 1.1, 1.3, 2.0}) {
+      render::Distractor d;
+      d.kind = render::Distractor::Disc;
+      d.x = x;
+      d.y = y;
+      d.a = a * R;
+      s.distractors.push_back(d);
+      points.emplace_back(x, y);
+      next();
+    }
+    for (double b : {0.08, 0.16, 0.3}) {
+      render::Distractor d;
+      d.kind = render::Distractor::Line;
+      d.x = x;
+      d.y = y;
+      d.a = 2 * R;
+      d.b = b * R;
+      d.angle = 0.4;
+      s.distractors.push_back(d);
+      points.emplace_back(x, y);
+      points.emplace_back(x + R * std::cos(0.4 + M_PI / 2), y + R * std::sin(0.4 + M_PI / 2));
+      next();
+    }
+    for (double a : {1.0, 2.0}) {
+      render::Distractor d;
+      d.kind = render::Distractor::Rect;
+      d.x = x;
+      d.y = y;
+      d.a = a * R;
+      d.b = R;
+      d.angle = 0.2;
+      s.distractors.push_back(d);
+      points.emplace_back(x, y);
+      points.emplace_back(x + a * R, y);
+      next();
+    }
+    const render::RenderedFrame frame = render::render_scene(s);
+    const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
+    DecoderConfig cfg;
+    cfg.radius_px = static_cast<float>(radius);
+    int tried = 0, accepted = 0;
+    for (const auto& p : points)
+      for (double dx : {-0.3, 0.0, 0.3})
+        for (double dy : {-0.3, 0.0, 0.3}) {
+          DecodedPose pose;
+          DecodeDiagnostics diag;
+          ++tried;
+          if (decode_pose(src, cfg, cluster_at(p.first + dx * R, p.second + dy * R), pose, &diag)) {
+            ++accepted;
+            UNSCOPED_INFO("R " << R << ": distractor at (" << p.first << ", " << p.second << ") accepted as id "
+                               << pose.id);
+          }
+        }
+    std::printf("[decode] rendered distractors R=%.0f: %d starts, %d accepted\n", R, tried, accepted);
+    CHECK(accepted == 0);
+  }
+}
+
+TEST_CASE("decoder: bad input never crashes", "[decode]") {
+  std::vector<uint8_t> flat(256 * 256, 128);
+  const MosaicSource src(flat.data(), 256, 256, 256);
+  DecoderConfig cfg;
+  DecodedPose p;
+  CHECK_FALSE(decode_pose(src, cfg, cluster_at(std::nan(""), 10), p));
+  CHECK_FALSE(decode_pose(src, cfg, cluster_at(10, INFINITY), p));
+  CHECK_FALSE(decode_pose(src, cfg, cluster_at(-1e9, 5), p));
+  CHECK_FALSE(decode_pose(src, cfg, cluster_at(0, 0), p));
+  CHECK_FALSE(decode_pose(src, cfg, cluster_at(255, 255), p));
+  CHECK_FALSE(decode_pose(src, cfg, cluster_at(128, 128, 3), p));
+  CHECK_FALSE(decode_pose(MosaicSource(), cfg, cluster_at(128, 128), p));
+  DecoderConfig bad = cfg;
+  bad.radius_px = std::nanf("");
+  CHECK_FALSE(decode_pose(src, bad, cluster_at(128, 128), p));
+  bad.radius_px = 0;
+  CHECK_FALSE(decode_pose(src, bad, cluster_at(128, 128), p));
+  bad = cfg;
+  bad.bayer = static_cast<mrt_bayer>(17);
+  CHECK_FALSE(decode_pose(src, bad, cluster_at(128, 128), p));
+  // A tiny frame, smaller than one crop.
+  const MosaicSource tiny(flat.data(), 6, 6, 6);
+  CHECK_FALSE(decode_pose(tiny, cfg, cluster_at(3, 3), p));
+  CHECK(decode_all(src, cfg, {}, 0).empty());
+}

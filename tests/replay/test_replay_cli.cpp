@@ -1,0 +1,234 @@
+// End-to-end: the built mrt-replay on shared/testdata and on broken inputs.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "common/pgm_io.hpp"
+#include "replay_test_util.hpp"
+
+using namespace replay_test;
+using nlohmann::json;
+
+namespace {
+
+const char* kFrames[] = {"000000.pgm", "000001.pgm", "000002.pgm", "000003.pgm"};
+
+std::vector<json> json_lines(const std::string& out) {
+  std::vector<json> v;
+  for (const std::string& l : lines_of(out)) v.push_back(json::parse(l));
+  return v;
+}
+
+// An error run: the exit status, nothing on stdout, exactly one stderr line.
+void check_one_error(const RunResult& r, int status, const std::string& says) {
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == status);
+  CHECK(r.out.empty());
+  CHECK(lines_of(r.err).size() == 1);
+  CHECK_THAT(r.err, Catch::StartsWith("mrt-replay: error: ") && Catch::Contains(says));
+}
+
+std::vector<std::string> with_device(std::vector<std::string> args) {
+  args.insert(args.begin(), {"--device", test_device()});
+  return args;
+}
+
+// Robots of two runs agree when ids match and centres lie within 0.01 px.
+void check_same_robots(const json& a, const json& b) {
+  REQUIRE(a["robots"].size() == b["robots"].size());
+  for (size_t i = 0; i < a["robots"].size(); ++i) {
+    CHECK(a["robots"][i]["id"] == b["robots"][i]["id"]);
+    CHECK(a["robots"][i]["x"].get<double>() ==
+          Approx(b["robots"][i]["x"].get<double>()).margin(0.01));
+    CHECK(a["robots"][i]["y"].get<double>() ==
+          Approx(b["robots"][i]["y"].get<double>()).margin(0.01));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("--help prints the usage and exits 0", "[replay][cli]") {
+  RunResult r = run_replay({"--help"});
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("Usage: mrt-replay") && Catch::Contains("[GRBG]"));
+  CHECK(r.err.empty());
+}
+
+TEST_CASE("command-line mistakes exit 2 with one message", "[replay][cli]") {
+  check_one_error(run_replay({"--frobnicate", testdata("small16")}), 2, "--frobnicate");
+  check_one_error(run_replay({"--bayer", "RGBG", testdata("small16")}), 2,
+                  "GRBG, RGGB, BGGR or GBRG");
+  check_one_error(run_replay({}), 2, "no INPUT");
+}
+
+TEST_CASE("bad inputs exit 1 with one message", "[replay][cli]") {
+  TempDir d;
+  SECTION("missing folder") {
+    check_one_error(run_replay(with_device({d / "nope"})), 1, "no such file or folder");
+  }
+  SECTION("empty folder") {
+    fs::create_directories(d / "empty");
+    check_one_error(run_replay(with_device({d / "empty"})), 1, "no .pgm or .png frames");
+  }
+  SECTION("garbage PGM") {
+    fs::create_directories(d / "bad");
+    write_file(d / "bad/000000.pgm", "GIF89a definitely not a pgm");
+    check_one_error(run_replay(with_device({d / "bad"})), 1, "000000.pgm");
+  }
+  SECTION("a frame of another size, with --output: no file left behind") {
+    fs::create_directories(d / "mixed");
+    fs::copy_file(testdata("small16/000000.pgm"), d / "mixed/000000.pgm");
+    write_file(d / "mixed/000001.pgm", pgm_bytes(512, 512));
+    RunResult r = run_replay(with_device({"--output", d / "poses.json", d / "mixed"}));
+    check_one_error(r, 1, "512 x 512");
+    CHECK_THAT(r.err, Catch::Contains("000001.pgm") && Catch::Contains("1024 x 1024"));
+    CHECK(std::distance(fs::directory_iterator(d.str()), fs::directory_iterator()) == 1);
+  }
+}
+
+TEST_CASE("small16: one JSON line per frame, in order, scored 100 %", "[replay][cli][accuracy]") {
+  TempDir d;
+  RunResult r = run_replay(with_device(
+      {"--truth", testdata("small16"), "--truth-json", d / "score.json", testdata("small16")}));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 4);
+  for (size_t i = 0; i < 4; ++i) {
+    CHECK(lines[i]["frame"] == i);
+    CHECK(lines[i]["source"] == kFrames[i]);
+    CHECK(lines[i].contains("flags"));
+    CHECK(lines[i]["ms"].get<double>() > 0);
+    CHECK_FALSE(lines[i]["robots"].empty());
+    for (const json& robot : lines[i]["robots"])
+      for (const char* key : {"id", "x", "y", "heading", "confidence", "color"})
+        CHECK(robot.contains(key));
+  }
+  CHECK_THAT(r.err, Catch::Contains("4 frames in") && Catch::Contains("mean ms per frame") &&
+                        Catch::Contains("precision 100.000 %"));
+  auto score = json::parse(read_file(d / "score.json"));
+  CHECK(score["frames"] == 4);
+  CHECK(score["precision"].get<double>() == 100.0);
+  CHECK(score["recall"].get<double>() == 100.0);
+  CHECK(score["id_accuracy"].get<double>() == 100.0);
+  CHECK(score["fp"] == 0);
+  CHECK(score["fn"] == 0);
+}
+
+TEST_CASE("--output --csv --quiet writes rows to the file only", "[replay][cli]") {
+  TempDir d;
+  RunResult r = run_replay(
+      with_device({"--quiet", "--csv", "--output", d / "poses.csv", testdata("small16")}));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.empty());
+  CHECK(r.err.empty());
+  auto rows = lines_of(read_file(d / "poses.csv"));
+  REQUIRE(rows.size() > 1);
+  CHECK(rows[0] == "frame,source,id,x,y,heading,confidence");
+  CHECK(rows[1].rfind("0,000000.pgm,", 0) == 0);
+  CHECK(rows.back().rfind("3,000003.pgm,", 0) == 0);
+}
+
+TEST_CASE("--tiles of four camera folders gives the whole frame's poses", "[replay][cli]") {
+  TempDir d;
+  std::vector<std::string> cams;
+  for (int c = 0; c < 4; ++c) {
+    cams.push_back(d / ("cam" + std::to_string(c)));
+    fs::create_directories(cams.back());
+  }
+  for (const char* name : kFrames) {
+    mrt::tools::GrayImage img;
+    std::string err;
+    REQUIRE(mrt::tools::read_pgm(testdata(std::string("small16/") + name), img, err));
+    const int tw = img.width / 2, th = img.height / 2;
+    for (int c = 0; c < 4; ++c) {
+      const uint8_t* origin =
+          img.pixels.data() + static_cast<size_t>((c / 2) * th) * img.width + (c % 2) * tw;
+      REQUIRE(mrt::tools::write_pgm(cams[c] + "/" + name, origin, tw, th, img.width, err));
+    }
+  }
+  RunResult whole = run_replay(with_device({"--quiet", testdata("small16")}));
+  std::vector<std::string> args = {"--quiet",           "--tiles",      "--truth",
+                                   testdata("small16"), "--truth-json", d / "score.json"};
+  args.insert(args.end(), cams.begin(), cams.end());
+  RunResult tiled = run_replay(with_device(args));
+  INFO("stderr: " << whole.err << tiled.err);
+  REQUIRE(whole.exit_code == 0);
+  REQUIRE(tiled.exit_code == 0);
+  auto a = json_lines(whole.out), b = json_lines(tiled.out);
+  REQUIRE(a.size() == 4);
+  REQUIRE(b.size() == 4);
+  for (size_t i = 0; i < 4; ++i) {
+    CHECK(b[i]["source"] == kFrames[i]);
+    check_same_robots(a[i], b[i]);
+  }
+  auto score = json::parse(read_file(d / "score.json"));
+  CHECK(score["recall"].get<double>() == 100.0);
+}
+
+TEST_CASE("a lossless video replays like its frames", "[replay][cli][video]") {
+  TempDir d;
+  const std::string video = d / "session.mkv";
+  {
+    cv::VideoWriter wr(video, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 30.0,
+                       cv::Size(1024, 1024), false);
+    if (!wr.isOpened()) {
+      WARN("this OpenCV cannot write FFV1; video replay not tested");
+      return;
+    }
+    for (const char* name : kFrames) {
+      cv::Mat m = cv::imread(testdata(std::string("small16/") + name), cv::IMREAD_UNCHANGED);
+      REQUIRE(m.type() == CV_8UC1);
+      wr.write(m);
+    }
+  }
+  RunResult frames = run_replay(with_device({"--quiet", testdata("small16")}));
+  RunResult vid = run_replay(with_device(
+      {"--quiet", "--truth", testdata("small16"), "--truth-json", d / "score.json", video}));
+  INFO("stderr: " << frames.err << vid.err);
+  REQUIRE(frames.exit_code == 0);
+  REQUIRE(vid.exit_code == 0);
+  auto a = json_lines(frames.out), b = json_lines(vid.out);
+  REQUIRE(b.size() == 4);
+  for (size_t i = 0; i < 4; ++i) {
+    CHECK(b[i]["source"] == "session.mkv/00000" + std::to_string(i));
+    check_same_robots(a[i], b[i]);
+  }
+  CHECK(json::parse(read_file(d / "score.json"))["frames"] == 4);
+}
+
+TEST_CASE("--overlay writes one PNG per frame", "[replay][cli][overlay]") {
+  TempDir d;
+  RunResult r = run_replay(with_device({"--quiet", "--overlay", d / "ov", testdata("small16")}));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  for (const char* name : kFrames) {
+    cv::Mat img =
+        cv::imread(d / ("ov/" + fs::path(name).stem().string() + ".png"), cv::IMREAD_COLOR);
+    REQUIRE_FALSE(img.empty());
+    CHECK(img.size() == cv::Size(1024, 1024));
+  }
+}
+
+TEST_CASE("--truth gives what score.py gives on the written poses", "[replay][cli][score]") {
+  TempDir d;
+  RunResult r = run_replay(
+      with_device({"--quiet", "--output", d / "poses.json", "--truth", testdata("small16"),
+                   "--truth-json", d / "ours.json", testdata("small16")}));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string score_py = testdata("../tools/score.py");
+  if (!fs::exists(score_py) || std::system("python3 -c pass >/dev/null 2>&1") != 0) {
+    WARN("no python3 or shared/tools/score.py: comparison skipped");
+    return;
+  }
+  const std::string cmd = "python3 " + shell_quote(score_py) + " " +
+                          shell_quote(testdata("small16")) + " " + shell_quote(d / "poses.json") +
+                          " >" + shell_quote(d / "py.json");
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  json ours = json::parse(read_file(d / "ours.json"));
+  json theirs = json::parse(read_file(d / "py.json"));
+  CHECK(ours == theirs);
+}
