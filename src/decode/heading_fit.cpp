@@ -210,7 +210,8 @@ HeadingFit fit_heading(const DiscPixels& px, double radius) {
       best_a = a;
     }
   }
-  return parabolic_peak(px, radius, -1, best_a, 2 * M_PI / kCoarse / 2, 2, 1.0);
+  // One wide parabolic step is enough here: refine_heading finishes the job.
+  return parabolic_peak(px, radius, -1, best_a, 2 * M_PI / kCoarse / 2, 1, 1.0);
 }
 
 HeadingFit refine_heading(const DiscPixels& px, double radius, double heading, int id) {

@@ -239,15 +239,14 @@ void robust_fit(Pass& pass, double radius, double ox, double oy) {
 }  // namespace
 
 void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out) {
-  out.create(bgr.rows, bgr.cols, CV_32F);
-  for (int y = 0; y < bgr.rows; ++y) {
-    const uint8_t* s = bgr.ptr<uint8_t>(y);
-    float* d = out.ptr<float>(y);
-    for (int x = 0; x < bgr.cols; ++x, s += 3) {
-      const int b = s[0], g = s[1], r = s[2];
-      d[x] = static_cast<float>(color == 1 ? b - std::max(r, g) : r - std::max(g, b));
-    }
-  }
+  // Saturating 8-bit arithmetic: negative ringness (the other colours) is
+  // as good as 0 for finding the ring, and OpenCV vectorises all of it.
+  static thread_local cv::Mat planes[3], others, diff;
+  cv::split(bgr, planes);
+  const int ring = color == 1 ? 0 : 2;  // B or R plane
+  cv::max(planes[1], planes[color == 1 ? 2 : 0], others);
+  cv::subtract(planes[ring], others, diff);
+  diff.convertTo(out, CV_32F);
 }
 
 RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, double cx,

@@ -28,7 +28,7 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, 
                  double cy);
 
 // R - max(G, B) (colour 0, red) or B - max(R, G) (colour 1, blue) of a BGR
-// crop, as CV_32F.
+// crop, clipped at 0, as CV_32F.
 void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out);
 
 }  // namespace decode

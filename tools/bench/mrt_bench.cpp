@@ -75,20 +75,37 @@ int run(const BenchOptions& o) {
   m.load_before = load_average();
   std::fprintf(stderr, "mrt-bench: device %s, %d CPU threads\n", m.device.c_str(), threads);
 
+  // Everything is rendered and warmed up before any timing starts.
+  std::vector<std::unique_ptr<FrameSet>> sets;
+  std::vector<std::unique_ptr<MrtSetRunner>> mrt_runs;
+  std::vector<std::unique_ptr<OpenCvSetRunner>> cv_runs;
   for (const SetSpec& spec : o.sets) {
-    std::fprintf(stderr, "mrt-bench: %s: rendering %d frames\n", spec.name().c_str(), o.frames);
-    const FrameSet set = render_frame_set(spec, o.frames, o.seed);
-    SetResult r;
-    r.spec = spec;
-    r.frames = static_cast<int>(set.frames.size());
-    r.render_s = set.render_s;
-    r.seam_robots = set.forced_seams;
-    std::fprintf(stderr, "mrt-bench: %s: mrt, %d reps, K = 1..%d in flight\n", spec.name().c_str(), o.reps,
+    std::fprintf(stderr, "mrt-bench: %s: rendering %d frames, warming up\n", spec.name().c_str(), o.frames);
+    sets.push_back(std::make_unique<FrameSet>(render_frame_set(spec, o.frames, o.seed)));
+    mrt_runs.push_back(std::make_unique<MrtSetRunner>(ctx.get(), *sets.back(), o));
+    if (o.opencv) cv_runs.push_back(std::make_unique<OpenCvSetRunner>(*sets.back(), o, threads));
+  }
+  // Round-robin over sets and pipelines: a burst of other load on the
+  // machine then hits every set alike, so ratios and speed-ups stay fair.
+  std::fprintf(stderr, "mrt-bench: latency, %d reps per set%s, interleaved\n", o.reps,
+               o.opencv ? " and pipeline" : "");
+  for (int i = 0; i < o.reps; ++i)
+    for (size_t k = 0; k < sets.size(); ++k) {
+      mrt_runs[k]->latency_rep(i);
+      if (o.opencv) cv_runs[k]->rep(i);
+    }
+  for (size_t k = 0; k < sets.size(); ++k) {
+    std::fprintf(stderr, "mrt-bench: %s: throughput, K = 1..%d in flight\n", sets[k]->spec.name().c_str(),
                  o.inflight);
-    r.mrt = run_mrt_set(ctx.get(), set, o);
+    mrt_runs[k]->measure_throughput();
+    SetResult r;
+    r.spec = sets[k]->spec;
+    r.frames = static_cast<int>(sets[k]->frames.size());
+    r.render_s = sets[k]->render_s;
+    r.seam_robots = sets[k]->forced_seams;
+    r.mrt = mrt_runs[k]->result();
     if (o.opencv) {
-      std::fprintf(stderr, "mrt-bench: %s: OpenCV, %d reps\n", spec.name().c_str(), o.reps);
-      r.opencv = run_opencv_set(set, o, threads);
+      r.opencv = cv_runs[k]->result();
       r.has_opencv = true;
     }
     bench.sets.push_back(std::move(r));

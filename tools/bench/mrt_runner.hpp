@@ -1,6 +1,13 @@
 // Times libmrt on one frame set: per-stage means, one-frame latency, and
-// throughput with several trackers in flight on one context.
+// throughput with several trackers in flight on one context. Latency is
+// measured one repetition at a time so the caller can interleave the sets
+// (and the OpenCV baseline): load from elsewhere on the machine then skews
+// every set alike instead of whichever ran during it, which keeps the
+// ratios between sets meaningful.
 #pragma once
+
+#include <memory>
+#include <vector>
 
 #include "bench_frames.hpp"
 #include "bench_results.hpp"
@@ -8,7 +15,33 @@
 
 namespace mrt::bench {
 
-// Throws std::runtime_error (with mrt_last_error's text) when the library fails.
-MrtResult run_mrt_set(mrt_context* ctx, const FrameSet& set, const BenchOptions& options);
+class MrtSetRunner {
+ public:
+  // Creates options.inflight trackers with their own frame copies and runs
+  // the warm-up frames. Throws std::runtime_error (with mrt_last_error's
+  // text) whenever the library fails, here and below.
+  MrtSetRunner(mrt_context* ctx, const FrameSet& set, const BenchOptions& options);
+  ~MrtSetRunner();
+  MrtSetRunner(const MrtSetRunner&) = delete;
+  MrtSetRunner& operator=(const MrtSetRunner&) = delete;
+
+  // Repetition i on the first tracker: wall time, stage times, score.
+  void latency_rep(int i);
+  // K = 1 .. inflight trackers in their own threads, options.reps frames each.
+  void measure_throughput();
+  MrtResult result() const;
+
+ private:
+  struct Worker;
+  const FrameSet& set_;
+  BenchOptions options_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::vector<double> lat_, up_, seg_, sob_, det_, cmp_, rb_, clu_, dec_, tot_;
+  std::vector<bool> scored_;
+  mrt::tools::Scorer scorer_;
+  double cand_ = 0, clus_ = 0;
+  unsigned flags_ = 0;
+  std::vector<Throughput> throughput_;
+};
 
 }  // namespace mrt::bench

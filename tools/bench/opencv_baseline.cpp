@@ -102,35 +102,46 @@ std::vector<mrt::decode::DecodedPose> OpenCvPipeline::run(const uint8_t* mosaic,
   return poses;
 }
 
-OpenCvResult run_opencv_set(const FrameSet& set, const BenchOptions& o, int decode_threads) {
-  OpenCvPipeline pipe(params_for(set), decode_threads);
+OpenCvSetRunner::OpenCvSetRunner(const FrameSet& set, const BenchOptions& o, int decode_threads)
+    : set_(set), pipe_(params_for(set), decode_threads), scored_(set.frames.size(), false) {
   CvTimes t;
-  for (int i = 0; i < o.warmup; ++i) pipe.run(set.frames[i % set.frames.size()].mosaic.data(), t);
-  OpenCvResult r;
-  std::vector<double> total;
-  std::vector<bool> scored(set.frames.size(), false);
-  mrt::tools::Scorer scorer;
-  for (int i = 0; i < o.reps; ++i) {
-    const size_t fi = static_cast<size_t>(i) % set.frames.size();
-    const std::vector<mrt::decode::DecodedPose> poses = pipe.run(set.frames[fi].mosaic.data(), t);
-    total.push_back(t.total_ms);
-    r.debayer_ms += t.debayer_ms / o.reps;
-    r.hsv_ms += t.hsv_ms / o.reps;
-    r.mask_ms += t.mask_ms / o.reps;
-    r.downscale_ms += t.downscale_ms / o.reps;
-    r.sobel_ms += t.sobel_ms / o.reps;
-    r.hough_ms += t.hough_ms / o.reps;
-    r.decode_ms += t.decode_ms / o.reps;
-    r.circles += static_cast<double>(t.circles) / o.reps;
-    if (!scored[fi]) {
-      scored[fi] = true;
-      std::vector<mrt::tools::ScoredPose> sp;
-      for (const auto& p : poses) sp.push_back({p.id, p.x, p.y, p.heading, true});
-      scorer.add_frame(set.frames[fi].truth, sp);
-    }
+  for (int i = 0; i < o.warmup; ++i) pipe_.run(set.frames[i % set.frames.size()].mosaic.data(), t);
+}
+
+void OpenCvSetRunner::rep(int i) {
+  const size_t fi = static_cast<size_t>(i) % set_.frames.size();
+  CvTimes t;
+  const std::vector<mrt::decode::DecodedPose> poses = pipe_.run(set_.frames[fi].mosaic.data(), t);
+  total_.push_back(t.total_ms);
+  sums_.debayer_ms += t.debayer_ms;
+  sums_.hsv_ms += t.hsv_ms;
+  sums_.mask_ms += t.mask_ms;
+  sums_.downscale_ms += t.downscale_ms;
+  sums_.sobel_ms += t.sobel_ms;
+  sums_.hough_ms += t.hough_ms;
+  sums_.decode_ms += t.decode_ms;
+  sums_.circles += t.circles;
+  if (!scored_[fi]) {
+    scored_[fi] = true;
+    std::vector<mrt::tools::ScoredPose> sp;
+    for (const auto& p : poses) sp.push_back({p.id, p.x, p.y, p.heading, true});
+    scorer_.add_frame(set_.frames[fi].truth, sp);
   }
-  r.total_ms = summarize(total);
-  r.accuracy = scorer.summary();
+}
+
+OpenCvResult OpenCvSetRunner::result() const {
+  const double n = std::max<size_t>(total_.size(), 1);
+  OpenCvResult r;
+  r.debayer_ms = sums_.debayer_ms / n;
+  r.hsv_ms = sums_.hsv_ms / n;
+  r.mask_ms = sums_.mask_ms / n;
+  r.downscale_ms = sums_.downscale_ms / n;
+  r.sobel_ms = sums_.sobel_ms / n;
+  r.hough_ms = sums_.hough_ms / n;
+  r.decode_ms = sums_.decode_ms / n;
+  r.circles = sums_.circles / n;
+  r.total_ms = summarize(total_);
+  r.accuracy = scorer_.summary();
   return r;
 }
 

@@ -40,8 +40,22 @@ class OpenCvPipeline {
   cv::Mat bgr_, hsv_, lo_, hi_, mask_[2], small_[2], gx_, gy_, ax_, ay_, grad_, edges_[2];
 };
 
-// Times the pipeline on the set's frames, one frame at a time after
-// `options.warmup` untimed ones, and scores each distinct frame once.
-OpenCvResult run_opencv_set(const FrameSet& set, const BenchOptions& options, int decode_threads);
+// Times the pipeline on a set's frames one repetition at a time (so the
+// caller can interleave it with mrt and the other sets), after
+// `options.warmup` untimed frames, and scores each distinct frame once.
+class OpenCvSetRunner {
+ public:
+  OpenCvSetRunner(const FrameSet& set, const BenchOptions& options, int decode_threads);
+  void rep(int i);
+  OpenCvResult result() const;
+
+ private:
+  const FrameSet& set_;
+  OpenCvPipeline pipe_;
+  OpenCvResult sums_;  // stage sums; divided by the count in result()
+  std::vector<double> total_;
+  std::vector<bool> scored_;
+  mrt::tools::Scorer scorer_;
+};
 
 }  // namespace mrt::bench
