@@ -1,5 +1,7 @@
 #include "pgm_io.hpp"
 
+#include "atomic_file.hpp"
+
 #include <cctype>
 #include <cstdio>
 #include <fstream>
@@ -127,32 +129,15 @@ bool write_pgm(const std::string& path, const uint8_t* data, int w, int h, size_
     error = path + ": stride " + std::to_string(stride) + " is smaller than width " + std::to_string(w);
     return false;
   }
-  const std::string tmp = path + ".tmp" + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = tmp + ": cannot open for writing";
-      return false;
-    }
-    out << "P5\n" << w << ' ' << h << "\n255\n";
-    for (int y = 0; y < h; ++y)
-      out.write(reinterpret_cast<const char*>(data + static_cast<size_t>(y) * stride), w);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      error = tmp + ": write failed (disk full?)";
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    error = path + ": cannot rename temporary file: " + ec.message();
-    return false;
-  }
-  return true;
+  return write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        out << "P5\n" << w << ' ' << h << "\n255\n";
+        for (int y = 0; y < h; ++y)
+          out.write(reinterpret_cast<const char*>(data + static_cast<size_t>(y) * stride), w);
+        return bool(out);
+      },
+      error);
 }
 
 }  // namespace mrt::tools

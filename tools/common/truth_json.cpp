@@ -1,5 +1,7 @@
 #include "truth_json.hpp"
 
+#include "atomic_file.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -160,30 +162,13 @@ bool write_truth(const std::string& path, const Truth& truth, std::string& error
     error = path + ": non-finite or non-positive number in truth";
     return false;
   }
-  const std::string tmp = path + ".tmp" + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = tmp + ": cannot open for writing";
-      return false;
-    }
-    out << format_truth(truth);  // no trailing newline, like shared/testdata
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      error = tmp + ": write failed";
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    error = path + ": cannot rename temporary file: " + ec.message();
-    return false;
-  }
-  return true;
+  return write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        out << format_truth(truth);  // no trailing newline, like shared/testdata
+        return bool(out);
+      },
+      error);
 }
 
 }  // namespace mrt::tools
