@@ -70,13 +70,17 @@ MatchSums accumulate(const DiscPixels& px, double radius, double heading, int id
   // Marker-frame edge normals rotated into the image (n_img = Rot(heading) n),
   // pre-scaled so the ramp is a plain clamp.
   const float inv2s = 1.0f / (2 * kSoftEdge);
+  static const struct Edges {
+    double nx[kV], ny[kV], off[kV];
+    Edges() {
+      for (int i = 0; i < kV; ++i) marker::pentagon_edge(i, nx[i], ny[i], off[i]);
+    }
+  } edges;
   float nx[kV], ny[kV], off[kV];
   for (int i = 0; i < kV; ++i) {
-    double ex, ey, eo;
-    marker::pentagon_edge(i, ex, ey, eo);
-    nx[i] = static_cast<float>((c * ex - s * ey) * inv2s);
-    ny[i] = static_cast<float>((s * ex + c * ey) * inv2s);
-    off[i] = static_cast<float>(eo * radius * inv2s + 0.5);
+    nx[i] = static_cast<float>((c * edges.nx[i] - s * edges.ny[i]) * inv2s);
+    ny[i] = static_cast<float>((s * edges.nx[i] + c * edges.ny[i]) * inv2s);
+    off[i] = static_cast<float>(edges.off[i] * radius * inv2s + 0.5);
   }
   const bool full = id >= 0;
   float cu[marker::kCells], cw[marker::kCells], cb[marker::kCells];
@@ -196,11 +200,11 @@ double marker_correlation(const DiscPixels& px, double radius, double heading, i
 HeadingFit fit_heading(const DiscPixels& px, double radius) {
   HeadingFit fit;
   if (px.count < 16 || !(px.white - px.black > 0) || !(radius > 1)) return fit;
-  // Coarse: every 15 degrees on a third of the pixels. The pentagon covers
+  // Coarse: every 15 degrees on a quarter of the pixels. The pentagon covers
   // about half the disc, so the match peak is far wider than the step.
   constexpr int kCoarse = 24;
   static thread_local DiscPixels sub;
-  subsample(px, 3, sub);
+  subsample(px, 4, sub);
   double best = -1e9, best_a = 0;
   for (int k = 0; k < kCoarse; ++k) {
     const double a = 2 * M_PI * k / kCoarse;

@@ -195,13 +195,13 @@ Pass cast_rays(const cv::Mat& img, const cv::Rect& valid, double radius, double 
 
 // Fits concentric circles with iterative outlier rejection (a neighbour's
 // ring, a distractor or demosaic fringes spoil some rays).
-void robust_fit(Pass& pass, double radius, double ox, double oy) {
+void robust_fit(Pass& pass, double radius, double ox, double oy, int max_rounds) {
   for (EdgePoint& p : pass.pts) {
     p.x -= ox;
     p.y -= oy;
   }
   // Algebraic fits while the inliers settle, geometric steps once they have.
-  for (int it = 0; it < 5; ++it) {
+  for (int it = 0; it < max_rounds; ++it) {
     Circle c = fit_concentric(pass.pts, 0);
     if (!c.ok) {
       pass.circle = c;
@@ -261,7 +261,7 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, 
 
   // Wide first pass: the coarse centre may be ~0.4 R off.
   Pass pass = cast_rays(ringness, inside, radius, cx, cy, 0.3 * radius, 1.8 * radius, 2, 0.8);
-  robust_fit(pass, radius, cx, cy);
+  robust_fit(pass, radius, cx, cy, 3);
   if (!pass.circle.ok) return fit;
   // Narrow passes from the fitted centre: rays now cross the ring at right
   // angles and see less of any neighbour.
@@ -269,7 +269,7 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, 
     const double ox = pass.circle.a, oy = pass.circle.b;
     if (std::hypot(ox - cx, oy - cy) > 1.2 * radius) return fit;
     Pass next = cast_rays(ringness, inside, radius, ox, oy, 0.6 * radius, 1.35 * radius, 1, 0.5);
-    robust_fit(next, radius, ox, oy);
+    robust_fit(next, radius, ox, oy, 5);
     if (!next.circle.ok) return fit;
     pass = std::move(next);
     // Rays need not start exactly at the centre: edge points lie on the

@@ -1,24 +1,13 @@
 #include "bench_options.hpp"
 
+#include "strict_number.hpp"
+
 #include <cerrno>
 #include <cstdlib>
 #include <sstream>
 
 namespace mrt::bench {
-namespace {
-
-// Whole-string numbers only: "10x" or "" must not silently become 10 or 0.
-bool parse_int(const std::string& text, long lo, long hi, long& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  long v = std::strtol(text.c_str(), &end, 10);
-  if (errno || *end != '\0' || v < lo || v > hi) return false;
-  out = v;
-  return true;
-}
-
-}  // namespace
+using mrt::tools::parse_int;
 
 std::string SetSpec::name() const {
   return std::to_string(size) + "x" + std::to_string(robots) + (two_colors ? "b" : "");

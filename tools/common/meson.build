@@ -1,6 +1,6 @@
 # PGM frames, ground-truth JSON and the score.py port, shared by the tools and tests.
 mrt_tools_common = static_library('mrt_tools_common',
-  files('atomic_file.cpp', 'pgm_io.cpp', 'truth_json.cpp', 'pose_score.cpp'),
+  files('atomic_file.cpp', 'strict_number.cpp', 'pgm_io.cpp', 'truth_json.cpp', 'pose_score.cpp'),
   dependencies : [mrt_base_dep, json])
 tools_common_dep = declare_dependency(link_with : mrt_tools_common,
   include_directories : include_directories('.', '..'),

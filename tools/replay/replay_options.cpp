@@ -1,5 +1,7 @@
 #include "replay_options.hpp"
 
+#include "strict_number.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -11,26 +13,8 @@
 namespace mrt::replay {
 namespace {
 
-// Whole-string numbers only: "16x" or "" must not silently become 16 or 0.
-bool parse_int(const std::string& text, long lo, long hi, long& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  long v = std::strtol(text.c_str(), &end, 10);
-  if (errno || *end != '\0' || v < lo || v > hi) return false;
-  out = v;
-  return true;
-}
-
-bool parse_float(const std::string& text, double lo, double hi, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  double v = std::strtod(text.c_str(), &end);
-  if (errno || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) return false;
-  out = v;
-  return true;
-}
+using mrt::tools::parse_float;
+using mrt::tools::parse_int;
 
 bool parse_crop(const std::string& text, CropRect& out) {
   long v[4];
