@@ -50,7 +50,7 @@ mrt_status track_uploaded(mrt_tracker *t, const mrt::decode::MosaicSource &sourc
       mrt::decode::decode_all(source, t->decoder, clusters, t->decode_threads);
   const double decode_ms = ms_since(t_decode);
 
-  uint32_t flags = total > t->params.max_candidates ? MRT_FLAG_CANDIDATES_SATURATED : 0u;
+  uint32_t flags = total > uint32_t(t->params.max_candidates) ? MRT_FLAG_CANDIDATES_SATURATED : 0u;
   auto more_confident = [](const mrt::decode::DecodedPose &a, const mrt::decode::DecodedPose &b) {
     return a.confidence > b.confidence;
   };

@@ -82,9 +82,20 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   if (ring.level < 30) return reject(diag, "ring too faint");
   if (ring.rays_visible < ring.rays_total * 3 / 8) return reject(diag, "ring mostly outside the frame");
   if (ring.rays_good < ring.rays_visible * 6 / 10) return reject(diag, "too few ring edges");
-  if (ring.r_inner < 0.72 * R || ring.r_inner > 0.95 * R) return reject(diag, "inner radius off");
-  if (ring.r_outer > 0 && (ring.r_outer < 0.9 * R || ring.r_outer > 1.12 * R))
-    return reject(diag, "outer radius off");
+  // Blur moves the half-level crossings apart by about its width in px but
+  // leaves their mid-point on the ring's mid radius 0.92 R.
+  if (ring.r_outer > 0) {
+    const double mid = 0.5 * (ring.r_inner + ring.r_outer), width = ring.r_outer - ring.r_inner;
+    if (mid < 0.85 * R || mid > 0.99 * R) return reject(diag, "ring radius off");
+    if (width < 0.05 * R || width > 0.2 * R + 2.5) return reject(diag, "ring width off");
+    // How far blur widened the 0.16 R ring, in barcode cells (0.2 R): past
+    // ~0.9 cells neighbouring cells blend and IDs come out wrong (measured
+    // on rendered markers of R = 7..17 px and blur 0.5..1.2 px), so such a
+    // marker is better reported as unreadable than as another robot.
+    if ((width - 0.16 * R) / (0.2 * R) > 0.9) return reject(diag, "too blurred for its size");
+  } else if (ring.r_inner < 0.72 * R - 1.0 || ring.r_inner > 0.95 * R) {
+    return reject(diag, "inner radius off");
+  }
   if (ring.residual > 0.06 * R + 0.2) return reject(diag, "ring not circular");
   if (ring.interior > 0.25) return reject(diag, "disc not neutral");
 

@@ -137,6 +137,28 @@ TEST_CASE("rendered: noisier, blurrier frames with uneven camera gains", "[decod
   check_accuracy(o);
 }
 
+TEST_CASE("rendered: markers too small for their blur are rejected, not misread", "[decode][rendered]") {
+  // R = 8 with 1.2 px blur: cells of 1.6 px blend into their neighbours.
+  std::mt19937 rng(5);
+  int decoded = 0, wrong = 0;
+  for (int variant = 0; variant < 2; ++variant) {
+    render::SceneSpec s = id_grid(8, MRT_BAYER_GRBG, variant + 20);
+    s.blur_sigma = 1.2;
+    const render::RenderedFrame frame = render::render_scene(s);
+    const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
+    DecoderConfig cfg;
+    cfg.radius_px = 8;
+    for (const auto& r : s.robots) {
+      DecodedPose p;
+      if (!decode_pose(src, cfg, cluster_at(r.x + 1, r.y - 1), p)) continue;
+      ++decoded;
+      wrong += p.id != r.id;
+    }
+  }
+  std::printf("[decode] rendered R=8 blur 1.2: %d of 128 decoded, %d wrong\n", decoded, wrong);
+  CHECK(wrong == 0);
+}
+
 TEST_CASE("rendered: touching pairs, starts pushed towards the neighbour", "[decode][rendered]") {
   for (double radius : {13.0, 17.0}) {
     render::SceneSpec s;
