@@ -17,15 +17,7 @@ namespace render = mrt::render;
 
 namespace {
 
-Cluster cluster_at(double x, double y, int color = 0) {
-  Cluster c;
-  c.x = static_cast<float>(x);
-  c.y = static_cast<float>(y);
-  c.color = color;
-  c.support = 1;
-  c.score_sum = 1;
-  return c;
-}
+using mrt_test::cluster_at;
 
 struct Outcome {
   mrt_test::ErrorStats stats;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "decode/clustering.hpp"
 #include "mrt/mrt.h"
 
 namespace mrt_test {
@@ -50,6 +51,17 @@ struct ErrorStats {
   double head_rms_deg() const { return n ? std::sqrt(head2 / n) : 0; }
   double id_rate() const { return n ? static_cast<double>(id_ok) / n : 0; }
 };
+
+// A one-candidate cluster at (x, y): where the decoder is asked to start.
+inline mrt::decode::Cluster cluster_at(double x, double y, int color = 0) {
+  mrt::decode::Cluster c;
+  c.x = static_cast<float>(x);
+  c.y = static_cast<float>(y);
+  c.color = color;
+  c.support = 1;
+  c.score_sum = 1;
+  return c;
+}
 
 }  // namespace mrt_test
 
