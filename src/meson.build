@@ -41,8 +41,11 @@ mrt_core_dep = declare_dependency(link_with : mrt_core,
   include_directories : [public_inc, src_inc],
   dependencies : [opencl, mrt_decode_dep])
 
+libmrt_map = meson.current_source_dir() / 'libmrt.map'
 libmrt = library('mrt',
   link_whole : [mrt_core, mrt_base],
+  link_args : ['-Wl,--version-script=' + libmrt_map],
+  link_depends : 'libmrt.map',
   dependencies : [opencl, opencv, threads],
   version : meson.project_version(),
   soversion : '0',
