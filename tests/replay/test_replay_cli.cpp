@@ -116,6 +116,20 @@ TEST_CASE("small16: one JSON line per frame, in order, scored 100 %", "[replay][
   CHECK(score["fn"] == 0);
 }
 
+TEST_CASE("frames in flight keep input order and give the same poses", "[replay][cli]") {
+  // small16 twice: 8 frames dealt to 1 and to 3 trackers at once.
+  auto poses_of = [](const std::string& inflight) {
+    RunResult r = run_replay(with_device({"--quiet", "--inflight", inflight, "--csv", testdata("small16"),
+                                          testdata("small16")}));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.exit_code == 0);
+    return r.out;
+  };
+  const std::string one = poses_of("1"), three = poses_of("3");
+  CHECK(lines_of(one).size() > 8 * 10);
+  CHECK(one == three);
+}
+
 TEST_CASE("--output --csv --quiet writes rows to the file only", "[replay][cli]") {
   TempDir d;
   RunResult r = run_replay(

@@ -87,7 +87,10 @@ TEST_CASE("bad command lines give one reason", "[replay][options]") {
       {{"--colors", "green", "x"}, "red,blue"},
       {{"--detector", "sift", "x"}, "csw"},
       {{"--sobel-threshold", "0", "x"}, "1..255"},
-      {{"--threads", "many", "x"}, "0..1024"},
+      {{"--threads", "many", "x"}, "0..256"},
+      {{"--threads", "300", "x"}, "0..256"},
+      {{"--inflight", "0", "x"}, "1..8"},
+      {{"--inflight", "9", "x"}, "1..8"},
       {{"--overlay-crop", "1,2,3", "--overlay", "o", "x"}, "X,Y,W,H"},
       {{"--overlay-crop", "1,2,3,4", "x"}, "needs --overlay"},
       {{"--truth-json", "s", "x"}, "needs --truth"},
@@ -124,7 +127,7 @@ TEST_CASE("help lists the library defaults", "[replay][options]") {
   CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.votes) + "]"));
   CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.sobel_threshold) + "]"));
   for (const char* opt : {"--radius", "--bayer", "--colors", "--detector", "--votes",
-                          "--no-downscale", "--device", "--sobel-threshold", "--threads", "--tiles",
+                          "--no-downscale", "--device", "--sobel-threshold", "--threads", "--inflight", "--tiles",
                           "--output", "--csv", "--overlay", "--truth", "--truth-json", "--quiet"})
     CHECK_THAT(h, Catch::Contains(opt));
 }

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <system_error>
@@ -19,6 +23,61 @@ std::string lower_extension(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
+}
+
+uint32_t be32(const uint8_t* p) {
+  return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
+}
+
+uint32_t png_crc(const uint8_t* p, size_t n) {
+  uint32_t c = 0xffffffffu;
+  for (size_t i = 0; i < n; ++i) {
+    c ^= p[i];
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+
+// Checks a PNG's chunk structure and header before OpenCV decodes it: libpng
+// prints its own "libpng error:" lines to stderr on a broken file (OpenCV
+// installs no error handler), which would break the tool's one-line error,
+// and it would allocate the header's claimed size before finding the data
+// missing. "" when the file may be decoded, else why not.
+std::string png_structure_error(const std::vector<uint8_t>& b) {
+  static const uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (b.size() < 8 || std::memcmp(b.data(), kSignature, 8) != 0) return "no PNG signature";
+  size_t at = 8;
+  bool header = false;
+  uint64_t raw_bytes = 0, idat_bytes = 0;
+  while (at + 12 <= b.size()) {
+    const uint32_t len = be32(&b[at]);
+    if (len > b.size() - at - 12) return "truncated (a chunk runs past the end of the file)";
+    const uint8_t* type = &b[at + 4];
+    if (png_crc(type, size_t(len) + 4) != be32(type + 4 + len)) return "corrupt (chunk checksum mismatch)";
+    if (!header) {
+      if (std::memcmp(type, "IHDR", 4) != 0 || len != 13) return "corrupt (no IHDR chunk first)";
+      const uint32_t w = be32(type + 4), h = be32(type + 8);
+      const int depth = type[12], colour = type[13];
+      if (w == 0 || h == 0 || w > uint32_t(tools::kMaxPgmSide) || h > uint32_t(tools::kMaxPgmSide))
+        return "size " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1.." +
+               std::to_string(tools::kMaxPgmSide) + " per side";
+      // What IMREAD_UNCHANGED turns into one 8-bit channel: grey of <= 8 bits.
+      if (colour != 0 || depth > 8)
+        return "a Bayer mosaic must be an 8-bit single-channel image (this PNG has colour type " +
+               std::to_string(colour) + ", " + std::to_string(depth) + " bits per sample)";
+      raw_bytes = uint64_t(h) * (1 + (uint64_t(w) * depth + 7) / 8);
+      header = true;
+    }
+    if (std::memcmp(type, "IDAT", 4) == 0) idat_bytes += len;
+    if (std::memcmp(type, "IEND", 4) == 0) {
+      // Deflate packs at most ~1032:1, so less data than that cannot hold
+      // the image the header claims.
+      if (idat_bytes * 1032 + 64 < raw_bytes) return "truncated (too little image data for its size)";
+      return "";
+    }
+    at += size_t(len) + 12;
+  }
+  return "truncated (no IEND chunk)";
 }
 
 class ImageListSource : public FrameSource {
@@ -168,10 +227,20 @@ bool read_mosaic_image(const std::string& path, Mosaic& out, std::string& error)
     out.pixels = std::move(img.pixels);
     return true;
   }
-  cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (m.empty()) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
     std::error_code ec;
-    error = path + (fs::exists(path, ec) ? ": not a readable PNG image" : ": no such file");
+    error = path + (fs::exists(path, ec) ? ": cannot open for reading" : ": no such file");
+    return false;
+  }
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (std::string why = png_structure_error(bytes); !why.empty()) {
+    error = path + ": not a readable PNG image: " + why;
+    return false;
+  }
+  cv::Mat m = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  if (m.empty()) {
+    error = path + ": not a readable PNG image";
     return false;
   }
   if (m.depth() != CV_8U || m.channels() != 1) {

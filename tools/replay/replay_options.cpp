@@ -93,11 +93,17 @@ std::map<std::string, OptionSpec> option_table() {
                             }};
   t["--threads"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
                       long n;
-                      if (!parse_int(v, 0, 1024, n))
-                        return "expects a number in 0..1024 (0 = all cores)";
+                      if (!parse_int(v, 0, 256, n))
+                        return "expects a number in 0..256 (0 = all cores)";
                       o.params.decode_threads = static_cast<int>(n);
                       return "";
                     }};
+  t["--inflight"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                       long n;
+                       if (!parse_int(v, 1, 8, n)) return "expects a number of frames in 1..8";
+                       o.inflight = static_cast<int>(n);
+                       return "";
+                     }};
   t["--tiles"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
                     o.tiles = true;
                     return "";
@@ -238,6 +244,9 @@ std::string replay_help_text() {
        "  --threads N           pose decoding threads, 0 = all cores ["
     << d.decode_threads
     << "]\n"
+       "  --inflight K          frames tracked at once, each on its own tracker and\n"
+       "                        OpenCL queue, so uploads, kernels and decoding of\n"
+       "                        neighbouring frames overlap [2]\n"
        "  --device SPEC         OpenCL device: cpu, gpu, pocl, N[:M], a name part, or a\n"
        "                        program binary [$MRT_DEVICE, else the first GPU]\n"
        "\n"

@@ -18,6 +18,7 @@ struct ReplayOptions {
   bool tiles = false;   // four per-camera inputs, tiled 2 x 2
   mrt_params params{};  // mrt_params_default() plus the tracker options given
   std::string device;   // "" = MRT_DEVICE or the library's choice
+  int inflight = 2;     // frames tracked at once, one tracker each
   std::string output;   // "" = stdout
   bool csv = false;
   std::string overlay;  // folder of PNGs, or a .mkv/.avi video

@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "bounded_queue.hpp"
 #include "frame_stream.hpp"
@@ -96,11 +98,11 @@ struct OutputStage {
 class TrackerHandles {
  public:
   ~TrackerHandles() {
-    if (tracker) mrt_tracker_destroy(tracker);
+    for (mrt_tracker* t : trackers) mrt_tracker_destroy(t);
     if (context) mrt_context_destroy(context);
   }
   mrt_context* context = nullptr;
-  mrt_tracker* tracker = nullptr;
+  std::vector<mrt_tracker*> trackers;
 };
 
 bool track(mrt_tracker* tracker, const Frame& frame, std::vector<mrt_pose>& poses,
@@ -133,6 +135,41 @@ bool track(mrt_tracker* tracker, const Frame& frame, std::vector<mrt_pose>& pose
   error = frame.source + ": tracking failed: the robot count kept growing";
   return false;
 }
+
+// One tracker and its thread. Frames are dealt to the lanes round-robin and
+// collected round-robin, so frame i + 1's upload and kernels overlap frame
+// i's pose decoding while the output keeps input order.
+struct Lane {
+  mrt_tracker* tracker = nullptr;
+  BoundedQueue<ReadItem> in{1};
+  BoundedQueue<TrackedItem> out{1};
+  std::thread thread;
+
+  void run(const mrt_params& params, bool keep_pixels, FirstError& failure) {
+    std::vector<mrt_pose> poses;
+    while (auto item = in.pop()) {
+      TrackedItem t;
+      poses.assign(static_cast<size_t>(params.max_robots), mrt_pose{});
+      mrt_frame_info info{};
+      std::string e;
+      if (!track(tracker, item->frame, poses, info, e)) {
+        failure.set(e);
+        break;
+      }
+      mrt_tracker_timings(tracker, &t.timings);
+      t.result.frame = item->frame.index;
+      t.result.source = item->frame.source;
+      t.result.poses = poses;
+      t.result.flags = info.flags;
+      t.result.total_ms = t.timings.total_ms;
+      // Without an overlay the pixels are not needed downstream.
+      if (keep_pixels) t.frame = std::move(item->frame);
+      if (!out.push(std::move(t))) break;
+    }
+    out.close();
+    in.cancel();  // a dealer blocked on this lane gives up instead of waiting forever
+  }
+};
 
 }  // namespace
 
@@ -189,11 +226,15 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   params.width = first->frame.arena_width();
   params.height = first->frame.arena_height();
   params.stride = params.width;
-  s = mrt_tracker_create(h.context, &params, &h.tracker);
-  if (s != MRT_SUCCESS)
-    return fail(mrt_error("cannot create a tracker for " + std::to_string(params.width) + " x " +
-                              std::to_string(params.height) + " frames",
-                          s));
+  for (int i = 0; i < std::max(1, options.inflight); ++i) {
+    mrt_tracker* t = nullptr;
+    s = mrt_tracker_create(h.context, &params, &t);
+    if (s != MRT_SUCCESS)
+      return fail(mrt_error("cannot create a tracker for " + std::to_string(params.width) + " x " +
+                                std::to_string(params.height) + " frames",
+                            s));
+    h.trackers.push_back(t);
+  }
 
   out.progress =
       std::make_unique<Progress>(err, ::isatty(::fileno(err)) == 1, options.quiet, total);
@@ -201,31 +242,34 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   BoundedQueue<TrackedItem> out_queue(kOutputQueue);
   std::thread writer([&] { out.run(out_queue, failure); });
 
-  std::vector<mrt_pose> poses;
+  std::vector<std::unique_ptr<Lane>> lanes;
+  for (mrt_tracker* t : h.trackers) {
+    lanes.push_back(std::make_unique<Lane>());
+    lanes.back()->tracker = t;
+  }
+  for (auto& lane : lanes)
+    lane->thread = std::thread([&, l = lane.get()] { l->run(params, out.overlay != nullptr, failure); });
+  // Collects the lanes' results in dealing order for the output stage.
+  std::thread collector([&] {
+    for (size_t i = 0;; ++i) {
+      std::optional<TrackedItem> t = lanes[i % lanes.size()]->out.pop();
+      if (!t || !out_queue.push(std::move(*t))) break;
+    }
+    out_queue.close();
+    for (auto& lane : lanes) lane->out.cancel();
+  });
+
+  size_t dealt = 0;
   for (std::optional<ReadItem> item = std::move(first); item; item = read_queue.pop()) {
     if (!item->error.empty()) {
       failure.set(item->error);
       break;
     }
-    TrackedItem t;
-    poses.assign(static_cast<size_t>(params.max_robots), mrt_pose{});
-    mrt_frame_info info{};
-    std::string e;
-    if (!track(h.tracker, item->frame, poses, info, e)) {
-      failure.set(e);
-      break;
-    }
-    mrt_tracker_timings(h.tracker, &t.timings);
-    t.result.frame = item->frame.index;
-    t.result.source = item->frame.source;
-    t.result.poses = poses;
-    t.result.flags = info.flags;
-    t.result.total_ms = t.timings.total_ms;
-    // Without an overlay the pixels are not needed downstream.
-    if (out.overlay) t.frame = std::move(item->frame);
-    if (!out_queue.push(std::move(t))) break;  // the output stage failed
+    if (!lanes[dealt++ % lanes.size()]->in.push(std::move(*item))) break;  // that lane failed
   }
-  out_queue.close();
+  for (auto& lane : lanes) lane->in.close();
+  for (auto& lane : lanes) lane->thread.join();
+  collector.join();
   writer.join();
 
   error = failure.get();
