@@ -5,6 +5,8 @@ testdata_dir = meson.project_source_root() / '..' / 'shared' / 'testdata'
 test_env = environment()
 test_env.set('MRT_TESTDATA', testdata_dir)
 test_env.set('POCL_CACHE_DIR', meson.project_build_root() / 'pocl-cache')
+# Keep the program cache of test runs in the build tree, not in ~/.cache.
+test_env.set('MRT_PROGRAM_CACHE', meson.project_build_root() / 'program-cache')
 
 subdir('render')
 subdir('decode')
@@ -12,3 +14,8 @@ subdir('kernels')
 subdir('api')
 subdir('replay')
 subdir('bench')
+subdir('hardening')
+subdir('stream')
+subdir('programs')
+subdir('fuzz')
+subdir('live')

@@ -146,9 +146,18 @@ typedef struct mrt_context mrt_context;
  *   "N" or "N:M"                  platform N (device M) in enumeration order;
  *   any other text                a case-insensitive substring of the
  *                                 platform or device name;
- *   a path to an existing file    a program binary (an .aocx for FPGAs).
+ *   a path to an existing file    a program binary (an .aocx for FPGAs) made
+ *                                 by tools/mrt-clc, with its FILE.mrtmeta
+ *                                 record beside it; a binary whose record
+ *                                 names another kernel source, device, driver
+ *                                 or build options is refused with
+ *                                 MRT_INVALID_BINARY.
  * NULL or "" reads the environment variable MRT_DEVICE, and if that is unset
  * takes the first GPU, else the first device found.
+ * Kernels built from source are kept in an on-disk program cache keyed by
+ * device, driver, kernel source and options, so later start-ups skip the
+ * build: $MRT_PROGRAM_CACHE names its folder ("off" disables it), default
+ * $XDG_CACHE_HOME/mrt or ~/.cache/mrt.
  * When nothing matches: MRT_DEVICE_NOT_FOUND, and mrt_last_error() lists the
  * platforms and devices that were found. */
 MRT_API mrt_status mrt_context_create(const char *spec, mrt_context **out);
@@ -194,8 +203,9 @@ typedef struct mrt_timings {
   double total_ms;      /* wall time of the whole call */
 } mrt_timings;
 
-/* Creates a tracker on ctx. Builds (or fetches from the program cache) the
- * kernels on first use of the context. Bad parameters give
+/* Creates a tracker on ctx: device buffers for the frame size and its own
+ * command queue (the kernels were built with the context, so this is quick).
+ * Bad parameters give
  * MRT_INVALID_DIMENSIONS, MRT_INVALID_BAYER_PATTERN or MRT_INVALID_PARAMETER
  * with a message naming the field. */
 MRT_API mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params,
