@@ -51,30 +51,55 @@ void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, double cx, d
   const int x0 = std::max(box.x, static_cast<int>(std::floor(cx - max_r)));
   const int x1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(cx + max_r)));
   const double r2 = max_r * max_r;
-  const size_t expect = static_cast<size_t>(4 * r2) + kPad;
-  out.dx.reserve(expect);
-  out.dy.reserve(expect);
-  out.value.reserve(expect);
+  const size_t cap = static_cast<size_t>(y1 - y0 + 1) * static_cast<size_t>(std::max(0, x1 - x0 + 1)) + kPad;
+  out.dx.resize(cap);
+  out.dy.resize(cap);
+  out.value.resize(cap);
+  // Raw values are 8-bit: a histogram gives the percentiles exactly.
+  int hist[256] = {0};
+  size_t n = 0;
+  float* dxs = out.dx.data();
+  float* dys = out.dy.data();
+  float* vs = out.value.data();
   for (int y = y0; y <= y1; ++y) {
     const uint8_t* row = raw.ptr<uint8_t>(y);
-    for (int x = x0; x <= x1; ++x) {
-      const double ddx = x - cx, ddy = y - cy;
-      if (ddx * ddx + ddy * ddy >= r2) continue;
-      out.dx.push_back(static_cast<float>(ddx));
-      out.dy.push_back(static_cast<float>(ddy));
-      out.value.push_back(row[x]);
+    const double ddy = y - cy, ddy2 = ddy * ddy;
+    if (ddy2 >= r2) continue;
+    // The row's pixels inside the circle are one run: its ends from the
+    // square root, nudged until the exact test below agrees.
+    const double half = std::sqrt(r2 - ddy2);
+    int xa = std::max(x0, static_cast<int>(std::floor(cx - half)) - 1);
+    int xb = std::min(x1, static_cast<int>(std::ceil(cx + half)) + 1);
+    auto inside = [&](int x) { return (x - cx) * (x - cx) + ddy2 < r2; };
+    while (xa <= xb && !inside(xa)) ++xa;
+    while (xb >= xa && !inside(xb)) --xb;
+    for (int x = xa; x <= xb; ++x) {
+      const double ddx = x - cx;
+      dxs[n] = static_cast<float>(ddx);
+      dys[n] = static_cast<float>(ddy);
+      vs[n] = row[x];
+      ++hist[row[x]];
+      ++n;
     }
   }
-  out.count = out.value.size();
+  out.dx.resize(n);
+  out.dy.resize(n);
+  out.value.resize(n);
+  out.count = n;
   out.weight.assign(out.count, 1.0f);
   pad(out);
   if (out.count < 8) return;
-  std::vector<float> v(out.value.begin(), out.value.begin() + out.count);
-  const size_t lo = v.size() / 10, hi = v.size() * 85 / 100;
-  std::nth_element(v.begin(), v.begin() + lo, v.end());
-  out.black = v[lo];
-  std::nth_element(v.begin(), v.begin() + hi, v.end());
-  out.white = v[hi];
+  // The k-th smallest value, k = 10 % and 85 % of the pixels.
+  auto kth = [&hist](size_t k) {
+    size_t cum = 0;
+    for (int b = 0; b < 256; ++b) {
+      cum += static_cast<size_t>(hist[b]);
+      if (cum > k) return static_cast<float>(b);
+    }
+    return 255.0f;
+  };
+  out.black = kth(n / 10);
+  out.white = kth(n * 85 / 100);
 }
 
 }  // namespace decode

@@ -11,7 +11,8 @@
 namespace mrt {
 namespace decode {
 
-constexpr size_t kPad = 4;
+// A multiple of every SIMD width the loops over the pixels use (4 and 8).
+constexpr size_t kPad = 8;
 
 struct DiscPixels {
   // Offset from the centre (px), raw value, weight (1, or 0 for the padding

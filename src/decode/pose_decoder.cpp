@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 
@@ -17,7 +18,7 @@ namespace {
 
 // Per-thread scratch: decode_pose runs once per robot per frame.
 struct Scratch {
-  cv::Mat raw, bgr, ringness;
+  cv::Mat raw, ringness;
   DiscPixels disc;
 };
 
@@ -48,6 +49,11 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   const double R = cfg.radius_px;
   if (src.empty()) return reject(diag, "empty source");
   if (!(R >= 3 && R <= 500)) return reject(diag, "radius out of range");
+  // Read as an int: loading an out-of-range value as the enum is undefined.
+  int bayer = 0;
+  static_assert(sizeof bayer == sizeof cfg.bayer, "mrt_bayer is int-sized");
+  std::memcpy(&bayer, &cfg.bayer, sizeof bayer);
+  if (bayer < MRT_BAYER_GRBG || bayer > MRT_BAYER_GBRG) return reject(diag, "unknown Bayer pattern");
   if (!std::isfinite(cluster.x) || !std::isfinite(cluster.y)) return reject(diag, "non-finite centre");
   if (cluster.color < 0 || cluster.color >= std::clamp(cfg.num_colors, 1, 2))
     return reject(diag, "colour not configured");
@@ -62,8 +68,9 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   const int size = 2 * half + 2;
   src.copy_crop(x0, y0, size, size, s.raw);
   const cv::Rect valid = cv::Rect(-x0, -y0, src.width(), src.height()) & cv::Rect(0, 0, size, size);
-  cv::cvtColor(s.raw, s.bgr, opencv_bayer_to_bgr(cfg.bayer));
-  ringness_image(s.bgr, cluster.color, s.ringness);
+  // Ringness straight from the mosaic: the values of OpenCV's bilinear
+  // demosaic, without the BGR crop.
+  ringness_from_mosaic(s.raw, cfg.bayer, cluster.color, s.ringness);
 
   // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
   const cv::Rect inner = valid & cv::Rect(1, 1, size - 2, size - 2);

@@ -1,4 +1,5 @@
 #include "decode/ring_fit.hpp"
+#include "decode/cpu_features.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,6 +7,10 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#include <immintrin.h>
+#endif
 
 namespace mrt {
 namespace decode {
@@ -54,68 +59,32 @@ double median_of(std::vector<double>& v) {
   return v[m];
 }
 
-// Concentric circles through the inlier points: an algebraic (Kasa) fit
-// x^2 + y^2 = 2ax + 2by + c_k gives the start, a few Gauss-Newton steps on
-// the geometric distances remove the Kasa bias on partly visible rings.
-Circle fit_concentric(const std::vector<EdgePoint>& pts, int gauss_newton_steps) {
-  Circle c;
-  int n[2] = {0, 0};
-  for (const EdgePoint& p : pts)
-    if (p.inlier) ++n[p.kind];
-  if (n[0] + n[1] < 6) return c;
-  c.has[0] = n[0] >= 3;
-  c.has[1] = n[1] >= 3;
-  if (!c.has[0] && !c.has[1]) return c;
-
-  cv::Matx44d A = cv::Matx44d::zeros();
-  cv::Vec4d rhs(0, 0, 0, 0);
-  for (const EdgePoint& p : pts) {
-    if (!p.inlier || !c.has[p.kind]) continue;
-    const double row[4] = {2 * p.x, 2 * p.y, p.kind == 0 ? 1.0 : 0.0, p.kind == 1 ? 1.0 : 0.0};
-    const double z = p.x * p.x + p.y * p.y;
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 4; ++j) A(i, j) += row[i] * row[j];
-      rhs[i] += row[i] * z;
+// Solves the 4x4 system A x = b by Gaussian elimination with partial
+// pivoting; false when a pivot vanishes (as cv::solve's LU would).
+bool solve4(double A[4][4], double b[4], double x[4]) {
+  for (int c = 0; c < 4; ++c) {
+    int p = c;
+    for (int r = c + 1; r < 4; ++r)
+      if (std::abs(A[r][c]) > std::abs(A[p][c])) p = r;
+    if (!(std::abs(A[p][c]) > 1e-13)) return false;
+    if (p != c) {
+      for (int k = 0; k < 4; ++k) std::swap(A[p][k], A[c][k]);
+      std::swap(b[p], b[c]);
+    }
+    const double inv = 1.0 / A[c][c];
+    for (int r = c + 1; r < 4; ++r) {
+      const double f = A[r][c] * inv;
+      if (f == 0) continue;
+      for (int k = c + 1; k < 4; ++k) A[r][k] -= f * A[c][k];
+      b[r] -= f * b[c];
     }
   }
-  for (int k = 0; k < 2; ++k)
-    if (!c.has[k]) A(2 + k, 2 + k) = 1;  // unused radius: keep the system regular
-  cv::Vec4d sol;
-  if (!cv::solve(A, rhs, sol, cv::DECOMP_LU)) return c;
-  c.a = sol[0];
-  c.b = sol[1];
-  for (int k = 0; k < 2; ++k) {
-    const double r2 = sol[2 + k] + c.a * c.a + c.b * c.b;
-    c.r[k] = r2 > 0 ? std::sqrt(r2) : 0;
+  for (int r = 3; r >= 0; --r) {
+    double v = b[r];
+    for (int k = r + 1; k < 4; ++k) v -= A[r][k] * x[k];
+    x[r] = v / A[r][r];
   }
-
-  for (int it = 0; it < gauss_newton_steps; ++it) {
-    cv::Matx44d J = cv::Matx44d::zeros();
-    cv::Vec4d g(0, 0, 0, 0);
-    for (const EdgePoint& p : pts) {
-      if (!p.inlier || !c.has[p.kind]) continue;
-      const double dx = p.x - c.a, dy = p.y - c.b;
-      const double d = std::sqrt(dx * dx + dy * dy);
-      if (d < 1e-9) continue;
-      const double res = d - c.r[p.kind];
-      const double row[4] = {-dx / d, -dy / d, p.kind == 0 ? -1.0 : 0.0, p.kind == 1 ? -1.0 : 0.0};
-      for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j) J(i, j) += row[i] * row[j];
-        g[i] += row[i] * res;
-      }
-    }
-    for (int k = 0; k < 2; ++k)
-      if (!c.has[k]) J(2 + k, 2 + k) = 1;
-    cv::Vec4d delta;
-    if (!cv::solve(J, -g, delta, cv::DECOMP_LU)) break;
-    c.a += delta[0];
-    c.b += delta[1];
-    c.r[0] += delta[2];
-    c.r[1] += delta[3];
-    if (std::abs(delta[0]) + std::abs(delta[1]) < 1e-4) break;
-  }
-  c.ok = std::isfinite(c.a) && std::isfinite(c.b);
-  return c;
+  return true;
 }
 
 double residual_of(const EdgePoint& p, const Circle& c) {
@@ -134,36 +103,136 @@ struct Pass {
 // ringness above half the ring level is this ring (the origin lies inside
 // the white disc, so a neighbour's ring or a distractor can only come after
 // it); its rising and falling half-level crossings are the edge points.
+// One ray's profile in the sample-major table.
+struct Strided {
+  const float* base;
+  int stride;
+  float operator[](int j) const { return base[static_cast<size_t>(j) * stride]; }
+};
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define MRT_RING_AVX2 1
+// The profiles of cast_rays eight rays at a time (AVX2 gathers): fills
+// prof[j * (kRays / ray_step) + k / ray_step] (sample-major, so eight rays'
+// samples are one store) up to len[k], the first sample that leaves the
+// bilinear-safe box, and the maximum of every complete profile.
+__attribute__((target("avx2,fma"))) void sample_rays_avx2(
+    const float* base, size_t stride, double xlo, double ylo, double xhi, double yhi, double ox,
+    double oy, double rmin, double step, int samples, int ray_step, float* prof, int* len, float* mxs) {
+  const __m256 vxlo = _mm256_set1_ps(static_cast<float>(xlo)), vylo = _mm256_set1_ps(static_cast<float>(ylo));
+  const __m256 vxhi = _mm256_set1_ps(static_cast<float>(xhi)), vyhi = _mm256_set1_ps(static_cast<float>(yhi));
+  const __m256i vstride = _mm256_set1_epi32(static_cast<int>(stride));
+  for (int k0 = 0; k0 < kRays; k0 += 8 * ray_step) {
+    alignas(32) float x0[8], y0[8], sx[8], sy[8];
+    for (int l = 0; l < 8; ++l) {
+      const int k = k0 + l * ray_step;
+      x0[l] = static_cast<float>(ox + rmin * kRayDir.dx[k]);
+      y0[l] = static_cast<float>(oy + rmin * kRayDir.dy[k]);
+      sx[l] = static_cast<float>(step * kRayDir.dx[k]);
+      sy[l] = static_cast<float>(step * kRayDir.dy[k]);
+    }
+    const __m256 vx0 = _mm256_load_ps(x0), vy0 = _mm256_load_ps(y0);
+    const __m256 vsx = _mm256_load_ps(sx), vsy = _mm256_load_ps(sy);
+    __m256 alive = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+    __m256i vlen = _mm256_setzero_si256();
+    __m256 vmx = _mm256_set1_ps(-1e9f);
+    alignas(32) float out[8];
+    for (int j = 0; j < samples; ++j) {
+      const __m256 fj = _mm256_set1_ps(static_cast<float>(j));
+      const __m256 x = _mm256_fmadd_ps(fj, vsx, vx0), y = _mm256_fmadd_ps(fj, vsy, vy0);
+      const __m256 inb = _mm256_and_ps(
+          _mm256_and_ps(_mm256_cmp_ps(x, vxlo, _CMP_GE_OQ), _mm256_cmp_ps(y, vylo, _CMP_GE_OQ)),
+          _mm256_and_ps(_mm256_cmp_ps(x, vxhi, _CMP_LT_OQ), _mm256_cmp_ps(y, vyhi, _CMP_LT_OQ)));
+      alive = _mm256_and_ps(alive, inb);
+      if (_mm256_testz_ps(alive, alive)) break;
+      const __m256i am = _mm256_castps_si256(alive);
+      vlen = _mm256_sub_epi32(vlen, am);
+      const __m256i ix = _mm256_cvttps_epi32(x), iy = _mm256_cvttps_epi32(y);
+      const __m256 fx = _mm256_sub_ps(x, _mm256_cvtepi32_ps(ix)), fy = _mm256_sub_ps(y, _mm256_cvtepi32_ps(iy));
+      const __m256i idx = _mm256_and_si256(_mm256_add_epi32(_mm256_mullo_epi32(iy, vstride), ix), am);
+      const __m256 g00 = _mm256_i32gather_ps(base, idx, 4), g01 = _mm256_i32gather_ps(base + 1, idx, 4);
+      const __m256 g10 = _mm256_i32gather_ps(base + stride, idx, 4);
+      const __m256 g11 = _mm256_i32gather_ps(base + stride + 1, idx, 4);
+      const __m256 top = _mm256_fmadd_ps(_mm256_sub_ps(g01, g00), fx, g00);
+      const __m256 bot = _mm256_fmadd_ps(_mm256_sub_ps(g11, g10), fx, g10);
+      const __m256 v = _mm256_fmadd_ps(_mm256_sub_ps(bot, top), fy, top);
+      vmx = _mm256_blendv_ps(vmx, _mm256_max_ps(vmx, v), alive);
+      _mm256_storeu_ps(prof + static_cast<size_t>(j) * (kRays / ray_step) + k0 / ray_step, v);
+    }
+    alignas(32) int lens[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lens), vlen);
+    _mm256_store_ps(out, vmx);
+    for (int l = 0; l < 8; ++l) {
+      len[k0 + l * ray_step] = lens[l];
+      mxs[k0 + l * ray_step] = out[l];
+    }
+  }
+}
+#endif
+
 Pass cast_rays(const cv::Mat& img, const cv::Rect& valid, double radius, double ox, double oy,
                double rmin, double rmax, int ray_step, double step) {
   Pass pass;
+  pass.pts.reserve(2 * kRays / ray_step);
   const int samples = std::max(4, static_cast<int>((rmax - rmin) / step) + 1);
   static thread_local std::vector<float> prof;
-  prof.resize(static_cast<size_t>(kRays) * samples);
+  // Sample-major: prof[j * nr + k / ray_step] is sample j of ray k.
+  const int nr = kRays / ray_step;
+  prof.resize(static_cast<size_t>(nr) * samples + 8);
   std::array<int, kRays> len{};
   static thread_local std::vector<double> maxima;
   maxima.clear();
   // Bilinear sampling reads (x+1, y+1): keep one pixel inside `valid`.
   const double xlo = valid.x, ylo = valid.y;
   const double xhi = valid.x + valid.width - 1.001, yhi = valid.y + valid.height - 1.001;
+  const float* base = img.ptr<float>(0);
+  const size_t stride = img.step1();
+#ifdef MRT_RING_AVX2
+  if (cpu_has_avx2() && (kRays / ray_step) % 8 == 0 && stride < (1u << 20)) {
+    std::array<float, kRays> mxs{};
+    sample_rays_avx2(base, stride, xlo, ylo, xhi, yhi, ox, oy, rmin, step, samples, ray_step,
+                     prof.data(), len.data(), mxs.data());
+    for (int k = 0; k < kRays; k += ray_step)
+      if (len[k] == samples) maxima.push_back(mxs[k]);
+  } else
+#endif
+  {
   for (int k = 0; k < kRays; k += ray_step) {
     const double dx = kRayDir.dx[k], dy = kRayDir.dy[k];
-    float* p = &prof[static_cast<size_t>(k) * samples];
+    float* p = &prof[static_cast<size_t>(k / ray_step)];
     float mx = -1e9f;
     int j = 0;
-    for (; j < samples; ++j) {
-      const double r = rmin + j * step;
-      const double x = ox + r * dx, y = oy + r * dy;
-      if (!(x >= xlo && y >= ylo && x < xhi && y < yhi)) break;
-      p[j] = bilinear(img, x, y);
-      mx = std::max(mx, p[j]);
+    // Positions advance by a constant step along the ray.
+    double x = ox + rmin * dx, y = oy + rmin * dy;
+    const double sx = step * dx, sy = step * dy;
+    // The samples lie on a segment: when both its ends are inside the
+    // (convex) rectangle, so is every sample and the check can go.
+    const double xe = x + (samples - 1) * sx, ye = y + (samples - 1) * sy;
+    const bool all_in = x >= xlo + 1e-6 && y >= ylo + 1e-6 && x < xhi - 1e-6 && y < yhi - 1e-6 &&
+                        xe >= xlo + 1e-6 && ye >= ylo + 1e-6 &&
+                        xe < xhi - 1e-6 && ye < yhi - 1e-6;
+    for (; j < samples; ++j, x += sx, y += sy) {
+      if (!all_in && !(x >= xlo && y >= ylo && x < xhi && y < yhi)) break;
+      const int ix = static_cast<int>(x), iy = static_cast<int>(y);
+      const float fx = static_cast<float>(x - ix), fy = static_cast<float>(y - iy);
+      const float* r0 = base + static_cast<size_t>(iy) * stride + ix;
+      const float* r1 = r0 + stride;
+      const float top = r0[0] + (r0[1] - r0[0]) * fx, bot = r1[0] + (r1[1] - r1[0]) * fx;
+      const float v = top + (bot - top) * fy;
+      p[static_cast<size_t>(j) * nr] = v;
+      mx = std::max(mx, v);
     }
     len[k] = j;
     if (j == samples) maxima.push_back(mx);
   }
+  }
   if (maxima.size() < static_cast<size_t>(kRays / 4 / ray_step)) {
     for (int k = 0; k < kRays; k += ray_step)
-      if (len[k] > 0) maxima.push_back(*std::max_element(&prof[k * samples], &prof[k * samples] + len[k]));
+      if (len[k] > 0) {
+        float mx = -1e9f;
+        for (int j = 0; j < len[k]; ++j) mx = std::max(mx, prof[static_cast<size_t>(j) * nr + k / ray_step]);
+        maxima.push_back(mx);
+      }
   }
   pass.level = median_of(maxima);
   if (!(pass.level > 0)) return pass;
@@ -171,7 +240,7 @@ Pass cast_rays(const cv::Mat& img, const cv::Rect& valid, double radius, double 
   const double max_width = 0.42 * radius;
 
   for (int k = 0; k < kRays; k += ray_step) {
-    const float* p = &prof[static_cast<size_t>(k) * samples];
+    const Strided p{&prof[static_cast<size_t>(k / ray_step)], nr};
     const int n = len[k];
     if (n == samples) ++pass.visible;
     if (n < 2 || p[0] >= half) continue;
@@ -193,47 +262,299 @@ Pass cast_rays(const cv::Mat& img, const cv::Rect& valid, double radius, double 
   return pass;
 }
 
+// The edge points as columns (x, y relative to the fit origin; k1 = 1 for
+// outer-edge points; in = 1 for inliers), padded to a multiple of 4 with
+// in = 0, for the sums of the fits. Weights are products of 0/1 factors,
+// so the sums are those over the selected points exactly (up to order).
+struct PointColumns {
+  std::vector<double> x, y, k1, in;
+  size_t n = 0;  // padded size
+  int count[2] = {0, 0};  // inliers of each kind
+};
+
+// |distance to the circle of the point's kind|, 0 for kinds without one.
+void abs_residuals_scalar(const PointColumns& P, const Circle& c, double* out) {
+  for (size_t i = 0; i < P.n; ++i) {
+    const int kind = P.k1[i] > 0 ? 1 : 0;
+    const double dx = P.x[i] - c.a, dy = P.y[i] - c.b;
+    out[i] = c.has[kind] ? std::abs(std::sqrt(dx * dx + dy * dy) - c.r[kind]) : 0;
+  }
+}
+
+#ifdef MRT_RING_AVX2
+__attribute__((target("avx2,fma"))) void abs_residuals_avx2(const PointColumns& P, const Circle& c, double* out) {
+  const __m256d va = _mm256_set1_pd(c.a), vb = _mm256_set1_pd(c.b);
+  const __m256d vr0 = _mm256_set1_pd(c.r[0]), vdr = _mm256_set1_pd(c.r[1] - c.r[0]);
+  const __m256d vh0 = _mm256_set1_pd(c.has[0] ? 1.0 : 0.0), vdh = _mm256_set1_pd((c.has[1] ? 1.0 : 0.0) - (c.has[0] ? 1.0 : 0.0));
+  const __m256d absmask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+  for (size_t i = 0; i < P.n; i += 4) {
+    const __m256d k1 = _mm256_loadu_pd(&P.k1[i]);
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(&P.x[i]), va);
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(&P.y[i]), vb);
+    const __m256d d = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+    const __m256d res = _mm256_and_pd(_mm256_sub_pd(d, _mm256_add_pd(vr0, _mm256_mul_pd(k1, vdr))), absmask);
+    const __m256d has = _mm256_add_pd(vh0, _mm256_mul_pd(k1, vdh));
+    _mm256_storeu_pd(out + i, _mm256_mul_pd(res, has));
+  }
+}
+#endif
+
+// Kasa sums: sxx sxy syy sxz syz, sx0 sx1, sy0 sy1, sz0 sz1, cnt0 cnt1.
+void kasa_sums_scalar(const PointColumns& P, double h0, double h1, double out[13]) {
+  for (int k = 0; k < 13; ++k) out[k] = 0;
+  for (size_t i = 0; i < P.n; ++i) {
+    const double w1 = P.in[i] * P.k1[i] * h1, w0 = P.in[i] * (1 - P.k1[i]) * h0, w = w0 + w1;
+    const double x = P.x[i], y = P.y[i], z = x * x + y * y;
+    out[0] += w * x * x;
+    out[1] += w * x * y;
+    out[2] += w * y * y;
+    out[3] += w * x * z;
+    out[4] += w * y * z;
+    out[5] += w0 * x;
+    out[6] += w1 * x;
+    out[7] += w0 * y;
+    out[8] += w1 * y;
+    out[9] += w0 * z;
+    out[10] += w1 * z;
+    out[11] += w0;
+    out[12] += w1;
+  }
+}
+
+// Gauss-Newton sums: jxx jxy jyy gx gy, jx0 jx1, jy0 jy1, gr0 gr1, cnt0 cnt1.
+void gn_sums_scalar(const PointColumns& P, double h0, double h1, double a, double b, double r0,
+                    double r1, double out[13]) {
+  for (int k = 0; k < 13; ++k) out[k] = 0;
+  for (size_t i = 0; i < P.n; ++i) {
+    const double dx = P.x[i] - a, dy = P.y[i] - b;
+    const double d = std::sqrt(dx * dx + dy * dy);
+    if (d < 1e-9) continue;
+    const double w1 = P.in[i] * P.k1[i] * h1, w0 = P.in[i] * (1 - P.k1[i]) * h0, w = w0 + w1;
+    const double res = d - (P.k1[i] > 0 ? r1 : r0);
+    const double ux = dx / d, uy = dy / d;
+    out[0] += w * ux * ux;
+    out[1] += w * ux * uy;
+    out[2] += w * uy * uy;
+    out[3] -= w * ux * res;
+    out[4] -= w * uy * res;
+    out[5] += w0 * ux;
+    out[6] += w1 * ux;
+    out[7] += w0 * uy;
+    out[8] += w1 * uy;
+    out[9] -= w0 * res;
+    out[10] -= w1 * res;
+    out[11] += w0;
+    out[12] += w1;
+  }
+}
+
+#ifdef MRT_RING_AVX2
+__attribute__((target("avx2,fma"))) void kasa_sums_avx2(const PointColumns& P, double h0, double h1,
+                                                        double out[13]) {
+  __m256d acc[13];
+  for (int k = 0; k < 13; ++k) acc[k] = _mm256_setzero_pd();
+  const __m256d vh0 = _mm256_set1_pd(h0), vh1 = _mm256_set1_pd(h1), one = _mm256_set1_pd(1.0);
+  for (size_t i = 0; i < P.n; i += 4) {
+    const __m256d in = _mm256_loadu_pd(&P.in[i]), k1 = _mm256_loadu_pd(&P.k1[i]);
+    const __m256d w1 = _mm256_mul_pd(_mm256_mul_pd(in, k1), vh1);
+    const __m256d w0 = _mm256_mul_pd(_mm256_mul_pd(in, _mm256_sub_pd(one, k1)), vh0);
+    const __m256d w = _mm256_add_pd(w0, w1);
+    const __m256d x = _mm256_loadu_pd(&P.x[i]), y = _mm256_loadu_pd(&P.y[i]);
+    const __m256d z = _mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y));
+    const __m256d wx = _mm256_mul_pd(w, x), wy = _mm256_mul_pd(w, y);
+    acc[0] = _mm256_add_pd(acc[0], _mm256_mul_pd(wx, x));
+    acc[1] = _mm256_add_pd(acc[1], _mm256_mul_pd(wx, y));
+    acc[2] = _mm256_add_pd(acc[2], _mm256_mul_pd(wy, y));
+    acc[3] = _mm256_add_pd(acc[3], _mm256_mul_pd(wx, z));
+    acc[4] = _mm256_add_pd(acc[4], _mm256_mul_pd(wy, z));
+    acc[5] = _mm256_add_pd(acc[5], _mm256_mul_pd(w0, x));
+    acc[6] = _mm256_add_pd(acc[6], _mm256_mul_pd(w1, x));
+    acc[7] = _mm256_add_pd(acc[7], _mm256_mul_pd(w0, y));
+    acc[8] = _mm256_add_pd(acc[8], _mm256_mul_pd(w1, y));
+    acc[9] = _mm256_add_pd(acc[9], _mm256_mul_pd(w0, z));
+    acc[10] = _mm256_add_pd(acc[10], _mm256_mul_pd(w1, z));
+    acc[11] = _mm256_add_pd(acc[11], w0);
+    acc[12] = _mm256_add_pd(acc[12], w1);
+  }
+  alignas(32) double t[4];
+  for (int k = 0; k < 13; ++k) {
+    _mm256_store_pd(t, acc[k]);
+    out[k] = (t[0] + t[1]) + (t[2] + t[3]);
+  }
+}
+
+__attribute__((target("avx2,fma"))) void gn_sums_avx2(const PointColumns& P, double h0, double h1, double a,
+                                                      double b, double r0, double r1, double out[13]) {
+  __m256d acc[13];
+  for (int k = 0; k < 13; ++k) acc[k] = _mm256_setzero_pd();
+  const __m256d vh0 = _mm256_set1_pd(h0), vh1 = _mm256_set1_pd(h1), one = _mm256_set1_pd(1.0);
+  const __m256d va = _mm256_set1_pd(a), vb = _mm256_set1_pd(b), vr0 = _mm256_set1_pd(r0);
+  const __m256d vdr = _mm256_set1_pd(r1 - r0), tiny = _mm256_set1_pd(1e-9);
+  for (size_t i = 0; i < P.n; i += 4) {
+    const __m256d in = _mm256_loadu_pd(&P.in[i]), k1 = _mm256_loadu_pd(&P.k1[i]);
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(&P.x[i]), va);
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(&P.y[i]), vb);
+    const __m256d d = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+    const __m256d ok = _mm256_cmp_pd(d, tiny, _CMP_GE_OQ);
+    const __m256d inok = _mm256_and_pd(in, ok);
+    const __m256d w1 = _mm256_mul_pd(_mm256_mul_pd(inok, k1), vh1);
+    const __m256d w0 = _mm256_mul_pd(_mm256_mul_pd(inok, _mm256_sub_pd(one, k1)), vh0);
+    const __m256d w = _mm256_add_pd(w0, w1);
+    const __m256d ds = _mm256_max_pd(d, tiny);
+    const __m256d res = _mm256_sub_pd(d, _mm256_add_pd(vr0, _mm256_mul_pd(k1, vdr)));
+    const __m256d ux = _mm256_div_pd(dx, ds), uy = _mm256_div_pd(dy, ds);
+    const __m256d wux = _mm256_mul_pd(w, ux), wuy = _mm256_mul_pd(w, uy);
+    acc[0] = _mm256_add_pd(acc[0], _mm256_mul_pd(wux, ux));
+    acc[1] = _mm256_add_pd(acc[1], _mm256_mul_pd(wux, uy));
+    acc[2] = _mm256_add_pd(acc[2], _mm256_mul_pd(wuy, uy));
+    acc[3] = _mm256_sub_pd(acc[3], _mm256_mul_pd(wux, res));
+    acc[4] = _mm256_sub_pd(acc[4], _mm256_mul_pd(wuy, res));
+    acc[5] = _mm256_add_pd(acc[5], _mm256_mul_pd(w0, ux));
+    acc[6] = _mm256_add_pd(acc[6], _mm256_mul_pd(w1, ux));
+    acc[7] = _mm256_add_pd(acc[7], _mm256_mul_pd(w0, uy));
+    acc[8] = _mm256_add_pd(acc[8], _mm256_mul_pd(w1, uy));
+    acc[9] = _mm256_sub_pd(acc[9], _mm256_mul_pd(w0, res));
+    acc[10] = _mm256_sub_pd(acc[10], _mm256_mul_pd(w1, res));
+    acc[11] = _mm256_add_pd(acc[11], w0);
+    acc[12] = _mm256_add_pd(acc[12], w1);
+  }
+  alignas(32) double t[4];
+  for (int k = 0; k < 13; ++k) {
+    _mm256_store_pd(t, acc[k]);
+    out[k] = (t[0] + t[1]) + (t[2] + t[3]);
+  }
+}
+#endif
+
+void kasa_sums(const PointColumns& P, double h0, double h1, double out[13]) {
+#ifdef MRT_RING_AVX2
+  if (cpu_has_avx2()) return kasa_sums_avx2(P, h0, h1, out);
+#endif
+  kasa_sums_scalar(P, h0, h1, out);
+}
+
+void gn_sums(const PointColumns& P, double h0, double h1, double a, double b, double r0, double r1,
+             double out[13]) {
+#ifdef MRT_RING_AVX2
+  if (cpu_has_avx2()) return gn_sums_avx2(P, h0, h1, a, b, r0, r1, out);
+#endif
+  gn_sums_scalar(P, h0, h1, a, b, r0, r1, out);
+}
+
+// Concentric circles through the inlier points: an algebraic (Kasa) fit
+// x^2 + y^2 = 2ax + 2by + c_k gives the start, a few Gauss-Newton steps on
+// the geometric distances remove the Kasa bias on partly visible rings.
+// The normal equations are built from per-kind sums (the design rows are
+// (2x, 2y, [k = 0], [k = 1]), so a handful of sums give every entry).
+Circle fit_concentric_columns(const PointColumns& P, int gauss_newton_steps) {
+  Circle c;
+  const int n0 = P.count[0], n1 = P.count[1];
+  if (n0 + n1 < 6) return c;
+  c.has[0] = n0 >= 3;
+  c.has[1] = n1 >= 3;
+  if (!c.has[0] && !c.has[1]) return c;
+  const double h0 = c.has[0] ? 1 : 0, h1 = c.has[1] ? 1 : 0;
+  {
+    double S[13];
+    kasa_sums(P, h0, h1, S);
+    double A[4][4] = {{4 * S[0], 4 * S[1], 2 * S[5], 2 * S[6]},
+                      {4 * S[1], 4 * S[2], 2 * S[7], 2 * S[8]},
+                      {2 * S[5], 2 * S[7], S[11], 0},
+                      {2 * S[6], 2 * S[8], 0, S[12]}};
+    double rhs[4] = {2 * S[3], 2 * S[4], S[9], S[10]};
+    for (int k = 0; k < 2; ++k)
+      if (!c.has[k]) A[2 + k][2 + k] = 1;  // unused radius: keep the system regular
+    double sol[4];
+    if (!solve4(A, rhs, sol)) return c;
+    c.a = sol[0];
+    c.b = sol[1];
+    for (int k = 0; k < 2; ++k) {
+      const double r2 = sol[2 + k] + c.a * c.a + c.b * c.b;
+      c.r[k] = r2 > 0 ? std::sqrt(r2) : 0;
+    }
+  }
+  for (int it = 0; it < gauss_newton_steps; ++it) {
+    double S[13];
+    gn_sums(P, h0, h1, c.a, c.b, c.r[0], c.r[1], S);
+    double J[4][4] = {{S[0], S[1], S[5], S[6]},
+                      {S[1], S[2], S[7], S[8]},
+                      {S[5], S[7], S[11], 0},
+                      {S[6], S[8], 0, S[12]}};
+    for (int k = 0; k < 2; ++k)
+      if (!c.has[k]) J[2 + k][2 + k] = 1;
+    double mg[4] = {-S[3], -S[4], -S[9], -S[10]};
+    double delta[4];
+    if (!solve4(J, mg, delta)) break;
+    c.a += delta[0];
+    c.b += delta[1];
+    c.r[0] += delta[2];
+    c.r[1] += delta[3];
+    if (std::abs(delta[0]) + std::abs(delta[1]) < 1e-4) break;
+  }
+  c.ok = std::isfinite(c.a) && std::isfinite(c.b);
+  return c;
+}
+
 // Fits concentric circles with iterative outlier rejection (a neighbour's
 // ring, a distractor or demosaic fringes spoil some rays).
 void robust_fit(Pass& pass, double radius, double ox, double oy, int max_rounds) {
-  for (EdgePoint& p : pass.pts) {
-    p.x -= ox;
-    p.y -= oy;
+  static thread_local PointColumns P;
+  const size_t m = pass.pts.size();
+  P.n = (m + 3) & ~size_t(3);
+  P.x.assign(P.n, 0.0);
+  P.y.assign(P.n, 0.0);
+  P.k1.assign(P.n, 0.0);
+  P.in.assign(P.n, 0.0);
+  for (size_t i = 0; i < m; ++i) {
+    const EdgePoint& p = pass.pts[i];
+    P.x[i] = p.x - ox;
+    P.y[i] = p.y - oy;
+    P.k1[i] = p.kind == 1 ? 1.0 : 0.0;
+    P.in[i] = p.inlier ? 1.0 : 0.0;
   }
+  P.count[0] = P.count[1] = 0;
+  for (size_t i = 0; i < m; ++i) P.count[pass.pts[i].kind] += pass.pts[i].inlier;
   // Algebraic fits while the inliers settle, geometric steps once they have.
   for (int it = 0; it < max_rounds; ++it) {
-    Circle c = fit_concentric(pass.pts, 0);
+    Circle c = fit_concentric_columns(P, 0);
     if (!c.ok) {
       pass.circle = c;
       break;
     }
     pass.circle = c;
-    static thread_local std::vector<double> abs_res;
+    static thread_local std::vector<double> abs_res, all_res;
     abs_res.clear();
-    for (const EdgePoint& p : pass.pts)
-      if (p.inlier && c.has[p.kind]) abs_res.push_back(std::abs(residual_of(p, c)));
+    all_res.resize(P.n);
+#ifdef MRT_RING_AVX2
+    if (cpu_has_avx2())
+      abs_residuals_avx2(P, c, all_res.data());
+    else
+#endif
+      abs_residuals_scalar(P, c, all_res.data());
+    for (size_t i = 0; i < m; ++i)
+      if (P.in[i] > 0 && c.has[pass.pts[i].kind]) abs_res.push_back(all_res[i]);
     const double sigma = 1.4826 * median_of(abs_res);
     // The floor keeps sub-pixel noise from thinning the inliers; the cap
     // keeps a neighbour's ring (>= 0.16 R away) out even on a poor first fit.
     const double thr = std::clamp(3.0 * sigma, 0.35, std::max(0.35, 0.12 * radius));
     bool changed = false;
-    for (EdgePoint& p : pass.pts) {
-      const bool in = c.has[p.kind] && std::abs(residual_of(p, c)) < thr;
-      changed |= in != p.inlier;
-      p.inlier = in;
+    P.count[0] = P.count[1] = 0;
+    for (size_t i = 0; i < m; ++i) {
+      const int kind = pass.pts[i].kind;
+      const bool in = c.has[kind] && all_res[i] < thr;
+      changed |= in != (P.in[i] > 0);
+      P.in[i] = in ? 1.0 : 0.0;
+      P.count[kind] += in;
     }
     if (!changed) break;
   }
   if (pass.circle.ok) {
-    const Circle c = fit_concentric(pass.pts, 2);
+    const Circle c = fit_concentric_columns(P, 2);
     if (c.ok) pass.circle = c;
   }
   pass.circle.a += ox;
   pass.circle.b += oy;
-  for (EdgePoint& p : pass.pts) {
-    p.x += ox;
-    p.y += oy;
-  }
+  for (size_t i = 0; i < m; ++i) pass.pts[i].inlier = P.in[i] > 0;
 }
 
 }  // namespace
@@ -247,6 +568,118 @@ void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out) {
   cv::max(planes[1], planes[color == 1 ? 2 : 0], others);
   cv::subtract(planes[ring], others, diff);
   diff.convertTo(out, CV_32F);
+}
+
+
+namespace {
+
+// Colours of a pattern's 2 x 2 block, row-major: 0 R, 1 G, 2 B.
+const int kBayerLayout[4][4] = {{1, 0, 2, 1}, {0, 1, 1, 2}, {2, 1, 1, 0}, {1, 2, 0, 1}};
+
+// One interior row y, columns [x0, x1), one pixel at a time.
+void ringness_row_scalar(const cv::Mat& raw, const int* layout, int ring_colour, int y, int x0, int x1,
+                         float* out) {
+  const uint8_t* up = raw.ptr<uint8_t>(y - 1);
+  const uint8_t* mid = raw.ptr<uint8_t>(y);
+  const uint8_t* dn = raw.ptr<uint8_t>(y + 1);
+  for (int x = x0; x < x1; ++x) {
+    const int site = layout[(y & 1) * 2 + (x & 1)];
+    int rgb[3];
+    if (site == 1) {
+      const int hc = layout[(y & 1) * 2 + ((x + 1) & 1)];  // colour of the row's other sites
+      rgb[1] = mid[x];
+      rgb[hc] = (mid[x - 1] + mid[x + 1] + 1) >> 1;
+      rgb[2 - hc] = (up[x] + dn[x] + 1) >> 1;
+    } else {
+      rgb[site] = mid[x];
+      rgb[1] = (mid[x - 1] + mid[x + 1] + up[x] + dn[x] + 2) >> 2;
+      rgb[2 - site] = (up[x - 1] + up[x + 1] + dn[x - 1] + dn[x + 1] + 2) >> 2;
+    }
+    const int others = std::max(rgb[1], rgb[2 - ring_colour]);
+    out[x] = static_cast<float>(std::max(0, rgb[ring_colour] - others));
+  }
+}
+
+#ifdef MRT_RING_AVX2
+// Sixteen pixels of row y from column x (x - 1 and x + 16 must exist).
+__attribute__((target("avx2,fma"))) void ringness_row_avx2(const cv::Mat& raw, const int* layout,
+                                                           int ring_colour, int y, int x0, int x1,
+                                                           float* out) {
+  const uint8_t* up = raw.ptr<uint8_t>(y - 1);
+  const uint8_t* mid = raw.ptr<uint8_t>(y);
+  const uint8_t* dn = raw.ptr<uint8_t>(y + 1);
+  const int even = layout[(y & 1) * 2], odd = layout[(y & 1) * 2 + 1];
+  const int xc = even == 1 ? odd : even;  // the row's R or B colour
+  const bool g_even = even == 1;
+  const bool row_has_ring = xc == ring_colour;
+#define MRT_LOAD16(p) _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)))
+  const __m256i one = _mm256_set1_epi16(1), two = _mm256_set1_epi16(2), zero = _mm256_setzero_si256();
+  // Lane l holds column x + l; x is even in every chunk but maybe the last.
+  const __m256i lane_odd = _mm256_set_epi16(-1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0, -1, 0);
+  for (int x = x0; x < x1; x += 16) {
+    if (x + 16 > x1) x = x1 - 16;  // overlap the last chunk (same values)
+    const __m256i L = MRT_LOAD16(mid + x - 1), C = MRT_LOAD16(mid + x), Rr = MRT_LOAD16(mid + x + 1);
+    const __m256i U = MRT_LOAD16(up + x), D = MRT_LOAD16(dn + x);
+    const __m256i UL = MRT_LOAD16(up + x - 1), UR = MRT_LOAD16(up + x + 1);
+    const __m256i DL = MRT_LOAD16(dn + x - 1), DR = MRT_LOAD16(dn + x + 1);
+    const __m256i lr = _mm256_add_epi16(L, Rr), ud = _mm256_add_epi16(U, D);
+    const __m256i horiz = _mm256_srli_epi16(_mm256_add_epi16(lr, one), 1);
+    const __m256i vert = _mm256_srli_epi16(_mm256_add_epi16(ud, one), 1);
+    const __m256i cross = _mm256_srli_epi16(_mm256_add_epi16(_mm256_add_epi16(lr, ud), two), 2);
+    const __m256i diag = _mm256_srli_epi16(
+        _mm256_add_epi16(_mm256_add_epi16(_mm256_add_epi16(UL, UR), _mm256_add_epi16(DL, DR)), two), 2);
+    __m256i g_ring, g_oth, x_ring, x_oth;
+    if (row_has_ring) {
+      g_ring = horiz;
+      g_oth = _mm256_max_epi16(C, vert);
+      x_ring = C;
+      x_oth = _mm256_max_epi16(cross, diag);
+    } else {
+      g_ring = vert;
+      g_oth = _mm256_max_epi16(C, horiz);
+      x_ring = diag;
+      x_oth = _mm256_max_epi16(cross, C);
+    }
+    const __m256i g_val = _mm256_max_epi16(zero, _mm256_sub_epi16(g_ring, g_oth));
+    const __m256i x_val = _mm256_max_epi16(zero, _mm256_sub_epi16(x_ring, x_oth));
+    // G sites are the lanes whose column parity is g_even ? even : odd.
+    const bool flip = ((x & 1) != 0) != !g_even;  // lane 0 is a G site when !flip
+    const __m256i g_lanes = flip ? lane_odd : _mm256_xor_si256(lane_odd, _mm256_set1_epi16(-1));
+    const __m256i v = _mm256_blendv_epi8(x_val, g_val, g_lanes);
+    const __m256 lo = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm256_castsi256_si128(v)));
+    const __m256 hi = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm256_extracti128_si256(v, 1)));
+    _mm256_storeu_ps(out + x, lo);
+    _mm256_storeu_ps(out + x + 8, hi);
+  }
+#undef MRT_LOAD16
+}
+#endif
+
+}  // namespace
+
+void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out) {
+  out.create(raw.size(), CV_32F);
+  const int w = raw.cols, h = raw.rows;
+  if (raw.empty() || raw.type() != CV_8UC1) {
+    out.setTo(0);
+    return;
+  }
+  const int* layout = kBayerLayout[std::clamp(static_cast<int>(pattern), 0, 3)];
+  const int ring_colour = color == 1 ? 2 : 0;
+  std::fill(out.ptr<float>(0), out.ptr<float>(0) + w, 0.0f);
+  if (h > 1) std::fill(out.ptr<float>(h - 1), out.ptr<float>(h - 1) + w, 0.0f);
+  for (int y = 1; y < h - 1; ++y) {
+    float* o = out.ptr<float>(y);
+    o[0] = 0;
+    o[w - 1] = 0;
+#ifdef MRT_RING_AVX2
+    if (w - 2 >= 16 && cpu_has_avx2()) {
+      ringness_row_avx2(raw, layout, ring_colour, y, 1, w - 1, o);
+      continue;
+    }
+#endif
+    ringness_row_scalar(raw, layout, ring_colour, y, 1, w - 1, o);
+  }
 }
 
 RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, double cx,

@@ -5,6 +5,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "mrt/mrt.h"
+
 namespace mrt {
 namespace decode {
 
@@ -30,6 +32,13 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, 
 // R - max(G, B) (colour 0, red) or B - max(R, G) (colour 1, blue) of a BGR
 // crop, clipped at 0, as CV_32F.
 void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out);
+
+// The same straight from a raw mosaic crop (CV_8UC1, `pattern` at its
+// top-left pixel): equal to ringness_image of OpenCV's bilinear demosaic
+// (cvtColor Bayer..2BGR) on every pixel but the crop's outer one, which is
+// set to 0 (demosaiced values there are extrapolated; nothing reads them).
+// No BGR image, no per-channel planes.
+void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out);
 
 }  // namespace decode
 }  // namespace mrt
