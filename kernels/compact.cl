@@ -7,8 +7,39 @@
 // num_colors score planes are split into one contiguous chunk per group.
 // counter[0] ends as the total found, even beyond capacity, so the host can
 // tell that the list saturated; entries past capacity are not written.
-// Launch: 1-D, local MRT_COMPACT_LOCAL, counter[0] zeroed beforehand. A few
-// pixels per item (8 to 16) keeps the per-group cost small on CPUs.
+// Launch: 1-D, local MRT_COMPACT_LOCAL, counter[0] zeroed beforehand. Items
+// read runs of MRT_PIXEL_VEC scores as one vector, so a few hundred pixels
+// per item (DeviceTuning::compact_item_pixels) keep the per-group cost (the
+// scan) small on CPUs.
+
+// Sum of the lanes of v (each 0 or 1 here), whatever the byte order.
+MRT_INLINE uint mrt_sum_lanes(mrt_vuchar v) {
+#if MRT_PIXEL_VEC == 16
+  ushort8 a = as_ushort8(v);
+  ushort8 b = (a & (ushort)0xff) + (a >> (ushort)8);
+  uint4 c = as_uint4(b);
+  uint4 d = (c & 0xffffu) + (c >> 16);
+  return d.x + d.y + d.z + d.w;
+#elif MRT_PIXEL_VEC == 8
+  ushort4 a = as_ushort4(v);
+  ushort4 b = (a & (ushort)0xff) + (a >> (ushort)8);
+  uint2 c = as_uint2(b);
+  uint2 d = (c & 0xffffu) + (c >> 16);
+  return d.x + d.y;
+#else
+  ushort2 a = as_ushort2(v);
+  ushort2 b = (a & (ushort)0xff) + (a >> (ushort)8);
+  uint c = as_uint(b);
+  return (c & 0xffffu) + (c >> 16);
+#endif
+}
+
+// 1 in the lanes whose score passes: s >= threshold for any int threshold.
+MRT_INLINE mrt_vuchar mrt_passes(mrt_vuchar s, int threshold) {
+  if (threshold <= 0) return (mrt_vuchar)(1);
+  if (threshold > 255) return (mrt_vuchar)(0);
+  return MRT_AS_VUCHAR(s >= (mrt_vuchar)((uchar)threshold)) & (uchar)1;
+}
 
 __kernel __attribute__((reqd_work_group_size(MRT_COMPACT_LOCAL, 1, 1)))
 void compact_candidates(__global const uchar* scores, int width, int height, int num_colors,
@@ -21,15 +52,24 @@ void compact_candidates(__global const uchar* scores, int width, int height, int
   uint plane = (uint)width * (uint)height;
   uint total = plane * (uint)num_colors;
   uint groups = get_num_groups(0);
-  // Chunks are whole multiples of the group size, so items read side by side.
+  // Chunks are whole multiples of the group's span (one vector per item), so
+  // items read side by side and every vector is aligned (buffers start at
+  // CL_DEVICE_MEM_BASE_ADDR_ALIGN).
+  const uint span = MRT_COMPACT_LOCAL * MRT_PIXEL_VEC;
   uint chunk = (total + groups - 1) / groups;
-  chunk = (chunk + MRT_COMPACT_LOCAL - 1) / MRT_COMPACT_LOCAL * MRT_COMPACT_LOCAL;
+  chunk = (chunk + span - 1) / span * span;
   uint begin = get_group_id(0) * chunk;
   uint end = mrt_minu(begin + chunk, total);
 
   // Pass 1: how many candidates each item has.
   uint mine = 0;
-  for (uint i = begin + lid; i < end; i += MRT_COMPACT_LOCAL) mine += scores[i] >= threshold;
+  for (uint i = begin + lid * MRT_PIXEL_VEC; i < end; i += span) {
+    if (i + MRT_PIXEL_VEC <= end) {
+      mine += mrt_sum_lanes(mrt_passes(*(__global const mrt_vuchar*)(scores + i), threshold));
+    } else {
+      for (uint j = i; j < end; ++j) mine += (int)scores[j] >= threshold;
+    }
+  }
   scan[lid] = mine;
   barrier(CLK_LOCAL_MEM_FENCE);
 
@@ -49,16 +89,22 @@ void compact_candidates(__global const uchar* scores, int width, int height, int
   // Pass 2: write this item's candidates at its offset in the group's range.
   uint at = base + scan[lid] - mine;
   if (mine == 0 || at >= capacity) return;
-  for (uint i = begin + lid; i < end; i += MRT_COMPACT_LOCAL) {
-    uint s = scores[i];
-    if (s >= (uint)threshold) {
-      if (at >= capacity) break;
-      uint c = i / plane;
-      uint p = i - c * plane;
-      uint y = p / (uint)width;
-      uint x = p - y * (uint)width;
-      list[at] = (uint2)(x | (y << 16), s | (c << 8));
-      ++at;
+  for (uint i = begin + lid * MRT_PIXEL_VEC; i < end; i += span) {
+    uint n = mrt_minu(MRT_PIXEL_VEC, end - i);
+    if (n == MRT_PIXEL_VEC &&
+        mrt_sum_lanes(mrt_passes(*(__global const mrt_vuchar*)(scores + i), threshold)) == 0)
+      continue;
+    for (uint j = i; j < i + n; ++j) {
+      uint s = scores[j];
+      if ((int)s >= threshold) {
+        if (at >= capacity) return;
+        uint c = j / plane;
+        uint p = j - c * plane;
+        uint y = p / (uint)width;
+        uint x = p - y * (uint)width;
+        list[at] = (uint2)(x | (y << 16), s | (c << 8));
+        ++at;
+      }
     }
   }
 }

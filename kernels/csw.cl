@@ -1,30 +1,98 @@
 // Pipeline step 6, circle scanning window: for every pixel, how many of the
 // n sample points of the circle around it are edge pixels. The cost is the
 // same whatever the number of robots in view.
+//
+// Each work-item counts for MRT_PIXEL_VEC consecutive pixels of
+// MRT_PIXEL_ROWS rows: per sample point one vector load of the edge row for
+// each of its rows, lane-wise counts per colour in uchar vectors (explicit
+// SIMD, see segment.cl). The row loops are unrolled so that the per-row
+// counts stay in registers (PoCL 3.1 does not unroll them by itself).
 
-// Both colour counts are kept in one word (colour 0 in bits 0-15, colour 1 in
-// bits 16-31), so each sample point costs one load and one add.
-MRT_INLINE uint mrt_spread_bits(uint e) { return (e & 1u) | ((e & 2u) << 15); }
+// a + b per lane, saturated at 255.
+MRT_INLINE mrt_vuchar mrt_add_sat_vuchar(mrt_vuchar a, mrt_vuchar b) {
+  mrt_vuchar s = a + b;
+  return s < a ? (mrt_vuchar)(255) : s;
+}
 
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
-// (width, height) rounded up to it. num_colors score planes are written.
+// (ceil(width / MRT_PIXEL_VEC), ceil(height / MRT_PIXEL_ROWS)) rounded up to
+// it. num_colors score planes are written (scores = min(count, 255)).
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void csw_votes(__global const uchar* edges, int width, int height, __constant short2* offsets,
                int n_points, int num_colors, __global uchar* scores) {
-  int x = get_global_id(0);
-  int y = get_global_id(1);
-  if (x >= width || y >= height) return;
-  uint counts = 0;
-  for (int k = 0; k < n_points; ++k) {
-    int sx = x + offsets[k].x;
-    int sy = y + offsets[k].y;
-    // A clamped read masked to zero instead of a branch: no divergence
-    // between the lanes of a group, and never a read outside the plane.
-    int inside = sx >= 0 && sx < width && sy >= 0 && sy < height;
-    uint e = edges[mrt_clamp(sy, 0, height - 1) * width + mrt_clamp(sx, 0, width - 1)];
-    counts += inside ? mrt_spread_bits(e) : 0u;
+  int x0 = get_global_id(0) * MRT_PIXEL_VEC;
+  int y0 = get_global_id(1) * MRT_PIXEL_ROWS;
+  if (x0 >= width || y0 >= height) return;
+  mrt_vuchar total0[MRT_PIXEL_ROWS], total1[MRT_PIXEL_ROWS];
+  #pragma unroll
+  for (int j = 0; j < MRT_PIXEL_ROWS; ++j) total0[j] = total1[j] = (mrt_vuchar)(0);
+  // Chunks of at most 127 points, so that the uchar counts cannot wrap
+  // (colour 1 is counted in steps of 2: e & 2 saves a shift per sample).
+  for (int k0 = 0; k0 < n_points; k0 += 127) {
+    int k1 = mrt_min(k0 + 127, n_points);
+    mrt_vuchar count0[MRT_PIXEL_ROWS], count1[MRT_PIXEL_ROWS];
+    #pragma unroll
+    for (int j = 0; j < MRT_PIXEL_ROWS; ++j) count0[j] = count1[j] = (mrt_vuchar)(0);
+    for (int k = k0; k < k1; ++k) {
+      // One decoded point serves all the item's rows.
+      short2 o = offsets[k];
+      int sx = x0 + o.x;
+      int sy0 = y0 + o.y;
+      if (sx >= 0 && sx + MRT_PIXEL_VEC <= width && sy0 >= 0 && sy0 + MRT_PIXEL_ROWS <= height) {
+        // All sample runs inside the frame: the common case.
+        __global const uchar* p = edges + sy0 * width + sx;
+        #pragma unroll
+        for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+          mrt_vuchar e = mrt_vload(p + j * width);
+          count0[j] += e & (uchar)1;
+          count1[j] += e & (uchar)2;
+        }
+      } else {
+        // Near the frame edges: samples outside the frame count 0.
+        #pragma unroll
+        for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+          if ((uint)(sy0 + j) >= (uint)height) continue;
+          __global const uchar* row = edges + (sy0 + j) * width;
+          mrt_vuchar e;
+          if (sx >= 0 && sx + MRT_PIXEL_VEC <= width) {
+            e = mrt_vload(row + sx);
+          } else {
+            uchar t[MRT_PIXEL_VEC];
+            for (int i = 0; i < MRT_PIXEL_VEC; ++i) {
+              int xi = sx + i;
+              t[i] = (xi >= 0 && xi < width) ? row[mrt_clamp(xi, 0, width - 1)] : (uchar)0;
+            }
+            e = MRT_VLOAD(0, t);
+          }
+          count0[j] += e & (uchar)1;
+          count1[j] += e & (uchar)2;
+        }
+      }
+    }
+    #pragma unroll
+    for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+      total0[j] = mrt_add_sat_vuchar(total0[j], count0[j]);
+      total1[j] = mrt_add_sat_vuchar(total1[j], count1[j] >> (uchar)1);
+    }
   }
   int plane = width * height;
-  scores[y * width + x] = (uchar)mrt_minu(counts & 0xffffu, 255u);
-  if (num_colors == 2) scores[plane + y * width + x] = (uchar)mrt_minu(counts >> 16, 255u);
+  int aligned = width % MRT_PIXEL_VEC == 0;
+  #pragma unroll
+  for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+    int y = y0 + j;
+    if (y >= height) break;
+    __global uchar* dst = scores + y * width + x0;
+    if (x0 + MRT_PIXEL_VEC <= width) {
+      mrt_store_vuchar(total0[j], dst, aligned);
+      if (num_colors == 2) mrt_store_vuchar(total1[j], dst + plane, aligned);
+    } else {
+      uchar t0[MRT_PIXEL_VEC], t1[MRT_PIXEL_VEC];
+      MRT_VSTORE(total0[j], 0, t0);
+      MRT_VSTORE(total1[j], 0, t1);
+      for (int i = 0; i < width - x0; ++i) {
+        dst[i] = t0[i];
+        if (num_colors == 2) dst[plane + i] = t1[i];
+      }
+    }
+  }
 }

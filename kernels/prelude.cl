@@ -12,6 +12,17 @@
 #ifndef MRT_PIXEL_LY
 #define MRT_PIXEL_LY 4
 #endif
+// Pixels per work-item of the per-pixel kernels (segment, sobel, csw, and
+// debayer_rgb): each item computes runs of MRT_PIXEL_VEC neighbours (4, 8 or
+// 16) in MRT_PIXEL_ROWS consecutive rows with explicit vector types, so the
+// kernels are SIMD on CPUs whatever PoCL's work-group vectoriser makes of
+// them, and per-item costs (offset table, row window) are shared by rows.
+#ifndef MRT_PIXEL_VEC
+#define MRT_PIXEL_VEC 8
+#endif
+#ifndef MRT_PIXEL_ROWS
+#define MRT_PIXEL_ROWS 2
+#endif
 #ifndef MRT_CHT_TILE_X
 #define MRT_CHT_TILE_X 64
 #endif
@@ -42,6 +53,61 @@ MRT_INLINE int mrt_max(int a, int b) { return a > b ? a : b; }
 MRT_INLINE uint mrt_minu(uint a, uint b) { return a < b ? a : b; }
 MRT_INLINE int mrt_clamp(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
 MRT_INLINE int mrt_abs(int v) { return v < 0 ? -v : v; }
+
+// Vector types and loads of MRT_PIXEL_VEC lanes: MRT_V(uchar) is uchar16 for
+// 16 pixels per item, MRT_VLOAD vload16 and so on.
+#define MRT_CAT_(a, b) a##b
+#define MRT_CAT(a, b) MRT_CAT_(a, b)
+#define MRT_V(type) MRT_CAT(type, MRT_PIXEL_VEC)
+#define MRT_VLOAD MRT_CAT(vload, MRT_PIXEL_VEC)
+#define MRT_VSTORE MRT_CAT(vstore, MRT_PIXEL_VEC)
+#define MRT_CONVERT(type) MRT_CAT(convert_, MRT_V(type))
+// Lane numbers 0 .. MRT_PIXEL_VEC - 1.
+#if MRT_PIXEL_VEC == 4
+#define MRT_LANES ((int4)(0, 1, 2, 3))
+#elif MRT_PIXEL_VEC == 8
+#define MRT_LANES ((int8)(0, 1, 2, 3, 4, 5, 6, 7))
+#elif MRT_PIXEL_VEC == 16
+#define MRT_LANES ((int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
+#else
+#error "MRT_PIXEL_VEC must be 4, 8 or 16"
+#endif
+typedef MRT_V(uchar) mrt_vuchar;
+typedef MRT_V(char) mrt_vchar;
+typedef MRT_V(int) mrt_vint;
+#define MRT_AS_VUCHAR MRT_CAT(as_, MRT_V(uchar))
+#define MRT_AS_VCHAR MRT_CAT(as_, MRT_V(char))
+
+// Unaligned vector loads and stores of global bytes. vloadN / vstoreN are
+// portable, but PoCL 3.1 builds them from single bytes and LLVM then keeps
+// only the bytes a kernel uses (a .even swizzle turns one 16-byte load into
+// eight 2-byte ones). Devices that access unaligned vectors natively (CPUs)
+// get MRT_UNALIGNED_VECTORS=1 from the host and a plain vector access
+// through a byte-aligned vector type (clang's typedef alignment) instead.
+#ifndef MRT_UNALIGNED_VECTORS
+#define MRT_UNALIGNED_VECTORS 0
+#endif
+#if MRT_UNALIGNED_VECTORS && defined(__clang__)
+typedef mrt_vuchar mrt_vuchar_unaligned __attribute__((aligned(1)));
+MRT_INLINE mrt_vuchar mrt_vload(__global const uchar* p) {
+  return *(__global const mrt_vuchar_unaligned*)p;
+}
+MRT_INLINE void mrt_vstore(mrt_vuchar v, __global uchar* p) { *(__global mrt_vuchar_unaligned*)p = v; }
+#else
+MRT_INLINE mrt_vuchar mrt_vload(__global const uchar* p) { return MRT_VLOAD(0, p); }
+MRT_INLINE void mrt_vstore(mrt_vuchar v, __global uchar* p) { MRT_VSTORE(v, 0, p); }
+#endif
+
+// Stores a vector of bytes at p; aligned != 0 promises that p is vector
+// aligned, which allows a plain vector store everywhere: buffers start at
+// CL_DEVICE_MEM_BASE_ADDR_ALIGN (>= 128 bytes), so a row pitch that is a
+// multiple of MRT_PIXEL_VEC keeps every item's run aligned.
+MRT_INLINE void mrt_store_vuchar(mrt_vuchar v, __global uchar* p, int aligned) {
+  if (aligned)
+    *(__global mrt_vuchar*)p = v;
+  else
+    mrt_vstore(v, p);
+}
 
 // Bayer site colours.
 #define MRT_SITE_RED 0

@@ -1,71 +1,256 @@
 // Pipeline steps 1-4 in one pass: bilinear debayer, RGB -> HSV, colour mask
 // and the optional 2x downscale. Fusing them means the full-resolution RGB
 // image never exists, and with step 2 only the kept pixels are computed.
+//
+// Each work-item handles MRT_PIXEL_VEC consecutive sites in each of
+// MRT_PIXEL_ROWS rows, a row of sites at a time in vector registers
+// (mrt_vuchar / mrt_vint lanes), so the work is SIMD on CPUs without relying
+// on PoCL's work-group vectoriser; GPUs and FPGAs just see short vectors.
+// Only the items at the left and right frame edges gather their
+// neighbourhoods lane by lane (mirrored); all others use plain vector loads.
 
-// mirror != 0 mirrors out-of-frame indices; 0 is for sites known to have
-// all neighbours inside, where plain indices let CPUs use vector loads.
-MRT_INLINE int mrt_mosaic_at(__global const uchar* mosaic, int stride, int width, int height,
-                             int mirror, int x, int y) {
-  if (mirror) return mosaic[mrt_reflect101(y, height) * stride + mrt_reflect101(x, width)];
-  return mosaic[y * stride + x];
+MRT_INLINE int mrt_mosaic_at(__global const uchar* mosaic, int stride, int width, int height, int x,
+                             int y) {
+  return mosaic[mrt_reflect101(y, height) * stride + mrt_reflect101(x, width)];
 }
 
-// Bilinear debayer of one site (REFERENCE.md step 1), rounded to integers.
-// Out-of-frame neighbours are mirrored reflect-101 so they keep their colour.
-MRT_INLINE int3 mrt_debayer_at(__global const uchar* mosaic, int stride, int width, int height,
-                               int bayer, int mirror, int x, int y) {
-  int c = mrt_mosaic_at(mosaic, stride, width, height, mirror, x, y);
-  int l = mrt_mosaic_at(mosaic, stride, width, height, mirror, x - 1, y);
-  int r = mrt_mosaic_at(mosaic, stride, width, height, mirror, x + 1, y);
-  int u = mrt_mosaic_at(mosaic, stride, width, height, mirror, x, y - 1);
-  int d = mrt_mosaic_at(mosaic, stride, width, height, mirror, x, y + 1);
-  int ul = mrt_mosaic_at(mosaic, stride, width, height, mirror, x - 1, y - 1);
-  int ur = mrt_mosaic_at(mosaic, stride, width, height, mirror, x + 1, y - 1);
-  int dl = mrt_mosaic_at(mosaic, stride, width, height, mirror, x - 1, y + 1);
-  int dr = mrt_mosaic_at(mosaic, stride, width, height, mirror, x + 1, y + 1);
+// The 3x3 neighbourhoods of MRT_PIXEL_VEC sites, one vector per neighbour.
+typedef struct {
+  mrt_vuchar ul, u, ur, l, c, r, dl, d, dr;
+} mrt_window;
 
-  int cross = (l + r + u + d + 2) >> 2;
-  int diag = (ul + ur + dl + dr + 2) >> 2;
-  int row = (l + r + 1) >> 1;
-  int col = (u + d + 1) >> 1;
+// Left, centre and right neighbours of the sites x0, x0 + step, ... of one
+// row, q = the row at x0 - 1, for step 1 and step 2 (even and odd lanes of
+// two loads). Reads q[0 .. (MRT_PIXEL_VEC - 1) * step + 2].
+MRT_INLINE void mrt_row3(__global const uchar* q, int step, mrt_vuchar* l, mrt_vuchar* c,
+                         mrt_vuchar* r) {
+  if (step == 2) {
+    mrt_vuchar a = mrt_vload(q), b = mrt_vload(q + MRT_PIXEL_VEC);
+    mrt_vuchar e = mrt_vload(q + 1), f = mrt_vload(q + MRT_PIXEL_VEC + 1);
+    *l = (mrt_vuchar)(a.even, b.even);
+    *c = (mrt_vuchar)(e.even, f.even);
+    *r = (mrt_vuchar)(e.odd, f.odd);
+  } else {
+    *l = mrt_vload(q);
+    *c = mrt_vload(q + 1);
+    *r = mrt_vload(q + 2);
+  }
+}
 
-  int site = mrt_bayer_site(bayer, x, y);
-  int red_row = (y & 1) == mrt_bayer_red_site(bayer).y;
-  int r_val = site == MRT_SITE_RED ? c : (site == MRT_SITE_BLUE ? diag : (red_row ? row : col));
-  int g_val = site == MRT_SITE_GREEN ? c : cross;
-  int b_val = site == MRT_SITE_BLUE ? c : (site == MRT_SITE_RED ? diag : (red_row ? col : row));
-  return (int3)(r_val, g_val, b_val);
+// The windows of the sites (ox0 + i) * step, y for i < MRT_PIXEL_VEC, with
+// out-of-frame neighbours mirrored reflect-101 (so they keep their colour).
+// Lanes at or past out_width repeat the last site and must not be stored.
+MRT_INLINE mrt_window mrt_load_window(__global const uchar* mosaic, int stride, int width,
+                                      int height, int step, int ox0, int out_width, int y) {
+  mrt_window w;
+  int x0 = ox0 * step;
+  int ym = mrt_reflect101(y - 1, height), yp = mrt_reflect101(y + 1, height);
+  // Decided per item: all but the items at the left and right frame edges
+  // read plain vectors; row mirroring costs nothing either way.
+  if ((step == 1 || step == 2) && x0 >= 1 && ox0 + MRT_PIXEL_VEC <= out_width &&
+      x0 + (MRT_PIXEL_VEC - 1) * step + 1 < width) {
+    mrt_row3(mosaic + ym * stride + x0 - 1, step, &w.ul, &w.u, &w.ur);
+    mrt_row3(mosaic + y * stride + x0 - 1, step, &w.l, &w.c, &w.r);
+    mrt_row3(mosaic + yp * stride + x0 - 1, step, &w.dl, &w.d, &w.dr);
+  } else {
+    uchar t[9][MRT_PIXEL_VEC];
+    for (int i = 0; i < MRT_PIXEL_VEC; ++i) {
+      int x = mrt_min(ox0 + i, out_width - 1) * step;
+      t[0][i] = (uchar)mrt_mosaic_at(mosaic, stride, width, height, x - 1, y - 1);
+      t[1][i] = (uchar)mrt_mosaic_at(mosaic, stride, width, height, x, y - 1);
+      t[2][i] = (uchar)mrt_mosaic_at(mosaic, stride, width, height, x + 1, y - 1);
+      t[3][i] = (uchar)mrt_mosaic_at(mosaic, stride, width, height, x - 1, y);
+      t[4][i] = (uchar)mrt_mosaic_at(mosaic, stride, width, height, x, y);
+      t[5][i] = (uchar)mrt_mosaic_at(mosaic, stride, width, height, x + 1, y);
+      t[6][i] = (uchar)mrt_mosaic_at(mosaic, stride, width, height, x - 1, y + 1);
+      t[7][i] = (uchar)mrt_mosaic_at(mosaic, stride, width, height, x, y + 1);
+      t[8][i] = (uchar)mrt_mosaic_at(mosaic, stride, width, height, x + 1, y + 1);
+    }
+    w.ul = MRT_VLOAD(0, t[0]);
+    w.u = MRT_VLOAD(0, t[1]);
+    w.ur = MRT_VLOAD(0, t[2]);
+    w.l = MRT_VLOAD(0, t[3]);
+    w.c = MRT_VLOAD(0, t[4]);
+    w.r = MRT_VLOAD(0, t[5]);
+    w.dl = MRT_VLOAD(0, t[6]);
+    w.d = MRT_VLOAD(0, t[7]);
+    w.dr = MRT_VLOAD(0, t[8]);
+  }
+  return w;
+}
+
+// Bilinear debayer (REFERENCE.md step 1) of the window's centres, at the
+// site columns x (per lane) of row y, rounded to integers.
+MRT_INLINE void mrt_debayer_vec(mrt_window w, int bayer, mrt_vint x, int y, mrt_vint* r_out,
+                                mrt_vint* g_out, mrt_vint* b_out) {
+  mrt_vint ul = MRT_CONVERT(int)(w.ul), u = MRT_CONVERT(int)(w.u), ur = MRT_CONVERT(int)(w.ur);
+  mrt_vint l = MRT_CONVERT(int)(w.l), c = MRT_CONVERT(int)(w.c), r = MRT_CONVERT(int)(w.r);
+  mrt_vint dl = MRT_CONVERT(int)(w.dl), d = MRT_CONVERT(int)(w.d), dr = MRT_CONVERT(int)(w.dr);
+  mrt_vint cross = (l + r + u + d + 2) >> 2;
+  mrt_vint diag = (ul + ur + dl + dr + 2) >> 2;
+  mrt_vint row = (l + r + 1) >> 1;
+  mrt_vint col = (u + d + 1) >> 1;
+  int2 red = mrt_bayer_red_site(bayer);
+  mrt_vint off_x = (x & 1) != red.x;  // -1 in lanes off the red column
+  if ((y & 1) == red.y) {
+    // Red row: red sites, and green ones with red left and right.
+    *r_out = off_x ? row : c;
+    *g_out = off_x ? c : cross;
+    *b_out = off_x ? col : diag;
+  } else {
+    // Blue row: blue sites off the red column, green ones with blue beside.
+    *r_out = off_x ? diag : col;
+    *g_out = off_x ? cross : c;
+    *b_out = off_x ? c : row;
+  }
+}
+
+// The same for windows whose sites all have one colour, that of site (x, y):
+// with an even step every kept site has the parity of the first. Only the
+// interpolations that colour needs are computed.
+MRT_INLINE void mrt_debayer_site_vec(mrt_window w, int bayer, int x, int y, mrt_vint* r_out,
+                                     mrt_vint* g_out, mrt_vint* b_out) {
+  int2 red = mrt_bayer_red_site(bayer);
+  int off_x = (x & 1) != red.x, red_row = (y & 1) == red.y;
+  mrt_vint c = MRT_CONVERT(int)(w.c);
+  if (red_row == !off_x) {
+    // A red or a blue site: the other two from the cross and the diagonal.
+    mrt_vint l = MRT_CONVERT(int)(w.l), r = MRT_CONVERT(int)(w.r);
+    mrt_vint u = MRT_CONVERT(int)(w.u), d = MRT_CONVERT(int)(w.d);
+    mrt_vint ul = MRT_CONVERT(int)(w.ul), ur = MRT_CONVERT(int)(w.ur);
+    mrt_vint dl = MRT_CONVERT(int)(w.dl), dr = MRT_CONVERT(int)(w.dr);
+    mrt_vint cross = (l + r + u + d + 2) >> 2;
+    mrt_vint diag = (ul + ur + dl + dr + 2) >> 2;
+    *g_out = cross;
+    *r_out = red_row ? c : diag;
+    *b_out = red_row ? diag : c;
+  } else {
+    // A green site: red and blue from its row and its column.
+    mrt_vint row = (MRT_CONVERT(int)(w.l) + MRT_CONVERT(int)(w.r) + 1) >> 1;
+    mrt_vint col = (MRT_CONVERT(int)(w.u) + MRT_CONVERT(int)(w.d) + 1) >> 1;
+    *g_out = c;
+    *r_out = red_row ? row : col;
+    *b_out = red_row ? col : row;
+  }
+}
+
+// Whether any lane of a -1 / 0 mask is set (an OR of halves: the any()
+// builtin is a library call on PoCL 3.1).
+MRT_INLINE int mrt_any(mrt_vint m) {
+#if MRT_PIXEL_VEC == 16
+  int8 a = m.lo | m.hi;
+  int4 b = a.lo | a.hi;
+#elif MRT_PIXEL_VEC == 8
+  int4 b = m.lo | m.hi;
+#else
+  int4 b = m;
+#endif
+  int2 c = b.lo | b.hi;
+  return (c.x | c.y) != 0;
+}
+
+// An HSV range packed as lo = h | s << 8 | v << 16 (hi likewise), in
+// OpenCV's 8-bit convention: H 0..179 (degrees / 2), S, V 0..255. A hue
+// range with h_lo > h_hi wraps through 0. The colour is given as RGB and HSV
+// is never materialised: with V = max, d = max - min,
+//   S = round(255 d / V)          (0 when V = 0),
+//   H = round(30 n / d) mod 180   (0 when d = 0),
+// where n in [0, 6 d) is the hue sextant numerator. Each comparison is made
+// on the rounded ratio without dividing (division is slow on CPUs' vector
+// units and costly on FPGAs): for num >= 0, den > 0,
+//   round(num / den) >= k  <=>  2 num + den >= 2 den k   (halves round up).
+// Lane-wise form of the prelude's mrt_rgb_in_range (same integer
+// comparisons, as selects): -1 where the colour is in the range, 0 elsewhere.
+MRT_INLINE mrt_vint mrt_in_range_vec(mrt_vint r, mrt_vint g, mrt_vint b, uint lo, uint hi) {
+  mrt_vint v = r > g ? r : g;
+  v = v > b ? v : b;
+  mrt_vint mn = r < g ? r : g;
+  mn = mn < b ? mn : b;
+  mrt_vint d = v - mn;
+  int h_lo = (int)(lo & 0xffu), s_lo = (int)((lo >> 8) & 0xffu), v_lo = (int)((lo >> 16) & 0xffu);
+  int h_hi = (int)(hi & 0xffu), s_hi = (int)((hi >> 8) & 0xffu), v_hi = (int)((hi >> 16) & 0xffu);
+  mrt_vint all = (mrt_vint)(-1);
+
+  mrt_vint v_ok = (v >= v_lo) & (v <= v_hi);
+  // S >= k <=> 2 * 255 d + v >= 2 v k; S = 0 when V = 0, where only k = 0
+  // passes.
+  mrt_vint v_nz = v != 0;
+  mrt_vint sv = 510 * d + v;
+  mrt_vint s_ge_lo = s_lo == 0 ? all : (v_nz & (sv >= v * (2 * s_lo)));
+  mrt_vint s_gt_hi = v_nz & (sv >= v * (2 * (s_hi + 1)));
+  mrt_vint vs_ok = v_ok & s_ge_lo & ~s_gt_hi;
+  // Most of a frame (floor, lines) fails on S or V already: the hue tests,
+  // the dearer half, run only for vectors with a lane still in.
+  if (!mrt_any(vs_ok)) return (mrt_vint)(0);
+
+  // Hue numerator; ties between channels pick red, then green, as OpenCV
+  // does.
+  mrt_vint n = (v == r) ? ((g >= b) ? g - b : g - b + 6 * d) : ((v == g) ? b - r + 2 * d : r - g + 4 * d);
+  // H >= k <=> k <= 0 or (d != 0, 60 n + d >= 2 d k and raw H != 180: a
+  // raw 180 means H = 0).
+  mrt_vint hn = 60 * n + d;
+  mrt_vint hue_ok = (d != 0) & ~(hn >= 360 * d);
+  int k_lo = h_lo, k_hi = h_hi + 1;
+  mrt_vint h_ge_lo = k_lo <= 0 ? all : (hue_ok & (hn >= d * (2 * k_lo)));
+  mrt_vint h_le_hi = ~(k_hi <= 0 ? all : (hue_ok & (hn >= d * (2 * k_hi))));
+  mrt_vint h_ok = (h_lo <= h_hi) ? (h_ge_lo & h_le_hi) : (h_ge_lo | h_le_hi);
+  return vs_ok & h_ok;
 }
 
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
-// (out_width, out_height) rounded up to it; out_width = width / step.
+// (ceil(out_width / MRT_PIXEL_VEC), ceil(out_height / MRT_PIXEL_ROWS)) rounded
+// up to it; out_width = width / step. Item (i, j) writes sites
+// i * MRT_PIXEL_VEC ... of rows j * MRT_PIXEL_ROWS ...
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void segment_colors(__global const uchar* mosaic, int stride, int width, int height, int bayer,
                     int step, int out_width, int out_height, uint range0_lo, uint range0_hi,
                     uint range1_lo, uint range1_hi, int num_colors, __global uchar* mask) {
-  int ox = get_global_id(0);
-  int oy = get_global_id(1);
-  if (ox >= out_width || oy >= out_height) return;
-  // Decided per work-group, so that the branch is uniform and the interior
-  // groups (nearly all) run without any mirroring.
-  int gx = get_group_id(0) * MRT_PIXEL_LX, gy = get_group_id(1) * MRT_PIXEL_LY;
-  int mirror = gx * step < 1 || (gx + MRT_PIXEL_LX - 1) * step + 1 >= width || gy * step < 1 ||
-               (gy + MRT_PIXEL_LY - 1) * step + 1 >= height;
-  int3 rgb = mirror ? mrt_debayer_at(mosaic, stride, width, height, bayer, 1, ox * step, oy * step)
-                    : mrt_debayer_at(mosaic, stride, width, height, bayer, 0, ox * step, oy * step);
-  uchar bits = (uchar)mrt_rgb_in_range(rgb.x, rgb.y, rgb.z, range0_lo, range0_hi);
-  if (num_colors == 2)
-    bits |= (uchar)(mrt_rgb_in_range(rgb.x, rgb.y, rgb.z, range1_lo, range1_hi) << 1);
-  mask[oy * out_width + ox] = bits;
+  int ox0 = get_global_id(0) * MRT_PIXEL_VEC;
+  int oy0 = get_global_id(1) * MRT_PIXEL_ROWS;
+  if (ox0 >= out_width || oy0 >= out_height) return;
+  int aligned = out_width % MRT_PIXEL_VEC == 0;
+  mrt_vint x = (ox0 + MRT_LANES) * step;
+  for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+    int oy = oy0 + j;
+    if (oy >= out_height) break;
+    int y = oy * step;
+    mrt_window w = mrt_load_window(mosaic, stride, width, height, step, ox0, out_width, y);
+    mrt_vint r, g, b;
+    if ((step & 1) == 0)
+      mrt_debayer_site_vec(w, bayer, ox0 * step, y, &r, &g, &b);
+    else
+      mrt_debayer_vec(w, bayer, x, y, &r, &g, &b);
+    mrt_vint bits = mrt_in_range_vec(r, g, b, range0_lo, range0_hi) & 1;
+    if (num_colors == 2) bits |= mrt_in_range_vec(r, g, b, range1_lo, range1_hi) & 2;
+    mrt_vuchar out = MRT_CONVERT(uchar)(bits);
+    __global uchar* dst = mask + oy * out_width + ox0;
+    if (ox0 + MRT_PIXEL_VEC <= out_width) {
+      mrt_store_vuchar(out, dst, aligned);
+    } else {
+      uchar t[MRT_PIXEL_VEC];
+      MRT_VSTORE(out, 0, t);
+      for (int i = 0; i < out_width - ox0; ++i) dst[i] = t[i];
+    }
+  }
 }
 
 // Debug and test view of the same debayer: RGB (w = 0) per full-res pixel.
+// Same launch as segment_colors with step 1.
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void debayer_rgb(__global const uchar* mosaic, int stride, int width, int height, int bayer,
                  __global uchar4* rgb) {
-  int x = get_global_id(0);
-  int y = get_global_id(1);
-  if (x >= width || y >= height) return;
-  int3 c = mrt_debayer_at(mosaic, stride, width, height, bayer, 1, x, y);
-  rgb[y * width + x] = (uchar4)((uchar)c.x, (uchar)c.y, (uchar)c.z, (uchar)0);
+  int x0 = get_global_id(0) * MRT_PIXEL_VEC;
+  int y0 = get_global_id(1) * MRT_PIXEL_ROWS;
+  if (x0 >= width || y0 >= height) return;
+  int n = mrt_min(MRT_PIXEL_VEC, width - x0);
+  for (int y = y0; y < mrt_min(y0 + MRT_PIXEL_ROWS, height); ++y) {
+    mrt_window w = mrt_load_window(mosaic, stride, width, height, 1, x0, width, y);
+    mrt_vint r, g, b;
+    mrt_debayer_vec(w, bayer, x0 + MRT_LANES, y, &r, &g, &b);
+    uchar tr[MRT_PIXEL_VEC], tg[MRT_PIXEL_VEC], tb[MRT_PIXEL_VEC];
+    MRT_VSTORE(MRT_CONVERT(uchar)(r), 0, tr);
+    MRT_VSTORE(MRT_CONVERT(uchar)(g), 0, tg);
+    MRT_VSTORE(MRT_CONVERT(uchar)(b), 0, tb);
+    for (int i = 0; i < n; ++i) rgb[y * width + x0 + i] = (uchar4)(tr[i], tg[i], tb[i], (uchar)0);
+  }
 }

@@ -1,64 +1,147 @@
 // Pipeline step 5: 3x3 Sobel of each colour bit of the mask, thresholded to
 // an edge bit. Large filled colour areas keep only their outlines.
+//
+// Each work-item handles MRT_PIXEL_VEC consecutive pixels in each of
+// MRT_PIXEL_ROWS rows, as vectors (explicit SIMD, see segment.cl).
 
-MRT_INLINE int mrt_mask_at(__global const uchar* mask, int width, int height, int x, int y) {
-  x = mrt_clamp(x, 0, width - 1);
-  y = mrt_clamp(y, 0, height - 1);
-  return mask[y * width + x];
-}
-
-// The gradient of the 1/8-normalised Sobel compared without dividing or
+// The gradient of the 1/8-normalised Sobel is compared without dividing or
 // taking a root, so that host references can match it bit for bit:
 // (|Gx| + |Gy|) / 8 >= t <=> |Gx| + |Gy| >= 8 t, sqrt(Gx^2 + Gy^2) / 8 >= t
-// <=> Gx^2 + Gy^2 >= 64 t^2.
-MRT_INLINE int mrt_is_edge(int gx, int gy, int threshold, int exact) {
-  if (exact) return gx * gx + gy * gy >= 64 * threshold * threshold;
-  return mrt_abs(gx) + mrt_abs(gy) >= 8 * threshold;
+// <=> Gx^2 + Gy^2 >= 64 t^2. A set bit stands for a 255 pixel, so
+// Gx = 255 gx with gx = the bit plane's gradient, |gx| <= 4: the test becomes
+// |gx| + |gy| >= the least s with 255 s >= 8 t (s <= 8), or gx^2 + gy^2 >=
+// the least q with 65025 q >= 64 t^2 (q <= 32), worked out once per item.
+MRT_INLINE int mrt_sobel_limit(int threshold, int exact) {
+  int rhs = exact ? 64 * threshold * threshold : 8 * threshold;
+  uint unit = exact ? 65025u : 255u;
+  int most = exact ? 32 : 8;
+  if (rhs <= 0) return 0;
+  uint q = ((uint)rhs + unit - 1u) / unit;
+  return q > (uint)most ? most + 1 : (int)q;
 }
 
-// Edge bit of colour c from the 3x3 mask window. A set bit stands for a 255
-// pixel, so the gradients are 255 times those of the bit plane.
-MRT_INLINE int mrt_edge_bit(int ul, int u, int ur, int l, int r, int dl, int d, int dr, int c,
-                            int threshold, int exact) {
-  int b_ul = (ul >> c) & 1, b_u = (u >> c) & 1, b_ur = (ur >> c) & 1;
-  int b_l = (l >> c) & 1, b_r = (r >> c) & 1;
-  int b_dl = (dl >> c) & 1, b_d = (d >> c) & 1, b_dr = (dr >> c) & 1;
-  int gx = 255 * ((b_ur + 2 * b_r + b_dr) - (b_ul + 2 * b_l + b_dl));
-  int gy = 255 * ((b_dl + 2 * b_d + b_dr) - (b_ul + 2 * b_u + b_ur));
-  return mrt_is_edge(gx, gy, threshold, exact);
+// Both colour bits are worked on at once, one per nibble of each byte
+// (bit 0 -> 0x01, bit 1 -> 0x10), and each mask row is reduced once to what
+// the three output rows around it need:
+//   h = right - left + 1  (0..2 per nibble; gx = h(top) + 2 h(mid) + h(bottom) - 4)
+//   s = left + 2 centre + right  (0..4; gy = s(bottom) - s(top))
+// No nibble ever leaves 0..15, so nothing carries between the colours.
+typedef struct {
+  mrt_vuchar h, s;
+  int any;  // whether a mask byte of the row's three vectors is set
+} mrt_sobel_row;
+
+MRT_INLINE int mrt_any_vuchar(mrt_vuchar v) {
+#if MRT_PIXEL_VEC == 16
+  uint4 a = as_uint4(v);
+  return ((a.x | a.y) | (a.z | a.w)) != 0u;
+#elif MRT_PIXEL_VEC == 8
+  uint2 a = as_uint2(v);
+  return (a.x | a.y) != 0u;
+#else
+  return as_uint(v) != 0u;
+#endif
+}
+
+MRT_INLINE mrt_vuchar mrt_nibble_bits(mrt_vuchar m) {
+  return (m & (uchar)1) | ((m & (uchar)2) << (uchar)3);
+}
+
+MRT_INLINE mrt_sobel_row mrt_sobel_reduce(mrt_vuchar l, mrt_vuchar c, mrt_vuchar r) {
+  mrt_vuchar pl = mrt_nibble_bits(l), pc = mrt_nibble_bits(c), pr = mrt_nibble_bits(r);
+  mrt_sobel_row row;
+  row.h = pr + (uchar)0x11 - pl;
+  row.s = pl + pc + pc + pr;
+  row.any = mrt_any_vuchar(l | c | r);
+  return row;
+}
+
+// |gx| + |gy| (or gx^2 + gy^2) >= limit per lane, -1 / 0, from the nibbles
+// gx + 4 and gy + 4 (0..8) of one colour.
+MRT_INLINE mrt_vchar mrt_edge_test(mrt_vuchar gx4, mrt_vuchar gy4, int limit, int exact) {
+  mrt_vchar gx = MRT_AS_VCHAR(gx4) - (char)4, gy = MRT_AS_VCHAR(gy4) - (char)4;
+  mrt_vchar m;
+  if (exact) {
+    m = gx * gx + gy * gy;
+  } else {
+    m = (gx < (char)0 ? -gx : gx) + (gy < (char)0 ? -gy : gy);
+  }
+  return m >= (char)limit;
+}
+
+// Edge bits (bit c for colour c) of the rows top, mid, bottom.
+MRT_INLINE mrt_vuchar mrt_sobel_edges(mrt_sobel_row t, mrt_sobel_row m, mrt_sobel_row b, int limit,
+                                      int exact) {
+  mrt_vuchar gx4 = t.h + m.h + m.h + b.h;
+  mrt_vuchar gy4 = b.s + (uchar)0x44 - t.s;
+  mrt_vchar e0 = mrt_edge_test(gx4 & (uchar)0x0f, gy4 & (uchar)0x0f, limit, exact);
+  mrt_vchar e1 = mrt_edge_test(gx4 >> (uchar)4, gy4 >> (uchar)4, limit, exact);
+  return MRT_AS_VUCHAR((e0 & (char)1) | (e1 & (char)2));
+}
+
+// Left, centre and right neighbours of pixels x0 ... of one mask row,
+// plain vector loads when `fast` (x0 >= 1 and x0 + MRT_PIXEL_VEC < width),
+// else clamped per lane (lanes past the width repeat the last pixel).
+MRT_INLINE void mrt_mask_row3(__global const uchar* row, int width, int x0, int fast,
+                              mrt_vuchar* l, mrt_vuchar* c, mrt_vuchar* r) {
+  if (fast) {
+    *l = mrt_vload(row + x0 - 1);
+    *c = mrt_vload(row + x0);
+    *r = mrt_vload(row + x0 + 1);
+  } else {
+    uchar t[3][MRT_PIXEL_VEC];
+    for (int i = 0; i < MRT_PIXEL_VEC; ++i) {
+      int x = mrt_min(x0 + i, width - 1);
+      t[0][i] = row[mrt_max(x - 1, 0)];
+      t[1][i] = row[x];
+      t[2][i] = row[mrt_min(x + 1, width - 1)];
+    }
+    *l = MRT_VLOAD(0, t[0]);
+    *c = MRT_VLOAD(0, t[1]);
+    *r = MRT_VLOAD(0, t[2]);
+  }
 }
 
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
-// (width, height) rounded up to it. Both colour bits are always processed.
+// (ceil(width / MRT_PIXEL_VEC), ceil(height / MRT_PIXEL_ROWS)) rounded up to
+// it. Both colour bits are always processed; borders are clamped.
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void sobel_edges(__global const uchar* mask, int width, int height, int threshold, int exact,
                  __global uchar* edges) {
-  int x = get_global_id(0);
-  int y = get_global_id(1);
-  // Whether the group's 3x3 windows all lie inside the frame. It is uniform
-  // over the group, so the interior groups (nearly all) run plain, unclamped
-  // loads, which CPUs vectorise as contiguous rows instead of gathers.
-  int gx = get_group_id(0) * MRT_PIXEL_LX, gy = get_group_id(1) * MRT_PIXEL_LY;
-  int inside = gx >= 1 && gy >= 1 && gx + MRT_PIXEL_LX < width && gy + MRT_PIXEL_LY < height;
-  int ul, u, ur, l, r, dl, d, dr;
-  if (inside) {
-    __global const uchar* p = mask + y * width + x;
-    ul = p[-width - 1]; u = p[-width]; ur = p[-width + 1];
-    l = p[-1]; r = p[1];
-    dl = p[width - 1]; d = p[width]; dr = p[width + 1];
-  } else {
-    ul = mrt_mask_at(mask, width, height, x - 1, y - 1);
-    u = mrt_mask_at(mask, width, height, x, y - 1);
-    ur = mrt_mask_at(mask, width, height, x + 1, y - 1);
-    l = mrt_mask_at(mask, width, height, x - 1, y);
-    r = mrt_mask_at(mask, width, height, x + 1, y);
-    dl = mrt_mask_at(mask, width, height, x - 1, y + 1);
-    d = mrt_mask_at(mask, width, height, x, y + 1);
-    dr = mrt_mask_at(mask, width, height, x + 1, y + 1);
+  int x0 = get_global_id(0) * MRT_PIXEL_VEC;
+  int y0 = get_global_id(1) * MRT_PIXEL_ROWS;
+  if (x0 >= width || y0 >= height) return;
+  // Per item: all items but those at the left and right frame edges read
+  // plain vectors; clamping the rows costs nothing either way.
+  int fast = x0 >= 1 && x0 + MRT_PIXEL_VEC < width;
+  int aligned = width % MRT_PIXEL_VEC == 0;
+  int limit = mrt_sobel_limit(threshold, exact);
+  // A window of three reduced rows slides down the item's rows: one row
+  // load and reduction each.
+  mrt_vuchar l, c, r;
+  mrt_mask_row3(mask + mrt_max(y0 - 1, 0) * width, width, x0, fast, &l, &c, &r);
+  mrt_sobel_row top = mrt_sobel_reduce(l, c, r);
+  mrt_mask_row3(mask + y0 * width, width, x0, fast, &l, &c, &r);
+  mrt_sobel_row mid = mrt_sobel_reduce(l, c, r);
+  for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+    int y = y0 + j;
+    if (y >= height) break;
+    mrt_mask_row3(mask + mrt_min(y + 1, height - 1) * width, width, x0, fast, &l, &c, &r);
+    mrt_sobel_row bottom = mrt_sobel_reduce(l, c, r);
+    // Windows of unset mask bytes only (most of a frame) have no gradient,
+    // so no edges unless the limit is 0.
+    mrt_vuchar out = (top.any | mid.any | bottom.any | (limit == 0))
+                         ? mrt_sobel_edges(top, mid, bottom, limit, exact)
+                         : (mrt_vuchar)(0);
+    __global uchar* dst = edges + y * width + x0;
+    if (x0 + MRT_PIXEL_VEC <= width) {
+      mrt_store_vuchar(out, dst, aligned);
+    } else {
+      uchar t[MRT_PIXEL_VEC];
+      MRT_VSTORE(out, 0, t);
+      for (int i = 0; i < width - x0; ++i) dst[i] = t[i];
+    }
+    top = mid;
+    mid = bottom;
   }
-  // Two calls, not a loop over c: PoCL 3.1 leaves a work-group scalar when
-  // the per-item body keeps a small loop.
-  uchar out = (uchar)(mrt_edge_bit(ul, u, ur, l, r, dl, d, dr, 0, threshold, exact) |
-                      (mrt_edge_bit(ul, u, ur, l, r, dl, d, dr, 1, threshold, exact) << 1));
-  if (x < width && y < height) edges[y * width + x] = out;
 }

@@ -84,7 +84,9 @@ void DetectionPipeline::upload_tiles(const uint8_t *const tiles[4], size_t tile_
 void DetectionPipeline::enqueue_2d(cl_kernel k, size_t w, size_t h, cl::Event &ev) {
   const auto &t = rt_.tuning();
   const size_t local[2] = {t.pixel_local_x, t.pixel_local_y};
-  const size_t global[2] = {cl::round_up(w, local[0]), cl::round_up(h, local[1])};
+  // Each work-item covers pixel_vec x pixel_rows pixels (kernels/prelude.cl).
+  const size_t global[2] = {cl::round_up(cl::pixel_items_x(t, w), local[0]),
+                            cl::round_up(cl::pixel_items_y(t, h), local[1])};
   cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), k, 2, nullptr, global, local, 0, nullptr, ev.out()),
                "enqueue kernel");
 }
@@ -109,11 +111,9 @@ void DetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &total, Dev
                                     zero_ev.out()),
                "reset candidate counter");
   {
-    // Each work-item of compaction scans MRT_COMPACT_LOCAL-strided pixels of
-    // one row chunk; one group covers compact_local * 8 pixels.
-    const size_t per_group = t.compact_local * 8;
-    const size_t pixels = gw * gh * size_t(cfg_.num_colors);
-    const size_t groups = (pixels + per_group - 1) / per_group;
+    // Each work-item of compaction scans compact_item_pixels pixels of its
+    // group's chunk (cl::compact_groups).
+    const size_t groups = cl::compact_groups(t, gw * gh * size_t(cfg_.num_colors));
     const size_t global = groups * t.compact_local, local = t.compact_local;
     cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), compact_.get(), 1, nullptr, &global, &local, 0, nullptr,
                                         comp_ev.out()),

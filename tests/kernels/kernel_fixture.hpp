@@ -45,8 +45,9 @@ inline const std::vector<Build> &builds() {
     std::vector<Build> b{{"runtime", runtime().program(), runtime().tuning()}};
     cl::DeviceTuning gpu;
     gpu.pixel_local_x = 32, gpu.pixel_local_y = 8, gpu.cht_tile_x = 32, gpu.cht_tile_y = 32;
-    gpu.cht_local = 256, gpu.compact_local = 256;
-    cl::DeviceTuning defaults;  // 64 x 4, 64 x 16 tiles, 256, 256: the prelude's values
+    gpu.cht_local = 256, gpu.compact_local = 256, gpu.pixel_vec = 4, gpu.pixel_rows = 1;
+    // 64 x 4 items of 8 x 2 pixels, 64 x 16 tiles, 256, 256: the prelude's values
+    cl::DeviceTuning defaults;
     for (const auto &[name, t] :
          {std::make_pair("gpu-shapes", gpu), std::make_pair("defaults", defaults)}) {
       const char *src = kernels::kSource;
@@ -109,11 +110,12 @@ inline double launch(cl_kernel k, cl_uint dims, const size_t *global, const size
   return (t1 - t0) * 1e-6;
 }
 
-// A per-pixel kernel over w x h, in the build's pixel work-group shape.
+// A per-pixel kernel over w x h, in the build's pixel work-group shape (items
+// of pixel_vec x pixel_rows pixels).
 inline double launch_pixels(const cl::DeviceTuning &t, cl_kernel k, int w, int h) {
   size_t local[2] = {t.pixel_local_x, t.pixel_local_y};
-  size_t global[2] = {cl::round_up(static_cast<size_t>(w), local[0]),
-                      cl::round_up(static_cast<size_t>(h), local[1])};
+  size_t global[2] = {cl::round_up(cl::pixel_items_x(t, static_cast<size_t>(w)), local[0]),
+                      cl::round_up(cl::pixel_items_y(t, static_cast<size_t>(h)), local[1])};
   return launch(k, 2, global, local);
 }
 

@@ -67,3 +67,26 @@ TEST_CASE("csw_votes peaks at ring centres", "[kernels][csw]") {
       best = std::max<int>(best, scores[static_cast<size_t>(y) * w + x]);
   CHECK(best >= 10);
 }
+
+TEST_CASE("csw_votes saturates long offset tables at 255", "[kernels][csw]") {
+  // More points than one uchar count holds: the kernel counts in chunks and
+  // saturates, like the reference's min(count, 255). Dense edges of both
+  // colours make counts pass 255 inside the frame, and frame edges keep
+  // some below it.
+  const int w = 45, h = 21;
+  auto offsets = detect::circle_offsets(5.0f, 300);
+  auto ref_offsets = to_reference(offsets);
+  for (int num_colors : {1, 2}) {
+    INFO("colours " << num_colors);
+    auto dense = random_edges(w, h, 95, num_colors, 8);
+    auto want = reference::csw(dense, w, h, ref_offsets, num_colors);
+    int saturated = 0, below = 0;
+    for (uint8_t s : want) saturated += s == 255, below += s > 0 && s < 255;
+    CHECK(saturated > 0);
+    CHECK(below > 0);
+    for (const Build &b : builds()) {
+      INFO(b.name);
+      CHECK(run_csw(b, dense, w, h, offsets, num_colors) == want);
+    }
+  }
+}

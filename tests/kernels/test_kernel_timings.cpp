@@ -69,9 +69,9 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
         ((ow + t.cht_tile_x - 1) / t.cht_tile_x) * ((oh + t.cht_tile_y - 1) / t.cht_tile_y);
     size_t cht_global = tiles * t.cht_local, cht_local = t.cht_local;
     double t_cht = best_ms([&] { return launch(kcht.get(), 1, &cht_global, &cht_local); });
-    // About 16 pixels per work-item: enough work per group to hide its cost.
+    // The pipeline's launch (cl::compact_groups).
     size_t cmp_local = t.compact_local;
-    size_t cmp_global = cl::round_up(plane / 16, cmp_local);
+    size_t cmp_global = cl::compact_groups(t, plane) * cmp_local;
     cl_uint found = 0;
     double t_cmp = best_ms([&] {
       cl_uint zero = 0;

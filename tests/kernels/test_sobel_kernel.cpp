@@ -43,7 +43,7 @@ TEST_CASE("sobel_edges equals the reference", "[kernels][sobel]") {
   };
   for (Size sz : {Size{130, 66}, Size{65, 33}, Size{3, 2}})
     for (bool exact : {false, true})
-      for (int threshold : {1, 32, 45, 64, 90, 128, 180, 255}) {
+      for (int threshold : {0, 1, 32, 45, 64, 90, 128, 180, 255}) {
         INFO(sz.w << "x" << sz.h << " exact " << exact << " threshold " << threshold);
         auto blobs = blob_mask(sz.w, sz.h, 5 + threshold);
         auto want = reference::sobel(blobs, sz.w, sz.h, threshold, exact);
