@@ -1,13 +1,14 @@
 #include "cl/runtime.hpp"
 
-#include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <sys/stat.h>
+
+#include <cstdlib>
 #include <vector>
 
 #include "cl/device_select.hpp"
 #include "cl/kernel_sources.hpp"
+#include "cl/program_binary.hpp"
+#include "cl/program_cache.hpp"
 
 namespace mrt::cl {
 
@@ -27,40 +28,59 @@ std::string build_log(cl_program program, cl_device_id device) {
   return log;
 }
 
-void build(cl_program program, cl_device_id device, const std::string &options) {
-  cl_int err = clBuildProgram(program, 1, &device, options.c_str(), nullptr, nullptr);
-  if (err == CL_BUILD_PROGRAM_FAILURE || err == CL_INVALID_BINARY)
-    throw BuildFailure("building the mrt kernels failed (options: " + options + "):\n" +
-                       build_log(program, device));
-  cl_check(err, "clBuildProgram");
-}
-
 Program program_from_source(cl_context ctx, cl_device_id device, const std::string &options) {
   const char *src = kernels::kSource;
   size_t len = kernels::kSourceSize;
   cl_int err = CL_SUCCESS;
   Program p(clCreateProgramWithSource(ctx, 1, &src, &len, &err));
   cl_check(err, "clCreateProgramWithSource");
-  build(p.get(), device, options);
+  err = clBuildProgram(p.get(), 1, &device, options.c_str(), nullptr, nullptr);
+  if (err == CL_BUILD_PROGRAM_FAILURE)
+    throw BuildFailure("building the mrt kernels failed (options: " + options + "):\n" + build_log(p.get(), device));
+  cl_check(err, "clBuildProgram");
   return p;
 }
 
-Program program_from_binary(cl_context ctx, cl_device_id device, const std::string &path,
-                            const std::string &options) {
-  std::ifstream f(path, std::ios::binary);
-  std::vector<unsigned char> bin((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (bin.empty()) throw ClError(CL_INVALID_BINARY, "program binary '" + path + "' is empty or unreadable");
-  const unsigned char *data = bin.data();
-  size_t len = bin.size();
-  cl_int status = CL_SUCCESS, err = CL_SUCCESS;
-  Program p(clCreateProgramWithBinary(ctx, 1, &device, &len, &data, &status, &err));
-  if (err == CL_SUCCESS) err = status;
-  cl_check(err, ("loading program binary '" + path + "'").c_str());
-  build(p.get(), device, options);
-  return p;
+ClError invalid_binary(const std::string &path, const std::string &why) {
+  return ClError(CL_INVALID_BINARY, "program binary '" + path + "' refused: " + why);
+}
+
+// The binary at `path` with its record; the device is the one the record
+// names (a binary runs nowhere else).
+struct LoadedBinary {
+  std::vector<unsigned char> bytes;
+  BinaryRecord record;
+  DeviceEntry entry;
+};
+
+LoadedBinary read_binary(const std::string &path) {
+  LoadedBinary b;
+  if (!read_file(path, b.bytes) || b.bytes.empty()) throw invalid_binary(path, "empty or unreadable");
+  std::vector<unsigned char> meta;
+  if (!read_file(record_path(path), meta))
+    throw invalid_binary(path, "no record '" + record_path(path) +
+                                   "' beside it: write binaries with mrt-clc (an .aocx made by aoc gets its "
+                                   "record from mrt-clc --record)");
+  b.record = parse_record(std::string(meta.begin(), meta.end()), record_path(path));
+  const std::vector<DeviceEntry> all = list_devices();
+  for (const DeviceEntry &e : all)
+    if (e.platform_name == b.record.identity.platform && e.device_name == b.record.identity.device) {
+      b.entry = e;
+      return b;
+    }
+  std::string found = describe_devices(all);
+  while (!found.empty() && found.back() == '\n') found.pop_back();
+  throw invalid_binary(path, "it was built for '" + b.record.identity.platform + " / " +
+                                 b.record.identity.device + "', which is not among the devices here:\n" + found);
 }
 
 }  // namespace
+
+std::string Runtime::program_options(const DeviceTuning &tuning, const std::string &extra) {
+  std::string o = "-cl-std=CL1.2 " + tuning_defines(tuning);
+  if (!extra.empty()) o += " " + extra;
+  return o;
+}
 
 Queue Runtime::make_queue() const {
   cl_int err = CL_SUCCESS;
@@ -69,22 +89,18 @@ Queue Runtime::make_queue() const {
   return q;
 }
 
-std::unique_ptr<Runtime> Runtime::create(const char *spec_in) {
+std::unique_ptr<Runtime> Runtime::create(const char *spec_in, const std::string &extra_options) {
   std::string spec = spec_in ? spec_in : "";
   if (spec.empty()) {
     const char *env = std::getenv("MRT_DEVICE");
     if (env) spec = env;
   }
   const bool binary = is_regular_file(spec);
-  // A program binary runs on the device it was built for: the first
-  // accelerator (an FPGA board) if there is one, else the default device.
+  LoadedBinary bin;
   DeviceEntry entry;
   if (binary) {
-    try {
-      entry = select_device("accelerator");
-    } catch (const DeviceNotFound &) {
-      entry = select_device("");
-    }
+    bin = read_binary(spec);
+    entry = bin.entry;
   } else {
     entry = select_device(spec);
   }
@@ -95,16 +111,47 @@ std::unique_ptr<Runtime> Runtime::create(const char *spec_in) {
   cl_bool unified = CL_FALSE;
   clGetDeviceInfo(entry.device, CL_DEVICE_HOST_UNIFIED_MEMORY, sizeof(unified), &unified, nullptr);
   rt->unified_memory_ = unified == CL_TRUE;
+  rt->tuning_ = tuning_for_device(entry.device);
+  const DeviceIdentity identity = identity_of(entry.device);
+  rt->options_ = program_options(rt->tuning_, extra_options);
+
+  if (binary) {
+    const std::string why = record_mismatch(bin.record, identity, fnv1a64(bin.bytes.data(), bin.bytes.size()));
+    if (!why.empty()) throw invalid_binary(spec, why);
+    // The pipeline launches with this library's tuning for the device, so
+    // the kernels' reqd_work_group_size must have been built from it too.
+    const std::string &o = bin.record.options;
+    const bool fits = extra_options.empty()
+                          ? (o == rt->options_ || o.compare(0, rt->options_.size() + 1, rt->options_ + " ") == 0)
+                          : o == rt->options_;
+    if (!fits)
+      throw invalid_binary(spec, "it was built with options '" + o + "', this library builds with '" +
+                                     rt->options_ + "' for this device: rebuild it with mrt-clc");
+    rt->options_ = o;
+  }
+
   cl_context_properties props[] = {CL_CONTEXT_PLATFORM,
                                    reinterpret_cast<cl_context_properties>(entry.platform), 0};
   cl_int err = CL_SUCCESS;
   rt->context_ = Context(clCreateContext(props, 1, &entry.device, nullptr, nullptr, &err));
   cl_check(err, "clCreateContext");
   rt->queue_ = rt->make_queue();
-  rt->tuning_ = tuning_for_device(entry.device);
-  const std::string options = "-cl-std=CL1.2 " + tuning_defines(rt->tuning_);
-  rt->program_ = binary ? program_from_binary(rt->context(), rt->device_, spec, options)
-                        : program_from_source(rt->context(), rt->device_, options);
+
+  if (binary) {
+    rt->program_ = program_from_binary(rt->context(), rt->device_, bin.bytes, rt->options_,
+                                       "program binary '" + spec + "'");
+    rt->origin_ = Origin::Binary;
+    return rt;
+  }
+  const ProgramCache cache = ProgramCache::from_environment();
+  rt->program_ = cache.load(rt->context(), rt->device_, identity, rt->options_);
+  if (rt->program_) {
+    rt->origin_ = Origin::Cache;
+  } else {
+    rt->program_ = program_from_source(rt->context(), rt->device_, rt->options_);
+    rt->origin_ = Origin::Source;
+    cache.store(rt->program_.get(), identity, rt->options_);
+  }
   return rt;
 }
 

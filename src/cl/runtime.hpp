@@ -1,5 +1,7 @@
 // One OpenCL device ready for work: its context, an in-order profiling queue
-// and the mrt program built for it (from the embedded kernel sources).
+// and the mrt program for it: built from the embedded kernel sources (through
+// the on-disk program cache, cl/program_cache.hpp), or loaded from a program
+// binary that mrt-clc wrote (cl/program_binary.hpp).
 #pragma once
 
 #include <CL/cl.h>
@@ -16,8 +18,23 @@ class Runtime {
  public:
   // spec as documented for mrt_context_create (NULL/"" -> $MRT_DEVICE, else
   // first GPU, else first device). Throws DeviceNotFound (with the list of
-  // what was found) or ClError.
-  static std::unique_ptr<Runtime> create(const char *spec);
+  // what was found) or ClError; ClError(CL_INVALID_BINARY) names why a
+  // program binary does not fit. extra_options are appended to the build
+  // options (more -D values, e.g. the streaming form's sizes). A binary must
+  // have been built with the options this library uses for its device, plus
+  // any extra ones it names in its record (or exactly extra_options, if
+  // given).
+  static std::unique_ptr<Runtime> create(const char *spec, const std::string &extra_options = "");
+
+  // The options the library builds with for a device of this tuning:
+  // "-cl-std=CL1.2 <tuning -D values>[ extra]".
+  static std::string program_options(const DeviceTuning &tuning, const std::string &extra = "");
+
+  enum class Origin { Source, Cache, Binary };
+  // Where the program came from: a source build, the program cache, or the
+  // binary the spec named.
+  Origin program_origin() const { return origin_; }
+  const std::string &build_options() const { return options_; }
 
   cl_context context() const { return context_.get(); }
   cl_device_id device() const { return device_; }
@@ -41,6 +58,8 @@ class Runtime {
   DeviceTuning tuning_;
   std::string device_name_;
   bool unified_memory_ = false;
+  Origin origin_ = Origin::Source;
+  std::string options_;
 };
 
 class DeviceNotFound : public std::runtime_error {
