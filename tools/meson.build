@@ -5,6 +5,8 @@ mrt_render_exe = executable('mrt-render', files('mrt-render.cpp'),
   dependencies : [render_dep, tools_common_dep], install : true)
 subdir('replay')
 subdir('bench')
+subdir('publish')
+subdir('live')
 # mrt-clc: offline kernel builds, program binaries and their records.
 mrt_clc_exe = executable('mrt-clc', files('mrt-clc.cpp'),
   dependencies : [mrt_core_dep, tools_common_dep, opencv, threads], install : true)

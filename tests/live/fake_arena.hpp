@@ -1,0 +1,77 @@
+// Four aravis GigE Vision fake cameras (the real GVCP/GVSP protocols over
+// UDP) on 127.0.0.2..5, each streaming its quadrant of rendered arena
+// frames. The scene shown changes every few frame periods, chosen from the
+// frame's own timestamp, so a test knows from the timestamps mrt-live
+// reports which ground truth each arena frame must match. The simulators
+// run free, each with its own phase (a few ms apart), so an arena frame
+// taken right at a scene change may hold both scenes: tests skip those.
+#pragma once
+
+#include <arv.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "render/scene_spec.hpp"
+#include "truth_json.hpp"
+
+namespace live_test {
+
+constexpr int kCameras = 4;
+
+struct ArenaScenes {
+  int tile = 0;  // tile side; the arena is 2 tile x 2 tile
+  double scene_ns = 0;  // how long each scene is shown
+  std::vector<mrt::render::RenderedFrame> frames;
+  std::vector<mrt::tools::Truth> truths;
+  // The scene a camera shows at this timestamp (the same for every camera).
+  size_t scene_at(uint64_t timestamp_ns) const {
+    return static_cast<size_t>(static_cast<double>(timestamp_ns) / scene_ns) % frames.size();
+  }
+};
+
+// `scenes` arenas of 2 tile x 2 tile with `robots` robots each, some on the
+// seams, each shown for five frame periods at `fps`.
+ArenaScenes render_scenes(int tile, int robots, int scenes, double fps, uint64_t seed);
+
+std::string camera_address(int camera);  // "127.0.0.2" ...
+
+class FakeArena {
+ public:
+  explicit FakeArena(const ArenaScenes& scenes);
+  ~FakeArena();
+  FakeArena(const FakeArena&) = delete;
+  FakeArena& operator=(const FakeArena&) = delete;
+
+  // Starts camera c's simulator; false if it could not bind its address.
+  bool start(int camera);
+  // Destroys it: its sockets close, as if the camera lost power.
+  void stop(int camera);
+  // The simulator's share of GVSP packets that it does not send.
+  void set_lost_packet_ratio(double ratio);
+
+ private:
+  struct Slot {
+    FakeArena* arena = nullptr;
+    int camera = 0;
+    ArvGvFakeCamera* gv = nullptr;
+  };
+  static void fill(ArvBuffer* buffer, void* data, guint32, guint32, ArvPixelFormat);
+
+  const ArenaScenes& scenes_;
+  std::mutex m_;
+  std::array<Slot, kCameras> slots_;
+  double lost_ratio_ = 0;
+};
+
+// Adds 127.0.0.2..5 where they are missing by re-executing this program in
+// its own user and network namespace (`unshare -rn`) with those addresses
+// on its loopback. Returns only when they exist; exits with a message when
+// they cannot be made.
+void ensure_camera_addresses(int argc, char** argv);
+
+}  // namespace live_test

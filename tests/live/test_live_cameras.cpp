@@ -1,0 +1,483 @@
+// mrt-live end to end against four aravis GigE Vision simulators: real
+// GVCP/GVSP traffic over loopback, rendered arenas, known ground truth.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <map>
+#include <regex>
+#include <set>
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+#include "pgm_io.hpp"
+
+#include "fake_arena.hpp"
+#include "live_test_util.hpp"
+#include "ssl_text.hpp"
+
+using namespace live_test;
+
+namespace {
+
+constexpr int kTile = 320;
+constexpr double kFps = 10;
+constexpr int kRobots = 16;
+
+const ArenaScenes& scenes() {
+  static const ArenaScenes s = render_scenes(kTile, kRobots, 3, kFps, 4242);
+  return s;
+}
+
+std::vector<std::string> live_command(const std::vector<std::string>& extra) {
+  std::vector<std::string> a = {env_or_die("MRT_LIVE_BIN"), "--frequency", "10", "--width",
+                                std::to_string(kTile), "--height", std::to_string(kTile),
+                                "--pixel-format", "BayerGR8", "--quiet"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  for (int c = 0; c < kCameras; ++c) a.push_back(camera_address(c));
+  return a;
+}
+
+// "camera N: C frames completed (...), D dropped, M packets missing" of the summary.
+struct CameraSummary {
+  long completed = -1, dropped = -1, missing = -1;
+};
+std::map<int, CameraSummary> summary_of(const std::string& err) {
+  std::map<int, CameraSummary> out;
+  std::regex re(R"(camera (\d): (\d+) frames completed \([^)]*\), (\d+) dropped, (\d+) packets missing)");
+  for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator(); ++it)
+    out[std::stoi((*it)[1])] = {std::stol((*it)[2]), std::stol((*it)[3]), std::stol((*it)[4])};
+  return out;
+}
+
+// The scene of a line from its cameras' timestamps; -1 if they disagree.
+int scene_of(const nlohmann::json& line, const ArenaScenes& set = scenes()) {
+  int scene = -1;
+  for (const auto& c : line["cameras"]) {
+    if (c.is_null()) continue;
+    const int s = static_cast<int>(set.scene_at(c["timestamp_ns"].get<uint64_t>()));
+    if (scene >= 0 && s != scene) return -1;
+    scene = s;
+  }
+  return scene;
+}
+
+struct Score {
+  mrt::tools::Summary summary;
+  int mixed = 0;         // lines taken at a scene change: cameras showed different scenes
+  int out_of_step = 0;   // lines whose camera timestamps spread beyond the tolerance
+  std::string bad_lines;  // the cameras of both kinds, to show when a check fails
+};
+
+// The tolerance mrt-live uses at 10 fps: half a frame period.
+constexpr uint64_t kToleranceNs = 50000000;
+
+uint64_t timestamp_spread(const nlohmann::json& line) {
+  uint64_t lo = UINT64_MAX, hi = 0;
+  for (const auto& c : line["cameras"]) {
+    if (c.is_null()) continue;
+    lo = std::min(lo, c["host_ns"].get<uint64_t>());
+    hi = std::max(hi, c["host_ns"].get<uint64_t>());
+  }
+  return hi >= lo ? hi - lo : 0;
+}
+Score score_lines(const std::vector<nlohmann::json>& lines) {
+  mrt::tools::Scorer scorer;
+  Score s;
+  for (const auto& l : lines) {
+    if (timestamp_spread(l) > kToleranceNs) {
+      ++s.out_of_step;
+      s.bad_lines += l["cameras"].dump() + "\n";
+    }
+    const int scene = scene_of(l);
+    if (scene < 0) {
+      ++s.mixed;
+      s.bad_lines += l["cameras"].dump() + "\n";
+      continue;
+    }
+    scorer.add_frame(scenes().truths[scene], scored_poses(l));
+  }
+  s.summary = scorer.summary();
+  return s;
+}
+
+// mrt-replay's robots for each scene, tracked from the same four tiles the
+// simulators send: what a live frame of that scene must give, exactly.
+std::vector<nlohmann::json> replay_reference(const ArenaScenes& set, const Dir& tmp) {
+  std::vector<std::string> cmd = {env_or_die("MRT_REPLAY_BIN"), "--quiet", "--bayer", "GRBG",
+                                  "--output", tmp / "reference.jsonl", "--tiles"};
+  for (int c = 0; c < kCameras; ++c) {
+    const std::string dir = tmp / ("reference" + std::to_string(c));
+    std::filesystem::create_directories(dir);
+    for (size_t i = 0; i < set.frames.size(); ++i) {
+      const auto& f = set.frames[i];
+      const size_t origin = static_cast<size_t>((c / 2) * set.tile) * f.width + (c % 2) * set.tile;
+      std::string error;
+      char name[32];
+      std::snprintf(name, sizeof name, "/%06zu.pgm", i);
+      if (!mrt::tools::write_pgm(dir + name, f.mosaic.data() + origin, set.tile, set.tile,
+                                 f.width, error))
+        throw std::runtime_error(error);
+    }
+    cmd.push_back(dir);
+  }
+  Child replay(cmd, tmp / "reference.out", tmp / "reference.err");
+  if (replay.wait(120) != 0)
+    throw std::runtime_error("mrt-replay failed on the reference tiles: " +
+                             read_text(tmp / "reference.err"));
+  std::vector<nlohmann::json> robots;
+  for (const auto& l : json_lines(tmp / "reference.jsonl")) robots.push_back(l["robots"]);
+  return robots;
+}
+
+// Lines (taken within one scene, all four tiles) whose robots differ from
+// the reference.
+int differing_lines(const std::vector<nlohmann::json>& lines, const ArenaScenes& set,
+                    const std::vector<nlohmann::json>& reference, std::string& shown) {
+  int n = 0;
+  for (const auto& l : lines) {
+    bool all = true;
+    for (const auto& c : l["cameras"]) all = all && !c.is_null();
+    if (!all) continue;
+    const int scene = scene_of(l, set);
+    if (scene < 0 || l["robots"] == reference.at(scene)) continue;
+    if (++n <= 3) shown += "frame " + l["frame"].dump() + " scene " + std::to_string(scene) + "\n";
+  }
+  return n;
+}
+
+// Collects UDP datagrams on 127.0.0.1 until stopped.
+class UdpSink {
+ public:
+  UdpSink() {
+    fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t n = sizeof a;
+    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &n);
+    port_ = ntohs(a.sin_port);
+    timeval tv{0, 100000};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    thread_ = std::thread([this] {
+      std::vector<uint8_t> b(65536);
+      while (!stop_) {
+        const ssize_t n = ::recv(fd_, b.data(), b.size(), 0);
+        if (n > 0 && packets_.size() < 1000) packets_.emplace_back(b.begin(), b.begin() + n);
+      }
+    });
+  }
+  ~UdpSink() {
+    finish();
+    ::close(fd_);
+  }
+  int port() const { return port_; }
+  // Only after finish().
+  const std::vector<std::vector<uint8_t>>& packets() const { return packets_; }
+  void finish() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  int fd_ = -1, port_ = 0;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+  std::vector<std::vector<uint8_t>> packets_;
+};
+
+}  // namespace
+
+TEST_CASE("live: four simulated cameras give the rendered poses and recordings replay the same",
+          "[live]") {
+  FakeArena arena(scenes());
+  for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
+  TempDir tmp;
+  const bool publish = std::getenv("MRT_PROTOC") != nullptr;
+  UdpSink sink;
+  std::vector<std::string> extra = {"--duration", "6", "--record", tmp / "rec", "--output",
+                                    tmp / "poses.jsonl"};
+  if (publish) {
+    extra.insert(extra.end(), {"--publish", "127.0.0.1:" + std::to_string(sink.port()),
+                               "--publish-scale", "2"});
+  }
+  Child live(live_command(extra), tmp / "out.txt", tmp / "err.txt");
+  const int rc = live.wait(90);
+  sink.finish();
+  const std::string err = read_text(tmp / "err.txt");
+  INFO(err);
+  REQUIRE(rc == 0);
+  const auto lines = json_lines(tmp / "poses.jsonl");
+  REQUIRE(lines.size() >= 20);
+
+  SECTION("every camera delivered every frame and each arena frame is one moment") {
+    const auto cams = summary_of(err);
+    REQUIRE(cams.size() == kCameras);
+    for (const auto& [c, s] : cams) {
+      INFO("camera " << c);
+      CHECK(s.completed >= 50);
+      CHECK(s.dropped == 0);
+      CHECK(s.missing == 0);
+    }
+    // No camera frame is used twice: frame IDs only grow.
+    std::vector<uint64_t> last(kCameras, 0);
+    for (const auto& l : lines)
+      for (int c = 0; c < kCameras; ++c) {
+        REQUIRE_FALSE(l["cameras"][c].is_null());
+        const uint64_t id = l["cameras"][c]["frame_id"].get<uint64_t>();
+        CHECK(id > last[c]);
+        last[c] = id;
+      }
+    const Score s = score_lines(lines);
+    INFO(s.bad_lines);
+    CHECK(s.out_of_step == 0);
+    CHECK(s.mixed <= static_cast<int>(lines.size() / 10));
+    CHECK(s.summary.precision >= 99.0);
+    CHECK(s.summary.recall >= 99.0);
+    CHECK(s.summary.id_accuracy >= 99.0);
+    CHECK(s.summary.pos_rms_px < 0.5);
+    CHECK(err.find("latency mean") != std::string::npos);
+    std::string shown;
+    const int differing = differing_lines(lines, scenes(), replay_reference(scenes(), tmp), shown);
+    INFO(shown);
+    CHECK(differing == 0);
+  }
+
+  SECTION("the recording replays to the same poses, with every frame's metadata") {
+    const std::string rec = tmp / "rec";
+    Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--bayer", "GRBG", "--tiles",
+                  rec + "/cam0", rec + "/cam1", rec + "/cam2", rec + "/cam3", "--output",
+                  tmp / "replay.jsonl"},
+                 tmp / "rout.txt", tmp / "rerr.txt");
+    INFO(read_text(tmp / "rerr.txt"));
+    REQUIRE(replay.wait(120) == 0);
+    const auto again = json_lines(tmp / "replay.jsonl");
+    const auto meta = json_lines(rec + "/frames.jsonl");
+    REQUIRE(again.size() == lines.size());
+    REQUIRE(meta.size() == lines.size());
+    for (size_t i = 0; i < lines.size(); ++i) {
+      INFO("frame " << i);
+      CHECK(again[i]["source"] == lines[i]["source"]);
+      CHECK(again[i]["robots"] == lines[i]["robots"]);
+      CHECK(meta[i]["cameras"] == lines[i]["cameras"]);
+    }
+    CHECK(read_text(rec + "/session.json").find("--tiles") != std::string::npos);
+  }
+
+  if (publish) {
+    SECTION("SSL-Vision packets decode with protoc to the printed poses") {
+      const auto& packets = sink.packets();
+      REQUIRE(packets.size() == lines.size());
+      const std::vector<size_t> picks = {0, packets.size() / 2, packets.size() - 1};
+      for (size_t i : picks) {
+        const SslFrame f = decode_with_protoc(packets[i], tmp / "pkt.bin");
+        const auto& line = lines.at(f.frame_number);
+        INFO("packet " << i << " frame " << f.frame_number);
+        REQUIRE(f.robots.size() == line["robots"].size());
+        CHECK(f.camera_id == 0);
+        CHECK(f.t_sent >= f.t_capture);
+        for (size_t r = 0; r < f.robots.size(); ++r) {
+          const auto& want = line["robots"][r];
+          const SslRobot& got = f.robots[r];
+          CHECK(got.team == "robots_yellow");
+          CHECK(got.robot_id == want["id"].get<int>());
+          CHECK(got.pixel_x == Approx(want["x"].get<double>()).margin(1e-3));
+          CHECK(got.pixel_y == Approx(want["y"].get<double>()).margin(1e-3));
+          CHECK(got.x == Approx((want["x"].get<double>() - kTile) * 2).margin(1e-2));
+          CHECK(got.y == Approx(-(want["y"].get<double>() - kTile) * 2).margin(1e-2));
+          CHECK(got.orientation == Approx(-want["heading"].get<double>()).margin(1e-3));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("live: lost packets give dropped frames and never wrong poses", "[live]") {
+  FakeArena arena(scenes());
+  for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
+  arena.set_lost_packet_ratio(0.002);
+  TempDir tmp;
+  // 8192-byte packets: 13 per tile, so about 3 % of frames lose one.
+  Child live(live_command({"--duration", "6", "--gv-packet-resend", "never", "--packet-size",
+                           "8192", "--output", tmp / "poses.jsonl"}),
+             tmp / "out.txt", tmp / "err.txt");
+  const int rc = live.wait(90);
+  const std::string err = read_text(tmp / "err.txt");
+  INFO(err);
+  REQUIRE(rc == 0);
+  const auto cams = summary_of(err);
+  REQUIRE(cams.size() == kCameras);
+  long dropped = 0, missing = 0;
+  for (const auto& [c, s] : cams) {
+    dropped += s.dropped;
+    missing += s.missing;
+  }
+  CHECK(dropped > 0);
+  CHECK(missing > 0);
+  const auto lines = json_lines(tmp / "poses.jsonl");
+  REQUIRE(lines.size() >= 10);
+  const Score s = score_lines(lines);
+  // Whatever frames were tracked were whole: no pose from a torn tile.
+  INFO(s.bad_lines);
+  CHECK(s.out_of_step == 0);
+  CHECK(s.mixed <= static_cast<int>(lines.size() / 10));
+  CHECK(s.summary.precision >= 99.0);
+  CHECK(s.summary.recall >= 99.0);
+  CHECK(s.summary.id_accuracy >= 99.0);
+  std::string shown;
+  const int differing = differing_lines(lines, scenes(), replay_reference(scenes(), tmp), shown);
+  INFO(shown);
+  CHECK(differing == 0);
+}
+
+TEST_CASE("live: a stopped camera is reported and reopened while the others keep going",
+          "[live]") {
+  FakeArena arena(scenes());
+  for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
+  TempDir tmp;
+  Child live(live_command({"--duration", "12", "--lost-after", "1", "--output",
+                           tmp / "poses.jsonl"}),
+             tmp / "out.txt", tmp / "err.txt");
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  arena.stop(3);
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  REQUIRE(arena.start(3));
+  const int rc = live.wait(90);
+  const std::string err = read_text(tmp / "err.txt");
+  INFO(err);
+  REQUIRE(rc == 0);
+  CHECK(err.find("camera 3 (127.0.0.5): no frame for") != std::string::npos);
+  CHECK(err.find("camera 3 (127.0.0.5): back, reopened") != std::string::npos);
+  const auto lines = json_lines(tmp / "poses.jsonl");
+  size_t without3 = 0, with3_after = 0;
+  bool seen_gap = false;
+  for (const auto& l : lines) {
+    const bool has3 = !l["cameras"][3].is_null();
+    for (int c = 0; c < 3; ++c) REQUIRE_FALSE(l["cameras"][c].is_null());
+    if (!has3) {
+      ++without3;
+      seen_gap = true;
+    } else if (seen_gap) {
+      ++with3_after;
+    }
+  }
+  // About 4 s without camera 3 at 10 fps, less the second it takes to be
+  // declared lost and the time the reopen takes.
+  CHECK(without3 >= 15);
+  CHECK(with3_after >= 5);
+  const auto cams = summary_of(err);
+  REQUIRE(cams.size() == kCameras);
+  for (int c = 0; c < 3; ++c) CHECK(cams.at(c).completed >= 100);  // kept their rate throughout
+  // Frames with all four tiles still give the true poses.
+  std::vector<nlohmann::json> whole;
+  for (const auto& l : lines)
+    if (!l["cameras"][3].is_null()) whole.push_back(l);
+  const Score s = score_lines(whole);
+  INFO(s.bad_lines);
+  CHECK(s.out_of_step == 0);
+  CHECK(s.summary.precision >= 99.0);
+  CHECK(s.summary.recall >= 99.0);
+}
+
+TEST_CASE("live: Ctrl-C stops cleanly with the counters and a missing camera is an error",
+          "[live]") {
+  FakeArena arena(scenes());
+  for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
+  TempDir tmp;
+  Child live(live_command({"--output", tmp / "poses.jsonl"}), tmp / "out.txt", tmp / "err.txt");
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  live.send_signal(SIGINT);
+  const int rc = live.wait(30);
+  const std::string err = read_text(tmp / "err.txt");
+  INFO(err);
+  CHECK(rc == 0);
+  CHECK(summary_of(err).size() == kCameras);
+  CHECK(err.find("tracker: ") != std::string::npos);
+  CHECK_FALSE(json_lines(tmp / "poses.jsonl").empty());
+
+  // 127.0.0.9 answers nothing: one error line and exit status 1.
+  Child none({env_or_die("MRT_LIVE_BIN"), "127.0.0.9"}, tmp / "out2.txt", tmp / "err2.txt");
+  CHECK(none.wait(60) == 1);
+  CHECK_THAT(read_text(tmp / "err2.txt"),
+             Catch::StartsWith("mrt-live: error: camera '127.0.0.9': cannot open"));
+}
+
+// The issue's acceptance run, too long for every CI run: tests/live/soak.sh
+// runs it (hidden tag [.soak]). Four 1024 x 1024 cameras at 30 fps for
+// MRT_LIVE_SOAK_S seconds (60 by default).
+TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
+  const double seconds = std::getenv("MRT_LIVE_SOAK_S") ? std::atof(std::getenv("MRT_LIVE_SOAK_S")) : 60;
+  static const ArenaScenes big = render_scenes(1024, 64, 3, 30, 777);
+  FakeArena arena(big);
+  for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
+  TempDir tmp;
+  // 8192-byte packets: the jumbo-frame setup the README asks for.
+  std::vector<std::string> cmd = {env_or_die("MRT_LIVE_BIN"), "--frequency", "30", "--width",
+                                  "1024", "--height", "1024", "--packet-size", "8192", "--duration",
+                                  std::to_string(seconds), "--output", tmp / "poses.jsonl"};
+  if (const char* dev = std::getenv("MRT_LIVE_SOAK_DEVICE")) cmd.insert(cmd.end(), {"--device", dev});
+  // MRT_LIVE_SOAK_RECORD=DIR keeps a recording (and the reference tiles) to look into.
+  const char* keep = std::getenv("MRT_LIVE_SOAK_RECORD");
+  if (keep) cmd.insert(cmd.end(), {"--record", std::string(keep) + "/rec"});
+  for (int c = 0; c < kCameras; ++c) cmd.push_back(camera_address(c));
+  Child live(cmd, tmp / "out.txt", tmp / "err.txt");
+  const int rc = live.wait(seconds + 120);
+  const std::string err = read_text(tmp / "err.txt");
+  // The numbers are the point of the run: always shown.
+  std::printf("%s\n", err.c_str());
+  REQUIRE(rc == 0);
+  const auto cams = summary_of(err);
+  REQUIRE(cams.size() == kCameras);
+  for (const auto& [c, s] : cams) {
+    INFO("camera " << c);
+    // The simulators themselves fall behind on a busy machine (2 cores run
+    // four of them, aravis' receivers and the tracker); frames they never
+    // sent are not drops (frame IDs do not skip).
+    CHECK(s.completed >= static_cast<long>(seconds * 30 * 0.9));
+    CHECK(s.dropped == 0);
+  }
+  const auto lines = json_lines(tmp / "poses.jsonl");
+  REQUIRE_FALSE(lines.empty());
+  mrt::tools::Scorer scorer;
+  int mixed = 0, partial = 0;
+  for (const auto& l : lines) {
+    bool all = true;
+    for (const auto& c : l["cameras"]) all = all && !c.is_null();
+    if (!all) {  // a camera was left out: its robots are not there to find
+      ++partial;
+      continue;
+    }
+    const int scene = scene_of(l, big);
+    if (scene < 0) {
+      ++mixed;
+      continue;
+    }
+    scorer.add_frame(big.truths[scene], scored_poses(l));
+  }
+  const auto s = scorer.summary();
+  std::printf("soak: %zu arena frames tracked, precision %.3f %%, recall %.3f %%, ID accuracy "
+              "%.3f %%, position RMS %.3f px, %d frames of mixed scenes, %d with a camera "
+              "left out\n",
+              lines.size(), s.precision, s.recall, s.id_accuracy, s.pos_rms_px, mixed, partial);
+  CHECK(mixed <= static_cast<int>(lines.size() / 5));
+  CHECK(partial == 0);
+  // Live poses equal mrt-replay's on the same tiles: whatever the tracker
+  // itself misses, live capture adds no error of its own.
+  std::string shown;
+  const auto reference = keep ? replay_reference(big, KeptDir(keep)) : replay_reference(big, tmp);
+  if (keep) std::filesystem::copy_file(tmp / "poses.jsonl", std::string(keep) + "/poses.jsonl",
+                                       std::filesystem::copy_options::overwrite_existing);
+  const int differing = differing_lines(lines, big, reference, shown);
+  std::printf("soak: %d frames differ from mrt-replay on the same tiles\n", differing);
+  INFO(shown);
+  CHECK(differing == 0);
+  CHECK(s.precision >= 98.0);
+  CHECK(s.recall >= 98.0);
+}

@@ -1,0 +1,109 @@
+// mrt-live's parts that need no camera: the command line and frame matching.
+#include <catch2/catch.hpp>
+
+#include "frame_matcher.hpp"
+#include "live_options.hpp"
+
+using namespace mrt::live;
+
+TEST_CASE("live options: defaults, layouts and camera settings", "[live]") {
+  ParseResult r = parse_live_options({"10.0.0.1", "10.0.0.2", "10.0.0.3", "10.0.0.4"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.columns == 2);
+  CHECK(r.options.rows == 2);
+  CHECK(r.options.params.bayer == MRT_BAYER_GRBG);
+  CHECK(r.options.camera.packet_resend);
+
+  r = parse_live_options({"--pixel-format", "BayerRG8", "--frequency=30", "--packet-size", "8192",
+                          "--gv-packet-resend", "never", "--radius", "9", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.columns == 1);  // one camera is the whole arena
+  CHECK(r.options.params.bayer == MRT_BAYER_RGGB);
+  CHECK(r.options.params.radius_px == 9.0f);
+  CHECK(r.options.camera.frequency == 30.0);
+  CHECK(r.options.camera.packet_size == 8192);
+  CHECK_FALSE(r.options.camera.packet_resend);
+
+  r = parse_live_options({"--pixel-format", "BayerRG8", "--bayer", "BGGR", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.params.bayer == MRT_BAYER_BGGR);  // an explicit --bayer wins
+
+  r = parse_live_options({"--layout", "3x1", "a", "b", "c"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.columns == 3);
+}
+
+TEST_CASE("live options: bad command lines are refused with the reason", "[live]") {
+  auto error_of = [](const std::vector<std::string>& a) {
+    ParseResult r = parse_live_options(a);
+    REQUIRE(r.outcome == ParseOutcome::kError);
+    return r.error;
+  };
+  CHECK(error_of({}) == "no CAMERA given");
+  CHECK_THAT(error_of({"--layout", "2x2", "a", "b"}), Catch::Contains("needs 4 cameras, got 2"));
+  CHECK_THAT(error_of({"--pixel-format", "Mono8", "a"}), Catch::Contains("BayerGR8"));
+  CHECK_THAT(error_of({"--width", "641", "a"}), Catch::Contains("even"));
+  CHECK_THAT(error_of({"--frequency", "0", "a"}), Catch::Contains("frames/s"));
+  CHECK_THAT(error_of({"--frequency", "30", "--trigger", "Line1", "a"}),
+             Catch::Contains("exclude"));
+  CHECK_THAT(error_of({"--radius", "x", "a"}), Catch::Contains("--radius 'x'"));
+  CHECK_THAT(error_of({"--bogus", "a"}), Catch::Contains("unknown option '--bogus'"));
+  CHECK_THAT(error_of({"a", "a"}), Catch::Contains("given twice"));
+  CHECK_THAT(error_of({"--publish", "nowhere:1", "a"}), Catch::Contains("IPv4"));
+  CHECK_THAT(error_of({"--publish", "127.0.0.1:99999", "a"}), Catch::Contains("port"));
+  CHECK_THAT(error_of({"--duration"}), Catch::Contains("needs a value"));
+}
+
+TEST_CASE("live options: --help names every camera setting", "[live]") {
+  const std::string h = live_help_text();
+  for (const char* o : {"--pixel-format", "--frequency", "--trigger", "--exposure", "--gain",
+                        "--packet-size", "--gv-packet-delay", "--gv-socket-buffer-size",
+                        "--gv-packet-resend", "--record", "--publish", "--duration", "--layout"})
+    CHECK_THAT(h, Catch::Contains(o));
+}
+
+namespace {
+Candidate at(int slot, uint64_t ms, int64_t arrival_ms = 1000) {
+  return {slot, ms * 1000000, arrival_ms * 1000000, static_cast<uint64_t>(slot + 1)};
+}
+constexpr int64_t kNow = 1000 * 1000000LL, kStale = 300 * 1000000LL;
+}  // namespace
+
+TEST_CASE("frame matcher: the laggard's newest frame and the others' nearest", "[live]") {
+  // Camera 1 lags: its newest (200 ms) is the reference; the others give
+  // their frames nearest to 200 ms.
+  std::vector<std::vector<Candidate>> l = {{at(0, 166), at(1, 200), at(2, 233)},
+                                           {at(0, 133), at(1, 201)},
+                                           {at(0, 199), at(1, 232)}};
+  auto m = match_frames(l, 10 * 1000000, {}, kNow, kStale);
+  REQUIRE(m);
+  CHECK(m->reference_ns == 201 * 1000000ULL);
+  CHECK(m->picks[0].slot == 1);
+  CHECK(m->picks[1].slot == 1);
+  CHECK(m->picks[2].slot == 0);
+  // The same frames again: no second arena frame of them.
+  CHECK_FALSE(match_frames(l, 10 * 1000000, {200 * 1000000ULL, 201 * 1000000ULL, 199 * 1000000ULL},
+                           kNow, kStale));
+  // Camera 0's 233 ms frame has come, but the laggard's newest (camera 2,
+  // 199 ms) was used already: still nothing new.
+  CHECK_FALSE(match_frames({{at(0, 200), at(2, 233)}, {at(1, 201)}, {at(0, 199)}}, 10 * 1000000,
+                           {200 * 1000000ULL, 201 * 1000000ULL, 199 * 1000000ULL}, kNow, kStale));
+  // Once every camera has a newer frame, the next arena frame is made.
+  m = match_frames({{at(2, 233)}, {at(1, 234)}, {at(1, 232)}}, 10 * 1000000,
+                   {200 * 1000000ULL, 201 * 1000000ULL, 199 * 1000000ULL}, kNow, kStale);
+  REQUIRE(m);
+  CHECK(m->reference_ns == 232 * 1000000ULL);
+}
+
+TEST_CASE("frame matcher: out of tolerance waits, a stale camera is left out", "[live]") {
+  std::vector<std::vector<Candidate>> l = {{at(0, 200)}, {at(0, 230)}};
+  CHECK_FALSE(match_frames(l, 10 * 1000000, {}, kNow, kStale));
+  // Camera 1's newest arrived 500 ms ago: left out (black tile), camera 0 goes on.
+  l = {{at(0, 200)}, {at(0, 230, 500)}, {}};
+  auto m = match_frames(l, 10 * 1000000, {}, kNow, kStale);
+  REQUIRE(m);
+  CHECK(m->picks[0].slot == 0);
+  CHECK(m->picks[1].slot == -1);
+  CHECK(m->picks[2].slot == -1);
+  CHECK_FALSE(match_frames({{}, {}}, 10 * 1000000, {}, kNow, kStale));
+}

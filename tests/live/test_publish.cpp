@@ -1,0 +1,84 @@
+// mrt-publish (the replay side of --publish): pose lines in, SSL-Vision
+// packets out to 127.0.0.1, decoded by protoc rather than by our own code.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <fstream>
+
+#include "live_test_util.hpp"
+#include "ssl_text.hpp"
+
+using namespace live_test;
+
+TEST_CASE("mrt-publish: pose lines become SSL-Vision packets that protoc decodes", "[publish]") {
+  int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  REQUIRE(fd >= 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+  socklen_t n = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+  timeval tv{5, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+
+  TempDir tmp;
+  {
+    std::ofstream in(tmp / "poses.jsonl");
+    in << R"({"frame": 7, "source": "000007.pgm", "robots": [{"id": 5, "x": 1124.5, "y": 1000.25, "heading": 1.5, "confidence": 0.875, "color": "red"}, {"id": 70, "x": 24.0, "y": 2024.0, "heading": -3.0, "confidence": 0.5, "color": "blue"}], "flags": 0, "ms": 1.0})"
+       << "\n"
+       << R"({"frame": 8, "source": "000008.pgm", "robots": []})" << "\n";
+  }
+  Child pub({env_or_die("MRT_PUBLISH_BIN"), "--publish",
+             "127.0.0.1:" + std::to_string(ntohs(a.sin_port)), "--publish-scale", "4",
+             "--publish-camera-id", "3"},
+            tmp / "out.txt", tmp / "err.txt", tmp / "poses.jsonl");
+  REQUIRE(pub.wait(30) == 0);
+  std::vector<uint8_t> buf(65536);
+  std::vector<SslFrame> frames;
+  for (int i = 0; i < 2; ++i) {
+    const ssize_t got = ::recv(fd, buf.data(), buf.size(), 0);
+    REQUIRE(got > 0);
+    frames.push_back(decode_with_protoc({buf.begin(), buf.begin() + got}, tmp / "pkt.bin"));
+  }
+  ::close(fd);
+
+  const SslFrame& f = frames[0];
+  CHECK(f.frame_number == 7);
+  CHECK(f.camera_id == 3);
+  CHECK(f.t_capture > 1.5e9);  // seconds since 1970, like SSL-Vision's
+  CHECK(f.t_sent >= f.t_capture);
+  REQUIRE(f.robots.size() == 2);
+  const SslRobot& yellow = f.robots[0];
+  CHECK(yellow.team == "robots_yellow");
+  CHECK(yellow.robot_id == 5);
+  CHECK(yellow.confidence == Approx(0.875));
+  CHECK(yellow.x == Approx(402.0));   // (1124.5 - 1024) * 4
+  CHECK(yellow.y == Approx(95.0));    // -(1000.25 - 1024) * 4: field y is up
+  CHECK(yellow.orientation == Approx(-1.5));
+  CHECK(yellow.pixel_x == Approx(1124.5));
+  CHECK(yellow.pixel_y == Approx(1000.25));
+  const SslRobot& blue = f.robots[1];
+  CHECK(blue.team == "robots_blue");
+  CHECK(blue.robot_id == 6);  // 70 = blue ring, barcode 6
+  CHECK(blue.x == Approx(-4000.0));
+  CHECK(blue.y == Approx(-4000.0));
+  CHECK(frames[1].frame_number == 8);
+  CHECK(frames[1].robots.empty());
+}
+
+TEST_CASE("mrt-publish: a line that is not a pose line stops it with the line number",
+          "[publish]") {
+  TempDir tmp;
+  {
+    std::ofstream in(tmp / "bad.jsonl");
+    in << R"({"frame": 0, "robots": []})" << "\n" << "not json\n";
+  }
+  Child pub({env_or_die("MRT_PUBLISH_BIN"), "--publish", "127.0.0.1:9"}, tmp / "out.txt",
+            tmp / "err.txt", tmp / "bad.jsonl");
+  CHECK(pub.wait(30) == 1);
+  CHECK_THAT(read_text(tmp / "err.txt"), Catch::Contains("stdin line 2"));
+}

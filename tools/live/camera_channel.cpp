@@ -1,0 +1,219 @@
+#include "camera_channel.hpp"
+
+#include <chrono>
+#include <cstring>
+
+namespace mrt::live {
+namespace {
+
+int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// GigE Vision 1.x frame IDs are 16 bit and skip 0 when they wrap; a jump of
+// more than this is a restarted camera, not lost frames.
+constexpr uint64_t kMaxGap = 1000;
+
+uint64_t frames_skipped(uint64_t last, uint64_t id) {
+  if (id > last) return id - last - 1 <= kMaxGap ? id - last - 1 : 0;
+  if (last <= 65535 && id <= 65535 && last > 65535 - kMaxGap) {
+    const uint64_t gap = (65535 - last) + (id - 1);
+    return gap <= kMaxGap ? gap : 0;
+  }
+  return 0;
+}
+
+}  // namespace
+
+CameraChannel::CameraChannel(int index, std::string id, CameraSettings settings,
+                             double lost_after_s, FrameSignal& signal, Report report)
+    : index_(index),
+      id_(std::move(id)),
+      settings_(std::move(settings)),
+      lost_after_s_(lost_after_s),
+      signal_(signal),
+      report_(std::move(report)) {}
+
+CameraChannel::~CameraChannel() { stop(); }
+
+bool CameraChannel::start(std::string& error) {
+  if (!open_camera(id_, settings_, cam_, error)) return false;
+  width_ = cam_.width;
+  height_ = cam_.height;
+  frequency_ = cam_.frequency;
+  description_ = cam_.description;
+  for (auto& s : slots_) s.pixels.assign(static_cast<size_t>(width_) * height_, 0);
+  {
+    std::lock_guard<std::mutex> l(m_);
+    counters_.online = true;
+  }
+  thread_ = std::thread([this] { run(); });
+  return true;
+}
+
+void CameraChannel::stop() {
+  stop_ = true;
+  if (thread_.joinable()) thread_.join();
+  // Only once: the packet counts live in the stream that close_camera frees.
+  if (!cam_.camera) return;
+  fold_packet_counts();
+  close_camera(cam_);
+}
+
+void CameraChannel::fold_packet_counts() {
+  uint64_t missing, resent;
+  stream_packet_counts(cam_.stream, missing, resent);
+  std::lock_guard<std::mutex> l(m_);
+  counters_.missing_packets = base_missing_ + missing;
+  counters_.resent_packets = base_resent_ + resent;
+}
+
+void CameraChannel::run() {
+  int64_t last_frame = steady_ns();
+  int64_t last_counts = last_frame;
+  while (!stop_) {
+    if (!cam_.stream) {
+      // Lost: try again about once a second until it answers or we stop.
+      if (reopen()) {
+        last_frame = steady_ns();
+        continue;
+      }
+      for (int i = 0; i < 10 && !stop_; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      continue;
+    }
+    ArvBuffer* buffer = arv_stream_timeout_pop_buffer(cam_.stream, 100000);
+    const int64_t now = steady_ns();
+    if (buffer) {
+      if (arv_buffer_get_status(buffer) == ARV_BUFFER_STATUS_SUCCESS) last_frame = now;
+      receive(buffer);
+      arv_stream_push_buffer(cam_.stream, buffer);
+    }
+    if (now - last_counts > 250000000) {
+      fold_packet_counts();
+      last_counts = now;
+    }
+    if (now - last_frame > static_cast<int64_t>(lost_after_s_ * 1e9))
+      go_lost(static_cast<double>(now - last_frame) * 1e-9);
+  }
+}
+
+void CameraChannel::receive(ArvBuffer* buffer) {
+  const uint64_t id = arv_buffer_get_frame_id(buffer);
+  const bool ok = arv_buffer_get_status(buffer) == ARV_BUFFER_STATUS_SUCCESS &&
+                  arv_buffer_get_payload_type(buffer) == ARV_BUFFER_PAYLOAD_TYPE_IMAGE &&
+                  arv_buffer_get_image_width(buffer) == width_ &&
+                  arv_buffer_get_image_height(buffer) == height_;
+  int slot = -1;
+  {
+    std::lock_guard<std::mutex> l(m_);
+    if (have_last_id_) counters_.dropped += frames_skipped(last_id_, id);
+    have_last_id_ = true;
+    last_id_ = id;
+    if (!ok) {
+      // An incomplete frame is never tracked: a missing packet would be a
+      // stripe of stale pixels, and stale pixels make wrong poses.
+      ++counters_.dropped;
+      return;
+    }
+    ++counters_.completed;
+    // Overwrite the oldest slot the tracker has not pinned.
+    uint64_t oldest = UINT64_MAX;
+    for (int s = 0; s < kSlots; ++s) {
+      if (s == pinned_) continue;
+      const uint64_t q = valid_[s] ? seq_[s] : 0;
+      if (q < oldest) {
+        oldest = q;
+        slot = s;
+      }
+    }
+    valid_[slot] = false;
+  }
+  size_t size = 0;
+  const void* data = arv_buffer_get_data(buffer, &size);
+  TileFrame& t = slots_[slot];
+  // Copied out so the aravis buffer goes straight back to the stream: the
+  // tracker may hold a tile longer than the camera's frame period.
+  std::memcpy(t.pixels.data(), data, std::min(size, t.pixels.size()));
+  t.frame_id = id;
+  t.camera_ns = arv_buffer_get_timestamp(buffer);
+  t.host_ns = arv_buffer_get_system_timestamp(buffer);
+  t.arrival_steady_ns = steady_ns();
+  {
+    std::lock_guard<std::mutex> l(m_);
+    valid_[slot] = true;
+    seq_[slot] = next_seq_++;
+  }
+  signal_.notify();
+}
+
+void CameraChannel::go_lost(double silent_s) {
+  fold_packet_counts();
+  {
+    std::lock_guard<std::mutex> l(m_);
+    base_missing_ = counters_.missing_packets;
+    base_resent_ = counters_.resent_packets;
+    ++counters_.lost;
+    counters_.online = false;
+    for (bool& v : valid_) v = false;
+    have_last_id_ = false;
+  }
+  char b[64];
+  std::snprintf(b, sizeof b, "%.1f", silent_s);
+  report_("camera " + std::to_string(index_) + " (" + id_ + "): no frame for " + b +
+          " s, lost; its tile is black until it is back");
+  close_camera(cam_);
+  signal_.notify();
+}
+
+bool CameraChannel::reopen() {
+  std::string error;
+  OpenCamera c;
+  if (!open_camera(id_, settings_, c, error)) return false;
+  if (c.width != width_ || c.height != height_) {
+    report_("camera " + std::to_string(index_) + " (" + id_ + "): back with " +
+            std::to_string(c.width) + "x" + std::to_string(c.height) + " frames instead of " +
+            std::to_string(width_) + "x" + std::to_string(height_) + "; left closed");
+    close_camera(c);
+    return false;
+  }
+  cam_ = c;
+  {
+    std::lock_guard<std::mutex> l(m_);
+    ++counters_.reopened;
+    counters_.online = true;
+  }
+  report_("camera " + std::to_string(index_) + " (" + id_ + "): back, reopened");
+  return true;
+}
+
+std::vector<Candidate> CameraChannel::candidates(bool camera_clock) const {
+  std::lock_guard<std::mutex> l(m_);
+  std::vector<Candidate> out;
+  if (!counters_.online) return out;
+  for (int s = 0; s < kSlots; ++s)
+    if (valid_[s])
+      out.push_back({s, camera_clock ? slots_[s].camera_ns : slots_[s].host_ns,
+                     slots_[s].arrival_steady_ns, seq_[s]});
+  return out;
+}
+
+const TileFrame* CameraChannel::pin(const Candidate& c) {
+  std::lock_guard<std::mutex> l(m_);
+  if (!valid_[c.slot] || seq_[c.slot] != c.seq) return nullptr;
+  pinned_ = c.slot;
+  return &slots_[c.slot];
+}
+
+void CameraChannel::unpin(int slot) {
+  std::lock_guard<std::mutex> l(m_);
+  if (pinned_ == slot) pinned_ = -1;
+}
+
+ChannelCounters CameraChannel::counters() const {
+  std::lock_guard<std::mutex> l(m_);
+  return counters_;
+}
+
+}  // namespace mrt::live

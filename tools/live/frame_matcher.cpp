@@ -1,0 +1,45 @@
+#include "frame_matcher.hpp"
+
+#include <algorithm>
+
+namespace mrt::live {
+
+std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per_camera,
+                                  uint64_t tolerance_ns, const std::vector<uint64_t>& last_used_ns,
+                                  int64_t now_steady_ns, int64_t stale_ns) {
+  Match m;
+  m.picks.assign(per_camera.size(), Candidate{-1, 0, 0, 0});
+  bool any = false;
+  uint64_t reference = 0;
+  std::vector<bool> fresh(per_camera.size(), false);
+  for (size_t c = 0; c < per_camera.size(); ++c) {
+    const auto& list = per_camera[c];
+    if (list.empty()) continue;
+    const auto newest = std::max_element(list.begin(), list.end(), [](const auto& a, const auto& b) {
+      return a.timestamp_ns < b.timestamp_ns;
+    });
+    if (now_steady_ns - newest->arrival_steady_ns > stale_ns) continue;
+    fresh[c] = true;
+    reference = any ? std::min(reference, newest->timestamp_ns) : newest->timestamp_ns;
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  for (size_t c = 0; c < per_camera.size(); ++c) {
+    if (!fresh[c]) continue;
+    uint64_t best = UINT64_MAX;
+    for (const Candidate& k : per_camera[c]) {
+      const uint64_t d =
+          k.timestamp_ns > reference ? k.timestamp_ns - reference : reference - k.timestamp_ns;
+      if (d < best) {
+        best = d;
+        m.picks[c] = k;
+      }
+    }
+    if (best > tolerance_ns) return std::nullopt;
+    if (c < last_used_ns.size() && m.picks[c].timestamp_ns <= last_used_ns[c]) return std::nullopt;
+  }
+  m.reference_ns = reference;
+  return m;
+}
+
+}  // namespace mrt::live

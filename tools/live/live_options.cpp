@@ -1,0 +1,346 @@
+#include "live_options.hpp"
+
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "replay_options.hpp"
+#include "strict_number.hpp"
+
+namespace mrt::live {
+namespace {
+
+using mrt::tools::parse_float;
+using mrt::tools::parse_int;
+
+// Tracker options mean exactly what they mean to mrt-replay, so they are
+// handed to its parser rather than parsed a second time here.
+const std::map<std::string, bool>& tracker_options() {
+  static const std::map<std::string, bool> t = {
+      {"--radius", true},  {"--bayer", true},   {"--colors", true},          {"--detector", true},
+      {"--votes", true},   {"--threads", true}, {"--sobel-threshold", true}, {"--device", true},
+      {"--no-downscale", false}};
+  return t;
+}
+
+using Handler = std::function<std::string(const std::string&, LiveOptions&)>;
+struct OptionSpec {
+  bool takes_value;
+  Handler handle;
+};
+
+Handler int_option(long lo, long hi, int CameraSettings::*field, const char* what) {
+  return [=](const std::string& v, LiveOptions& o) -> std::string {
+    long n;
+    if (!parse_int(v, lo, hi, n)) return std::string("expects ") + what;
+    o.camera.*field = static_cast<int>(n);
+    return "";
+  };
+}
+
+std::map<std::string, OptionSpec> option_table() {
+  std::map<std::string, OptionSpec> t;
+  t["--layout"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                     const size_t x = v.find('x');
+                     long c, r;
+                     if (x == std::string::npos || !parse_int(v.substr(0, x), 1, 8, c) ||
+                         !parse_int(v.substr(x + 1), 1, 8, r))
+                       return "expects COLUMNSxROWS, 1..8 each (2x2 for four cameras)";
+                     o.columns = static_cast<int>(c);
+                     o.rows = static_cast<int>(r);
+                     o.layout_given = true;
+                     return "";
+                   }};
+  t["--pixel-format"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                           mrt_bayer b;
+                           if (!bayer_of_pixel_format(v, b))
+                             return "expects BayerGR8, BayerRG8, BayerBG8 or BayerGB8";
+                           o.camera.pixel_format = v;
+                           return "";
+                         }};
+  t["--width"] = {true, int_option(2, 65536, &CameraSettings::width, "a width in px (even)")};
+  t["--height"] = {true, int_option(2, 65536, &CameraSettings::height, "a height in px (even)")};
+  t["--x-offset"] = {true, int_option(0, 65536, &CameraSettings::x_offset, "an offset in px")};
+  t["--y-offset"] = {true, int_option(0, 65536, &CameraSettings::y_offset, "an offset in px")};
+  t["--frequency"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                        double f;
+                        if (!parse_float(v, 0.1, 10000, f)) return "expects frames/s (0.1..10000)";
+                        o.camera.frequency = f;
+                        return "";
+                      }};
+  t["--trigger"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                      if (v.empty()) return "expects a trigger source (Line1, Line2, ...)";
+                      // Nothing here would fire software triggers.
+                      if (v == "Software") return "software triggers are not sent; use --frequency";
+                      o.camera.trigger = v;
+                      return "";
+                    }};
+  t["--exposure"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                       double e;
+                       if (!parse_float(v, 1, 1e8, e)) return "expects microseconds (>= 1)";
+                       o.camera.exposure_us = e;
+                       return "";
+                     }};
+  t["--gain"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                   double g;
+                   if (!parse_float(v, 0, 1000, g)) return "expects a gain (>= 0)";
+                   o.camera.gain = g;
+                   return "";
+                 }};
+  t["--packet-size"] = {true, int_option(576, 65535, &CameraSettings::packet_size,
+                                         "bytes per GVSP packet (576..65535)")};
+  t["--gv-packet-delay"] = {true, int_option(0, 1000000000, &CameraSettings::packet_delay_ns,
+                                             "nanoseconds between packets")};
+  t["--gv-socket-buffer-size"] = {
+      true, int_option(65536, 1 << 30, &CameraSettings::socket_buffer_bytes,
+                       "bytes (65536..1073741824)")};
+  t["--gv-packet-resend"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                               if (v == "always")
+                                 o.camera.packet_resend = true;
+                               else if (v == "never")
+                                 o.camera.packet_resend = false;
+                               else
+                                 return "expects 'always' or 'never'";
+                               return "";
+                             }};
+  t["--buffers"] = {true, int_option(4, 1024, &CameraSettings::buffers, "a count in 4..1024")};
+  t["--tolerance"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                        double ms;
+                        if (!parse_float(v, 0, 10000, ms)) return "expects milliseconds";
+                        o.tolerance_ms = ms;
+                        return "";
+                      }};
+  t["--match-clock"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                          if (v == "host")
+                            o.match_camera_clock = false;
+                          else if (v == "camera")
+                            o.match_camera_clock = true;
+                          else
+                            return "expects 'host' or 'camera'";
+                          return "";
+                        }};
+  t["--lost-after"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                         double s;
+                         if (!parse_float(v, 0.1, 3600, s)) return "expects seconds (0.1..3600)";
+                         o.lost_after_s = s;
+                         return "";
+                       }};
+  t["--duration"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                       double s;
+                       if (!parse_float(v, 0.1, 1e7, s)) return "expects seconds (> 0)";
+                       o.duration_s = s;
+                       return "";
+                     }};
+  t["--record"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                     if (v.empty()) return "expects a folder";
+                     o.record_dir = v;
+                     return "";
+                   }};
+  t["--output"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
+                     if (v.empty()) return "expects a file name";
+                     o.output = v;
+                     return "";
+                   }};
+  t["--quiet"] = {false, [](const std::string&, LiveOptions& o) -> std::string {
+                    o.quiet = true;
+                    return "";
+                  }};
+  return t;
+}
+
+}  // namespace
+
+bool bayer_of_pixel_format(const std::string& f, mrt_bayer& out) {
+  static const std::map<std::string, mrt_bayer> m = {{"BayerGR8", MRT_BAYER_GRBG},
+                                                     {"BayerRG8", MRT_BAYER_RGGB},
+                                                     {"BayerBG8", MRT_BAYER_BGGR},
+                                                     {"BayerGB8", MRT_BAYER_GBRG}};
+  auto it = m.find(f);
+  if (it == m.end()) return false;
+  out = it->second;
+  return true;
+}
+
+ParseResult parse_live_options(const std::vector<std::string>& args) {
+  ParseResult r;
+  auto fail = [&](const std::string& why) {
+    r.outcome = ParseOutcome::kError;
+    r.error = why;
+    return r;
+  };
+  const auto table = option_table();
+  std::vector<std::string> tracker_args;
+  bool bayer_given = false, options_done = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (options_done || arg.size() < 2 || arg[0] != '-') {
+      r.options.cameras.push_back(arg);
+      continue;
+    }
+    if (arg == "--") {
+      options_done = true;
+      continue;
+    }
+    if (arg == "--help") {  // -h is not help: arv-camera-test uses it for the height
+      r.outcome = ParseOutcome::kHelp;
+      return r;
+    }
+    if (arg == "--version") {
+      r.outcome = ParseOutcome::kVersion;
+      return r;
+    }
+    std::string name = arg, value;
+    bool inline_value = false;
+    if (size_t eq = arg.find('='); eq != std::string::npos) {
+      name = arg.substr(0, eq);
+      value = arg.substr(eq + 1);
+      inline_value = true;
+    }
+    bool takes_value;
+    auto own = table.find(name);
+    auto tracker = tracker_options().find(name);
+#if MRT_LIVE_PUBLISH
+    const bool publish = mrt::publish::is_publish_option(name);
+#else
+    const bool publish = false;
+    if (name.rfind("--publish", 0) == 0)
+      return fail(name + ": this mrt-live was built without protobuf-c (no publishing)");
+#endif
+    if (own != table.end())
+      takes_value = own->second.takes_value;
+    else if (tracker != tracker_options().end())
+      takes_value = tracker->second;
+    else if (publish)
+      takes_value = true;
+    else
+      return fail("unknown option '" + name + "'");
+    if (takes_value && !inline_value) {
+      if (i + 1 >= args.size()) return fail(name + " needs a value");
+      value = args[++i];
+    } else if (!takes_value && inline_value) {
+      return fail(name + " takes no value");
+    }
+    std::string why;
+    if (own != table.end()) {
+      why = own->second.handle(value, r.options);
+    } else if (tracker != tracker_options().end()) {
+      tracker_args.push_back(name);
+      if (takes_value) tracker_args.push_back(value);
+      bayer_given = bayer_given || name == "--bayer";
+    } else {
+#if MRT_LIVE_PUBLISH
+      why = mrt::publish::apply_publish_option(name, value, r.options.publish);
+#endif
+    }
+    if (!why.empty()) return fail(name + " '" + value + "': " + why);
+  }
+  // The replay parser wants an input; the name is never opened.
+  tracker_args.push_back("--");
+  tracker_args.push_back("live");
+  mrt::replay::ParseResult tracker = mrt::replay::parse_replay_options(tracker_args);
+  if (tracker.outcome != mrt::replay::ParseOutcome::kRun) return fail(tracker.error);
+  r.options.params = tracker.options.params;
+  r.options.device = tracker.options.device;
+  if (!bayer_given) bayer_of_pixel_format(r.options.camera.pixel_format, r.options.params.bayer);
+
+  LiveOptions& o = r.options;
+  if (o.cameras.empty()) return fail("no CAMERA given");
+  std::set<std::string> seen;
+  for (const auto& c : o.cameras)
+    if (!seen.insert(c).second) return fail("camera '" + c + "' given twice");
+  if (!o.layout_given && o.cameras.size() == 1) o.columns = o.rows = 1;
+  if (static_cast<size_t>(o.columns * o.rows) != o.cameras.size())
+    return fail("--layout " + std::to_string(o.columns) + "x" + std::to_string(o.rows) +
+                " needs " + std::to_string(o.columns * o.rows) + " cameras, got " +
+                std::to_string(o.cameras.size()));
+  if ((o.camera.width % 2) || (o.camera.height % 2))
+    return fail("--width and --height must be even (whole Bayer cells)");
+  if ((o.camera.x_offset % 2) || (o.camera.y_offset % 2))
+    return fail("--x-offset and --y-offset must be even, or the Bayer pattern shifts");
+  if (!o.camera.trigger.empty() && o.camera.frequency > 0)
+    return fail("--frequency and --trigger exclude each other");
+  r.outcome = ParseOutcome::kRun;
+  return r;
+}
+
+std::string live_help_text() {
+  mrt_params d;
+  mrt_params_default(&d);
+  char radius[32];
+  std::snprintf(radius, sizeof radius, "%g", static_cast<double>(d.radius_px));
+  std::ostringstream h;
+  h << "Usage: mrt-live [options] CAMERA...\n"
+       "Tracks robots live from GigE Vision cameras and prints one JSON line of poses\n"
+       "per arena frame (shared/MARKER.md), with the camera frames it was made from.\n"
+       "\n"
+       "CAMERA is an IP address (192.168.10.11), a serial number or an aravis device\n"
+       "ID (as arv-tool-0.8 lists them). Four cameras tile the arena 2 x 2: camera 0\n"
+       "top-left, 1 top-right, 2 bottom-left, 3 bottom-right. Example:\n"
+       "  mrt-live --frequency 30 --packet-size 8192 --record /data/run1 \\\n"
+       "           192.168.10.11 192.168.10.12 192.168.10.13 192.168.10.14\n"
+       "\n"
+       "Cameras (names as in arv-camera-test; defaults leave the camera's setting):\n"
+       "  --layout CxR          C columns by R rows of cameras, row by row [2x2; 1x1\n"
+       "                        for one camera]\n"
+       "  --pixel-format F      BayerGR8, BayerRG8, BayerBG8 or BayerGB8 [BayerGR8]\n"
+       "  --width W, --height H region size in px, even [the sensor's maximum]\n"
+       "  --x-offset X, --y-offset Y  region offset in px, even [0]\n"
+       "  --frequency F         free-running frame rate in frames/s [camera's]\n"
+       "  --trigger SOURCE      one frame per hardware trigger on Line1, Line2, ...\n"
+       "  --exposure US         exposure time in microseconds [camera's]\n"
+       "  --gain G              gain [camera's]\n"
+       "  --packet-size B       GVSP packet size in bytes; 8192 or more needs jumbo\n"
+       "                        frames on the NIC [the largest that gets through]\n"
+       "  --gv-packet-delay NS  inter-packet delay in ns, to spread four cameras'\n"
+       "                        bursts on one link [camera's]\n"
+       "  --gv-socket-buffer-size B  receive socket buffer per camera; capped by\n"
+       "                        net.core.rmem_max [aravis' automatic size]\n"
+       "  --gv-packet-resend always|never  ask for lost packets again [always]\n"
+       "  --buffers N           aravis buffers per camera stream [16]\n"
+       "\n"
+       "Frames and cameras:\n"
+       "  --tolerance MS        the newest frame of every camera joins one arena frame\n"
+       "                        when their timestamps are within MS [half a frame\n"
+       "                        period with --frequency, else 15]\n"
+       "  --match-clock host|camera  timestamps to match: host arrival time, or the\n"
+       "                        cameras' own clocks (only when they are PTP-synchronised)\n"
+       "                        [host]\n"
+       "  --lost-after S        a camera silent for S seconds is reported lost, its\n"
+       "                        tile goes black and it is reopened until it answers [2];\n"
+       "                        one whose newest frame is 10 frame periods (0.25 s) old\n"
+       "                        is left out (black tile) until it catches up\n"
+       "\n"
+       "Tracker (as in mrt-replay):\n"
+       "  --radius R            outer ring radius in px [" << radius << "]\n"
+       "  --bayer PATTERN       override the pattern implied by --pixel-format\n"
+       "  --colors LIST         red, or red,blue\n"
+       "  --detector NAME       csw or cht\n"
+       "  --votes N, --sobel-threshold N, --threads N, --no-downscale\n"
+       "  --device SPEC         OpenCL device: cpu, gpu, pocl, N[:M], a name part\n"
+       "                        [$MRT_DEVICE, else the first GPU]\n"
+       "\n"
+       "Output:\n"
+       "  --output FILE         poses to FILE instead of stdout\n"
+       "  --record DIR          write the tracked frames: DIR/camN/NNNNNN.pgm raw tiles and\n"
+       "                        DIR/frames.jsonl (camera frame IDs, timestamps); replay\n"
+       "                        with mrt-replay --tiles DIR/cam0 ... DIR/cam3\n"
+#if MRT_LIVE_PUBLISH
+    << mrt::publish::publish_help_text()
+#endif
+    << "  --duration S          stop after S seconds [until Ctrl-C]\n"
+       "  --quiet               no status line each second (the summary stays)\n"
+       "  --help, --version\n"
+       "\n"
+       "A status line goes to stderr each second: per camera frames/s, completed and\n"
+       "dropped frames, missing and resent packets; tracker frames/s and latency\n"
+       "(camera frame arrival to poses written). Ctrl-C or --duration ends with a\n"
+       "summary of the counters.\n"
+       "\n"
+       "Exit status: 0 after a clean stop, 1 when a camera cannot be opened or set up\n"
+       "at start or tracking fails, 2 on a bad command line.\n";
+  return h.str();
+}
+
+}  // namespace mrt::live

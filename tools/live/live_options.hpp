@@ -1,0 +1,63 @@
+// Command line of mrt-live: which cameras, how to set them up, how to track
+// and where the poses go.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mrt/mrt.h"
+#if MRT_LIVE_PUBLISH
+#include "publish_options.hpp"
+#endif
+
+namespace mrt::live {
+
+struct CameraSettings {
+  std::string pixel_format = "BayerGR8";  // BayerGR8, BayerRG8, BayerBG8 or BayerGB8
+  int width = 0, height = 0;              // region; 0 = the camera's maximum
+  int x_offset = 0, y_offset = 0;
+  double frequency = 0;       // frames/s; 0 = leave the camera's rate
+  std::string trigger;        // "" = free running; else a hardware source (Line1, ...)
+  double exposure_us = -1;    // < 0: leave
+  double gain = -1;           // < 0: leave
+  int packet_size = 0;        // bytes; 0 = negotiate the largest that gets through
+  int packet_delay_ns = -1;   // < 0: leave
+  int socket_buffer_bytes = 0;  // 0 = aravis' automatic size
+  bool packet_resend = true;
+  int buffers = 16;           // aravis buffer pool per camera
+};
+
+struct LiveOptions {
+  std::vector<std::string> cameras;  // IP address, serial number or aravis device ID
+  int columns = 2, rows = 2;         // --layout CxR
+  bool layout_given = false;
+  CameraSettings camera;
+  double tolerance_ms = -1;          // < 0: half a frame period (or 15 ms without --frequency)
+  bool match_camera_clock = false;   // match on camera timestamps (PTP) instead of host arrival
+  double lost_after_s = 2.0;         // a camera silent this long is reported and reopened
+  double duration_s = 0;             // 0 = until Ctrl-C
+  std::string record_dir;
+  std::string output;                // "" = stdout
+  mrt_params params{};               // tracker options, parsed by mrt-replay's parser
+  std::string device;
+  bool quiet = false;                // no status lines
+#if MRT_LIVE_PUBLISH
+  mrt::publish::PublishOptions publish;
+#endif
+};
+
+enum class ParseOutcome { kRun, kHelp, kVersion, kError };
+
+struct ParseResult {
+  ParseOutcome outcome = ParseOutcome::kError;
+  LiveOptions options;
+  std::string error;
+};
+
+ParseResult parse_live_options(const std::vector<std::string>& args);
+std::string live_help_text();
+
+// BayerGR8 -> GRBG and so on; false for a format mrt cannot track.
+bool bayer_of_pixel_format(const std::string& pixel_format, mrt_bayer& out);
+
+}  // namespace mrt::live

@@ -1,0 +1,313 @@
+#include "live_run.hpp"
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "arena_tracker.hpp"
+#include "camera_channel.hpp"
+#include "frame_matcher.hpp"
+#include "live_record.hpp"
+#include "live_status.hpp"
+#include "pose_writer.hpp"
+#if MRT_LIVE_PUBLISH
+#include "ssl_publisher.hpp"
+#endif
+
+namespace mrt::live {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+      .count();
+}
+
+// stderr is shared by the camera threads' reports and the status line.
+std::mutex g_err_mutex;
+void say(const std::string& text) {
+  std::lock_guard<std::mutex> l(g_err_mutex);
+  std::fprintf(stderr, "%s\n", text.c_str());
+  std::fflush(stderr);
+}
+
+int fail(const std::string& e) {
+  say("mrt-live: error: " + e);
+  return 1;
+}
+
+std::string frame_name(uint64_t index) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%06llu.pgm", static_cast<unsigned long long>(index));
+  return b;
+}
+
+// Per camera: {"camera": 0, "frame_id": 12, "timestamp_ns": ..., "host_ns": ...}
+// or null when its tile was black.
+nlohmann::json camera_meta(const std::vector<const TileFrame*>& used) {
+  nlohmann::json cams = nlohmann::json::array();
+  for (size_t c = 0; c < used.size(); ++c) {
+    if (!used[c]) {
+      cams.push_back(nullptr);
+      continue;
+    }
+    cams.push_back({{"camera", c},
+                    {"frame_id", used[c]->frame_id},
+                    {"timestamp_ns", used[c]->camera_ns},
+                    {"host_ns", used[c]->host_ns}});
+  }
+  return cams;
+}
+
+}  // namespace
+
+int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
+  FrameSignal signal;
+  std::vector<std::unique_ptr<CameraChannel>> cams;
+  for (size_t c = 0; c < o.cameras.size(); ++c)
+    cams.push_back(std::make_unique<CameraChannel>(static_cast<int>(c), o.cameras[c], o.camera,
+                                                   o.lost_after_s, signal,
+                                                   [](const std::string& m) { say("mrt-live: " + m); }));
+  // The cameras stop (and their threads end) on every way out.
+  struct StopAll {
+    std::vector<std::unique_ptr<CameraChannel>>& c;
+    ~StopAll() {
+      for (auto& x : c) x->stop();
+    }
+  } stop_all{cams};
+
+  std::string error;
+  for (size_t c = 0; c < cams.size(); ++c) {
+    if (!cams[c]->start(error)) return fail(error);
+    say("mrt-live: camera " + std::to_string(c) + ": " + cams[c]->description() + " (" +
+        o.cameras[c] + "), " + std::to_string(cams[c]->width()) + "x" +
+        std::to_string(cams[c]->height()) + " " + o.camera.pixel_format);
+    if (cams[c]->width() != cams[0]->width() || cams[c]->height() != cams[0]->height())
+      return fail("camera " + std::to_string(c) + " gives " + std::to_string(cams[c]->width()) +
+                  "x" + std::to_string(cams[c]->height()) + " frames, camera 0 " +
+                  std::to_string(cams[0]->width()) + "x" + std::to_string(cams[0]->height()) +
+                  "; every camera needs the same region (--width, --height)");
+  }
+  const int tw = cams[0]->width(), th = cams[0]->height();
+  ArenaTracker tracker;
+  if (!tracker.open(o.device, o.params, o.columns, o.rows, tw, th, error)) return fail(error);
+  say(std::string("mrt-live: tracking ") + std::to_string(tracker.arena_width()) + "x" +
+      std::to_string(tracker.arena_height()) + " arena frames on " + tracker.device_name());
+  {
+    // OpenCL runtimes (PoCL) may compile kernels at their first launch: a
+    // black frame takes that hit now, not the first camera frames.
+    const std::vector<uint8_t> zeros(static_cast<size_t>(tw) * th, 0);
+    std::vector<const uint8_t*> tiles(cams.size(), zeros.data());
+    std::vector<mrt_pose> none;
+    mrt_frame_info info{};
+    mrt_timings timings{};
+    if (!tracker.track(tiles, none, info, timings, error)) return fail(error);
+  }
+
+  std::unique_ptr<SessionRecorder> recorder;
+  if (!o.record_dir.empty()) {
+    recorder = std::make_unique<SessionRecorder>();
+    if (!recorder->open(o, tw, th, error)) return fail(error);
+    say("mrt-live: recording to " + o.record_dir + "; replay with: " + recorder->replay_command());
+  }
+#if MRT_LIVE_PUBLISH
+  std::unique_ptr<mrt::publish::SslPublisher> publisher;
+  mrt::publish::FieldMapping mapping = o.publish.mapping;
+  if (!o.publish.origin_given) {
+    mapping.origin_x = tracker.arena_width() / 2.0;
+    mapping.origin_y = tracker.arena_height() / 2.0;
+  }
+  if (o.publish.target) {
+    publisher = std::make_unique<mrt::publish::SslPublisher>();
+    if (!publisher->open(*o.publish.target, error)) return fail(error);
+  }
+  std::string last_publish_error;
+#endif
+  FILE* out = stdout;
+  if (!o.output.empty()) {
+    out = std::fopen(o.output.c_str(), "wb");
+    if (!out) return fail(o.output + ": cannot write: " + std::strerror(errno));
+  }
+  struct CloseOut {
+    FILE* f;
+    ~CloseOut() {
+      if (f != stdout) std::fclose(f);
+    }
+  } close_out{out};
+
+  double period_s = 0;
+  for (auto& c : cams) period_s = std::max(period_s, c->frequency() > 0 ? 1.0 / c->frequency() : 0);
+  const double tolerance_ms =
+      o.tolerance_ms >= 0 ? o.tolerance_ms : (period_s > 0 ? period_s * 500 : 15.0);
+  const auto tolerance_ns = static_cast<uint64_t>(tolerance_ms * 1e6);
+  // A camera is left out (black tile) only once it is clearly behind: a
+  // busy host or a resent packet delays a frame by a period or two, and a
+  // black tile loses every robot on it.
+  const int64_t stale_ns = static_cast<int64_t>(std::max(10 * period_s, 0.25) * 1e9);
+  const std::vector<uint8_t> black(static_cast<size_t>(tw) * th, 0);
+
+  const int64_t t0 = steady_ns();
+  const int64_t end = o.duration_s > 0 ? t0 + static_cast<int64_t>(o.duration_s * 1e9) : INT64_MAX;
+  int64_t next_status = t0 + 1000000000;
+  int64_t last_status = t0;
+  StatusReporter status(cams.size());
+  TrackerStats stats;
+  stats.used.assign(cams.size(), 0);
+  uint64_t seen_generation = 0;
+  std::vector<uint64_t> last_used(cams.size(), 0);
+  // Wait for every camera's first frame (at most --lost-after) so the first
+  // arena frames are whole.
+  bool started = false;
+  int rc = 0;
+  std::vector<mrt_pose> poses;
+  while (!stop && steady_ns() < end) {
+    {
+      std::unique_lock<std::mutex> l(signal.m);
+      signal.cv.wait_for(l, std::chrono::milliseconds(20),
+                         [&] { return signal.generation != seen_generation; });
+      seen_generation = signal.generation;
+    }
+    const int64_t now = steady_ns();
+    auto counters = [&] {
+      std::vector<ChannelCounters> v;
+      for (auto& c : cams) v.push_back(c->counters());
+      return v;
+    };
+    if (now >= next_status) {
+      auto line = status.line(static_cast<double>(now - t0) * 1e-9,
+                              static_cast<double>(now - last_status) * 1e-9, counters(), stats);
+      if (!o.quiet) say(line);
+      last_status = now;
+      next_status += 1000000000;
+      if (next_status < now) next_status = now + 1000000000;
+    }
+    std::vector<std::vector<Candidate>> lists;
+    bool all_have = true;
+    for (auto& c : cams) {
+      lists.push_back(c->candidates(o.match_camera_clock));
+      all_have = all_have && !lists.back().empty();
+    }
+    if (!started) {
+      if (!all_have && now - t0 < static_cast<int64_t>(o.lost_after_s * 1e9)) continue;
+      started = true;
+    }
+    auto match = match_frames(lists, tolerance_ns, last_used, now, stale_ns);
+    if (!match) continue;
+    std::vector<const TileFrame*> used(cams.size(), nullptr);
+    bool pinned_all = true;
+    for (size_t c = 0; c < cams.size(); ++c) {
+      if (match->picks[c].slot < 0) continue;
+      used[c] = cams[c]->pin(match->picks[c]);
+      pinned_all = pinned_all && used[c];
+    }
+    auto unpin_all = [&] {
+      for (size_t c = 0; c < cams.size(); ++c)
+        if (used[c]) cams[c]->unpin(match->picks[c].slot);
+    };
+    if (!pinned_all) {  // a camera overwrote the slot meanwhile: match again
+      unpin_all();
+      continue;
+    }
+    for (size_t c = 0; c < cams.size(); ++c)
+      if (used[c]) {
+        last_used[c] = match->picks[c].timestamp_ns;
+        ++stats.used[c];
+      }
+    std::vector<const uint8_t*> tiles(cams.size());
+    int64_t newest_arrival = 0;
+    for (size_t c = 0; c < cams.size(); ++c) {
+      tiles[c] = used[c] ? used[c]->pixels.data() : black.data();
+      if (used[c]) newest_arrival = std::max(newest_arrival, used[c]->arrival_steady_ns);
+    }
+    mrt_frame_info info{};
+    mrt_timings timings{};
+    if (!tracker.track(tiles, poses, info, timings, error)) {
+      unpin_all();
+      rc = fail(error);
+      break;
+    }
+    const uint64_t index = stats.frames;
+    mrt::replay::FrameResult result;
+    result.frame = index;
+    result.source = frame_name(index);
+    result.poses = poses;
+    result.flags = info.flags;
+    result.total_ms = timings.total_ms;
+    const nlohmann::json cams_json = camera_meta(used);
+    if (recorder) {
+      nlohmann::json meta = {{"frame", index}, {"source", result.source},
+                             {"reference_ns", match->reference_ns}, {"cameras", cams_json}};
+      if (!recorder->write(result.source, tiles,
+                           tracker.merges() ? tracker.merged() : std::vector<uint8_t>{},
+                           meta.dump(), error)) {
+        unpin_all();
+        rc = fail(error);
+        break;
+      }
+    }
+    unpin_all();
+    std::string text = mrt::replay::format_json_line(result);
+    const double latency_ms = static_cast<double>(steady_ns() - newest_arrival) * 1e-6;
+    // Same line as mrt-replay's, plus where the frame came from.
+    text.resize(text.size() - 2);  // "}\n"
+    char lat[32];
+    std::snprintf(lat, sizeof lat, "%.3f", latency_ms);
+    text += ", \"latency_ms\": " + std::string(lat) +
+            ", \"reference_ns\": " + std::to_string(match->reference_ns) +
+            ", \"cameras\": " + cams_json.dump() + "}\n";
+    if (std::fputs(text.c_str(), out) < 0 || std::fflush(out) != 0) {
+      rc = fail((o.output.empty() ? std::string("stdout") : o.output) +
+                ": write failed: " + std::strerror(errno));
+      break;
+    }
+#if MRT_LIVE_PUBLISH
+    if (publisher) {
+      mrt::publish::DetectionFrame df;
+      df.frame_number = static_cast<uint32_t>(index);
+      df.camera_id = o.publish.camera_id;
+      df.robots = poses;
+      // t_capture on the host clock, which clients compare with t_sent.
+      uint64_t host = 0, camera = 0;
+      for (const TileFrame* t : used)
+        if (t) {
+          host = std::max(host, t->host_ns);
+          camera = std::max(camera, t->camera_ns);
+        }
+      df.t_capture = static_cast<double>(host) * 1e-9;
+      df.t_capture_camera = static_cast<double>(camera) * 1e-9;
+      // A send failure is reported once per kind, not once per frame.
+      if (!publisher->send(df, mapping, error) && error != last_publish_error) {
+        say("mrt-live: " + error);
+        last_publish_error = error;
+      }
+    }
+#endif
+    ++stats.frames;
+    stats.track_ms_sum += timings.total_ms;
+    stats.latency_ms.push_back(latency_ms);
+    stats.all_latency_ms.push_back(latency_ms);
+  }
+  const double elapsed = static_cast<double>(steady_ns() - t0) * 1e-9;
+  for (auto& c : cams) c->stop();
+  std::vector<ChannelCounters> final_counts;
+  for (auto& c : cams) final_counts.push_back(c->counters());
+  std::string summary = status.summary(elapsed, final_counts, stats);
+#if MRT_LIVE_PUBLISH
+  if (publisher)
+    summary += "  publish: " + std::to_string(publisher->packets_sent()) + " SSL-Vision packets sent\n";
+#endif
+  {
+    std::lock_guard<std::mutex> l(g_err_mutex);
+    std::fputs(summary.c_str(), stderr);
+  }
+  return rc;
+}
+
+}  // namespace mrt::live
