@@ -134,7 +134,7 @@ mrt_status mrt_track_frame(mrt_tracker *t, const uint8_t *frame, size_t size, mr
                                                     " bytes, a " + std::to_string(p.width) + " x " +
                                                     std::to_string(p.height) + " frame with stride " +
                                                     std::to_string(p.stride) + " needs " + std::to_string(need));
-    t->pipeline->upload_frame(frame, size_t(p.stride));
+    t->pipeline->upload_frame(frame, size_t(p.stride), size);
     mrt::decode::MosaicSource source(frame, p.width, p.height, size_t(p.stride));
     return track_uploaded(t, source, poses, capacity, count, info, start);
   });

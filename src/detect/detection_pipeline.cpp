@@ -57,7 +57,18 @@ DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfi
                counter_, list_);
 }
 
-void DetectionPipeline::upload_frame(const uint8_t *frame, size_t stride) {
+void DetectionPipeline::upload_frame(const uint8_t *frame, size_t stride, size_t size) {
+  if (rt_.unified_memory()) {
+    // The device reads host memory anyway (PoCL, integrated GPUs): let the
+    // segment kernel read the caller's frame where it lies, stride and all,
+    // instead of copying 4 MiB per frame.
+    upload_events_ = 0;
+    host_frame_ = cl::make_buffer(rt_.context(), CL_MEM_READ_ONLY | CL_MEM_USE_HOST_PTR, size,
+                                  const_cast<uint8_t *>(frame));
+    cl::set_args(segment_.get(), host_frame_, cl_int(stride));
+    return;
+  }
+  use_device_mosaic();
   upload_events_ = 1;
   const size_t origin[3] = {0, 0, 0};
   const size_t region[3] = {size_t(cfg_.width), size_t(cfg_.height), 1};
@@ -67,7 +78,14 @@ void DetectionPipeline::upload_frame(const uint8_t *frame, size_t stride) {
                "upload frame");
 }
 
+void DetectionPipeline::use_device_mosaic() {
+  if (!host_frame_) return;
+  host_frame_.reset();
+  cl::set_args(segment_.get(), mosaic_, cl_int(cfg_.width));
+}
+
 void DetectionPipeline::upload_tiles(const uint8_t *const tiles[4], size_t tile_stride) {
+  use_device_mosaic();
   upload_events_ = 4;
   const size_t tw = size_t(cfg_.width) / 2, th = size_t(cfg_.height) / 2;
   const size_t region[3] = {tw, th, 1};

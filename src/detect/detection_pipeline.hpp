@@ -25,8 +25,10 @@ class DetectionPipeline {
  public:
   DetectionPipeline(const cl::Runtime &rt, const DetectionConfig &cfg);
 
-  // Copies one frame (height rows of `stride` bytes) into the device mosaic.
-  void upload_frame(const uint8_t *frame, size_t stride);
+  // Hands one frame (height rows of `stride` bytes, `size` readable bytes)
+  // to the device: copied into the device mosaic, or read in place where the
+  // device shares host memory. The frame must stay valid until run() returns.
+  void upload_frame(const uint8_t *frame, size_t stride, size_t size);
   // Copies four 2 x 2 camera tiles straight into their quadrants.
   void upload_tiles(const uint8_t *const tiles[4], size_t tile_stride);
   // Runs the kernels on the uploaded mosaic. `total` is the number of
@@ -42,11 +44,14 @@ class DetectionPipeline {
 
  private:
   void enqueue_2d(cl_kernel k, size_t w, size_t h, cl::Event &ev);
+  // Points the segment kernel back at the device mosaic after a zero-copy frame.
+  void use_device_mosaic();
 
   const cl::Runtime &rt_;
   DetectionConfig cfg_;
   cl::Queue queue_;
   cl::Kernel segment_, sobel_, votes_, compact_;
+  cl::Buffer host_frame_;  // the caller's frame, zero-copy, during one call
   cl::Buffer mosaic_, mask_, edges_, scores_, offsets_, counter_, list_;
   int max_offset_ = 0;
   cl::Event upload_ev_[4];

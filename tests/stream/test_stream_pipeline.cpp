@@ -102,7 +102,7 @@ TEST_CASE("the emulated streaming form gives the NDRange form's images and candi
 
       // The NDRange form, as the tracker runs it.
       mrt::detect::DetectionPipeline nd(*rt, cfg);
-      nd.upload_frame(mosaic.data(), size_t(p.width));
+      nd.upload_frame(mosaic.data(), size_t(p.width), mosaic.size());
       std::vector<RawCandidate> nd_candidates;
       uint32_t nd_total = 0;
       mrt::detect::DeviceTimes times;
