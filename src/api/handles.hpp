@@ -24,5 +24,4 @@ struct mrt_tracker {
   bool has_timings = false;
   // Reused from call to call so that steady-state tracking does not allocate.
   std::vector<mrt::detect::RawCandidate> raw;
-  std::vector<mrt::decode::Candidate> candidates;
 };

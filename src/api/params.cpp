@@ -1,6 +1,7 @@
 #include "api/params.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace mrt {
 
@@ -8,6 +9,17 @@ namespace {
 // Largest frame side: candidate coordinates are 16 bit and the buffers of a
 // 16k x 16k frame are already 256 MiB each.
 constexpr int kMaxSide = 16384;
+
+// The value a C caller stored in an enum field, read as the int it is: C lets
+// any int live there, and loading an out-of-range value as the C++ enum type
+// is undefined (UBSan's -fsanitize=enum reports it).
+template <typename Enum>
+int enum_value(const Enum &e) {
+  static_assert(sizeof(Enum) == sizeof(int), "mrt enums are int-sized");
+  int v;
+  std::memcpy(&v, &e, sizeof v);
+  return v;
+}
 
 bool hsv_ok(const mrt_hsv_range &r) {
   return r.h_low < 180 && r.h_high < 180 && r.s_low <= r.s_high && r.v_low <= r.v_high;
@@ -40,8 +52,9 @@ mrt_status validate_params(const mrt_params &p, std::string &m) {
     m = "stride (" + std::to_string(p.stride) + ") is smaller than width (" + std::to_string(p.width) + ")";
     return MRT_INVALID_DIMENSIONS;
   }
-  if (p.bayer < MRT_BAYER_GRBG || p.bayer > MRT_BAYER_GBRG) {
-    m = "bayer must be MRT_BAYER_GRBG, RGGB, BGGR or GBRG (got " + std::to_string(int(p.bayer)) + ")";
+  const int bayer = enum_value(p.bayer);
+  if (bayer < MRT_BAYER_GRBG || bayer > MRT_BAYER_GBRG) {
+    m = "bayer must be MRT_BAYER_GRBG, RGGB, BGGR or GBRG (got " + std::to_string(bayer) + ")";
     return MRT_INVALID_BAYER_PATTERN;
   }
   auto bad = [&m](const std::string &what) {
@@ -57,7 +70,7 @@ mrt_status validate_params(const mrt_params &p, std::string &m) {
   for (int c = 0; c < p.num_colors; ++c)
     if (!hsv_ok(p.colors[c]))
       return bad("colors[" + std::to_string(c) + "]: hue must be 0..179 and low <= high for S and V");
-  if (p.detector != MRT_DETECTOR_CSW && p.detector != MRT_DETECTOR_CHT)
+  if (const int d = enum_value(p.detector); d != MRT_DETECTOR_CSW && d != MRT_DETECTOR_CHT)
     return bad("detector must be MRT_DETECTOR_CSW or MRT_DETECTOR_CHT");
   if (p.votes != 16 && p.votes != 32) return bad("votes must be 16 or 32");
   if (p.vote_threshold < 0 || p.vote_threshold > p.votes)

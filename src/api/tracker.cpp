@@ -36,13 +36,8 @@ mrt_status track_uploaded(mrt_tracker *t, const mrt::decode::MosaicSource &sourc
 
   const auto t_cluster = Clock::now();
   const int scale = t->pipeline->config().step;
-  t->candidates.resize(t->raw.size());
-  for (size_t i = 0; i < t->raw.size(); ++i) {
-    const auto &r = t->raw[i];
-    t->candidates[i] = mrt::decode::Candidate{r.x, r.y, r.score, r.color};
-  }
   std::vector<mrt::decode::Cluster> clusters =
-      mrt::decode::cluster_and_split(t->candidates, scale, t->link_distance, t->params.radius_px);
+      mrt::decode::cluster_and_split(t->raw, scale, t->link_distance, t->params.radius_px);
   const double cluster_ms = ms_since(t_cluster);
 
   const auto t_decode = Clock::now();

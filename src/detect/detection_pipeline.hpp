@@ -7,15 +7,14 @@
 
 #include "cl/cl_handles.hpp"
 #include "cl/runtime.hpp"
+#include "decode/clustering.hpp"
 #include "detect/detection_config.hpp"
 
 namespace mrt::detect {
 
-// One centre candidate in detection-grid pixels, as compact.cl writes it.
-struct RawCandidate {
-  uint16_t x, y;
-  uint8_t score, color;
-};
+// One centre candidate in detection-grid pixels, as compact.cl writes it:
+// the clustering's own input type, so no copy stands between the two.
+using RawCandidate = decode::Candidate;
 
 struct DeviceTimes {
   double upload_ms = 0, segment_ms = 0, sobel_ms = 0, detect_ms = 0, compact_ms = 0, readback_ms = 0;
