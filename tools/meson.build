@@ -3,9 +3,9 @@ subdir('render')
 # mrt-render: synthetic frames + ground truth (tools/render).
 mrt_render_exe = executable('mrt-render', files('mrt-render.cpp'),
   dependencies : [render_dep, tools_common_dep], install : true)
-subdir('replay')
 subdir('bench')
 subdir('publish')
+subdir('replay')
 subdir('live')
 # mrt-clc: offline kernel builds, program binaries and their records.
 mrt_clc_exe = executable('mrt-clc', files('mrt-clc.cpp'),

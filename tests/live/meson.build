@@ -36,7 +36,7 @@ if aravis.found()
   if publish_found and protoc.found()
     test_publish = executable('test_publish', files('test_publish.cpp'),
       dependencies : [catch_dep, test_support_dep])
-    test('publish', test_publish, env : live_test_env, timeout : 60,
-      depends : [mrt_publish_exe])
+    test('publish', test_publish, env : live_test_env, timeout : 180,
+      depends : [mrt_publish_exe, mrt_replay_exe])
   endif
 endif

@@ -82,3 +82,45 @@ TEST_CASE("mrt-publish: a line that is not a pose line stops it with the line nu
   CHECK(pub.wait(30) == 1);
   CHECK_THAT(read_text(tmp / "err.txt"), Catch::Contains("stdin line 2"));
 }
+
+TEST_CASE("mrt-replay --publish: one SSL-Vision packet per frame, with the printed poses",
+          "[publish][replay]") {
+  int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  REQUIRE(fd >= 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+  socklen_t n = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+  // Four 1024 x 1024 frames send four packets of about 16 robots each:
+  // well inside the default socket buffer, so none is lost before recv.
+  timeval tv{30, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+
+  TempDir tmp;
+  const std::string data = std::string(env_or_die("MRT_TESTDATA")) + "/small16";
+  Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--publish",
+                "127.0.0.1:" + std::to_string(ntohs(a.sin_port)), "--publish-scale", "2", data},
+               tmp / "out.jsonl", tmp / "err.txt");
+  REQUIRE(replay.wait(120) == 0);
+  const std::vector<nlohmann::json> lines = json_lines(tmp / "out.jsonl");
+  REQUIRE(lines.size() == 4);
+  std::vector<uint8_t> buf(65536);
+  for (int i = 0; i < 4; ++i) {
+    const ssize_t got = ::recv(fd, buf.data(), buf.size(), 0);
+    REQUIRE(got > 0);
+    const SslFrame f = decode_with_protoc({buf.begin(), buf.begin() + got}, tmp / "pkt.bin");
+    CHECK(f.frame_number == uint32_t(i));
+    const auto& robots = lines[size_t(i)]["robots"];
+    REQUIRE(f.robots.size() == robots.size());
+    REQUIRE(!robots.empty());
+    // The packet's first robot is the line's first: same id, pixel position
+    // and millimetres about the arena centre (512, 512).
+    CHECK(f.robots[0].robot_id == robots[0]["id"].get<int>() % 64);
+    CHECK(f.robots[0].pixel_x == Approx(robots[0]["x"].get<double>()).margin(1e-3));
+    CHECK(f.robots[0].x == Approx((robots[0]["x"].get<double>() - 512) * 2).margin(1e-2));
+    CHECK(f.robots[0].y == Approx(-(robots[0]["y"].get<double>() - 512) * 2).margin(1e-2));
+  }
+  ::close(fd);
+}

@@ -182,6 +182,20 @@ ParseResult parse_replay_options(const std::vector<std::string>& args) {
       value = arg.substr(eq + 1);
       inline_value = true;
     }
+#if MRT_REPLAY_PUBLISH
+    if (publish::is_publish_option(name)) {
+      if (!inline_value) {
+        if (i + 1 >= args.size()) return fail(name + " needs a value");
+        value = args[++i];
+      }
+      std::string why = publish::apply_publish_option(name, value, r.options.publish);
+      if (!why.empty()) return fail(name + " '" + value + "': " + why);
+      continue;
+    }
+#else
+    if (name.rfind("--publish", 0) == 0)
+      return fail(name + ": this mrt-replay was built without protobuf-c (no publishing)");
+#endif
     auto it = table.find(name);
     if (it == table.end()) return fail("unknown option '" + name + "'");
     if (it->second.takes_value && !inline_value) {
@@ -263,6 +277,9 @@ std::string replay_help_text() {
        "  --truth DIR           score against DIR/NAME.json like shared/tools/score.py\n"
        "  --truth-json FILE     write the score as one JSON line to FILE\n"
        "  --quiet               no progress or summary on stderr\n"
+#if MRT_REPLAY_PUBLISH
+    << publish::publish_help_text() <<
+#endif
        "  --help, --version\n"
        "\n"
        "Exit status: 0 on success, 1 on bad input or a tracking failure, 2 on a bad\n"

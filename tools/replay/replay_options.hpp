@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "mrt/mrt.h"
+#if MRT_REPLAY_PUBLISH
+#include "publish_options.hpp"
+#endif
 
 namespace mrt::replay {
 
@@ -26,6 +29,9 @@ struct ReplayOptions {
   std::string truth_dir;
   std::string truth_json;
   bool quiet = false;
+#if MRT_REPLAY_PUBLISH
+  publish::PublishOptions publish;  // --publish*: SSL-Vision packets per frame
+#endif
 };
 
 enum class ParseOutcome { kRun, kHelp, kVersion, kError };

@@ -16,6 +16,11 @@
 #include "pose_writer.hpp"
 #include "progress.hpp"
 #include "truth_scoring.hpp"
+#if MRT_REPLAY_PUBLISH
+#include <chrono>
+
+#include "ssl_publisher.hpp"
+#endif
 
 namespace mrt::replay {
 namespace {
@@ -78,6 +83,24 @@ struct OutputStage {
   std::unique_ptr<OverlayWriter> overlay;
   std::unique_ptr<TruthScoring> truth;
   std::unique_ptr<Progress> progress;
+#if MRT_REPLAY_PUBLISH
+  std::unique_ptr<publish::SslPublisher> publisher;
+  publish::FieldMapping mapping;
+  unsigned camera_id = 0;
+  uint64_t publish_failures = 0;
+
+  // One packet per frame, stamped as it leaves: a replay has no capture
+  // clock, and clients compare t_capture with t_sent.
+  void send(const FrameResult& r) {
+    publish::DetectionFrame f;
+    f.frame_number = static_cast<uint32_t>(r.frame);
+    f.t_capture = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    f.camera_id = camera_id;
+    f.robots = r.poses;
+    std::string e;
+    if (!publisher->send(f, mapping, e)) ++publish_failures;  // the network must not stop a replay
+  }
+#endif
 
   void run(BoundedQueue<TrackedItem>& queue, FirstError& failure) {
     while (auto item = queue.pop()) {
@@ -85,6 +108,9 @@ struct OutputStage {
       bool ok = poses.write(item->result, e);
       if (ok && overlay) ok = overlay->write(item->frame, item->result.poses, e);
       if (ok && truth) ok = truth->add(item->result.source, item->result.poses, e);
+#if MRT_REPLAY_PUBLISH
+      if (ok && publisher) send(item->result);
+#endif
       if (!ok) {
         failure.set(e);
         queue.cancel();
@@ -236,6 +262,18 @@ int run_replay(const ReplayOptions& options, FILE* err) {
     h.trackers.push_back(t);
   }
 
+#if MRT_REPLAY_PUBLISH
+  if (options.publish.target) {
+    out.publisher = std::make_unique<publish::SslPublisher>();
+    if (!out.publisher->open(*options.publish.target, error)) return fail(error);
+    out.mapping = options.publish.mapping;
+    if (!options.publish.origin_given) {
+      out.mapping.origin_x = params.width / 2.0;
+      out.mapping.origin_y = params.height / 2.0;
+    }
+    out.camera_id = options.publish.camera_id;
+  }
+#endif
   out.progress =
       std::make_unique<Progress>(err, ::isatty(::fileno(err)) == 1, options.quiet, total);
   FirstError failure;
@@ -277,6 +315,12 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   if (out.overlay && !out.overlay->finish(error)) return fail(error);
   if (!out.poses.commit(error)) return fail(error);
   out.progress->finish();
+#if MRT_REPLAY_PUBLISH
+  if (out.publisher && !options.quiet)
+    std::fprintf(err, "published %llu SSL-Vision packets (%llu send failures)\n",
+                 static_cast<unsigned long long>(out.publisher->packets_sent()),
+                 static_cast<unsigned long long>(out.publish_failures));
+#endif
   if (out.truth) {
     tools::Summary summary;
     if (!out.truth->finish(summary, error)) return fail(error);
