@@ -75,7 +75,17 @@ bool read_pgm(const std::string& path, GrayImage& out, std::string& error) {
   in.read(magic, 2);
   if (in.gcount() != 2 || magic[0] != 'P') return fail("not a PGM file (no 'P5' magic)");
   if (magic[1] == '2') return fail("ASCII PGM (P2) is not supported, only binary P5");
-  if (magic[1] != '5') return fail(std::string("not a binary PGM (magic 'P") + magic[1] + "')");
+  if (magic[1] != '5') {
+    // The byte comes from the file: never put a newline or control byte into
+    // the one-line message.
+    const unsigned char m = static_cast<unsigned char>(magic[1]);
+    char shown[8];
+    if (std::isprint(m))
+      std::snprintf(shown, sizeof shown, "P%c", m);
+    else
+      std::snprintf(shown, sizeof shown, "P\\x%02x", m);
+    return fail(std::string("not a binary PGM (magic '") + shown + "')");
+  }
   if (!std::isspace(in.peek()) && in.peek() != '#') return fail("no whitespace after 'P5'");
 
   long w = 0, h = 0, maxval = 0;

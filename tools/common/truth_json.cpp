@@ -72,7 +72,9 @@ bool parse_truth(const std::string& text, Truth& out, std::string& error) {
   }
   const std::string bname = b->get<std::string>();
   if (mrt_bayer_parse(bname.c_str(), &t.bayer) != MRT_SUCCESS) {
-    error = "truth: unknown \"bayer\" \"" + bname + "\" (use GRBG, RGGB, BGGR or GBRG)";
+    // dump() quotes and escapes: the name comes from the file and may hold
+    // newlines, which would break the tools' one-line error.
+    error = "truth: unknown \"bayer\" " + json(bname).dump() + " (use GRBG, RGGB, BGGR or GBRG)";
     return false;
   }
   if (!get_number(j, "radius_px", "truth", t.radius_px, error)) return false;

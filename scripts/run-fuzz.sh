@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of tests/fuzz with clang (Debian's
+# libclang-rt-14-dev) and runs each for a bounded time on its seed corpus.
+# Any crash, sanitizer report, leak, timeout or out-of-memory fails the run;
+# the input that caused it is kept under build-fuzz/findings/.
+#   scripts/run-fuzz.sh [SECONDS_PER_TARGET]   (default 30)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-30}"
+out="$PWD/build-fuzz"
+mkdir -p "$out/obj" "$out/findings"
+CXX="${CXX_FUZZ:-clang++}"
+# Host code only: OpenCV is linked as Debian ships it (not instrumented).
+flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
+       -fno-sanitize-recover=undefined -DCL_TARGET_OPENCL_VERSION=120
+       -Iinclude -Isrc -Itools -Itools/common -Itools/replay $(pkg-config --cflags opencv4))
+libs=($(pkg-config --libs opencv4) -pthread)
+
+# The library sources the targets reach, compiled once and shared.
+common_src=(src/api/status.cpp src/api/bayer_names.cpp src/api/params.cpp
+            tools/common/pgm_io.cpp tools/common/atomic_file.cpp tools/common/truth_json.cpp
+            tools/common/strict_number.cpp tools/replay/replay_options.cpp
+            src/decode/mosaic_source.cpp src/decode/clustering.cpp src/decode/ring_fit.cpp
+            src/decode/disc_pixels.cpp src/decode/heading_fit.cpp src/decode/barcode_reader.cpp
+            src/decode/pose_decoder.cpp src/decode/duplicate_filter.cpp src/decode/cluster_split.cpp)
+objs=()
+pids=()
+for src in "${common_src[@]}"; do
+  obj="$out/obj/$(echo "$src" | tr / _).o"
+  objs+=("$obj")
+  if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ]; then
+    "$CXX" "${flags[@]}" -c "$src" -o "$obj" &
+    pids+=($!)
+    # Two at a time: CI machines here have two cores.
+    if [ "${#pids[@]}" -ge 2 ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+  fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
+
+status=0
+for target in pgm truth replay_options decode; do
+  exe="$out/fuzz_$target"
+  "$CXX" "${flags[@]/fuzzer-no-link/fuzzer}" "tests/fuzz/fuzz_$target.cpp" "${objs[@]}" "${libs[@]}" -o "$exe"
+  # A scratch copy of the seeds: what libFuzzer adds must not land in git.
+  work="$out/corpus/$target"
+  mkdir -p "$work"
+  cp -n tests/fuzz/corpus/"$target"/* "$work"/
+  echo "== fuzz_$target: ${seconds}s"
+  # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding;
+  # halt_on_error makes UBSan reports fatal like ASan's.
+  if ! UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+      "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      -print_final_stats=1 -artifact_prefix="$out/findings/${target}-" "$work" \
+      >"$out/fuzz_$target.log" 2>&1; then
+    echo "fuzz_$target FOUND A PROBLEM (log: $out/fuzz_$target.log):"
+    grep -E "ERROR|runtime error|Test unit written|SUMMARY" "$out/fuzz_$target.log" | head -20
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$out/fuzz_$target.log" | tr '\n' ' '
+    echo
+  fi
+done
+exit "$status"

@@ -1,0 +1,14 @@
+# The libFuzzer targets, built here with corpus_main.cpp instead of libFuzzer
+# so every build (gcc, ASan) replays the seed corpus. The fuzzing itself is
+# scripts/run-fuzz.sh (clang -fsanitize=fuzzer).
+fuzz_corpus = meson.current_source_dir() / 'corpus'
+fuzz_targets = {
+  'pgm' : [files('fuzz_pgm.cpp'), [tools_common_dep]],
+  'truth' : [files('fuzz_truth.cpp'), [tools_common_dep]],
+  'replay_options' : [files('fuzz_replay_options.cpp'), [replay_dep, mrt_core_dep]],
+  'decode' : [files('fuzz_decode.cpp'), [mrt_decode_dep]],
+}
+foreach name, t : fuzz_targets
+  exe = executable('fuzz_' + name + '_corpus', t[0] + files('corpus_main.cpp'), dependencies : t[1])
+  test('fuzz-corpus-' + name, exe, args : [fuzz_corpus / name], timeout : 60)
+endforeach
