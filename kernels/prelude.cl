@@ -187,3 +187,19 @@ MRT_INLINE int mrt_rgb_in_range(int r, int g, int b, uint lo, uint hi) {
   int h_ok = (h_lo <= h_hi) ? (h_ge_lo && h_le_hi) : (h_ge_lo || h_le_hi);
   return v_ok && s_ok && h_ok;
 }
+
+// The gradient of the 1/8-normalised Sobel is compared without dividing or
+// taking a root, so that host references can match it bit for bit:
+// (|Gx| + |Gy|) / 8 >= t <=> |Gx| + |Gy| >= 8 t, sqrt(Gx^2 + Gy^2) / 8 >= t
+// <=> Gx^2 + Gy^2 >= 64 t^2. A set bit stands for a 255 pixel, so
+// Gx = 255 gx with gx = the bit plane's gradient, |gx| <= 4: the test becomes
+// |gx| + |gy| >= the least s with 255 s >= 8 t (s <= 8), or gx^2 + gy^2 >=
+// the least q with 65025 q >= 64 t^2 (q <= 32), worked out once per item.
+MRT_INLINE int mrt_sobel_limit(int threshold, int exact) {
+  int rhs = exact ? 64 * threshold * threshold : 8 * threshold;
+  uint unit = exact ? 65025u : 255u;
+  int most = exact ? 32 : 8;
+  if (rhs <= 0) return 0;
+  uint q = ((uint)rhs + unit - 1u) / unit;
+  return q > (uint)most ? most + 1 : (int)q;
+}

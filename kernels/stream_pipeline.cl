@@ -122,18 +122,6 @@ MRT_INLINE uchar mrt_stream_mask_bits(int ul, int u, int ur, int l, int c, int r
   return bits;
 }
 
-// The least |gx| + |gy| (or gx^2 + gy^2 when exact) of a bit plane that is
-// an edge: sobel.cl's mrt_sobel_limit, here so that the FPGA program needs
-// no NDRange file (the stream tests hold the edges equal).
-MRT_INLINE int mrt_stream_sobel_limit(int threshold, int exact) {
-  int rhs = exact ? 64 * threshold * threshold : 8 * threshold;
-  uint unit = exact ? 65025u : 255u;
-  int most = exact ? 32 : 8;
-  if (rhs <= 0) return 0;
-  uint q = ((uint)rhs + unit - 1u) / unit;
-  return q > (uint)most ? most + 1 : (int)q;
-}
-
 // Edge bit of colour bit c from a 3x3 window of mask bytes.
 MRT_INLINE int mrt_stream_edge(int ul, int u, int ur, int l, int r, int dl, int d, int dr, int c,
                                int limit, int exact) {
@@ -355,7 +343,7 @@ __kernel MRT_SWI void stream_segment(int band, int height, int bayer, uint r0lo,
 __kernel MRT_SWI void stream_sobel(int band, int height, int threshold, int exact,
                                    __global const uchar* restrict in, __global uchar* restrict out) {
   int grid = MRT_STREAM_GRID_WIDTH * (height / MRT_STREAM_STEP);
-  mrt_stream_sobel(band, height, mrt_stream_sobel_limit(threshold, exact), exact, in + band * grid,
+  mrt_stream_sobel(band, height, mrt_sobel_limit(threshold, exact), exact, in + band * grid,
                    out + band * grid);
 }
 
@@ -387,7 +375,7 @@ __kernel MRT_SWI void stream_read(__global const uchar* restrict mosaic, int hei
     MRT_PUT(mrt_ch_seg_params, b, 0, 0, r1lo);
     MRT_PUT(mrt_ch_seg_params, b, 0, 0, r1hi);
     MRT_PUT(mrt_ch_seg_params, b, 0, 0,
-            (uint)mrt_stream_sobel_limit(sobel_threshold, sobel_exact) | ((uint)sobel_exact << 16));
+            (uint)mrt_sobel_limit(sobel_threshold, sobel_exact) | ((uint)sobel_exact << 16));
   }
   mrt_stream_read(mosaic, height, 0);
 }

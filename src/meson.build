@@ -22,6 +22,7 @@ kernel_sources_cpp = custom_target('kernel_sources',
 # that the tests link whole; libmrt exports only the MRT_API symbols of it.
 mrt_core = static_library('mrt_core',
   files(
+    'cl/build_log.cpp',
     'cl/cl_error_names.cpp',
     'cl/device_select.cpp',
     'cl/device_tuning.cpp',

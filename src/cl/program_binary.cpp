@@ -1,4 +1,5 @@
 #include "cl/program_binary.hpp"
+#include "cl/build_log.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -27,15 +28,6 @@ std::string hex64(std::uint64_t v) {
   char buf[19];
   std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
   return buf;
-}
-
-std::string build_log(cl_program program, cl_device_id device) {
-  size_t n = 0;
-  clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &n);
-  std::string log(n, '\0');
-  if (n) clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, n, log.data(), nullptr);
-  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
-  return log;
 }
 
 }  // namespace

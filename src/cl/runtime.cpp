@@ -1,4 +1,5 @@
 #include "cl/runtime.hpp"
+#include "cl/build_log.hpp"
 
 #include <sys/stat.h>
 
@@ -17,15 +18,6 @@ namespace {
 bool is_regular_file(const std::string &path) {
   struct stat st {};
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
-
-std::string build_log(cl_program program, cl_device_id device) {
-  size_t n = 0;
-  clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &n);
-  std::string log(n, '\0');
-  if (n) clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, n, log.data(), nullptr);
-  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
-  return log;
 }
 
 Program program_from_source(cl_context ctx, cl_device_id device, const std::string &options) {

@@ -13,17 +13,35 @@
 
 using namespace live_test;
 
+namespace {
+
+// A UDP socket on 127.0.0.1 with a port of the kernel's choosing: the only
+// place the tests send packets to.
+struct LoopbackReceiver {
+  int fd = -1;
+  uint16_t port = 0;
+  explicit LoopbackReceiver(int timeout_s) {
+    fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    REQUIRE(fd >= 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+    socklen_t n = sizeof a;
+    ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+    port = ntohs(a.sin_port);
+    timeval tv{timeout_s, 0};
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  }
+  ~LoopbackReceiver() { ::close(fd); }
+  std::string target() const { return "127.0.0.1:" + std::to_string(port); }
+};
+
+}  // namespace
+
 TEST_CASE("mrt-publish: pose lines become SSL-Vision packets that protoc decodes", "[publish]") {
-  int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  REQUIRE(fd >= 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
-  socklen_t n = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-  timeval tv{5, 0};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  LoopbackReceiver rx(5);
+  const int fd = rx.fd;
 
   TempDir tmp;
   {
@@ -33,7 +51,7 @@ TEST_CASE("mrt-publish: pose lines become SSL-Vision packets that protoc decodes
        << R"({"frame": 8, "source": "000008.pgm", "robots": []})" << "\n";
   }
   Child pub({env_or_die("MRT_PUBLISH_BIN"), "--publish",
-             "127.0.0.1:" + std::to_string(ntohs(a.sin_port)), "--publish-scale", "4",
+             rx.target(), "--publish-scale", "4",
              "--publish-camera-id", "3"},
             tmp / "out.txt", tmp / "err.txt", tmp / "poses.jsonl");
   REQUIRE(pub.wait(30) == 0);
@@ -44,7 +62,6 @@ TEST_CASE("mrt-publish: pose lines become SSL-Vision packets that protoc decodes
     REQUIRE(got > 0);
     frames.push_back(decode_with_protoc({buf.begin(), buf.begin() + got}, tmp / "pkt.bin"));
   }
-  ::close(fd);
 
   const SslFrame& f = frames[0];
   CHECK(f.frame_number == 7);
@@ -85,23 +102,15 @@ TEST_CASE("mrt-publish: a line that is not a pose line stops it with the line nu
 
 TEST_CASE("mrt-replay --publish: one SSL-Vision packet per frame, with the printed poses",
           "[publish][replay]") {
-  int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  REQUIRE(fd >= 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
-  socklen_t n = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
   // Four 1024 x 1024 frames send four packets of about 16 robots each:
   // well inside the default socket buffer, so none is lost before recv.
-  timeval tv{30, 0};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  LoopbackReceiver rx(30);
+  const int fd = rx.fd;
 
   TempDir tmp;
   const std::string data = std::string(env_or_die("MRT_TESTDATA")) + "/small16";
   Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--publish",
-                "127.0.0.1:" + std::to_string(ntohs(a.sin_port)), "--publish-scale", "2", data},
+                rx.target(), "--publish-scale", "2", data},
                tmp / "out.jsonl", tmp / "err.txt");
   REQUIRE(replay.wait(120) == 0);
   const std::vector<nlohmann::json> lines = json_lines(tmp / "out.jsonl");
@@ -122,5 +131,4 @@ TEST_CASE("mrt-replay --publish: one SSL-Vision packet per frame, with the print
     CHECK(f.robots[0].x == Approx((robots[0]["x"].get<double>() - 512) * 2).margin(1e-2));
     CHECK(f.robots[0].y == Approx(-(robots[0]["y"].get<double>() - 512) * 2).margin(1e-2));
   }
-  ::close(fd);
 }
