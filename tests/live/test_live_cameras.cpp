@@ -411,18 +411,22 @@ TEST_CASE("live: Ctrl-C stops cleanly with the counters and a missing camera is 
 
 // The issue's acceptance run, too long for every CI run: tests/live/soak.sh
 // runs it (hidden tag [.soak]). Four 1024 x 1024 cameras at 30 fps for
-// MRT_LIVE_SOAK_S seconds (60 by default).
+// MRT_LIVE_SOAK_S seconds (60 by default); MRT_LIVE_SOAK_LOSS=0.01 makes the
+// simulators lose that share of packets, with resends off (the hardening run).
 TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   const double seconds = std::getenv("MRT_LIVE_SOAK_S") ? std::atof(std::getenv("MRT_LIVE_SOAK_S")) : 60;
+  const double loss = std::getenv("MRT_LIVE_SOAK_LOSS") ? std::atof(std::getenv("MRT_LIVE_SOAK_LOSS")) : 0;
   static const ArenaScenes big = render_scenes(1024, 64, 3, 30, 777);
   FakeArena arena(big);
   for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
+  if (loss > 0) arena.set_lost_packet_ratio(loss);
   TempDir tmp;
   // 8192-byte packets: the jumbo-frame setup the README asks for.
   std::vector<std::string> cmd = {env_or_die("MRT_LIVE_BIN"), "--frequency", "30", "--width",
                                   "1024", "--height", "1024", "--packet-size", "8192", "--duration",
                                   std::to_string(seconds), "--output", tmp / "poses.jsonl"};
   if (const char* dev = std::getenv("MRT_LIVE_SOAK_DEVICE")) cmd.insert(cmd.end(), {"--device", dev});
+  if (loss > 0) cmd.insert(cmd.end(), {"--gv-packet-resend", "never"});
   // MRT_LIVE_SOAK_RECORD=DIR keeps a recording (and the reference tiles) to look into.
   const char* keep = std::getenv("MRT_LIVE_SOAK_RECORD");
   if (keep) cmd.insert(cmd.end(), {"--record", std::string(keep) + "/rec"});
@@ -440,8 +444,14 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
     // The simulators themselves fall behind on a busy machine (2 cores run
     // four of them, aravis' receivers and the tracker); frames they never
     // sent are not drops (frame IDs do not skip).
-    CHECK(s.completed >= static_cast<long>(seconds * 30 * 0.9));
-    CHECK(s.dropped == 0);
+    // With loss, a frame missing a packet is dropped, never tracked torn.
+    CHECK(s.completed + s.dropped >= static_cast<long>(seconds * 30 * 0.9));
+    if (loss > 0) {
+      CHECK(s.dropped > 0);
+      CHECK(s.missing > 0);
+    } else {
+      CHECK(s.dropped == 0);
+    }
   }
   const auto lines = json_lines(tmp / "poses.jsonl");
   REQUIRE_FALSE(lines.empty());
