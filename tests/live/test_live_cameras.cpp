@@ -477,7 +477,9 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
               "left out\n",
               lines.size(), s.precision, s.recall, s.id_accuracy, s.pos_rms_px, mixed, partial);
   CHECK(mixed <= static_cast<int>(lines.size() / 5));
-  CHECK(partial == 0);
+  // With loss, arena frames go on with a camera left out (null in the line)
+  // rather than wait for four intact frames at once.
+  if (loss == 0) CHECK(partial == 0);
   // Live poses equal mrt-replay's on the same tiles: whatever the tracker
   // itself misses, live capture adds no error of its own.
   std::string shown;
