@@ -109,6 +109,18 @@ MRT_INLINE void mrt_store_vuchar(mrt_vuchar v, __global uchar* p, int aligned) {
     mrt_vstore(v, p);
 }
 
+// Stores the first n (<= MRT_PIXEL_VEC) bytes of v at p: whole vectors where
+// the row has room, byte by byte for the tail of a row that ends mid-vector.
+MRT_INLINE void mrt_store_vuchar_row(mrt_vuchar v, __global uchar* p, int n, int aligned) {
+  if (n >= MRT_PIXEL_VEC) {
+    mrt_store_vuchar(v, p, aligned);
+  } else {
+    uchar t[MRT_PIXEL_VEC];
+    MRT_VSTORE(v, 0, t);
+    for (int i = 0; i < n; ++i) p[i] = t[i];
+  }
+}
+
 // Bayer site colours.
 #define MRT_SITE_RED 0
 #define MRT_SITE_GREEN 1

@@ -224,13 +224,7 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
     if (num_colors == 2) bits |= mrt_in_range_vec(r, g, b, range1_lo, range1_hi) & 2;
     mrt_vuchar out = MRT_CONVERT(uchar)(bits);
     __global uchar* dst = mask + oy * out_width + ox0;
-    if (ox0 + MRT_PIXEL_VEC <= out_width) {
-      mrt_store_vuchar(out, dst, aligned);
-    } else {
-      uchar t[MRT_PIXEL_VEC];
-      MRT_VSTORE(out, 0, t);
-      for (int i = 0; i < out_width - ox0; ++i) dst[i] = t[i];
-    }
+    mrt_store_vuchar_row(out, dst, out_width - ox0, aligned);
   }
 }
 

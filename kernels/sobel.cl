@@ -118,13 +118,7 @@ void sobel_edges(__global const uchar* mask, int width, int height, int threshol
                          ? mrt_sobel_edges(top, mid, bottom, limit, exact)
                          : (mrt_vuchar)(0);
     __global uchar* dst = edges + y * width + x0;
-    if (x0 + MRT_PIXEL_VEC <= width) {
-      mrt_store_vuchar(out, dst, aligned);
-    } else {
-      uchar t[MRT_PIXEL_VEC];
-      MRT_VSTORE(out, 0, t);
-      for (int i = 0; i < width - x0; ++i) dst[i] = t[i];
-    }
+    mrt_store_vuchar_row(out, dst, width - x0, aligned);
     top = mid;
     mid = bottom;
   }

@@ -349,6 +349,16 @@ void gn_sums_scalar(const PointColumns& P, double h0, double h1, double a, doubl
 }
 
 #ifdef MRT_RING_AVX2
+// The 13 lane-wise sums of the fits, each added up across its four lanes in
+// a fixed order so the result does not depend on the compiler's choice.
+__attribute__((target("avx2,fma"))) void reduce_sums(const __m256d acc[13], double out[13]) {
+  alignas(32) double t[4];
+  for (int k = 0; k < 13; ++k) {
+    _mm256_store_pd(t, acc[k]);
+    out[k] = (t[0] + t[1]) + (t[2] + t[3]);
+  }
+}
+
 __attribute__((target("avx2,fma"))) void kasa_sums_avx2(const PointColumns& P, double h0, double h1,
                                                         double out[13]) {
   __m256d acc[13];
@@ -376,11 +386,7 @@ __attribute__((target("avx2,fma"))) void kasa_sums_avx2(const PointColumns& P, d
     acc[11] = _mm256_add_pd(acc[11], w0);
     acc[12] = _mm256_add_pd(acc[12], w1);
   }
-  alignas(32) double t[4];
-  for (int k = 0; k < 13; ++k) {
-    _mm256_store_pd(t, acc[k]);
-    out[k] = (t[0] + t[1]) + (t[2] + t[3]);
-  }
+  reduce_sums(acc, out);
 }
 
 __attribute__((target("avx2,fma"))) void gn_sums_avx2(const PointColumns& P, double h0, double h1, double a,
@@ -418,11 +424,7 @@ __attribute__((target("avx2,fma"))) void gn_sums_avx2(const PointColumns& P, dou
     acc[11] = _mm256_add_pd(acc[11], w0);
     acc[12] = _mm256_add_pd(acc[12], w1);
   }
-  alignas(32) double t[4];
-  for (int k = 0; k < 13; ++k) {
-    _mm256_store_pd(t, acc[k]);
-    out[k] = (t[0] + t[1]) + (t[2] + t[3]);
-  }
+  reduce_sums(acc, out);
 }
 #endif
 
