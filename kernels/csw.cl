@@ -1,6 +1,7 @@
 // Pipeline step 6, circle scanning window: for every pixel, how many of the
-// n sample points of the circle around it are edge pixels. The cost is the
-// same whatever the number of robots in view.
+// n sample points of the circle around it are edge pixels. Blocks with no
+// edge within `reach` (the largest |offset| component) are skipped through
+// sobel_edges' block map, so the cost follows the area robots cover.
 //
 // Each work-item counts for MRT_PIXEL_VEC consecutive pixels of
 // MRT_PIXEL_ROWS rows: per sample point one vector load of the edge row for
@@ -17,12 +18,25 @@ MRT_INLINE mrt_vuchar mrt_add_sat_vuchar(mrt_vuchar a, mrt_vuchar b) {
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
 // (ceil(width / MRT_PIXEL_VEC), ceil(height / MRT_PIXEL_ROWS)) rounded up to
 // it. num_colors score planes are written (scores = min(count, 255)).
+// edge_flags may be NULL (no skipping).
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void csw_votes(__global const uchar* edges, int width, int height, __constant short2* offsets,
-               int n_points, int num_colors, __global uchar* scores) {
+               int n_points, int num_colors, __global uchar* scores, __global const uchar* edge_flags,
+               int reach) {
   int x0 = get_global_id(0) * MRT_PIXEL_VEC;
   int y0 = get_global_id(1) * MRT_PIXEL_ROWS;
   if (x0 >= width || y0 >= height) return;
+  int plane = width * height;
+  int aligned = width % MRT_PIXEL_VEC == 0;
+  // No edge within the circle's reach of the block: every score is 0.
+  if (edge_flags && !mrt_blocks_near(edge_flags, width, height, get_global_id(0), get_global_id(1), reach)) {
+    for (int j = 0; j < MRT_PIXEL_ROWS && y0 + j < height; ++j) {
+      __global uchar* dst = scores + (y0 + j) * width + x0;
+      mrt_store_vuchar_row((mrt_vuchar)(0), dst, width - x0, aligned);
+      if (num_colors == 2) mrt_store_vuchar_row((mrt_vuchar)(0), dst + plane, width - x0, aligned);
+    }
+    return;
+  }
   mrt_vuchar total0[MRT_PIXEL_ROWS], total1[MRT_PIXEL_ROWS];
   #pragma unroll
   for (int j = 0; j < MRT_PIXEL_ROWS; ++j) total0[j] = total1[j] = (mrt_vuchar)(0);
@@ -75,8 +89,6 @@ void csw_votes(__global const uchar* edges, int width, int height, __constant sh
       total1[j] = mrt_add_sat_vuchar(total1[j], count1[j] >> (uchar)1);
     }
   }
-  int plane = width * height;
-  int aligned = width % MRT_PIXEL_VEC == 0;
   #pragma unroll
   for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
     int y = y0 + j;

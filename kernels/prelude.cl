@@ -121,6 +121,20 @@ MRT_INLINE void mrt_store_vuchar_row(mrt_vuchar v, __global uchar* p, int n, int
   }
 }
 
+// Whether any byte of v is non-zero (the any() builtin is a library call on
+// PoCL 3.1 and takes signed vectors only).
+MRT_INLINE int mrt_any_vuchar(mrt_vuchar v) {
+#if MRT_PIXEL_VEC == 16
+  uint4 a = as_uint4(v);
+  return ((a.x | a.y) | (a.z | a.w)) != 0u;
+#elif MRT_PIXEL_VEC == 8
+  uint2 a = as_uint2(v);
+  return (a.x | a.y) != 0u;
+#else
+  return as_uint(v) != 0u;
+#endif
+}
+
 // Bayer site colours.
 #define MRT_SITE_RED 0
 #define MRT_SITE_GREEN 1
@@ -214,4 +228,26 @@ MRT_INLINE int mrt_sobel_limit(int threshold, int exact) {
   if (rhs <= 0) return 0;
   uint q = ((uint)rhs + unit - 1u) / unit;
   return q > (uint)most ? most + 1 : (int)q;
+}
+
+// Block maps: one byte per work-item block of the per-pixel kernels
+// (MRT_PIXEL_VEC x MRT_PIXEL_ROWS pixels), non-zero where the block's output
+// has a set pixel. The next kernel skips every block whose inputs are all
+// in empty blocks: robots cover a few per cent of an arena frame.
+MRT_INLINE int mrt_block_cols(int width) { return (width + MRT_PIXEL_VEC - 1) / MRT_PIXEL_VEC; }
+MRT_INLINE int mrt_block_rows(int height) { return (height + MRT_PIXEL_ROWS - 1) / MRT_PIXEL_ROWS; }
+
+// Whether any block of the map (for a width x height image) that holds a
+// pixel within `reach` of block (bx, by) is set.
+MRT_INLINE int mrt_blocks_near(__global const uchar* flags, int width, int height, int bx, int by,
+                               int reach) {
+  int cols = mrt_block_cols(width), rows = mrt_block_rows(height);
+  int x0 = mrt_max(bx * MRT_PIXEL_VEC - reach, 0) / MRT_PIXEL_VEC;
+  int x1 = mrt_min((bx + 1) * MRT_PIXEL_VEC - 1 + reach, width - 1) / MRT_PIXEL_VEC;
+  int y0 = mrt_max(by * MRT_PIXEL_ROWS - reach, 0) / MRT_PIXEL_ROWS;
+  int y1 = mrt_min((by + 1) * MRT_PIXEL_ROWS - 1 + reach, height - 1) / MRT_PIXEL_ROWS;
+  uchar any = 0;
+  for (int y = y0; y <= y1 && y < rows; ++y)
+    for (int x = x0; x <= x1 && x < cols; ++x) any |= flags[y * cols + x];
+  return any != 0;
 }

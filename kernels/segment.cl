@@ -197,35 +197,85 @@ MRT_INLINE mrt_vint mrt_in_range_vec(mrt_vint r, mrt_vint g, mrt_vint b, uint lo
   return vs_ok & h_ok;
 }
 
+// The least max - min a pixel of range (lo, hi) can have: with V >= v_lo
+// and S = round(255 d / V) >= s_lo, d >= V (2 s_lo - 1) / 510 >= v_lo (2 s_lo
+// - 1) / 510.
+MRT_INLINE int mrt_range_min_spread(uint lo) {
+  int s_lo = (int)((lo >> 8) & 0xffu), v_lo = (int)((lo >> 16) & 0xffu);
+  return s_lo == 0 ? 0 : (v_lo * (2 * s_lo - 1) + 509) / 510;
+}
+
+// Whether any site of the window may hold a colour with V >= v_min and
+// max - min >= d_min. Each debayered channel is a rounded mean of window
+// bytes, so it lies between the window's least and greatest byte: where
+// their spread or their maximum is too small, no lane can be in any range.
+// Grey, white and black floor fail this byte test, and the int32 debayer
+// and HSV tests run only where colour may be.
+MRT_INLINE int mrt_window_may_hold_colour(mrt_window w, uchar v_min, uchar d_min) {
+  mrt_vuchar hi = w.ul > w.u ? w.ul : w.u, lo = w.ul < w.u ? w.ul : w.u;
+  hi = hi > w.ur ? hi : w.ur;
+  lo = lo < w.ur ? lo : w.ur;
+  hi = hi > w.l ? hi : w.l;
+  lo = lo < w.l ? lo : w.l;
+  hi = hi > w.c ? hi : w.c;
+  lo = lo < w.c ? lo : w.c;
+  hi = hi > w.r ? hi : w.r;
+  lo = lo < w.r ? lo : w.r;
+  hi = hi > w.dl ? hi : w.dl;
+  lo = lo < w.dl ? lo : w.dl;
+  hi = hi > w.d ? hi : w.d;
+  lo = lo < w.d ? lo : w.d;
+  hi = hi > w.dr ? hi : w.dr;
+  lo = lo < w.dr ? lo : w.dr;
+  mrt_vuchar spread = hi - lo;
+  return mrt_any_vuchar(MRT_AS_VUCHAR((hi >= (mrt_vuchar)v_min) & (spread >= (mrt_vuchar)d_min)));
+}
+
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
 // (ceil(out_width / MRT_PIXEL_VEC), ceil(out_height / MRT_PIXEL_ROWS)) rounded
 // up to it; out_width = width / step. Item (i, j) writes sites
-// i * MRT_PIXEL_VEC ... of rows j * MRT_PIXEL_ROWS ...
+// i * MRT_PIXEL_VEC ... of rows j * MRT_PIXEL_ROWS ..., and, unless flags is
+// NULL, flags[j * mrt_block_cols(out_width) + i] = whether any of them is set
+// (the block map that lets sobel_edges skip empty blocks).
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void segment_colors(__global const uchar* mosaic, int stride, int width, int height, int bayer,
                     int step, int out_width, int out_height, uint range0_lo, uint range0_hi,
-                    uint range1_lo, uint range1_hi, int num_colors, __global uchar* mask) {
+                    uint range1_lo, uint range1_hi, int num_colors, __global uchar* mask,
+                    __global uchar* flags) {
   int ox0 = get_global_id(0) * MRT_PIXEL_VEC;
   int oy0 = get_global_id(1) * MRT_PIXEL_ROWS;
   if (ox0 >= out_width || oy0 >= out_height) return;
   int aligned = out_width % MRT_PIXEL_VEC == 0;
   mrt_vint x = (ox0 + MRT_LANES) * step;
+  int v_min = (int)((range0_lo >> 16) & 0xffu), d_min = mrt_range_min_spread(range0_lo);
+  if (num_colors == 2) {
+    v_min = mrt_min(v_min, (int)((range1_lo >> 16) & 0xffu));
+    d_min = mrt_min(d_min, mrt_range_min_spread(range1_lo));
+  }
+  mrt_vint seen = (mrt_vint)(0);
   for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
     int oy = oy0 + j;
     if (oy >= out_height) break;
     int y = oy * step;
     mrt_window w = mrt_load_window(mosaic, stride, width, height, step, ox0, out_width, y);
-    mrt_vint r, g, b;
-    if ((step & 1) == 0)
-      mrt_debayer_site_vec(w, bayer, ox0 * step, y, &r, &g, &b);
-    else
-      mrt_debayer_vec(w, bayer, x, y, &r, &g, &b);
-    mrt_vint bits = mrt_in_range_vec(r, g, b, range0_lo, range0_hi) & 1;
-    if (num_colors == 2) bits |= mrt_in_range_vec(r, g, b, range1_lo, range1_hi) & 2;
+    mrt_vint bits = (mrt_vint)(0);
+    if (mrt_window_may_hold_colour(w, (uchar)v_min, (uchar)d_min)) {
+      mrt_vint r, g, b;
+      if ((step & 1) == 0)
+        mrt_debayer_site_vec(w, bayer, ox0 * step, y, &r, &g, &b);
+      else
+        mrt_debayer_vec(w, bayer, x, y, &r, &g, &b);
+      bits = mrt_in_range_vec(r, g, b, range0_lo, range0_hi) & 1;
+      if (num_colors == 2) bits |= mrt_in_range_vec(r, g, b, range1_lo, range1_hi) & 2;
+      // Lanes past out_width hold no site (their debayer used the wrong
+      // colours): only stored lanes count for the block map.
+      seen |= bits & (ox0 + MRT_LANES < out_width);
+    }
     mrt_vuchar out = MRT_CONVERT(uchar)(bits);
     __global uchar* dst = mask + oy * out_width + ox0;
     mrt_store_vuchar_row(out, dst, out_width - ox0, aligned);
   }
+  if (flags) flags[get_global_id(1) * mrt_block_cols(out_width) + get_global_id(0)] = (uchar)mrt_any(seen);
 }
 
 // Debug and test view of the same debayer: RGB (w = 0) per full-res pixel.

@@ -15,18 +15,6 @@ typedef struct {
   int any;  // whether a mask byte of the row's three vectors is set
 } mrt_sobel_row;
 
-MRT_INLINE int mrt_any_vuchar(mrt_vuchar v) {
-#if MRT_PIXEL_VEC == 16
-  uint4 a = as_uint4(v);
-  return ((a.x | a.y) | (a.z | a.w)) != 0u;
-#elif MRT_PIXEL_VEC == 8
-  uint2 a = as_uint2(v);
-  return (a.x | a.y) != 0u;
-#else
-  return as_uint(v) != 0u;
-#endif
-}
-
 MRT_INLINE mrt_vuchar mrt_nibble_bits(mrt_vuchar m) {
   return (m & (uchar)1) | ((m & (uchar)2) << (uchar)3);
 }
@@ -88,10 +76,13 @@ MRT_INLINE void mrt_mask_row3(__global const uchar* row, int width, int x0, int 
 
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
 // (ceil(width / MRT_PIXEL_VEC), ceil(height / MRT_PIXEL_ROWS)) rounded up to
-// it. Both colour bits are always processed; borders are clamped.
+// it. Both colour bits are always processed; borders are clamped. Blocks
+// with no mask pixel within one pixel (mask_flags, from segment_colors) are
+// written as 0; edge_flags gets the block map of the edges. Either may be
+// NULL.
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void sobel_edges(__global const uchar* mask, int width, int height, int threshold, int exact,
-                 __global uchar* edges) {
+                 __global uchar* edges, __global const uchar* mask_flags, __global uchar* edge_flags) {
   int x0 = get_global_id(0) * MRT_PIXEL_VEC;
   int y0 = get_global_id(1) * MRT_PIXEL_ROWS;
   if (x0 >= width || y0 >= height) return;
@@ -100,6 +91,16 @@ void sobel_edges(__global const uchar* mask, int width, int height, int threshol
   int fast = x0 >= 1 && x0 + MRT_PIXEL_VEC < width;
   int aligned = width % MRT_PIXEL_VEC == 0;
   int limit = mrt_sobel_limit(threshold, exact);
+  int block = get_global_id(1) * mrt_block_cols(width) + get_global_id(0);
+  // No mask pixel within one pixel of the block: its edges are all 0.
+  if (mask_flags && limit > 0 &&
+      !mrt_blocks_near(mask_flags, width, height, get_global_id(0), get_global_id(1), 1)) {
+    for (int j = 0; j < MRT_PIXEL_ROWS && y0 + j < height; ++j)
+      mrt_store_vuchar_row((mrt_vuchar)(0), edges + (y0 + j) * width + x0, width - x0, aligned);
+    if (edge_flags) edge_flags[block] = 0;
+    return;
+  }
+  mrt_vuchar seen = (mrt_vuchar)(0);
   // A window of three reduced rows slides down the item's rows: one row
   // load and reduction each.
   mrt_vuchar l, c, r;
@@ -119,7 +120,10 @@ void sobel_edges(__global const uchar* mask, int width, int height, int threshol
                          : (mrt_vuchar)(0);
     __global uchar* dst = edges + y * width + x0;
     mrt_store_vuchar_row(out, dst, width - x0, aligned);
+    // Lanes past the width are not stored and do not count.
+    seen |= out & MRT_AS_VUCHAR(MRT_CONVERT(char)(x0 + MRT_LANES < width));
     top = mid;
     mid = bottom;
   }
+  if (edge_flags) edge_flags[block] = (uchar)mrt_any_vuchar(seen);
 }

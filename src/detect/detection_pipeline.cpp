@@ -30,6 +30,12 @@ DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfi
   scores_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, grid * cfg.num_colors);
   counter_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, sizeof(cl_uint));
   list_ = cl::make_buffer(ctx, CL_MEM_WRITE_ONLY, sizeof(cl_uint2) * cfg.max_candidates);
+  // Block maps (kernels/prelude.cl): which blocks of the mask and of the
+  // edges hold a set pixel, so Sobel and CSW skip the empty floor.
+  const auto &tune = rt.tuning();
+  const size_t blocks = cl::pixel_items_x(tune, size_t(cfg.grid_width())) * cl::pixel_items_y(tune, size_t(cfg.grid_height()));
+  mask_blocks_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, blocks);
+  edge_blocks_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, blocks);
 
   std::vector<cl_short2> offsets = circle_offsets(cfg.circle_radius, cfg.votes);
   max_offset_ = max_offset(offsets);
@@ -47,12 +53,15 @@ DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfi
   const mrt_hsv_range &c0 = cfg.colors[0];
   const mrt_hsv_range &c1 = cfg.num_colors > 1 ? cfg.colors[1] : cfg.colors[0];
   cl::set_args(segment_.get(), mosaic_, W, W, H, bayer, step, gw, gh, cl_uint(pack_hsv_low(c0)),
-               cl_uint(pack_hsv_high(c0)), cl_uint(pack_hsv_low(c1)), cl_uint(pack_hsv_high(c1)), nc, mask_);
-  cl::set_args(sobel_.get(), mask_, gw, gh, cl_int(cfg.sobel_threshold), cl_int(cfg.sobel_exact ? 1 : 0), edges_);
+               cl_uint(pack_hsv_high(c0)), cl_uint(pack_hsv_low(c1)), cl_uint(pack_hsv_high(c1)), nc, mask_,
+               mask_blocks_);
+  cl::set_args(sobel_.get(), mask_, gw, gh, cl_int(cfg.sobel_threshold), cl_int(cfg.sobel_exact ? 1 : 0), edges_,
+               mask_blocks_, edge_blocks_);
   if (cfg.detector == MRT_DETECTOR_CHT)
     cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), cl_int(max_offset_), nc, scores_);
   else
-    cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), nc, scores_);
+    cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), nc, scores_, edge_blocks_,
+                 cl_int(max_offset_));
   cl::set_args(compact_.get(), scores_, gw, gh, nc, cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates),
                counter_, list_);
 }

@@ -28,8 +28,11 @@ std::vector<uint8_t> run_votes(const Build &b, const char *kernel,
     size_t global = tiles * t.cht_local, local = t.cht_local;
     launch(k.get(), 1, &global, &local);
   } else {
+    // CSW with the edges' block map: it skips blocks, CHT never does.
+    cl::Buffer blocks =
+        upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
     cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
-                 cl_int(num_colors), out);
+                 cl_int(num_colors), out, blocks, cl_int(detect::max_offset(offsets)));
     launch_pixels(b.tuning, k.get(), w, h);
   }
   return download<uint8_t>(out, n);

@@ -11,15 +11,19 @@ using namespace mrt::test;
 
 namespace {
 
+// With skip = true the kernel gets the edges' block map (as sobel_edges
+// makes it) and must give the same scores, skipping blocks with no edge in
+// reach.
 std::vector<uint8_t> run_csw(const Build &b, const std::vector<uint8_t> &edges, int w, int h,
-                             const std::vector<cl_short2> &offsets, int num_colors) {
+                             const std::vector<cl_short2> &offsets, int num_colors, bool skip = true) {
   size_t n = static_cast<size_t>(w) * h * num_colors;
   cl::Kernel k = cl::make_kernel(b.program, "csw_votes");
   cl::Buffer in = upload(edges);
   cl::Buffer table = upload(offsets);
   cl::Buffer out = filled_buffer<cl_uchar>(n);
+  cl::Buffer blocks = upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
   cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()), cl_int(num_colors),
-               out);
+               out, skip ? blocks.get() : cl_mem(nullptr), cl_int(detect::max_offset(offsets)));
   launch_pixels(b.tuning, k.get(), w, h);
   return download<uint8_t>(out, n);
 }
@@ -43,6 +47,7 @@ TEST_CASE("csw_votes equals the reference", "[kernels][csw]") {
           for (const Build &b : builds()) {
             INFO(b.name);
             CHECK(run_csw(b, rings, sz.w, sz.h, offsets, num_colors) == want);
+            CHECK(run_csw(b, rings, sz.w, sz.h, offsets, num_colors, false) == want);
           }
           auto noise = random_edges(sz.w, sz.h, 30, num_colors, 4);
           CHECK(run_csw(builds()[0], noise, sz.w, sz.h, offsets, num_colors) ==

@@ -46,15 +46,19 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
     cl::Buffer table = upload(offsets), counter = upload(std::vector<cl_uint>{0});
     const cl_uint capacity = 262144;
     cl::Buffer list = filled_buffer<cl_uint2>(capacity);
+    const size_t blocks = cl::pixel_items_x(t, size_t(ow)) * cl::pixel_items_y(t, size_t(oh));
+    cl::Buffer mask_blocks = filled_buffer<cl_uchar>(blocks), edge_blocks = filled_buffer<cl_uchar>(blocks);
 
     cl::Kernel seg = cl::make_kernel(prog, "segment_colors");
     cl::set_args(seg.get(), mosaic_buf, cl_int(w), cl_int(w), cl_int(h), cl_int(MRT_BAYER_GRBG),
                  cl_int(step), cl_int(ow), cl_int(oh), pack_lo(kRed), pack_hi(kRed), pack_lo(kBlue),
-                 pack_hi(kBlue), cl_int(1), mask);
+                 pack_hi(kBlue), cl_int(1), mask, mask_blocks);
     cl::Kernel sob = cl::make_kernel(prog, "sobel_edges");
-    cl::set_args(sob.get(), mask, cl_int(ow), cl_int(oh), cl_int(32), cl_int(0), edges);
+    cl::set_args(sob.get(), mask, cl_int(ow), cl_int(oh), cl_int(32), cl_int(0), edges, mask_blocks,
+                 edge_blocks);
     cl::Kernel kcsw = cl::make_kernel(prog, "csw_votes");
-    cl::set_args(kcsw.get(), edges, cl_int(ow), cl_int(oh), table, cl_int(16), cl_int(1), csw);
+    cl::set_args(kcsw.get(), edges, cl_int(ow), cl_int(oh), table, cl_int(16), cl_int(1), csw, edge_blocks,
+                 cl_int(detect::max_offset(offsets)));
     cl::Kernel kcht = cl::make_kernel(prog, "cht_votes");
     cl::set_args(kcht.get(), edges, cl_int(ow), cl_int(oh), table, cl_int(16),
                  cl_int(detect::max_offset(offsets)), cl_int(1), cht);

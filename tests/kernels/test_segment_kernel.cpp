@@ -33,11 +33,19 @@ std::vector<uint8_t> run_segment(const Build &b, const std::vector<uint8_t> &mos
   cl::Kernel k = cl::make_kernel(b.program, "segment_colors");
   cl::Buffer in = upload(mosaic);
   cl::Buffer out = filled_buffer<cl_uchar>(static_cast<size_t>(ow) * oh);
+  const int bw = int(b.tuning.pixel_vec), bh = int(b.tuning.pixel_rows);
+  const size_t blocks = size_t((ow + bw - 1) / bw) * size_t((oh + bh - 1) / bh);
+  cl::Buffer flags = filled_buffer<cl_uchar>(blocks);
   cl::set_args(k.get(), in, cl_int(stride), cl_int(w), cl_int(h), cl_int(bayer), cl_int(step),
                cl_int(ow), cl_int(oh), pack_lo(ranges[0]), pack_hi(ranges[0]), pack_lo(ranges[1]),
-               pack_hi(ranges[1]), cl_int(num_colors), out);
+               pack_hi(ranges[1]), cl_int(num_colors), out, flags);
   launch_pixels(b.tuning, k.get(), ow, oh);
-  return download<uint8_t>(out, static_cast<size_t>(ow) * oh);
+  std::vector<uint8_t> mask = download<uint8_t>(out, static_cast<size_t>(ow) * oh);
+  // The block map Sobel skips by: set exactly where the mask has a pixel.
+  std::vector<uint8_t> got = download<uint8_t>(flags, blocks);
+  for (auto &v : got) v = v != 0;
+  CHECK(got == reference::block_map(mask, ow, oh, bw, bh));
+  return mask;
 }
 
 // Index of the first differing pixel, -1 when the images are equal.

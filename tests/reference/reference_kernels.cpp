@@ -184,4 +184,14 @@ std::vector<Candidate> compact(const std::vector<uint8_t> &scores, int width, in
   return out;
 }
 
+std::vector<uint8_t> block_map(const std::vector<uint8_t> &image, int width, int height, int block_w,
+                               int block_h) {
+  const int cols = (width + block_w - 1) / block_w, rows = (height + block_h - 1) / block_h;
+  std::vector<uint8_t> map(static_cast<size_t>(cols) * rows, 0);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (image[static_cast<size_t>(y) * width + x]) map[static_cast<size_t>(y / block_h) * cols + x / block_w] = 1;
+  return map;
+}
+
 }  // namespace mrt::reference

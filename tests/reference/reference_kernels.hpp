@@ -66,4 +66,9 @@ std::vector<uint8_t> cht(const std::vector<uint8_t> &edges, int width, int heigh
 std::vector<Candidate> compact(const std::vector<uint8_t> &scores, int width, int height,
                                int num_colors, int threshold);
 
+// The block map of an image (kernels/prelude.cl): one byte per block of
+// block_w x block_h pixels, row-major, 1 where a pixel of the block is set.
+std::vector<uint8_t> block_map(const std::vector<uint8_t> &image, int width, int height, int block_w,
+                               int block_h);
+
 }  // namespace mrt::reference
