@@ -6,6 +6,7 @@
 
 #include "cl/runtime.hpp"
 #include "decode/pose_decoder.hpp"
+#include "decode/worker_pool.hpp"
 #include "detect/detection_pipeline.hpp"
 #include "mrt/mrt.h"
 
@@ -19,7 +20,7 @@ struct mrt_tracker {
   std::unique_ptr<mrt::detect::DetectionPipeline> pipeline;
   mrt::decode::DecoderConfig decoder{};
   float link_distance = 0;
-  int decode_threads = 0;
+  std::unique_ptr<mrt::decode::WorkerPool> decode_pool;
   mrt_timings timings{};
   bool has_timings = false;
   // Reused from call to call so that steady-state tracking does not allocate.

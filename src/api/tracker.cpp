@@ -42,7 +42,7 @@ mrt_status track_uploaded(mrt_tracker *t, const mrt::decode::MosaicSource &sourc
 
   const auto t_decode = Clock::now();
   std::vector<mrt::decode::DecodedPose> found =
-      mrt::decode::decode_all(source, t->decoder, clusters, t->decode_threads);
+      mrt::decode::decode_all(source, t->decoder, clusters, *t->decode_pool);
   const double decode_ms = ms_since(t_decode);
 
   uint32_t flags = total > uint32_t(t->params.max_candidates) ? MRT_FLAG_CANDIDATES_SATURATED : 0u;
@@ -106,7 +106,7 @@ mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params, mrt_tr
     t->decoder.bayer = params->bayer;
     t->decoder.num_colors = params->num_colors;
     t->link_distance = mrt::effective_cluster_distance(*params);
-    t->decode_threads = params->decode_threads;
+    t->decode_pool = std::make_unique<mrt::decode::WorkerPool>(params->decode_threads);
     *out = t.release();
     return MRT_SUCCESS;
   });

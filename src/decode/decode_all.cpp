@@ -1,7 +1,6 @@
 #include "decode/decode_all.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <thread>
 #include <tuple>
 
@@ -11,28 +10,13 @@ namespace mrt {
 namespace decode {
 
 std::vector<DecodedPose> decode_all(const MosaicSource& src, const DecoderConfig& cfg,
-                                    const std::vector<Cluster>& clusters, int threads) {
+                                    const std::vector<Cluster>& clusters, WorkerPool& pool) {
   const size_t n = clusters.size();
   std::vector<DecodedPose> slots(n);
   std::vector<char> ok(n, 0);
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(n, 1)));
-
   // Each cluster writes only its own slot, so the result is the same for
-  // any thread count; an atomic counter balances uneven per-cluster costs.
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < n;) ok[i] = decode_pose(src, cfg, clusters[i], slots[i]);
-  };
-  if (threads <= 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(threads - 1);
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
-  }
+  // any thread count.
+  pool.run(n, [&](size_t i) { ok[i] = decode_pose(src, cfg, clusters[i], slots[i]); });
 
   std::vector<DecodedPose> poses;
   poses.reserve(n);
@@ -43,6 +27,13 @@ std::vector<DecodedPose> decode_all(const MosaicSource& src, const DecoderConfig
     return std::tie(a.id, a.x, a.y, a.heading) < std::tie(b.id, b.x, b.y, b.heading);
   });
   return poses;
+}
+
+std::vector<DecodedPose> decode_all(const MosaicSource& src, const DecoderConfig& cfg,
+                                    const std::vector<Cluster>& clusters, int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  WorkerPool pool(static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(clusters.size(), 1))));
+  return decode_all(src, cfg, clusters, pool);
 }
 
 }  // namespace decode

@@ -2,7 +2,7 @@
 mrt_decode = static_library('mrt_decode',
   files('mosaic_source.cpp', 'clustering.cpp', 'ring_fit.cpp', 'disc_pixels.cpp',
         'heading_fit.cpp', 'barcode_reader.cpp', 'pose_decoder.cpp',
-        'duplicate_filter.cpp', 'decode_all.cpp', 'cluster_split.cpp'),
+        'duplicate_filter.cpp', 'decode_all.cpp', 'cluster_split.cpp', 'worker_pool.cpp'),
   dependencies : [mrt_base_dep, opencv, threads],
   gnu_symbol_visibility : 'hidden',
   pic : true)

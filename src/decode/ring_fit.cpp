@@ -93,6 +93,7 @@ double residual_of(const EdgePoint& p, const Circle& c) {
 
 struct Pass {
   std::vector<EdgePoint> pts;
+  double origin_x = 0, origin_y = 0;  // where the rays start
   Circle circle;
   double level = 0;
   int visible = 0;
@@ -173,6 +174,8 @@ __attribute__((target("avx2,fma"))) void sample_rays_avx2(
 Pass cast_rays(const cv::Mat& img, const cv::Rect& valid, double radius, double ox, double oy,
                double rmin, double rmax, int ray_step, double step) {
   Pass pass;
+  pass.origin_x = ox;
+  pass.origin_y = oy;
   pass.pts.reserve(2 * kRays / ray_step);
   const int samples = std::max(4, static_cast<int>((rmax - rmin) / step) + 1);
   static thread_local std::vector<float> prof;
@@ -559,6 +562,14 @@ void robust_fit(Pass& pass, double radius, double ox, double oy, int max_rounds)
   for (size_t i = 0; i < m; ++i) pass.pts[i].inlier = P.in[i] > 0;
 }
 
+// 64 rays between 0.6 R and 1.35 R, every half pixel, from (ox, oy), and
+// the robust fit of their edge points.
+Pass narrow_pass(const cv::Mat& ringness, const cv::Rect& inside, double radius, double ox, double oy) {
+  Pass pass = cast_rays(ringness, inside, radius, ox, oy, 0.6 * radius, 1.35 * radius, 1, 0.5);
+  robust_fit(pass, radius, ox, oy, 5);
+  return pass;
+}
+
 }  // namespace
 
 void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out) {
@@ -694,22 +705,32 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, 
   const cv::Rect inside = valid & cv::Rect(0, 0, ringness.cols, ringness.rows);
   if (inside.width < 4 || inside.height < 4) return fit;
 
-  // Wide first pass: the coarse centre may be ~0.4 R off.
-  Pass pass = cast_rays(ringness, inside, radius, cx, cy, 0.3 * radius, 1.8 * radius, 2, 0.8);
-  robust_fit(pass, radius, cx, cy, 3);
-  if (!pass.circle.ok) return fit;
+  // The detector's centre is usually within a pixel or two (mean 0.55 px,
+  // 0.4 % beyond 3 px on the shared sets): one narrow pass from it mostly
+  // suffices. Narrow rays start at 0.6 R, inside the ring's inner edge
+  // (0.84 R) for any start within ~0.2 R, so a fit that stays that close is
+  // trusted; anything else takes the wide search below.
+  Pass pass = narrow_pass(ringness, inside, radius, cx, cy);
+  const bool near_start = pass.circle.ok && std::hypot(pass.circle.a - cx, pass.circle.b - cy) < 0.2 * radius;
+  if (!near_start) {
+    // Wide first pass: the coarse centre may be ~0.4 R off.
+    pass = cast_rays(ringness, inside, radius, cx, cy, 0.3 * radius, 1.8 * radius, 2, 0.8);
+    robust_fit(pass, radius, cx, cy, 3);
+    if (!pass.circle.ok) return fit;
+  }
   // Narrow passes from the fitted centre: rays now cross the ring at right
-  // angles and see less of any neighbour.
-  for (int it = 0; it < 2; ++it) {
+  // angles and see less of any neighbour. Rays need not start exactly at the
+  // centre (edge points lie on the circle from any origin inside it), and a
+  // start a pixel off tilts them by under 5 degrees at R >= 13: only larger
+  // shifts earn a new pass.
+  const double redo = std::max(0.3, 0.07 * radius);
+  for (int it = near_start ? 1 : 0; it < 2; ++it) {
     const double ox = pass.circle.a, oy = pass.circle.b;
+    if (it > 0 && std::hypot(ox - pass.origin_x, oy - pass.origin_y) < redo) break;
     if (std::hypot(ox - cx, oy - cy) > 1.2 * radius) return fit;
-    Pass next = cast_rays(ringness, inside, radius, ox, oy, 0.6 * radius, 1.35 * radius, 1, 0.5);
-    robust_fit(next, radius, ox, oy, 5);
+    Pass next = narrow_pass(ringness, inside, radius, ox, oy);
     if (!next.circle.ok) return fit;
     pass = std::move(next);
-    // Rays need not start exactly at the centre: edge points lie on the
-    // circle from any origin inside it, so a small shift needs no new pass.
-    if (std::hypot(pass.circle.a - ox, pass.circle.b - oy) < 0.3) break;
   }
 
   const Circle& c = pass.circle;

@@ -1,5 +1,7 @@
 // Per-robot decode cost and accuracy on the shared sets: a driver for
 // timing and callgrind, not a test. bench_decode [reps] [set...]
+// Start points are the true centres moved by up to $MRT_BENCH_OFFSET R
+// (default 0.3, the wide-search case; the detector's are ~0.05 R off).
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -18,6 +20,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   for (int i = 2; i < argc; ++i) sets.push_back(argv[i]);
   if (sets.empty()) sets = {"small16", "arena64", "rggb-r17"};
+  const char* spread_env = std::getenv("MRT_BENCH_OFFSET");
+  const double spread = spread_env ? std::atof(spread_env) : 0.3;
   for (const std::string& set : sets) {
     const auto frames = mrt_test::load_set(set);
     mrt_test::ErrorStats st;
@@ -29,7 +33,7 @@ int main(int argc, char** argv) {
       DecoderConfig cfg;
       cfg.radius_px = static_cast<float>(f.radius);
       cfg.bayer = f.bayer;
-      std::uniform_real_distribution<double> off(-0.3 * f.radius, 0.3 * f.radius);
+      std::uniform_real_distribution<double> off(-spread * f.radius, spread * f.radius);
       for (const auto& t : f.robots) {
         for (int k = 0; k < 4; ++k) {
           const double x = t.x + off(rng), y = t.y + off(rng);

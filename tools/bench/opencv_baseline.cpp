@@ -24,7 +24,7 @@ double ms_since(Clock::time_point& t) {
 }  // namespace
 
 OpenCvPipeline::OpenCvPipeline(const mrt_params& params, int decode_threads)
-    : params_(params), decode_threads_(decode_threads) {
+    : params_(params), decode_pool_(decode_threads) {
   decoder_.radius_px = params.radius_px;
   decoder_.bayer = params.bayer;
   decoder_.num_colors = params.num_colors;
@@ -96,7 +96,7 @@ std::vector<mrt::decode::DecodedPose> OpenCvPipeline::run(const uint8_t* mosaic,
 
   const mrt::decode::MosaicSource src(mosaic, w, h, stride);
   std::vector<mrt::decode::DecodedPose> poses =
-      mrt::decode::decode_all(src, decoder_, clusters, decode_threads_);
+      mrt::decode::decode_all(src, decoder_, clusters, decode_pool_);
   t.decode_ms = ms_since(mark);
   t.total_ms = std::chrono::duration<double, std::milli>(mark - start).count();
   return poses;

@@ -12,6 +12,7 @@
 #include "bench_frames.hpp"
 #include "bench_results.hpp"
 #include "decode/pose_decoder.hpp"
+#include "decode/worker_pool.hpp"
 #include "mrt/mrt.h"
 
 namespace mrt::bench {
@@ -33,7 +34,8 @@ class OpenCvPipeline {
 
  private:
   mrt_params params_;
-  int decode_threads_;
+  // The tracker's kind of decode pool: both pipelines pay the same decode.
+  mrt::decode::WorkerPool decode_pool_;
   mrt::decode::DecoderConfig decoder_;
   // Kept between frames so the timing excludes reallocation, as mrt's
   // tracker keeps its device buffers.
