@@ -37,6 +37,29 @@ MRT_INLINE void mrt_row3(__global const uchar* q, int step, mrt_vuchar* l, mrt_v
   }
 }
 
+// One mosaic row's left, centre and right neighbours of the kept sites, and
+// their lane-wise greatest and least bytes (for the colour pre-test).
+typedef struct {
+  mrt_vuchar l, c, r, hi, lo;
+} mrt_site_row;
+
+MRT_INLINE mrt_site_row mrt_site_row_at(__global const uchar* q, int step) {
+  mrt_site_row row;
+  mrt_row3(q, step, &row.l, &row.c, &row.r);
+  mrt_vuchar hi = row.l > row.c ? row.l : row.c, lo = row.l < row.c ? row.l : row.c;
+  row.hi = hi > row.r ? hi : row.r;
+  row.lo = lo < row.r ? lo : row.r;
+  return row;
+}
+
+MRT_INLINE mrt_window mrt_window_of_rows(mrt_site_row t, mrt_site_row m, mrt_site_row b) {
+  mrt_window w;
+  w.ul = t.l, w.u = t.c, w.ur = t.r;
+  w.l = m.l, w.c = m.c, w.r = m.r;
+  w.dl = b.l, w.d = b.c, w.dr = b.r;
+  return w;
+}
+
 // The windows of the sites (ox0 + i) * step, y for i < MRT_PIXEL_VEC, with
 // out-of-frame neighbours mirrored reflect-101 (so they keep their colour).
 // Lanes at or past out_width repeat the last site and must not be stored.
@@ -205,12 +228,17 @@ MRT_INLINE int mrt_range_min_spread(uint lo) {
   return s_lo == 0 ? 0 : (v_lo * (2 * s_lo - 1) + 509) / 510;
 }
 
-// Whether any site of the window may hold a colour with V >= v_min and
-// max - min >= d_min. Each debayered channel is a rounded mean of window
-// bytes, so it lies between the window's least and greatest byte: where
-// their spread or their maximum is too small, no lane can be in any range.
-// Grey, white and black floor fail this byte test, and the int32 debayer
-// and HSV tests run only where colour may be.
+// Whether any site may hold a colour with V >= v_min and max - min >=
+// d_min, given the greatest (hi) and least (lo) byte of each lane's 3 x 3
+// window. Each debayered channel is a rounded mean of window bytes, so it
+// lies between them: where their spread or the greatest byte is too small,
+// no lane can be in any range. Grey, white and black floor fail this byte
+// test, and the int32 debayer and HSV tests run only where colour may be.
+MRT_INLINE int mrt_may_hold_colour(mrt_vuchar hi, mrt_vuchar lo, uchar v_min, uchar d_min) {
+  mrt_vuchar spread = hi - lo;
+  return mrt_any_vuchar(MRT_AS_VUCHAR((hi >= (mrt_vuchar)v_min) & (spread >= (mrt_vuchar)d_min)));
+}
+
 MRT_INLINE int mrt_window_may_hold_colour(mrt_window w, uchar v_min, uchar d_min) {
   mrt_vuchar hi = w.ul > w.u ? w.ul : w.u, lo = w.ul < w.u ? w.ul : w.u;
   hi = hi > w.ur ? hi : w.ur;
@@ -227,8 +255,22 @@ MRT_INLINE int mrt_window_may_hold_colour(mrt_window w, uchar v_min, uchar d_min
   lo = lo < w.d ? lo : w.d;
   hi = hi > w.dr ? hi : w.dr;
   lo = lo < w.dr ? lo : w.dr;
-  mrt_vuchar spread = hi - lo;
-  return mrt_any_vuchar(MRT_AS_VUCHAR((hi >= (mrt_vuchar)v_min) & (spread >= (mrt_vuchar)d_min)));
+  return mrt_may_hold_colour(hi, lo, v_min, d_min);
+}
+
+// The mask bits of one row of sites from their window (pre-test first).
+MRT_INLINE mrt_vint mrt_segment_sites(mrt_window w, int may, int bayer, int step, int ox0, mrt_vint x,
+                                      int y, uint range0_lo, uint range0_hi, uint range1_lo,
+                                      uint range1_hi, int num_colors) {
+  if (!may) return (mrt_vint)(0);
+  mrt_vint r, g, b;
+  if ((step & 1) == 0)
+    mrt_debayer_site_vec(w, bayer, ox0 * step, y, &r, &g, &b);
+  else
+    mrt_debayer_vec(w, bayer, x, y, &r, &g, &b);
+  mrt_vint bits = mrt_in_range_vec(r, g, b, range0_lo, range0_hi) & 1;
+  if (num_colors == 2) bits |= mrt_in_range_vec(r, g, b, range1_lo, range1_hi) & 2;
+  return bits;
 }
 
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
@@ -253,27 +295,53 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
     d_min = mrt_min(d_min, mrt_range_min_spread(range1_lo));
   }
   mrt_vint seen = (mrt_vint)(0);
-  for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
-    int oy = oy0 + j;
-    if (oy >= out_height) break;
-    int y = oy * step;
-    mrt_window w = mrt_load_window(mosaic, stride, width, height, step, ox0, out_width, y);
-    mrt_vint bits = (mrt_vint)(0);
-    if (mrt_window_may_hold_colour(w, (uchar)v_min, (uchar)d_min)) {
-      mrt_vint r, g, b;
-      if ((step & 1) == 0)
-        mrt_debayer_site_vec(w, bayer, ox0 * step, y, &r, &g, &b);
-      else
-        mrt_debayer_vec(w, bayer, x, y, &r, &g, &b);
-      bits = mrt_in_range_vec(r, g, b, range0_lo, range0_hi) & 1;
-      if (num_colors == 2) bits |= mrt_in_range_vec(r, g, b, range1_lo, range1_hi) & 2;
+  int x0 = ox0 * step;
+  if ((step == 1 || step == 2) && x0 >= 1 && ox0 + MRT_PIXEL_VEC <= out_width &&
+      x0 + (MRT_PIXEL_VEC - 1) * step + 1 < width) {
+    // Plain vectors (all items but those at the frame's left and right
+    // edges): consecutive windows share rows, so each mosaic row is loaded
+    // and reduced once (step 2: the previous bottom row is the next top).
+    __global const uchar* col = mosaic + x0 - 1;
+    int y = oy0 * step;
+    mrt_site_row top = mrt_site_row_at(col + mrt_reflect101(y - 1, height) * stride, step);
+    mrt_site_row mid = mrt_site_row_at(col + y * stride, step);
+    for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+      int oy = oy0 + j;
+      if (oy >= out_height) break;
+      y = oy * step;
+      if (j > 0 && step == 2) mid = mrt_site_row_at(col + y * stride, step);
+      mrt_site_row bot = mrt_site_row_at(col + mrt_reflect101(y + 1, height) * stride, step);
+      mrt_vuchar hi = top.hi > mid.hi ? top.hi : mid.hi, lo = top.lo < mid.lo ? top.lo : mid.lo;
+      hi = hi > bot.hi ? hi : bot.hi;
+      lo = lo < bot.lo ? lo : bot.lo;
+      int may = mrt_may_hold_colour(hi, lo, (uchar)v_min, (uchar)d_min);
+      mrt_vint bits = mrt_segment_sites(mrt_window_of_rows(top, mid, bot), may, bayer, step, ox0, x, y,
+                                        range0_lo, range0_hi, range1_lo, range1_hi, num_colors);
+      seen |= bits;
+      mrt_store_vuchar(MRT_CONVERT(uchar)(bits), mask + oy * out_width + ox0, aligned);
+      // Step 2: rows y - 1, y, y + 1, then y + 1, y + 2, y + 3.
+      // Step 1: rows y - 1, y, y + 1, then y, y + 1, y + 2.
+      if (step == 2) {
+        top = bot;
+      } else {
+        top = mid;
+        mid = bot;
+      }
+    }
+  } else {
+    for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+      int oy = oy0 + j;
+      if (oy >= out_height) break;
+      int y = oy * step;
+      mrt_window w = mrt_load_window(mosaic, stride, width, height, step, ox0, out_width, y);
+      int may = mrt_window_may_hold_colour(w, (uchar)v_min, (uchar)d_min);
+      mrt_vint bits = mrt_segment_sites(w, may, bayer, step, ox0, x, y, range0_lo, range0_hi, range1_lo,
+                                        range1_hi, num_colors);
       // Lanes past out_width hold no site (their debayer used the wrong
       // colours): only stored lanes count for the block map.
       seen |= bits & (ox0 + MRT_LANES < out_width);
+      mrt_store_vuchar_row(MRT_CONVERT(uchar)(bits), mask + oy * out_width + ox0, out_width - ox0, aligned);
     }
-    mrt_vuchar out = MRT_CONVERT(uchar)(bits);
-    __global uchar* dst = mask + oy * out_width + ox0;
-    mrt_store_vuchar_row(out, dst, out_width - ox0, aligned);
   }
   if (flags) flags[get_global_id(1) * mrt_block_cols(out_width) + get_global_id(0)] = (uchar)mrt_any(seen);
 }
