@@ -183,6 +183,37 @@ __attribute__((target("avx2,fma"))) int barcode_sums_avx2(const DiscPixels& px, 
 #undef MRT_ABS8
 #undef MRT_PENT8
 #endif
+// Solves the symmetric positive definite 6 x 6 system A x = b by Cholesky
+// (A is regularised, so a failing pivot means a degenerate read): cv::solve's
+// general path cost as much as all of read_barcode's sums.
+bool solve_spd6(const cv::Matx66d& A, const cv::Vec6d& b, double x[6]) {
+  double L[6][6] = {};
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      double sum = A(i, j);
+      for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
+      if (i == j) {
+        if (!(sum > 1e-12)) return false;
+        L[i][i] = std::sqrt(sum);
+      } else {
+        L[i][j] = sum / L[j][j];
+      }
+    }
+  }
+  double y[6];
+  for (int i = 0; i < 6; ++i) {
+    double sum = b[i];
+    for (int k = 0; k < i; ++k) sum -= L[i][k] * y[k];
+    y[i] = sum / L[i][i];
+  }
+  for (int i = 5; i >= 0; --i) {
+    double sum = y[i];
+    for (int k = i + 1; k < 6; ++k) sum -= L[k][i] * x[k];
+    x[i] = sum / L[i][i];
+  }
+  return true;
+}
+
 }  // namespace
 
 MarkerLevels measure_levels(const DiscPixels& px, double radius, double heading) {
@@ -308,8 +339,8 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading,
     A(b, b) += lambda;
     rhs[b] += 0.5 * lambda;
   }
-  cv::Vec6d x;
-  if (!cv::solve(A, rhs, x, cv::DECOMP_CHOLESKY)) return out;
+  double x[marker::kCells];
+  if (!solve_spd6(A, rhs, x)) return out;
   out.id = 0;
   out.margin = 0.5;
   for (int bit = 0; bit < marker::kCells; ++bit) {

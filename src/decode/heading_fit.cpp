@@ -386,7 +386,7 @@ HeadingFit refine_heading(const DiscPixels& px, double radius, double heading, i
   // whatever its shape, so the point where f(a - h) = f(a + h) is the true
   // heading, and a wide h averages over the pixel-grid ripple that a narrow
   // parabola would chase.
-  return parabolic_peak(px, radius, id, heading, 6.0 * M_PI / 180, 2, 1.0);
+  return parabolic_peak(px, radius, id, heading, 6.0 * M_PI / 180, 1, 1.0);
 }
 
 }  // namespace decode
