@@ -1,6 +1,7 @@
 #include "decode/cluster_split.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <tuple>
 
 namespace mrt {
@@ -62,8 +63,8 @@ std::vector<Cluster> cluster_and_split(const std::vector<Candidate>& candidates,
   for (const Cluster& c : cluster_candidates(candidates, scale, link_distance_px)) work.push_back({c, 0});
   if (work.empty()) return out;
 
-  const int cell = std::max(1, int(max_extent_px / scale));
-  const CandidateIndex index(candidates, cell);
+  // Built on the first cluster that needs splitting: most frames have none.
+  std::optional<CandidateIndex> index;
   std::vector<Candidate> members;
   while (!work.empty()) {
     Pending p = work.back();
@@ -75,11 +76,12 @@ std::vector<Cluster> cluster_and_split(const std::vector<Candidate>& candidates,
     }
     // Raise the threshold past the weakest score present, so each level
     // removes at least one candidate and the loop ends.
-    index.query(p.c, p.threshold, members);
+    if (!index) index.emplace(candidates, std::max(1, int(max_extent_px / scale)));
+    index->query(p.c, p.threshold, members);
     int weakest = 255;
     for (const auto& k : members) weakest = std::min<int>(weakest, k.score);
     const int next = std::max(p.threshold, weakest) + 1;
-    index.query(p.c, next, members);
+    index->query(p.c, next, members);
     for (const Cluster& c : cluster_candidates(members, scale, link_distance_px)) work.push_back({c, next});
   }
   std::sort(out.begin(), out.end(), [](const Cluster& a, const Cluster& b) {
