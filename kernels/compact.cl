@@ -65,7 +65,9 @@ void compact_candidates(__global const uchar* scores, int width, int height, int
   uint mine = 0;
   for (uint i = begin + lid * MRT_PIXEL_VEC; i < end; i += span) {
     if (i + MRT_PIXEL_VEC <= end) {
-      mine += mrt_sum_lanes(mrt_passes(*(__global const mrt_vuchar*)(scores + i), threshold));
+      // Most runs are floor (no score passes): a cheap any() skips the sum.
+      mrt_vuchar pass = mrt_passes(*(__global const mrt_vuchar*)(scores + i), threshold);
+      if (mrt_any_vuchar(pass)) mine += mrt_sum_lanes(pass);
     } else {
       for (uint j = i; j < end; ++j) mine += (int)scores[j] >= threshold;
     }
