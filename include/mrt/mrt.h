@@ -111,6 +111,10 @@ typedef struct mrt_hsv_range {
   uint8_t v_low, v_high;
 } mrt_hsv_range;
 
+/* The ring radii the decoder handles (mrt_params.radius_px), in px. */
+#define MRT_RADIUS_MIN_PX 4.0f
+#define MRT_RADIUS_MAX_PX 200.0f
+
 /* Tracker parameters. Always start from mrt_params_default(), which sets the
  * defaults given after each field, then change what differs. */
 typedef struct mrt_params {
@@ -118,7 +122,7 @@ typedef struct mrt_params {
   int height;           /* arena frame height in px; no default (0): must be set, even */
   int stride;           /* bytes per row of the frame; 0 (default) means width */
   mrt_bayer bayer;      /* MRT_BAYER_GRBG */
-  float radius_px;      /* outer ring radius R at full resolution: 13.0 */
+  float radius_px;      /* outer ring radius R at full resolution, MRT_RADIUS_MIN_PX..MRT_RADIUS_MAX_PX: 13.0 */
   int num_colors;       /* ring colours to look for, 1 (red) or 2 (red, blue): 1 */
   mrt_hsv_range colors[2]; /* red {170,10, 90,255, 60,255}; blue {100,130, 90,255, 60,255} */
   int downscale;        /* 1: detect on the 2x downscaled frame (faster), 0: full res: 1 */

@@ -61,8 +61,9 @@ mrt_status validate_params(const mrt_params &p, std::string &m) {
     m = what;
     return MRT_INVALID_PARAMETER;
   };
-  if (!std::isfinite(p.radius_px) || p.radius_px < 4.0f || p.radius_px > 200.0f)
-    return bad("radius_px must be 4..200 px (got " + std::to_string(p.radius_px) + ")");
+  if (!std::isfinite(p.radius_px) || p.radius_px < MRT_RADIUS_MIN_PX || p.radius_px > MRT_RADIUS_MAX_PX)
+    return bad("radius_px must be " + std::to_string(int(MRT_RADIUS_MIN_PX)) + ".." +
+               std::to_string(int(MRT_RADIUS_MAX_PX)) + " px (got " + std::to_string(p.radius_px) + ")");
   if (p.downscale != 0 && p.downscale != 1) return bad("downscale must be 0 or 1");
   if (p.downscale && p.radius_px < 8.0f)
     return bad("radius_px below 8 px leaves too few pixels after the 2x downscale: set downscale = 0");

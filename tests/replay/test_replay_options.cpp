@@ -83,6 +83,9 @@ TEST_CASE("bad command lines give one reason", "[replay][options]") {
       {{"--votes", "24", "x"}, "16 or 32"},
       {{"--votes", "16x", "x"}, "16 or 32"},
       {{"--radius", "-3", "x"}, "expects a radius"},
+      // The library's range (MRT_RADIUS_MIN_PX..MRT_RADIUS_MAX_PX), not a wider one of its own.
+      {{"--radius", "3.9", "x"}, "expects a radius in px (4..200)"},
+      {{"--radius", "201", "x"}, "expects a radius in px (4..200)"},
       {{"--radius", "", "x"}, "expects a radius"},
       {{"--colors", "green", "x"}, "red,blue"},
       {{"--detector", "sift", "x"}, "csw"},

@@ -44,7 +44,9 @@ std::map<std::string, OptionSpec> option_table() {
   std::map<std::string, OptionSpec> t;
   t["--radius"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
                      double r;
-                     if (!parse_float(v, 1.0, 1000.0, r)) return "expects a radius in px (1..1000)";
+                     if (!parse_float(v, MRT_RADIUS_MIN_PX, MRT_RADIUS_MAX_PX, r))
+                       return "expects a radius in px (" + std::to_string(int(MRT_RADIUS_MIN_PX)) + ".." +
+                              std::to_string(int(MRT_RADIUS_MAX_PX)) + ")";
                      o.params.radius_px = static_cast<float>(r);
                      return "";
                    }};
