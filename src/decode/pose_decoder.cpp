@@ -69,12 +69,20 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   src.copy_crop(x0, y0, size, size, s.raw);
   const cv::Rect valid = cv::Rect(-x0, -y0, src.width(), src.height()) & cv::Rect(0, 0, size, size);
   // Ringness straight from the mosaic: the values of OpenCV's bilinear
-  // demosaic, without the BGR crop.
-  ringness_from_mosaic(s.raw, cfg.bayer, cluster.color, s.ringness);
+  // demosaic, without the BGR crop. First only around the start, which is
+  // all the narrow ring passes read when the start is good (it mostly is);
+  // the whole crop for the wide search otherwise.
+  const double sx = cluster.x - x0, sy = cluster.y - y0;
+  const cv::Rect near = near_ring_box(sx, sy, R);
+  ringness_from_mosaic(s.raw, cfg.bayer, cluster.color, s.ringness, &near);
 
   // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
   const cv::Rect inner = valid & cv::Rect(1, 1, size - 2, size - 2);
-  const RingFit ring = fit_ring(s.ringness, inner, R, cluster.x - x0, cluster.y - y0);
+  RingFit ring = fit_ring(s.ringness, inner & near, R, sx, sy, false);
+  if (ring.needs_wide) {
+    ringness_from_mosaic(s.raw, cfg.bayer, cluster.color, s.ringness);
+    ring = fit_ring(s.ringness, inner, R, sx, sy, true);
+  }
   if (diag) {
     diag->ring_level = ring.level;
     diag->ring_residual = ring.residual;

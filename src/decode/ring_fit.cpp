@@ -670,7 +670,8 @@ __attribute__((target("avx2,fma"))) void ringness_row_avx2(const cv::Mat& raw, c
 
 }  // namespace
 
-void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out) {
+void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out,
+                          const cv::Rect* roi) {
   out.create(raw.size(), CV_32F);
   const int w = raw.cols, h = raw.rows;
   if (raw.empty() || raw.type() != CV_8UC1) {
@@ -679,24 +680,41 @@ void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::
   }
   const int* layout = kBayerLayout[std::clamp(static_cast<int>(pattern), 0, 3)];
   const int ring_colour = color == 1 ? 2 : 0;
-  std::fill(out.ptr<float>(0), out.ptr<float>(0) + w, 0.0f);
-  if (h > 1) std::fill(out.ptr<float>(h - 1), out.ptr<float>(h - 1) + w, 0.0f);
-  for (int y = 1; y < h - 1; ++y) {
+  const cv::Rect all(0, 0, w, h);
+  const cv::Rect box = roi ? (*roi & all) : all;
+  if (box.empty()) return;
+  // The crop's outer pixels are 0 (their demosaic would be extrapolated).
+  const int ya = std::max(box.y, 1), yb = std::min(box.y + box.height, h - 1);
+  const int xa = std::max(box.x, 1), xb = std::min(box.x + box.width, w - 1);
+  if (box.y == 0) std::fill(out.ptr<float>(0) + box.x, out.ptr<float>(0) + box.x + box.width, 0.0f);
+  if (h > 1 && box.y + box.height == h)
+    std::fill(out.ptr<float>(h - 1) + box.x, out.ptr<float>(h - 1) + box.x + box.width, 0.0f);
+  for (int y = ya; y < yb; ++y) {
     float* o = out.ptr<float>(y);
-    o[0] = 0;
-    o[w - 1] = 0;
+    if (box.x == 0) o[0] = 0;
+    if (box.x + box.width == w) o[w - 1] = 0;
+    if (xb <= xa) continue;
 #ifdef MRT_RING_AVX2
-    if (w - 2 >= 16 && cpu_has_avx2()) {
-      ringness_row_avx2(raw, layout, ring_colour, y, 1, w - 1, o);
+    if (xb - xa >= 16 && cpu_has_avx2()) {
+      ringness_row_avx2(raw, layout, ring_colour, y, xa, xb, o);
       continue;
     }
 #endif
-    ringness_row_scalar(raw, layout, ring_colour, y, 1, w - 1, o);
+    ringness_row_scalar(raw, layout, ring_colour, y, xa, xb, o);
   }
 }
 
+cv::Rect near_ring_box(double cx, double cy, double radius) {
+  // Narrow rays reach 1.35 R from an origin at most 0.2 R from the start,
+  // and bilinear sampling one pixel beyond.
+  const double reach = 1.55 * radius + 2;
+  const int x0 = static_cast<int>(std::floor(cx - reach)), y0 = static_cast<int>(std::floor(cy - reach));
+  const int x1 = static_cast<int>(std::ceil(cx + reach)), y1 = static_cast<int>(std::ceil(cy + reach));
+  return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+}
+
 RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, double cx,
-                 double cy) {
+                 double cy, bool wide_search) {
   RingFit fit;
   fit.rays_total = kRays;
   if (ringness.empty() || ringness.type() != CV_32F || !(radius > 1) || !std::isfinite(cx) ||
@@ -712,6 +730,10 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, 
   // trusted; anything else takes the wide search below.
   Pass pass = narrow_pass(ringness, inside, radius, cx, cy);
   const bool near_start = pass.circle.ok && std::hypot(pass.circle.a - cx, pass.circle.b - cy) < 0.2 * radius;
+  if (!near_start && !wide_search) {
+    fit.needs_wide = true;
+    return fit;
+  }
   if (!near_start) {
     // Wide first pass: the coarse centre may be ~0.4 R off.
     pass = cast_rays(ringness, inside, radius, cx, cy, 0.3 * radius, 1.8 * radius, 2, 0.8);

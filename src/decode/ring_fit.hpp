@@ -20,14 +20,21 @@ struct RingFit {
   int rays_good = 0;            // visible rays that gave an inlier inner edge
   int rays_total = 0;
   bool ok = false;              // a consistent ring was found
+  bool needs_wide = false;      // (wide_search = false) the start was too far off
 };
 
 // `ringness` is CV_32F; `valid` is the rectangle of it that holds frame
 // pixels (rays stop at its border so mirrored pixels never count);
 // (cx, cy) is the coarse centre in crop pixels, `radius` the outer ring
 // radius R in px.
+// With wide_search = false only the narrow passes from (cx, cy) run, and a
+// fit that moves more than 0.2 R returns needs_wide instead of searching:
+// those passes read only within near_ring_box(cx, cy, radius).
 RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, double cx,
-                 double cy);
+                 double cy, bool wide_search = true);
+
+// The pixels the narrow passes from (cx, cy) may read.
+cv::Rect near_ring_box(double cx, double cy, double radius);
 
 // R - max(G, B) (colour 0, red) or B - max(R, G) (colour 1, blue) of a BGR
 // crop, clipped at 0, as CV_32F.
@@ -38,7 +45,10 @@ void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out);
 // (cvtColor Bayer..2BGR) on every pixel but the crop's outer one, which is
 // set to 0 (demosaiced values there are extrapolated; nothing reads them).
 // No BGR image, no per-channel planes.
-void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out);
+// With `roi`, only the pixels inside it are computed (the others are left
+// as they were: keep readers inside roi).
+void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out,
+                          const cv::Rect* roi = nullptr);
 
 }  // namespace decode
 }  // namespace mrt
