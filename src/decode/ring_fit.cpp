@@ -504,21 +504,28 @@ Circle fit_concentric_columns(const PointColumns& P, int gauss_newton_steps) {
 // ring, a distractor or demosaic fringes spoil some rays).
 void robust_fit(Pass& pass, double radius, double ox, double oy, int max_rounds) {
   static thread_local PointColumns P;
+  static thread_local std::vector<double> abs_res, all_res;
+  static thread_local std::vector<unsigned char> kind;
   const size_t m = pass.pts.size();
   P.n = (m + 3) & ~size_t(3);
-  P.x.assign(P.n, 0.0);
-  P.y.assign(P.n, 0.0);
-  P.k1.assign(P.n, 0.0);
-  P.in.assign(P.n, 0.0);
+  P.x.resize(P.n);
+  P.y.resize(P.n);
+  P.k1.resize(P.n);
+  P.in.resize(P.n);
+  kind.resize(m);
+  P.count[0] = P.count[1] = 0;
   for (size_t i = 0; i < m; ++i) {
     const EdgePoint& p = pass.pts[i];
     P.x[i] = p.x - ox;
     P.y[i] = p.y - oy;
     P.k1[i] = p.kind == 1 ? 1.0 : 0.0;
     P.in[i] = p.inlier ? 1.0 : 0.0;
+    kind[i] = static_cast<unsigned char>(p.kind);
+    P.count[p.kind] += p.inlier;
   }
-  P.count[0] = P.count[1] = 0;
-  for (size_t i = 0; i < m; ++i) P.count[pass.pts[i].kind] += pass.pts[i].inlier;
+  for (size_t i = m; i < P.n; ++i) P.x[i] = P.y[i] = P.k1[i] = P.in[i] = 0.0;
+  all_res.resize(P.n);
+  abs_res.resize(m);
   // Algebraic fits while the inliers settle, geometric steps once they have.
   for (int it = 0; it < max_rounds; ++it) {
     Circle c = fit_concentric_columns(P, 0);
@@ -527,29 +534,30 @@ void robust_fit(Pass& pass, double radius, double ox, double oy, int max_rounds)
       break;
     }
     pass.circle = c;
-    static thread_local std::vector<double> abs_res, all_res;
-    abs_res.clear();
-    all_res.resize(P.n);
 #ifdef MRT_RING_AVX2
     if (cpu_has_avx2())
       abs_residuals_avx2(P, c, all_res.data());
     else
 #endif
       abs_residuals_scalar(P, c, all_res.data());
-    for (size_t i = 0; i < m; ++i)
-      if (P.in[i] > 0 && c.has[pass.pts[i].kind]) abs_res.push_back(all_res[i]);
-    const double sigma = 1.4826 * median_of(abs_res);
+    size_t used = 0;
+    for (size_t i = 0; i < m; ++i) {
+      abs_res[used] = all_res[i];
+      used += P.in[i] > 0 && c.has[kind[i]];
+    }
+    std::nth_element(abs_res.begin(), abs_res.begin() + used / 2, abs_res.begin() + used);
+    const double sigma = used ? 1.4826 * abs_res[used / 2] : 0.0;
     // The floor keeps sub-pixel noise from thinning the inliers; the cap
     // keeps a neighbour's ring (>= 0.16 R away) out even on a poor first fit.
     const double thr = std::clamp(3.0 * sigma, 0.35, std::max(0.35, 0.12 * radius));
     bool changed = false;
     P.count[0] = P.count[1] = 0;
     for (size_t i = 0; i < m; ++i) {
-      const int kind = pass.pts[i].kind;
-      const bool in = c.has[kind] && all_res[i] < thr;
+      const int k = kind[i];
+      const bool in = c.has[k] && all_res[i] < thr;
       changed |= in != (P.in[i] > 0);
       P.in[i] = in ? 1.0 : 0.0;
-      P.count[kind] += in;
+      P.count[k] += in;
     }
     if (!changed) break;
   }
