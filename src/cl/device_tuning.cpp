@@ -31,6 +31,7 @@ DeviceTuning tuning_for_device(cl_device_id device) {
     t.pixel_vec = 16;
     t.pixel_rows = 8;
     t.unaligned_vectors = true;
+    t.block_maps = true;
     t.cht_tile_x = 64;
     t.cht_tile_y = 32;
     t.cht_local = 256;

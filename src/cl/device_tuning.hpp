@@ -21,6 +21,12 @@ struct DeviceTuning {
   // (CPUs): the kernels then use plain vector accesses where vloadN/vstoreN
   // would be split into bytes (MRT_UNALIGNED_VECTORS, kernels/prelude.cl).
   bool unaligned_vectors = false;
+  // Whether Sobel and CSW skip empty blocks through the block maps
+  // (kernels/prelude.cl). A block is one work-item's pixels: on CPUs 16 x 8,
+  // where a map lookup is cheap against the block's work; GPUs' 4 x 1 items
+  // would read dozens of map bytes for CSW's reach, so they keep the full
+  // pass until measured on one.
+  bool block_maps = false;
   // Accumulator tile of one CHT work-group (in detection-grid pixels) and its
   // work-group size.
   size_t cht_tile_x = 64;

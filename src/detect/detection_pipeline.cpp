@@ -33,9 +33,12 @@ DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfi
   // Block maps (kernels/prelude.cl): which blocks of the mask and of the
   // edges hold a set pixel, so Sobel and CSW skip the empty floor.
   const auto &tune = rt.tuning();
-  const size_t blocks = cl::pixel_items_x(tune, size_t(cfg.grid_width())) * cl::pixel_items_y(tune, size_t(cfg.grid_height()));
-  mask_blocks_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, blocks);
-  edge_blocks_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, blocks);
+  if (tune.block_maps) {
+    const size_t blocks =
+        cl::pixel_items_x(tune, size_t(cfg.grid_width())) * cl::pixel_items_y(tune, size_t(cfg.grid_height()));
+    mask_blocks_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, blocks);
+    edge_blocks_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, blocks);
+  }
 
   std::vector<cl_short2> offsets = circle_offsets(cfg.circle_radius, cfg.votes);
   max_offset_ = max_offset(offsets);
@@ -54,13 +57,13 @@ DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfi
   const mrt_hsv_range &c1 = cfg.num_colors > 1 ? cfg.colors[1] : cfg.colors[0];
   cl::set_args(segment_.get(), mosaic_, W, W, H, bayer, step, gw, gh, cl_uint(pack_hsv_low(c0)),
                cl_uint(pack_hsv_high(c0)), cl_uint(pack_hsv_low(c1)), cl_uint(pack_hsv_high(c1)), nc, mask_,
-               mask_blocks_);
+               mask_blocks_.get());
   cl::set_args(sobel_.get(), mask_, gw, gh, cl_int(cfg.sobel_threshold), cl_int(cfg.sobel_exact ? 1 : 0), edges_,
-               mask_blocks_, edge_blocks_);
+               mask_blocks_.get(), edge_blocks_.get());
   if (cfg.detector == MRT_DETECTOR_CHT)
     cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), cl_int(max_offset_), nc, scores_);
   else
-    cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), nc, scores_, edge_blocks_,
+    cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), nc, scores_, edge_blocks_.get(),
                  cl_int(max_offset_));
   cl::set_args(compact_.get(), scores_, gw, gh, nc, cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates),
                counter_, list_);
