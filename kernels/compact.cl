@@ -12,35 +12,6 @@
 // per item (DeviceTuning::compact_item_pixels) keep the per-group cost (the
 // scan) small on CPUs.
 
-// Sum of the lanes of v (each 0 or 1 here), whatever the byte order.
-MRT_INLINE uint mrt_sum_lanes(mrt_vuchar v) {
-#if MRT_PIXEL_VEC == 16
-  ushort8 a = as_ushort8(v);
-  ushort8 b = (a & (ushort)0xff) + (a >> (ushort)8);
-  uint4 c = as_uint4(b);
-  uint4 d = (c & 0xffffu) + (c >> 16);
-  return d.x + d.y + d.z + d.w;
-#elif MRT_PIXEL_VEC == 8
-  ushort4 a = as_ushort4(v);
-  ushort4 b = (a & (ushort)0xff) + (a >> (ushort)8);
-  uint2 c = as_uint2(b);
-  uint2 d = (c & 0xffffu) + (c >> 16);
-  return d.x + d.y;
-#else
-  ushort2 a = as_ushort2(v);
-  ushort2 b = (a & (ushort)0xff) + (a >> (ushort)8);
-  uint c = as_uint(b);
-  return (c & 0xffffu) + (c >> 16);
-#endif
-}
-
-// 1 in the lanes whose score passes: s >= threshold for any int threshold.
-MRT_INLINE mrt_vuchar mrt_passes(mrt_vuchar s, int threshold) {
-  if (threshold <= 0) return (mrt_vuchar)(1);
-  if (threshold > 255) return (mrt_vuchar)(0);
-  return MRT_AS_VUCHAR(s >= (mrt_vuchar)((uchar)threshold)) & (uchar)1;
-}
-
 __kernel __attribute__((reqd_work_group_size(MRT_COMPACT_LOCAL, 1, 1)))
 void compact_candidates(__global const uchar* scores, int width, int height, int num_colors,
                         int threshold, uint capacity, __global uint* counter,
@@ -72,24 +43,9 @@ void compact_candidates(__global const uchar* scores, int width, int height, int
       for (uint j = i; j < end; ++j) mine += (int)scores[j] >= threshold;
     }
   }
-  scan[lid] = mine;
-  barrier(CLK_LOCAL_MEM_FENCE);
-
-  // Inclusive Hillis-Steele scan: log2(MRT_COMPACT_LOCAL) steps.
-  for (int off = 1; off < MRT_COMPACT_LOCAL; off <<= 1) {
-    uint add = lid >= off ? scan[lid - off] : 0u;
-    barrier(CLK_LOCAL_MEM_FENCE);
-    scan[lid] += add;
-    barrier(CLK_LOCAL_MEM_FENCE);
-  }
-  if (lid == MRT_COMPACT_LOCAL - 1) {
-    uint group_total = scan[lid];
-    base = group_total ? atomic_add(counter, group_total) : 0u;
-  }
-  barrier(CLK_LOCAL_MEM_FENCE);
+  uint at = mrt_group_reserve(scan, &base, lid, MRT_COMPACT_LOCAL, mine, counter);
 
   // Pass 2: write this item's candidates at its offset in the group's range.
-  uint at = base + scan[lid] - mine;
   if (mine == 0 || at >= capacity) return;
   for (uint i = begin + lid * MRT_PIXEL_VEC; i < end; i += span) {
     uint n = mrt_minu(MRT_PIXEL_VEC, end - i);

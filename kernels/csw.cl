@@ -18,31 +18,31 @@ MRT_INLINE mrt_vuchar mrt_add_sat_vuchar(mrt_vuchar a, mrt_vuchar b) {
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
 // (ceil(width / MRT_PIXEL_VEC), ceil(height / MRT_PIXEL_ROWS)) rounded up to
 // it. num_colors score planes are written (scores = min(count, 255)).
-// edge_flags may be NULL (no skipping).
+// edge_flags may be NULL (no skipping). Unless counter is NULL, the kernel
+// also does compact_candidates' job on its scores (same entries, counter
+// and capacity semantics; counter zeroed beforehand), one atomic per group.
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void csw_votes(__global const uchar* edges, int width, int height, __constant short2* offsets,
                int n_points, int num_colors, __global uchar* scores, __global const uchar* edge_flags,
-               int reach) {
+               int reach, int threshold, uint capacity, __global uint* counter, __global uint2* list) {
+  __local uint scan[MRT_PIXEL_LX * MRT_PIXEL_LY];
+  __local uint base;
   int x0 = get_global_id(0) * MRT_PIXEL_VEC;
   int y0 = get_global_id(1) * MRT_PIXEL_ROWS;
-  if (x0 >= width || y0 >= height) return;
+  // No early return: with a list every item of the group meets the
+  // barriers of the reservation below.
+  int inside = x0 < width && y0 < height;
   int plane = width * height;
   int aligned = width % MRT_PIXEL_VEC == 0;
   // No edge within the circle's reach of the block: every score is 0.
-  if (edge_flags && !mrt_blocks_near(edge_flags, width, height, get_global_id(0), get_global_id(1), reach)) {
-    for (int j = 0; j < MRT_PIXEL_ROWS && y0 + j < height; ++j) {
-      __global uchar* dst = scores + (y0 + j) * width + x0;
-      mrt_store_vuchar_row((mrt_vuchar)(0), dst, width - x0, aligned);
-      if (num_colors == 2) mrt_store_vuchar_row((mrt_vuchar)(0), dst + plane, width - x0, aligned);
-    }
-    return;
-  }
+  int active = inside && !(edge_flags && !mrt_blocks_near(edge_flags, width, height, get_global_id(0),
+                                                          get_global_id(1), reach));
   mrt_vuchar total0[MRT_PIXEL_ROWS], total1[MRT_PIXEL_ROWS];
   #pragma unroll
   for (int j = 0; j < MRT_PIXEL_ROWS; ++j) total0[j] = total1[j] = (mrt_vuchar)(0);
   // Chunks of at most 127 points, so that the uchar counts cannot wrap
   // (colour 1 is counted in steps of 2: e & 2 saves a shift per sample).
-  for (int k0 = 0; k0 < n_points; k0 += 127) {
+  for (int k0 = 0; active && k0 < n_points; k0 += 127) {
     int k1 = mrt_min(k0 + 127, n_points);
     mrt_vuchar count0[MRT_PIXEL_ROWS], count1[MRT_PIXEL_ROWS];
     #pragma unroll
@@ -89,22 +89,60 @@ void csw_votes(__global const uchar* edges, int width, int height, __constant sh
       total1[j] = mrt_add_sat_vuchar(total1[j], count1[j] >> (uchar)1);
     }
   }
-  #pragma unroll
-  for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
-    int y = y0 + j;
-    if (y >= height) break;
-    __global uchar* dst = scores + y * width + x0;
-    if (x0 + MRT_PIXEL_VEC <= width) {
-      mrt_store_vuchar(total0[j], dst, aligned);
-      if (num_colors == 2) mrt_store_vuchar(total1[j], dst + plane, aligned);
-    } else {
+  if (inside) {
+    #pragma unroll
+    for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+      int y = y0 + j;
+      if (y >= height) break;
+      __global uchar* dst = scores + y * width + x0;
+      if (x0 + MRT_PIXEL_VEC <= width) {
+        mrt_store_vuchar(total0[j], dst, aligned);
+        if (num_colors == 2) mrt_store_vuchar(total1[j], dst + plane, aligned);
+      } else {
+        uchar t0[MRT_PIXEL_VEC], t1[MRT_PIXEL_VEC];
+        MRT_VSTORE(total0[j], 0, t0);
+        MRT_VSTORE(total1[j], 0, t1);
+        for (int i = 0; i < width - x0; ++i) {
+          dst[i] = t0[i];
+          if (num_colors == 2) dst[plane + i] = t1[i];
+        }
+      }
+    }
+  }
+  if (!counter) return;  // the same for the whole launch
+
+  // Compaction fused in (compact_candidates' entries and semantics): the
+  // scores are still in registers, and most blocks have none that pass.
+  mrt_vuchar in_frame = MRT_AS_VUCHAR(MRT_CONVERT(char)(x0 + MRT_LANES < width)) & (uchar)1;
+  uint mine = 0;
+  // (A threshold <= 0 passes every pixel, the 0 scores of skipped blocks too.)
+  if (inside && (active || threshold <= 0)) {
+    #pragma unroll
+    for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
+      if (y0 + j >= height) break;
+      mrt_vuchar p0 = mrt_passes(total0[j], threshold) & in_frame;
+      if (mrt_any_vuchar(p0)) mine += mrt_sum_lanes(p0);
+      if (num_colors == 2) {
+        mrt_vuchar p1 = mrt_passes(total1[j], threshold) & in_frame;
+        if (mrt_any_vuchar(p1)) mine += mrt_sum_lanes(p1);
+      }
+    }
+  }
+  int lid = get_local_id(1) * MRT_PIXEL_LX + get_local_id(0);
+  uint at = mrt_group_reserve(scan, &base, lid, MRT_PIXEL_LX * MRT_PIXEL_LY, mine, counter);
+  // No return after the barriers: writes stop at the capacity instead.
+  if (mine > 0 && at < capacity) {
+    for (int j = 0; j < MRT_PIXEL_ROWS && y0 + j < height; ++j) {
       uchar t0[MRT_PIXEL_VEC], t1[MRT_PIXEL_VEC];
       MRT_VSTORE(total0[j], 0, t0);
       MRT_VSTORE(total1[j], 0, t1);
-      for (int i = 0; i < width - x0; ++i) {
-        dst[i] = t0[i];
-        if (num_colors == 2) dst[plane + i] = t1[i];
-      }
+      for (int c = 0; c < num_colors; ++c)
+        for (int i = 0; i < MRT_PIXEL_VEC && x0 + i < width; ++i) {
+          uint v = c == 0 ? t0[i] : t1[i];
+          if ((int)v < threshold) continue;
+          if (at < capacity) list[at] = (uint2)((uint)(x0 + i) | ((uint)(y0 + j) << 16), v | ((uint)c << 8));
+          ++at;
+        }
     }
   }
 }

@@ -251,3 +251,55 @@ MRT_INLINE int mrt_blocks_near(__global const uchar* flags, int width, int heigh
     for (int x = x0; x <= x1 && x < cols; ++x) any |= flags[y * cols + x];
   return any != 0;
 }
+
+// Sum of the lanes of v (each 0 or 1 here), whatever the byte order.
+MRT_INLINE uint mrt_sum_lanes(mrt_vuchar v) {
+#if MRT_PIXEL_VEC == 16
+  ushort8 a = as_ushort8(v);
+  ushort8 b = (a & (ushort)0xff) + (a >> (ushort)8);
+  uint4 c = as_uint4(b);
+  uint4 d = (c & 0xffffu) + (c >> 16);
+  return d.x + d.y + d.z + d.w;
+#elif MRT_PIXEL_VEC == 8
+  ushort4 a = as_ushort4(v);
+  ushort4 b = (a & (ushort)0xff) + (a >> (ushort)8);
+  uint2 c = as_uint2(b);
+  uint2 d = (c & 0xffffu) + (c >> 16);
+  return d.x + d.y;
+#else
+  ushort2 a = as_ushort2(v);
+  ushort2 b = (a & (ushort)0xff) + (a >> (ushort)8);
+  uint c = as_uint(b);
+  return (c & 0xffffu) + (c >> 16);
+#endif
+}
+
+// 1 in the lanes whose score passes: s >= threshold for any int threshold.
+MRT_INLINE mrt_vuchar mrt_passes(mrt_vuchar s, int threshold) {
+  if (threshold <= 0) return (mrt_vuchar)(1);
+  if (threshold > 255) return (mrt_vuchar)(0);
+  return MRT_AS_VUCHAR(s >= (mrt_vuchar)((uchar)threshold)) & (uchar)1;
+}
+
+// Reserves `mine` list entries for each of the n items of a work-group with
+// ONE global atomic for the group (per-item atomics are very slow on CPUs):
+// an inclusive Hillis-Steele scan of the counts in `scan` (n entries), then
+// the group's base from counter. Returns the item's first entry. Every item
+// of the group must call it (barriers).
+MRT_INLINE uint mrt_group_reserve(__local uint* scan, __local uint* base, int lid, int n, uint mine,
+                                  __global uint* counter) {
+  scan[lid] = mine;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (int off = 1; off < n; off <<= 1) {
+    uint add = lid >= off ? scan[lid - off] : 0u;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    scan[lid] += add;
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+  if (lid == n - 1) {
+    uint group_total = scan[lid];
+    *base = group_total ? atomic_add(counter, group_total) : 0u;
+  }
+  barrier(CLK_LOCAL_MEM_FENCE);
+  return *base + scan[lid] - mine;
+}

@@ -63,8 +63,9 @@ DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfi
   if (cfg.detector == MRT_DETECTOR_CHT)
     cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), cl_int(max_offset_), nc, scores_);
   else
+    // CSW compacts its own scores (kernels/csw.cl): no compaction pass.
     cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), nc, scores_, edge_blocks_.get(),
-                 cl_int(max_offset_));
+                 cl_int(max_offset_), cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates), counter_, list_);
   cl::set_args(compact_.get(), scores_, gw, gh, nc, cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates),
                counter_, list_);
 }
@@ -127,20 +128,16 @@ void DetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &total, Dev
   cl::Event seg_ev, sob_ev, vote_ev, zero_ev, comp_ev, count_ev, list_ev;
   enqueue_2d(segment_.get(), gw, gh, seg_ev);
   enqueue_2d(sobel_.get(), gw, gh, sob_ev);
-  if (cfg_.detector == MRT_DETECTOR_CHT) {
-    const size_t tiles = ((gw + t.cht_tile_x - 1) / t.cht_tile_x) * ((gh + t.cht_tile_y - 1) / t.cht_tile_y);
-    const size_t global = tiles * t.cht_local, local = t.cht_local;
-    cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), votes_.get(), 1, nullptr, &global, &local, 0, nullptr,
-                                        vote_ev.out()),
-                 "enqueue cht_votes");
-  } else {
-    enqueue_2d(votes_.get(), gw, gh, vote_ev);
-  }
   const cl_uint zero = 0;
   cl::cl_check(clEnqueueWriteBuffer(queue_.get(), counter_.get(), CL_FALSE, 0, sizeof(zero), &zero, 0, nullptr,
                                     zero_ev.out()),
                "reset candidate counter");
-  {
+  if (cfg_.detector == MRT_DETECTOR_CHT) {
+    const size_t tiles = ((gw + t.cht_tile_x - 1) / t.cht_tile_x) * ((gh + t.cht_tile_y - 1) / t.cht_tile_y);
+    const size_t cht_global = tiles * t.cht_local, cht_local = t.cht_local;
+    cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), votes_.get(), 1, nullptr, &cht_global, &cht_local, 0,
+                                        nullptr, vote_ev.out()),
+                 "enqueue cht_votes");
     // Each work-item of compaction scans compact_item_pixels pixels of its
     // group's chunk (cl::compact_groups).
     const size_t groups = cl::compact_groups(t, gw * gh * size_t(cfg_.num_colors));
@@ -148,6 +145,8 @@ void DetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &total, Dev
     cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), compact_.get(), 1, nullptr, &global, &local, 0, nullptr,
                                         comp_ev.out()),
                  "enqueue compact_candidates");
+  } else {
+    enqueue_2d(votes_.get(), gw, gh, vote_ev);  // compacts as it goes
   }
   cl_uint found = 0;
   cl::cl_check(clEnqueueReadBuffer(queue_.get(), counter_.get(), CL_TRUE, 0, sizeof(found), &found, 0, nullptr,

@@ -1,5 +1,6 @@
 // csw_votes against the host reference, for the circle tables the tracker
 // uses (16 and 32 points, several radii).
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "detect/circle_offsets.hpp"
@@ -23,7 +24,8 @@ std::vector<uint8_t> run_csw(const Build &b, const std::vector<uint8_t> &edges, 
   cl::Buffer out = filled_buffer<cl_uchar>(n);
   cl::Buffer blocks = upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
   cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()), cl_int(num_colors),
-               out, skip ? blocks.get() : cl_mem(nullptr), cl_int(detect::max_offset(offsets)));
+               out, skip ? blocks.get() : cl_mem(nullptr), cl_int(detect::max_offset(offsets)), cl_int(1),
+               cl_uint(0), cl_mem(nullptr), cl_mem(nullptr));
   launch_pixels(b.tuning, k.get(), w, h);
   return download<uint8_t>(out, n);
 }
@@ -93,5 +95,82 @@ TEST_CASE("csw_votes saturates long offset tables at 255", "[kernels][csw]") {
       INFO(b.name);
       CHECK(run_csw(b, dense, w, h, offsets, num_colors) == want);
     }
+  }
+}
+
+namespace {
+
+struct FusedList {
+  cl_uint counter;
+  std::vector<reference::Candidate> entries;  // sorted
+  bool guard_intact = true;
+};
+
+// csw_votes with its compaction on (counter and list given), against the
+// reference compaction of the reference scores.
+FusedList run_csw_compact(const Build &b, const std::vector<uint8_t> &edges, int w, int h,
+                          const std::vector<cl_short2> &offsets, int num_colors, int threshold,
+                          cl_uint capacity) {
+  const size_t guard = 64;
+  cl::Kernel k = cl::make_kernel(b.program, "csw_votes");
+  cl::Buffer in = upload(edges);
+  cl::Buffer table = upload(offsets);
+  cl::Buffer out = filled_buffer<cl_uchar>(static_cast<size_t>(w) * h * num_colors);
+  cl::Buffer blocks = upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
+  cl::Buffer counter = upload(std::vector<cl_uint>{0});
+  cl::Buffer list = filled_buffer<cl_uint2>(capacity + guard, 0xFF);
+  cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()), cl_int(num_colors), out, blocks,
+               cl_int(detect::max_offset(offsets)), cl_int(threshold), capacity, counter, list);
+  launch_pixels(b.tuning, k.get(), w, h);
+  FusedList r;
+  r.counter = download<cl_uint>(counter, 1)[0];
+  const auto raw = download<cl_uint2>(list, capacity + guard);
+  for (size_t i = 0; i < std::min<size_t>(r.counter, capacity); ++i)
+    r.entries.push_back({int(raw[i].s[0] & 0xffff), int(raw[i].s[0] >> 16), int(raw[i].s[1] & 0xff),
+                         int(raw[i].s[1] >> 8)});
+  for (size_t i = capacity; i < raw.size(); ++i)
+    r.guard_intact = r.guard_intact && raw[i].s[0] == 0xFFFFFFFFu && raw[i].s[1] == 0xFFFFFFFFu;
+  std::sort(r.entries.begin(), r.entries.end());
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("csw_votes compacts its scores like compact_candidates", "[kernels][csw][compact]") {
+  struct Size {
+    int w, h;
+  };
+  for (Size sz : {Size{130, 66}, Size{301, 157}, Size{20, 17}})
+    for (int num_colors : {1, 2})
+      for (int threshold : {10, 6, 0}) {
+        INFO(sz.w << "x" << sz.h << " colours " << num_colors << " threshold " << threshold);
+        auto offsets = detect::circle_offsets(6.5f, 16);
+        auto rings = ring_edges(sz.w, sz.h, 6.5f, num_colors, 7);
+        auto want = reference::compact(reference::csw(rings, sz.w, sz.h, to_reference(offsets), num_colors), sz.w,
+                                       sz.h, num_colors, threshold);
+        for (const Build &b : builds()) {
+          INFO(b.name);
+          FusedList got = run_csw_compact(b, rings, sz.w, sz.h, offsets, num_colors, threshold, 1u << 20);
+          CHECK(got.counter == want.size());
+          CHECK(got.entries == want);
+          CHECK(got.guard_intact);
+        }
+      }
+}
+
+TEST_CASE("csw_votes' compaction saturates without overflowing", "[kernels][csw][compact]") {
+  const int w = 130, h = 66;
+  auto offsets = detect::circle_offsets(3.0f, 16);
+  auto noise = random_edges(w, h, 30, 2, 11);
+  auto want = reference::compact(reference::csw(noise, w, h, to_reference(offsets), 2), w, h, 2, 5);
+  REQUIRE(want.size() > 100);
+  for (cl_uint capacity : {cl_uint(0), cl_uint(1), cl_uint(want.size() / 3), cl_uint(want.size())}) {
+    INFO("capacity " << capacity << " of " << want.size());
+    FusedList got = run_csw_compact(builds()[0], noise, w, h, offsets, 2, 5, capacity);
+    CHECK(got.counter == want.size());
+    CHECK(got.entries.size() == capacity);
+    CHECK(got.guard_intact);
+    CHECK(std::adjacent_find(got.entries.begin(), got.entries.end()) == got.entries.end());
+    CHECK(std::includes(want.begin(), want.end(), got.entries.begin(), got.entries.end()));
   }
 }
