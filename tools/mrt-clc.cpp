@@ -2,7 +2,10 @@
 // mrt_context_create accepts in place of a device spec, each with the record
 // (FILE.mrtmeta) that lets the library refuse a binary of other sources or
 // for another device. Also writes the record of an .aocx that aoc built, and
-// prints the -D values of the streaming FPGA form (docs/fpga.md).
+// prints the -D values of the streaming FPGA form (docs/fpga.md). With
+// --stream it builds the streaming form emulated for PoCL (a binary on which
+// mrt_tracker_create runs the streaming pipeline), or records an .aocx with
+// the streaming form's sizes.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -26,9 +29,16 @@ const char kUsage[] =
     "       mrt-clc --record FILE [--device SPEC] [--define NAME=VALUE]...\n"
     "         write FILE.mrtmeta for a binary built elsewhere (an .aocx from aoc),\n"
     "         naming SPEC's device and driver and these sources\n"
-    "       mrt-clc --stream-defines --width W --height H [--radius R] [--votes N]\n"
-    "               [--downscale 0|1] [--streams 1|2|4]\n"
+    "       mrt-clc --stream-defines SIZES\n"
     "         print the -D values of the streaming (FPGA) form for aoc\n"
+    "       mrt-clc --stream SIZES [--device SPEC] -o FILE\n"
+    "         build the streaming form emulated over buffers (-DMRT_STREAM_EMULATE=1,\n"
+    "         for PoCL): a tracker on this binary runs the streaming pipeline\n"
+    "       mrt-clc --stream SIZES --record FILE.aocx [--device SPEC]\n"
+    "         write the record of an .aocx that aoc built with --stream-defines SIZES\n"
+    "       SIZES: --width W --height H [--radius R] [--votes 16|32] [--downscale 0|1]\n"
+    "              [--streams 1|2|4] (defaults as mrt_params_default; trackers on the\n"
+    "              binary must use the same width, radius, votes and downscale)\n"
     "       mrt-clc --list\n"
     "         list the OpenCL devices\n";
 
@@ -41,6 +51,13 @@ long int_arg(const std::string &name, const std::string &text, long lo, long hi)
   long v = 0;
   if (!mrt::tools::parse_int(text, lo, hi, v))
     throw std::invalid_argument(name + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return v;
+}
+
+double float_arg(const std::string &name, const std::string &text, double lo, double hi) {
+  double v = 0;
+  if (!mrt::tools::parse_float(text, lo, hi, v))
+    throw std::invalid_argument(name + " must be a number in " + std::to_string(int(lo)) + ".." + std::to_string(int(hi)));
   return v;
 }
 
@@ -58,7 +75,7 @@ mrt::cl::BinaryRecord record_for(cl_device_id device, const std::vector<unsigned
 
 int main(int argc, char **argv) {
   std::string device, out, record, extra;
-  bool list = false, stream = false;
+  bool list = false, stream = false, stream_build = false;
   mrt_params p;
   mrt_params_default(&p);
   int streams = 1;
@@ -75,9 +92,10 @@ int main(int argc, char **argv) {
       else if (a == "--define") extra += (extra.empty() ? "-D" : " -D") + value();
       else if (a == "--list") list = true;
       else if (a == "--stream-defines") stream = true;
+      else if (a == "--stream") stream_build = true;
       else if (a == "--width") p.width = int(int_arg(a, value(), 2, 65534));
       else if (a == "--height") p.height = int(int_arg(a, value(), 2, 65534));
-      else if (a == "--radius") p.radius_px = float(int_arg(a, value(), 2, 200));
+      else if (a == "--radius") p.radius_px = float(float_arg(a, value(), 2, 200));
       else if (a == "--votes") p.votes = int(int_arg(a, value(), 4, 64));
       else if (a == "--downscale") p.downscale = int(int_arg(a, value(), 0, 1));
       else if (a == "--streams") streams = int(int_arg(a, value(), 1, 4));
@@ -86,6 +104,18 @@ int main(int argc, char **argv) {
     }
     if (int(list) + int(stream) + int(!record.empty()) + int(!out.empty()) != 1)
       return usage_error("give exactly one of -o, --record, --stream-defines, --list");
+    if (stream_build && out.empty() && record.empty())
+      return usage_error("--stream goes with -o FILE (emulated form) or --record FILE (an .aocx)");
+    if (stream_build) {
+      std::string why;
+      if (mrt::validate_params(p, why) != MRT_SUCCESS) return usage_error(why);
+      const mrt::detect::DetectionConfig cfg = mrt::detection_config(p);
+      // The emulated form for a build here; the channel form's sizes for the
+      // record of an .aocx, which aoc built without MRT_STREAM_EMULATE.
+      const std::string defs =
+          out.empty() ? mrt::cl::stream_defines(cfg, streams) : mrt::cl::emulated_stream_options(cfg, streams);
+      extra = extra.empty() ? defs : defs + " " + extra;
+    }
 
     if (list) {
       std::printf("%s", mrt::cl::describe_devices(mrt::cl::list_devices()).c_str());

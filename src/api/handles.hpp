@@ -6,7 +6,7 @@
 
 #include "cl/runtime.hpp"
 #include "decode/pose_decoder.hpp"
-#include "detect/detection_pipeline.hpp"
+#include "detect/frame_detector.hpp"
 #include "mrt/mrt.h"
 
 struct mrt_context {
@@ -16,7 +16,8 @@ struct mrt_context {
 struct mrt_tracker {
   mrt_context *ctx = nullptr;
   mrt_params params{};
-  std::unique_ptr<mrt::detect::DetectionPipeline> pipeline;
+  // The NDRange or the streaming form, as the context's program holds them.
+  std::unique_ptr<mrt::detect::FrameDetector> pipeline;
   mrt::decode::DecoderConfig decoder{};
   float link_distance = 0;
   int decode_threads = 0;

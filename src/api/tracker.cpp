@@ -101,7 +101,10 @@ mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params, mrt_tr
     t->ctx = ctx;
     t->params = *params;
     t->params.stride = mrt::effective_stride(*params);
-    t->pipeline = std::make_unique<mrt::detect::DetectionPipeline>(*ctx->runtime, mrt::detection_config(*params));
+    // The streaming form where the context's program is a streaming
+    // binary (an .aocx, or mrt-clc --stream for PoCL): refused, with
+    // MRT_INVALID_BINARY, when it was built for other sizes than params.
+    t->pipeline = mrt::detect::make_frame_detector(*ctx->runtime, mrt::detection_config(*params));
     t->decoder.radius_px = params->radius_px;
     t->decoder.bayer = params->bayer;
     t->decoder.num_colors = params->num_colors;

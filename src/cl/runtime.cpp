@@ -133,6 +133,7 @@ std::unique_ptr<Runtime> Runtime::create(const char *spec_in, const std::string 
     rt->program_ = program_from_binary(rt->context(), rt->device_, bin.bytes, rt->options_,
                                        "program binary '" + spec + "'");
     rt->origin_ = Origin::Binary;
+    rt->binary_path_ = spec;
     return rt;
   }
   const ProgramCache cache = ProgramCache::from_environment();

@@ -7,6 +7,7 @@
 #include <CL/cl.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "cl/cl_handles.hpp"
@@ -35,6 +36,8 @@ class Runtime {
   // binary the spec named.
   Origin program_origin() const { return origin_; }
   const std::string &build_options() const { return options_; }
+  // The program binary the spec named; empty for a source or cache build.
+  const std::string &binary_path() const { return binary_path_; }
 
   cl_context context() const { return context_.get(); }
   cl_device_id device() const { return device_; }
@@ -48,6 +51,10 @@ class Runtime {
   bool unified_memory() const { return unified_memory_; }
   // New in-order profiling queue on this device (one per tracker).
   Queue make_queue() const;
+  // Held by a tracker while it runs a frame through the device's one
+  // streaming pipeline (the autorun kernels and channels of an FPGA
+  // program), which trackers of this context share.
+  std::mutex &stream_pipeline_mutex() const { return stream_pipeline_mutex_; }
 
  private:
   Runtime() = default;
@@ -60,6 +67,8 @@ class Runtime {
   bool unified_memory_ = false;
   Origin origin_ = Origin::Source;
   std::string options_;
+  std::string binary_path_;
+  mutable std::mutex stream_pipeline_mutex_;
 };
 
 class DeviceNotFound : public std::runtime_error {

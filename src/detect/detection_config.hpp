@@ -19,6 +19,7 @@ struct DetectionConfig {
   int vote_threshold = 10;
   int sobel_threshold = 32;
   bool sobel_exact = false;
+  float radius_px = 13.0f;     // marker ring radius at full resolution (mrt_params)
   float circle_radius = 6.0f;  // detection circle radius in detection-grid px
   uint32_t max_candidates = 262144;
 

@@ -9,33 +9,26 @@
 #include "cl/runtime.hpp"
 #include "decode/clustering.hpp"
 #include "detect/detection_config.hpp"
+#include "detect/frame_detector.hpp"
 
 namespace mrt::detect {
 
-// One centre candidate in detection-grid pixels, as compact.cl writes it:
-// the clustering's own input type, so no copy stands between the two.
-using RawCandidate = decode::Candidate;
-
-struct DeviceTimes {
-  double upload_ms = 0, segment_ms = 0, sobel_ms = 0, detect_ms = 0, compact_ms = 0, readback_ms = 0;
-};
-
-class DetectionPipeline {
+class DetectionPipeline : public FrameDetector {
  public:
   DetectionPipeline(const cl::Runtime &rt, const DetectionConfig &cfg);
 
   // Hands one frame (height rows of `stride` bytes, `size` readable bytes)
   // to the device: copied into the device mosaic, or read in place where the
   // device shares host memory. The frame must stay valid until run() returns.
-  void upload_frame(const uint8_t *frame, size_t stride, size_t size);
+  void upload_frame(const uint8_t *frame, size_t stride, size_t size) override;
   // Copies four 2 x 2 camera tiles straight into their quadrants.
-  void upload_tiles(const uint8_t *const tiles[4], size_t tile_stride);
+  void upload_tiles(const uint8_t *const tiles[4], size_t tile_stride) override;
   // Runs the kernels on the uploaded mosaic. `total` is the number of
   // candidates found, which exceeds out.size() when the list saturated.
-  void run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times);
+  void run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times) override;
 
-  const DetectionConfig &config() const { return cfg_; }
-  cl_command_queue queue() const { return queue_.get(); }
+  const DetectionConfig &config() const override { return cfg_; }
+  cl_command_queue queue() const override { return queue_.get(); }
   // Device buffers, for tests and tools that look at intermediate images.
   cl_mem mask_buffer() const { return mask_.get(); }
   cl_mem edge_buffer() const { return edges_.get(); }

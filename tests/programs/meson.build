@@ -5,7 +5,11 @@ programs_env.set('POCL_CACHE_DIR', meson.project_build_root() / 'pocl-cache')
 programs_env.set('MRT_PROGRAM_CACHE', 'off')
 programs_env.set('MRT_CLC', mrt_clc_exe.full_path())
 programs_env.set('MRT_PROGRAMS_WORKDIR', meson.current_build_dir() / 'work')
+programs_env.set('MRT_REPLAY_BIN', mrt_replay_exe.full_path())
 test_programs = executable('test_programs',
-  files('programs_fixture.cpp', 'test_program_binary.cpp', 'test_program_cache.cpp'),
-  dependencies : [catch_dep, mrt_core_dep, render_dep, opencv, opencl])
-test('programs', test_programs, env : programs_env, depends : mrt_clc_exe, timeout : 900)
+  files('programs_fixture.cpp', 'test_program_binary.cpp', 'test_program_cache.cpp',
+        'test_stream_tracker.cpp'),
+  include_directories : include_directories('../replay'),
+  dependencies : [catch_dep, mrt_core_dep, render_dep, tools_common_dep, opencv, opencl])
+test('programs', test_programs, env : programs_env, depends : [mrt_clc_exe, mrt_replay_exe],
+  timeout : 900)

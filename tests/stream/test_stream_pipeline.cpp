@@ -15,6 +15,7 @@
 
 #include "api/params.hpp"
 #include "cl/cl_handles.hpp"
+#include "detect/detection_pipeline.hpp"
 #include "marker_renderer.hpp"
 #include "stream_runner.hpp"
 
@@ -98,7 +99,7 @@ TEST_CASE("the emulated streaming form gives the NDRange form's images and candi
       p.downscale = c.downscale;
       p.sobel_exact = c.exact;
       const mrt::detect::DetectionConfig cfg = mrt::detection_config(p);
-      auto rt = mrt::cl::Runtime::create("pocl", mrt::test::emulated_stream_options(cfg, c.streams));
+      auto rt = mrt::cl::Runtime::create("pocl", mrt::cl::emulated_stream_options(cfg, c.streams));
 
       // The NDRange form, as the tracker runs it.
       mrt::detect::DetectionPipeline nd(*rt, cfg);
@@ -133,7 +134,9 @@ TEST_CASE("the emulated streaming form gives the NDRange form's images and candi
         REQUIRE(border_edges > 50);
       }
 
-      const auto bands = mrt::test::run_stream(*rt, cfg, c.streams, mosaic);
+      const mrt::test::StreamRun run = mrt::test::run_stream(*rt, cfg, mosaic);
+      const auto &bands = run.bands;
+      REQUIRE(bands.size() == size_t(c.streams));
       std::vector<RawCandidate> st_candidates;
       uint32_t st_total = 0;
       for (size_t b = 0; b < bands.size(); ++b) {
@@ -154,12 +157,21 @@ TEST_CASE("the emulated streaming form gives the NDRange form's images and candi
         st_total += o.found;
       }
       CHECK(st_total == nd_total);
+      // The tracker's list: every band's candidates, the same total.
+      CHECK(run.total == nd_total);
+      std::vector<RawCandidate> merged = run.merged;
+      sort_candidates(merged);
       sort_candidates(nd_candidates);
       sort_candidates(st_candidates);
       REQUIRE(st_candidates.size() == nd_candidates.size());
       for (size_t i = 0; i < nd_candidates.size(); ++i) {
         INFO("candidate " << i);
         REQUIRE(same(st_candidates[i], nd_candidates[i]));
+      }
+      REQUIRE(merged.size() == nd_candidates.size());
+      for (size_t i = 0; i < nd_candidates.size(); ++i) {
+        INFO("merged candidate " << i);
+        REQUIRE(same(merged[i], nd_candidates[i]));
       }
     }
   }
