@@ -207,7 +207,15 @@ typedef struct mrt_timings {
  * command queue (the kernels were built with the context, so this is quick).
  * Bad parameters give
  * MRT_INVALID_DIMENSIONS, MRT_INVALID_BAYER_PATTERN or MRT_INVALID_PARAMETER
- * with a message naming the field. */
+ * with a message naming the field.
+ * On a context whose program binary holds the streaming (FPGA) form of the
+ * kernels (an .aocx, or mrt-clc --stream for PoCL) the tracker runs that
+ * form. Its compile-time sizes must match params: width, radius_px (the
+ * circle it makes), votes and downscale; otherwise MRT_INVALID_BINARY, with
+ * a message naming the binary's value and params'. Height, Bayer pattern,
+ * colours and thresholds are free. The streaming form has one detector, the
+ * circle scanning window (MRT_DETECTOR_CHT gives the same scores). Trackers
+ * of one FPGA context share its one pipeline: their frames take turns. */
 MRT_API mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params,
                                       mrt_tracker **out);
 MRT_API void mrt_tracker_destroy(mrt_tracker *tracker);
