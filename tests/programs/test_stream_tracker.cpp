@@ -7,6 +7,7 @@
 // with MRT_INVALID_BINARY and a message naming both values; a context built
 // from source keeps the NDRange pipeline; mrt-replay --device BINARY tracks
 // end to end.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -183,6 +184,26 @@ TEST_CASE("a tracker on a streaming binary gives the NDRange tracker's poses", "
       const Tracked a = track(st.get(), frames[f]), b = track(nd.get(), frames[f]);
       CHECK(b.poses.size() == 16);
       require_same_poses(a, b);
+    }
+    // Four camera tiles of frame 0: the whole frame's poses.
+    {
+      const int tw = w / 2, th = h / 2;
+      std::vector<std::vector<uint8_t>> tiles(4, std::vector<uint8_t>(size_t(tw) * size_t(th)));
+      for (int i = 0; i < 4; ++i)
+        for (int y = 0; y < th; ++y)
+          std::copy_n(frames[0].data() + size_t((i >> 1) * th + y) * size_t(w) + size_t((i & 1) * tw), tw,
+                      tiles[size_t(i)].data() + size_t(y) * size_t(tw));
+      const uint8_t *four[4] = {tiles[0].data(), tiles[1].data(), tiles[2].data(), tiles[3].data()};
+      Tracked a;
+      a.poses.resize(1024);
+      size_t n = 0;
+      const mrt_status s = mrt_track_tiles(st.get(), four, size_t(tw), tiles[0].size(), a.poses.data(),
+                                           a.poses.size(), &n, &a.info);
+      INFO(mrt_last_error());
+      REQUIRE(s == MRT_SUCCESS);
+      a.poses.resize(n);
+      INFO("tiles of frame 0");
+      require_same_poses(a, track(nd.get(), frames[0]));
     }
     mrt_timings tm{};
     REQUIRE(mrt_tracker_timings(st.get(), &tm) == MRT_SUCCESS);
