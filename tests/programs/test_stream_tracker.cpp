@@ -18,6 +18,8 @@
 #include <catch2/catch.hpp>
 
 #include "api/handles.hpp"
+#include "api/params.hpp"
+#include "cl/stream_defines.hpp"
 #include "common/pgm_io.hpp"
 #include "detect/detection_pipeline.hpp"
 #include "detect/stream_detection_pipeline.hpp"
@@ -400,4 +402,32 @@ TEST_CASE("mrt-replay --device STREAMING-BINARY tracks end to end", "[stream][re
   CHECK(replay_test::lines_of(bad.err).size() == 1);
   CHECK_THAT(bad.err, Catch::Contains("MRT_INVALID_BINARY") && Catch::Contains("radius_px 13") &&
                           Catch::Contains("radius_px is 17"));
+}
+
+TEST_CASE("the streaming sizes are read back from build options", "[stream][options]") {
+  mrt_params p;
+  mrt_params_default(&p);
+  p.width = 640;
+  p.height = 480;
+  p.radius_px = 12.5f;
+  const mrt::detect::DetectionConfig cfg = mrt::detection_config(p);
+  const std::string defs = mrt::cl::emulated_stream_options(cfg, 4);
+  const mrt::cl::StreamSizes s = mrt::cl::parse_stream_sizes("-cl-std=CL1.2 -DMRT_PIXEL_VEC=16 " + defs);
+  CHECK(s.width == 640);
+  CHECK(s.step == 2);
+  CHECK(s.bands == 4);
+  CHECK(s.votes == 16);
+  CHECK(s.radius_px == "12.5");
+  CHECK(s.emulated);
+  CHECK(mrt::cl::stream_mismatch(s, cfg).empty());
+  // "-D NAME=VALUE" as well as "-DNAME=VALUE"; no EMULATE: the channel form.
+  std::string spaced = mrt::cl::stream_defines(cfg, 2);
+  for (size_t at = spaced.find("-D"); at != std::string::npos; at = spaced.find("-D", at + 3)) spaced.insert(at + 2, " ");
+  const mrt::cl::StreamSizes t = mrt::cl::parse_stream_sizes(spaced);
+  CHECK(t.bands == 2);
+  CHECK_FALSE(t.emulated);
+  CHECK(t.offsets == s.offsets);
+  CHECK_THROWS_WITH(mrt::cl::parse_stream_sizes("-cl-std=CL1.2"), Catch::Contains("MRT_STREAM_WIDTH"));
+  CHECK_THROWS_WITH(mrt::cl::parse_stream_sizes("-DMRT_STREAM_WIDTH=64x -DMRT_STREAM_STEP=2"),
+                    Catch::Contains("MRT_STREAM_WIDTH=64x"));
 }
