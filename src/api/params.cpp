@@ -99,8 +99,8 @@ detect::DetectionConfig detection_config(const mrt_params &p) {
   c.vote_threshold = effective_vote_threshold(p);
   c.sobel_threshold = p.sobel_threshold;
   c.sobel_exact = p.sobel_exact != 0;
-  // The Sobel band of the thin ring is centred near its mid-line, 0.92 R.
   c.radius_px = p.radius_px;
+  // The Sobel band of the thin ring is centred near its mid-line, 0.92 R.
   c.circle_radius = 0.92f * p.radius_px / c.step;
   c.max_candidates = uint32_t(p.max_candidates);
   return c;
