@@ -7,7 +7,7 @@
 #include "cl/runtime.hpp"
 #include "decode/pose_decoder.hpp"
 #include "decode/worker_pool.hpp"
-#include "detect/detection_pipeline.hpp"
+#include "detect/frame_detector.hpp"
 #include "mrt/mrt.h"
 
 struct mrt_context {
@@ -17,7 +17,8 @@ struct mrt_context {
 struct mrt_tracker {
   mrt_context *ctx = nullptr;
   mrt_params params{};
-  std::unique_ptr<mrt::detect::DetectionPipeline> pipeline;
+  // The NDRange or the streaming form, as the context's program holds them.
+  std::unique_ptr<mrt::detect::FrameDetector> pipeline;
   mrt::decode::DecoderConfig decoder{};
   float link_distance = 0;
   std::unique_ptr<mrt::decode::WorkerPool> decode_pool;
