@@ -43,12 +43,17 @@ typedef struct {
   mrt_vuchar l, c, r, hi, lo;
 } mrt_site_row;
 
+// Lane-wise greatest and least of three byte vectors.
+MRT_INLINE void mrt_minmax3(mrt_vuchar a, mrt_vuchar b, mrt_vuchar c, mrt_vuchar* hi, mrt_vuchar* lo) {
+  mrt_vuchar h = a > b ? a : b, l = a < b ? a : b;
+  *hi = h > c ? h : c;
+  *lo = l < c ? l : c;
+}
+
 MRT_INLINE mrt_site_row mrt_site_row_at(__global const uchar* q, int step) {
   mrt_site_row row;
   mrt_row3(q, step, &row.l, &row.c, &row.r);
-  mrt_vuchar hi = row.l > row.c ? row.l : row.c, lo = row.l < row.c ? row.l : row.c;
-  row.hi = hi > row.r ? hi : row.r;
-  row.lo = lo < row.r ? lo : row.r;
+  mrt_minmax3(row.l, row.c, row.r, &row.hi, &row.lo);
   return row;
 }
 
@@ -240,22 +245,13 @@ MRT_INLINE int mrt_may_hold_colour(mrt_vuchar hi, mrt_vuchar lo, uchar v_min, uc
 }
 
 MRT_INLINE int mrt_window_may_hold_colour(mrt_window w, uchar v_min, uchar d_min) {
-  mrt_vuchar hi = w.ul > w.u ? w.ul : w.u, lo = w.ul < w.u ? w.ul : w.u;
-  hi = hi > w.ur ? hi : w.ur;
-  lo = lo < w.ur ? lo : w.ur;
-  hi = hi > w.l ? hi : w.l;
-  lo = lo < w.l ? lo : w.l;
-  hi = hi > w.c ? hi : w.c;
-  lo = lo < w.c ? lo : w.c;
-  hi = hi > w.r ? hi : w.r;
-  lo = lo < w.r ? lo : w.r;
-  hi = hi > w.dl ? hi : w.dl;
-  lo = lo < w.dl ? lo : w.dl;
-  hi = hi > w.d ? hi : w.d;
-  lo = lo < w.d ? lo : w.d;
-  hi = hi > w.dr ? hi : w.dr;
-  lo = lo < w.dr ? lo : w.dr;
-  return mrt_may_hold_colour(hi, lo, v_min, d_min);
+  mrt_vuchar hi0, lo0, hi1, lo1, hi2, lo2;
+  mrt_minmax3(w.ul, w.u, w.ur, &hi0, &lo0);
+  mrt_minmax3(w.l, w.c, w.r, &hi1, &lo1);
+  mrt_minmax3(w.dl, w.d, w.dr, &hi2, &lo2);
+  mrt_minmax3(hi0, hi1, hi2, &hi0, &hi1);
+  mrt_minmax3(lo0, lo1, lo2, &lo1, &lo0);
+  return mrt_may_hold_colour(hi0, lo0, v_min, d_min);
 }
 
 // The mask bits of one row of sites from their window (pre-test first).
@@ -311,9 +307,9 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
       y = oy * step;
       if (j > 0 && step == 2) mid = mrt_site_row_at(col + y * stride, step);
       mrt_site_row bot = mrt_site_row_at(col + mrt_reflect101(y + 1, height) * stride, step);
-      mrt_vuchar hi = top.hi > mid.hi ? top.hi : mid.hi, lo = top.lo < mid.lo ? top.lo : mid.lo;
-      hi = hi > bot.hi ? hi : bot.hi;
-      lo = lo < bot.lo ? lo : bot.lo;
+      mrt_vuchar hi, lo, unused;
+      mrt_minmax3(top.hi, mid.hi, bot.hi, &hi, &unused);
+      mrt_minmax3(top.lo, mid.lo, bot.lo, &unused, &lo);
       int may = mrt_may_hold_colour(hi, lo, (uchar)v_min, (uchar)d_min);
       mrt_vint bits = mrt_segment_sites(mrt_window_of_rows(top, mid, bot), may, bayer, step, ox0, x, y,
                                         range0_lo, range0_hi, range1_lo, range1_hi, num_colors);

@@ -91,4 +91,15 @@ void set_args(cl_kernel k, const Args &...args) {
 
 inline size_t round_up(size_t n, size_t m) { return (n + m - 1) / m * m; }
 
+// Device time of a finished command from its profiling events, in ms; 0
+// for an empty event or a queue without profiling.
+inline double event_ms(const Event &ev) {
+  if (!ev) return 0.0;
+  cl_ulong t0 = 0, t1 = 0;
+  if (clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_START, sizeof(t0), &t0, nullptr) != CL_SUCCESS ||
+      clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_END, sizeof(t1), &t1, nullptr) != CL_SUCCESS)
+    return 0.0;
+  return t1 > t0 ? (t1 - t0) * 1e-6 : 0.0;
+}
+
 }  // namespace mrt::cl

@@ -6,19 +6,6 @@
 
 namespace mrt::detect {
 
-namespace {
-
-double event_ms(const cl::Event &ev) {
-  if (!ev) return 0.0;
-  cl_ulong t0 = 0, t1 = 0;
-  if (clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_START, sizeof(t0), &t0, nullptr) != CL_SUCCESS ||
-      clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_END, sizeof(t1), &t1, nullptr) != CL_SUCCESS)
-    return 0.0;
-  return t1 > t0 ? (t1 - t0) * 1e-6 : 0.0;
-}
-
-}  // namespace
-
 DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfig &cfg)
     : rt_(rt), cfg_(cfg), queue_(rt.make_queue()) {
   const cl_context ctx = rt.context();
@@ -100,16 +87,7 @@ void DetectionPipeline::use_device_mosaic() {
 void DetectionPipeline::upload_tiles(const uint8_t *const tiles[4], size_t tile_stride) {
   use_device_mosaic();
   upload_events_ = 4;
-  const size_t tw = size_t(cfg_.width) / 2, th = size_t(cfg_.height) / 2;
-  const size_t region[3] = {tw, th, 1};
-  const size_t host_origin[3] = {0, 0, 0};
-  for (int i = 0; i < 4; ++i) {
-    const size_t dev_origin[3] = {(i & 1) * tw, (i >> 1) * th, 0};
-    cl::cl_check(clEnqueueWriteBufferRect(queue_.get(), mosaic_.get(), CL_FALSE, dev_origin, host_origin,
-                                          region, size_t(cfg_.width), 0, tile_stride, 0, tiles[i], 0,
-                                          nullptr, upload_ev_[i].out()),
-                 "upload tile");
-  }
+  enqueue_tile_upload(queue_.get(), mosaic_.get(), cfg_.width, cfg_.height, tiles, tile_stride, upload_ev_);
 }
 
 void DetectionPipeline::enqueue_2d(cl_kernel k, size_t w, size_t h, cl::Event &ev) {
@@ -166,12 +144,12 @@ void DetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &total, Dev
   }
   total = found;
   times.upload_ms = 0;
-  for (int i = 0; i < upload_events_; ++i) times.upload_ms += event_ms(upload_ev_[i]);
-  times.segment_ms = event_ms(seg_ev);
-  times.sobel_ms = event_ms(sob_ev);
-  times.detect_ms = event_ms(vote_ev);
-  times.compact_ms = event_ms(comp_ev) + event_ms(zero_ev);
-  times.readback_ms = event_ms(count_ev) + event_ms(list_ev);
+  for (int i = 0; i < upload_events_; ++i) times.upload_ms += cl::event_ms(upload_ev_[i]);
+  times.segment_ms = cl::event_ms(seg_ev);
+  times.sobel_ms = cl::event_ms(sob_ev);
+  times.detect_ms = cl::event_ms(vote_ev);
+  times.compact_ms = cl::event_ms(comp_ev) + cl::event_ms(zero_ev);
+  times.readback_ms = cl::event_ms(count_ev) + cl::event_ms(list_ev);
 }
 
 }  // namespace mrt::detect

@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "cl/cl_handles.hpp"
 #include "cl/runtime.hpp"
 #include "decode/clustering.hpp"
 #include "detect/detection_config.hpp"
@@ -49,6 +50,11 @@ class FrameDetector {
   // of that frame.
   virtual cl_command_queue queue() const = 0;
 };
+
+// Enqueues the copies of four 2 x 2 camera tiles (tile_stride bytes a row)
+// into their quadrants of a width x height device mosaic, one event each.
+void enqueue_tile_upload(cl_command_queue queue, cl_mem mosaic, int width, int height,
+                         const uint8_t *const tiles[4], size_t tile_stride, cl::Event events[4]);
 
 // The streaming pipeline when rt's program holds the streaming kernels (a
 // program binary built with the streaming form's -D values), else the

@@ -10,15 +10,6 @@ namespace mrt::detect {
 
 namespace {
 
-double event_ms(const cl::Event &ev) {
-  if (!ev) return 0.0;
-  cl_ulong t0 = 0, t1 = 0;
-  if (clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_START, sizeof(t0), &t0, nullptr) != CL_SUCCESS ||
-      clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_END, sizeof(t1), &t1, nullptr) != CL_SUCCESS)
-    return 0.0;
-  return t1 > t0 ? (t1 - t0) * 1e-6 : 0.0;
-}
-
 // From the earliest start to the latest end of a set of concurrent commands.
 double span_ms(const cl::Event &a, const cl::Event &b) {
   cl_ulong s[2] = {0, 0}, e[2] = {0, 0};
@@ -146,16 +137,7 @@ void StreamDetectionPipeline::upload_frame(const uint8_t *frame, size_t stride, 
 
 void StreamDetectionPipeline::upload_tiles(const uint8_t *const tiles[4], size_t tile_stride) {
   upload_events_ = 4;
-  const size_t tw = size_t(cfg_.width) / 2, th = size_t(cfg_.height) / 2;
-  const size_t region[3] = {tw, th, 1};
-  const size_t host_origin[3] = {0, 0, 0};
-  for (int i = 0; i < 4; ++i) {
-    const size_t dev_origin[3] = {(i & 1) * tw, (i >> 1) * th, 0};
-    cl::cl_check(clEnqueueWriteBufferRect(read_queue_.get(), mosaic_.get(), CL_FALSE, dev_origin, host_origin, region,
-                                          size_t(cfg_.width), 0, tile_stride, 0, tiles[i], 0, nullptr,
-                                          upload_ev_[i].out()),
-                 "upload tile");
-  }
+  enqueue_tile_upload(read_queue_.get(), mosaic_.get(), cfg_.width, cfg_.height, tiles, tile_stride, upload_ev_);
 }
 
 void StreamDetectionPipeline::task(cl_command_queue q, cl_kernel k, cl::Event &ev, const char *what) {
@@ -180,13 +162,13 @@ void StreamDetectionPipeline::run_emulated(DeviceTimes &times) {
   }
   task(q, write_.get(), write_ev, "enqueue stream_write");
   cl::cl_check(clFinish(q), "clFinish(stream pipeline)");
-  times.segment_ms = event_ms(read_ev);
+  times.segment_ms = cl::event_ms(read_ev);
   for (int b = 0; b < bands; ++b) {
-    times.segment_ms += event_ms(seg_ev[size_t(b)]);
-    times.sobel_ms += event_ms(sob_ev[size_t(b)]);
-    times.detect_ms += event_ms(csw_ev[size_t(b)]);
+    times.segment_ms += cl::event_ms(seg_ev[size_t(b)]);
+    times.sobel_ms += cl::event_ms(sob_ev[size_t(b)]);
+    times.detect_ms += cl::event_ms(csw_ev[size_t(b)]);
   }
-  times.compact_ms = event_ms(write_ev);
+  times.compact_ms = cl::event_ms(write_ev);
 }
 
 void StreamDetectionPipeline::run_channels(DeviceTimes &times) {
@@ -216,7 +198,7 @@ void StreamDetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &tota
   cl::cl_check(clEnqueueReadBuffer(q, counter_.get(), CL_TRUE, 0, sizeof(cl_uint) * bands, found_.data(), 0, nullptr,
                                    count_ev.out()),
                "read stream candidate counts");
-  times.readback_ms = event_ms(count_ev);
+  times.readback_ms = cl::event_ms(count_ev);
   uint64_t sum = 0;
   for (uint32_t f : found_) sum += f;
   total = uint32_t(std::min<uint64_t>(sum, UINT32_MAX));
@@ -231,12 +213,12 @@ void StreamDetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &tota
     cl::cl_check(clEnqueueReadBuffer(q, list_.get(), CL_TRUE, sizeof(cl_uint2) * b * cap, sizeof(cl_uint2) * n,
                                      staging_.data() + filled, 0, nullptr, ev.out()),
                  "read stream candidates");
-    times.readback_ms += event_ms(ev);
+    times.readback_ms += cl::event_ms(ev);
     filled += n;
   }
   out.resize(filled);
   for (size_t i = 0; i < filled; ++i) out[i] = unpack(staging_[i]);
-  for (int i = 0; i < upload_events_; ++i) times.upload_ms += event_ms(upload_ev_[i]);
+  for (int i = 0; i < upload_events_; ++i) times.upload_ms += cl::event_ms(upload_ev_[i]);
 }
 
 }  // namespace mrt::detect

@@ -2,8 +2,13 @@
 // tree (MRT_PROGRAMS_WORKDIR), whole-file reads and writes, and mrt-clc.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "mrt/mrt.h"
 
 namespace mrt_test {
 
@@ -18,5 +23,18 @@ bool exists(const std::string &path);
 int run_mrt_clc(const std::string &args);
 // `text` with the value of the record line `key` replaced.
 std::string with_record_value(const std::string &text, const std::string &key, const std::string &value);
+
+using Context = std::unique_ptr<mrt_context, void (*)(mrt_context *)>;
+using Tracker = std::unique_ptr<mrt_tracker, void (*)(mrt_tracker *)>;
+
+// A context from `spec` (a device or a program binary); fails the test case
+// with mrt_last_error() when there is none.
+inline Context open_context(const std::string &spec) {
+  mrt_context *c = nullptr;
+  const mrt_status s = mrt_context_create(spec.c_str(), &c);
+  INFO(spec << ": " << mrt_last_error());
+  REQUIRE(s == MRT_SUCCESS);
+  return Context(c, mrt_context_destroy);
+}
 
 }  // namespace mrt_test

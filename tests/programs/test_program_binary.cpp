@@ -18,17 +18,6 @@ using namespace mrt_test;
 
 namespace {
 
-using Context = std::unique_ptr<mrt_context, void (*)(mrt_context *)>;
-using Tracker = std::unique_ptr<mrt_tracker, void (*)(mrt_tracker *)>;
-
-Context open_context(const std::string &spec) {
-  mrt_context *c = nullptr;
-  const mrt_status s = mrt_context_create(spec.c_str(), &c);
-  INFO(spec << ": " << mrt_last_error());
-  REQUIRE(s == MRT_SUCCESS);
-  return Context(c, mrt_context_destroy);
-}
-
 std::vector<mrt_pose> track(mrt_context *ctx, const mrt::render::RenderedFrame &f, mrt_bayer bayer) {
   mrt_params p;
   mrt_params_default(&p);

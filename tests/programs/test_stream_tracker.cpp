@@ -32,23 +32,23 @@ using namespace mrt_test;
 
 namespace {
 
-using Context = std::unique_ptr<mrt_context, void (*)(mrt_context *)>;
-using Tracker = std::unique_ptr<mrt_tracker, void (*)(mrt_tracker *)>;
-
-Context open_context(const std::string &spec) {
-  mrt_context *c = nullptr;
-  const mrt_status s = mrt_context_create(spec.c_str(), &c);
-  INFO(spec << ": " << mrt_last_error());
-  REQUIRE(s == MRT_SUCCESS);
-  return Context(c, mrt_context_destroy);
-}
-
 Tracker make_tracker(mrt_context *ctx, const mrt_params &p) {
   mrt_tracker *t = nullptr;
   const mrt_status s = mrt_tracker_create(ctx, &p, &t);
   INFO(mrt_last_error());
   REQUIRE(s == MRT_SUCCESS);
   return Tracker(t, mrt_tracker_destroy);
+}
+
+// Default parameters for `frame`, red and blue rings.
+mrt_params two_colour_params(const mrt::render::RenderedFrame &frame, mrt_bayer bayer) {
+  mrt_params p;
+  mrt_params_default(&p);
+  p.width = frame.width;
+  p.height = frame.height;
+  p.bayer = bayer;
+  p.num_colors = 2;
+  return p;
 }
 
 // The source build's context, shared by the cases (it is the reference).
@@ -220,12 +220,7 @@ TEST_CASE("a tracker on a streaming binary gives the NDRange tracker's poses", "
     // The frame height is a run-time value of the streaming kernels: the
     // 1024 x 1024 binary tracks 1024 x 768 frames.
     Context ctx = open_context(stream_binary(1024, 1024, streams));
-    mrt_params p;
-    mrt_params_default(&p);
-    p.width = frame.width;
-    p.height = frame.height;
-    p.bayer = bayer;
-    p.num_colors = 2;
+    mrt_params p = two_colour_params(frame, bayer);
     Tracker st = make_tracker(ctx.get(), p);
     Tracker nd = make_tracker(source_context(), p);
     const Tracked a = track(st.get(), frame.mosaic), b = track(nd.get(), frame.mosaic);
@@ -240,12 +235,7 @@ TEST_CASE("a tracker on a streaming binary gives the NDRange tracker's poses", "
     mrt_bayer bayer = MRT_BAYER_GRBG;
     const mrt::render::RenderedFrame frame = render_with_seam_robots(1024, 768, 29, bayer);
     Context ctx = open_context(stream_binary(1024, 1024, streams));
-    mrt_params p;
-    mrt_params_default(&p);
-    p.width = frame.width;
-    p.height = frame.height;
-    p.bayer = bayer;
-    p.num_colors = 2;
+    mrt_params p = two_colour_params(frame, bayer);
     p.vote_threshold = 2;
     p.max_candidates = 1024;
     Tracker st = make_tracker(ctx.get(), p);
