@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 #include <opencv2/core/utility.hpp>
 
+#include <atomic>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 #include "decode/decode_all.hpp"
@@ -91,4 +93,48 @@ TEST_CASE("decode_all: any thread count, and concurrent calls, give one result",
   // No clusters, and more threads than clusters.
   CHECK(decode_all(src, cfg, {}, 8).empty());
   check_same(decode_all(src, cfg, {s.clusters[0]}, 1), decode_all(src, cfg, {s.clusters[0]}, 16));
+}
+
+TEST_CASE("a worker pool kept across frames gives the one-thread result every time", "[hardening][threads]") {
+  const Setup s = make_setup();
+  const MosaicSource src(s.frame.mosaic.data(), s.frame.width, s.frame.height, s.frame.width);
+  DecoderConfig cfg;
+  cfg.radius_px = 13.0f;
+  cfg.num_colors = 2;
+  const std::vector<DecodedPose> one = decode_all(src, cfg, s.clusters, 1);
+  // One pool, many frames, as a tracker uses it; frames with no cluster and
+  // with one in between.
+  WorkerPool pool(3);
+  CHECK(pool.threads() == 3);
+  for (int frame = 0; frame < 20; ++frame) {
+    INFO("frame " << frame);
+    check_same(one, decode_all(src, cfg, s.clusters, pool));
+    CHECK(decode_all(src, cfg, {}, pool).empty());
+    check_same(decode_all(src, cfg, {s.clusters[0]}, 1), decode_all(src, cfg, {s.clusters[0]}, pool));
+  }
+}
+
+TEST_CASE("a worker pool runs every task once and survives a throwing one", "[hardening][threads]") {
+  WorkerPool pool(4);
+  std::vector<std::atomic<int>> hits(1000);
+  pool.run(hits.size(), [&](size_t i) { hits[i].fetch_add(1); });
+  for (auto& h : hits) CHECK(h.load() == 1);
+  // An exception reaches the caller after all workers stopped; the pool
+  // keeps working afterwards.
+  CHECK_THROWS_AS(pool.run(100, [](size_t i) {
+    if (i == 37) throw std::runtime_error("task 37");
+  }),
+                  std::runtime_error);
+  std::atomic<size_t> sum{0};
+  pool.run(100, [&](size_t i) { sum.fetch_add(i); });
+  CHECK(sum.load() == 4950);
+  pool.run(0, [](size_t) { FAIL("no task for n = 0"); });
+  // Two callers share one pool: their runs take turns.
+  std::atomic<int> total{0};
+  std::thread other([&] {
+    for (int k = 0; k < 50; ++k) pool.run(10, [&](size_t) { total.fetch_add(1); });
+  });
+  for (int k = 0; k < 50; ++k) pool.run(10, [&](size_t) { total.fetch_add(1); });
+  other.join();
+  CHECK(total.load() == 1000);
 }
