@@ -9,11 +9,47 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <random>
 #include <set>
 
 #include "render/marker_renderer.hpp"
 #include "render/scene_layout.hpp"
 #include "render/scene_truth.hpp"
+
+namespace live_test {
+namespace {
+// The simulator whose frame this thread is sending (set in fill(), which
+// aravis calls on the simulator's thread right before it sends the frame).
+thread_local FakeArena::Slot* t_sending = nullptr;
+
+// splitmix64: a deterministic packet-loss sequence per camera.
+double next_uniform(uint64_t& state) {
+  uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+}  // namespace
+}  // namespace live_test
+
+// aravis' simulator decides each GVSP packet with
+// `g_random_double () >= gvsp_lost_packet_ratio` (send) on its own thread.
+// This definition in the test program takes the place of GLib's for the
+// whole process, so the tests know which frames left the simulator torn:
+// on a simulator thread it returns 0 (left out; the ratio is set above 0)
+// or 1 (sent); elsewhere it is a plain uniform number as GLib's would be.
+extern "C" double g_random_double(void) {
+  using live_test::t_sending;
+  if (!t_sending) {
+    thread_local std::mt19937_64 g{std::random_device{}()};
+    return std::uniform_real_distribution<double>(0, 1)(g);
+  }
+  std::lock_guard<std::mutex> l(t_sending->m);
+  const bool lose = t_sending->loss > 0 && live_test::next_uniform(t_sending->rng) < t_sending->loss;
+  if (lose && !t_sending->frames.empty()) t_sending->frames.back().torn = true;
+  return lose ? 0.0 : 1.0;
+}
 
 namespace live_test {
 
@@ -57,7 +93,15 @@ bool FakeArena::start(int camera) {
     s.gv = nullptr;
     return false;
   }
-  g_object_set(s.gv, "gvsp-lost-ratio", lost_ratio_, nullptr);
+  {
+    std::lock_guard<std::mutex> f(s.m);
+    s.frames.clear();
+    s.loss = lost_ratio_;
+    s.rng = 0x5eed0000ULL + static_cast<uint64_t>(camera);
+  }
+  // The simulator then drops exactly the packets g_random_double (above)
+  // says 0 for, none while the ratio here is 0; set once, before it streams.
+  g_object_set(s.gv, "gvsp-lost-ratio", 0.5, nullptr);
   arv_fake_camera_set_fill_pattern(arv_gv_fake_camera_get_fake_camera(s.gv), &FakeArena::fill, &s);
   return true;
 }
@@ -75,14 +119,31 @@ void FakeArena::stop(int camera) {
 void FakeArena::set_lost_packet_ratio(double ratio) {
   std::lock_guard<std::mutex> l(m_);
   lost_ratio_ = ratio;
-  for (Slot& s : slots_)
-    if (s.gv) g_object_set(s.gv, "gvsp-lost-ratio", ratio, nullptr);
+  for (Slot& s : slots_) {
+    {
+      std::lock_guard<std::mutex> f(s.m);
+      s.loss = ratio;
+    }
+  }
+}
+
+std::vector<EmittedFrame> FakeArena::emitted(int camera) {
+  Slot& s = slots_[camera];
+  std::lock_guard<std::mutex> l(s.m);
+  return s.frames;
 }
 
 void FakeArena::fill(ArvBuffer* buffer, void* data, guint32, guint32, ArvPixelFormat) {
-  const Slot& s = *static_cast<const Slot*>(data);
+  Slot& s = *static_cast<Slot*>(data);
   const ArenaScenes& sc = s.arena->scenes_;
-  const auto& frame = sc.frames[sc.scene_at(arv_buffer_get_timestamp(buffer))];
+  const size_t scene = sc.scene_at(arv_buffer_get_timestamp(buffer));
+  const auto& frame = sc.frames[scene];
+  {
+    // The simulator sends this frame's packets next, on this thread.
+    std::lock_guard<std::mutex> l(s.m);
+    s.frames.push_back({arv_buffer_get_frame_id(buffer), scene, false});
+  }
+  t_sending = &s;
   const int w = std::min(arv_buffer_get_image_width(buffer), sc.tile);
   const int h = std::min(arv_buffer_get_image_height(buffer), sc.tile);
   // The fake allocated the buffer for its payload, width x height bytes in

@@ -40,6 +40,15 @@ ArenaScenes render_scenes(int tile, int robots, int scenes, double fps, uint64_t
 
 std::string camera_address(int camera);  // "127.0.0.2" ...
 
+// One frame a simulator sent: its frame ID (the simulator's own count; GVSP
+// carries its low 16 bits), the scene it showed, and whether the simulator
+// left out one of its packets (the injected loss).
+struct EmittedFrame {
+  uint64_t frame_id = 0;
+  size_t scene = 0;
+  bool torn = false;
+};
+
 class FakeArena {
  public:
   explicit FakeArena(const ArenaScenes& scenes);
@@ -51,15 +60,25 @@ class FakeArena {
   bool start(int camera);
   // Destroys it: its sockets close, as if the camera lost power.
   void stop(int camera);
-  // The simulator's share of GVSP packets that it does not send.
+  // The simulator's share of GVSP packets that it does not send. Which
+  // packets it leaves out is decided here (the simulator asks
+  // g_random_double, which this library provides for the simulator
+  // threads), so every frame it sends is known whole or torn.
   void set_lost_packet_ratio(double ratio);
+  // Every frame camera c's simulator sent since it was (re)started.
+  std::vector<EmittedFrame> emitted(int camera);
 
- private:
   struct Slot {
     FakeArena* arena = nullptr;
     int camera = 0;
     ArvGvFakeCamera* gv = nullptr;
+    std::mutex m;  // the fields below: the simulator's thread writes them
+    double loss = 0;
+    uint64_t rng = 0;
+    std::vector<EmittedFrame> frames;
   };
+
+ private:
   static void fill(ArvBuffer* buffer, void* data, guint32, guint32, ArvPixelFormat);
 
   const ArenaScenes& scenes_;

@@ -47,6 +47,7 @@ class Child {
   // Exit status, or -1 if it had to be killed after timeout_s.
   int wait(double timeout_s);
   void send_signal(int sig);
+  int pid() const { return pid_; }
 
  private:
   int pid_ = -1;

@@ -7,6 +7,13 @@
 #   tests/live/soak.sh [BUILD_DIR]        (default: build)
 #   MRT_LIVE_SOAK_S=20 tests/live/soak.sh  (a shorter run)
 #   MRT_LIVE_SOAK_DEVICE=gpu tests/live/soak.sh
+# The hardening run (issue 6), ten minutes with 1 % of the packets lost:
+#   MRT_LIVE_SOAK_S=600 MRT_LIVE_SOAK_LOSS=0.01 nice tests/live/soak.sh
+# It prints mrt-live's summary (per camera completed/dropped frames, tracker
+# latency), mrt-live's RSS (first, at 30 s, last, max), per camera the frames
+# the simulators sent (whole and torn) against mrt-live's completed + dropped,
+# and the accuracy; it fails on a crash, RSS growth past 16 MiB, a drop count
+# that is not exact, or a pose from a torn frame.
 set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(cd "${1:-$here/build}" && pwd)

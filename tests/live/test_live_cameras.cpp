@@ -13,6 +13,7 @@
 #include <regex>
 #include <set>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
@@ -44,15 +45,99 @@ std::vector<std::string> live_command(const std::vector<std::string>& extra) {
   return a;
 }
 
-// "camera N: C frames completed (...), D dropped, M packets missing" of the summary.
+// "camera N: C frames completed (...), D dropped, M packets missing, ...,
+// frame IDs F..L (O of the drops outside them)" of the summary.
 struct CameraSummary {
   long completed = -1, dropped = -1, missing = -1;
+  long first_id = -1, last_id = -1, outside = -1;
 };
 std::map<int, CameraSummary> summary_of(const std::string& err) {
   std::map<int, CameraSummary> out;
-  std::regex re(R"(camera (\d): (\d+) frames completed \([^)]*\), (\d+) dropped, (\d+) packets missing)");
-  for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator(); ++it)
-    out[std::stoi((*it)[1])] = {std::stol((*it)[2]), std::stol((*it)[3]), std::stol((*it)[4])};
+  std::regex re(R"(camera (\d): (\d+) frames completed \([^)]*\), (\d+) dropped, (\d+) packets missing([^\n]*))");
+  std::regex ids(R"(frame IDs (\d+)\.\.(\d+) \((\d+) of the drops outside them\))");
+  for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator(); ++it) {
+    CameraSummary c{std::stol((*it)[2]), std::stol((*it)[3]), std::stol((*it)[4])};
+    std::smatch m;
+    const std::string rest = (*it)[5];
+    if (std::regex_search(rest, m, ids)) {
+      c.first_id = std::stol(m[1]);
+      c.last_id = std::stol(m[2]);
+      c.outside = std::stol(m[3]);
+    }
+    out[std::stoi((*it)[1])] = c;
+  }
+  return out;
+}
+
+// The drop counts against what the simulators really sent (they say which
+// frames they left a packet out of), per camera: exact within the frame IDs
+// mrt-live reports, bounded outside them; and every tile of every pose line
+// is a frame the simulator sent whole.
+struct DropCheck {
+  std::string text;  // per camera, for the run's figures
+};
+DropCheck check_drops(FakeArena& arena, const std::map<int, CameraSummary>& cams,
+                      const std::vector<nlohmann::json>& lines) {
+  DropCheck out;
+  for (const auto& [c, s] : cams) {
+    INFO("camera " << c);
+    const auto sent = arena.emitted(c);
+    REQUIRE(s.first_id >= 0);
+    // The simulator counts frame IDs 65401, ..., 65535, 1, 2, ... (16 bit,
+    // 0 skipped: aravis starts near the wrap on purpose), so the span
+    // first..last is found by position in what it sent; these runs stay
+    // below 65535 frames, so each ID names one frame.
+    REQUIRE(sent.size() < 65535);
+    long first_pos = -1, last_pos = -1;
+    for (size_t i = 0; i < sent.size(); ++i) {
+      if (first_pos < 0 && static_cast<long>(sent[i].frame_id) == s.first_id) first_pos = static_cast<long>(i);
+      if (first_pos >= 0 && static_cast<long>(sent[i].frame_id) == s.last_id) last_pos = static_cast<long>(i);
+    }
+    REQUIRE(first_pos >= 0);
+    REQUIRE(last_pos >= first_pos);
+    long in_span = 0, torn_in_span = 0, outside_sent = 0, torn_total = 0;
+    std::map<uint64_t, const EmittedFrame*> by_id;
+    for (size_t i = 0; i < sent.size(); ++i) {
+      const EmittedFrame& f = sent[i];
+      by_id[f.frame_id] = &f;
+      torn_total += f.torn;
+      if (static_cast<long>(i) >= first_pos && static_cast<long>(i) <= last_pos) {
+        ++in_span;
+        torn_in_span += f.torn;
+      } else {
+        ++outside_sent;
+      }
+    }
+    const long counted = s.completed + s.dropped - s.outside;
+    char b[400];
+    std::snprintf(b, sizeof b,
+                  "camera %d: sent %zu frames (%ld torn); frame IDs %ld..%ld: sent %ld (%ld torn, "
+                  "%ld whole), mrt-live %ld completed + %ld dropped = %ld; outside them: sent %ld, "
+                  "%ld counted as dropped\n",
+                  c, sent.size(), torn_total, s.first_id, s.last_id, in_span, torn_in_span,
+                  in_span - torn_in_span, s.completed, s.dropped - s.outside, counted,
+                  outside_sent, s.outside);
+    out.text += b;
+    INFO(b);
+    // Exact: every frame sent in the span is either completed or dropped, once.
+    CHECK(counted == in_span);
+    // A torn frame is never completed; a whole one may still be lost on the
+    // way (the kernel's socket buffer), so only bounded.
+    CHECK(s.completed <= in_span - torn_in_span);
+    CHECK(s.dropped - s.outside >= torn_in_span);
+    CHECK(s.outside <= outside_sent);
+    // No pose from a torn frame: every tile tracked was sent whole.
+    long used = 0, bad = 0;
+    for (const auto& l : lines) {
+      const auto& cam = l["cameras"][c];
+      if (cam.is_null()) continue;
+      ++used;
+      const auto it = by_id.find(cam["frame_id"].get<uint64_t>());
+      if (it == by_id.end() || it->second->torn) ++bad;
+    }
+    CHECK(bad == 0);
+    CHECK(used <= s.completed);
+  }
   return out;
 }
 
@@ -226,6 +311,8 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
       CHECK(s.dropped == 0);
       CHECK(s.missing == 0);
     }
+    const DropCheck drops = check_drops(arena, cams, lines);
+    INFO(drops.text);
     // No camera frame is used twice: frame IDs only grow.
     std::vector<uint64_t> last(kCameras, 0);
     for (const auto& l : lines)
@@ -301,11 +388,14 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
 
 TEST_CASE("live: lost packets give dropped frames and never wrong poses", "[live]") {
   FakeArena arena(scenes());
+  // 8192-byte packets: 15 per 320 x 320 tile (leader, 13 payload, trailer),
+  // so about a quarter of the frames lose at least one, and 2 % their
+  // leader: aravis then hands over a buffer that still holds the frame ID
+  // of the frame it carried before, which must not be counted from.
+  arena.set_lost_packet_ratio(0.02);
   for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
-  arena.set_lost_packet_ratio(0.002);
   TempDir tmp;
-  // 8192-byte packets: 13 per tile, so about 3 % of frames lose one.
-  Child live(live_command({"--duration", "6", "--gv-packet-resend", "never", "--packet-size",
+  Child live(live_command({"--duration", "8", "--gv-packet-resend", "never", "--packet-size",
                            "8192", "--output", tmp / "poses.jsonl"}),
              tmp / "out.txt", tmp / "err.txt");
   const int rc = live.wait(90);
@@ -322,7 +412,10 @@ TEST_CASE("live: lost packets give dropped frames and never wrong poses", "[live
   CHECK(dropped > 0);
   CHECK(missing > 0);
   const auto lines = json_lines(tmp / "poses.jsonl");
-  REQUIRE(lines.size() >= 10);
+  // Few: an arena frame waits for a whole frame of every camera at once.
+  REQUIRE(lines.size() >= 5);
+  const DropCheck drops = check_drops(arena, cams, lines);
+  std::printf("%s", drops.text.c_str());
   const Score s = score_lines(lines);
   // Whatever frames were tracked were whole: no pose from a torn tile.
   INFO(s.bad_lines);
@@ -432,11 +525,48 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   if (keep) cmd.insert(cmd.end(), {"--record", std::string(keep) + "/rec"});
   for (int c = 0; c < kCameras; ++c) cmd.push_back(camera_address(c));
   Child live(cmd, tmp / "out.txt", tmp / "err.txt");
+  // mrt-live's resident memory every 5 s while it runs: flat, or it leaks.
+  std::vector<std::pair<double, long>> rss;  // seconds since start, KiB
+  std::atomic<bool> done{false};
+  std::thread sampler([&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string status = "/proc/" + std::to_string(live.pid()) + "/status";
+    while (!done) {
+      std::ifstream f(status);
+      std::string key;
+      long kb = -1;
+      while (f >> key)
+        if (key == "VmRSS:") {
+          f >> kb;
+          break;
+        }
+      if (kb > 0)
+        rss.emplace_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), kb);
+      for (int i = 0; i < 50 && !done; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
   const int rc = live.wait(seconds + 120);
+  done = true;
+  sampler.join();
   const std::string err = read_text(tmp / "err.txt");
   // The numbers are the point of the run: always shown.
   std::printf("%s\n", err.c_str());
   REQUIRE(rc == 0);
+  if (!rss.empty()) {
+    // After the first 30 s (PoCL, buffers and the pose vectors warm up).
+    long warm = rss.front().second, peak = 0;
+    for (const auto& [t, kb] : rss) {
+      if (t <= 30) warm = kb;
+      peak = std::max(peak, kb);
+    }
+    std::printf("soak: mrt-live RSS %zu samples: first %.1f MiB, at 30 s %.1f MiB, last %.1f MiB "
+                "(%.0f s), max %.1f MiB, growth after 30 s %+.1f MiB\n",
+                rss.size(), rss.front().second / 1024.0, warm / 1024.0, rss.back().second / 1024.0,
+                rss.back().first, peak / 1024.0, (rss.back().second - warm) / 1024.0);
+    // Flat: the latency samples kept for the summary's percentiles are
+    // 8 bytes a frame; anything past a few MiB is a leak.
+    if (seconds >= 120) CHECK(rss.back().second - warm < 16 * 1024);
+  }
   const auto cams = summary_of(err);
   REQUIRE(cams.size() == kCameras);
   for (const auto& [c, s] : cams) {
@@ -455,6 +585,8 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   }
   const auto lines = json_lines(tmp / "poses.jsonl");
   REQUIRE_FALSE(lines.empty());
+  const DropCheck drops = check_drops(arena, cams, lines);
+  std::printf("soak: frames sent by the simulators vs counted by mrt-live:\n%s", drops.text.c_str());
   mrt::tools::Scorer scorer;
   int mixed = 0, partial = 0;
   for (const auto& l : lines) {

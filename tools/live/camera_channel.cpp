@@ -16,13 +16,20 @@ int64_t steady_ns() {
 // more than this is a restarted camera, not lost frames.
 constexpr uint64_t kMaxGap = 1000;
 
-uint64_t frames_skipped(uint64_t last, uint64_t id) {
-  if (id > last) return id - last - 1 <= kMaxGap ? id - last - 1 : 0;
-  if (last <= 65535 && id <= 65535 && last > 65535 - kMaxGap) {
-    const uint64_t gap = (65535 - last) + (id - 1);
-    return gap <= kMaxGap ? gap : 0;
+// Whether frame `id` continues the run of frame IDs that `last` ended, and
+// if so how many IDs lie between them (frames the camera sent that did not
+// arrive complete). False: the IDs restarted or jumped, a new run begins.
+bool continues_run(uint64_t last, uint64_t id, uint64_t& gap) {
+  if (id > last && id - last - 1 <= kMaxGap) {
+    gap = id - last - 1;
+    return true;
   }
-  return 0;
+  if (id >= 1 && id <= 65535 && last <= 65535 && last > 65535 - kMaxGap && id < last &&
+      (65535 - last) + (id - 1) <= kMaxGap) {
+    gap = (65535 - last) + (id - 1);
+    return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -108,15 +115,33 @@ void CameraChannel::receive(ArvBuffer* buffer) {
   int slot = -1;
   {
     std::lock_guard<std::mutex> l(m_);
-    if (have_last_id_) counters_.dropped += frames_skipped(last_id_, id);
-    have_last_id_ = true;
-    last_id_ = id;
     if (!ok) {
       // An incomplete frame is never tracked: a missing packet would be a
-      // stripe of stale pixels, and stale pixels make wrong poses.
+      // stripe of stale pixels, and stale pixels make wrong poses. It is a
+      // drop now; which frame it was is known only from the gap in the
+      // complete frames' IDs, which then replaces this count.
       ++counters_.dropped;
+      ++pending_incomplete_;
       return;
     }
+    uint64_t gap = 0;
+    if (counters_.have_ids && continues_run(counters_.last_id, id, gap)) {
+      // The incomplete buffers since the last complete frame were some of
+      // the `gap` missing IDs; the gap is the exact count.
+      if (gap >= pending_incomplete_) {
+        counters_.dropped += gap - pending_incomplete_;
+      } else {  // more buffers than IDs (not seen from aravis): keep them as drops
+        counters_.dropped_outside += pending_incomplete_ - gap;
+      }
+    } else {
+      // The first complete frame of this open, or the IDs restarted: what
+      // was pending lies outside any run of known IDs.
+      counters_.dropped_outside += pending_incomplete_;
+      counters_.have_ids = true;
+      counters_.first_id = id;
+    }
+    pending_incomplete_ = 0;
+    counters_.last_id = id;
     ++counters_.completed;
     // Overwrite the oldest slot the tracker has not pinned.
     uint64_t oldest = UINT64_MAX;
@@ -157,7 +182,11 @@ void CameraChannel::go_lost(double silent_s) {
     ++counters_.lost;
     counters_.online = false;
     for (bool& v : valid_) v = false;
-    have_last_id_ = false;
+    // Incomplete frames after the last complete one stay drops; the next
+    // open starts a new span of frame IDs.
+    counters_.dropped_outside += pending_incomplete_;
+    pending_incomplete_ = 0;
+    counters_.have_ids = false;
   }
   char b[64];
   std::snprintf(b, sizeof b, "%.1f", silent_s);
@@ -213,7 +242,10 @@ void CameraChannel::unpin(int slot) {
 
 ChannelCounters CameraChannel::counters() const {
   std::lock_guard<std::mutex> l(m_);
-  return counters_;
+  ChannelCounters c = counters_;
+  // Incomplete buffers since the last complete frame lie after last_id.
+  c.dropped_outside += pending_incomplete_;
+  return c;
 }
 
 }  // namespace mrt::live

@@ -27,7 +27,17 @@ struct TileFrame {
 
 struct ChannelCounters {
   uint64_t completed = 0;
-  uint64_t dropped = 0;          // incomplete buffers plus frame IDs that never arrived
+  // Frames the camera sent that did not arrive complete: the frame IDs
+  // missing between two complete frames (whether aravis handed us an
+  // incomplete buffer for them or nothing at all), plus the incomplete
+  // buffers before the first and after the last complete frame of an open
+  // (dropped_outside). An incomplete buffer's own frame ID is not used: aravis
+  // sets it from the leader packet, so when the leader is the packet lost the
+  // buffer still holds the ID of the frame it carried before.
+  uint64_t dropped = 0;
+  uint64_t dropped_outside = 0;  // of dropped: incomplete buffers outside first_id..last_id
+  bool have_ids = false;         // first_id..last_id: the complete frames since the camera
+  uint64_t first_id = 0, last_id = 0;  // was last (re)opened, or since its frame IDs restarted
   uint64_t missing_packets = 0;  // over all opens of the camera
   uint64_t resent_packets = 0;
   uint64_t lost = 0;             // times the camera was reported lost
@@ -103,8 +113,7 @@ class CameraChannel {
   uint64_t next_seq_ = 1;
   ChannelCounters counters_;
   uint64_t base_missing_ = 0, base_resent_ = 0;  // packet counts of earlier opens
-  bool have_last_id_ = false;
-  uint64_t last_id_ = 0;
+  uint64_t pending_incomplete_ = 0;  // incomplete buffers since the last complete frame
 };
 
 }  // namespace mrt::live

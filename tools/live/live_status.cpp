@@ -61,7 +61,13 @@ std::string StatusReporter::summary(double elapsed_s, const std::vector<ChannelC
          fmt("%.2f", elapsed_s > 0 ? n.completed / elapsed_s : 0) + " fps), " + u(n.dropped) +
          " dropped, " + u(n.missing_packets) + " packets missing, " + u(n.resent_packets) +
          " resent, " + u(c < t.used.size() ? t.used[c] : 0) + " tracked, lost " + u(n.lost) +
-         " times, reopened " + u(n.reopened) + " times\n";
+         " times, reopened " + u(n.reopened) + " times";
+    // The span of frame IDs the drops are counted in: completed + dropped -
+    // (drops outside it) = last - first + 1 when the IDs did not restart.
+    if (n.have_ids)
+      s += ", frame IDs " + u(n.first_id) + ".." + u(n.last_id) + " (" + u(n.dropped_outside) +
+           " of the drops outside them)";
+    s += "\n";
   }
   const Spread l = spread(t.all_latency_ms);
   s += "  tracker: " + u(t.frames) + " arena frames (" +
