@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The host code under sanitizers (issue 6): the hardening, decode, replay and
 # API error tests and the fuzz corpora built with -Db_sanitize=address,undefined,
-# then the multi-threaded decode under ThreadSanitizer. Only the executables
-# these runs need are built, in build-asan/ and build-tsan/.
+# then the multi-threaded decode and mrt-live's threads (in the live tests)
+# under ThreadSanitizer. Only the executables these runs need are built, in
+# build-asan/ and build-tsan/.
 #   scripts/run-sanitizers.sh [asan|tsan|all]   (default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,11 +13,11 @@ jobs="$(nproc)"
 # -O1 -g, the sanitizers' usual setting: -O2 doubles the build (Catch2's
 # main alone takes ~3 minutes under ASan at -O2 here) for no extra findings.
 # The features the sanitized tests do not use are left out as well.
-setup_opts=(-Dbuildtype=custom -Doptimization=1 -Ddebug=true -Db_lundef=false
-            -Daravis=disabled -Dpublish=disabled)
+setup_opts=(-Dbuildtype=custom -Doptimization=1 -Ddebug=true -Db_lundef=false)
 
 if [ "$what" = all ] || [ "$what" = asan ]; then
-  [ -d build-asan ] || meson setup build-asan "${setup_opts[@]}" -Db_sanitize=address,undefined
+  [ -d build-asan ] || meson setup build-asan "${setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
+    -Db_sanitize=address,undefined
   tests=(hardening hardening-cli decode replay-units
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode)
   ninja -C build-asan -j"$jobs" tests/hardening/test_hardening tests/hardening/test_hardening_cli \
@@ -36,9 +37,49 @@ fi
 if [ "$what" = all ] || [ "$what" = tsan ]; then
   # ThreadSanitizer on the decode alone: PoCL's uninstrumented worker threads
   # would drown the report, and the decode is where our threads are.
-  [ -d build-tsan ] || meson setup build-tsan "${setup_opts[@]}" -Db_sanitize=thread
-  ninja -C build-tsan -j"$jobs" tests/hardening/test_decode_threads
+  # The same build holds mrt-live (aravis and publishing on) for the live run
+  # below.
+  [ -d build-tsan ] || meson setup build-tsan "${setup_opts[@]}" -Daravis=auto -Dpublish=auto \
+    -Db_sanitize=thread
+  live_targets=()
+  if meson introspect build-tsan --targets | grep -q '"name": "mrt-live"'; then
+    live_targets=(tools/live/mrt-live)
+  fi
+  ninja -C build-tsan -j"$jobs" tests/hardening/test_decode_threads "${live_targets[@]}"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   echo "== ThreadSanitizer"
   meson test -C build-tsan --no-rebuild --print-errorlogs decode-threads
+
+  # mrt-live's threads under TSan (camera channels, the session loop that
+  # matches, tracks and writes, libmrt's decode threads, the publisher):
+  # the live tests of the normal build (scripts/run-tests.sh builds it
+  # first) with mrt-live from build-tsan. The test program itself, which
+  # runs the aravis simulators, stays uninstrumented: that is aravis and
+  # GLib, not ours. Suppressions (tsan.supp) name only aravis, GLib and
+  # the OpenCL stack, each with its reason.
+  if [ "${#live_targets[@]}" -gt 0 ]; then
+    [ -x build/tests/live/test_live_cameras ] || ninja -C build -j"$jobs" tests/live/test_live_cameras \
+      tools/replay/mrt-replay
+    echo "== ThreadSanitizer: mrt-live in the live tests"
+    # Reports go to files (mrt-live runs as a child of the test, with its
+    # stderr captured), and any report fails the run.
+    rm -rf build-tsan/live-reports && mkdir -p build-tsan/live-reports
+    export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0:log_path=$PWD/build-tsan/live-reports/tsan"
+    export POCL_CACHE_DIR="$PWD/build/pocl-cache"
+    live_env=(MRT_TESTDATA="$(cd .. && pwd)/shared/testdata"
+              MRT_LIVE_BIN="$PWD/build-tsan/tools/live/mrt-live"
+              MRT_REPLAY_BIN="$PWD/build/tools/replay/mrt-replay"
+              MRT_SSL_PROTO="$PWD/tools/publish/ssl_vision.proto")
+    if command -v protoc >/dev/null; then live_env+=(MRT_PROTOC="$(command -v protoc)"); fi
+    rc=0
+    env "${live_env[@]}" build/tests/live/test_live_cameras "[live]" || rc=$?
+    if ls build-tsan/live-reports/tsan* >/dev/null 2>&1; then
+      cat build-tsan/live-reports/tsan*
+      echo "ThreadSanitizer reported in mrt-live (above)" >&2
+      exit 1
+    fi
+    [ "$rc" = 0 ] || { echo "live tests failed with mrt-live under ThreadSanitizer" >&2; exit 1; }
+  else
+    echo "== ThreadSanitizer: mrt-live not built (aravis missing), live run skipped"
+  fi
 fi

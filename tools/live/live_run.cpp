@@ -222,9 +222,16 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       }
     std::vector<const uint8_t*> tiles(cams.size());
     int64_t newest_arrival = 0;
+    // The newest capture times, on the host's and on the cameras' clocks,
+    // for the SSL-Vision packet: read now, while the tiles are pinned (once
+    // unpinned a camera thread may write the next frame into the slot).
+    uint64_t capture_host_ns = 0, capture_camera_ns = 0;
     for (size_t c = 0; c < cams.size(); ++c) {
       tiles[c] = used[c] ? used[c]->pixels.data() : black.data();
-      if (used[c]) newest_arrival = std::max(newest_arrival, used[c]->arrival_steady_ns);
+      if (!used[c]) continue;
+      newest_arrival = std::max(newest_arrival, used[c]->arrival_steady_ns);
+      capture_host_ns = std::max(capture_host_ns, used[c]->host_ns);
+      capture_camera_ns = std::max(capture_camera_ns, used[c]->camera_ns);
     }
     mrt_frame_info info{};
     mrt_timings timings{};
@@ -274,14 +281,8 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       df.camera_id = o.publish.camera_id;
       df.robots = poses;
       // t_capture on the host clock, which clients compare with t_sent.
-      uint64_t host = 0, camera = 0;
-      for (const TileFrame* t : used)
-        if (t) {
-          host = std::max(host, t->host_ns);
-          camera = std::max(camera, t->camera_ns);
-        }
-      df.t_capture = static_cast<double>(host) * 1e-9;
-      df.t_capture_camera = static_cast<double>(camera) * 1e-9;
+      df.t_capture = static_cast<double>(capture_host_ns) * 1e-9;
+      df.t_capture_camera = static_cast<double>(capture_camera_ns) * 1e-9;
       // A send failure is reported once per kind, not once per frame.
       if (!publisher->send(df, mapping, error) && error != last_publish_error) {
         say("mrt-live: " + error);
