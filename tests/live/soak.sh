@@ -22,4 +22,13 @@ export MRT_REPLAY_BIN="$build/tools/replay/mrt-replay"
 export MRT_SSL_PROTO="$here/tools/publish/ssl_vision.proto"
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$build/pocl-cache}"
 test -x "$MRT_LIVE_BIN" || { echo "soak.sh: $MRT_LIVE_BIN not built (aravis missing?)" >&2; exit 1; }
-exec "$build/tests/live/test_live_cameras" "[soak]"
+log="${TMPDIR:-/tmp}/mrt-live-soak.$$.log"
+rc=0
+"$build/tests/live/test_live_cameras" "[soak]" 2>&1 | tee "$log" || true
+# tee hides the test's status: Catch2's last line says whether it passed.
+grep -q "^All tests passed" "$log" || rc=1
+echo "== soak summary (${MRT_LIVE_SOAK_S:-60} s, packet loss ${MRT_LIVE_SOAK_LOSS:-0})"
+grep -E "camera [0-9]: [0-9]+ frames completed|^ +tracker: |^soak: |^camera [0-9]: sent" "$log" | sed 's/^ *//'
+[ "$rc" = 0 ] && echo "soak: passed" || echo "soak: FAILED (see $log)"
+[ "$rc" = 0 ] && rm -f "$log"
+exit "$rc"

@@ -525,12 +525,15 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   if (keep) cmd.insert(cmd.end(), {"--record", std::string(keep) + "/rec"});
   for (int c = 0; c < kCameras; ++c) cmd.push_back(camera_address(c));
   Child live(cmd, tmp / "out.txt", tmp / "err.txt");
-  // mrt-live's resident memory every 5 s while it runs: flat, or it leaks.
+  // mrt-live's resident memory every 5 s while it runs (from 5 s on): flat,
+  // or it leaks.
   std::vector<std::pair<double, long>> rss;  // seconds since start, KiB
   std::atomic<bool> done{false};
   std::thread sampler([&] {
     const auto t0 = std::chrono::steady_clock::now();
     const std::string status = "/proc/" + std::to_string(live.pid()) + "/status";
+    // The first sample 5 s in: mrt-live has opened its cameras and tracker.
+    for (int i = 0; i < 50 && !done; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     while (!done) {
       std::ifstream f(status);
       std::string key;
