@@ -15,14 +15,18 @@ limit_mib="${3:-16}"
 replay="$build/tools/replay/mrt-replay"
 render="$build/tools/mrt-render"
 [ -x "$replay" ] && [ -x "$render" ] || { echo "build $build first (mrt-replay, mrt-render)" >&2; exit 2; }
+replay_abs="$(cd "$(dirname "$replay")" && pwd)/mrt-replay"
 work="$(mktemp -d "${TMPDIR:-/tmp}/mrt-rss.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 export POCL_CACHE_DIR="$PWD/$build/pocl-cache"
 
 "$render" --out "$work/frames" --frames 20 --width 1024 --height 1024 --robots 48 --seed 6 >/dev/null
-# The folder many times over: one process, one tracker, frames without end.
+# The folder many times over: one process, one tracker, more frames than
+# the run can track (up to 1000 fps of 20 frames a pass; the argument list
+# stays far below ARG_MAX), so mrt-replay is still busy when the time is up.
+passes=$(( (seconds * 1000) / 20 + 100 ))
 inputs=()
-for _ in $(seq 5000); do inputs+=("$work/frames"); done
+for _ in $(seq "$passes"); do inputs+=(frames); done  # relative to $work: short
 # The output is checked as it streams, not kept: every pass over the folder
 # must give, frame by frame, the robots of the first pass (byte for byte),
 # so the first pass's accuracy (scored below) is every frame's.
@@ -38,7 +42,7 @@ cat >"$work/check.awk" <<'AWK'
 }
 END { print n + 0, bad + 0 > out }
 AWK
-"$replay" --device "${MRT_DEVICE:-pocl}" --quiet "${inputs[@]}" 2>"$work/err" \
+(cd "$work" && exec "$replay_abs" --device "${MRT_DEVICE:-pocl}" --quiet "${inputs[@]}") 2>"$work/err" \
   > >(awk -v out="$work/frames.count" -f "$work/check.awk") &
 pid=$!
 : >"$work/rss"
@@ -50,7 +54,7 @@ for ((t = 0; t < seconds; ++t)); do
 done
 if ! kill -0 "$pid" 2>/dev/null; then
   wait "$pid" || true
-  echo "mrt-replay ended before the $seconds s were up:" >&2
+  echo "mrt-replay ended before the $seconds s were up (after $(wc -l <"$work/rss") s):" >&2
   cat "$work/err" >&2
   exit 1
 fi
