@@ -199,8 +199,8 @@ typedef struct mrt_timings {
   double upload_ms;     /* host -> device copy of the mosaic */
   double segment_ms;    /* debayer + HSV + colour mask (+ downscale) */
   double sobel_ms;      /* Sobel + threshold */
-  double detect_ms;     /* CSW or CHT votes */
-  double compact_ms;    /* candidate list compaction */
+  double detect_ms;     /* CSW or CHT votes (CSW: with its candidate list) */
+  double compact_ms;    /* candidate list compaction after CHT, and the counter reset */
   double readback_ms;   /* candidate list device -> host */
   double cluster_ms;    /* host: graph clustering */
   double decode_ms;     /* host: pose decoding of every cluster */
