@@ -302,25 +302,31 @@ __attribute__((target("avx2,fma"))) void abs_residuals_avx2(const PointColumns& 
 }
 #endif
 
+// Both fits' 13 sums have one shape: w x x, w x y, w y y, w x z, w y z,
+// then per kind (weights w0, w1) x, y, z and the count.
+inline void add_sums_scalar(double out[13], double w, double w0, double w1, double x, double y, double z) {
+  out[0] += w * x * x;
+  out[1] += w * x * y;
+  out[2] += w * y * y;
+  out[3] += w * x * z;
+  out[4] += w * y * z;
+  out[5] += w0 * x;
+  out[6] += w1 * x;
+  out[7] += w0 * y;
+  out[8] += w1 * y;
+  out[9] += w0 * z;
+  out[10] += w1 * z;
+  out[11] += w0;
+  out[12] += w1;
+}
+
 // Kasa sums: sxx sxy syy sxz syz, sx0 sx1, sy0 sy1, sz0 sz1, cnt0 cnt1.
 void kasa_sums_scalar(const PointColumns& P, double h0, double h1, double out[13]) {
   for (int k = 0; k < 13; ++k) out[k] = 0;
   for (size_t i = 0; i < P.n; ++i) {
     const double w1 = P.in[i] * P.k1[i] * h1, w0 = P.in[i] * (1 - P.k1[i]) * h0, w = w0 + w1;
     const double x = P.x[i], y = P.y[i], z = x * x + y * y;
-    out[0] += w * x * x;
-    out[1] += w * x * y;
-    out[2] += w * y * y;
-    out[3] += w * x * z;
-    out[4] += w * y * z;
-    out[5] += w0 * x;
-    out[6] += w1 * x;
-    out[7] += w0 * y;
-    out[8] += w1 * y;
-    out[9] += w0 * z;
-    out[10] += w1 * z;
-    out[11] += w0;
-    out[12] += w1;
+    add_sums_scalar(out, w, w0, w1, x, y, z);
   }
 }
 
@@ -335,19 +341,7 @@ void gn_sums_scalar(const PointColumns& P, double h0, double h1, double a, doubl
     const double w1 = P.in[i] * P.k1[i] * h1, w0 = P.in[i] * (1 - P.k1[i]) * h0, w = w0 + w1;
     const double res = d - (P.k1[i] > 0 ? r1 : r0);
     const double ux = dx / d, uy = dy / d;
-    out[0] += w * ux * ux;
-    out[1] += w * ux * uy;
-    out[2] += w * uy * uy;
-    out[3] -= w * ux * res;
-    out[4] -= w * uy * res;
-    out[5] += w0 * ux;
-    out[6] += w1 * ux;
-    out[7] += w0 * uy;
-    out[8] += w1 * uy;
-    out[9] -= w0 * res;
-    out[10] -= w1 * res;
-    out[11] += w0;
-    out[12] += w1;
+    add_sums_scalar(out, w, w0, w1, ux, uy, -res);
   }
 }
 
@@ -362,6 +356,25 @@ __attribute__((target("avx2,fma"))) void reduce_sums(const __m256d acc[13], doub
   }
 }
 
+// add_sums_scalar four points at a time.
+__attribute__((target("avx2,fma"))) inline void add_sums(__m256d acc[13], __m256d w, __m256d w0, __m256d w1,
+                                                         __m256d x, __m256d y, __m256d z) {
+  const __m256d wx = _mm256_mul_pd(w, x), wy = _mm256_mul_pd(w, y);
+  acc[0] = _mm256_add_pd(acc[0], _mm256_mul_pd(wx, x));
+  acc[1] = _mm256_add_pd(acc[1], _mm256_mul_pd(wx, y));
+  acc[2] = _mm256_add_pd(acc[2], _mm256_mul_pd(wy, y));
+  acc[3] = _mm256_add_pd(acc[3], _mm256_mul_pd(wx, z));
+  acc[4] = _mm256_add_pd(acc[4], _mm256_mul_pd(wy, z));
+  acc[5] = _mm256_add_pd(acc[5], _mm256_mul_pd(w0, x));
+  acc[6] = _mm256_add_pd(acc[6], _mm256_mul_pd(w1, x));
+  acc[7] = _mm256_add_pd(acc[7], _mm256_mul_pd(w0, y));
+  acc[8] = _mm256_add_pd(acc[8], _mm256_mul_pd(w1, y));
+  acc[9] = _mm256_add_pd(acc[9], _mm256_mul_pd(w0, z));
+  acc[10] = _mm256_add_pd(acc[10], _mm256_mul_pd(w1, z));
+  acc[11] = _mm256_add_pd(acc[11], w0);
+  acc[12] = _mm256_add_pd(acc[12], w1);
+}
+
 __attribute__((target("avx2,fma"))) void kasa_sums_avx2(const PointColumns& P, double h0, double h1,
                                                         double out[13]) {
   __m256d acc[13];
@@ -374,20 +387,7 @@ __attribute__((target("avx2,fma"))) void kasa_sums_avx2(const PointColumns& P, d
     const __m256d w = _mm256_add_pd(w0, w1);
     const __m256d x = _mm256_loadu_pd(&P.x[i]), y = _mm256_loadu_pd(&P.y[i]);
     const __m256d z = _mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y));
-    const __m256d wx = _mm256_mul_pd(w, x), wy = _mm256_mul_pd(w, y);
-    acc[0] = _mm256_add_pd(acc[0], _mm256_mul_pd(wx, x));
-    acc[1] = _mm256_add_pd(acc[1], _mm256_mul_pd(wx, y));
-    acc[2] = _mm256_add_pd(acc[2], _mm256_mul_pd(wy, y));
-    acc[3] = _mm256_add_pd(acc[3], _mm256_mul_pd(wx, z));
-    acc[4] = _mm256_add_pd(acc[4], _mm256_mul_pd(wy, z));
-    acc[5] = _mm256_add_pd(acc[5], _mm256_mul_pd(w0, x));
-    acc[6] = _mm256_add_pd(acc[6], _mm256_mul_pd(w1, x));
-    acc[7] = _mm256_add_pd(acc[7], _mm256_mul_pd(w0, y));
-    acc[8] = _mm256_add_pd(acc[8], _mm256_mul_pd(w1, y));
-    acc[9] = _mm256_add_pd(acc[9], _mm256_mul_pd(w0, z));
-    acc[10] = _mm256_add_pd(acc[10], _mm256_mul_pd(w1, z));
-    acc[11] = _mm256_add_pd(acc[11], w0);
-    acc[12] = _mm256_add_pd(acc[12], w1);
+    add_sums(acc, w, w0, w1, x, y, z);
   }
   reduce_sums(acc, out);
 }
@@ -412,20 +412,8 @@ __attribute__((target("avx2,fma"))) void gn_sums_avx2(const PointColumns& P, dou
     const __m256d ds = _mm256_max_pd(d, tiny);
     const __m256d res = _mm256_sub_pd(d, _mm256_add_pd(vr0, _mm256_mul_pd(k1, vdr)));
     const __m256d ux = _mm256_div_pd(dx, ds), uy = _mm256_div_pd(dy, ds);
-    const __m256d wux = _mm256_mul_pd(w, ux), wuy = _mm256_mul_pd(w, uy);
-    acc[0] = _mm256_add_pd(acc[0], _mm256_mul_pd(wux, ux));
-    acc[1] = _mm256_add_pd(acc[1], _mm256_mul_pd(wux, uy));
-    acc[2] = _mm256_add_pd(acc[2], _mm256_mul_pd(wuy, uy));
-    acc[3] = _mm256_sub_pd(acc[3], _mm256_mul_pd(wux, res));
-    acc[4] = _mm256_sub_pd(acc[4], _mm256_mul_pd(wuy, res));
-    acc[5] = _mm256_add_pd(acc[5], _mm256_mul_pd(w0, ux));
-    acc[6] = _mm256_add_pd(acc[6], _mm256_mul_pd(w1, ux));
-    acc[7] = _mm256_add_pd(acc[7], _mm256_mul_pd(w0, uy));
-    acc[8] = _mm256_add_pd(acc[8], _mm256_mul_pd(w1, uy));
-    acc[9] = _mm256_sub_pd(acc[9], _mm256_mul_pd(w0, res));
-    acc[10] = _mm256_sub_pd(acc[10], _mm256_mul_pd(w1, res));
-    acc[11] = _mm256_add_pd(acc[11], w0);
-    acc[12] = _mm256_add_pd(acc[12], w1);
+    // -res: a - m * res and a + m * (-res) are the same in IEEE arithmetic.
+    add_sums(acc, w, w0, w1, ux, uy, _mm256_sub_pd(_mm256_setzero_pd(), res));
   }
   reduce_sums(acc, out);
 }
