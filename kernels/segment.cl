@@ -177,17 +177,8 @@ MRT_INLINE int mrt_any(mrt_vint m) {
   return (c.x | c.y) != 0;
 }
 
-// An HSV range packed as lo = h | s << 8 | v << 16 (hi likewise), in
-// OpenCV's 8-bit convention: H 0..179 (degrees / 2), S, V 0..255. A hue
-// range with h_lo > h_hi wraps through 0. The colour is given as RGB and HSV
-// is never materialised: with V = max, d = max - min,
-//   S = round(255 d / V)          (0 when V = 0),
-//   H = round(30 n / d) mod 180   (0 when d = 0),
-// where n in [0, 6 d) is the hue sextant numerator. Each comparison is made
-// on the rounded ratio without dividing (division is slow on CPUs' vector
-// units and costly on FPGAs): for num >= 0, den > 0,
-//   round(num / den) >= k  <=>  2 num + den >= 2 den k   (halves round up).
-// Lane-wise form of the prelude's mrt_rgb_in_range (same integer
+// The packed HSV range and the division-free comparisons are those of the
+// prelude's mrt_rgb_in_range (see there). Lane-wise form of it (same integer
 // comparisons, as selects): -1 where the colour is in the range, 0 elsewhere.
 MRT_INLINE mrt_vint mrt_in_range_vec(mrt_vint r, mrt_vint g, mrt_vint b, uint lo, uint hi) {
   mrt_vint v = r > g ? r : g;
