@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "option_table.hpp"
 #include "replay_options.hpp"
 #include "strict_number.hpp"
 
@@ -25,11 +26,10 @@ const std::map<std::string, bool>& tracker_options() {
   return t;
 }
 
-using Handler = std::function<std::string(const std::string&, LiveOptions&)>;
-struct OptionSpec {
-  bool takes_value;
-  Handler handle;
-};
+using Handler = mrt::tools::OptionHandler<LiveOptions>;
+using OptionSpec = mrt::tools::OptionSpec<LiveOptions>;
+using mrt::tools::flag_option;
+using mrt::tools::text_option;
 
 Handler int_option(long lo, long hi, int CameraSettings::*field, const char* what) {
   return [=](const std::string& v, LiveOptions& o) -> std::string {
@@ -133,20 +133,9 @@ std::map<std::string, OptionSpec> option_table() {
                        o.duration_s = s;
                        return "";
                      }};
-  t["--record"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
-                     if (v.empty()) return "expects a folder";
-                     o.record_dir = v;
-                     return "";
-                   }};
-  t["--output"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
-                     if (v.empty()) return "expects a file name";
-                     o.output = v;
-                     return "";
-                   }};
-  t["--quiet"] = {false, [](const std::string&, LiveOptions& o) -> std::string {
-                    o.quiet = true;
-                    return "";
-                  }};
+  t["--record"] = text_option(&LiveOptions::record_dir, "a folder");
+  t["--output"] = text_option(&LiveOptions::output, "a file name");
+  t["--quiet"] = flag_option(&LiveOptions::quiet);
   return t;
 }
 

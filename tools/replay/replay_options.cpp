@@ -1,5 +1,6 @@
 #include "replay_options.hpp"
 
+#include "option_table.hpp"
 #include "strict_number.hpp"
 
 #include <cerrno>
@@ -33,12 +34,9 @@ bool parse_crop(const std::string& text, CropRect& out) {
 const char* detector_name(mrt_detector d) { return d == MRT_DETECTOR_CHT ? "cht" : "csw"; }
 
 // An option's handler returns "" when the value is fine, or why it is not.
-using Handler = std::function<std::string(const std::string&, ReplayOptions&)>;
-
-struct OptionSpec {
-  bool takes_value;
-  Handler handle;
-};
+using OptionSpec = mrt::tools::OptionSpec<ReplayOptions>;
+using mrt::tools::flag_option;
+using mrt::tools::text_option;
 
 std::map<std::string, OptionSpec> option_table() {
   std::map<std::string, OptionSpec> t;
@@ -106,44 +104,19 @@ std::map<std::string, OptionSpec> option_table() {
                        o.inflight = static_cast<int>(n);
                        return "";
                      }};
-  t["--tiles"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
-                    o.tiles = true;
-                    return "";
-                  }};
-  t["--output"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
-                     if (v.empty()) return "expects a file name";
-                     o.output = v;
-                     return "";
-                   }};
-  t["--csv"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
-                  o.csv = true;
-                  return "";
-                }};
-  t["--overlay"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
-                      if (v.empty()) return "expects a folder or a .mkv/.avi file";
-                      o.overlay = v;
-                      return "";
-                    }};
+  t["--tiles"] = flag_option(&ReplayOptions::tiles);
+  t["--output"] = text_option(&ReplayOptions::output, "a file name");
+  t["--csv"] = flag_option(&ReplayOptions::csv);
+  t["--overlay"] = text_option(&ReplayOptions::overlay, "a folder or a .mkv/.avi file");
   t["--overlay-crop"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
                            CropRect c;
                            if (!parse_crop(v, c)) return "expects X,Y,W,H in pixels (W, H >= 1)";
                            o.overlay_crop = c;
                            return "";
                          }};
-  t["--truth"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
-                    if (v.empty()) return "expects a folder of NAME.json files";
-                    o.truth_dir = v;
-                    return "";
-                  }};
-  t["--truth-json"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
-                         if (v.empty()) return "expects a file name";
-                         o.truth_json = v;
-                         return "";
-                       }};
-  t["--quiet"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
-                    o.quiet = true;
-                    return "";
-                  }};
+  t["--truth"] = text_option(&ReplayOptions::truth_dir, "a folder of NAME.json files");
+  t["--truth-json"] = text_option(&ReplayOptions::truth_json, "a file name");
+  t["--quiet"] = flag_option(&ReplayOptions::quiet);
   return t;
 }
 
