@@ -18,13 +18,15 @@ MRT_INLINE mrt_vuchar mrt_add_sat_vuchar(mrt_vuchar a, mrt_vuchar b) {
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
 // (ceil(width / MRT_PIXEL_VEC), ceil(height / MRT_PIXEL_ROWS)) rounded up to
 // it. num_colors score planes are written (scores = min(count, 255)).
-// edge_flags may be NULL (no skipping). Unless counter is NULL, the kernel
+// edge_flags may be NULL (no skipping). score_flags (may be NULL) is the
+// scores' own block map, in and out as in prelude.cl: blocks whose scores
+// were and stay 0 are not stored again. Unless counter is NULL, the kernel
 // also does compact_candidates' job on its scores (same entries, counter
 // and capacity semantics; counter zeroed beforehand), one atomic per group.
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void csw_votes(__global const uchar* edges, int width, int height, __constant short2* offsets,
                int n_points, int num_colors, __global uchar* scores, __global const uchar* edge_flags,
-               int reach, int threshold, uint capacity, __global uint* counter, __global uint2* list) {
+               __global uchar* score_flags, int reach, int threshold, uint capacity, __global uint* counter, __global uint2* list) {
   __local uint scan[MRT_PIXEL_LX * MRT_PIXEL_LY];
   __local uint base;
   int x0 = get_global_id(0) * MRT_PIXEL_VEC;
@@ -89,11 +91,19 @@ void csw_votes(__global const uchar* edges, int width, int height, __constant sh
       total1[j] = mrt_add_sat_vuchar(total1[j], count1[j] >> (uchar)1);
     }
   }
-  if (inside) {
+  mrt_vuchar lanes_in = MRT_AS_VUCHAR(MRT_CONVERT(char)(x0 + MRT_LANES < width));  // 0xff or 0
+  mrt_vuchar in_frame = lanes_in & (uchar)1;
+  int block = get_global_id(1) * mrt_block_cols(width) + get_global_id(0);
+  int dirty = inside && mrt_block_dirty(score_flags, block);
+  mrt_vuchar seen = (mrt_vuchar)(0);
+  if (inside && (active || dirty)) {
     #pragma unroll
     for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
       int y = y0 + j;
       if (y >= height) break;
+      mrt_vuchar row_seen = num_colors == 2 ? total0[j] | total1[j] : total0[j];
+      seen |= row_seen;
+      if (!dirty && !mrt_any_vuchar(row_seen)) continue;
       __global uchar* dst = scores + y * width + x0;
       if (x0 + MRT_PIXEL_VEC <= width) {
         mrt_store_vuchar(total0[j], dst, aligned);
@@ -109,11 +119,11 @@ void csw_votes(__global const uchar* edges, int width, int height, __constant sh
       }
     }
   }
+  if (inside && score_flags) score_flags[block] = (uchar)mrt_any_vuchar(seen & lanes_in);
   if (!counter) return;  // the same for the whole launch
 
   // Compaction fused in (compact_candidates' entries and semantics): the
   // scores are still in registers, and most blocks have none that pass.
-  mrt_vuchar in_frame = MRT_AS_VUCHAR(MRT_CONVERT(char)(x0 + MRT_LANES < width)) & (uchar)1;
   uint mine = 0;
   // (A threshold <= 0 passes every pixel, the 0 scores of skipped blocks too.)
   if (inside && (active || threshold <= 0)) {

@@ -234,6 +234,12 @@ MRT_INLINE int mrt_sobel_limit(int threshold, int exact) {
 // (MRT_PIXEL_VEC x MRT_PIXEL_ROWS pixels), non-zero where the block's output
 // has a set pixel. The next kernel skips every block whose inputs are all
 // in empty blocks: robots cover a few per cent of an arena frame.
+//
+// A kernel's own output map is also its input: on entry it says which blocks
+// of the output buffer may still hold set pixels from the previous launch
+// (any non-zero value, e.g. a fresh buffer filled with 1, means "maybe").
+// Blocks that were all 0 and stay so are not written again, so the empty
+// floor costs no stores frame after frame, and every output stays whole.
 MRT_INLINE int mrt_block_cols(int width) { return (width + MRT_PIXEL_VEC - 1) / MRT_PIXEL_VEC; }
 MRT_INLINE int mrt_block_rows(int height) { return (height + MRT_PIXEL_ROWS - 1) / MRT_PIXEL_ROWS; }
 
@@ -250,6 +256,11 @@ MRT_INLINE int mrt_blocks_near(__global const uchar* flags, int width, int heigh
   for (int y = y0; y <= y1 && y < rows; ++y)
     for (int x = x0; x <= x1 && x < cols; ++x) any |= flags[y * cols + x];
   return any != 0;
+}
+
+// Whether block `block` of a map may hold set pixels (no map: always).
+MRT_INLINE int mrt_block_dirty(__global const uchar* flags, int block) {
+  return flags ? flags[block] != 0 : 1;
 }
 
 // Sum of the lanes of v (each 0 or 1 here), whatever the byte order.

@@ -78,8 +78,8 @@ MRT_INLINE void mrt_mask_row3(__global const uchar* row, int width, int x0, int 
 // (ceil(width / MRT_PIXEL_VEC), ceil(height / MRT_PIXEL_ROWS)) rounded up to
 // it. Both colour bits are always processed; borders are clamped. Blocks
 // with no mask pixel within one pixel (mask_flags, from segment_colors) are
-// written as 0; edge_flags gets the block map of the edges. Either may be
-// NULL.
+// written as 0; edge_flags gets the block map of the edges, and holds on
+// entry the map of what edges holds now (prelude.cl). Either may be NULL.
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void sobel_edges(__global const uchar* mask, int width, int height, int threshold, int exact,
                  __global uchar* edges, __global const uchar* mask_flags, __global uchar* edge_flags) {
@@ -92,10 +92,11 @@ void sobel_edges(__global const uchar* mask, int width, int height, int threshol
   int aligned = width % MRT_PIXEL_VEC == 0;
   int limit = mrt_sobel_limit(threshold, exact);
   int block = get_global_id(1) * mrt_block_cols(width) + get_global_id(0);
+  int dirty = mrt_block_dirty(edge_flags, block);
   // No mask pixel within one pixel of the block: its edges are all 0.
   if (mask_flags && limit > 0 &&
       !mrt_blocks_near(mask_flags, width, height, get_global_id(0), get_global_id(1), 1)) {
-    for (int j = 0; j < MRT_PIXEL_ROWS && y0 + j < height; ++j)
+    for (int j = 0; dirty && j < MRT_PIXEL_ROWS && y0 + j < height; ++j)
       mrt_store_vuchar_row((mrt_vuchar)(0), edges + (y0 + j) * width + x0, width - x0, aligned);
     if (edge_flags) edge_flags[block] = 0;
     return;
@@ -115,11 +116,10 @@ void sobel_edges(__global const uchar* mask, int width, int height, int threshol
     mrt_sobel_row bottom = mrt_sobel_reduce(l, c, r);
     // Windows of unset mask bytes only (most of a frame) have no gradient,
     // so no edges unless the limit is 0.
-    mrt_vuchar out = (top.any | mid.any | bottom.any | (limit == 0))
-                         ? mrt_sobel_edges(top, mid, bottom, limit, exact)
-                         : (mrt_vuchar)(0);
+    int busy = top.any | mid.any | bottom.any | (limit == 0);
+    mrt_vuchar out = busy ? mrt_sobel_edges(top, mid, bottom, limit, exact) : (mrt_vuchar)(0);
     __global uchar* dst = edges + y * width + x0;
-    mrt_store_vuchar_row(out, dst, width - x0, aligned);
+    if (dirty || (busy && mrt_any_vuchar(out))) mrt_store_vuchar_row(out, dst, width - x0, aligned);
     // Lanes past the width are not stored and do not count.
     seen |= out & MRT_AS_VUCHAR(MRT_CONVERT(char)(x0 + MRT_LANES < width));
     top = mid;

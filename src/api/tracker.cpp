@@ -37,7 +37,8 @@ mrt_status track_uploaded(mrt_tracker *t, const mrt::decode::MosaicSource &sourc
   const auto t_cluster = Clock::now();
   const int scale = t->pipeline->config().step;
   std::vector<mrt::decode::Cluster> clusters =
-      mrt::decode::cluster_and_split(t->raw, scale, t->link_distance, t->params.radius_px);
+      mrt::decode::cluster_and_split(t->raw, scale, t->link_distance, t->params.radius_px,
+                                      t->decode_pool.get());
   const double cluster_ms = ms_since(t_cluster);
 
   const auto t_decode = Clock::now();

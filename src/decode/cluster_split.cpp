@@ -1,7 +1,6 @@
 #include "decode/cluster_split.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <tuple>
 
 namespace mrt {
@@ -49,22 +48,14 @@ class CandidateIndex {
   std::vector<uint32_t> start_, order_;
 };
 
-}  // namespace
-
-std::vector<Cluster> cluster_and_split(const std::vector<Candidate>& candidates, int scale,
-                                       float link_distance_px, float max_extent_px) {
-  scale = std::max(scale, 1);
-  std::vector<Cluster> out;
+// One too-wide cluster taken apart level by level; its parts go to `out`.
+void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, float link_distance_px,
+                   float max_extent_px, std::vector<Cluster>& out) {
   struct Pending {
     Cluster c;
     int threshold;  // the members all have score >= threshold
   };
-  std::vector<Pending> work;
-  for (const Cluster& c : cluster_candidates(candidates, scale, link_distance_px)) work.push_back({c, 0});
-  if (work.empty()) return out;
-
-  // Built on the first cluster that needs splitting: most frames have none.
-  std::optional<CandidateIndex> index;
+  std::vector<Pending> work{{wide, 0}};
   std::vector<Candidate> members;
   while (!work.empty()) {
     Pending p = work.back();
@@ -76,13 +67,37 @@ std::vector<Cluster> cluster_and_split(const std::vector<Candidate>& candidates,
     }
     // Raise the threshold past the weakest score present, so each level
     // removes at least one candidate and the loop ends.
-    if (!index) index.emplace(candidates, std::max(1, int(max_extent_px / scale)));
-    index->query(p.c, p.threshold, members);
+    index.query(p.c, p.threshold, members);
     int weakest = 255;
     for (const auto& k : members) weakest = std::min<int>(weakest, k.score);
     const int next = std::max(p.threshold, weakest) + 1;
-    index->query(p.c, next, members);
+    index.query(p.c, next, members);
     for (const Cluster& c : cluster_candidates(members, scale, link_distance_px)) work.push_back({c, next});
+  }
+}
+
+}  // namespace
+
+std::vector<Cluster> cluster_and_split(const std::vector<Candidate>& candidates, int scale,
+                                       float link_distance_px, float max_extent_px, WorkerPool* pool) {
+  scale = std::max(scale, 1);
+  std::vector<Cluster> out, wide;
+  for (const Cluster& c : cluster_candidates(candidates, scale, link_distance_px)) {
+    const int extent = std::max(c.grid_x1 - c.grid_x0, c.grid_y1 - c.grid_y0) * scale;
+    (extent <= max_extent_px || c.max_score <= 0 ? out : wide).push_back(c);
+  }
+  if (!wide.empty()) {
+    // Built only when a cluster must be split: most frames have none.
+    const CandidateIndex index(candidates, std::max(1, int(max_extent_px / scale)));
+    // Each wide cluster splits on its own: in parallel where a pool is given
+    // (touching pairs are a quarter of an arena's robots).
+    std::vector<std::vector<Cluster>> parts(wide.size());
+    auto split_one = [&](size_t i) { split_cluster(wide[i], index, scale, link_distance_px, max_extent_px, parts[i]); };
+    if (pool)
+      pool->run(wide.size(), split_one);
+    else
+      for (size_t i = 0; i < wide.size(); ++i) split_one(i);
+    for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
   }
   std::sort(out.begin(), out.end(), [](const Cluster& a, const Cluster& b) {
     return std::tie(a.color, a.y, a.x, a.support) < std::tie(b.color, b.y, b.x, b.support);

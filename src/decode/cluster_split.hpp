@@ -12,14 +12,18 @@
 #include <vector>
 
 #include "decode/clustering.hpp"
+#include "decode/worker_pool.hpp"
 
 namespace mrt {
 namespace decode {
 
 // cluster_candidates(), then the splitting above. max_extent_px is the
 // widest bounding box (full-res px, Chebyshev) one robot's cluster may have.
+// With a pool, the wide clusters are split in parallel on it; the result is
+// the same either way (sorted by colour, then position).
 std::vector<Cluster> cluster_and_split(const std::vector<Candidate>& candidates, int scale,
-                                       float link_distance_px, float max_extent_px);
+                                       float link_distance_px, float max_extent_px,
+                                       WorkerPool* pool = nullptr);
 
 }  // namespace decode
 }  // namespace mrt

@@ -17,14 +17,19 @@ DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfi
   scores_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, grid * cfg.num_colors);
   counter_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, sizeof(cl_uint));
   list_ = cl::make_buffer(ctx, CL_MEM_WRITE_ONLY, sizeof(cl_uint2) * cfg.max_candidates);
-  // Block maps (kernels/prelude.cl): which blocks of the mask and of the
-  // edges hold a set pixel, so Sobel and CSW skip the empty floor.
+  // Block maps (kernels/prelude.cl): which blocks of the mask, the edges and
+  // the scores hold a set pixel, so Sobel and CSW skip the empty floor and
+  // no kernel stores 0 again where its buffer holds 0 already. They start
+  // as "maybe set": the buffers start undefined.
   const auto &tune = rt.tuning();
   if (tune.block_maps) {
     const size_t blocks =
         cl::pixel_items_x(tune, size_t(cfg.grid_width())) * cl::pixel_items_y(tune, size_t(cfg.grid_height()));
-    mask_blocks_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, blocks);
-    edge_blocks_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, blocks);
+    std::vector<cl_uchar> unknown(blocks, 1);
+    const cl_mem_flags init = CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR;
+    mask_blocks_ = cl::make_buffer(ctx, init, blocks, unknown.data());
+    edge_blocks_ = cl::make_buffer(ctx, init, blocks, unknown.data());
+    score_blocks_ = cl::make_buffer(ctx, init, blocks, unknown.data());
   }
 
   std::vector<cl_short2> offsets = circle_offsets(cfg.circle_radius, cfg.votes);
@@ -52,7 +57,7 @@ DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfi
   else
     // CSW compacts its own scores (kernels/csw.cl): no compaction pass.
     cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), nc, scores_, edge_blocks_.get(),
-                 cl_int(max_offset_), cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates), counter_, list_);
+                 score_blocks_.get(), cl_int(max_offset_), cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates), counter_, list_);
   cl::set_args(compact_.get(), scores_, gw, gh, nc, cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates),
                counter_, list_);
 }

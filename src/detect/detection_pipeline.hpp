@@ -45,7 +45,7 @@ class DetectionPipeline : public FrameDetector {
   cl::Kernel segment_, sobel_, votes_, compact_;
   cl::Buffer host_frame_;  // the caller's frame, zero-copy, during one call
   cl::Buffer mosaic_, mask_, edges_, scores_, offsets_, counter_, list_;
-  cl::Buffer mask_blocks_, edge_blocks_;  // one byte per kernel block: any pixel set
+  cl::Buffer mask_blocks_, edge_blocks_, score_blocks_;  // one byte per kernel block: any pixel set
   int max_offset_ = 0;
   cl::Event upload_ev_[4];
   int upload_events_ = 0;

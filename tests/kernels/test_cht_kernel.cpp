@@ -32,7 +32,7 @@ std::vector<uint8_t> run_votes(const Build &b, const char *kernel,
     cl::Buffer blocks =
         upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
     cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
-                 cl_int(num_colors), out, blocks, cl_int(detect::max_offset(offsets)), cl_int(1), cl_uint(0),
+                 cl_int(num_colors), out, blocks, cl_mem(nullptr), cl_int(detect::max_offset(offsets)), cl_int(1), cl_uint(0),
                  cl_mem(nullptr), cl_mem(nullptr));
     launch_pixels(b.tuning, k.get(), w, h);
   }

@@ -12,22 +12,46 @@ using namespace mrt::test;
 
 namespace {
 
+// Score buffer and score map kept across launches, as the tracker keeps
+// them (the map is the kernel's input too, kernels/prelude.cl). Fresh ones
+// hold garbage and a map of non-zero bytes ("maybe set").
+struct CswOutputs {
+  cl::Buffer scores, blocks;
+  CswOutputs(const Build &b, int w, int h, int num_colors)
+      : scores(filled_buffer<cl_uchar>(size_t(w) * h * num_colors)),
+        blocks(filled_buffer<cl_uchar>(((size_t(w) + b.tuning.pixel_vec - 1) / b.tuning.pixel_vec) *
+                                       ((size_t(h) + b.tuning.pixel_rows - 1) / b.tuning.pixel_rows))) {}
+};
+
 // With skip = true the kernel gets the edges' block map (as sobel_edges
 // makes it) and must give the same scores, skipping blocks with no edge in
-// reach.
+// reach, and the block map of its scores.
 std::vector<uint8_t> run_csw(const Build &b, const std::vector<uint8_t> &edges, int w, int h,
-                             const std::vector<cl_short2> &offsets, int num_colors, bool skip = true) {
+                             const std::vector<cl_short2> &offsets, int num_colors, bool skip = true,
+                             CswOutputs *kept = nullptr) {
   size_t n = static_cast<size_t>(w) * h * num_colors;
   cl::Kernel k = cl::make_kernel(b.program, "csw_votes");
   cl::Buffer in = upload(edges);
   cl::Buffer table = upload(offsets);
-  cl::Buffer out = filled_buffer<cl_uchar>(n);
-  cl::Buffer blocks = upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
+  CswOutputs fresh(b, w, h, num_colors);
+  CswOutputs &o = kept ? *kept : fresh;
+  const int bw = int(b.tuning.pixel_vec), bh = int(b.tuning.pixel_rows);
+  cl::Buffer blocks = upload(reference::block_map(edges, w, h, bw, bh));
   cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()), cl_int(num_colors),
-               out, skip ? blocks.get() : cl_mem(nullptr), cl_int(detect::max_offset(offsets)), cl_int(1),
-               cl_uint(0), cl_mem(nullptr), cl_mem(nullptr));
+               o.scores, skip ? blocks.get() : cl_mem(nullptr), skip ? o.blocks.get() : cl_mem(nullptr),
+               cl_int(detect::max_offset(offsets)), cl_int(1), cl_uint(0), cl_mem(nullptr), cl_mem(nullptr));
   launch_pixels(b.tuning, k.get(), w, h);
-  return download<uint8_t>(out, n);
+  std::vector<uint8_t> scores = download<uint8_t>(o.scores, n);
+  if (skip) {
+    // Both planes' pixels count for a block.
+    std::vector<uint8_t> merged(scores.begin(), scores.begin() + long(size_t(w) * h));
+    if (num_colors == 2)
+      for (size_t i = 0; i < merged.size(); ++i) merged[i] |= scores[size_t(w) * h + i];
+    std::vector<uint8_t> got = download<uint8_t>(o.blocks, reference::block_map(merged, w, h, bw, bh).size());
+    for (auto &v : got) v = v != 0;
+    CHECK(got == reference::block_map(merged, w, h, bw, bh));
+  }
+  return scores;
 }
 
 }  // namespace
@@ -55,6 +79,30 @@ TEST_CASE("csw_votes equals the reference", "[kernels][csw]") {
           CHECK(run_csw(builds()[0], noise, sz.w, sz.h, offsets, num_colors) ==
                 reference::csw(noise, sz.w, sz.h, ref_offsets, num_colors));
         }
+}
+
+TEST_CASE("csw_votes on kept buffers rewrites only what changed", "[kernels][csw]") {
+  // Frame after frame on the same score buffer and map: scores of blocks
+  // that lost their rings must be cleared, each launch gives the whole
+  // reference output.
+  const int w = 150, h = 70;
+  auto offsets = detect::circle_offsets(6.0f, 16);
+  auto ref_offsets = to_reference(offsets);
+  for (int num_colors : {1, 2}) {
+    const std::vector<uint8_t> none(size_t(w) * h, 0);
+    const std::vector<std::vector<uint8_t>> frames = {
+        ring_edges(w, h, 6.0, num_colors, 11), ring_edges(w, h, 6.0, num_colors, 12),
+        ring_edges(w, h, 6.0, num_colors, 12), none, random_edges(w, h, 20, num_colors, 13),
+        ring_edges(w, h, 6.0, num_colors, 11)};
+    for (const Build &b : builds()) {
+      CswOutputs kept(b, w, h, num_colors);
+      for (size_t i = 0; i < frames.size(); ++i) {
+        INFO(b.name << " colours " << num_colors << " frame " << i);
+        CHECK(run_csw(b, frames[i], w, h, offsets, num_colors, true, &kept) ==
+              reference::csw(frames[i], w, h, ref_offsets, num_colors));
+      }
+    }
+  }
 }
 
 TEST_CASE("csw_votes peaks at ring centres", "[kernels][csw]") {
@@ -117,10 +165,11 @@ FusedList run_csw_compact(const Build &b, const std::vector<uint8_t> &edges, int
   cl::Buffer table = upload(offsets);
   cl::Buffer out = filled_buffer<cl_uchar>(static_cast<size_t>(w) * h * num_colors);
   cl::Buffer blocks = upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
+  CswOutputs kept(b, w, h, num_colors);
   cl::Buffer counter = upload(std::vector<cl_uint>{0});
   cl::Buffer list = filled_buffer<cl_uint2>(capacity + guard, 0xFF);
   cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()), cl_int(num_colors), out, blocks,
-               cl_int(detect::max_offset(offsets)), cl_int(threshold), capacity, counter, list);
+               kept.blocks, cl_int(detect::max_offset(offsets)), cl_int(threshold), capacity, counter, list);
   launch_pixels(b.tuning, k.get(), w, h);
   FusedList r;
   r.counter = download<cl_uint>(counter, 1)[0];

@@ -57,7 +57,7 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
     cl::set_args(sob.get(), mask, cl_int(ow), cl_int(oh), cl_int(32), cl_int(0), edges, mask_blocks,
                  edge_blocks);
     cl::Kernel kcsw = cl::make_kernel(prog, "csw_votes");
-    cl::set_args(kcsw.get(), edges, cl_int(ow), cl_int(oh), table, cl_int(16), cl_int(1), csw, edge_blocks,
+    cl::set_args(kcsw.get(), edges, cl_int(ow), cl_int(oh), table, cl_int(16), cl_int(1), csw, edge_blocks, cl_mem(nullptr),
                  cl_int(detect::max_offset(offsets)), cl_int(10), cl_uint(0), cl_mem(nullptr), cl_mem(nullptr));
     cl::Kernel kcht = cl::make_kernel(prog, "cht_votes");
     cl::set_args(kcht.get(), edges, cl_int(ow), cl_int(oh), table, cl_int(16),

@@ -9,18 +9,33 @@ using namespace mrt::test;
 
 namespace {
 
+// Output buffers kept across launches, as the tracker keeps them: the edge
+// map is the kernel's input too (kernels/prelude.cl). Fresh ones hold
+// garbage and a map of non-zero bytes ("maybe set").
+struct SobelOutputs {
+  cl::Buffer edges, blocks;
+  SobelOutputs(size_t pixels, size_t blocks_n)
+      : edges(filled_buffer<cl_uchar>(pixels)), blocks(filled_buffer<cl_uchar>(blocks_n)) {}
+};
+
+size_t block_count(const Build &b, int w, int h) {
+  const size_t bw = b.tuning.pixel_vec, bh = b.tuning.pixel_rows;
+  return ((size_t(w) + bw - 1) / bw) * ((size_t(h) + bh - 1) / bh);
+}
+
 // With skip = true the kernel gets the mask's block map (as segment_colors
 // makes it) and must give the same edges, skipping empty blocks, and the
 // block map of its own edges.
 std::vector<uint8_t> run_sobel(const Build &b, const std::vector<uint8_t> &mask, int w, int h,
-                               int threshold, bool exact, bool skip = true) {
+                               int threshold, bool exact, bool skip = true, SobelOutputs *kept = nullptr) {
   cl::Kernel k = cl::make_kernel(b.program, "sobel_edges");
   cl::Buffer in = upload(mask);
-  cl::Buffer out = filled_buffer<cl_uchar>(mask.size());
   const int bw = int(b.tuning.pixel_vec), bh = int(b.tuning.pixel_rows);
   const std::vector<uint8_t> in_map = reference::block_map(mask, w, h, bw, bh);
   cl::Buffer in_blocks = upload(in_map);
-  cl::Buffer out_blocks = filled_buffer<cl_uchar>(in_map.size());
+  SobelOutputs fresh(mask.size(), in_map.size());
+  SobelOutputs &o = kept ? *kept : fresh;
+  cl::Buffer &out = o.edges, &out_blocks = o.blocks;
   cl::set_args(k.get(), in, cl_int(w), cl_int(h), cl_int(threshold), cl_int(exact ? 1 : 0), out,
                skip ? in_blocks.get() : cl_mem(nullptr), skip ? out_blocks.get() : cl_mem(nullptr));
   launch_pixels(b.tuning, k.get(), w, h);
@@ -87,6 +102,24 @@ TEST_CASE("sobel_edges skips empty blocks exactly", "[kernels][sobel]") {
         INFO(b.name << " seed " << seed << " exact " << exact);
         CHECK(run_sobel(b, sparse, w, h, 32, exact) == want);
       }
+    }
+  }
+}
+
+TEST_CASE("sobel_edges on kept buffers rewrites only what changed", "[kernels][sobel]") {
+  // Frame after frame on the same edge buffer and map: blocks emptied since
+  // the last launch must be cleared, blocks empty in both are not stored,
+  // and each launch must still give the whole reference output.
+  const int w = 301, h = 157;
+  const std::vector<uint8_t> empty(size_t(w) * h, 0);
+  const std::vector<std::vector<uint8_t>> frames = {blob_mask(w, h, 50, 4), blob_mask(w, h, 51, 4),
+                                                    blob_mask(w, h, 51, 4), empty,
+                                                    blob_mask(w, h, 52, 30), blob_mask(w, h, 50, 4)};
+  for (const Build &b : builds()) {
+    SobelOutputs kept(empty.size(), block_count(b, w, h));
+    for (size_t i = 0; i < frames.size(); ++i) {
+      INFO(b.name << " frame " << i);
+      CHECK(run_sobel(b, frames[i], w, h, 32, false, true, &kept) == reference::sobel(frames[i], w, h, 32, false));
     }
   }
 }
