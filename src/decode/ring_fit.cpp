@@ -59,6 +59,24 @@ double median_of(std::vector<double>& v) {
   return v[m];
 }
 
+// The median v[n / 2] of v[0, n) (reordering v), except that any value
+// below lo stands for a median below lo, and above hi for one above hi: the
+// caller clamps it to [lo, hi] anyway. Two counting passes settle most
+// calls without the selection, whose comparisons the branch predictor
+// mostly gets wrong.
+double median_or_clamped(double* v, size_t n, double lo, double hi) {
+  size_t below_lo = 0, below_hi = 0;
+  for (size_t i = 0; i < n; ++i) {
+    below_lo += v[i] < lo;
+    below_hi += v[i] < hi;
+  }
+  const size_t m = n / 2;
+  if (below_lo > m) return lo * 0.5;  // v[m] < lo
+  if (below_hi <= m) return hi * 2.0;  // v[m] >= hi
+  std::nth_element(v, v + m, v + n);
+  return v[m];
+}
+
 // Solves the 4x4 system A x = b by Gaussian elimination with partial
 // pivoting; false when a pivot vanishes (as cv::solve's LU would).
 bool solve4(double A[4][4], double b[4], double x[4]) {
@@ -533,11 +551,13 @@ void robust_fit(Pass& pass, double radius, double ox, double oy, int max_rounds)
       abs_res[used] = all_res[i];
       used += P.in[i] > 0 && c.has[kind[i]];
     }
-    std::nth_element(abs_res.begin(), abs_res.begin() + used / 2, abs_res.begin() + used);
-    const double sigma = used ? 1.4826 * abs_res[used / 2] : 0.0;
     // The floor keeps sub-pixel noise from thinning the inliers; the cap
     // keeps a neighbour's ring (>= 0.16 R away) out even on a poor first fit.
-    const double thr = std::clamp(3.0 * sigma, 0.35, std::max(0.35, 0.12 * radius));
+    const double floor_thr = 0.35, cap_thr = std::max(floor_thr, 0.12 * radius);
+    const double med =
+        used ? median_or_clamped(abs_res.data(), used, floor_thr / (3.0 * 1.4826), cap_thr / (3.0 * 1.4826)) : 0.0;
+    const double sigma = 1.4826 * med;
+    const double thr = std::clamp(3.0 * sigma, floor_thr, cap_thr);
     bool changed = false;
     P.count[0] = P.count[1] = 0;
     for (size_t i = 0; i < m; ++i) {
@@ -778,11 +798,12 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, double radius, 
   for (int y = std::max(inside.y, static_cast<int>(c.b - 0.6 * radius));
        y <= std::min(inside.y + inside.height - 1, static_cast<int>(c.b + 0.6 * radius) + 1); ++y) {
     const float* row = ringness.ptr<float>(y);
+    // Without a branch per pixel: the circle test mispredicts at every run end.
     for (int x = std::max(inside.x, static_cast<int>(c.a - 0.6 * radius));
          x <= std::min(inside.x + inside.width - 1, static_cast<int>(c.a + 0.6 * radius) + 1); ++x) {
-      if ((x - c.a) * (x - c.a) + (y - c.b) * (y - c.b) > rin2) continue;
-      sum += std::max(0.0f, row[x]);
-      ++cnt;
+      const bool in = (x - c.a) * (x - c.a) + (y - c.b) * (y - c.b) <= rin2;
+      sum += in ? std::max(0.0f, row[x]) : 0.0f;
+      cnt += in;
     }
   }
   fit.interior = cnt && pass.level > 0 ? sum / cnt / pass.level : 1;
