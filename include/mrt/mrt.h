@@ -202,7 +202,7 @@ typedef struct mrt_timings {
   double detect_ms;     /* CSW or CHT votes (CSW: with its candidate list) */
   double compact_ms;    /* candidate list compaction after CHT, and the counter reset */
   double readback_ms;   /* candidate list device -> host */
-  double cluster_ms;    /* host: graph clustering */
+  double cluster_ms;    /* host: graph clustering, chained clusters split on the decode threads */
   double decode_ms;     /* host: pose decoding of every cluster */
   double total_ms;      /* wall time of the whole call */
 } mrt_timings;
