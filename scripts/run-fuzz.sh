@@ -22,7 +22,8 @@ common_src=(src/api/status.cpp src/api/bayer_names.cpp src/api/params.cpp
             tools/common/strict_number.cpp tools/replay/replay_options.cpp
             src/decode/mosaic_source.cpp src/decode/clustering.cpp src/decode/ring_fit.cpp
             src/decode/disc_pixels.cpp src/decode/heading_fit.cpp src/decode/barcode_reader.cpp
-            src/decode/pose_decoder.cpp src/decode/duplicate_filter.cpp src/decode/cluster_split.cpp)
+            src/decode/pose_decoder.cpp src/decode/duplicate_filter.cpp src/decode/cluster_split.cpp
+            src/decode/worker_pool.cpp)
 objs=()
 pids=()
 for src in "${common_src[@]}"; do
