@@ -125,11 +125,10 @@ MRT_INLINE void mrt_store_vuchar_row(mrt_vuchar v, __global uchar* p, int n, int
 // PoCL 3.1 and takes signed vectors only).
 MRT_INLINE int mrt_any_vuchar(mrt_vuchar v) {
 #if MRT_PIXEL_VEC == 16
-  uint4 a = as_uint4(v);
-  return ((a.x | a.y) | (a.z | a.w)) != 0u;
+  ulong2 a = as_ulong2(v);
+  return (a.x | a.y) != 0ul;
 #elif MRT_PIXEL_VEC == 8
-  uint2 a = as_uint2(v);
-  return (a.x | a.y) != 0u;
+  return as_ulong(v) != 0ul;
 #else
   return as_uint(v) != 0u;
 #endif

@@ -37,12 +37,6 @@ MRT_INLINE void mrt_row3(__global const uchar* q, int step, mrt_vuchar* l, mrt_v
   }
 }
 
-// One mosaic row's left, centre and right neighbours of the kept sites, and
-// their lane-wise greatest and least bytes (for the colour pre-test).
-typedef struct {
-  mrt_vuchar l, c, r, hi, lo;
-} mrt_site_row;
-
 // Lane-wise greatest and least of three byte vectors.
 MRT_INLINE void mrt_minmax3(mrt_vuchar a, mrt_vuchar b, mrt_vuchar c, mrt_vuchar* hi, mrt_vuchar* lo) {
   mrt_vuchar h = a > b ? a : b, l = a < b ? a : b;
@@ -50,18 +44,30 @@ MRT_INLINE void mrt_minmax3(mrt_vuchar a, mrt_vuchar b, mrt_vuchar c, mrt_vuchar
   *lo = l < c ? l : c;
 }
 
-MRT_INLINE mrt_site_row mrt_site_row_at(__global const uchar* q, int step) {
-  mrt_site_row row;
-  mrt_row3(q, step, &row.l, &row.c, &row.r);
-  mrt_minmax3(row.l, row.c, row.r, &row.hi, &row.lo);
-  return row;
+// The greatest and least byte of each lane's three window columns in one
+// mosaic row: all the colour pre-test needs of a row. The row loop carries
+// only these (not the row's neighbours), so that nothing is spilled; the
+// few windows that pass load their rows again for the debayer.
+typedef struct {
+  mrt_vuchar hi, lo;
+} mrt_row_range;
+
+MRT_INLINE mrt_row_range mrt_row_range_at(__global const uchar* q, int step) {
+  mrt_vuchar l, c, r;
+  mrt_row3(q, step, &l, &c, &r);
+  mrt_row_range o;
+  mrt_minmax3(l, c, r, &o.hi, &o.lo);
+  return o;
 }
 
-MRT_INLINE mrt_window mrt_window_of_rows(mrt_site_row t, mrt_site_row m, mrt_site_row b) {
+// The window of the kept sites from the rows above (up), at (at) and below
+// (dn) them, each pointing at the mosaic byte left of the item's first site.
+MRT_INLINE mrt_window mrt_window_at(__global const uchar* up, __global const uchar* at,
+                                    __global const uchar* dn, int step) {
   mrt_window w;
-  w.ul = t.l, w.u = t.c, w.ur = t.r;
-  w.l = m.l, w.c = m.c, w.r = m.r;
-  w.dl = b.l, w.d = b.c, w.dr = b.r;
+  mrt_row3(up, step, &w.ul, &w.u, &w.ur);
+  mrt_row3(at, step, &w.l, &w.c, &w.r);
+  mrt_row3(dn, step, &w.dl, &w.d, &w.dr);
   return w;
 }
 
@@ -260,6 +266,59 @@ MRT_INLINE mrt_vint mrt_segment_sites(mrt_window w, int may, int bayer, int step
   return bits;
 }
 
+// The rows of one item away from the left and right frame edges, with
+// plain vector loads; whether any of its mask bits is set. Consecutive
+// windows share rows, so each mosaic row is loaded and reduced once (step
+// 2: the previous bottom row is the next top).
+MRT_INLINE int mrt_segment_inner_item(__global const uchar* mosaic, int stride, int height, int bayer,
+                                      int step, int ox0, int oy0, int out_width, int out_height,
+                                      uint range0_lo, uint range0_hi, uint range1_lo, uint range1_hi,
+                                      int num_colors, int v_min, int d_min, int aligned,
+                                      __global uchar* mask) {
+  mrt_vint x = (ox0 + MRT_LANES) * step;
+  __global const uchar* col = mosaic + ox0 * step - 1;
+  int y = oy0 * step;
+  __global const uchar* up = col + mrt_reflect101(y - 1, height) * stride;
+  __global const uchar* at = col + y * stride;
+  mrt_row_range top = mrt_row_range_at(up, step), mid = mrt_row_range_at(at, step);
+  mrt_vuchar seen = (mrt_vuchar)(0);
+  int rows = mrt_min(MRT_PIXEL_ROWS, out_height - oy0);
+  __global uchar* dst = mask + oy0 * out_width + ox0;
+  for (int j = 0; j < rows; ++j, dst += out_width) {
+    y = (oy0 + j) * step;
+    if (j > 0 && step == 2) {
+      at = col + y * stride;
+      mid = mrt_row_range_at(at, step);
+    }
+    __global const uchar* dn = y + 1 < height ? at + stride : col + mrt_reflect101(y + 1, height) * stride;
+    mrt_row_range bot = mrt_row_range_at(dn, step);
+    mrt_vuchar hi, lo, unused;
+    mrt_minmax3(top.hi, mid.hi, bot.hi, &hi, &unused);
+    mrt_minmax3(top.lo, mid.lo, bot.lo, &unused, &lo);
+    if (!mrt_may_hold_colour(hi, lo, (uchar)v_min, (uchar)d_min)) {
+      mrt_store_vuchar((mrt_vuchar)(0), dst, aligned);
+    } else {
+      mrt_vuchar bits = MRT_CONVERT(uchar)(mrt_segment_sites(mrt_window_at(up, at, dn, step), 1, bayer, step,
+                                                             ox0, x, y, range0_lo, range0_hi, range1_lo,
+                                                             range1_hi, num_colors));
+      mrt_store_vuchar(bits, dst, aligned);
+      seen |= bits;
+    }
+    // Step 2: rows y - 1, y, y + 1, then y + 1, y + 2, y + 3.
+    // Step 1: rows y - 1, y, y + 1, then y, y + 1, y + 2.
+    if (step == 2) {
+      top = bot;
+      up = dn;
+    } else {
+      top = mid;
+      mid = bot;
+      up = at;
+      at = dn;
+    }
+  }
+  return mrt_any_vuchar(seen);
+}
+
 // Launch: 2-D, local (MRT_PIXEL_LX, MRT_PIXEL_LY), global covering
 // (ceil(out_width / MRT_PIXEL_VEC), ceil(out_height / MRT_PIXEL_ROWS)) rounded
 // up to it; out_width = width / step. Item (i, j) writes sites
@@ -281,41 +340,26 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
     v_min = mrt_min(v_min, (int)((range1_lo >> 16) & 0xffu));
     d_min = mrt_min(d_min, mrt_range_min_spread(range1_lo));
   }
-  mrt_vint seen = (mrt_vint)(0);
   int x0 = ox0 * step;
+  int any_set;
   if ((step == 1 || step == 2) && x0 >= 1 && ox0 + MRT_PIXEL_VEC <= out_width &&
       x0 + (MRT_PIXEL_VEC - 1) * step + 1 < width) {
-    // Plain vectors (all items but those at the frame's left and right
-    // edges): consecutive windows share rows, so each mosaic row is loaded
-    // and reduced once (step 2: the previous bottom row is the next top).
-    __global const uchar* col = mosaic + x0 - 1;
-    int y = oy0 * step;
-    mrt_site_row top = mrt_site_row_at(col + mrt_reflect101(y - 1, height) * stride, step);
-    mrt_site_row mid = mrt_site_row_at(col + y * stride, step);
-    for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
-      int oy = oy0 + j;
-      if (oy >= out_height) break;
-      y = oy * step;
-      if (j > 0 && step == 2) mid = mrt_site_row_at(col + y * stride, step);
-      mrt_site_row bot = mrt_site_row_at(col + mrt_reflect101(y + 1, height) * stride, step);
-      mrt_vuchar hi, lo, unused;
-      mrt_minmax3(top.hi, mid.hi, bot.hi, &hi, &unused);
-      mrt_minmax3(top.lo, mid.lo, bot.lo, &unused, &lo);
-      int may = mrt_may_hold_colour(hi, lo, (uchar)v_min, (uchar)d_min);
-      mrt_vint bits = mrt_segment_sites(mrt_window_of_rows(top, mid, bot), may, bayer, step, ox0, x, y,
-                                        range0_lo, range0_hi, range1_lo, range1_hi, num_colors);
-      seen |= bits;
-      mrt_store_vuchar(MRT_CONVERT(uchar)(bits), mask + oy * out_width + ox0, aligned);
-      // Step 2: rows y - 1, y, y + 1, then y + 1, y + 2, y + 3.
-      // Step 1: rows y - 1, y, y + 1, then y, y + 1, y + 2.
-      if (step == 2) {
-        top = bot;
-      } else {
-        top = mid;
-        mid = bot;
-      }
-    }
+    // All items but those at the frame's left and right edges; literal
+    // step and colour counts, so each call is compiled for its own.
+    if (step == 2 && num_colors == 1)
+      any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 2, ox0, oy0, out_width, out_height,
+                                       range0_lo, range0_hi, range1_lo, range1_hi, 1, v_min, d_min, aligned,
+                                       mask);
+    else if (step == 2)
+      any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 2, ox0, oy0, out_width, out_height,
+                                       range0_lo, range0_hi, range1_lo, range1_hi, 2, v_min, d_min, aligned,
+                                       mask);
+    else
+      any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 1, ox0, oy0, out_width, out_height,
+                                       range0_lo, range0_hi, range1_lo, range1_hi, num_colors, v_min, d_min,
+                                       aligned, mask);
   } else {
+    mrt_vint seen = (mrt_vint)(0);
     for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
       int oy = oy0 + j;
       if (oy >= out_height) break;
@@ -329,8 +373,9 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
       seen |= bits & (ox0 + MRT_LANES < out_width);
       mrt_store_vuchar_row(MRT_CONVERT(uchar)(bits), mask + oy * out_width + ox0, out_width - ox0, aligned);
     }
+    any_set = mrt_any(seen);
   }
-  if (flags) flags[get_global_id(1) * mrt_block_cols(out_width) + get_global_id(0)] = (uchar)mrt_any(seen);
+  if (flags) flags[get_global_id(1) * mrt_block_cols(out_width) + get_global_id(0)] = (uchar)any_set;
 }
 
 // Debug and test view of the same debayer: RGB (w = 0) per full-res pixel.
