@@ -292,14 +292,35 @@ MRT_INLINE mrt_vuchar mrt_passes(mrt_vuchar s, int threshold) {
 }
 
 // Reserves `mine` list entries for each of the n items of a work-group with
-// ONE global atomic for the group (per-item atomics are very slow on CPUs):
-// an inclusive Hillis-Steele scan of the counts in `scan` (n entries), then
-// the group's base from counter. Returns the item's first entry. Every item
-// of the group must call it (barriers).
+// ONE global atomic for the group (per-item atomics are very slow on CPUs),
+// and returns the item's first entry. Every item of the group must call it
+// (barriers). The counts are scanned in `scan` (n entries):
+// - MRT_SERIAL_SCAN=1 (CPUs): by the group's first item alone, between two
+//   barriers. PoCL runs a work-group as loops over its items, one loop per
+//   stretch between barriers, and keeps what lives across a barrier in
+//   per-item arrays: the 11 barriers of the parallel scan cost more than
+//   its n additions.
+// - otherwise (GPUs, FPGAs): an inclusive Hillis-Steele scan, log2(n) steps.
+#ifndef MRT_SERIAL_SCAN
+#define MRT_SERIAL_SCAN 0
+#endif
 MRT_INLINE uint mrt_group_reserve(__local uint* scan, __local uint* base, int lid, int n, uint mine,
                                   __global uint* counter) {
   scan[lid] = mine;
   barrier(CLK_LOCAL_MEM_FENCE);
+#if MRT_SERIAL_SCAN
+  if (lid == 0) {
+    uint run = 0u;
+    for (int i = 0; i < n; ++i) {
+      uint m = scan[i];
+      scan[i] = run;  // exclusive: the entries before item i
+      run += m;
+    }
+    *base = run ? atomic_add(counter, run) : 0u;
+  }
+  barrier(CLK_LOCAL_MEM_FENCE);
+  return *base + scan[lid];
+#else
   for (int off = 1; off < n; off <<= 1) {
     uint add = lid >= off ? scan[lid - off] : 0u;
     barrier(CLK_LOCAL_MEM_FENCE);
@@ -312,4 +333,5 @@ MRT_INLINE uint mrt_group_reserve(__local uint* scan, __local uint* base, int li
   }
   barrier(CLK_LOCAL_MEM_FENCE);
   return *base + scan[lid] - mine;
+#endif
 }

@@ -27,6 +27,10 @@ struct DeviceTuning {
   // would read dozens of map bytes for CSW's reach, so they keep the full
   // pass until measured on one.
   bool block_maps = false;
+  // Whether a work-group's list reservation scans its counts with one item
+  // (MRT_SERIAL_SCAN, kernels/prelude.cl): on CPUs each barrier costs a loop
+  // over the group's items, on GPUs the serial loop would idle the rest.
+  bool serial_scan = false;
   // Accumulator tile of one CHT work-group (in detection-grid pixels) and its
   // work-group size.
   size_t cht_tile_x = 64;
