@@ -156,27 +156,37 @@ int scene_of(const nlohmann::json& line, const ArenaScenes& set = scenes()) {
 struct Score {
   mrt::tools::Summary summary;
   int mixed = 0;         // lines taken at a scene change: cameras showed different scenes
-  int out_of_step = 0;   // lines whose camera timestamps spread beyond the tolerance
+  int out_of_step = 0;   // lines with a camera beyond the tolerance of every tile's timestamp
   std::string bad_lines;  // the cameras of both kinds, to show when a check fails
 };
 
 // The tolerance mrt-live uses at 10 fps: half a frame period.
 constexpr uint64_t kToleranceNs = 50000000;
 
-uint64_t timestamp_spread(const nlohmann::json& line) {
-  uint64_t lo = UINT64_MAX, hi = 0;
-  for (const auto& c : line["cameras"]) {
-    if (c.is_null()) continue;
-    lo = std::min(lo, c["host_ns"].get<uint64_t>());
-    hi = std::max(hi, c["host_ns"].get<uint64_t>());
+// What mrt-live's matcher promises (tools/live/frame_matcher.hpp): the
+// lagging camera's newest frame is the reference, and every other camera's
+// tile lies within the tolerance of it. So some tile of the line has all
+// the others within the tolerance; the spread itself may reach twice that
+// when cameras tick out of phase (one a little before the reference,
+// another almost half a period after it). Returns, over the line's tiles,
+// the least of the largest distance from one tile's host time to the others.
+uint64_t timestamp_reach(const nlohmann::json& line) {
+  std::vector<uint64_t> t;
+  for (const auto& c : line["cameras"])
+    if (!c.is_null()) t.push_back(c["host_ns"].get<uint64_t>());
+  uint64_t best = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    uint64_t far = 0;
+    for (uint64_t u : t) far = std::max(far, u > t[i] ? u - t[i] : t[i] - u);
+    best = i == 0 ? far : std::min(best, far);
   }
-  return hi >= lo ? hi - lo : 0;
+  return best;
 }
 Score score_lines(const std::vector<nlohmann::json>& lines) {
   mrt::tools::Scorer scorer;
   Score s;
   for (const auto& l : lines) {
-    if (timestamp_spread(l) > kToleranceNs) {
+    if (timestamp_reach(l) > kToleranceNs) {
       ++s.out_of_step;
       s.bad_lines += l["cameras"].dump() + "\n";
     }
