@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "mrt/mrt.h"
+#include "scene_spec.hpp"
 
 namespace mrt_test {
 
@@ -35,6 +36,17 @@ inline Context open_context(const std::string &spec) {
   INFO(spec << ": " << mrt_last_error());
   REQUIRE(s == MRT_SUCCESS);
   return Context(c, mrt_context_destroy);
+}
+
+// Default parameters for `frame`, red and blue rings.
+inline mrt_params two_colour_params(const mrt::render::RenderedFrame &frame, mrt_bayer bayer) {
+  mrt_params p;
+  mrt_params_default(&p);
+  p.width = frame.width;
+  p.height = frame.height;
+  p.bayer = bayer;
+  p.num_colors = 2;
+  return p;
 }
 
 }  // namespace mrt_test

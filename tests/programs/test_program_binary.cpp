@@ -19,12 +19,7 @@ using namespace mrt_test;
 namespace {
 
 std::vector<mrt_pose> track(mrt_context *ctx, const mrt::render::RenderedFrame &f, mrt_bayer bayer) {
-  mrt_params p;
-  mrt_params_default(&p);
-  p.width = f.width;
-  p.height = f.height;
-  p.bayer = bayer;
-  p.num_colors = 2;
+  const mrt_params p = two_colour_params(f, bayer);
   mrt_tracker *t = nullptr;
   REQUIRE(mrt_tracker_create(ctx, &p, &t) == MRT_SUCCESS);
   Tracker tracker(t, mrt_tracker_destroy);

@@ -40,17 +40,6 @@ Tracker make_tracker(mrt_context *ctx, const mrt_params &p) {
   return Tracker(t, mrt_tracker_destroy);
 }
 
-// Default parameters for `frame`, red and blue rings.
-mrt_params two_colour_params(const mrt::render::RenderedFrame &frame, mrt_bayer bayer) {
-  mrt_params p;
-  mrt_params_default(&p);
-  p.width = frame.width;
-  p.height = frame.height;
-  p.bayer = bayer;
-  p.num_colors = 2;
-  return p;
-}
-
 // The source build's context, shared by the cases (it is the reference).
 mrt_context *source_context() {
   static Context ctx = open_context("pocl");
