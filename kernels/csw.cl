@@ -26,7 +26,8 @@ MRT_INLINE mrt_vuchar mrt_add_sat_vuchar(mrt_vuchar a, mrt_vuchar b) {
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void csw_votes(__global const uchar* edges, int width, int height, __constant short2* offsets,
                int n_points, int num_colors, __global uchar* scores, __global const uchar* edge_flags,
-               __global uchar* score_flags, int reach, int threshold, uint capacity, __global uint* counter, __global uint2* list) {
+               __global uchar* score_flags, int reach, int threshold, uint capacity,
+               __global uint* counter, __global uint2* list) {
   __local uint scan[MRT_PIXEL_LX * MRT_PIXEL_LY];
   __local uint base;
   int x0 = get_global_id(0) * MRT_PIXEL_VEC;

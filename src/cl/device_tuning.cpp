@@ -48,7 +48,8 @@ std::string tuning_defines(const DeviceTuning &t) {
   std::ostringstream o;
   o << "-DMRT_PIXEL_LX=" << t.pixel_local_x << " -DMRT_PIXEL_LY=" << t.pixel_local_y
     << " -DMRT_PIXEL_VEC=" << t.pixel_vec << " -DMRT_PIXEL_ROWS=" << t.pixel_rows
-    << " -DMRT_UNALIGNED_VECTORS=" << (t.unaligned_vectors ? 1 : 0) << " -DMRT_SERIAL_SCAN=" << (t.serial_scan ? 1 : 0)
+    << " -DMRT_UNALIGNED_VECTORS=" << (t.unaligned_vectors ? 1 : 0)
+    << " -DMRT_SERIAL_SCAN=" << (t.serial_scan ? 1 : 0)
     << " -DMRT_CHT_TILE_X=" << t.cht_tile_x << " -DMRT_CHT_TILE_Y=" << t.cht_tile_y
     << " -DMRT_CHT_LOCAL=" << t.cht_local << " -DMRT_COMPACT_LOCAL=" << t.compact_local;
   return o.str();

@@ -48,6 +48,13 @@ class CandidateIndex {
   std::vector<uint32_t> start_, order_;
 };
 
+// Whether a cluster whose members all score >= threshold is wider than one
+// robot can be and still has weaker members to shed.
+bool needs_split(const Cluster& c, int threshold, int scale, float max_extent_px) {
+  const int extent = std::max(c.grid_x1 - c.grid_x0, c.grid_y1 - c.grid_y0) * scale;
+  return extent > max_extent_px && threshold < c.max_score;
+}
+
 // One too-wide cluster taken apart level by level; its parts go to `out`.
 void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, float link_distance_px,
                    float max_extent_px, std::vector<Cluster>& out) {
@@ -60,8 +67,7 @@ void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, 
   while (!work.empty()) {
     Pending p = work.back();
     work.pop_back();
-    const int extent = std::max(p.c.grid_x1 - p.c.grid_x0, p.c.grid_y1 - p.c.grid_y0) * scale;
-    if (extent <= max_extent_px || p.threshold >= p.c.max_score) {
+    if (!needs_split(p.c, p.threshold, scale, max_extent_px)) {
       out.push_back(p.c);
       continue;
     }
@@ -82,17 +88,17 @@ std::vector<Cluster> cluster_and_split(const std::vector<Candidate>& candidates,
                                        float link_distance_px, float max_extent_px, WorkerPool* pool) {
   scale = std::max(scale, 1);
   std::vector<Cluster> out, wide;
-  for (const Cluster& c : cluster_candidates(candidates, scale, link_distance_px)) {
-    const int extent = std::max(c.grid_x1 - c.grid_x0, c.grid_y1 - c.grid_y0) * scale;
-    (extent <= max_extent_px || c.max_score <= 0 ? out : wide).push_back(c);
-  }
+  for (const Cluster& c : cluster_candidates(candidates, scale, link_distance_px))
+    (needs_split(c, 0, scale, max_extent_px) ? wide : out).push_back(c);
   if (!wide.empty()) {
     // Built only when a cluster must be split: most frames have none.
     const CandidateIndex index(candidates, std::max(1, int(max_extent_px / scale)));
     // Each wide cluster splits on its own: in parallel where a pool is given
     // (touching pairs are a quarter of an arena's robots).
     std::vector<std::vector<Cluster>> parts(wide.size());
-    auto split_one = [&](size_t i) { split_cluster(wide[i], index, scale, link_distance_px, max_extent_px, parts[i]); };
+    auto split_one = [&](size_t i) {
+      split_cluster(wide[i], index, scale, link_distance_px, max_extent_px, parts[i]);
+    };
     if (pool)
       pool->run(wide.size(), split_one);
     else
