@@ -107,3 +107,33 @@ TEST_CASE("write_truth refuses numbers JSON cannot hold", "[truth]") {
   CHECK_FALSE(mrt::tools::write_truth(dir.file("t.json"), t, err));
   CHECK_FALSE(std::filesystem::exists(dir.file("t.json")));
 }
+
+TEST_CASE("truth: the optional per-robot radius is read and written, absent stays absent",
+          "[truth]") {
+  Truth t;
+  t.width = t.height = 64;
+  t.robots = {{5, 10.5, 20.25, 0.5, MRT_COLOR_RED}, {6, 30, 40, -1, MRT_COLOR_BLUE}};
+  t.robots[0].radius = 12.3456;
+  const std::string text = mrt::tools::format_truth(t);
+  CHECK(text.find("\"color\": \"red\", \"radius\": 12.3456}") != std::string::npos);
+  CHECK(text.find("\"color\": \"blue\"}") != std::string::npos);  // no key for the unknown one
+  Truth r;
+  std::string err;
+  REQUIRE(mrt::tools::parse_truth(text, r, err));
+  REQUIRE(r.robots.size() == 2);
+  REQUIRE(r.robots[0].radius.has_value());
+  CHECK(*r.robots[0].radius == 12.3456);
+  CHECK_FALSE(r.robots[1].radius.has_value());
+  CHECK(mrt::tools::format_truth(r) == text);
+
+  const std::string head = "{\"width\": 64, \"height\": 64, \"bayer\": \"GRBG\", \"radius_px\": 13.0, \"robots\": ";
+  for (const char* bad : {"0", "-2", "\"12\"", "null"}) {
+    INFO(bad);
+    CHECK_FALSE(mrt::tools::parse_truth(
+        head + "[{\"id\": 1, \"x\": 1, \"y\": 1, \"heading\": 0, \"radius\": " + bad + "}]}", r, err));
+    CHECK(err.find("radius") != std::string::npos);
+  }
+  mrt_test::ScratchDir dir("truthr");
+  t.robots[1].radius = std::nan("");
+  CHECK_FALSE(mrt::tools::write_truth(dir.file("t.json"), t, err));
+}

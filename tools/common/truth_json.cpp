@@ -100,6 +100,15 @@ bool parse_truth(const std::string& text, Truth& out, std::string& error) {
     if (!get_number(r, "x", where, tr.x, error) || !get_number(r, "y", where, tr.y, error) ||
         !get_number(r, "heading", where, tr.heading, error))
       return false;
+    if (r.contains("radius")) {
+      double radius = 0;
+      if (!get_number(r, "radius", where, radius, error)) return false;
+      if (radius <= 0) {
+        error = where + ": \"radius\" must be positive";
+        return false;
+      }
+      tr.radius = radius;
+    }
     auto c = r.find("color");
     if (c != r.end()) {
       const std::string cn = c->is_string() ? c->get<std::string>() : std::string();
@@ -146,7 +155,8 @@ std::string format_truth(const Truth& t) {
     const TruthRobot& r = t.robots[i];
     if (i) s += ", ";
     s += "{\"id\": " + std::to_string(r.id) + ", \"x\": " + num(r.x) + ", \"y\": " + num(r.y) +
-         ", \"heading\": " + num(r.heading) + ", \"color\": \"" + color_name(r.color) + "\"}";
+         ", \"heading\": " + num(r.heading) + ", \"color\": \"" + color_name(r.color) + "\"" +
+         (r.radius ? ", \"radius\": " + num(*r.radius) : std::string()) + "}";
   }
   return s + "]}";
 }
@@ -159,7 +169,8 @@ bool write_truth(const std::string& path, const Truth& truth, std::string& error
   // JSON has no NaN/inf: nlohmann would write null, which nothing reads back.
   bool finite = std::isfinite(truth.radius_px) && truth.radius_px > 0;
   for (const TruthRobot& r : truth.robots)
-    finite = finite && std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.heading);
+    finite = finite && std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.heading) &&
+             (!r.radius || (std::isfinite(*r.radius) && *r.radius > 0));
   if (!finite) {
     error = path + ": non-finite or non-positive number in truth";
     return false;

@@ -1,6 +1,7 @@
 // Ground-truth files (NAME.json next to NAME.pgm) in shared/MARKER.md's format.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,10 @@ struct TruthRobot {
   int id = 0;  // as a tracker reports it: 0..63 red rings, 64..127 blue rings
   double x = 0, y = 0, heading = 0;
   mrt_color color = MRT_COLOR_RED;
+  // "radius" (an extra key, MARKER.md allows them): the ring's apparent
+  // radius in px where cameras or lenses make it differ from radius_px;
+  // absent = not known.
+  std::optional<double> radius = std::nullopt;
 };
 
 struct Truth {
@@ -22,6 +27,7 @@ struct Truth {
 };
 
 // Missing "color" reads as red (the single-colour default of MARKER.md).
+// Other keys than these are ignored.
 bool read_truth(const std::string& path, Truth& out, std::string& error);
 bool parse_truth(const std::string& text, Truth& out, std::string& error);
 
