@@ -36,6 +36,12 @@ class Rng {
     return r * std::cos(2.0 * M_PI * v);
   }
 
+  // The generator for one purpose (`tag`) of a seed. Generators of nearby
+  // seeds walk one sequence a few steps apart (Rng(s + 1) is Rng(s) shifted
+  // by a draw), so the seed is hashed first: seeds s and s + 1 then give
+  // unrelated streams.
+  static Rng stream(uint64_t seed, uint64_t tag) { return Rng(Rng(seed ^ tag).next()); }
+
  private:
   uint64_t state_;
   double spare_ = 0;

@@ -7,7 +7,9 @@
 #include <string>
 
 #include "distractor_shape.hpp"
+#include "marker_view.hpp"
 #include "rng.hpp"
+#include "tile_lens.hpp"
 
 namespace mrt::render {
 namespace {
@@ -18,8 +20,16 @@ constexpr int kAttempts = 20000;
 // nearest k / scale, which prints with exactly the intended decimals.
 double quantise(double v, double scale) { return std::round(v * scale) / scale; }
 
+void bad(const std::string& why) { throw std::invalid_argument("layout: " + why); }
+
+void validate_imperfections(const LayoutSpec& s) {
+  if (!(s.motion_blur_px >= 0 && s.motion_blur_px <= 200)) bad("motion blur must be 0..200 px");
+  for (double f : {s.motion_fraction, s.cable_fraction, s.glint_fraction})
+    if (!(f >= 0 && f <= 1)) bad("motion, cable and glint fractions must be 0..1");
+  if (!(s.cable_width_px > 0 && s.cable_width_px <= 100)) bad("cable width must be in (0, 100] px");
+}
+
 void validate(const LayoutSpec& s) {
-  auto bad = [](const std::string& why) { throw std::invalid_argument("layout: " + why); };
   if (s.width < 8 || s.height < 8 || s.width > 32768 || s.height > 32768)
     bad("width and height must be 8..32768");
   if (!(s.radius_px >= 2.0 && s.radius_px <= 1000.0)) bad("radius must be 2..1000 px");
@@ -30,21 +40,49 @@ void validate(const LayoutSpec& s) {
   if (!(s.margin_r >= 1.0)) bad("margin must be at least 1 R (markers must lie inside the frame)");
   if (2 * s.margin_r * s.radius_px >= std::min(s.width, s.height))
     bad("frame too small for one marker with the margin");
+  for (int k = 0; k < 4; ++k) {
+    if (!(s.distortion[k] >= 0 && s.distortion[k] <= 0.15)) bad("distortion must be 0..0.15");
+    if (!(s.radius_scale[k] >= 0.25 && s.radius_scale[k] <= 4)) bad("radius scales must be 0.25..4");
+  }
+  validate_imperfections(s);
 }
+
+bool any_distortion(const LayoutSpec& s) {
+  return std::any_of(std::begin(s.distortion), std::end(s.distortion), [](double d) { return d != 0; });
+}
+
+// Distance from a point to camera k's tile (0 inside), tile edges half a
+// pixel beyond its outer pixel centres.
+double distance_to_tile(const CameraTile& t, double x, double y) {
+  const double dx = std::max({t.x0 - 0.5 - x, 0.0, x - (t.x1 - 0.5)});
+  const double dy = std::max({t.y0 - 0.5 - y, 0.0, y - (t.y1 - 0.5)});
+  return std::hypot(dx, dy);
+}
+
+struct Placed {
+  double x, y, radius;
+};
 
 class Placer {
  public:
-  Placer(const LayoutSpec& s, Rng& rng) : s_(s), rng_(rng), r_(s.radius_px) {}
+  Placer(const LayoutSpec& s, Rng& rng)
+      : s_(s), rng_(rng), r_(s.radius_px), keep_clear_(any_distortion(s)) {}
 
-  bool fits(double x, double y) const {
-    const double m = s_.margin_r * r_;
-    if (x < m || y < m || x > s_.width - 1 - m || y > s_.height - 1 - m) return false;
-    const double min2 = 4.0 * r_ * r_;
-    for (const auto& p : pts_)
-      if ((p.first - x) * (p.first - x) + (p.second - y) * (p.second - y) < min2) return false;
-    return true;
+  // The radius of a marker centred at (x, y), as its camera draws it.
+  double radius_at(double x, double y) const {
+    return r_ * s_.radius_scale[camera_at(s_.width, s_.height, x, y)];
   }
-  void add(double x, double y) { pts_.emplace_back(x, y); }
+  bool fits(double x, double y) const {
+    const double r = radius_at(x, y), reach = r + 0.5 * s_.motion_blur_px;
+    const double m = s_.margin_r * r + 0.5 * s_.motion_blur_px;
+    if (x < m || y < m || x > s_.width - 1 - m || y > s_.height - 1 - m) return false;
+    for (const Placed& p : pts_) {
+      const double min_dist = p.radius + r;
+      if ((p.x - x) * (p.x - x) + (p.y - y) * (p.y - y) < min_dist * min_dist) return false;
+    }
+    return !keep_clear_ || clear_of_other_cameras(x, y, reach, r);
+  }
+  void add(double x, double y) { pts_.push_back({x, y, radius_at(x, y)}); }
   double rx() { return quantise(rng_.uniform(0, s_.width - 1), 1e4); }
   double ry() { return quantise(rng_.uniform(0, s_.height - 1), 1e4); }
 
@@ -77,7 +115,7 @@ class Placer {
     for (int a = 0; a < kAttempts; ++a) {
       double x = rx(), y = ry();
       if (!fits(x, y)) continue;
-      double phi = rng_.uniform(-M_PI, M_PI), d = rng_.uniform(2.0, 2.1) * r_;
+      double phi = rng_.uniform(-M_PI, M_PI), d = rng_.uniform(2.0, 2.1) * radius_at(x, y);
       double x2 = quantise(x + d * std::cos(phi), 1e4), y2 = quantise(y + d * std::sin(phi), 1e4);
       add(x, y);
       if (fits(x2, y2)) return add(x2, y2), true;
@@ -85,13 +123,28 @@ class Placer {
     }
     return false;
   }
-  const std::vector<std::pair<double, double>>& points() const { return pts_; }
+  const std::vector<Placed>& points() const { return pts_; }
 
  private:
+  // Every other camera's lens images the centre at least reach + gap
+  // outside that camera's tile (the keep-out of scene_layout.hpp).
+  bool clear_of_other_cameras(double x, double y, double reach, double gap) const {
+    const int own = camera_at(s_.width, s_.height, x, y);
+    for (int k = 0; k < 4; ++k) {
+      if (k == own) continue;
+      const CameraTile tile = camera_tile(s_.width, s_.height, k);
+      double xd, yd;
+      TileLens(tile, s_.distortion[k]).distort(x, y, xd, yd);
+      if (distance_to_tile(tile, xd, yd) < reach + gap) return false;
+    }
+    return true;
+  }
+
   const LayoutSpec& s_;
   Rng& rng_;
   double r_;
-  std::vector<std::pair<double, double>> pts_;
+  bool keep_clear_;
+  std::vector<Placed> pts_;
 };
 
 Distractor random_distractor(int k, double r, const LayoutSpec& s, Rng& rng) {
@@ -122,7 +175,77 @@ Distractor random_distractor(int k, double r, const LayoutSpec& s, Rng& rng) {
   return d;
 }
 
+// Which robots get an imperfection: the first lround(fraction * n) of a
+// seed-shuffled order, so a larger share keeps the smaller one's robots.
+std::vector<bool> chosen_share(size_t n, double fraction, Rng& rng) {
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t{0});
+  for (size_t i = n; i-- > 1;) std::swap(order[i], order[rng.below(static_cast<int>(i + 1))]);
+  std::vector<bool> chosen(n, false);
+  const auto take = static_cast<size_t>(std::lround(fraction * static_cast<double>(n)));
+  for (size_t i = 0; i < take; ++i) chosen[order[i]] = true;
+  return chosen;
+}
+
+// A point uniform in the disc of radius r about (x, y).
+void point_in_disc(double x, double y, double r, Rng& rng, double& px, double& py) {
+  const double rad = r * std::sqrt(rng.uniform()), phi = rng.uniform(-M_PI, M_PI);
+  px = x + rad * std::cos(phi);
+  py = y + rad * std::sin(phi);
+}
+
+// Every robot draws its values whether chosen or not, so the chosen ones
+// keep theirs when the share or the length changes.
+void add_motion(const LayoutSpec& s, SceneSpec& scene) {
+  if (s.motion_blur_px == 0) return;
+  Rng rng = Rng::stream(s.seed, 0x307102ull);
+  const std::vector<bool> moves = chosen_share(scene.robots.size(), s.motion_fraction, rng);
+  for (size_t i = 0; i < scene.robots.size(); ++i) {
+    const double length = s.motion_blur_px * rng.uniform(), dir = rng.uniform(-M_PI, M_PI);
+    if (!moves[i]) continue;
+    scene.robots[i].motion_x = length * std::cos(dir);
+    scene.robots[i].motion_y = length * std::sin(dir);
+  }
+}
+
+void add_cables(const LayoutSpec& s, SceneSpec& scene) {
+  if (s.cable_fraction == 0) return;
+  Rng rng = Rng::stream(s.seed, 0xCAB1E5ull);
+  const std::vector<bool> cabled = chosen_share(scene.robots.size(), s.cable_fraction, rng);
+  for (size_t i = 0; i < scene.robots.size(); ++i) {
+    const RobotSpec& rb = scene.robots[i];
+    const double r = marker_view(scene, rb).radius;
+    Cable c;
+    point_in_disc(rb.x, rb.y, 0.5 * r, rng, c.x, c.y);
+    c.angle = rng.uniform(0, M_PI);
+    c.half_length = 3 * r;  // from 0.5R off centre it still crosses the whole marker
+    c.width = s.cable_width_px;
+    if (cabled[i]) scene.cables.push_back(c);
+  }
+}
+
+void add_glints(const LayoutSpec& s, SceneSpec& scene) {
+  if (s.glint_fraction == 0) return;
+  Rng rng = Rng::stream(s.seed, 0x611A75ull);
+  const std::vector<bool> glinting = chosen_share(scene.robots.size(), s.glint_fraction, rng);
+  for (size_t i = 0; i < scene.robots.size(); ++i) {
+    const RobotSpec& rb = scene.robots[i];
+    Glint g;
+    point_in_disc(rb.x, rb.y, 0.9 * marker_view(scene, rb).radius, rng, g.x, g.y);
+    g.sigma = rng.uniform(1, 2);
+    g.level = 200;
+    if (glinting[i]) scene.glints.push_back(g);
+  }
+}
+
 }  // namespace
+
+void add_robot_imperfections(const LayoutSpec& s, SceneSpec& scene) {
+  validate_imperfections(s);
+  add_motion(s, scene);
+  add_cables(s, scene);
+  add_glints(s, scene);
+}
 
 SceneSpec random_scene(const LayoutSpec& s) {
   validate(s);
@@ -130,7 +253,8 @@ SceneSpec random_scene(const LayoutSpec& s) {
   const double r = s.radius_px;
   Placer placer(s, rng);
 
-  int n_seam = s.across_seams && s.robots > 0 ? std::max(1, s.robots / 8) : 0;
+  // Robots on the seams would show in two tiles once the lenses distort.
+  int n_seam = s.across_seams && !any_distortion(s) && s.robots > 0 ? std::max(1, s.robots / 8) : 0;
   int n_pairs = static_cast<int>(std::floor(s.touching_fraction * s.robots / 2.0));
   n_pairs = std::min(n_pairs, (s.robots - n_seam) / 2);
   auto fail = [&](const char* what) {
@@ -151,6 +275,8 @@ SceneSpec random_scene(const LayoutSpec& s) {
   scene.height = s.height;
   scene.radius_px = r;
   scene.seed = s.seed;
+  std::copy(std::begin(s.distortion), std::end(s.distortion), scene.distortion);
+  std::copy(std::begin(s.radius_scale), std::end(s.radius_scale), scene.radius_scale);
 
   // Colours: an exact share, on randomly chosen robots.
   const int n = s.robots;
@@ -176,8 +302,8 @@ SceneSpec random_scene(const LayoutSpec& s) {
   };
   for (int i = 0; i < n; ++i) {
     RobotSpec rs;
-    rs.x = placer.points()[i].first;
-    rs.y = placer.points()[i].second;
+    rs.x = placer.points()[i].x;
+    rs.y = placer.points()[i].y;
     // Drawn inside (-pi, pi] with room for the rounding, so it stays on the grid.
     rs.heading = quantise(rng.uniform(-3.141592, 3.141592), 1e6);
     rs.color = colour[i];
@@ -199,6 +325,7 @@ SceneSpec random_scene(const LayoutSpec& s) {
     }
     if (!placed) fail("a distractor clear of the markers");
   }
+  add_robot_imperfections(s, scene);
   return scene;
 }
 

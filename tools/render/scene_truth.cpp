@@ -1,18 +1,55 @@
 #include "scene_truth.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include "marker_view.hpp"
+
 namespace mrt::render {
+namespace {
+
+// The precision of the truth files (as the layout rounds its scenes).
+double quantise(double v, double scale) { return std::round(v * scale) / scale; }
+
+// Rounding may push a heading just past pi; it then wraps to just above -pi.
+double quantise_heading(double h) {
+  h = quantise(h, 1e6);
+  return h > M_PI ? quantise(h - 2 * M_PI, 1e6) : h;
+}
+
+// Apparent radii differ from the nominal one only through the cameras'
+// scales or lenses; then every robot's is written.
+bool radii_vary(const SceneSpec& s) {
+  return std::any_of(std::begin(s.radius_scale), std::end(s.radius_scale), [](double k) { return k != 1; }) ||
+         std::any_of(std::begin(s.distortion), std::end(s.distortion), [](double d) { return d != 0; });
+}
+
+}  // namespace
 
 // Truth files hold the ID a tracker reports (MARKER.md: "ID + 64 for blue
 // rings"), so that score.py, which compares ids as written, scores blue
 // robots right. The scene keeps the 6-bit barcode value and the colour apart.
+// Poses are where the frame shows the robots (image_pose); those the optics
+// moved are rounded to the files' precision, the others are the scene's own.
 mrt::tools::Truth truth_from_scene(const SceneSpec& scene) {
   mrt::tools::Truth t;
   t.width = scene.width;
   t.height = scene.height;
   t.bayer = scene.bayer;
   t.radius_px = scene.radius_px;
-  for (const RobotSpec& r : scene.robots)
-    t.robots.push_back({r.color == MRT_COLOR_BLUE ? r.id + 64 : r.id, r.x, r.y, r.heading, r.color});
+  const bool with_radius = radii_vary(scene);
+  for (const RobotSpec& r : scene.robots) {
+    const ImagePose p = image_pose(scene, r);
+    mrt::tools::TruthRobot tr{r.color == MRT_COLOR_BLUE ? r.id + 64 : r.id, p.x, p.y, p.heading, r.color};
+    if (p.x != r.x || p.y != r.y || p.heading != r.heading) {
+      tr.x = quantise(p.x, 1e4);
+      tr.y = quantise(p.y, 1e4);
+      tr.heading = quantise_heading(p.heading);
+    }
+    if (with_radius) tr.radius = quantise(p.radius, 1e4);
+    t.robots.push_back(tr);
+  }
   return t;
 }
 
