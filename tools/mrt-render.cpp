@@ -7,8 +7,10 @@
 #include <exception>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "marker_renderer.hpp"
+#include "optics_spec.hpp"
 #include "pgm_io.hpp"
 #include "scene_truth.hpp"
 #include "truth_json.hpp"
@@ -30,14 +32,53 @@ const char kUsage[] =
     "  --touching F         share of robots in touching pairs, 0..1 (default 0.3)\n"
     "  --no-seams           do not put robots on the 2x2 camera seams\n"
     "  --distractors N      red shapes that are not markers (default 3)\n"
-    "  --noise S            sensor noise sigma, 8-bit levels (default 3)\n"
-    "  --blur S             optics blur sigma, px (default 0.7)\n"
     "  --light G            lighting variation +-G, 0..1 (default 0.15)\n"
     "  --gain g0,g1,g2,g3   per-camera gain, cameras TL,TR,BL,BR (default 1,1,1,1)\n"
     "  --seed S             random seed (default 1); frame i uses S and i\n"
     "  --from-truth FILE    render the robots of an existing truth file\n"
-    "                       (its size, pattern and radius; no distractors)\n"
-    "  --help               this text\n";
+    "                       (its size, pattern and radius; no distractors; the\n"
+    "                       robots stay where it says, in the undistorted scene)\n"
+    "  --help               this text\n"
+    "\n"
+    "Optics of a real rig, off by default. Options are taken in order: --optics\n"
+    "sets all of them, later ones override it. Cameras are the 2x2 tiles of the\n"
+    "frame. Where marked [cam], a value is one number for every camera, four\n"
+    "(v0,v1,v2,v3 for TL,TR,BL,BR) or a range LO..HI from which each camera draws\n"
+    "its own. Drawn values come from --seed and hold for every frame of the run.\n"
+    "  --optics NAME        preset: ideal, moderate or harsh (below)\n"
+    "  --distortion D       [cam] barrel distortion about each tile's centre: the\n"
+    "                       midpoint of the tile's edge shows D closer to it\n"
+    "                       (0.04 = 4 %), 0..0.15 (default 0); robots then keep\n"
+    "                       clear of the seams, none is put on them\n"
+    "  --radius-scale S     [cam] marker radius over --radius (cameras at other\n"
+    "                       heights), 0.25..4 (default 1); truth radius_px stays R,\n"
+    "                       each robot's \"radius\" is what the frame shows\n"
+    "  --tilt DEG           camera tilt, 0..60 (default 0): markers squashed by\n"
+    "                       cos(DEG) along a seed-chosen direction per camera\n"
+    "  --blur S             defocus: Gaussian sigma in px, 0..50 (default 0.7)\n"
+    "  --motion-blur L      movers travel uniform 0..L px per exposure in random\n"
+    "                       directions, 0..200 (default 0); truth at mid-exposure\n"
+    "  --motion-fraction F  share of robots that move, 0..1 (default 1)\n"
+    "  --cables F           share of markers with a dark cable over them, 0..1\n"
+    "                       (default 0)\n"
+    "  --cable-width W      cable width in px, 0.5..100 (default 2)\n"
+    "  --glints F           share of markers with a saturating specular glint,\n"
+    "                       0..1 (default 0)\n"
+    "  --exposure E         [cam] gain after blur and lighting, before noise and\n"
+    "                       clipping, 0..16 (default 1; 2 clips the white disc)\n"
+    "  --white-balance F    per camera and channel a gain drawn from 1-F..1+F,\n"
+    "                       0..0.9 (default 0)\n"
+    "  --white-balance-gains r0,g0,b0,r1,g1,b1,r2,g2,b2,r3,g3,b3\n"
+    "                       white balance gains per camera, 0..4 (default all 1)\n"
+    "  --noise S            read noise sigma, 8-bit levels, 0..255 (default 3)\n"
+    "Presets:\n"
+    "  ideal     the defaults above\n"
+    "  moderate  --distortion 0.06 --radius-scale 0.95..1.05 --tilt 10 --blur 1.0\n"
+    "            --motion-blur 4 --cables 0.1 --cable-width 2 --glints 0.1\n"
+    "            --exposure 0.7..1.4 --white-balance 0.1 --noise 4\n"
+    "  harsh     --distortion 0.10 --radius-scale 0.9..1.1 --tilt 20 --blur 1.6\n"
+    "            --motion-blur 8 --cables 0.3 --cable-width 4 --glints 0.3\n"
+    "            --exposure 0.5..1.8 --white-balance 0.3 --noise 8\n";
 
 [[noreturn]] void die(const std::string& msg) {
   std::fprintf(stderr, "mrt-render: %s\n", msg.c_str());
@@ -62,6 +103,37 @@ long parse_int(const std::string& opt, const char* s, long lo, long hi) {
   return v;
 }
 
+// Comma-separated numbers, each in lo..hi.
+std::vector<double> parse_list(const std::string& opt, const std::string& s, double lo, double hi) {
+  std::vector<double> values;
+  for (size_t start = 0;;) {
+    const size_t comma = s.find(',', start);
+    values.push_back(parse_double(opt, s.substr(start, comma - start).c_str(), lo, hi));
+    if (comma == std::string::npos) return values;
+    start = comma + 1;
+  }
+}
+
+// "V", "v0,v1,v2,v3" or "LO..HI" (see --help's [cam]).
+mrt::render::CameraRange parse_camera_range(const std::string& opt, const std::string& s, double lo,
+                                            double hi) {
+  const size_t dots = s.find("..");
+  if (dots != std::string::npos) {
+    const double a = parse_double(opt, s.substr(0, dots).c_str(), lo, hi);
+    const double b = parse_double(opt, s.substr(dots + 2).c_str(), lo, hi);
+    if (b < a) die(opt + " wants a range LO..HI with LO <= HI, got '" + s + "'");
+    return mrt::render::drawn_from(a, b);
+  }
+  const std::vector<double> v = parse_list(opt, s, lo, hi);
+  if (v.size() == 1) return mrt::render::same_for_all(v[0]);
+  if (v.size() != 4)
+    die(opt + " wants one value, four comma-separated values (cameras TL,TR,BL,BR) or a range " +
+        "LO..HI, got '" + s + "'");
+  mrt::render::CameraRange r{};
+  for (int k = 0; k < 4; ++k) r.lo[k] = r.hi[k] = v[k];
+  return r;
+}
+
 uint64_t parse_seed(const char* s) {
   char* end = nullptr;
   errno = 0;
@@ -77,6 +149,7 @@ int main(int argc, char** argv) {
   long frames = 1;
   mrt::render::LayoutSpec layout;
   mrt::render::SceneSpec imaging;  // imaging fields only; the layout fills the rest
+  mrt::render::OpticsSpec optics;
   mrt_bayer bayer = MRT_BAYER_GRBG;
   uint64_t seed = 1;
 
@@ -105,9 +178,31 @@ int main(int argc, char** argv) {
     } else if (opt == "--blue-fraction") layout.blue_fraction = parse_double(opt, val, 0, 1);
     else if (opt == "--touching") layout.touching_fraction = parse_double(opt, val, 0, 1);
     else if (opt == "--distractors") layout.distractors = static_cast<int>(parse_int(opt, val, 0, 10000));
-    else if (opt == "--noise") imaging.noise_sigma = parse_double(opt, val, 0, 255);
-    else if (opt == "--blur") imaging.blur_sigma = parse_double(opt, val, 0, 50);
-    else if (opt == "--light") imaging.light_gradient = parse_double(opt, val, 0, 0.99);
+    else if (opt == "--noise") optics.noise_sigma = parse_double(opt, val, 0, 255);
+    else if (opt == "--blur") optics.blur_sigma = parse_double(opt, val, 0, 50);
+    else if (opt == "--optics") {
+      if (!mrt::render::apply_optics_preset(val, optics))
+        die(std::string("--optics: unknown preset '") + val + "' (use ideal, moderate or harsh)");
+    } else if (opt == "--distortion") optics.distortion = parse_camera_range(opt, val, 0, 0.15);
+    else if (opt == "--radius-scale") optics.radius_scale = parse_camera_range(opt, val, 0.25, 4);
+    else if (opt == "--tilt") optics.tilt_deg = parse_double(opt, val, 0, 60);
+    else if (opt == "--motion-blur") optics.motion_blur_px = parse_double(opt, val, 0, 200);
+    else if (opt == "--motion-fraction") optics.motion_fraction = parse_double(opt, val, 0, 1);
+    else if (opt == "--cables") optics.cable_fraction = parse_double(opt, val, 0, 1);
+    else if (opt == "--cable-width") optics.cable_width_px = parse_double(opt, val, 0.5, 100);
+    else if (opt == "--glints") optics.glint_fraction = parse_double(opt, val, 0, 1);
+    else if (opt == "--exposure") optics.exposure = parse_camera_range(opt, val, 0, 16);
+    else if (opt == "--white-balance") {
+      const double f = parse_double(opt, val, 0, 0.9);
+      for (mrt::render::CameraRange& c : optics.white_balance) c = mrt::render::drawn_from(1 - f, 1 + f);
+    } else if (opt == "--white-balance-gains") {
+      const std::vector<double> g = parse_list(opt, val, 0, 4);
+      if (g.size() != 12)
+        die("--white-balance-gains wants 12 comma-separated numbers (R,G,B of cameras TL,TR,BL,BR)");
+      for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 4; ++k)
+          optics.white_balance[c].lo[k] = optics.white_balance[c].hi[k] = g[3 * k + c];
+    } else if (opt == "--light") imaging.light_gradient = parse_double(opt, val, 0, 0.99);
     else if (opt == "--gain") {
       double g[4];
       char tail = 0;
@@ -122,6 +217,7 @@ int main(int argc, char** argv) {
     else die("unknown option '" + opt + "' (see --help)");
   }
   if (out_dir.empty()) die("--out DIR is required (see --help)");
+  mrt::render::apply_optics(optics, seed, layout, imaging);
 
   mrt::tools::Truth base_truth;
   std::string err;
@@ -137,17 +233,17 @@ int main(int argc, char** argv) {
       // share frames.
       const uint64_t frame_seed = seed * 1000003ull + static_cast<uint64_t>(f);
       mrt::render::SceneSpec scene;
+      layout.seed = frame_seed;
       if (!from_truth.empty()) {
         scene = mrt::render::scene_from_truth(base_truth);
       } else {
-        layout.seed = frame_seed;
         scene = mrt::render::random_scene(layout);
         scene.bayer = bayer;
       }
-      scene.noise_sigma = imaging.noise_sigma;
-      scene.blur_sigma = imaging.blur_sigma;
-      scene.light_gradient = imaging.light_gradient;
-      for (int k = 0; k < 4; ++k) scene.camera_gain[k] = imaging.camera_gain[k];
+      mrt::render::copy_imaging(imaging, scene);
+      // random_scene adds them itself; cables and glints follow the radius
+      // scales, which the truth's scene has only now.
+      if (!from_truth.empty()) mrt::render::add_robot_imperfections(layout, scene);
       scene.seed = frame_seed;
 
       const mrt::render::RenderedFrame frame = mrt::render::render_scene(scene);

@@ -1,7 +1,7 @@
 # Synthetic frame renderer (our own implementation of shared/MARKER.md).
 mrt_render = static_library('mrt_render',
   files('marker_model.cpp', 'distractor_shape.cpp', 'scene_layout.cpp', 'scene_truth.cpp',
-        'tile_lens.cpp', 'marker_view.cpp',
+        'tile_lens.cpp', 'marker_view.cpp', 'optics_spec.cpp',
         'floor_texture.cpp', 'marker_renderer.cpp'),
   dependencies : [tools_common_dep, opencv])
 render_dep = declare_dependency(link_with : mrt_render,
