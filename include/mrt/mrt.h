@@ -111,9 +111,15 @@ typedef struct mrt_hsv_range {
   uint8_t v_low, v_high;
 } mrt_hsv_range;
 
-/* The ring radii the decoder handles (mrt_params.radius_px), in px. */
+/* The ring radii the decoder handles (mrt_params.radius_px, radius_min_px,
+ * radius_max_px), in px. */
 #define MRT_RADIUS_MIN_PX 4.0f
 #define MRT_RADIUS_MAX_PX 200.0f
+/* The default range of ring radii around radius_px: a lab's cameras hang
+ * at slightly different heights and their lenses shrink rings towards the
+ * image corners, so rings from 0.8 to 1.2 x radius_px are all found. */
+#define MRT_RADIUS_RANGE_LOW 0.8f
+#define MRT_RADIUS_RANGE_HIGH 1.2f
 
 /* Tracker parameters. Always start from mrt_params_default(), which sets the
  * defaults given after each field, then change what differs. */
@@ -122,9 +128,12 @@ typedef struct mrt_params {
   int height;           /* arena frame height in px; no default (0): must be set, even */
   int stride;           /* bytes per row of the frame; 0 (default) means width */
   mrt_bayer bayer;      /* MRT_BAYER_GRBG */
-  float radius_px;      /* outer ring radius R at full resolution, MRT_RADIUS_MIN_PX..MRT_RADIUS_MAX_PX: 13.0 */
+  float radius_px;      /* outer ring radius R at full resolution, MRT_RADIUS_MIN_PX..MRT_RADIUS_MAX_PX,
+                           or 0: estimated from the first frame with rings in it (mrt_frame_info.radius_px
+                           says what is used): 13.0 */
   int num_colors;       /* ring colours to look for, 1 (red) or 2 (red, blue): 1 */
-  mrt_hsv_range colors[2]; /* red {170,10, 90,255, 60,255}; blue {100,130, 90,255, 60,255} */
+  mrt_hsv_range colors[2]; /* red {160,20, 70,255, 40,255}; blue {95,135, 70,255, 40,255}: wide
+                              enough for a camera's white balance +-30 %, blur and 0.4 x exposure */
   int downscale;        /* 1: detect on the 2x downscaled frame (faster), 0: full res: 1 */
   mrt_detector detector;/* MRT_DETECTOR_CSW */
   int votes;            /* points on the detection circle, 16 or 32: 16 */
@@ -135,6 +144,8 @@ typedef struct mrt_params {
   int max_robots;       /* most poses one call reports (1..65536): 1024 */
   int max_candidates;   /* centre candidates kept per frame (1024..16M): 262144 */
   int decode_threads;   /* threads for per-robot decoding; 0 = all cores: 0 */
+  float radius_min_px;  /* smallest ring radius reported, px; 0 = MRT_RADIUS_RANGE_LOW x radius_px: 0 */
+  float radius_max_px;  /* largest ring radius reported, px; 0 = MRT_RADIUS_RANGE_HIGH x radius_px: 0 */
 } mrt_params;
 
 MRT_API void mrt_params_default(mrt_params *params);
@@ -174,24 +185,66 @@ MRT_API const char *mrt_context_device_name(const mrt_context *ctx);
 
 typedef struct mrt_tracker mrt_tracker;
 
+/* A robot whose ring was found is reported even when the rest of its marker
+ * cannot be read: its id is MRT_ID_UNKNOWN when a barcode cell is ambiguous
+ * (a wrong ID is worse than an unknown one), and its heading is NaN when the
+ * pentagon cannot be read. */
+#define MRT_ID_UNKNOWN (-1)
+
 typedef struct mrt_pose {
   float x, y;        /* ring centre, arena pixels, sub-pixel */
-  float heading;     /* radians in (-pi, pi], MARKER.md convention */
-  int id;            /* 0..63 for red rings, 64..127 for blue rings */
+  float heading;     /* radians in (-pi, pi], MARKER.md convention; NaN when unreadable */
+  int id;            /* 0..63 for red rings, 64..127 for blue rings; MRT_ID_UNKNOWN when unreadable */
   mrt_color color;   /* ring colour */
-  float confidence;  /* 0..1: how well the marker model fits (1 = perfect) */
+  float confidence;  /* 0..1: how well the marker model fits (1 = perfect); lower without id or heading */
+  float radius;      /* fitted outer ring radius, px (lens and camera height show here) */
 } mrt_pose;
 
 /* Flags of the last tracking call (mrt_frame_info.flags). */
 #define MRT_FLAG_CANDIDATES_SATURATED 0x1u /* more candidates than max_candidates: some were dropped */
 #define MRT_FLAG_ROBOTS_TRUNCATED 0x2u     /* more robots than max_robots: the least confident were dropped */
+#define MRT_FLAG_RADIUS_UNKNOWN 0x4u       /* radius_px = 0 and no ring seen yet to measure it from */
+
+/* Why a candidate cluster was not reported as a robot. */
+typedef enum mrt_reject_reason {
+  MRT_REJECT_NO_RING = 0,       /* no ring edge around the cluster (clutter, or the wrong colours) */
+  MRT_REJECT_RING_FAINT,        /* a ring too faint against the noise (exposure, colours) */
+  MRT_REJECT_RING_OUTSIDE,      /* the ring lies mostly outside the frame */
+  MRT_REJECT_RING_BROKEN,       /* too few rays found the ring's edge (occluded, torn up) */
+  MRT_REJECT_RADIUS,            /* ring radius outside radius_min_px..radius_max_px (wrong radius_px?) */
+  MRT_REJECT_RING_WIDTH,        /* ring band too thin or too wide for a marker (a filled shape) */
+  MRT_REJECT_RING_SHAPE,        /* not round enough: axis ratio below 0.65, or ragged edges */
+  MRT_REJECT_DISC_COLOURED,     /* the disc inside the ring has the ring's colour (a solid disc) */
+  MRT_REJECT_NO_CONTRAST,       /* no black and white inside the ring (blank, or far out of focus) */
+  MRT_REJECT_NOT_A_MARKER,      /* black and white inside, but no marker's pattern */
+  MRT_REJECT_DUPLICATE,         /* the same robot as another cluster's, closer than 0.5 R */
+  MRT_REJECT_OTHER,             /* outside the frame, colour not configured, bad input */
+  MRT_REJECT_REASONS            /* the number of reasons */
+} mrt_reject_reason;
+
+/* "no ring" etc.; NULL for values outside the enum. */
+MRT_API const char *mrt_reject_reason_name(mrt_reject_reason reason);
 
 typedef struct mrt_frame_info {
   uint32_t flags;          /* MRT_FLAG_* */
   uint32_t candidates;     /* centre candidates the detector found (may exceed max_candidates) */
   uint32_t clusters;       /* candidate clusters examined */
   uint32_t robots;         /* robots decoded (before the caller's capacity) */
+  uint32_t rejected[MRT_REJECT_REASONS]; /* clusters not reported, per reason */
+  uint32_t unknown_ids;    /* robots reported with id MRT_ID_UNKNOWN (a barcode cell was ambiguous) */
+  uint32_t unknown_headings; /* robots reported with a NaN heading (the pentagon was unreadable) */
+  float radius_px;         /* the radius_px the frame was tracked with (the estimate when it was 0) */
+  float radius_median_px;  /* median fitted radius of the frame's robots, 0 if none */
 } mrt_frame_info;
+
+/* One rejected cluster of the last tracking call, for drawing and
+ * diagnosis (mrt-replay --explain). */
+typedef struct mrt_rejection {
+  float x, y;              /* where the decoder looked (refined where it got that far), arena px */
+  float radius;            /* fitted ring radius, px, or 0 when no ring was fitted */
+  mrt_reject_reason reason;
+  mrt_color color;
+} mrt_rejection;
 
 /* Per-stage times of the last tracking call, in milliseconds. Device stages
  * come from OpenCL profiling events; host stages from a steady clock. */
@@ -245,6 +298,12 @@ MRT_API mrt_status mrt_track_frame(mrt_tracker *tracker, const uint8_t *frame, s
 MRT_API mrt_status mrt_track_tiles(mrt_tracker *tracker, const uint8_t *const tiles[4],
                                    size_t tile_stride, size_t tile_size, mrt_pose *poses,
                                    size_t capacity, size_t *count, mrt_frame_info *info);
+
+/* The clusters the last tracking call rejected, up to capacity of them;
+ * *count is set to how many there were. MRT_CAPACITY_TOO_SMALL when
+ * capacity < *count (the first capacity are filled). */
+MRT_API mrt_status mrt_tracker_rejections(const mrt_tracker *tracker, mrt_rejection *out, size_t capacity,
+                                          size_t *count);
 
 /* Per-stage times of the tracker's last successful tracking call. */
 MRT_API mrt_status mrt_tracker_timings(const mrt_tracker *tracker, mrt_timings *out);

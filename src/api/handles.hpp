@@ -26,4 +26,9 @@ struct mrt_tracker {
   bool has_timings = false;
   // Reused from call to call so that steady-state tracking does not allocate.
   std::vector<mrt::detect::RawCandidate> raw;
+  // The last call's rejected clusters (mrt_tracker_rejections).
+  std::vector<mrt_rejection> rejections;
+  // radius_px was 0 and no frame has shown rings to measure it from yet:
+  // pipeline and decoder wait for it.
+  bool radius_unknown = false;
 };

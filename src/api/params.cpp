@@ -1,5 +1,6 @@
 #include "api/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -33,6 +34,14 @@ int effective_vote_threshold(const mrt_params &p) {
   return p.vote_threshold ? p.vote_threshold : (p.votes * 5 + 7) / 8;
 }
 
+float effective_radius_min(const mrt_params &p) {
+  return p.radius_min_px > 0 ? p.radius_min_px : MRT_RADIUS_RANGE_LOW * p.radius_px;
+}
+
+float effective_radius_max(const mrt_params &p) {
+  return p.radius_max_px > 0 ? p.radius_max_px : MRT_RADIUS_RANGE_HIGH * p.radius_px;
+}
+
 float effective_cluster_distance(const mrt_params &p) {
   return p.cluster_distance > 0 ? p.cluster_distance : 0.8f * p.radius_px;
 }
@@ -61,11 +70,22 @@ mrt_status validate_params(const mrt_params &p, std::string &m) {
     m = what;
     return MRT_INVALID_PARAMETER;
   };
-  if (!std::isfinite(p.radius_px) || p.radius_px < MRT_RADIUS_MIN_PX || p.radius_px > MRT_RADIUS_MAX_PX)
-    return bad("radius_px must be " + std::to_string(int(MRT_RADIUS_MIN_PX)) + ".." +
-               std::to_string(int(MRT_RADIUS_MAX_PX)) + " px (got " + std::to_string(p.radius_px) + ")");
+  const std::string radius_range = std::to_string(int(MRT_RADIUS_MIN_PX)) + ".." + std::to_string(int(MRT_RADIUS_MAX_PX));
+  if (!std::isfinite(p.radius_px) || (p.radius_px != 0 && (p.radius_px < MRT_RADIUS_MIN_PX || p.radius_px > MRT_RADIUS_MAX_PX)))
+    return bad("radius_px must be " + radius_range + " px, or 0 to estimate it (got " + std::to_string(p.radius_px) + ")");
+  for (const auto &[name, v] : {std::pair<const char *, float>{"radius_min_px", p.radius_min_px},
+                                std::pair<const char *, float>{"radius_max_px", p.radius_max_px}})
+    if (!std::isfinite(v) || (v != 0 && (v < MRT_RADIUS_MIN_PX || v > MRT_RADIUS_MAX_PX)))
+      return bad(std::string(name) + " must be " + radius_range + " px, or 0 for the default range (got " +
+                 std::to_string(v) + ")");
+  const float lo = effective_radius_min(p), hi = effective_radius_max(p);
+  if (p.radius_min_px != 0 && p.radius_max_px != 0 && lo > hi)
+    return bad("radius_min_px (" + std::to_string(lo) + ") is above radius_max_px (" + std::to_string(hi) + ")");
+  if (p.radius_px != 0 && (p.radius_px < lo || p.radius_px > hi))
+    return bad("radius_px (" + std::to_string(p.radius_px) + ") lies outside radius_min_px..radius_max_px (" +
+               std::to_string(lo) + ".." + std::to_string(hi) + ")");
   if (p.downscale != 0 && p.downscale != 1) return bad("downscale must be 0 or 1");
-  if (p.downscale && p.radius_px < 8.0f)
+  if (p.downscale && p.radius_px != 0 && p.radius_px < 8.0f)
     return bad("radius_px below 8 px leaves too few pixels after the 2x downscale: set downscale = 0");
   if (p.num_colors != 1 && p.num_colors != 2) return bad("num_colors must be 1 or 2");
   for (int c = 0; c < p.num_colors; ++c)
@@ -78,7 +98,8 @@ mrt_status validate_params(const mrt_params &p, std::string &m) {
     return bad("vote_threshold must be 0 (automatic) or 1..votes");
   if (p.sobel_threshold < 1 || p.sobel_threshold > 255) return bad("sobel_threshold must be 1..255");
   if (p.sobel_exact != 0 && p.sobel_exact != 1) return bad("sobel_exact must be 0 or 1");
-  if (!std::isfinite(p.cluster_distance) || p.cluster_distance < 0 || p.cluster_distance > 4 * p.radius_px)
+  if (!std::isfinite(p.cluster_distance) || p.cluster_distance < 0 ||
+      p.cluster_distance > 4 * (p.radius_px != 0 ? p.radius_px : MRT_RADIUS_MAX_PX))
     return bad("cluster_distance must be 0 (automatic) or up to 4 R");
   if (p.max_robots < 1 || p.max_robots > 65536) return bad("max_robots must be 1..65536");
   if (p.max_candidates < 1024 || p.max_candidates > (1 << 24)) return bad("max_candidates must be 1024..16777216");
@@ -107,6 +128,29 @@ detect::DetectionConfig detection_config(const mrt_params &p) {
   return c;
 }
 
+decode::DecoderConfig decoder_config(const mrt_params &p) {
+  decode::DecoderConfig c;
+  c.radius_px = p.radius_px;
+  c.radius_min_px = effective_radius_min(p);
+  c.radius_max_px = effective_radius_max(p);
+  c.bayer = p.bayer;
+  c.num_colors = p.num_colors;
+  return c;
+}
+
+std::vector<float> radius_search_steps(const mrt_params &p) {
+  // Each step's default range, 0.8 .. 1.2 of it, meets the next's: a ratio
+  // of 1.4 leaves them overlapping by a few per cent either side.
+  constexpr float kRatio = 1.4f;
+  const float lo = std::max(p.radius_min_px > 0 ? p.radius_min_px : MRT_RADIUS_MIN_PX, p.downscale ? 8.0f : 0.0f);
+  const float hi = p.radius_max_px > 0 ? p.radius_max_px : MRT_RADIUS_MAX_PX;
+  std::vector<float> steps;
+  for (float r = lo / MRT_RADIUS_RANGE_LOW; r * MRT_RADIUS_RANGE_LOW <= hi; r *= kRatio)
+    steps.push_back(std::min(r, hi));
+  if (steps.empty()) steps.push_back(hi);
+  return steps;
+}
+
 }  // namespace mrt
 
 extern "C" void mrt_params_default(mrt_params *p) {
@@ -115,8 +159,8 @@ extern "C" void mrt_params_default(mrt_params *p) {
   p->bayer = MRT_BAYER_GRBG;
   p->radius_px = 13.0f;
   p->num_colors = 1;
-  p->colors[0] = mrt_hsv_range{170, 10, 90, 255, 60, 255};
-  p->colors[1] = mrt_hsv_range{100, 130, 90, 255, 60, 255};
+  p->colors[0] = mrt_hsv_range{160, 20, 70, 255, 40, 255};
+  p->colors[1] = mrt_hsv_range{95, 135, 70, 255, 40, 255};
   p->downscale = 1;
   p->detector = MRT_DETECTOR_CSW;
   p->votes = 16;

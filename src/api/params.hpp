@@ -4,7 +4,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "decode/pose_decoder.hpp"
 #include "detect/detection_config.hpp"
 #include "mrt/mrt.h"
 
@@ -17,7 +19,17 @@ mrt_status validate_params(const mrt_params &p, std::string &message);
 int effective_stride(const mrt_params &p);
 int effective_vote_threshold(const mrt_params &p);
 float effective_cluster_distance(const mrt_params &p);
+// The ring radii reported (0 when radius_px is 0 and the field is too).
+float effective_radius_min(const mrt_params &p);
+float effective_radius_max(const mrt_params &p);
 
+// radius_px must be set (not 0) for these.
 detect::DetectionConfig detection_config(const mrt_params &p);
+decode::DecoderConfig decoder_config(const mrt_params &p);
+
+// The radii a tracker with radius_px = 0 tries on a frame to find its
+// markers' size: a geometric series whose default ranges (0.8 .. 1.2 x)
+// overlap, within radius_min_px .. radius_max_px where those are set.
+std::vector<float> radius_search_steps(const mrt_params &p);
 
 }  // namespace mrt

@@ -1,4 +1,5 @@
 // Status strings, the thread-local last-error message and version calls.
+#include <cstring>
 #include <string>
 
 #include "api/error_state.hpp"
@@ -43,6 +44,29 @@ const char *mrt_status_string(mrt_status status) {
 }
 
 const char *mrt_last_error(void) { return mrt::last_error_message.c_str(); }
+
+const char *mrt_reject_reason_name(mrt_reject_reason reason) {
+  // Read as an int: a C caller may pass any int, and loading an
+  // out-of-range value as the C++ enum is undefined.
+  int v;
+  static_assert(sizeof v == sizeof reason, "mrt_reject_reason is int-sized");
+  std::memcpy(&v, &reason, sizeof v);
+  switch (v) {
+    case MRT_REJECT_NO_RING: return "no ring";
+    case MRT_REJECT_RING_FAINT: return "ring too faint";
+    case MRT_REJECT_RING_OUTSIDE: return "ring outside the frame";
+    case MRT_REJECT_RING_BROKEN: return "ring broken";
+    case MRT_REJECT_RADIUS: return "radius out of range";
+    case MRT_REJECT_RING_WIDTH: return "ring width off";
+    case MRT_REJECT_RING_SHAPE: return "ring shape off";
+    case MRT_REJECT_DISC_COLOURED: return "disc coloured";
+    case MRT_REJECT_NO_CONTRAST: return "no contrast";
+    case MRT_REJECT_NOT_A_MARKER: return "not a marker";
+    case MRT_REJECT_DUPLICATE: return "duplicate";
+    case MRT_REJECT_OTHER: return "other";
+  }
+  return nullptr;
+}
 
 void mrt_version(int *major, int *minor, int *patch) {
   if (major) *major = MRT_VERSION_MAJOR;

@@ -2,6 +2,8 @@
 // then host clustering and per-robot decoding.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <functional>
 #include <string>
 
 #include "api/guard.hpp"
@@ -19,34 +21,102 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// The part of a call shared by the frame and tile forms, once the mosaic is
-// on its way to the device and `source` can read it on the host.
-mrt_status track_uploaded(mrt_tracker *t, const mrt::decode::MosaicSource &source, mrt_pose *poses,
-                          size_t capacity, size_t *count, mrt_frame_info *info, Clock::time_point start) {
-  mrt::detect::DeviceTimes dt;
-  uint32_t total = 0;
+// The detector and decoder for the tracker's radius_px.
+void configure_for_radius(mrt_tracker *t) {
+  t->pipeline = mrt::detect::make_frame_detector(*t->ctx->runtime, mrt::detection_config(t->params));
+  t->decoder = mrt::decoder_config(t->params);
+  t->link_distance = mrt::effective_cluster_distance(t->params);
+}
+
+// Copies the frame (or the tiles) the call was given to a detector.
+using Upload = std::function<void(mrt::detect::FrameDetector &)>;
+
+struct FrameResult {
+  mrt::decode::FrameDecode decoded;
+  uint32_t candidates = 0;
+  size_t clusters = 0;
+  mrt::detect::DeviceTimes device;
+  double cluster_ms = 0, decode_ms = 0;
+};
+
+// Detection, clustering and decoding of one uploaded frame with `detector`
+// and `decoder`.
+FrameResult detect_and_decode(mrt_tracker *t, mrt::detect::FrameDetector &detector,
+                              const mrt::decode::DecoderConfig &decoder, float link_distance,
+                              const mrt::decode::MosaicSource &source) {
+  FrameResult r;
   try {
-    t->pipeline->run(t->raw, total, dt);
+    detector.run(t->raw, r.candidates, r.device);
   } catch (...) {
     // The upload may still read the caller's frame: let it end before the
     // error reaches a caller who will free that frame.
-    clFinish(t->pipeline->queue());
+    clFinish(detector.queue());
     throw;
   }
-
   const auto t_cluster = Clock::now();
-  const int scale = t->pipeline->config().step;
-  std::vector<mrt::decode::Cluster> clusters =
-      mrt::decode::cluster_and_split(t->raw, scale, t->link_distance, t->params.radius_px,
-                                      t->decode_pool.get());
-  const double cluster_ms = ms_since(t_cluster);
-
+  const std::vector<mrt::decode::Cluster> clusters = mrt::decode::cluster_and_split(
+      t->raw, detector.config().step, link_distance, decoder.radii().max, t->decode_pool.get());
+  r.cluster_ms = ms_since(t_cluster);
+  r.clusters = clusters.size();
   const auto t_decode = Clock::now();
-  std::vector<mrt::decode::DecodedPose> found =
-      mrt::decode::decode_all(source, t->decoder, clusters, *t->decode_pool);
-  const double decode_ms = ms_since(t_decode);
+  r.decoded = mrt::decode::decode_all(source, decoder, clusters, *t->decode_pool);
+  r.decode_ms = ms_since(t_decode);
+  return r;
+}
 
-  uint32_t flags = total > uint32_t(t->params.max_candidates) ? MRT_FLAG_CANDIDATES_SATURATED : 0u;
+// radius_px = 0: the frame is tracked at each step of the radius search,
+// and the step that finds the most robots (those with a heading) gives
+// the radius, the median of their fitted ones. False when no step finds
+// any: the tracker waits for a frame with markers in it.
+bool estimate_radius(mrt_tracker *t, const Upload &upload, const mrt::decode::MosaicSource &source) {
+  size_t best_count = 0;
+  std::vector<float> best_radii;
+  for (float step : mrt::radius_search_steps(t->params)) {
+    mrt_params p = t->params;
+    p.radius_px = step;
+    p.radius_min_px = p.radius_max_px = 0;
+    auto detector = mrt::detect::make_frame_detector(*t->ctx->runtime, mrt::detection_config(p));
+    upload(*detector);
+    const FrameResult r = detect_and_decode(t, *detector, mrt::decoder_config(p), mrt::effective_cluster_distance(p), source);
+    std::vector<float> radii;
+    for (const auto &pose : r.decoded.poses)
+      if (!std::isnan(pose.heading)) radii.push_back(pose.radius);
+    if (radii.size() > best_count) {
+      best_count = radii.size();
+      best_radii = std::move(radii);
+    }
+  }
+  if (best_count == 0) return false;
+  std::nth_element(best_radii.begin(), best_radii.begin() + best_radii.size() / 2, best_radii.end());
+  t->params.radius_px = std::clamp(best_radii[best_radii.size() / 2], MRT_RADIUS_MIN_PX, MRT_RADIUS_MAX_PX);
+  if (t->params.downscale) t->params.radius_px = std::max(t->params.radius_px, 8.0f);
+  t->radius_unknown = false;
+  configure_for_radius(t);
+  return true;
+}
+
+// The part of a call shared by the frame and tile forms, once `upload`
+// copies the mosaic to a detector and `source` can read it on the host.
+mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decode::MosaicSource &source,
+                          mrt_pose *poses, size_t capacity, size_t *count, mrt_frame_info *info,
+                          Clock::time_point start) {
+  t->rejections.clear();
+  if (t->radius_unknown && !estimate_radius(t, upload, source)) {
+    *count = 0;
+    if (info) {
+      *info = mrt_frame_info{};
+      info->flags = MRT_FLAG_RADIUS_UNKNOWN;
+    }
+    t->timings = mrt_timings{};
+    t->timings.total_ms = ms_since(start);
+    t->has_timings = true;
+    return MRT_SUCCESS;
+  }
+  upload(*t->pipeline);
+  FrameResult r = detect_and_decode(t, *t->pipeline, t->decoder, t->link_distance, source);
+  std::vector<mrt::decode::DecodedPose> &found = r.decoded.poses;
+
+  uint32_t flags = r.candidates > uint32_t(t->params.max_candidates) ? MRT_FLAG_CANDIDATES_SATURATED : 0u;
   auto more_confident = [](const mrt::decode::DecodedPose &a, const mrt::decode::DecodedPose &b) {
     return a.confidence > b.confidence;
   };
@@ -64,13 +134,34 @@ mrt_status track_uploaded(mrt_tracker *t, const mrt::decode::MosaicSource &sourc
   });
   for (size_t i = 0; i < filled; ++i) {
     const auto &f = found[i];
-    poses[i] = mrt_pose{f.x, f.y, f.heading, f.id, f.color, f.confidence};
+    poses[i] = mrt_pose{f.x, f.y, f.heading, f.id, f.color, f.confidence, f.radius};
   }
   *count = n;
-  if (info) *info = mrt_frame_info{flags, total, uint32_t(clusters.size()), uint32_t(n)};
+  if (info) {
+    *info = mrt_frame_info{};
+    info->flags = flags;
+    info->candidates = r.candidates;
+    info->clusters = uint32_t(r.clusters);
+    info->robots = uint32_t(n);
+    std::copy(r.decoded.rejected, r.decoded.rejected + MRT_REJECT_REASONS, info->rejected);
+    info->unknown_ids = r.decoded.unknown_ids;
+    info->unknown_headings = r.decoded.unknown_headings;
+    info->radius_px = t->params.radius_px;
+    std::vector<float> radii;
+    for (const auto &f : found) radii.push_back(f.radius);
+    if (!radii.empty()) {
+      std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+      info->radius_median_px = radii[radii.size() / 2];
+    }
+  }
+  t->rejections.reserve(r.decoded.rejections.size());
+  for (const auto &rej : r.decoded.rejections)
+    t->rejections.push_back(
+        mrt_rejection{rej.x, rej.y, rej.radius, rej.reason, rej.color == 1 ? MRT_COLOR_BLUE : MRT_COLOR_RED});
 
+  const mrt::detect::DeviceTimes &dt = r.device;
   t->timings = mrt_timings{dt.upload_ms, dt.segment_ms, dt.sobel_ms, dt.detect_ms, dt.compact_ms,
-                           dt.readback_ms, cluster_ms, decode_ms, ms_since(start)};
+                           dt.readback_ms, r.cluster_ms, r.decode_ms, ms_since(start)};
   t->has_timings = true;
   if (capacity < n)
     return mrt::fail(MRT_CAPACITY_TOO_SMALL, "pose array holds " + std::to_string(capacity) + " but " +
@@ -105,11 +196,8 @@ mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params, mrt_tr
     // The streaming form where the context's program is a streaming
     // binary (an .aocx, or mrt-clc --stream for PoCL): refused, with
     // MRT_INVALID_BINARY, when it was built for other sizes than params.
-    t->pipeline = mrt::detect::make_frame_detector(*ctx->runtime, mrt::detection_config(*params));
-    t->decoder.radius_px = params->radius_px;
-    t->decoder.bayer = params->bayer;
-    t->decoder.num_colors = params->num_colors;
-    t->link_distance = mrt::effective_cluster_distance(*params);
+    t->radius_unknown = params->radius_px == 0;
+    if (!t->radius_unknown) configure_for_radius(t.get());
     t->decode_pool = std::make_unique<mrt::decode::WorkerPool>(params->decode_threads);
     *out = t.release();
     return MRT_SUCCESS;
@@ -133,9 +221,9 @@ mrt_status mrt_track_frame(mrt_tracker *t, const uint8_t *frame, size_t size, mr
                                                     " bytes, a " + std::to_string(p.width) + " x " +
                                                     std::to_string(p.height) + " frame with stride " +
                                                     std::to_string(p.stride) + " needs " + std::to_string(need));
-    t->pipeline->upload_frame(frame, size_t(p.stride), size);
+    const Upload upload = [&](mrt::detect::FrameDetector &d) { d.upload_frame(frame, size_t(p.stride), size); };
     mrt::decode::MosaicSource source(frame, p.width, p.height, size_t(p.stride));
-    return track_uploaded(t, source, poses, capacity, count, info, start);
+    return track_uploaded(t, upload, source, poses, capacity, count, info, start);
   });
 }
 
@@ -162,9 +250,24 @@ mrt_status mrt_track_tiles(mrt_tracker *t, const uint8_t *const tiles[4], size_t
     if (tile_size < need)
       return mrt::fail(MRT_INVALID_BUFFER_SIZE, "mrt_track_tiles: tiles have " + std::to_string(tile_size) +
                                                     " bytes, need " + std::to_string(need));
-    t->pipeline->upload_tiles(tiles, tile_stride);
+    const Upload upload = [&](mrt::detect::FrameDetector &d) { d.upload_tiles(tiles, tile_stride); };
     mrt::decode::MosaicSource source(tiles, p.width, p.height, tile_stride);
-    return track_uploaded(t, source, poses, capacity, count, info, start);
+    return track_uploaded(t, upload, source, poses, capacity, count, info, start);
+  });
+}
+
+mrt_status mrt_tracker_rejections(const mrt_tracker *t, mrt_rejection *out, size_t capacity, size_t *count) {
+  return mrt::guard("mrt_tracker_rejections", [&] {
+    if (!t) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_rejections: tracker is NULL");
+    if (!count) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_rejections: count is NULL");
+    if (!out && capacity > 0) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_rejections: out is NULL but capacity > 0");
+    const size_t n = t->rejections.size();
+    *count = n;
+    std::copy(t->rejections.begin(), t->rejections.begin() + std::min(n, capacity), out);
+    if (capacity < n)
+      return mrt::fail(MRT_CAPACITY_TOO_SMALL, "mrt_tracker_rejections: the array holds " + std::to_string(capacity) +
+                                                   " but " + std::to_string(n) + " clusters were rejected");
+    return MRT_SUCCESS;
   });
 }
 

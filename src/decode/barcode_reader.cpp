@@ -1,48 +1,37 @@
 #include "decode/barcode_reader.hpp"
-#include "decode/cpu_features.hpp"
 
 #include <algorithm>
 #include <cmath>
-
-#include <opencv2/core.hpp>
-
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#include <immintrin.h>
-#endif
+#include <vector>
 
 #include "decode/marker_geometry.hpp"
+#include "decode/simd_loops.hpp"
 
 namespace mrt {
 namespace decode {
 
 namespace {
 
-// Signed distance (px, > 0 outside) to the pentagon, exact inside and a
-// lower bound outside: enough to pick pixels well inside or well outside.
-struct Pentagon {
-  double nx[marker::kPentagonVertices], ny[marker::kPentagonVertices], off[marker::kPentagonVertices];
-  Pentagon() {
-    for (int i = 0; i < marker::kPentagonVertices; ++i) marker::pentagon_edge(i, nx[i], ny[i], off[i]);
-  }
-  double distance(double u, double w, double radius) const {
-    double sd = -1e9;
-    for (int i = 0; i < marker::kPentagonVertices; ++i) sd = std::max(sd, nx[i] * u + ny[i] * w - off[i] * radius);
-    return sd;
-  }
-};
-const Pentagon kPentagonEdges;
+// Columns of the design: the fitted value of pixel i is
+//   W - S pent_i - sum_b y_b cell_b(i) - sum_c z_c ring_i [site_i = c] - f floor_i
+// with W the white level, S the black-white span, y_b = S x_b (x_b: cell b's
+// darkness), z_c = S rho_c (rho_c: how dark the red ring looks at Bayer
+// site c, ~1 at green and blue sites, ~0 at red ones) and f how dark the
+// floor beyond the ring is (blur carries both into the disc's rim): linear
+// in all of it.
+enum Column { kWhite, kSpan, kCell0, kRing0 = kCell0 + marker::kCells, kFloor = kRing0 + 4, kColumns };
 
-// Blur of the cell model, px. Overestimating it only sharpens the fit
-// (a little more noise); underestimating it lets blurred cells flip, so it
-// sits at the blurry end of what cameras in focus give.
-constexpr double kModelBlurPx = 0.9;
+// Blur of the cell model, px, at least. Overestimating it only sharpens
+// the fit (a little more noise); underestimating it lets blurred cells
+// flip, so the floor sits at the blurry end of what cameras in focus give.
+constexpr double kModelBlurFloorPx = 0.7;
+
+// The disc pixels within this share of R hold all six cells but the outer
+// corners of the outer column: enough to read them without the ring.
+constexpr double kRingFreeShare = 0.70;
 
 
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#define MRT_BARCODE_AVX2 1
-// Pentagon distance in the marker frame, eight pixels at a time: the
-// pentagon is symmetric about the x axis, so the max over its five edges is
-// a max of three terms (back edge, top/bottom, the slanted pair).
+// The pentagon's three distance terms (see marker_template.cpp).
 struct PentagonTerms {
   float sx, sy, soff, half_y;
   PentagonTerms() {
@@ -54,301 +43,472 @@ struct PentagonTerms {
     half_y = static_cast<float>(marker::kPentagon[1][1]);
   }
 };
-const PentagonTerms kPentTerms;
+const PentagonTerms kPent;
 
-#define MRT_ABS8(x) _mm256_and_ps((x), _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)))
-#define MRT_PENT8(u, aw, R)                                                                          \
-  _mm256_max_ps(_mm256_max_ps(_mm256_sub_ps(_mm256_setzero_ps(), (u)),                               \
-                              _mm256_sub_ps((aw), _mm256_set1_ps(kPentTerms.half_y * (R)))),         \
-                _mm256_fmadd_ps((u), _mm256_set1_ps(kPentTerms.sx),                                  \
-                                _mm256_fmsub_ps((aw), _mm256_set1_ps(kPentTerms.sy),                 \
-                                                _mm256_set1_ps(kPentTerms.soff * (R)))))
+struct BasisLoop {
+  float c, s;                 // heading
+  float shift_x, shift_y;     // this pass's motion offset, px
+  float inv_width;            // 1 / the smoothstep's width
+  float radius;
+  float weight;               // 1 / passes
+};
 
-// measure_levels' sums: black and white value sums and counts.
-__attribute__((target("avx2,fma"))) void levels_avx2(const DiscPixels& px, float radius, float c, float s,
-                                                     double& bsum, int& bn, double& wsum, int& wn) {
-  const float edge = 1.0f;
-  const __m256 vc = _mm256_set1_ps(c), vs = _mm256_set1_ps(s);
-  const __m256 vneg_edge = _mm256_set1_ps(-edge), vedge = _mm256_set1_ps(edge);
-  const __m256 vwr2 = _mm256_set1_ps((0.74f * radius) * (0.74f * radius));
-  const __m256 bx0 = _mm256_set1_ps(static_cast<float>(marker::kBarcodeX0) * radius - edge);
-  const __m256 bx1 = _mm256_set1_ps(static_cast<float>(marker::kBarcodeX1) * radius + edge);
-  const __m256 by = _mm256_set1_ps(static_cast<float>(marker::kBarcodeHalfY) * radius + edge);
-  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-  __m256 vb = zero, vbn = zero, vw = zero, vwn = zero;
-  const int n = static_cast<int>(px.value.size());
-  for (int i = 0; i < n; i += 8) {
-    const __m256 dx = _mm256_loadu_ps(px.dx.data() + i), dy = _mm256_loadu_ps(px.dy.data() + i);
-    const __m256 v = _mm256_loadu_ps(px.value.data() + i);
-    const __m256 real = _mm256_cmp_ps(_mm256_loadu_ps(px.weight.data() + i), zero, _CMP_GT_OQ);
-    const __m256 u = _mm256_fmadd_ps(dx, vc, _mm256_mul_ps(dy, vs));
-    const __m256 w = _mm256_fmsub_ps(dy, vc, _mm256_mul_ps(dx, vs));
-    const __m256 aw = MRT_ABS8(w);
-    const __m256 sd = MRT_PENT8(u, aw, radius);
-    const __m256 black = _mm256_and_ps(real, _mm256_cmp_ps(sd, vneg_edge, _CMP_LT_OQ));
-    const __m256 r2 = _mm256_fmadd_ps(dx, dx, _mm256_mul_ps(dy, dy));
-    const __m256 near_bar = _mm256_and_ps(
-        _mm256_and_ps(_mm256_cmp_ps(u, bx0, _CMP_GT_OQ), _mm256_cmp_ps(u, bx1, _CMP_LT_OQ)),
-        _mm256_cmp_ps(aw, by, _CMP_LT_OQ));
-    const __m256 white = _mm256_andnot_ps(
-        near_bar, _mm256_and_ps(real, _mm256_and_ps(_mm256_cmp_ps(sd, vedge, _CMP_GE_OQ),
-                                                    _mm256_cmp_ps(r2, vwr2, _CMP_LE_OQ))));
-    vb = _mm256_add_ps(vb, _mm256_and_ps(black, v));
-    vbn = _mm256_add_ps(vbn, _mm256_and_ps(black, one));
-    vw = _mm256_add_ps(vw, _mm256_and_ps(white, v));
-    vwn = _mm256_add_ps(vwn, _mm256_and_ps(white, one));
-  }
-  alignas(32) float t[4][8];
-  _mm256_store_ps(t[0], vb);
-  _mm256_store_ps(t[1], vbn);
-  _mm256_store_ps(t[2], vw);
-  _mm256_store_ps(t[3], vwn);
-  double r[4] = {0, 0, 0, 0};
-  for (int k = 0; k < 4; ++k)
-    for (int l = 0; l < 8; ++l) r[k] += t[k][l];
-  bsum = r[0];
-  bn = static_cast<int>(r[1] + 0.5);
-  wsum = r[2];
-  wn = static_cast<int>(r[3] + 0.5);
+// The Gaussian CDF as a smoothstep of the same slope at 0 (error < 0.02,
+// far below what the estimated blur costs; no transcendental calls).
+inline float smooth_cdf(float z, float inv_width) {
+  const float t = vclamp01(z * inv_width + 0.5f);
+  return t * t * (3 - 2 * t);
 }
 
-// read_barcode's normal equations: the 21 upper entries of A (row-major
-// p <= q) and the 6 of rhs, and the number of pixels used.
-__attribute__((target("avx2,fma"))) int barcode_sums_avx2(const DiscPixels& px, float radius, float c,
-                                                          float s, float white, float inv_span,
-                                                          float inv_width, double A[21], double rhs[6]) {
-  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), half = _mm256_set1_ps(0.5f);
-  const __m256 three = _mm256_set1_ps(3.0f), two = _mm256_set1_ps(2.0f);
-  const __m256 vc = _mm256_set1_ps(c), vs = _mm256_set1_ps(s), vinvw = _mm256_set1_ps(inv_width);
-  const __m256 vwhite = _mm256_set1_ps(white), vinv_span = _mm256_set1_ps(inv_span);
-  const __m256 vr2max = _mm256_set1_ps((0.74f * radius) * (0.74f * radius));
-  const __m256 vulo = _mm256_set1_ps(-0.82f * radius), vuhi = _mm256_set1_ps(-0.08f * radius);
-  const __m256 vwmax = _mm256_set1_ps(0.28f * radius);
-  const float ue[4] = {-0.16f * radius, -0.36f * radius, -0.56f * radius, -0.76f * radius};
-  const float we[3] = {-0.2f * radius, 0.0f, 0.2f * radius};
-#define MRT_PHI8(out, z)                                                                             \
-  do {                                                                                               \
-    const __m256 t_ = _mm256_min_ps(one, _mm256_max_ps(zero, _mm256_fmadd_ps((z), vinvw, half)));   \
-    (out) = _mm256_mul_ps(_mm256_mul_ps(t_, t_), _mm256_fnmadd_ps(two, t_, three));                 \
-  } while (0)
-  __m256 acc[27];
-  for (int k = 0; k < 27; ++k) acc[k] = zero;
-  __m256 vused = zero;
-  const int n = static_cast<int>(px.value.size());
-  for (int i = 0; i < n; i += 8) {
-    const __m256 dx = _mm256_loadu_ps(px.dx.data() + i), dy = _mm256_loadu_ps(px.dy.data() + i);
-    const __m256 real = _mm256_cmp_ps(_mm256_loadu_ps(px.weight.data() + i), zero, _CMP_GT_OQ);
-    const __m256 r2 = _mm256_fmadd_ps(dx, dx, _mm256_mul_ps(dy, dy));
-    const __m256 u = _mm256_fmadd_ps(dx, vc, _mm256_mul_ps(dy, vs));
-    const __m256 w = _mm256_fmsub_ps(dy, vc, _mm256_mul_ps(dx, vs));
-    const __m256 aw = MRT_ABS8(w);
-    const __m256 m = _mm256_and_ps(
-        _mm256_and_ps(real, _mm256_cmp_ps(r2, vr2max, _CMP_LE_OQ)),
-        _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(u, vulo, _CMP_GE_OQ), _mm256_cmp_ps(u, vuhi, _CMP_LE_OQ)),
-                      _mm256_cmp_ps(aw, vwmax, _CMP_LE_OQ)));
-    if (_mm256_testz_ps(m, m)) continue;
-    __m256 eu[4], ew[3];
-    for (int k = 0; k < 4; ++k) MRT_PHI8(eu[k], _mm256_sub_ps(u, _mm256_set1_ps(ue[k])));
-    for (int k = 0; k < 3; ++k) MRT_PHI8(ew[k], _mm256_sub_ps(w, _mm256_set1_ps(we[k])));
-    __m256 K[6];
-    for (int b = 0; b < 6; ++b) {
-      const int col = b % 3, row = b / 3;
-      K[b] = _mm256_and_ps(m, _mm256_mul_ps(_mm256_sub_ps(eu[col + 1], eu[col]), _mm256_sub_ps(ew[row], ew[row + 1])));
-    }
-    const __m256 sd = MRT_PENT8(u, aw, radius);
-    __m256 pent;
-    MRT_PHI8(pent, _mm256_sub_ps(zero, sd));
-    const __m256 d = _mm256_fmsub_ps(_mm256_sub_ps(vwhite, _mm256_loadu_ps(px.value.data() + i)), vinv_span, pent);
-    int e = 0;
-    for (int p = 0; p < 6; ++p) {
-      for (int q = p; q < 6; ++q, ++e) acc[e] = _mm256_fmadd_ps(K[p], K[q], acc[e]);
-      acc[21 + p] = _mm256_fmadd_ps(K[p], d, acc[21 + p]);
-    }
-    vused = _mm256_add_ps(vused, _mm256_and_ps(m, one));
-  }
-#undef MRT_PHI8
-  alignas(32) float t[8];
-  for (int k = 0; k < 27; ++k) {
-    _mm256_store_ps(t, acc[k]);
-    double sum = 0;
-    for (int l = 0; l < 8; ++l) sum += t[l];
-    if (k < 21) A[k] = sum;
-    else rhs[k - 21] = sum;
-  }
-  _mm256_store_ps(t, vused);
-  double used = 0;
-  for (int l = 0; l < 8; ++l) used += t[l];
-  return static_cast<int>(used + 0.5);
+// exp(-z^2 / 2 sigma^2) to match smooth_cdf: its derivative, 1 at z = 0.
+inline float smooth_bump(float z, float inv_width) {
+  const float t = vclamp01(z * inv_width + 0.5f);
+  return 4 * t * (1 - t);
 }
-#undef MRT_ABS8
-#undef MRT_PENT8
-#endif
-// Solves the symmetric positive definite 6 x 6 system A x = b by Cholesky
-// (A is regularised, so a failing pivot means a degenerate read): cv::solve's
-// general path cost as much as all of read_barcode's sums.
-bool solve_spd6(const cv::Matx66d& A, const cv::Vec6d& b, double x[6]) {
-  double L[6][6] = {};
-  for (int i = 0; i < 6; ++i) {
+
+// The bivariate normal's first-order term at a corner whose edges' normals
+// have correlation rho (the cosine of the angle between them): asin(rho) /
+// (2 pi) makes the value at the vertex exact (the corner's share of the
+// turn). For the pentagon's obtuse corners rho = cos 47.6 deg.
+const float kObtuseCorner = static_cast<float>(std::asin(std::cos(47.6 * M_PI / 180)) / (2 * M_PI));
+
+// The design columns of up to kChunk pixels, each its own array: the loop
+// that fills them vectorises only when it can see that its thirteen output
+// streams do not overlap, which offsets into one buffer would not show.
+constexpr int kChunk = 64;
+struct BasisChunk {
+  float col[kColumns][kChunk];
+};
+
+// One motion position's blurred basis of pixels [0, count) (count <=
+// kChunk), scaled by L.weight, into out (assigned, not added).
+MRT_SIMD_CLONES void basis_chunk(const float* __restrict dxs, const float* __restrict dys,
+                                 const float* __restrict sites, int count, const BasisLoop& L, BasisChunk& out) {
+  const float c = L.c, s = L.s, iw = L.inv_width, R = L.radius, k = L.weight;
+  const float sx = L.shift_x, sy = L.shift_y, obtuse = kObtuseCorner;
+  const float ue0 = -0.16f * R, ue1 = -0.36f * R, ue2 = -0.56f * R, ue3 = -0.76f * R;
+  const float we0 = -0.2f * R, we2 = 0.2f * R;
+  const float ring_in = static_cast<float>(marker::kRingInner) * R, ring_out = R;
+  const float phy = kPent.half_y * R, psx = kPent.sx, psy = kPent.sy, psoff = kPent.soff * R;
+  for (int i = 0; i < count; ++i) {
+    const float dx = dxs[i] - sx, dy = dys[i] - sy;
+    const float u = dx * c + dy * s, w = dy * c - dx * s;
+    // The blurred pentagon: the product of its five blurred half-planes,
+    // exact where edges meet at right angles (the back edge's corners, about
+    // the apex), plus the first-order term of the bivariate normal at the
+    // two obtuse corners (top and bottom edge against the slanted ones).
+    const float t_up = phy - w, t_dn = phy + w;
+    const float s_up = psoff - u * psx - w * psy, s_dn = psoff - u * psx + w * psy;
+    const float back = smooth_cdf(u, iw);
+    const float St_up = smooth_cdf(t_up, iw), St_dn = smooth_cdf(t_dn, iw);
+    const float Ss_up = smooth_cdf(s_up, iw), Ss_dn = smooth_cdf(s_dn, iw);
+    const float corner_up = obtuse * smooth_bump(t_up, iw) * smooth_bump(s_up, iw);
+    const float corner_dn = obtuse * smooth_bump(t_dn, iw) * smooth_bump(s_dn, iw);
+    out.col[kWhite][i] = k;
+    out.col[kSpan][i] = -k * back * ((St_up * Ss_up + corner_up) * (St_dn * Ss_dn + corner_dn));
+    const float eu0 = smooth_cdf(u - ue0, iw), eu1 = smooth_cdf(u - ue1, iw);
+    const float eu2 = smooth_cdf(u - ue2, iw), eu3 = smooth_cdf(u - ue3, iw);
+    const float ew0 = smooth_cdf(w - we0, iw), ew1 = smooth_cdf(w, iw), ew2 = smooth_cdf(w - we2, iw);
+    const float r0 = ew0 - ew1, r1 = ew1 - ew2;
+    const float c0 = eu1 - eu0, c1 = eu2 - eu1, c2 = eu3 - eu2;
+    out.col[kCell0 + 0][i] = -k * c0 * r0;
+    out.col[kCell0 + 1][i] = -k * c1 * r0;
+    out.col[kCell0 + 2][i] = -k * c2 * r0;
+    out.col[kCell0 + 3][i] = -k * c0 * r1;
+    out.col[kCell0 + 4][i] = -k * c1 * r1;
+    out.col[kCell0 + 5][i] = -k * c2 * r1;
+    const float r = std::sqrt(dx * dx + dy * dy);
+    const float beyond = smooth_cdf(r - ring_out, iw);
+    const float krg = k * (smooth_cdf(r - ring_in, iw) - beyond);
+    const float site = sites[i];
+    out.col[kRing0 + 0][i] = -static_cast<float>(site == 0.0f) * krg;
+    out.col[kRing0 + 1][i] = -static_cast<float>(site == 1.0f) * krg;
+    out.col[kRing0 + 2][i] = -static_cast<float>(site == 2.0f) * krg;
+    out.col[kRing0 + 3][i] = -static_cast<float>(site == 3.0f) * krg;
+    out.col[kFloor][i] = -k * beyond;
+  }
+}
+
+MRT_SIMD_CLONES void add_column(const float* __restrict from, int count, float* __restrict to) {
+  for (int i = 0; i < count; ++i) to[i] += from[i];
+}
+
+MRT_SIMD_CLONES void copy_column(const float* __restrict from, int count, float* __restrict to) {
+  for (int i = 0; i < count; ++i) to[i] = from[i];
+}
+
+// One motion position's blurred basis of all n pixels into the design
+// columns X (column-major, stride n): the first position stores, the others
+// add.
+void add_basis(const DiscPixels& px, int n, const BasisLoop& L, bool first, float* X) {
+  static thread_local BasisChunk chunk;
+  for (int i0 = 0; i0 < n; i0 += kChunk) {
+    const int count = std::min(kChunk, n - i0);
+    basis_chunk(px.dx.data() + i0, px.dy.data() + i0, px.site.data() + i0, count, L, chunk);
+    for (int p = 0; p < kColumns; ++p) {
+      float* to = X + static_cast<size_t>(p) * n + i0;
+      if (first)
+        copy_column(chunk.col[p], count, to);
+      else
+        add_column(chunk.col[p], count, to);
+    }
+  }
+}
+
+MRT_SIMD_CLONES float weighted_dot(const float* __restrict a, const float* __restrict b,
+                                   const float* __restrict w, int n) {
+  float sum = 0;
+#pragma omp simd reduction(+ : sum)
+  for (int i = 0; i < n; ++i) sum += w[i] * a[i] * b[i];
+  return sum;
+}
+
+// e_i = v_i - sum_p X_p(i) theta_p.
+MRT_SIMD_CLONES void residuals(const float* __restrict X, const float* __restrict v, int n, const float* theta,
+                               float* __restrict e) {
+  for (int i = 0; i < n; ++i) e[i] = v[i];
+  for (int p = 0; p < kColumns; ++p) {
+    const float t = theta[p];
+    const float* col = X + p * n;
+    for (int i = 0; i < n; ++i) e[i] -= col[i] * t;
+  }
+}
+
+// Solves the n x n symmetric positive definite system A x = b (row-major,
+// lower part read) by Cholesky, and the diagonal of A^-1 when inv_diag is
+// not null; false when a pivot vanishes.
+bool spd_solve(const double* A, const double* b, int n, double* x, double* inv_diag = nullptr) {
+  double L[kColumns * kColumns] = {};
+  for (int i = 0; i < n; ++i)
     for (int j = 0; j <= i; ++j) {
-      double sum = A(i, j);
-      for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
+      double sum = A[i * n + j];
+      for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
       if (i == j) {
-        if (!(sum > 1e-12)) return false;
-        L[i][i] = std::sqrt(sum);
+        if (!(sum > 1e-9)) return false;
+        L[i * n + i] = std::sqrt(sum);
       } else {
-        L[i][j] = sum / L[j][j];
+        L[i * n + j] = sum / L[j * n + j];
       }
     }
-  }
-  double y[6];
-  for (int i = 0; i < 6; ++i) {
-    double sum = b[i];
-    for (int k = 0; k < i; ++k) sum -= L[i][k] * y[k];
-    y[i] = sum / L[i][i];
-  }
-  for (int i = 5; i >= 0; --i) {
-    double sum = y[i];
-    for (int k = i + 1; k < 6; ++k) sum -= L[k][i] * x[k];
-    x[i] = sum / L[i][i];
+  auto solve = [&](const double* rhs, double* out) {
+    double y[kColumns];
+    for (int i = 0; i < n; ++i) {
+      double sum = rhs[i];
+      for (int k = 0; k < i; ++k) sum -= L[i * n + k] * y[k];
+      y[i] = sum / L[i * n + i];
+    }
+    for (int i = n - 1; i >= 0; --i) {
+      double sum = y[i];
+      for (int k = i + 1; k < n; ++k) sum -= L[k * n + i] * out[k];
+      out[i] = sum / L[i * n + i];
+    }
+  };
+  solve(b, x);
+  if (inv_diag) {
+    // (A^-1)_pp = |L^-1 e_p|^2: forward substitution from row p on.
+    for (int p = 0; p < n; ++p) {
+      double y[kColumns] = {};
+      double sum = 0;
+      for (int i = p; i < n; ++i) {
+        double t = i == p ? 1.0 : 0.0;
+        for (int k = p; k < i; ++k) t -= L[i * n + k] * y[k];
+        y[i] = t / L[i * n + i];
+        sum += y[i] * y[i];
+      }
+      inv_diag[p] = sum;
+    }
   }
   return true;
 }
 
-}  // namespace
+// The weighted normal equations of the design: A = X^T W X, b = X^T W v,
+// vv = v^T W v.
+struct NormalEquations {
+  double A[kColumns * kColumns];
+  double b[kColumns];
+  double vv;
+};
 
-MarkerLevels measure_levels(const DiscPixels& px, double radius, double heading) {
-  MarkerLevels lv;
-  if (px.count == 0 || !(radius > 1)) return lv;
-  const double c = std::cos(heading), s = std::sin(heading);
-  // Margins of ~1 px keep blurred edges out of both.
-  const double edge = 1.0;
-  double bsum = 0, wsum = 0;
-  int bn = 0, wn = 0;
-  const double white_r2 = (0.74 * radius) * (0.74 * radius);
-#ifdef MRT_BARCODE_AVX2
-  const bool fast = cpu_has_avx2() && px.value.size() % 8 == 0;
-  if (fast)
-    levels_avx2(px, static_cast<float>(radius), static_cast<float>(c), static_cast<float>(s), bsum, bn, wsum, wn);
-#else
-  const bool fast = false;
-#endif
-  for (size_t i = 0; i < (fast ? 0 : px.count); ++i) {
-    const double u = px.dx[i] * c + px.dy[i] * s, w = -px.dx[i] * s + px.dy[i] * c;
-    const double sd = kPentagonEdges.distance(u, w, radius);
-    if (sd < -edge) {
-      bsum += px.value[i];
-      ++bn;
-      continue;
-    }
-    if (sd < edge || px.dx[i] * px.dx[i] + px.dy[i] * px.dy[i] > white_r2) continue;
-    const bool near_barcode = u > marker::kBarcodeX0 * radius - edge &&
-                              u < marker::kBarcodeX1 * radius + edge &&
-                              std::abs(w) < marker::kBarcodeHalfY * radius + edge;
-    if (near_barcode) continue;
-    wsum += px.value[i];
-    ++wn;
+// Columns left out (the ring's and the floor's where the pixels used lie
+// beyond their reach) get an identity row: their parameters solve to 0.
+void normal_equations(const float* X, const float* v, const float* w, int n, const bool* present,
+                      NormalEquations& ne) {
+  for (int p = 0; p < kColumns; ++p) {
+    for (int q = 0; q <= p; ++q)
+      ne.A[p * kColumns + q] = ne.A[q * kColumns + p] =
+          present[p] && present[q] ? weighted_dot(X + p * n, X + q * n, w, n) : (p == q ? 1.0 : 0.0);
+    ne.b[p] = present[p] ? weighted_dot(X + p * n, v, w, n) : 0.0;
   }
-  if (bn < 3 || wn < 6) return lv;
-  lv.black = bsum / bn;
-  lv.white = wsum / wn;
-  lv.ok = true;
-  return lv;
+  ne.vv = weighted_dot(v, v, w, n);
 }
 
-BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading,
-                         const MarkerLevels& levels) {
-  BarcodeRead out;
-  if (px.count == 0 || !(radius > 1) || !levels.ok) return out;
-  const double c = std::cos(heading), s = std::sin(heading);
-  out.black = levels.black;
-  out.white = levels.white;
-  const double span = out.white - out.black;
-  if (!(span > 10)) return out;
-  const double inv_span = 1.0 / span;
+// The full fit: theta and the diagonal of the inverse normal matrix.
+// Regularisation: cells pulled weakly towards "undecided" (y_b = S / 2),
+// which keeps cells with few pixels (frame border) from blowing up, and
+// the ring and floor terms towards 0, which keeps sites the ring barely
+// reaches regular.
+bool solve_full(const NormalEquations& ne, double lambda, double* theta, double* inv_diag) {
+  double A[kColumns * kColumns];
+  std::copy(ne.A, ne.A + kColumns * kColumns, A);
+  for (int bit = 0; bit < marker::kCells; ++bit) {
+    const int p = kCell0 + bit;
+    A[p * kColumns + p] += lambda;
+    A[p * kColumns + kSpan] -= 0.5 * lambda;
+    A[kSpan * kColumns + p] -= 0.5 * lambda;
+    A[kSpan * kColumns + kSpan] += 0.25 * lambda;
+  }
+  for (int c = kRing0; c < kColumns; ++c) A[c * kColumns + c] += lambda;
+  return spd_solve(A, ne.b, kColumns, theta, inv_diag);
+}
 
-  // Cells are only ~2.6 px wide at R = 13, so blur mixes neighbours: a
-  // lone black cell among white ones may average below half darkness. So
-  // the darkness of the barcode area is fitted as pentagon + sum of x_b *
-  // (cell b blurred by a Gaussian), least squares over x, and x_b > 0.5 is
-  // a black cell. Pixels near the ring are left out (in the raw mosaic the
-  // red ring looks dark at green and blue sites).
-  const double sigma = kModelBlurPx;
-  // The Gaussian CDF as a smoothstep of the same slope at 0 (error < 0.02,
-  // far below what the guessed blur costs; no transcendental calls).
-  const double width = sigma * std::sqrt(2 * M_PI) * 1.5;
-  const double inv_width = 1.0 / width;
-  auto phi = [inv_width](double z) {
-    const double t = std::clamp(z * inv_width + 0.5, 0.0, 1.0);
-    return t * t * (3 - 2 * t);
-  };
-  const double u_edges[4] = {-0.16 * radius, -0.36 * radius, -0.56 * radius, -0.76 * radius};
-  const double w_edges[3] = {-0.2 * radius, 0.0, 0.2 * radius};
-  const double ulo = -0.82 * radius, uhi = -0.08 * radius, wmax = 0.28 * radius;
-  const double r2max = (0.74 * radius) * (0.74 * radius);
-  cv::Matx66d A = cv::Matx66d::zeros();
-  cv::Vec6d rhs(0, 0, 0, 0, 0, 0);
-  int used = 0;
-#ifdef MRT_BARCODE_AVX2
-  const bool fast = cpu_has_avx2() && px.value.size() % 8 == 0;
-  if (fast) {
-    double upper[21], r6[6];
-    used = barcode_sums_avx2(px, static_cast<float>(radius), static_cast<float>(c), static_cast<float>(s),
-                             static_cast<float>(out.white), static_cast<float>(inv_span),
-                             static_cast<float>(inv_width), upper, r6);
-    int e = 0;
-    for (int p = 0; p < marker::kCells; ++p) {
-      for (int q = p; q < marker::kCells; ++q) A(p, q) = upper[e++];
-      rhs[p] = r6[p];
-    }
+// The fit with binary cells `bits`: then the cells are part of the span's
+// column, and W, S, the ring and the floor terms are what is left to fit.
+// Returns the minimised (regularised) weighted sum of squares.
+constexpr int kBinaryParams = 2 + 4 + 1;  // W, S, ring per site, floor
+double binary_cells_cost(const NormalEquations& ne, int bits, double lambda) {
+  // The span's column becomes u = e_span + sum of the black cells' e_b;
+  // every other parameter keeps its own column.
+  const int single[kBinaryParams] = {kWhite, -1, kRing0, kRing0 + 1, kRing0 + 2, kRing0 + 3, kFloor};
+  double u[kColumns] = {};
+  u[kSpan] = 1;
+  for (int b = 0; b < marker::kCells; ++b) u[kCell0 + b] = (bits >> b) & 1;
+  double Au[kColumns], uAu = 0, ub = 0;
+  for (int i = 0; i < kColumns; ++i) {
+    double sum = 0;
+    for (int j = 0; j < kColumns; ++j) sum += ne.A[i * kColumns + j] * u[j];
+    Au[i] = sum;
+    uAu += u[i] * sum;
+    ub += u[i] * ne.b[i];
   }
-#else
-  const bool fast = false;
-#endif
-  for (size_t i = 0; i < (fast ? 0 : px.count); ++i) {
-    const double dx = px.dx[i], dy = px.dy[i];
-    if (dx * dx + dy * dy > r2max) continue;
-    const double u = dx * c + dy * s, w = -dx * s + dy * c;
-    if (u < ulo || u > uhi || std::abs(w) > wmax) continue;
-    double eu[4], ew[3];
-    for (int k = 0; k < 4; ++k) eu[k] = phi(u - u_edges[k]);
-    for (int k = 0; k < 3; ++k) ew[k] = phi(w - w_edges[k]);
-    double K[marker::kCells];
-    for (int b = 0; b < marker::kCells; ++b) {
-      const int col = b % 3, row = b / 3;
-      K[b] = (eu[col + 1] - eu[col]) * (ew[row] - ew[row + 1]);
+  double N[kBinaryParams * kBinaryParams], r[kBinaryParams];
+  for (int p = 0; p < kBinaryParams; ++p) {
+    for (int q = 0; q < kBinaryParams; ++q) {
+      const int i = single[p], j = single[q];
+      N[p * kBinaryParams + q] = i < 0 && j < 0 ? uAu : i < 0 ? Au[j] : j < 0 ? Au[i] : ne.A[i * kColumns + j];
     }
-    // The distance is at least -u (the back edge): far enough behind the
-    // pentagon its blurred darkness is exactly 0.
-    const double pent = u <= -0.5 * width ? 0.0 : phi(-kPentagonEdges.distance(u, w, radius));
-    const double d = (out.white - px.value[i]) * inv_span - pent;
-    for (int p = 0; p < marker::kCells; ++p) {
-      for (int q = p; q < marker::kCells; ++q) A(p, q) += K[p] * K[q];
-      rhs[p] += K[p] * d;
-    }
-    ++used;
+    r[p] = single[p] < 0 ? ub : ne.b[single[p]];
   }
-  for (int p = 0; p < marker::kCells; ++p)
-    for (int q = 0; q < p; ++q) A(p, q) = A(q, p);
-  if (used < 12) return out;
-  // A weak pull towards "undecided" keeps cells with few pixels (frame
-  // border) from blowing up.
+  for (int p = 2; p < kBinaryParams; ++p) N[p * kBinaryParams + p] += lambda;
+  double x[kBinaryParams];
+  if (!spd_solve(N, r, kBinaryParams, x)) return 1e300;
+  double fitted = 0;
+  for (int p = 0; p < kBinaryParams; ++p) fitted += x[p] * r[p];
+  return ne.vv - fitted;
+}
+
+double median_abs(const std::vector<float>& e, const std::vector<float>& w, size_t n) {
+  static thread_local std::vector<float> a;
+  a.clear();
+  for (size_t i = 0; i < n; ++i)
+    if (w[i] > 0) a.push_back(std::abs(e[i]));
+  if (a.empty()) return 0;
+  std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+  return a[a.size() / 2];
+}
+
+}  // namespace
+
+CellBlur cell_blur(const BlurEstimate& blur, const TemplateBlur& tblur) {
+  CellBlur c;
+  // The pixels' own width adds about 0.3 px of blur to the optics'.
+  c.sigma = std::max(kModelBlurFloorPx, std::hypot(blur.sigma, 0.3));
+  c.motion_x = tblur.motion_x;
+  c.motion_y = tblur.motion_y;
+  c.shifts = tblur.shifts;
+  return c;
+}
+
+BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, const CellBlur& blur,
+                         const BarcodeDecision& decide) {
+  BarcodeRead out;
+  if (px.count < 24 || !(radius > 1) || px.value.empty()) return out;
+  // When the blurred ring does not reach far in, only the pixels short of
+  // it are read, without the ring's and the floor's terms: most markers in
+  // focus, for about a third of the work. The rest take the whole disc.
+  const double motion = std::hypot(blur.motion_x, blur.motion_y);
+  const double ring_free = marker::kRingInner * radius - 2.5 * blur.sigma - (blur.shifts > 1 ? 0.5 * motion : 0.0);
+  const bool near_only = ring_free >= kRingFreeShare * radius;
+  const size_t used = near_only ? std::min(px.value.size(), (px.within(ring_free) + kPad - 1) / kPad * kPad)
+                                : px.value.size();
+  const int n = static_cast<int>(used);
+  const size_t count = std::min(px.count, used);
+  bool present[kColumns];
+  for (int p = 0; p < kColumns; ++p) present[p] = !near_only || p < kRing0;
+  static thread_local std::vector<float> X, w, e, wbase, v;
+  X.resize(static_cast<size_t>(kColumns) * n);
+  BasisLoop L;
+  L.c = static_cast<float>(std::cos(heading));
+  L.s = static_cast<float>(std::sin(heading));
+  // The smoothstep of smooth_cdf as wide as a Gaussian of the same
+  // variance (sqrt 20 sigma): slope-matched ones (3.76 sigma) read blurred
+  // cells no better, and variance is what deconvolving the cells needs.
+  L.inv_width = static_cast<float>(1.0 / (blur.sigma * std::sqrt(20.0)));
+  L.radius = static_cast<float>(radius);
+  const int passes = std::max(1, blur.shifts);
+  L.weight = 1.0f / static_cast<float>(passes);
+  for (int j = 0; j < passes; ++j) {
+    const double f = passes == 1 ? 0.0 : static_cast<double>(j) / (passes - 1) - 0.5;
+    L.shift_x = static_cast<float>(f * blur.motion_x);
+    L.shift_y = static_cast<float>(f * blur.motion_y);
+    add_basis(px, n, L, j == 0, X.data());
+  }
+  // Pixels at the sensor's top: where the disc's white itself clips
+  // (overexposure) they say only "at least this bright", so they are left
+  // out of the first fit and afterwards count only where the fit would put
+  // them below the top. Where the white does not clip they are glints, and
+  // are left out altogether.
+  wbase.assign(px.weight.begin(), px.weight.begin() + n);
+  int unclipped = 0;
+  for (size_t i = 0; i < count; ++i) unclipped += px.weight[i] > 0 && px.at_top[i] == 0;
+  const bool white_clips = px.white_clips;
+  const bool censor = white_clips && unclipped >= 32 && unclipped < static_cast<int>(count);
+  if (censor || !white_clips)
+    for (size_t i = 0; i < count; ++i)
+      if (px.at_top[i] > 0) wbase[i] = 0;
+  w = wbase;
+  e.resize(n);
+  v.assign(px.value.begin(), px.value.begin() + n);
+
+  double theta[kColumns], inv_diag[kColumns];
+  static thread_local NormalEquations ne;
   double trace = 0;
-  for (int b = 0; b < marker::kCells; ++b) trace += A(b, b);
+  for (int bit = 0; bit < marker::kCells; ++bit)
+    trace += weighted_dot(X.data() + (kCell0 + bit) * n, X.data() + (kCell0 + bit) * n, w.data(), n);
+  const double span_guess = std::max(10.0, px.white - px.black);
   const double lambda = 0.02 * trace / marker::kCells;
-  for (int b = 0; b < marker::kCells; ++b) {
-    A(b, b) += lambda;
-    rhs[b] += 0.5 * lambda;
+  double scale = 0, weigh = 0;
+  bool robust = false;
+  // Rounds: least squares, then Tukey-weighted rounds while some pixels fit
+  // no marker (a cable across it, a glint on it), and while clipped pixels
+  // change sides.
+  for (int round = 0; round < 6; ++round) {
+    normal_equations(X.data(), v.data(), w.data(), n, present, ne);
+    if (!solve_full(ne, lambda, theta, inv_diag)) return out;
+    float th[kColumns];
+    for (int p = 0; p < kColumns; ++p) th[p] = static_cast<float>(theta[p]);
+    residuals(X.data(), v.data(), n, th, e.data());
+    scale = std::max(1.4826 * median_abs(e, wbase, count), 0.01 * span_guess);
+    // Against outliers the scale is the fit's, but at most three times the
+    // pixels' own noise: a cable over a tenth of the disc drags a first
+    // least-squares fit so far that its residuals hide the cable.
+    weigh = std::min(scale, 3 * std::max(px.noise, 1.0));
+    int far = 0, used = 0;
+    for (size_t i = 0; i < count; ++i) {
+      if (wbase[i] <= 0) continue;
+      ++used;
+      far += std::abs(e[i]) > 4.685 * weigh;
+    }
+    out.outliers = used ? static_cast<double>(far) / used : 0;
+    robust |= far > used / 100;
+    // The next round's weights: Tukey's once outliers showed; clipped
+    // pixels count where the fit puts them below the sensor's top.
+    const double c = 4.685 * weigh;
+    int flipped = 0;
+    for (size_t i = 0; i < count; ++i) {
+      const double r = e[i] / c;
+      float wi = wbase[i] > 0 ? (!robust ? 1.0f : std::abs(r) < 1 ? static_cast<float>((1 - r * r) * (1 - r * r)) : 0.0f)
+                              : 0.0f;
+      if (censor && px.weight[i] > 0 && px.at_top[i] > 0 && e[i] > 0) wi = 1.0f;
+      flipped += (wi > 0) != (w[i] > 0);
+      w[i] = wi;
+    }
+    if (!robust && flipped == 0) break;
+    if (robust && far <= used / 100 && flipped == 0) break;
   }
-  double x[marker::kCells];
-  if (!solve_spd6(A, rhs, x)) return out;
-  out.id = 0;
+  {
+    double sw = 0, sv = 0, sm = 0, svv = 0, smm = 0, svm = 0;
+    for (size_t i = 0; i < count; ++i) {
+      const double wi = w[i], vi = v[i], mi = v[i] - e[i];
+      sw += wi;
+      sv += wi * vi;
+      sm += wi * mi;
+      svv += wi * vi * vi;
+      smm += wi * mi * mi;
+      svm += wi * vi * mi;
+    }
+    const double cvv = svv - sv * sv / std::max(sw, 1e-9), cmm = smm - sm * sm / std::max(sw, 1e-9);
+    const double cvm = svm - sv * sm / std::max(sw, 1e-9);
+    out.fit_correlation = cvv > 0 && cmm > 0 ? cvm / std::sqrt(cvv * cmm) : 0;
+  }
+  const double span = theta[kSpan];
+  out.white = theta[kWhite];
+  out.black = theta[kWhite] - span;
+  out.residual = scale;
+  if (!(span > 8)) return out;
+  // The residual variance the cells' errors and the ID's evidence are
+  // measured against: the robust scale, not less than the pixels' rounding.
+  const double var = std::max(scale * scale, 0.3);
+  int rounded = 0, uncertain = 0, n_uncertain = 0;
   out.margin = 0.5;
   for (int bit = 0; bit < marker::kCells; ++bit) {
-    out.darkness[bit] = x[bit];
-    if (x[bit] > 0.5) out.id |= 1 << bit;
-    out.margin = std::min(out.margin, std::abs(x[bit] - 0.5));
+    const double x = theta[kCell0 + bit] / span;
+    const double se = std::sqrt(std::max(0.0, inv_diag[kCell0 + bit]) * var) / span;
+    out.darkness[bit] = x;
+    out.error[bit] = se;
+    const double m = std::abs(x - 0.5);
+    out.margin = std::min(out.margin, m);
+    if (x > 0.5) rounded |= 1 << bit;
+    if (m < std::max(decide.sure_margin, decide.error_sigmas * se)) {
+      uncertain |= 1 << bit;
+      ++n_uncertain;
+    }
   }
+  out.ambiguous_cells = n_uncertain;
   out.ok = true;
+  if (n_uncertain > decide.max_uncertain_cells) {
+    out.id = -1;
+    return out;
+  }
+  // The cells are black or white: every ID that agrees with the sure cells
+  // is fitted with binary cells, and the best one is the read when its fit
+  // beats every other ID's, the one-cell changes of it included, by
+  // min_evidence residual variances (a log-likelihood ratio of half that).
+  double best = 1e300, second = 1e300;
+  int best_id = -1;
+  // Where pixels fit no marker (a cable, a glint) the candidates are
+  // compared by a truncated square of their residuals instead, at the full
+  // fit's levels: pixels that fit no candidate then count the same for all.
+  const bool contaminated = out.outliers > 0.01 || scale > 2 * std::max(px.noise, 1.0);
+  const double truncate = contaminated ? 3 * weigh : 1e18;
+  auto cost_of = [&](int id) {
+    if (!contaminated && !censor) return binary_cells_cost(ne, id, lambda);  // (glints are out of ne)
+    float th[kColumns];
+    for (int p = 0; p < kColumns; ++p) th[p] = static_cast<float>(theta[p]);
+    for (int b = 0; b < marker::kCells; ++b) th[kCell0 + b] = static_cast<float>((id >> b) & 1 ? span : 0.0);
+    residuals(X.data(), v.data(), n, th, e.data());
+    double cost = 0;
+    for (size_t i = 0; i < count; ++i) {
+      if (px.weight[i] <= 0) continue;
+      // Clipped pixels cost only where the candidate puts them below the top.
+      if (px.at_top[i] > 0 && (!white_clips || e[i] <= 0)) continue;
+      cost += std::min(static_cast<double>(e[i]) * e[i], truncate * truncate);
+    }
+    return cost;
+  };
+  const double var_evidence = contaminated ? weigh * weigh : var;
+  // (Candidates of the clipped, uncontaminated fit are compared at its
+  // levels, by their plain squares.)
+  auto consider = [&](int id) {
+    const double cost = cost_of(id);
+    if (cost < best) {
+      second = best;
+      best = cost;
+      best_id = id;
+    } else if (cost < second) {
+      second = cost;
+    }
+  };
+  // The uncertain cells' combinations (a subset enumeration of their mask).
+  for (int sub = uncertain;; sub = (sub - 1) & uncertain) {
+    consider((rounded & ~uncertain) | sub);
+    if (sub == 0) break;
+  }
+  // One-cell changes of the sure cells of the best.
+  const int base = best_id;
+  for (int bit = 0; bit < marker::kCells; ++bit)
+    if (!((uncertain >> bit) & 1)) consider(base ^ (1 << bit));
+  out.evidence = (second - best) / var_evidence;
+  out.id = out.evidence >= decide.min_evidence ? best_id : -1;
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "decode/decode_all.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 #include <tuple>
 
@@ -9,28 +10,50 @@
 namespace mrt {
 namespace decode {
 
-std::vector<DecodedPose> decode_all(const MosaicSource& src, const DecoderConfig& cfg,
-                                    const std::vector<Cluster>& clusters, WorkerPool& pool) {
+FrameDecode decode_all(const MosaicSource& src, const DecoderConfig& cfg, const std::vector<Cluster>& clusters,
+                       WorkerPool& pool) {
   const size_t n = clusters.size();
   std::vector<DecodedPose> slots(n);
+  std::vector<Rejection> why(n);
   std::vector<char> ok(n, 0);
   // Each cluster writes only its own slot, so the result is the same for
   // any thread count.
-  pool.run(n, [&](size_t i) { ok[i] = decode_pose(src, cfg, clusters[i], slots[i]); });
+  pool.run(n, [&](size_t i) {
+    DecodeDiagnostics diag;
+    ok[i] = decode_pose(src, cfg, clusters[i], slots[i], &diag);
+    if (!ok[i])
+      why[i] = Rejection{static_cast<float>(diag.x), static_cast<float>(diag.y), static_cast<float>(diag.radius),
+                         diag.reason, clusters[i].color};
+  });
 
-  std::vector<DecodedPose> poses;
-  poses.reserve(n);
-  for (size_t i = 0; i < n; ++i)
-    if (ok[i]) poses.push_back(slots[i]);
-  remove_duplicates(poses, cfg.radius_px);
-  std::sort(poses.begin(), poses.end(), [](const DecodedPose& a, const DecodedPose& b) {
+  FrameDecode out;
+  out.poses.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (ok[i]) {
+      out.poses.push_back(slots[i]);
+      continue;
+    }
+    out.rejections.push_back(why[i]);
+    ++out.rejected[why[i].reason];
+  }
+  std::vector<DecodedPose> twice;
+  remove_duplicates(out.poses, cfg.radius_px, &twice);
+  for (const DecodedPose& p : twice) {
+    out.rejections.push_back(Rejection{p.x, p.y, p.radius, MRT_REJECT_DUPLICATE, p.color == MRT_COLOR_BLUE ? 1 : 0});
+    ++out.rejected[MRT_REJECT_DUPLICATE];
+  }
+  std::sort(out.poses.begin(), out.poses.end(), [](const DecodedPose& a, const DecodedPose& b) {
     return std::tie(a.id, a.x, a.y, a.heading) < std::tie(b.id, b.x, b.y, b.heading);
   });
-  return poses;
+  for (const DecodedPose& p : out.poses) {
+    out.unknown_ids += p.id < 0;
+    out.unknown_headings += std::isnan(p.heading);
+  }
+  return out;
 }
 
-std::vector<DecodedPose> decode_all(const MosaicSource& src, const DecoderConfig& cfg,
-                                    const std::vector<Cluster>& clusters, int threads) {
+FrameDecode decode_all(const MosaicSource& src, const DecoderConfig& cfg, const std::vector<Cluster>& clusters,
+                       int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   WorkerPool pool(static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(clusters.size(), 1))));
   return decode_all(src, cfg, clusters, pool);

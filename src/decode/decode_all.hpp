@@ -2,6 +2,7 @@
 #ifndef MRT_DECODE_DECODE_ALL_HPP
 #define MRT_DECODE_DECODE_ALL_HPP
 
+#include <cstdint>
 #include <vector>
 
 #include "decode/clustering.hpp"
@@ -12,15 +13,30 @@
 namespace mrt {
 namespace decode {
 
+// A cluster that did not become a robot, and why.
+struct Rejection {
+  float x = 0, y = 0;  // frame px: where the ring was fitted, else the cluster
+  float radius = 0;    // fitted ring radius, 0 when none was fitted
+  mrt_reject_reason reason = MRT_REJECT_OTHER;
+  int color = 0;
+};
+
+struct FrameDecode {
+  std::vector<DecodedPose> poses;        // sorted by (id, x, y)
+  std::vector<Rejection> rejections;     // in cluster order, duplicates last
+  uint32_t rejected[MRT_REJECT_REASONS] = {};
+  uint32_t unknown_ids = 0, unknown_headings = 0;  // among poses
+};
+
 // Decodes each cluster (threads: 0 = hardware concurrency), drops clusters
-// that are not markers and duplicates (closer than 0.5 R). The result is
-// sorted by (id, x, y) and does not depend on the thread count.
-std::vector<DecodedPose> decode_all(const MosaicSource& src, const DecoderConfig& cfg,
-                                    const std::vector<Cluster>& clusters, WorkerPool& pool);
+// that are not markers and duplicates (closer than 0.5 R). The result does
+// not depend on the thread count.
+FrameDecode decode_all(const MosaicSource& src, const DecoderConfig& cfg, const std::vector<Cluster>& clusters,
+                       WorkerPool& pool);
 
 // The same on a pool of `threads` made for this call (tests, one-off use).
-std::vector<DecodedPose> decode_all(const MosaicSource& src, const DecoderConfig& cfg,
-                                    const std::vector<Cluster>& clusters, int threads);
+FrameDecode decode_all(const MosaicSource& src, const DecoderConfig& cfg, const std::vector<Cluster>& clusters,
+                       int threads);
 
 }  // namespace decode
 }  // namespace mrt

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace mrt {
 namespace decode {
@@ -14,8 +15,30 @@ void pad(DiscPixels& px) {
     px.dy.push_back(0);
     px.value.push_back(0);
     px.weight.push_back(0);
+    px.site.push_back(0);
+    px.at_top.push_back(0);
+    px.crop_index.push_back(0);
   }
 }
+
+// The k-th smallest value of an 8-bit histogram.
+float kth_value(const int* hist, size_t k) {
+  size_t cum = 0;
+  for (int b = 0; b < 256; ++b) {
+    cum += static_cast<size_t>(hist[b]);
+    if (cum > k) return static_cast<float>(b);
+  }
+  return 255.0f;
+}
+
+// Percentiles of the black and white levels: 10 % lies in the pentagon's
+// core, 85 % in the white disc.
+constexpr double kBlackShare = 0.10, kWhiteShare = 0.85;
+
+// The white clips when its percentile reaches this (within 20 levels of
+// the top: lit a little more somewhere on the disc, it clips there), or
+// when one site clips over this share of its pixels.
+constexpr double kClippedWhite = 235, kClippedSiteShare = 0.3;
 
 }  // namespace
 
@@ -24,7 +47,13 @@ void subsample(const DiscPixels& in, int step, DiscPixels& out) {
   out.dy.clear();
   out.value.clear();
   out.weight.clear();
+  out.site.clear();
+  out.at_top.clear();
+  out.crop_index.clear();
   for (size_t i = 0; i < in.count; i += std::max(step, 1)) {
+    out.site.push_back(in.site[i]);
+    out.at_top.push_back(in.at_top[i]);
+    out.crop_index.push_back(in.crop_index[i]);
     out.dx.push_back(in.dx[i]);
     out.dy.push_back(in.dy[i]);
     out.value.push_back(in.value[i]);
@@ -34,72 +63,198 @@ void subsample(const DiscPixels& in, int step, DiscPixels& out) {
   pad(out);
   out.black = in.black;
   out.white = in.white;
+  out.clipped = in.clipped;
 }
 
-void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, double cx, double cy,
-                         double max_r, DiscPixels& out) {
+size_t DiscPixels::within(double r) const {
+  if (bucket_end.empty() || !(r > 0)) return 0;
+  const size_t b = std::min(bucket_end.size() - 1, static_cast<size_t>(std::ceil(r * kBucketsPerPx)) - 1);
+  return bucket_end[b];
+}
+
+void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, const MarkerFrame& f, double max_r,
+                         double core_r, DiscPixels& out) {
   out.dx.clear();
   out.dy.clear();
   out.value.clear();
   out.weight.clear();
+  out.site.clear();
+  out.at_top.clear();
+  out.crop_index.clear();
+  out.bucket_end.clear();
   out.count = 0;
   out.black = out.white = 0;
+  out.clipped = 0;
+  out.white_clips = false;
+  out.noise = 0;
   const cv::Rect box = valid & cv::Rect(0, 0, raw.cols, raw.rows);
-  if (box.empty() || !std::isfinite(cx) || !std::isfinite(cy) || !(max_r > 0)) return;
-  const int y0 = std::max(box.y, static_cast<int>(std::floor(cy - max_r)));
-  const int y1 = std::min(box.y + box.height - 1, static_cast<int>(std::ceil(cy + max_r)));
-  const int x0 = std::max(box.x, static_cast<int>(std::floor(cx - max_r)));
-  const int x1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(cx + max_r)));
-  const double r2 = max_r * max_r;
-  const size_t cap = static_cast<size_t>(y1 - y0 + 1) * static_cast<size_t>(std::max(0, x1 - x0 + 1)) + kPad;
-  out.dx.resize(cap);
-  out.dy.resize(cap);
-  out.value.resize(cap);
-  // Raw values are 8-bit: a histogram gives the percentiles exactly.
-  int hist[256] = {0};
+  if (box.empty() || !std::isfinite(f.cx) || !std::isfinite(f.cy) || !(max_r > 0)) return;
+  // The disc is an ellipse in the image: its half-extent is max_r over the
+  // smaller of the map's two scales.
+  const double smaller = std::min(f.m00 + f.m11 - std::hypot(f.m00 - f.m11, 2 * f.m01),
+                                  f.m00 + f.m11 + std::hypot(f.m00 - f.m11, 2 * f.m01)) * 0.5;
+  const double reach = max_r / std::max(smaller, 0.25);
+  const int y0 = std::max(box.y, static_cast<int>(std::floor(f.cy - reach)));
+  const int y1 = std::min(box.y + box.height - 1, static_cast<int>(std::ceil(f.cy + reach)));
+  const int x0 = std::max(box.x, static_cast<int>(std::floor(f.cx - reach)));
+  const int x1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(f.cx + reach)));
+  if (y1 < y0 || x1 < x0) return;
+  const double r2 = max_r * max_r, core2 = core_r * core_r;
+  const size_t cap = static_cast<size_t>(y1 - y0 + 1) * static_cast<size_t>(x1 - x0 + 1);
+  // Gathered in scan order, then put in order of their radius (buckets of
+  // 1 / kBucketsPerPx px), so that "the pixels within r" is a prefix.
+  struct Gathered {
+    float u, v, value, site;
+    int bucket, crop_index;
+  };
+  static thread_local std::vector<Gathered> g;
+  g.resize(cap);
+  const int buckets = static_cast<int>(std::ceil(max_r * kBucketsPerPx)) + 1;
+  out.bucket_end.assign(static_cast<size_t>(buckets), 0);
+  // Each site's gain (a camera's white balance, its channels' response):
+  // well inside the ring every site samples the same neutral marker, so
+  // their means agree once their gains are divided out. Clipped whites make
+  // a site's mean say nothing of its gain, so a core with any leaves all
+  // gains at 1.
+  double sum[4] = {0, 0, 0, 0};
+  int num[4] = {0, 0, 0, 0}, core_clipped[4] = {0, 0, 0, 0}, clipped_at[4] = {0, 0, 0, 0}, at[4] = {0, 0, 0, 0};
   size_t n = 0;
-  float* dxs = out.dx.data();
-  float* dys = out.dy.data();
-  float* vs = out.value.data();
+  // |M (dx, dy)|^2 < r^2 is a quadratic in dx per row: each row's pixels
+  // inside are one run, whose ends come from its roots (nudged until the
+  // exact test agrees), so no pixel outside is visited.
+  const double qa = f.m00 * f.m00 + f.m01 * f.m01;
+  const double qb = f.m00 * f.m01 + f.m01 * f.m11;
+  const double qc = f.m01 * f.m01 + f.m11 * f.m11;
   for (int y = y0; y <= y1; ++y) {
     const uint8_t* row = raw.ptr<uint8_t>(y);
-    const double ddy = y - cy, ddy2 = ddy * ddy;
-    if (ddy2 >= r2) continue;
-    // The row's pixels inside the circle are one run: its ends from the
-    // square root, nudged until the exact test below agrees.
-    const double half = std::sqrt(r2 - ddy2);
-    int xa = std::max(x0, static_cast<int>(std::floor(cx - half)) - 1);
-    int xb = std::min(x1, static_cast<int>(std::ceil(cx + half)) + 1);
-    auto inside = [&](int x) { return (x - cx) * (x - cx) + ddy2 < r2; };
-    while (xa <= xb && !inside(xa)) ++xa;
-    while (xb >= xa && !inside(xb)) --xb;
+    const double ddy = y - f.cy;
+    const double b = qb * ddy, c = qc * ddy * ddy - r2, disc = b * b - qa * c;
+    if (disc <= 0) continue;
+    const double root = std::sqrt(disc);
+    auto radius2 = [&](int x, double& u, double& v) {
+      f.to_marker(x - f.cx, ddy, u, v);
+      return u * u + v * v;
+    };
+    double u, v;
+    int xa = std::max(x0, static_cast<int>(std::floor(f.cx + (-b - root) / qa)) - 1);
+    int xb = std::min(x1, static_cast<int>(std::ceil(f.cx + (-b + root) / qa)) + 1);
+    while (xa <= xb && radius2(xa, u, v) >= r2) ++xa;
+    while (xb >= xa && radius2(xb, u, v) >= r2) --xb;
+    const int row_site = (y & 1) << 1;
     for (int x = xa; x <= xb; ++x) {
-      const double ddx = x - cx;
-      dxs[n] = static_cast<float>(ddx);
-      dys[n] = static_cast<float>(ddy);
-      vs[n] = row[x];
-      ++hist[row[x]];
-      ++n;
+      const double rr = radius2(x, u, v);
+      const int s = row_site | (x & 1);
+      const uint8_t value = row[x];
+      Gathered& p = g[n++];
+      p.u = static_cast<float>(u);
+      p.v = static_cast<float>(v);
+      p.value = value;
+      p.site = static_cast<float>(s);
+      p.crop_index = y * raw.cols + x;
+      p.bucket = std::min(buckets - 1, static_cast<int>(std::sqrt(rr) * kBucketsPerPx));
+      ++out.bucket_end[static_cast<size_t>(p.bucket)];
+      ++at[s];
+      clipped_at[s] += value >= 254;
+      if (rr < core2) {
+        if (value >= 254) {
+          ++core_clipped[s];
+        } else {
+          sum[s] += value;
+          ++num[s];
+        }
+      }
     }
   }
-  out.dx.resize(n);
-  out.dy.resize(n);
-  out.value.resize(n);
+  if (n == 0) return;
+  // Bucket counts to bucket ends, and the pixels scattered into order.
+  size_t start = 0;
+  for (size_t& e : out.bucket_end) {
+    start += e;
+    e = start;
+  }
+  static thread_local std::vector<size_t> next;
+  next.resize(out.bucket_end.size());
+  for (size_t b = 0; b < next.size(); ++b) next[b] = b ? out.bucket_end[b - 1] : 0;
+  const size_t padded = (n + kPad - 1) / kPad * kPad;
+  out.dx.assign(padded, 0.0f);
+  out.dy.assign(padded, 0.0f);
+  out.value.assign(padded, 0.0f);
+  out.site.assign(padded, 0.0f);
+  out.at_top.assign(padded, 0.0f);
+  out.weight.assign(padded, 0.0f);
+  out.crop_index.assign(padded, 0);
+  // A site that clips over a good part of the disc while others do not (a
+  // channel's gain) says nothing reliable: its pixels are left out (weight
+  // 0), and the other sites' gains come from their own means.
+  bool dropped[4] = {false, false, false, false};
+  int clipping_sites = 0;
+  for (int s = 0; s < 4; ++s) clipping_sites += at[s] > 0 && clipped_at[s] > kClippedSiteShare * at[s];
+  if (clipping_sites < 4)
+    for (int s = 0; s < 4; ++s) dropped[s] = at[s] > 0 && clipped_at[s] > kClippedSiteShare * at[s];
+  float gain[4] = {1, 1, 1, 1};
+  int total = 0, any_clipped = 0;
+  double all = 0;
+  for (int s = 0; s < 4; ++s) {
+    if (dropped[s]) continue;
+    total += num[s];
+    all += sum[s];
+    any_clipped += core_clipped[s];
+  }
+  // Clipped whites in the core make a site's mean say nothing of its gain.
+  if (total >= 24 && all > 8.0 * total && any_clipped == 0) {
+    const double mean = all / total;
+    for (int s = 0; s < 4; ++s)
+      if (!dropped[s] && num[s] >= 6 && sum[s] > 8.0 * num[s]) gain[s] = static_cast<float>(mean * num[s] / sum[s]);
+  }
+  // Raw values are 8-bit: a histogram of the balanced ones gives the
+  // percentiles to a level.
+  int hist[256];
+  std::memset(hist, 0, sizeof hist);
+  size_t kept = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Gathered& p = g[i];
+    const size_t at = next[static_cast<size_t>(p.bucket)]++;
+    const int s = static_cast<int>(p.site);
+    const float balanced = p.value * gain[s];
+    out.dx[at] = p.u;
+    out.dy[at] = p.v;
+    out.value[at] = balanced;
+    out.site[at] = p.site;
+    out.at_top[at] = p.value >= 254 ? 1.0f : 0.0f;
+    out.weight[at] = dropped[s] ? 0.0f : 1.0f;
+    out.crop_index[at] = p.crop_index;
+    if (dropped[s]) continue;
+    out.clipped += p.value >= 254;
+    ++hist[std::clamp(static_cast<int>(balanced + 0.5f), 0, 255)];
+    ++kept;
+  }
   out.count = n;
-  out.weight.assign(out.count, 1.0f);
-  pad(out);
-  if (out.count < 8) return;
-  // The k-th smallest value, k = 10 % and 85 % of the pixels.
-  auto kth = [&hist](size_t k) {
-    size_t cum = 0;
-    for (int b = 0; b < 256; ++b) {
-      cum += static_cast<size_t>(hist[b]);
-      if (cum > k) return static_cast<float>(b);
+  if (kept < 8) return;
+  out.black = kth_value(hist, static_cast<size_t>(kept * kBlackShare));
+  out.white = kth_value(hist, static_cast<size_t>(kept * kWhiteShare));
+  // The white clips when its percentile is near the top, or when every site
+  // clips over a good part of the disc; a glint clips a few pixels only.
+  out.white_clips = out.white >= kClippedWhite || clipping_sites == 4;
+  // The sensor's noise, from differences of same-site neighbours two
+  // pixels apart inside the disc's core: in the flat white and black most
+  // of them are noise alone (sqrt 2 of it), so their median gives it
+  // whatever edges there are. Clipped pairs differ by nothing whatever the
+  // noise.
+  int diffs[256] = {0};
+  int m = 0;
+  const int xa = std::max(x0, static_cast<int>(std::ceil(f.cx - core_r)));
+  const int xb = std::min(x1 - 2, static_cast<int>(f.cx + core_r) - 2);
+  const int ya = std::max(y0, static_cast<int>(std::ceil(f.cy - core_r)));
+  const int yb = std::min(y1, static_cast<int>(f.cy + core_r));
+  for (int y = ya; y <= yb; y += 2) {
+    const uint8_t* row = raw.ptr<uint8_t>(y);
+    for (int x = xa; x <= xb; ++x) {
+      if (row[x] >= 254 || row[x + 2] >= 254) continue;
+      ++diffs[std::abs(row[x] - row[x + 2])];
+      ++m;
     }
-    return 255.0f;
-  };
-  out.black = kth(n / 10);
-  out.white = kth(n * 85 / 100);
+  }
+  out.noise = m >= 16 ? (kth_value(diffs, static_cast<size_t>(m / 2)) + 0.5) / (0.6745 * std::sqrt(2.0)) : 0;
 }
 
 }  // namespace decode

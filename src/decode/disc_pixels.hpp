@@ -1,6 +1,8 @@
-// The raw mosaic pixels inside a marker's white disc. Inside the ring the
-// marker is neutral (black or white), so the raw mosaic is a full-resolution
-// grey image there: no demosaic, no colour interpolation error.
+// The raw mosaic pixels inside a marker's white disc, in the marker's fitted
+// frame. Inside the ring the marker is neutral (black or white), so the raw
+// mosaic is a full-resolution grey image there once each Bayer site's gain
+// is divided out: no demosaic, no colour interpolation, and a camera's white
+// balance drops out.
 #ifndef MRT_DECODE_DISC_PIXELS_HPP
 #define MRT_DECODE_DISC_PIXELS_HPP
 
@@ -8,27 +10,50 @@
 
 #include <opencv2/core.hpp>
 
+#include "decode/marker_frame.hpp"
+
 namespace mrt {
 namespace decode {
 
 // A multiple of every SIMD width the loops over the pixels use (4 and 8).
 constexpr size_t kPad = 8;
 
+// Pixels are kept in order of their distance from the centre, in buckets
+// of 1 / kBucketsPerPx px.
+constexpr double kBucketsPerPx = 4.0;
+
 struct DiscPixels {
-  // Offset from the centre (px), raw value, weight (1, or 0 for the padding
-  // that makes the size a multiple of kPad for SIMD loops).
+  // Offset from the centre in the marker's fitted frame (px), value on the
+  // common levels, weight (1, or 0 for the padding that makes the size a
+  // multiple of kPad for SIMD loops).
   std::vector<float> dx, dy, value, weight;
-  size_t count = 0;  // real pixels
-  double black = 0, white = 0;       // robust levels over the whole disc
+  std::vector<float> site;          // Bayer site of the pixel, 0..3 (row parity * 2 + column parity)
+  std::vector<float> at_top;        // 1 where the raw value is at the sensor's top (254, 255): clipped
+  std::vector<int> crop_index;      // y * crop width + x of the pixel in the crop it came from
+  size_t count = 0;                 // real pixels
+  double black = 0, white = 0;      // robust common levels over the whole disc
+  int clipped = 0;                  // pixels at the sensor's top (254, 255)
+  // The white clips (overexposure, or one channel's gain): the clipped
+  // pixels are this marker's white. Otherwise they are glints.
+  bool white_clips = false;
+  double noise = 0;                 // the pixels' noise sigma, levels (from same-site neighbours)
+  std::vector<size_t> bucket_end;   // pixels [0, bucket_end[b]) lie within (b + 1) / kBucketsPerPx px
+
+  // How many of the first pixels lie within r px (to the bucket: at most
+  // 1 / kBucketsPerPx px beyond r).
+  size_t within(double r) const;
 };
 
-// Pixels of `raw` (CV_8UC1) within `max_r` px of (cx, cy) and inside
-// `valid`, with percentile black/white levels (the pentagon covers about a
+// Pixels of `raw` (CV_8UC1, even crop origin: pixel parity is Bayer site
+// parity) within `max_r` px of the ring centre in `frame`'s normalised
+// coordinates and inside `valid`, each Bayer site's values divided by its
+// gain (measured within `core_r` px, where no blurred ring colour reaches),
+// with percentile black / white levels (the pentagon covers about a
 // quarter of the disc, white well over half).
-void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, double cx, double cy,
-                         double max_r, DiscPixels& out);
+void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, const MarkerFrame& frame, double max_r,
+                         double core_r, DiscPixels& out);
 
-// Every `step`-th real pixel of `in`, padded again.
+// Every `step`-th real pixel of `in`, padded again (no radius order).
 void subsample(const DiscPixels& in, int step, DiscPixels& out);
 
 }  // namespace decode

@@ -8,7 +8,7 @@
 namespace mrt {
 namespace decode {
 
-void remove_duplicates(std::vector<DecodedPose>& poses, float radius_px) {
+void remove_duplicates(std::vector<DecodedPose>& poses, float radius_px, std::vector<DecodedPose>* removed) {
   const size_t n = poses.size();
   if (n < 2) return;
   const double min_dist = 0.5 * (std::isfinite(radius_px) && radius_px > 0 ? radius_px : 0.0f);
@@ -47,8 +47,12 @@ void remove_duplicates(std::vector<DecodedPose>& poses, float radius_px) {
     grid[key(cx, cy)].push_back(i);
   }
   size_t w = 0;
-  for (size_t i = 0; i < n; ++i)
-    if (keep[i]) poses[w++] = poses[i];
+  for (size_t i = 0; i < n; ++i) {
+    if (keep[i])
+      poses[w++] = poses[i];
+    else if (removed)
+      removed->push_back(poses[i]);
+  }
   poses.resize(w);
 }
 

@@ -14,7 +14,9 @@ namespace decode {
 // confidence go to the pose earlier in the vector, so the result is
 // deterministic for a deterministic input order. Poses with a non-finite
 // position are dropped.
-void remove_duplicates(std::vector<DecodedPose>& poses, float radius_px);
+// The poses removed are appended to `removed` when it is given.
+void remove_duplicates(std::vector<DecodedPose>& poses, float radius_px,
+                       std::vector<DecodedPose>* removed = nullptr);
 
 }  // namespace decode
 }  // namespace mrt

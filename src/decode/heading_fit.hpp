@@ -1,35 +1,40 @@
-// Heading by template matching: the rotation of a soft-edged marker model
-// that best matches the darkness of the disc pixels. First the pentagon
-// alone (barcode masked: its content is not known yet), then, once the ID is
-// read, the whole marker, whose barcode cells add edges far from the centre.
+// Heading by template matching: the rotation of the blurred marker model
+// (marker_template) that best matches the darkness of the disc pixels.
+// First the pentagon alone (barcode masked: its content is not known yet),
+// then, once the ID is read, the whole marker, whose barcode cells add edges
+// far from the centre.
 #ifndef MRT_DECODE_HEADING_FIT_HPP
 #define MRT_DECODE_HEADING_FIT_HPP
 
 #include "decode/disc_pixels.hpp"
+#include "decode/marker_template.hpp"
 
 namespace mrt {
 namespace decode {
 
 struct HeadingFit {
-  double heading = 0;  // radians, (-pi, pi]
-  double score = 0;    // normalised match: ~1 for a clean marker, <= 0 without one
+  double heading = 0;  // radians, (-pi, pi], in the marker's fitted frame
+  double score = 0;    // match: ~1 for a clean, sharp marker, lower when blurred, <= 0 without one
   bool ok = false;
 };
 
 // Coarse search over the full turn, then parabolic refinement, pentagon only.
-HeadingFit fit_heading(const DiscPixels& px, double radius);
+HeadingFit fit_heading(const DiscPixels& px, double radius, const TemplateBlur& blur);
 
-// Refines `heading` (within a few degrees) with the full model of marker `id`
-// (0..63).
-HeadingFit refine_heading(const DiscPixels& px, double radius, double heading, int id);
+// Refines `heading` (within a few degrees) with the model of `ink`.
+HeadingFit refine_heading(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
+                          const TemplateBlur& blur);
 
-// Mean match at `heading`: pentagon only when id < 0, else the full marker.
-double marker_match(const DiscPixels& px, double radius, double heading, int id);
+// Match at `heading` of the model with `ink`: ~1 when the pixels are the
+// sharp model, 0 for a blank disc.
+double marker_match(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
+                    const TemplateBlur& blur);
 
-// Normalised cross-correlation (-1..1) of the full model of marker `id` at
-// `heading` with the disc pixels: the validity measure, independent of the
+// Normalised cross-correlation (-1..1) of the model with `ink` at `heading`
+// with the disc pixels: the validity measure, independent of the
 // black/white levels (a blank or uniformly grey disc scores ~0).
-double marker_correlation(const DiscPixels& px, double radius, double heading, int id);
+double marker_correlation(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
+                          const TemplateBlur& blur);
 
 }  // namespace decode
 }  // namespace mrt

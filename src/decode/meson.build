@@ -1,9 +1,16 @@
 # Host-side clustering of centre candidates and per-robot pose decoding.
 mrt_decode = static_library('mrt_decode',
-  files('mosaic_source.cpp', 'clustering.cpp', 'ring_fit.cpp', 'disc_pixels.cpp',
-        'heading_fit.cpp', 'barcode_reader.cpp', 'pose_decoder.cpp',
+  files('mosaic_source.cpp', 'clustering.cpp', 'ringness_image.cpp', 'ring_rays.cpp', 'ring_fit.cpp',
+        'ring_locator.cpp', 'blur_model.cpp', 'marker_template.cpp', 'disc_pixels.cpp',
+        'heading_fit.cpp', 'occluder_mask.cpp', 'barcode_reader.cpp', 'pose_decoder.cpp',
         'duplicate_filter.cpp', 'decode_all.cpp', 'cluster_split.cpp', 'worker_pool.cpp'),
   dependencies : [mrt_base_dep, opencv, threads],
+  # The hot loops are plain C++ the compiler vectorises (simd_loops.hpp):
+  # -fopenmp-simd lets their reductions vectorise (no OpenMP runtime),
+  # -fno-math-errno their square roots (nothing here reads errno) and
+  # -fno-trapping-math their float selects (nothing here traps on FP
+  # exceptions).
+  cpp_args : ['-fopenmp-simd', '-fno-math-errno', '-fno-trapping-math'],
   gnu_symbol_visibility : 'hidden',
   pic : true)
 mrt_decode_dep = declare_dependency(link_with : mrt_decode,

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
-#include <opencv2/imgproc.hpp>
-
-#include "decode/barcode_reader.hpp"
 #include "decode/disc_pixels.hpp"
 #include "decode/heading_fit.hpp"
-#include "decode/ring_fit.hpp"
+#include "decode/marker_geometry.hpp"
+#include "decode/occluder_mask.hpp"
+#include "decode/ringness_image.hpp"
 
 namespace mrt {
 namespace decode {
@@ -27,8 +27,11 @@ Scratch& scratch() {
   return s;
 }
 
-bool reject(DecodeDiagnostics* diag, const char* why) {
-  if (diag) diag->reject = why;
+bool reject(DecodeDiagnostics* diag, mrt_reject_reason reason, const char* why) {
+  if (diag) {
+    diag->reason = reason;
+    diag->reject = why;
+  }
   return false;
 }
 
@@ -37,7 +40,25 @@ int floor_even(double v) {
   return i - (i & 1);
 }
 
+// The disc pixels a marker is read from: inside 0.78 R, short of the
+// ring's inner edge (0.84 R).
+constexpr double kDiscRadius = 0.78;
+constexpr double kRingMidLine = 0.5 * (marker::kRingInner + marker::kRingOuter);
+// Headings closer than this read the same cells (0.2 deg: under 0.03 px at
+// the barcode's far corner for R = 13).
+constexpr double kSameHeading = 0.2 * M_PI / 180;
+// How far a glint's glow reaches beyond its clipped heart, px, before blur.
+constexpr double kGlintHaloPx = 2.0;
+
 }  // namespace
+
+RadiusRange DecoderConfig::radii() const {
+  RadiusRange r;
+  r.nominal = radius_px;
+  r.min = radius_min_px > 0 ? radius_min_px : MRT_RADIUS_RANGE_LOW * radius_px;
+  r.max = radius_max_px > 0 ? radius_max_px : MRT_RADIUS_RANGE_HIGH * radius_px;
+  return r;
+}
 
 bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluster& cluster,
                  DecodedPose& out) {
@@ -46,124 +67,190 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
 
 bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluster& cluster,
                  DecodedPose& out, DecodeDiagnostics* diag) {
-  const double R = cfg.radius_px;
-  if (src.empty()) return reject(diag, "empty source");
-  if (!(R >= 3 && R <= 500)) return reject(diag, "radius out of range");
+  const DecodeThresholds& th = cfg.thresholds;
+  const RadiusRange radii = cfg.radii();
+  if (diag) {
+    *diag = DecodeDiagnostics{};
+    diag->x = cluster.x;
+    diag->y = cluster.y;
+  }
+  if (src.empty()) return reject(diag, MRT_REJECT_OTHER, "empty source");
+  if (!(radii.nominal >= 3 && radii.nominal <= 500) || !(radii.min > 0) || !(radii.max >= radii.min) ||
+      !(radii.max <= 1000))
+    return reject(diag, MRT_REJECT_OTHER, "radius out of range");
   // Read as an int: loading an out-of-range value as the enum is undefined.
   int bayer = 0;
   static_assert(sizeof bayer == sizeof cfg.bayer, "mrt_bayer is int-sized");
   std::memcpy(&bayer, &cfg.bayer, sizeof bayer);
-  if (bayer < MRT_BAYER_GRBG || bayer > MRT_BAYER_GBRG) return reject(diag, "unknown Bayer pattern");
-  if (!std::isfinite(cluster.x) || !std::isfinite(cluster.y)) return reject(diag, "non-finite centre");
+  if (bayer < MRT_BAYER_GRBG || bayer > MRT_BAYER_GBRG) return reject(diag, MRT_REJECT_OTHER, "unknown Bayer pattern");
+  if (!std::isfinite(cluster.x) || !std::isfinite(cluster.y)) return reject(diag, MRT_REJECT_OTHER, "non-finite centre");
   if (cluster.color < 0 || cluster.color >= std::clamp(cfg.num_colors, 1, 2))
-    return reject(diag, "colour not configured");
-  if (cluster.x < -R || cluster.y < -R || cluster.x > src.width() - 1 + R ||
-      cluster.y > src.height() - 1 + R)
-    return reject(diag, "centre outside the frame");
+    return reject(diag, MRT_REJECT_OTHER, "colour not configured");
+  const double R0 = radii.nominal;
+  if (cluster.x < -R0 || cluster.y < -R0 || cluster.x > src.width() - 1 + R0 || cluster.y > src.height() - 1 + R0)
+    return reject(diag, MRT_REJECT_OTHER, "centre outside the frame");
 
   // Even crop origin: the crop has the frame's Bayer pattern.
   Scratch& s = scratch();
-  const int half = static_cast<int>(std::ceil(1.85 * R)) + 3;
+  const double r_reach = std::max(radii.max, R0);
+  const int half = static_cast<int>(std::ceil(1.85 * r_reach)) + 3;
   const int x0 = floor_even(cluster.x - half), y0 = floor_even(cluster.y - half);
   const int size = 2 * half + 2;
   src.copy_crop(x0, y0, size, size, s.raw);
   const cv::Rect valid = cv::Rect(-x0, -y0, src.width(), src.height()) & cv::Rect(0, 0, size, size);
-  // Ringness straight from the mosaic: the values of OpenCV's bilinear
-  // demosaic, without the BGR crop. First only around the start, which is
-  // all the narrow ring passes read when the start is good (it mostly is);
-  // the whole crop for the wide search otherwise.
+  // Ringness straight from the mosaic, first only around the start, which
+  // is all the first narrow pass reads; the whole crop when the ring is off
+  // the start or of another size.
   const double sx = cluster.x - x0, sy = cluster.y - y0;
-  const cv::Rect near = near_ring_box(sx, sy, R);
+  const cv::Rect near = near_ring_box(sx, sy, radii);
   ringness_from_mosaic(s.raw, cfg.bayer, cluster.color, s.ringness, &near);
-
   // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
   const cv::Rect inner = valid & cv::Rect(1, 1, size - 2, size - 2);
-  RingFit ring = fit_ring(s.ringness, inner & near, R, sx, sy, false);
+  RingFit ring = fit_ring(s.ringness, inner & near, radii, sx, sy, false);
   if (ring.needs_wide) {
     ringness_from_mosaic(s.raw, cfg.bayer, cluster.color, s.ringness);
-    ring = fit_ring(s.ringness, inner, R, sx, sy, true);
+    ring = fit_ring(s.ringness, inner, radii, sx, sy, true);
   }
+  const double R = ring.radius;
   if (diag) {
+    if (ring.ok) {
+      diag->x = ring.frame.cx + x0;
+      diag->y = ring.frame.cy + y0;
+    }
     diag->ring_level = ring.level;
     diag->ring_residual = ring.residual;
     diag->r_inner = ring.r_inner;
     diag->r_outer = ring.r_outer;
+    diag->radius = R;
+    diag->axis_ratio = ring.frame.axis_ratio;
     diag->interior = ring.interior;
     diag->rays_visible = ring.rays_visible;
     diag->rays_good = ring.rays_good;
+    diag->blur_sigma = ring.blur.sigma;
+    diag->motion = ring.blur.motion;
   }
-  if (!ring.ok) return reject(diag, "no ring");
-  // Ring colour against the channel noise: real rings reach ~150 of 255.
-  if (ring.level < 30) return reject(diag, "ring too faint");
-  if (ring.rays_visible < ring.rays_total * 3 / 8) return reject(diag, "ring mostly outside the frame");
-  if (ring.rays_good < ring.rays_visible * 6 / 10) return reject(diag, "too few ring edges");
-  // Blur moves the half-level crossings apart by about its width in px but
-  // leaves their mid-point on the ring's mid radius 0.92 R.
+  if (!ring.ok) return reject(diag, MRT_REJECT_NO_RING, "no ring");
+  if (ring.level < th.min_ring_level) return reject(diag, MRT_REJECT_RING_FAINT, "ring too faint");
+  if (ring.rays_visible < ring.rays_total * th.min_visible_rays)
+    return reject(diag, MRT_REJECT_RING_OUTSIDE, "ring mostly outside the frame");
+  if (ring.rays_good < ring.rays_visible * th.min_good_rays)
+    return reject(diag, MRT_REJECT_RING_BROKEN, "too few ring edges");
+  if (R < radii.min * (1 - th.radius_tolerance) || R > radii.max * (1 + th.radius_tolerance))
+    return reject(diag, MRT_REJECT_RADIUS, "ring radius out of range");
   if (ring.r_outer > 0) {
-    const double mid = 0.5 * (ring.r_inner + ring.r_outer), width = ring.r_outer - ring.r_inner;
-    if (mid < 0.85 * R || mid > 0.99 * R) return reject(diag, "ring radius off");
-    if (width < 0.05 * R || width > 0.2 * R + 2.5) return reject(diag, "ring width off");
-    // How far blur widened the 0.16 R ring, in barcode cells (0.2 R): past
-    // ~0.9 cells neighbouring cells blend and IDs come out wrong (measured
-    // on rendered markers of R = 7..17 px and blur 0.5..1.2 px), so such a
-    // marker is better reported as unreadable than as another robot.
-    if ((width - 0.16 * R) / (0.2 * R) > 0.9) return reject(diag, "too blurred for its size");
-  } else if (ring.r_inner < 0.72 * R - 1.0 || ring.r_inner > 0.95 * R) {
-    return reject(diag, "inner radius off");
+    // Blur moves the half-peak crossings apart but leaves their mid-point
+    // on the ring's mid-line, which gave R.
+    const double width = (ring.r_outer - ring.r_inner) / R;
+    if (width < th.min_ring_width) return reject(diag, MRT_REJECT_RING_WIDTH, "ring band too thin");
+    if (width > th.max_ring_width) return reject(diag, MRT_REJECT_RING_WIDTH, "ring band too wide");
   }
-  if (ring.residual > 0.06 * R + 0.2) return reject(diag, "ring not circular");
-  if (ring.interior > 0.25) return reject(diag, "disc not neutral");
+  if (ring.residual > th.max_residual_r * R + th.max_residual_px)
+    return reject(diag, MRT_REJECT_RING_SHAPE, "ring edges ragged");
+  if (ring.frame.axis_ratio < th.min_axis_ratio) return reject(diag, MRT_REJECT_RING_SHAPE, "ring too elliptic");
+  if (ring.interior > th.max_interior) return reject(diag, MRT_REJECT_DISC_COLOURED, "disc not neutral");
 
-  collect_disc_pixels(s.raw, valid, ring.cx, ring.cy, 0.78 * R, s.disc);
+  const MarkerFrame& frame = ring.frame;
+  // Site gains from where the blurred ring colour does not reach.
+  const double core_r = std::max(0.3 * R, marker::kRingInner * R - 1.0 - 2.5 * ring.blur.sigma);
+  collect_disc_pixels(s.raw, valid, frame, kDiscRadius * R, core_r, s.disc);
   if (diag) {
     diag->black = s.disc.black;
     diag->white = s.disc.white;
   }
-  if (s.disc.count < 16 || s.disc.white - s.disc.black < 40)
-    return reject(diag, "no black/white contrast in the disc");
-  const HeadingFit head = fit_heading(s.disc, R);
-  if (diag) diag->pentagon_score = head.score;
-  if (!head.ok || head.score < 0.45) return reject(diag, "no pentagon");
+  if (static_cast<int>(s.disc.count) < th.min_disc_pixels || s.disc.white - s.disc.black < th.min_disc_contrast)
+    return reject(diag, MRT_REJECT_NO_CONTRAST, "no black/white contrast in the disc");
 
-  const MarkerLevels levels = measure_levels(s.disc, R, head.heading);
-  BarcodeRead code = read_barcode(s.disc, R, head.heading, levels);
-  if (!code.ok) return reject(diag, "barcode unreadable");
-  // The whole marker pins the heading better than the pentagon alone; a
-  // cell read differently at the better heading is read again.
-  HeadingFit fine = refine_heading(s.disc, R, head.heading, code.id);
-  if (fine.ok) {
-    const BarcodeRead again = read_barcode(s.disc, R, fine.heading, levels);
-    if (again.ok && again.id != code.id) {
-      const HeadingFit other = refine_heading(s.disc, R, fine.heading, again.id);
-      if (other.ok && other.score > fine.score) fine = other;
-      code = read_barcode(s.disc, R, fine.heading, levels);
-      if (!code.ok) return reject(diag, "barcode unreadable");
-    } else if (again.ok) {
-      code = again;
+  const TemplateBlur tblur = template_blur(ring.blur, frame);
+  mask_glints(s.disc, s.raw, kGlintHaloPx + 1.5 * ring.blur.sigma);
+  HeadingFit head = fit_heading(s.disc, R, tblur);
+  // A cable or a glint over the marker: its pixels out, and the heading
+  // again without them.
+  static thread_local std::vector<cv::Point2d> gaps;
+  gaps.clear();
+  for (int k = 0; k < kRingRays; ++k) {
+    if (!((ring.broken_rays >> k) & 1)) continue;
+    // On the ring's mid-line, in the fitted frame.
+    gaps.emplace_back(kRingMidLine * R * ray_dx(k), kRingMidLine * R * ray_dy(k));
+  }
+  if (head.ok && mask_occluders(s.disc, R, head.heading, ring.blur.sigma, gaps).masked > 0) {
+    const HeadingFit again = fit_heading(s.disc, R, tblur);
+    if (again.ok) head = again;
+  }
+  const double pent_corr =
+      head.ok ? marker_correlation(s.disc, R, head.heading, MarkerInk::pentagon_only(), tblur) : 0;
+  if (diag) {
+    diag->pentagon_score = head.score;
+    diag->pentagon_correlation = pent_corr;
+  }
+  const double ring_q = static_cast<double>(ring.rays_good) / std::max(1, ring.rays_visible) *
+                        std::exp(-std::pow(ring.residual / (0.03 * R + 0.1), 2));
+  out.x = static_cast<float>(frame.cx + x0);
+  out.y = static_cast<float>(frame.cy + y0);
+  out.color = cluster.color == 1 ? MRT_COLOR_BLUE : MRT_COLOR_RED;
+  out.radius = static_cast<float>(R);
+  if (!head.ok || head.score < th.min_pentagon_score || pent_corr < th.min_pentagon_correlation) {
+    // No pentagon: a clean ring around black and white is still a robot,
+    // of unknown heading and ID.
+    if (ring.rays_good < ring.rays_visible * th.min_good_rays_without_pentagon)
+      return reject(diag, MRT_REJECT_NOT_A_MARKER, "no pentagon");
+    out.heading = std::numeric_limits<float>::quiet_NaN();
+    out.id = MRT_ID_UNKNOWN;
+    out.confidence = static_cast<float>(std::clamp(0.2 * ring_q, 0.0, 1.0));
+    if (diag) diag->reject = "";
+    return true;
+  }
+
+  const CellBlur cblur = cell_blur(ring.blur, tblur);
+  BarcodeRead code = read_barcode(s.disc, R, head.heading, cblur, th.cells);
+  // Heading and cells refined together: the whole marker pins the heading
+  // better than the pentagon alone, with the cells as read (their darkness
+  // while the ID is not certain yet), and the cells are read again at the
+  // better heading, until the ID holds.
+  HeadingFit fine = head;
+  for (int round = 0; round < 2 && code.ok; ++round) {
+    const MarkerInk ink = code.id >= 0 ? MarkerInk::of_id(code.id) : MarkerInk::of_cells(code.darkness);
+    const HeadingFit next = refine_heading(s.disc, R, fine.heading, ink, tblur);
+    if (!next.ok) break;
+    // A heading that hardly moved reads the same cells.
+    if (std::abs(std::remainder(next.heading - fine.heading, 2 * M_PI)) < kSameHeading) {
+      fine = next;
+      if (code.id >= 0) break;
+      continue;
     }
-  } else {
-    fine = head;
+    const BarcodeRead again = read_barcode(s.disc, R, next.heading, cblur, th.cells);
+    if (!again.ok) break;
+    fine = next;
+    const bool held = again.id >= 0 && again.id == code.id;
+    code = again;
+    if (held) break;
+  }
+  int id = code.ok ? code.id : -1;
+  double ncc = marker_correlation(s.disc, R, fine.heading, MarkerInk::of_id(id), tblur);
+  if (id >= 0) {
+    double needed = th.cells.min_evidence;
+    if (code.outliers > th.outlier_share) needed *= th.evidence_outlier_factor;
+    if (ncc < th.poor_fit_correlation) needed *= th.evidence_poor_fit_factor;
+    // The cells read do not make this marker, or not surely enough: an ID
+    // not to be trusted.
+    if (ncc < th.min_marker_correlation || code.evidence < needed) {
+      id = -1;
+      ncc = marker_correlation(s.disc, R, fine.heading, MarkerInk::pentagon_only(), tblur);
+    }
   }
   if (diag) {
     diag->id_margin = code.margin;
+    diag->id_evidence = code.evidence;
+    diag->fit_correlation = code.fit_correlation;
+    diag->ambiguous_cells = code.ambiguous_cells;
+    diag->barcode_residual = code.residual;
+    diag->barcode_outliers = code.outliers;
     diag->marker_score = fine.score;
+    diag->correlation = ncc;
   }
-  if (fine.score < 0.5) return reject(diag, "marker model does not fit");
-  const double ncc = marker_correlation(s.disc, R, fine.heading, code.id);
-  if (diag) diag->correlation = ncc;
-  // Clean markers correlate at >= 0.95 with their model even in noise and
-  // blur; anything that got this far without being one does not.
-  if (ncc < 0.75) return reject(diag, "marker model does not correlate");
-
-  out.x = static_cast<float>(ring.cx + x0);
-  out.y = static_cast<float>(ring.cy + y0);
-  out.heading = static_cast<float>(fine.heading);
-  out.color = cluster.color == 1 ? MRT_COLOR_BLUE : MRT_COLOR_RED;
-  out.id = code.id + (cluster.color == 1 ? 64 : 0);
-  const double ring_q = static_cast<double>(ring.rays_good) / std::max(1, ring.rays_visible) *
-                        std::exp(-std::pow(ring.residual / (0.03 * R + 0.1), 2));
+  out.heading = static_cast<float>(frame.heading_to_image(fine.heading));
+  out.id = id < 0 ? MRT_ID_UNKNOWN : id + (cluster.color == 1 ? 64 : 0);
   const double model_q = std::clamp((ncc - 0.5) / 0.5, 0.0, 1.0);
-  const double id_q = std::clamp(code.margin / 0.25, 0.0, 1.0);
+  const double id_q = id < 0 ? 0.0 : std::clamp(code.margin / 0.25, 0.0, 1.0);
   out.confidence = static_cast<float>(std::clamp(ring_q * model_q * (0.5 + 0.5 * id_q), 0.0, 1.0));
   if (diag) diag->reject = "";
   return true;

@@ -1,36 +1,103 @@
-// Per-cluster robot decoding: sub-pixel ring centre, heading from the
-// pentagon, ID from the barcode, and rejection of everything that is not a
-// marker (red distractors, clutter).
+// Per-cluster robot decoding: the ring's sub-pixel centre, size, shape and
+// blur; then, in the ring's fitted frame, the heading from the pentagon and
+// the ID from the barcode; and rejection of everything that is not a marker
+// (red distractors, clutter). A ring that is found is reported even when
+// its marker cannot be read: without an ID, or without a heading.
 #ifndef MRT_DECODE_POSE_DECODER_HPP
 #define MRT_DECODE_POSE_DECODER_HPP
 
+#include "decode/barcode_reader.hpp"
 #include "decode/clustering.hpp"
 #include "decode/mosaic_source.hpp"
+#include "decode/ring_locator.hpp"
 #include "mrt/mrt.h"
 
 namespace mrt {
 namespace decode {
 
+// Every acceptance threshold of the decoder, named once (lengths in units
+// of the fitted radius R unless they say px).
+struct DecodeThresholds {
+  // Ring colour against the channel noise: real rings reach ~150 of 255 in
+  // good light, ~30 at 0.4 x exposure under heavy blur.
+  double min_ring_level = 12;
+  // Share of the rays that must reach the ring inside the frame.
+  double min_visible_rays = 3.0 / 8;
+  // Share of the visible rays that must find an inlier inner edge: fewer
+  // means the "ring" is a partial arc of clutter.
+  double min_good_rays = 0.5;
+  // How far outside radius_min_px..radius_max_px a fitted radius may lie
+  // (a share of the range's ends): the fit's own error, so that rings at
+  // the range's ends are not lost to it.
+  double radius_tolerance = 0.05;
+  // The ring band's half-peak width, R: a printed ring is 0.16 R, blur and
+  // motion widen it.
+  double min_ring_width = 0.05, max_ring_width = 0.75;
+  // RMS of the edge points about the fitted ellipses: R and px.
+  double max_residual_r = 0.07, max_residual_px = 0.35;
+  // Short over long axis of the ring: tilt and lenses give 0.85 and up, a
+  // wide lens's corners less.
+  double min_axis_ratio = 0.65;
+  // Mean ringness well inside the disc over the ring's: a solid red disc is ~1.
+  double max_interior = 0.25;
+  // Disc pixels, and the white-black span among them (8-bit levels).
+  int min_disc_pixels = 16;
+  double min_disc_contrast = 25;
+  // The pentagon-only model at the best heading: match and correlation.
+  double min_pentagon_score = 0.25, min_pentagon_correlation = 0.6;
+  // Correlation of the whole marker (the ID's cells included) with the
+  // pixels: clean markers reach >= 0.95 even in noise and blur; below this
+  // the cells read are not trusted (the ID becomes unknown).
+  double min_marker_correlation = 0.75;
+  // A ring with no readable pentagon is still reported (heading NaN) when
+  // this share of its visible rays has an inlier edge and its disc has
+  // contrast: a robot hidden under a cable is better unknown than lost.
+  double min_good_rays_without_pentagon = 0.8;
+  BarcodeDecision cells;
+  // The evidence an ID needs grows where the marker model describes the
+  // pixels less well (lens, glare, dirt, a cable): cells.min_evidence times
+  // evidence_outlier_factor when over outlier_share of the pixels fitted no
+  // marker, and times evidence_poor_fit_factor when the whole model
+  // correlates below poor_fit_correlation. (Measured over the sweeps of
+  // tests/decode: this keeps 5 of 13 wrong reads for 38 of 1159 right ones
+  // turned unknown.)
+  double evidence_outlier_factor = 8, outlier_share = 0.02;
+  double evidence_poor_fit_factor = 4, poor_fit_correlation = 0.88;
+};
+
 struct DecoderConfig {
-  float radius_px = 13.0f;  // outer ring radius R at full resolution
+  float radius_px = 13.0f;    // nominal outer ring radius R at full resolution
+  float radius_min_px = 0;    // rings reported: radius_min_px..radius_max_px
+  float radius_max_px = 0;    // (0: MRT_RADIUS_RANGE_LOW / _HIGH x radius_px)
   mrt_bayer bayer = MRT_BAYER_GRBG;
-  int num_colors = 1;       // 1: red rings only; 2: red and blue
+  int num_colors = 1;         // 1: red rings only; 2: red and blue
+  DecodeThresholds thresholds;
+
+  RadiusRange radii() const;
 };
 
 struct DecodedPose {
   float x = 0, y = 0;  // ring centre, frame px
-  float heading = 0;   // radians, (-pi, pi]
-  int id = -1;         // 0..63 red, 64..127 blue
+  float heading = 0;   // radians, (-pi, pi]; NaN when unreadable
+  int id = -1;         // 0..63 red, 64..127 blue; -1 unknown
   mrt_color color = MRT_COLOR_RED;
   float confidence = 0;  // 0..1
+  float radius = 0;      // fitted R, px
 };
 
-// What the decoder measured, for tests and tuning; filled as far as it got.
+// What the decoder measured, for reports, tests and tuning; filled as far
+// as it got.
 struct DecodeDiagnostics {
-  double ring_level = 0, ring_residual = 0, r_inner = 0, r_outer = 0, interior = 0;
+  mrt_reject_reason reason = MRT_REJECT_OTHER;  // why it returned false
+  const char* reject = "";                      // the same in words, more precisely ("" when it did not)
+  double x = 0, y = 0;                          // frame px: where the ring was fitted (else the cluster)
+  double ring_level = 0, ring_residual = 0, r_inner = 0, r_outer = 0, radius = 0, axis_ratio = 1;
+  double interior = 0, blur_sigma = 0, motion = 0;
   int rays_visible = 0, rays_good = 0;
-  double pentagon_score = 0, marker_score = 0, correlation = 0, id_margin = 0, black = 0, white = 0;
-  const char* reject = "";  // why it returned false ("" when it did not)
+  double black = 0, white = 0;
+  double pentagon_score = 0, pentagon_correlation = 0, marker_score = 0, correlation = 0;
+  double id_margin = 0, id_evidence = 0, fit_correlation = 0, barcode_residual = 0, barcode_outliers = 0;
+  int ambiguous_cells = 0;
 };
 
 bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluster& cluster,

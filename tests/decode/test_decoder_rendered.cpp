@@ -301,8 +301,8 @@ TEST_CASE("rendered: tiled source decodes robots on the camera seams", "[decode]
   std::vector<Cluster> clusters;
   for (const auto& r : s.robots) clusters.push_back(cluster_at(r.x + jitter(rng) * 0.4, r.y + jitter(rng) * 0.4));
   DecoderConfig cfg;
-  const auto a = decode_all(one, cfg, clusters, 2);
-  const auto b = decode_all(four, cfg, clusters, 0);
+  const auto a = decode_all(one, cfg, clusters, 2).poses;
+  const auto b = decode_all(four, cfg, clusters, 0).poses;
   REQUIRE(a.size() == s.robots.size());
   REQUIRE(b.size() == a.size());
   for (size_t i = 0; i < a.size(); ++i) {
@@ -411,5 +411,5 @@ TEST_CASE("decoder: bad input never crashes", "[decode]") {
   // A tiny frame, smaller than one crop.
   const MosaicSource tiny(flat.data(), 6, 6, 6);
   CHECK_FALSE(decode_pose(tiny, cfg, cluster_at(3, 3), p));
-  CHECK(decode_all(src, cfg, {}, 0).empty());
+  CHECK(decode_all(src, cfg, {}, 0).poses.empty());
 }

@@ -163,8 +163,8 @@ TEST_CASE("decode_all on the arena frames finds every robot once", "[decode][sam
       clusters.push_back(cluster_at(t.x + off(rng), t.y + off(rng)));
     }
     clusters.push_back(cluster_at(std::nan(""), 5));
-    const auto one = decode_all(src, config_of(f), clusters, 1);
-    const auto many = decode_all(src, config_of(f), clusters, 0);
+    const auto one = decode_all(src, config_of(f), clusters, 1).poses;
+    const auto many = decode_all(src, config_of(f), clusters, 0).poses;
     REQUIRE(one.size() == f.robots.size());
     REQUIRE(many.size() == one.size());
     for (size_t i = 0; i < one.size(); ++i) {

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "decode/mosaic_source.hpp"
-#include "decode/ring_fit.hpp"
+#include "decode/ringness_image.hpp"
 
 using namespace mrt::decode;
 

@@ -72,13 +72,13 @@ TEST_CASE("decode_all: any thread count, and concurrent calls, give one result",
   const MosaicSource src(s.frame.mosaic.data(), s.frame.width, s.frame.height, size_t(s.frame.width));
   DecoderConfig cfg;
   cfg.num_colors = 2;
-  const std::vector<DecodedPose> one = decode_all(src, cfg, s.clusters, 1);
+  const std::vector<DecodedPose> one = decode_all(src, cfg, s.clusters, 1).poses;
   CHECK(one.size() >= s.scene.robots.size() - 2);
   CHECK(one.size() <= s.scene.robots.size());
 
   for (int threads : {0, 2, 3, 8, 64}) {
     INFO(threads << " threads");
-    check_same(one, decode_all(src, cfg, s.clusters, threads));
+    check_same(one, decode_all(src, cfg, s.clusters, threads).poses);
   }
 
   // Four decodes of the same mosaic at once, each with its own pool: the
@@ -86,13 +86,13 @@ TEST_CASE("decode_all: any thread count, and concurrent calls, give one result",
   std::vector<std::vector<DecodedPose>> got(4);
   std::vector<std::thread> callers;
   for (int i = 0; i < 4; ++i)
-    callers.emplace_back([&, i] { got[i] = decode_all(src, cfg, s.clusters, 1 + i); });
+    callers.emplace_back([&, i] { got[i] = decode_all(src, cfg, s.clusters, 1 + i).poses; });
   for (auto& t : callers) t.join();
   for (const auto& g : got) check_same(one, g);
 
   // No clusters, and more threads than clusters.
-  CHECK(decode_all(src, cfg, {}, 8).empty());
-  check_same(decode_all(src, cfg, {s.clusters[0]}, 1), decode_all(src, cfg, {s.clusters[0]}, 16));
+  CHECK(decode_all(src, cfg, {}, 8).poses.empty());
+  check_same(decode_all(src, cfg, {s.clusters[0]}, 1).poses, decode_all(src, cfg, {s.clusters[0]}, 16).poses);
 }
 
 TEST_CASE("a worker pool kept across frames gives the one-thread result every time", "[hardening][threads]") {
@@ -101,16 +101,16 @@ TEST_CASE("a worker pool kept across frames gives the one-thread result every ti
   DecoderConfig cfg;
   cfg.radius_px = 13.0f;
   cfg.num_colors = 2;
-  const std::vector<DecodedPose> one = decode_all(src, cfg, s.clusters, 1);
+  const std::vector<DecodedPose> one = decode_all(src, cfg, s.clusters, 1).poses;
   // One pool, many frames, as a tracker uses it; frames with no cluster and
   // with one in between.
   WorkerPool pool(3);
   CHECK(pool.threads() == 3);
   for (int frame = 0; frame < 20; ++frame) {
     INFO("frame " << frame);
-    check_same(one, decode_all(src, cfg, s.clusters, pool));
-    CHECK(decode_all(src, cfg, {}, pool).empty());
-    check_same(decode_all(src, cfg, {s.clusters[0]}, 1), decode_all(src, cfg, {s.clusters[0]}, pool));
+    check_same(one, decode_all(src, cfg, s.clusters, pool).poses);
+    CHECK(decode_all(src, cfg, {}, pool).poses.empty());
+    check_same(decode_all(src, cfg, {s.clusters[0]}, 1).poses, decode_all(src, cfg, {s.clusters[0]}, pool).poses);
   }
 }
 

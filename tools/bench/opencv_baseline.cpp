@@ -96,7 +96,7 @@ std::vector<mrt::decode::DecodedPose> OpenCvPipeline::run(const uint8_t* mosaic,
 
   const mrt::decode::MosaicSource src(mosaic, w, h, stride);
   std::vector<mrt::decode::DecodedPose> poses =
-      mrt::decode::decode_all(src, decoder_, clusters, decode_pool_);
+      mrt::decode::decode_all(src, decoder_, clusters, decode_pool_).poses;
   t.decode_ms = ms_since(mark);
   t.total_ms = std::chrono::duration<double, std::milli>(mark - start).count();
   return poses;

@@ -52,13 +52,20 @@ FrameScore Scorer::add_frame(const Truth& truth, const std::vector<ScoredPose>& 
     const TruthRobot& g = truth.robots[m.truth_index];
     const ScoredPose& d = poses[m.pose_index];
     pos2_.push_back(m.distance * m.distance);
-    if (d.id == g.id) ++fs.id_correct;
+    if (d.id < 0)
+      ++fs.id_unknown;
+    else if (d.id == g.id)
+      ++fs.id_correct;
+    else
+      ++fs.id_wrong;
     if (d.has_heading) {
       double e = wrap(d.heading - g.heading);
       head2_.push_back(e * e);
     }
   }
   idok_ += fs.id_correct;
+  idunk_ += fs.id_unknown;
+  idbad_ += fs.id_wrong;
   return fs;
 }
 
@@ -78,6 +85,8 @@ Summary Scorer::summary() const {
   s.pooled_precision = 100.0 * tp_ / std::max(1, tp_ + fp_);
   s.pooled_recall = 100.0 * tp_ / std::max(1, tp_ + fn_);
   s.id_accuracy = 100.0 * idok_ / std::max(1, tp_);
+  s.id_unknown = 100.0 * idunk_ / std::max(1, tp_);
+  s.id_wrong = 100.0 * idbad_ / std::max(1, tp_);
   s.pos_rms_px = std::sqrt(mean_or_zero(pos2_));
   if (!head2_.empty()) s.heading_rms_deg = std::sqrt(mean_or_zero(head2_)) * 180.0 / M_PI;
   s.tp = tp_;

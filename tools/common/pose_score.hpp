@@ -9,7 +9,7 @@
 namespace mrt::tools {
 
 struct ScoredPose {
-  int id = 0;  // compared as is with TruthRobot::id, as score.py does
+  int id = 0;  // compared as is with TruthRobot::id, as score.py does; < 0 is unknown
   double x = 0, y = 0, heading = 0;
   bool has_heading = true;
 };
@@ -26,7 +26,7 @@ std::vector<PoseMatch> match_poses(const std::vector<TruthRobot>& truth,
 
 struct FrameScore {
   int tp = 0, fp = 0, fn = 0;
-  int id_correct = 0;
+  int id_correct = 0, id_unknown = 0, id_wrong = 0;  // over true positives
   std::vector<PoseMatch> matches;
 };
 
@@ -36,6 +36,7 @@ struct Summary {
   double precision = 0, recall = 0;                // per-frame means
   double pooled_precision = 0, pooled_recall = 0;  // over all frames' counts
   double id_accuracy = 0;                          // over true positives
+  double id_unknown = 0, id_wrong = 0;             // over true positives: -1, and another robot's
   double pos_rms_px = 0;
   std::optional<double> heading_rms_deg;           // absent when no match had a heading
   int tp = 0, fp = 0, fn = 0;
@@ -51,7 +52,7 @@ class Scorer {
 
  private:
   std::vector<double> per_p_, per_r_, pos2_, head2_;
-  int tp_ = 0, fp_ = 0, fn_ = 0, idok_ = 0, frames_ = 0;
+  int tp_ = 0, fp_ = 0, fn_ = 0, idok_ = 0, idunk_ = 0, idbad_ = 0, frames_ = 0;
 };
 
 }  // namespace mrt::tools

@@ -50,14 +50,14 @@ std::string format_json_line(const FrameResult& r) {
     s += "{\"id\": " + std::to_string(p.id) + ", \"x\": " + fixed(p.x, kPositionDecimals) +
          ", \"y\": " + fixed(p.y, kPositionDecimals) +
          ", \"heading\": " + fixed(p.heading, kHeadingDecimals) +
-         ", \"confidence\": " + fixed(p.confidence, 3) + ", \"color\": \"" + color_name(p.color) +
-         "\"}";
+         ", \"confidence\": " + fixed(p.confidence, 3) + ", \"radius\": " + fixed(p.radius, 2) +
+         ", \"color\": \"" + color_name(p.color) + "\"}";
   }
   s += "], \"flags\": " + std::to_string(r.flags) + ", \"ms\": " + fixed(r.total_ms, 3) + "}\n";
   return s;
 }
 
-std::string csv_header() { return "frame,source,id,x,y,heading,confidence\n"; }
+std::string csv_header() { return "frame,source,id,x,y,heading,confidence,radius\n"; }
 
 std::string format_csv_rows(const FrameResult& r) {
   std::string s;
@@ -65,7 +65,7 @@ std::string format_csv_rows(const FrameResult& r) {
   for (const mrt_pose& p : r.poses)
     s += std::to_string(r.frame) + "," + src + "," + std::to_string(p.id) + "," +
          fixed(p.x, kPositionDecimals) + "," + fixed(p.y, kPositionDecimals) + "," +
-         fixed(p.heading, kHeadingDecimals) + "," + fixed(p.confidence, 3) + "\n";
+         fixed(p.heading, kHeadingDecimals) + "," + fixed(p.confidence, 3) + "," + fixed(p.radius, 2) + "\n";
   return s;
 }
 

@@ -47,7 +47,7 @@ bool TruthScoring::add(const std::string& source, const std::vector<mrt_pose>& p
   scored.reserve(poses.size());
   for (const mrt_pose& p : poses)
     scored.push_back({p.id, as_written(p.x, kPositionDecimals), as_written(p.y, kPositionDecimals),
-                      as_written(p.heading, kHeadingDecimals), true});
+                      as_written(p.heading, kHeadingDecimals), !std::isnan(p.heading)});
   scorer_.add_frame(truth, scored);
   return true;
 }
@@ -79,9 +79,10 @@ std::string format_score_text(const tools::Summary& s) {
   char b[400];
   std::snprintf(b, sizeof b,
                 "truth: %d frames: precision %.3f %%, recall %.3f %% (pooled %.3f %%, %.3f %%), "
-                "ID accuracy %.3f %%, position RMS %.3f px, heading RMS %s (tp %d, fp %d, fn %d)\n",
+                "ID accuracy %.3f %% (unknown %.3f %%, wrong %.3f %%), position RMS %.3f px, heading RMS %s "
+                "(tp %d, fp %d, fn %d)\n",
                 s.frames, s.precision, s.recall, s.pooled_precision, s.pooled_recall, s.id_accuracy,
-                s.pos_rms_px, heading, s.tp, s.fp, s.fn);
+                s.id_unknown, s.id_wrong, s.pos_rms_px, heading, s.tp, s.fp, s.fn);
   return b;
 }
 
@@ -94,9 +95,13 @@ std::string format_score_json(const tools::Summary& s) {
   j["pooled_precision"] = round3(s.pooled_precision);
   j["pooled_recall"] = round3(s.pooled_recall);
   j["id_accuracy"] = round3(s.id_accuracy);
+  j["id_unknown"] = round3(s.id_unknown);
+  j["id_wrong"] = round3(s.id_wrong);
   j["pos_rms_px"] = round3(s.pos_rms_px);
   j["heading_rms_deg"] = s.heading_rms_deg ? nlohmann::ordered_json(round3(*s.heading_rms_deg))
                                            : nlohmann::ordered_json(nullptr);
+  // Field coordinates come with a calibration, which replay has none of.
+  j["field_rms_mm"] = nullptr;
   j["tp"] = s.tp;
   j["fp"] = s.fp;
   j["fn"] = s.fn;

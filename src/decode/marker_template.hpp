@@ -1,0 +1,58 @@
+// The marker as the camera sees it: how dark (0 white .. 1 black) each disc
+// pixel should be for a given heading and ID, blurred as this marker is.
+// Heading fits and validity checks compare it with the pixels.
+#ifndef MRT_DECODE_MARKER_TEMPLATE_HPP
+#define MRT_DECODE_MARKER_TEMPLATE_HPP
+
+#include <vector>
+
+#include "decode/blur_model.hpp"
+#include "decode/disc_pixels.hpp"
+#include "decode/marker_frame.hpp"
+
+namespace mrt {
+namespace decode {
+
+// What the template draws in the barcode block: nothing known yet (the
+// block is left out of every comparison), or each cell's darkness (0 white
+// .. 1 black): an ID's bits, or the darkness a read found, which lets the
+// heading be refined before the ID is certain.
+struct MarkerInk {
+  bool known = false;
+  float cell[6] = {0, 0, 0, 0, 0, 0};
+
+  static MarkerInk pentagon_only() { return {}; }
+  static MarkerInk of_id(int id) {
+    MarkerInk ink;
+    ink.known = id >= 0 && id <= 63;
+    for (int b = 0; b < 6; ++b) ink.cell[b] = ink.known && ((id >> b) & 1) ? 1.0f : 0.0f;
+    return ink;
+  }
+  static MarkerInk of_cells(const double darkness[6]) {
+    MarkerInk ink;
+    ink.known = true;
+    for (int b = 0; b < 6; ++b) ink.cell[b] = static_cast<float>(darkness[b] < 0 ? 0 : darkness[b] > 1 ? 1 : darkness[b]);
+    return ink;
+  }
+};
+
+// The blur a template is drawn with, in the marker's fitted frame.
+struct TemplateBlur {
+  double soft_edge = 0.8;              // half-width of the edges' linear ramp, px
+  double motion_x = 0, motion_y = 0;   // the motion smear as a vector, px (0: none)
+  int shifts = 1;                      // positions the smear is averaged over
+};
+
+// The template blur of a marker with `blur`, read in `frame`.
+TemplateBlur template_blur(const BlurEstimate& blur, const MarkerFrame& frame);
+
+// Darkness of the marker with `ink` at `heading` (marker frame), for every
+// pixel of `px` (padded size), into dark and use (0 in the barcode block
+// when the ink is not known).
+void marker_darkness(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
+                     const TemplateBlur& blur, std::vector<float>& dark, std::vector<float>& use);
+
+}  // namespace decode
+}  // namespace mrt
+
+#endif

@@ -1,0 +1,48 @@
+// Things lying over a marker: a cable across it, a glint on it. Where the
+// marker is known to be white (the disc between the pentagon, the barcode
+// block and the ring) anything dark is not the marker, and where it is
+// known to be black (the pentagon's core) anything bright is not either.
+// A cable is straight, so the dark pixels found there give its line, which
+// runs on over the barcode cells too: its pixels are left out of the
+// heading and barcode fits, and a cell it hides is read from its other
+// pixels or stays unknown.
+#ifndef MRT_DECODE_OCCLUDER_MASK_HPP
+#define MRT_DECODE_OCCLUDER_MASK_HPP
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "decode/disc_pixels.hpp"
+
+namespace mrt {
+namespace decode {
+
+struct OccluderMask {
+  int dark = 0;            // dark pixels where the marker is white
+  int bright = 0;          // bright pixels where it is black
+  bool line = false;       // the dark ones lie along a line (a cable)
+  double line_nx = 0, line_ny = 0, line_offset = 0;  // n . (dx, dy) = offset, fitted frame px
+  double half_width = 0;   // px
+  int masked = 0;          // pixels whose weight was set to 0
+};
+
+
+// Finds occluders in `px` for a marker of radius R at `heading` (fitted
+// frame) whose edges are blurred by about `blur_px`, and sets the weight
+// of their pixels to 0. `ring_gaps` are points (fitted frame px) where the
+// ring is broken: a cable crossing the ring leaves gaps on its line.
+OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, double blur_px,
+                            const std::vector<cv::Point2d>& ring_gaps);
+
+// A glint is a bright spot that clips at its heart and brightens its
+// surroundings: where the disc's white itself does not clip (white_clips
+// of DiscPixels), the pixels
+// within `halo` px of a clipped one in `raw` (the crop `px` came from) get
+// weight 0. Returns how many.
+int mask_glints(DiscPixels& px, const cv::Mat& raw, double halo);
+
+}  // namespace decode
+}  // namespace mrt
+
+#endif

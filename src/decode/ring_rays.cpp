@@ -1,0 +1,168 @@
+#include "decode/ring_rays.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "decode/simd_loops.hpp"
+
+namespace mrt {
+namespace decode {
+
+namespace {
+
+struct RayDirections {
+  double dx[kRingRays], dy[kRingRays];
+  RayDirections() {
+    for (int k = 0; k < kRingRays; ++k) {
+      dx[k] = std::cos(2 * CV_PI * k / kRingRays);
+      dy[k] = std::sin(2 * CV_PI * k / kRingRays);
+    }
+  }
+};
+const RayDirections kRayDir;
+
+// Bilinear samples x0 + j sx, y0 + j sy for j < n, all of whose 2 x 2
+// neighbourhoods lie in the image (the caller checked).
+MRT_SIMD_CLONES void sample_ray(const float* __restrict base, int stride, float x0, float y0, float sx,
+                                float sy, int n, float* __restrict out) {
+  for (int j = 0; j < n; ++j) {
+    const float x = x0 + static_cast<float>(j) * sx, y = y0 + static_cast<float>(j) * sy;
+    const int ix = static_cast<int>(x), iy = static_cast<int>(y);
+    const float fx = x - static_cast<float>(ix), fy = y - static_cast<float>(iy);
+    const int i = iy * stride + ix;
+    const float a = base[i], b = base[i + 1], c = base[i + stride], d = base[i + stride + 1];
+    const float top = a + (b - a) * fx, bottom = c + (d - c) * fx;
+    out[j] = top + (bottom - top) * fy;
+  }
+}
+
+double median_of(std::vector<double>& v) {
+  if (v.empty()) return 0;
+  const size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + m, v.end());
+  return v[m];
+}
+
+// The run of one ray's profile that is this ring: the first run above
+// `weak` whose peak reaches `strong`, else the highest run above `weak`.
+// Returns the peak's index, or -1.
+int ring_run_peak(const float* p, int n, float weak, float strong) {
+  int best = -1;
+  for (int j = 1; j < n;) {
+    if (p[j] < weak) {
+      ++j;
+      continue;
+    }
+    int peak = j;
+    for (; j < n && p[j] >= weak; ++j)
+      if (p[j] > p[peak]) peak = j;
+    if (p[peak] >= strong) return peak;
+    if (best < 0 || p[peak] > p[best]) best = peak;
+  }
+  return best;
+}
+
+}  // namespace
+
+double ray_dx(int k) { return kRayDir.dx[k]; }
+double ray_dy(int k) { return kRayDir.dy[k]; }
+
+void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, RayScan& out) {
+  out.origin_x = span.origin_x;
+  out.origin_y = span.origin_y;
+  out.level = 0;
+  out.visible = 0;
+  out.rays = 0;
+  out.points.clear();
+  for (RayCrossing& c : out.crossing) c = RayCrossing{};
+  std::fill(out.complete, out.complete + kRingRays, false);
+  const int samples = std::max(4, static_cast<int>((span.r_last - span.r_first) / span.step) + 1);
+  const int ray_step = std::max(1, span.ray_step);
+  static thread_local std::vector<float> prof;  // ray-major: ray k / ray_step, then sample
+  prof.resize(static_cast<size_t>(kRingRays / ray_step + 1) * samples);
+  int len[kRingRays] = {};
+  // Bilinear sampling reads (x + 1, y + 1): keep one pixel inside `valid`.
+  const double xlo = valid.x, ylo = valid.y;
+  const double xhi = valid.x + valid.width - 1.001, yhi = valid.y + valid.height - 1.001;
+  const float* base = img.ptr<float>(0);
+  const int stride = static_cast<int>(img.step1());
+  static thread_local std::vector<double> maxima;
+  maxima.clear();
+  for (int k = 0; k < kRingRays; k += ray_step) {
+    ++out.rays;
+    const double dx = kRayDir.dx[k], dy = kRayDir.dy[k];
+    const double x0 = span.origin_x + span.r_first * dx, y0 = span.origin_y + span.r_first * dy;
+    const double sx = span.step * dx, sy = span.step * dy;
+    // The samples lie on a segment, so the ones inside the (convex) box are
+    // a prefix: from the first that leaves it on, the ray has ended.
+    auto inside = [&](int j) {
+      const double x = x0 + j * sx, y = y0 + j * sy;
+      return x >= xlo && y >= ylo && x < xhi && y < yhi;
+    };
+    int n = 0;
+    if (inside(0)) {
+      n = samples;
+      if (!inside(samples - 1)) {
+        int lo = 0, hi = samples - 1;  // inside(lo), !inside(hi)
+        while (hi - lo > 1) {
+          const int m = (lo + hi) / 2;
+          (inside(m) ? lo : hi) = m;
+        }
+        n = hi;
+      }
+    }
+    len[k] = n;
+    out.complete[k] = n == samples;
+    float* p = &prof[static_cast<size_t>(k / ray_step) * samples];
+    sample_ray(base, stride, static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(sx),
+               static_cast<float>(sy), n, p);
+    if (n == samples) maxima.push_back(*std::max_element(p, p + n));
+  }
+  if (maxima.size() < static_cast<size_t>(out.rays / 4)) {
+    maxima.clear();
+    for (int k = 0; k < kRingRays; k += ray_step)
+      if (len[k] > 0) {
+        const float* p = &prof[static_cast<size_t>(k / ray_step) * samples];
+        maxima.push_back(*std::max_element(p, p + len[k]));
+      }
+  }
+  out.level = median_of(maxima);
+  if (!(out.level > 0)) return;
+  // A ray's ring run must reach 30 % of the typical level, and the first
+  // one reaching half of it is ours. Its edges lie at half the typical
+  // level, or at half its own peak where that is lower, so that a ring
+  // dimmed on one side (motion blur, a cable's shadow) keeps them; the
+  // typical level is the steadier of the two where both serve.
+  const float weak = static_cast<float>(0.3 * out.level), strong = static_cast<float>(0.5 * out.level);
+  for (int k = 0; k < kRingRays; k += ray_step) {
+    const float* p = &prof[static_cast<size_t>(k / ray_step) * samples];
+    const int n = len[k];
+    if (n == samples) ++out.visible;
+    if (n < 2 || p[0] >= strong) continue;
+    const int jp = ring_run_peak(p, n, weak, strong);
+    if (jp < 1) continue;
+    const float half = 0.5f * vmin(p[jp], static_cast<float>(out.level));
+    int j = jp;
+    while (j >= 1 && p[j - 1] >= half) --j;
+    if (j < 1) continue;
+    if (n < samples) ++out.visible;  // cut by the crop border, but after the ring began
+    const double dx = kRayDir.dx[k], dy = kRayDir.dy[k];
+    RayCrossing& c = out.crossing[k];
+    c.found = true;
+    c.peak = p[jp];
+    c.r_inner = span.r_first + (j - 1 + (half - p[j - 1]) / (p[j] - p[j - 1])) * span.step;
+    out.points.push_back({span.origin_x + c.r_inner * dx, span.origin_y + c.r_inner * dy, EdgeKind::Inner, k, true});
+    int m = jp + 1;
+    while (m < n && p[m] >= half) ++m;
+    if (m >= n) continue;
+    const double r_out = span.r_first + (m - 1 + (p[m - 1] - half) / (p[m - 1] - p[m])) * span.step;
+    // A touching neighbour's ring or a distractor fused to this ring makes
+    // the run too wide: its outer edge is not ours.
+    if (r_out - c.r_inner > span.max_run_width) continue;
+    c.r_outer = r_out;
+    out.points.push_back({span.origin_x + r_out * dx, span.origin_y + r_out * dy, EdgeKind::Outer, k, true});
+  }
+}
+
+}  // namespace decode
+}  // namespace mrt

@@ -1,0 +1,33 @@
+// One body per hot loop, vectorised by the compiler: the loops are plain C++
+// written so that GCC and Clang vectorise them (value min/max instead of
+// std::min/max, whose reference results block if-conversion; reductions
+// under `#pragma omp simd`, built with -fopenmp-simd), and MRT_SIMD_CLONES
+// compiles such a function twice, for baseline x86-64 and for x86-64-v3
+// (AVX2 + FMA), with the loader picking the clone once at start-up. Other
+// CPUs get the one portable build.
+#ifndef MRT_DECODE_SIMD_LOOPS_HPP
+#define MRT_DECODE_SIMD_LOOPS_HPP
+
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__) && !defined(MRT_NO_SIMD_CLONES)
+#define MRT_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define MRT_SIMD_CLONES
+#endif
+
+namespace mrt {
+namespace decode {
+
+inline float vmin(float a, float b) { return a < b ? a : b; }
+inline float vmax(float a, float b) { return a > b ? a : b; }
+inline float vclamp01(float v) { return vmin(1.0f, vmax(0.0f, v)); }
+inline float vabs(float v) { return v < 0 ? -v : v; }
+inline double vmin(double a, double b) { return a < b ? a : b; }
+inline double vmax(double a, double b) { return a > b ? a : b; }
+inline double vabs(double v) { return v < 0 ? -v : v; }
+inline int vmin(int a, int b) { return a < b ? a : b; }
+inline int vmax(int a, int b) { return a > b ? a : b; }
+
+}  // namespace decode
+}  // namespace mrt
+
+#endif
