@@ -146,6 +146,9 @@ typedef struct mrt_params {
   int decode_threads;   /* threads for per-robot decoding; 0 = all cores: 0 */
   float radius_min_px;  /* smallest ring radius reported, px; 0 = MRT_RADIUS_RANGE_LOW x radius_px: 0 */
   float radius_max_px;  /* largest ring radius reported, px; 0 = MRT_RADIUS_RANGE_HIGH x radius_px: 0 */
+  int unique_ids;       /* 1: each ID is on one robot at most, so two robots read as one ID are at
+                           least one misread: the one that fits it far better keeps it, the other(s)
+                           become MRT_ID_UNKNOWN (mrt_frame_info.id_conflicts); 0: IDs repeat: 1 */
 } mrt_params;
 
 MRT_API void mrt_params_default(mrt_params *params);
@@ -233,6 +236,7 @@ typedef struct mrt_frame_info {
   uint32_t rejected[MRT_REJECT_REASONS]; /* clusters not reported, per reason */
   uint32_t unknown_ids;    /* robots reported with id MRT_ID_UNKNOWN (a barcode cell was ambiguous) */
   uint32_t unknown_headings; /* robots reported with a NaN heading (the pentagon was unreadable) */
+  uint32_t id_conflicts;   /* of unknown_ids: read as an ID another robot in the frame held as well */
   float radius_px;         /* the radius_px the frame was tracked with (the estimate when it was 0) */
   float radius_median_px;  /* median fitted radius of the frame's robots, 0 if none */
 } mrt_frame_info;

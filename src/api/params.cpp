@@ -104,6 +104,7 @@ mrt_status validate_params(const mrt_params &p, std::string &m) {
   if (p.max_robots < 1 || p.max_robots > 65536) return bad("max_robots must be 1..65536");
   if (p.max_candidates < 1024 || p.max_candidates > (1 << 24)) return bad("max_candidates must be 1024..16777216");
   if (p.decode_threads < 0 || p.decode_threads > 256) return bad("decode_threads must be 0..256");
+  if (p.unique_ids != 0 && p.unique_ids != 1) return bad("unique_ids must be 0 or 1");
   return MRT_SUCCESS;
 }
 
@@ -135,6 +136,7 @@ decode::DecoderConfig decoder_config(const mrt_params &p) {
   c.radius_max_px = effective_radius_max(p);
   c.bayer = p.bayer;
   c.num_colors = p.num_colors;
+  c.unique_ids = p.unique_ids != 0;
   return c;
 }
 
@@ -167,4 +169,5 @@ extern "C" void mrt_params_default(mrt_params *p) {
   p->sobel_threshold = 32;
   p->max_robots = 1024;
   p->max_candidates = 262144;
+  p->unique_ids = 1;
 }

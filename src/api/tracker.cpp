@@ -39,6 +39,13 @@ struct FrameResult {
   double cluster_ms = 0, decode_ms = 0;
 };
 
+// A cluster of candidates wider than this is taken apart: two touching
+// robots lie 2 R apart, and a cloud as wide as the largest ring allowed
+// (1.2 R) merges neighbours whose clouds reach towards each other. A ring
+// larger than R may be split in parts; each part decodes the same robot, and
+// remove_duplicates keeps one.
+float split_extent_px(const mrt::decode::DecoderConfig &decoder) { return decoder.radii().nominal; }
+
 // Detection, clustering and decoding of one uploaded frame with `detector`
 // and `decoder`.
 FrameResult detect_and_decode(mrt_tracker *t, mrt::detect::FrameDetector &detector,
@@ -55,7 +62,7 @@ FrameResult detect_and_decode(mrt_tracker *t, mrt::detect::FrameDetector &detect
   }
   const auto t_cluster = Clock::now();
   const std::vector<mrt::decode::Cluster> clusters = mrt::decode::cluster_and_split(
-      t->raw, detector.config().step, link_distance, decoder.radii().max, t->decode_pool.get());
+      t->raw, detector.config().step, link_distance, split_extent_px(decoder), t->decode_pool.get());
   r.cluster_ms = ms_since(t_cluster);
   r.clusters = clusters.size();
   const auto t_decode = Clock::now();
@@ -146,6 +153,7 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
     std::copy(r.decoded.rejected, r.decoded.rejected + MRT_REJECT_REASONS, info->rejected);
     info->unknown_ids = r.decoded.unknown_ids;
     info->unknown_headings = r.decoded.unknown_headings;
+    info->id_conflicts = r.decoded.id_conflicts;
     info->radius_px = t->params.radius_px;
     std::vector<float> radii;
     for (const auto &f : found) radii.push_back(f.radius);

@@ -30,6 +30,15 @@ constexpr double kModelBlurFloorPx = 0.7;
 // corners of the outer column: enough to read them without the ring.
 constexpr double kRingFreeShare = 0.70;
 
+// Pixels that fit no marker (beyond 4.685 robust sigmas) in over this share
+// of the disc make the fit robust: Tukey weights, and candidates compared by
+// truncated squares.
+constexpr double kContaminatedShare = 0.02;
+
+// The pixels a misfit of the model is shared by: a Gaussian blur's
+// footprint, 2 pi sigma^2 (Gaussian-correlated errors' effective area).
+constexpr double kMisfitFootprint = 2 * M_PI;
+
 
 // The pentagon's three distance terms (see marker_template.cpp).
 struct PentagonTerms {
@@ -155,14 +164,6 @@ void add_basis(const DiscPixels& px, int n, const BasisLoop& L, bool first, floa
   }
 }
 
-MRT_SIMD_CLONES float weighted_dot(const float* __restrict a, const float* __restrict b,
-                                   const float* __restrict w, int n) {
-  float sum = 0;
-#pragma omp simd reduction(+ : sum)
-  for (int i = 0; i < n; ++i) sum += w[i] * a[i] * b[i];
-  return sum;
-}
-
 // e_i = v_i - sum_p X_p(i) theta_p.
 MRT_SIMD_CLONES void residuals(const float* __restrict X, const float* __restrict v, int n, const float* theta,
                                float* __restrict e) {
@@ -174,52 +175,51 @@ MRT_SIMD_CLONES void residuals(const float* __restrict X, const float* __restric
   }
 }
 
-// Solves the n x n symmetric positive definite system A x = b (row-major,
-// lower part read) by Cholesky, and the diagonal of A^-1 when inv_diag is
-// not null; false when a pivot vanishes.
-bool spd_solve(const double* A, const double* b, int n, double* x, double* inv_diag = nullptr) {
-  double L[kColumns * kColumns] = {};
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j <= i; ++j) {
-      double sum = A[i * n + j];
-      for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
-      if (i == j) {
-        if (!(sum > 1e-9)) return false;
-        L[i * n + i] = std::sqrt(sum);
-      } else {
-        L[i * n + j] = sum / L[j * n + j];
+// The Cholesky factor of an n x n symmetric positive definite matrix
+// (n <= kColumns), for solves and the inverse.
+struct Cholesky {
+  int n = 0;
+  double L[kColumns * kColumns];
+
+  // A row-major (lower part read); false when a pivot vanishes.
+  bool factor(const double* A, int size) {
+    n = size;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j) {
+        double sum = A[i * n + j];
+        for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
+        if (i == j) {
+          if (!(sum > 1e-9)) return false;
+          L[i * n + i] = std::sqrt(sum);
+        } else {
+          L[i * n + j] = sum / L[j * n + j];
+        }
       }
-    }
-  auto solve = [&](const double* rhs, double* out) {
+    return true;
+  }
+  void solve(const double* b, double* x) const {
     double y[kColumns];
     for (int i = 0; i < n; ++i) {
-      double sum = rhs[i];
+      double sum = b[i];
       for (int k = 0; k < i; ++k) sum -= L[i * n + k] * y[k];
       y[i] = sum / L[i * n + i];
     }
     for (int i = n - 1; i >= 0; --i) {
       double sum = y[i];
-      for (int k = i + 1; k < n; ++k) sum -= L[k * n + i] * out[k];
-      out[i] = sum / L[i * n + i];
-    }
-  };
-  solve(b, x);
-  if (inv_diag) {
-    // (A^-1)_pp = |L^-1 e_p|^2: forward substitution from row p on.
-    for (int p = 0; p < n; ++p) {
-      double y[kColumns] = {};
-      double sum = 0;
-      for (int i = p; i < n; ++i) {
-        double t = i == p ? 1.0 : 0.0;
-        for (int k = p; k < i; ++k) t -= L[i * n + k] * y[k];
-        y[i] = t / L[i * n + i];
-        sum += y[i] * y[i];
-      }
-      inv_diag[p] = sum;
+      for (int k = i + 1; k < n; ++k) sum -= L[k * n + i] * x[k];
+      x[i] = sum / L[i * n + i];
     }
   }
-  return true;
-}
+  // Columns [first, last) of A^-1 (row-major n x n; the rest untouched).
+  void inverse_columns(int first, int last, double* out) const {
+    for (int p = first; p < last; ++p) {
+      double unit[kColumns] = {}, col[kColumns];
+      unit[p] = 1;
+      solve(unit, col);
+      for (int q = 0; q < n; ++q) out[q * n + p] = col[q];
+    }
+  }
+};
 
 // The weighted normal equations of the design: A = X^T W X, b = X^T W v,
 // vv = v^T W v.
@@ -229,25 +229,94 @@ struct NormalEquations {
   double vv;
 };
 
+// Sixteen weighted products at once: sums over i of wa[r][i] * b[c][i] for
+// four rows r and four columns c. Blocks of the Gram matrix this way load
+// each column once per block instead of once per product.
+MRT_SIMD_CLONES void gram_block(const float* __restrict a0, const float* __restrict a1, const float* __restrict a2,
+                                const float* __restrict a3, const float* __restrict b0, const float* __restrict b1,
+                                const float* __restrict b2, const float* __restrict b3, int n, float out[16]) {
+  float s00 = 0, s01 = 0, s02 = 0, s03 = 0, s10 = 0, s11 = 0, s12 = 0, s13 = 0;
+  float s20 = 0, s21 = 0, s22 = 0, s23 = 0, s30 = 0, s31 = 0, s32 = 0, s33 = 0;
+#pragma omp simd reduction(+ : s00, s01, s02, s03, s10, s11, s12, s13, s20, s21, s22, s23, s30, s31, s32, s33)
+  for (int i = 0; i < n; ++i) {
+    const float x0 = a0[i], x1 = a1[i], x2 = a2[i], x3 = a3[i];
+    const float y0 = b0[i], y1 = b1[i], y2 = b2[i], y3 = b3[i];
+    s00 += x0 * y0; s01 += x0 * y1; s02 += x0 * y2; s03 += x0 * y3;
+    s10 += x1 * y0; s11 += x1 * y1; s12 += x1 * y2; s13 += x1 * y3;
+    s20 += x2 * y0; s21 += x2 * y1; s22 += x2 * y2; s23 += x2 * y3;
+    s30 += x3 * y0; s31 += x3 * y1; s32 += x3 * y2; s33 += x3 * y3;
+  }
+  const float s[16] = {s00, s01, s02, s03, s10, s11, s12, s13, s20, s21, s22, s23, s30, s31, s32, s33};
+  for (int k = 0; k < 16; ++k) out[k] = s[k];
+}
+
+MRT_SIMD_CLONES void weigh_column(const float* __restrict x, const float* __restrict w, int n, float* __restrict out) {
+  for (int i = 0; i < n; ++i) out[i] = x[i] * w[i];
+}
+
+// The design with the pixel values as one more column: its weighted Gram
+// matrix holds A, b and vv at once.
+constexpr int kGramColumns = kColumns + 1;
+
 // Columns left out (the ring's and the floor's where the pixels used lie
 // beyond their reach) get an identity row: their parameters solve to 0.
 void normal_equations(const float* X, const float* v, const float* w, int n, const bool* present,
                       NormalEquations& ne) {
-  for (int p = 0; p < kColumns; ++p) {
-    for (int q = 0; q <= p; ++q)
-      ne.A[p * kColumns + q] = ne.A[q * kColumns + p] =
-          present[p] && present[q] ? weighted_dot(X + p * n, X + q * n, w, n) : (p == q ? 1.0 : 0.0);
-    ne.b[p] = present[p] ? weighted_dot(X + p * n, v, w, n) : 0.0;
+  static thread_local std::vector<float> weighted;
+  weighted.resize(static_cast<size_t>(kGramColumns) * n);
+  const float* col[kGramColumns + 3];
+  float* wcol[kGramColumns + 3];
+  static thread_local std::vector<float> zeros;
+  zeros.assign(static_cast<size_t>(n), 0.0f);
+  int used[kGramColumns + 3], m = 0;
+  for (int p = 0; p < kGramColumns; ++p) {
+    if (p < kColumns && !present[p]) continue;
+    const float* x = p < kColumns ? X + static_cast<size_t>(p) * n : v;
+    used[m] = p;
+    col[m] = x;
+    wcol[m] = weighted.data() + static_cast<size_t>(p) * n;
+    weigh_column(x, w, n, wcol[m]);
+    ++m;
   }
-  ne.vv = weighted_dot(v, v, w, n);
+  const int blocks = (m + 3) / 4;
+  for (int k = m; k < blocks * 4; ++k) {  // padding columns of zeros
+    used[k] = -1;
+    col[k] = zeros.data();
+    wcol[k] = zeros.data();
+  }
+  double G[kGramColumns + 3][kGramColumns + 3] = {};
+  for (int br = 0; br < blocks; ++br)
+    for (int bc = br; bc < blocks; ++bc) {
+      float out[16];
+      const int r = 4 * br, c = 4 * bc;
+      gram_block(wcol[r], wcol[r + 1], wcol[r + 2], wcol[r + 3], col[c], col[c + 1], col[c + 2], col[c + 3], n, out);
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) G[r + i][c + j] = G[c + j][r + i] = out[4 * i + j];
+    }
+  for (int p = 0; p < kColumns; ++p) {
+    for (int q = 0; q < kColumns; ++q) ne.A[p * kColumns + q] = p == q ? 1.0 : 0.0;
+    ne.b[p] = 0;
+  }
+  ne.vv = 0;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      const int p = used[i], q = used[j];
+      if (p == kColumns && q == kColumns)
+        ne.vv = G[i][j];
+      else if (q == kColumns)
+        ne.b[p] = G[i][j];
+      else if (p < kColumns)
+        ne.A[p * kColumns + q] = G[i][j];
+    }
 }
 
-// The full fit: theta and the diagonal of the inverse normal matrix.
+// The full fit: theta and the span's and cells' columns of the inverse of
+// the (regularised) normal matrix.
 // Regularisation: cells pulled weakly towards "undecided" (y_b = S / 2),
 // which keeps cells with few pixels (frame border) from blowing up, and
 // the ring and floor terms towards 0, which keeps sites the ring barely
 // reaches regular.
-bool solve_full(const NormalEquations& ne, double lambda, double* theta, double* inv_diag) {
+bool solve_full(const NormalEquations& ne, double lambda, double* theta, double* inverse) {
   double A[kColumns * kColumns];
   std::copy(ne.A, ne.A + kColumns * kColumns, A);
   for (int bit = 0; bit < marker::kCells; ++bit) {
@@ -258,52 +327,60 @@ bool solve_full(const NormalEquations& ne, double lambda, double* theta, double*
     A[kSpan * kColumns + kSpan] += 0.25 * lambda;
   }
   for (int c = kRing0; c < kColumns; ++c) A[c * kColumns + c] += lambda;
-  return spd_solve(A, ne.b, kColumns, theta, inv_diag);
+  Cholesky chol;
+  if (!chol.factor(A, kColumns)) return false;
+  chol.solve(ne.b, theta);
+  // Only the span's and the cells' columns are ever read (errors, binary
+  // candidates).
+  if (inverse) chol.inverse_columns(kSpan, kCell0 + marker::kCells, inverse);
+  return true;
 }
 
-// The fit with binary cells `bits`: then the cells are part of the span's
-// column, and W, S, the ring and the floor terms are what is left to fit.
-// Returns the minimised (regularised) weighted sum of squares.
-constexpr int kBinaryParams = 2 + 4 + 1;  // W, S, ring per site, floor
-double binary_cells_cost(const NormalEquations& ne, int bits, double lambda) {
-  // The span's column becomes u = e_span + sum of the black cells' e_b;
-  // every other parameter keeps its own column.
-  const int single[kBinaryParams] = {kWhite, -1, kRing0, kRing0 + 1, kRing0 + 2, kRing0 + 3, kFloor};
-  double u[kColumns] = {};
-  u[kSpan] = 1;
-  for (int b = 0; b < marker::kCells; ++b) u[kCell0 + b] = (bits >> b) & 1;
-  double Au[kColumns], uAu = 0, ub = 0;
-  for (int i = 0; i < kColumns; ++i) {
-    double sum = 0;
-    for (int j = 0; j < kColumns; ++j) sum += ne.A[i * kColumns + j] * u[j];
-    Au[i] = sum;
-    uAu += u[i] * sum;
-    ub += u[i] * ne.b[i];
-  }
-  double N[kBinaryParams * kBinaryParams], r[kBinaryParams];
-  for (int p = 0; p < kBinaryParams; ++p) {
-    for (int q = 0; q < kBinaryParams; ++q) {
-      const int i = single[p], j = single[q];
-      N[p * kBinaryParams + q] = i < 0 && j < 0 ? uAu : i < 0 ? Au[j] : j < 0 ? Au[i] : ne.A[i * kColumns + j];
+// How much worse the fit gets when the cells are binary, `bits`, instead of
+// free: the least-squares cost of the six constraints y_b = S bit_b, from
+// the free fit theta and its inverse normal matrix (exact for the
+// quadratic cost; the cells' regularisation adds the same to every
+// candidate).
+double binary_cells_cost(const double* theta, const double* inverse, int bits) {
+  constexpr int m = marker::kCells;
+  double d[m], M[m * m];
+  const auto inv = [&](int p, int q) { return inverse[p * kColumns + q]; };
+  for (int j = 0; j < m; ++j) {
+    const double bj = (bits >> j) & 1;
+    d[j] = theta[kCell0 + j] - bj * theta[kSpan];
+    for (int k = 0; k <= j; ++k) {
+      const double bk = (bits >> k) & 1;
+      M[j * m + k] = inv(kCell0 + j, kCell0 + k) - bk * inv(kCell0 + j, kSpan) - bj * inv(kSpan, kCell0 + k) +
+                     bj * bk * inv(kSpan, kSpan);
     }
-    r[p] = single[p] < 0 ? ub : ne.b[single[p]];
   }
-  for (int p = 2; p < kBinaryParams; ++p) N[p * kBinaryParams + p] += lambda;
-  double x[kBinaryParams];
-  if (!spd_solve(N, r, kBinaryParams, x)) return 1e300;
-  double fitted = 0;
-  for (int p = 0; p < kBinaryParams; ++p) fitted += x[p] * r[p];
-  return ne.vv - fitted;
+  Cholesky chol;
+  if (!chol.factor(M, m)) return 1e300;
+  double x[m];
+  chol.solve(d, x);
+  double cost = 0;
+  for (int j = 0; j < m; ++j) cost += d[j] * x[j];
+  return cost;
 }
 
+// The median of |e| over the pixels of weight > 0, to half a level: a
+// histogram, not a selection (this runs once per round of every read).
 double median_abs(const std::vector<float>& e, const std::vector<float>& w, size_t n) {
-  static thread_local std::vector<float> a;
-  a.clear();
-  for (size_t i = 0; i < n; ++i)
-    if (w[i] > 0) a.push_back(std::abs(e[i]));
-  if (a.empty()) return 0;
-  std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
-  return a[a.size() / 2];
+  constexpr int kBins = 256;  // half-level bins up to 128 levels; beyond: the last
+  int hist[kBins] = {};
+  int m = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (w[i] <= 0) continue;
+    ++hist[std::min(kBins - 1, static_cast<int>(std::abs(e[i]) * 2))];
+    ++m;
+  }
+  if (m == 0) return 0;
+  int cum = 0;
+  for (int b = 0; b < kBins; ++b) {
+    cum += hist[b];
+    if (2 * cum > m) return 0.5 * b + 0.25;
+  }
+  return 0.5 * kBins;
 }
 
 }  // namespace
@@ -358,8 +435,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   // them below the top. Where the white does not clip they are glints, and
   // are left out altogether.
   wbase.assign(px.weight.begin(), px.weight.begin() + n);
-  int unclipped = 0;
-  for (size_t i = 0; i < count; ++i) unclipped += px.weight[i] > 0 && px.at_top[i] == 0;
+  const int unclipped = static_cast<int>(count) - px.clipped;
   const bool white_clips = px.white_clips;
   const bool censor = white_clips && unclipped >= 32 && unclipped < static_cast<int>(count);
   if (censor || !white_clips)
@@ -369,13 +445,10 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   e.resize(n);
   v.assign(px.value.begin(), px.value.begin() + n);
 
-  double theta[kColumns], inv_diag[kColumns];
+  double theta[kColumns];
   static thread_local NormalEquations ne;
-  double trace = 0;
-  for (int bit = 0; bit < marker::kCells; ++bit)
-    trace += weighted_dot(X.data() + (kCell0 + bit) * n, X.data() + (kCell0 + bit) * n, w.data(), n);
   const double span_guess = std::max(10.0, px.white - px.black);
-  const double lambda = 0.02 * trace / marker::kCells;
+  double lambda = 0;
   double scale = 0, weigh = 0;
   bool robust = false;
   // Rounds: least squares, then Tukey-weighted rounds while some pixels fit
@@ -383,7 +456,13 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   // change sides.
   for (int round = 0; round < 6; ++round) {
     normal_equations(X.data(), v.data(), w.data(), n, present, ne);
-    if (!solve_full(ne, lambda, theta, inv_diag)) return out;
+    if (round == 0) {
+      // The cells' pull towards "undecided": 2 % of a cell's own weight.
+      double trace = 0;
+      for (int bit = 0; bit < marker::kCells; ++bit) trace += ne.A[(kCell0 + bit) * kColumns + kCell0 + bit];
+      lambda = 0.02 * trace / marker::kCells;
+    }
+    if (!solve_full(ne, lambda, theta, nullptr)) return out;
     float th[kColumns];
     for (int p = 0; p < kColumns; ++p) th[p] = static_cast<float>(theta[p]);
     residuals(X.data(), v.data(), n, th, e.data());
@@ -399,7 +478,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
       far += std::abs(e[i]) > 4.685 * weigh;
     }
     out.outliers = used ? static_cast<double>(far) / used : 0;
-    robust |= far > used / 100;
+    robust |= far > kContaminatedShare * used;
     // The next round's weights: Tukey's once outliers showed; clipped
     // pixels count where the fit puts them below the sensor's top.
     const double c = 4.685 * weigh;
@@ -413,7 +492,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
       w[i] = wi;
     }
     if (!robust && flipped == 0) break;
-    if (robust && far <= used / 100 && flipped == 0) break;
+    if (robust && far <= kContaminatedShare * used && flipped == 0) break;
   }
   {
     double sw = 0, sv = 0, sm = 0, svv = 0, smm = 0, svm = 0;
@@ -430,6 +509,10 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     const double cvm = svm - sv * sm / std::max(sw, 1e-9);
     out.fit_correlation = cvv > 0 && cmm > 0 ? cvm / std::sqrt(cvv * cmm) : 0;
   }
+  // The inverse normal matrix of the final fit: the cells' errors, and the
+  // binary candidates' costs.
+  double inverse[kColumns * kColumns];
+  if (!solve_full(ne, lambda, theta, inverse)) return out;
   const double span = theta[kSpan];
   out.white = theta[kWhite];
   out.black = theta[kWhite] - span;
@@ -442,7 +525,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   out.margin = 0.5;
   for (int bit = 0; bit < marker::kCells; ++bit) {
     const double x = theta[kCell0 + bit] / span;
-    const double se = std::sqrt(std::max(0.0, inv_diag[kCell0 + bit]) * var) / span;
+    const double se = std::sqrt(std::max(0.0, inverse[(kCell0 + bit) * kColumns + kCell0 + bit]) * var) / span;
     out.darkness[bit] = x;
     out.error[bit] = se;
     const double m = std::abs(x - 0.5);
@@ -468,10 +551,10 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   // Where pixels fit no marker (a cable, a glint) the candidates are
   // compared by a truncated square of their residuals instead, at the full
   // fit's levels: pixels that fit no candidate then count the same for all.
-  const bool contaminated = out.outliers > 0.01 || scale > 2 * std::max(px.noise, 1.0);
-  const double truncate = contaminated ? 3 * weigh : 1e18;
+  const bool contaminated = out.outliers > kContaminatedShare || scale > 2 * std::max(px.noise, 1.0);
+  const double truncate = contaminated ? 5 * weigh : 1e18;
   auto cost_of = [&](int id) {
-    if (!contaminated && !censor) return binary_cells_cost(ne, id, lambda);  // (glints are out of ne)
+    if (!contaminated && !censor) return binary_cells_cost(theta, inverse, id);  // (glints are out of the fit)
     float th[kColumns];
     for (int p = 0; p < kColumns; ++p) th[p] = static_cast<float>(theta[p]);
     for (int b = 0; b < marker::kCells; ++b) th[kCell0 + b] = static_cast<float>((id >> b) & 1 ? span : 0.0);
@@ -485,7 +568,14 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     }
     return cost;
   };
-  const double var_evidence = contaminated ? weigh * weigh : var;
+  // What the pixels' noise does not explain is the model's misfit (edges a
+  // little off, a blur not quite Gaussian); unlike noise it is the same
+  // over a blur footprint, so a candidate gains as much from it as from
+  // that many independent pixels: it counts that many times.
+  const double noise_var = std::max(px.noise * px.noise, 1.0);
+  const double misfit_var = std::max(0.0, scale * scale - noise_var);
+  const double footprint = std::max(1.0, kMisfitFootprint * blur.sigma * blur.sigma);
+  const double var_evidence = (contaminated ? weigh * weigh : var) + misfit_var * (footprint - 1);
   // (Candidates of the clipped, uncontaminated fit are compared at its
   // levels, by their plain squares.)
   auto consider = [&](int id) {

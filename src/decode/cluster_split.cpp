@@ -1,6 +1,9 @@
 #include "decode/cluster_split.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <unordered_map>
 #include <tuple>
 
 namespace mrt {
@@ -48,11 +51,54 @@ class CandidateIndex {
   std::vector<uint32_t> start_, order_;
 };
 
+// An orphaned part with fewer candidates than this is the trail between
+// rings, not a robot.
+constexpr int kMinOrphanSupport = 3;
+
 // Whether a cluster whose members all score >= threshold is wider than one
 // robot can be and still has weaker members to shed.
 bool needs_split(const Cluster& c, int threshold, int scale, float max_extent_px) {
   const int extent = std::max(c.grid_x1 - c.grid_x0, c.grid_y1 - c.grid_y0) * scale;
   return extent > max_extent_px && threshold < c.max_score;
+}
+
+// Grid distance below which candidates link (cluster_candidates' rule).
+int max_link_of(int scale, float link_distance_px) {
+  if (!(std::isfinite(link_distance_px) && link_distance_px > 0.0f)) return -1;
+  return static_cast<int>(std::min(std::ceil(static_cast<double>(link_distance_px) / scale) - 1.0, 65535.0));
+}
+
+// The candidates of `part`'s box below `min_score` that link to none of
+// `kept`: a robot whose votes all lie below the level at which its
+// stronger neighbours came apart, with the trail to them. Cells of side
+// max_link + 1 make "links to a kept member" a 3 x 3 lookup.
+void orphans_of(const std::vector<Candidate>& kept, const std::vector<Candidate>& all, const Cluster& part,
+                int min_score, int max_link, std::vector<Candidate>& out) {
+  out.clear();
+  if (max_link < 0) return;
+  const int side = max_link + 1;
+  auto key = [](int cx, int cy) {
+    return (static_cast<uint64_t>(static_cast<uint32_t>(cx)) << 32) | static_cast<uint32_t>(cy);
+  };
+  std::unordered_map<uint64_t, std::vector<uint32_t>> cells;
+  for (uint32_t i = 0; i < kept.size(); ++i) cells[key(kept[i].x / side, kept[i].y / side)].push_back(i);
+  for (const Candidate& k : all) {
+    if (k.score >= min_score || k.x < part.grid_x0 || k.x > part.grid_x1 || k.y < part.grid_y0 || k.y > part.grid_y1)
+      continue;
+    const int cx = k.x / side, cy = k.y / side;
+    bool linked = false;
+    for (int dy = -1; dy <= 1 && !linked; ++dy)
+      for (int dx = -1; dx <= 1 && !linked; ++dx) {
+        const auto it = cells.find(key(cx + dx, cy + dy));
+        if (it == cells.end()) continue;
+        for (uint32_t j : it->second)
+          if (std::abs(kept[j].x - k.x) <= max_link && std::abs(kept[j].y - k.y) <= max_link) {
+            linked = true;
+            break;
+          }
+      }
+    if (!linked) out.push_back(k);
+  }
 }
 
 // One too-wide cluster taken apart level by level; its parts go to `out`.
@@ -63,7 +109,9 @@ void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, 
     int threshold;  // the members all have score >= threshold
   };
   std::vector<Pending> work{{wide, 0}};
-  std::vector<Candidate> members;
+  std::vector<Candidate> all, members, kept, orphans;
+  index.query(wide, 0, all);
+  const int max_link = max_link_of(scale, link_distance_px);
   while (!work.empty()) {
     Pending p = work.back();
     work.pop_back();
@@ -77,8 +125,16 @@ void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, 
     int weakest = 255;
     for (const auto& k : members) weakest = std::min<int>(weakest, k.score);
     const int next = std::max(p.threshold, weakest) + 1;
-    index.query(p.c, next, members);
-    for (const Cluster& c : cluster_candidates(members, scale, link_distance_px)) work.push_back({c, next});
+    kept.clear();
+    for (const auto& k : members)
+      if (k.score >= next) kept.push_back(k);
+    for (const Cluster& c : cluster_candidates(kept, scale, link_distance_px)) work.push_back({c, next});
+    // A weaker robot between two stronger ones can lose its last votes at
+    // the level that parts them: it is kept as the cluster of its own votes,
+    // found where they were dropped (a robot's best score is dropped once).
+    orphans_of(kept, all, p.c, next, max_link, orphans);
+    for (const Cluster& c : cluster_candidates(orphans, scale, link_distance_px))
+      if (c.support >= kMinOrphanSupport && c.max_score == weakest) out.push_back(c);
   }
 }
 

@@ -26,6 +26,7 @@ struct FrameDecode {
   std::vector<Rejection> rejections;     // in cluster order, duplicates last
   uint32_t rejected[MRT_REJECT_REASONS] = {};
   uint32_t unknown_ids = 0, unknown_headings = 0;  // among poses
+  uint32_t id_conflicts = 0;                       // of unknown_ids: read as an ID another robot held too
 };
 
 // Decodes each cluster (threads: 0 = hardware concurrency), drops clusters

@@ -56,5 +56,26 @@ void remove_duplicates(std::vector<DecodedPose>& poses, float radius_px, std::ve
   poses.resize(w);
 }
 
+int resolve_id_conflicts(std::vector<DecodedPose>& poses) {
+  std::unordered_map<int, std::vector<size_t>> by_id;
+  for (size_t i = 0; i < poses.size(); ++i)
+    if (poses[i].id >= 0) by_id[poses[i].id].push_back(i);
+  int cleared = 0;
+  for (auto& entry : by_id) {
+    std::vector<size_t>& claim = entry.second;
+    if (claim.size() < 2) continue;
+    std::stable_sort(claim.begin(), claim.end(),
+                     [&](size_t a, size_t b) { return poses[a].id_evidence > poses[b].id_evidence; });
+    const bool first_holds = poses[claim[0]].id_evidence >= kConflictEvidenceRatio * poses[claim[1]].id_evidence;
+    for (size_t k = first_holds ? 1 : 0; k < claim.size(); ++k) {
+      DecodedPose& p = poses[claim[k]];
+      p.id = MRT_ID_UNKNOWN;
+      p.id_evidence = 0;
+      ++cleared;
+    }
+  }
+  return cleared;
+}
+
 }  // namespace decode
 }  // namespace mrt

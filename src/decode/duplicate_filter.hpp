@@ -18,6 +18,13 @@ namespace decode {
 void remove_duplicates(std::vector<DecodedPose>& poses, float radius_px,
                        std::vector<DecodedPose>* removed = nullptr);
 
+// One ID on two robots: at least one was misread. The one whose ID has
+// kConflictEvidenceRatio times the evidence of every other keeps it; the
+// others, or all where none stands out so, become MRT_ID_UNKNOWN. Returns
+// how many poses lost their ID.
+constexpr float kConflictEvidenceRatio = 4.0f;
+int resolve_id_conflicts(std::vector<DecodedPose>& poses);
+
 }  // namespace decode
 }  // namespace mrt
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "decode/simd_loops.hpp"
 
 namespace mrt {
 namespace decode {
@@ -13,43 +12,6 @@ namespace {
 double wrap_angle(double a) {
   a = std::remainder(a, 2 * M_PI);
   return a <= -M_PI ? a + 2 * M_PI : a;
-}
-
-// Sums over the used pixels of the model darkness t and the seen darkness
-// s (-1/2 white .. +1/2 black, from the disc's levels).
-struct MatchSums {
-  double w = 0;           // pixels used
-  double match = 0;       // (2t - 1) s
-  double t = 0, tt = 0, s = 0, ss = 0, ts = 0;
-};
-
-MRT_SIMD_CLONES MatchSums match_sums(const float* __restrict v, const float* __restrict dark,
-                                     const float* __restrict use, int n, float white, float inv_span) {
-  float w = 0, match = 0, st = 0, stt = 0, ss_ = 0, sss = 0, sts = 0;
-#pragma omp simd reduction(+ : w, match, st, stt, ss_, sss, sts)
-  for (int i = 0; i < n; ++i) {
-    const float t = dark[i], u = use[i];
-    const float s = (white - v[i]) * inv_span - 0.5f;
-    const float wt = u * (2 * t - 1);
-    w += u;
-    match += wt * s;
-    st += u * t;
-    stt += u * t * t;
-    ss_ += u * s;
-    sss += u * s * s;
-    sts += u * t * s;
-  }
-  return {w, match, st, stt, ss_, sss, sts};
-}
-
-MatchSums accumulate(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
-                     const TemplateBlur& blur) {
-  static thread_local std::vector<float> dark, use;
-  const double span = px.white - px.black;
-  if (px.count == 0 || !(span > 0) || !(radius > 0)) return {};
-  marker_darkness(px, radius, heading, ink, blur, dark, use);
-  return match_sums(px.value.data(), dark.data(), use.data(), static_cast<int>(px.value.size()),
-                    static_cast<float>(px.white), static_cast<float>(1.0 / span));
 }
 
 // Successive parabolic interpolation around `a`: a vertex step when `a` is
@@ -88,14 +50,14 @@ HeadingFit parabolic_peak(const DiscPixels& px, double radius, const MarkerInk& 
 
 double marker_match(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
                     const TemplateBlur& blur) {
-  const MatchSums m = accumulate(px, radius, heading, ink, blur);
+  const TemplateSums m = template_sums(px, radius, heading, ink, blur, false);
   // (s - 1/2) is +-1/2 on clean black and white: a perfect match scores ~1.
   return m.w > 0 ? 2.0 * m.match / m.w : 0;
 }
 
 double marker_correlation(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
                           const TemplateBlur& blur) {
-  const MatchSums m = accumulate(px, radius, heading, ink, blur);
+  const TemplateSums m = template_sums(px, radius, heading, ink, blur, true);
   if (!(m.w > 0)) return 0;
   const double cov = m.ts - m.t * m.s / m.w, vt = m.tt - m.t * m.t / m.w, vs = m.ss - m.s * m.s / m.w;
   return vt > 1e-9 && vs > 1e-9 ? cov / std::sqrt(vt * vs) : 0;
@@ -106,7 +68,9 @@ HeadingFit fit_heading(const DiscPixels& px, double radius, const TemplateBlur& 
   if (px.count < 16 || !(px.white - px.black > 0) || !(radius > 1)) return fit;
   // Coarse: every 15 degrees on every 4th to 8th pixel (at least ~40 of
   // them: every 8th from R ~ 13 px up). The pentagon covers about half the
-  // disc, so the match peak is far wider than the step.
+  // disc, so the match peak is far wider than the step; 16 steps of 22.5
+  // degrees found the same peaks, but left the final headings less precise
+  // (small16 0.22 against 0.19 deg RMS).
   constexpr int kCoarse = 24;
   static thread_local DiscPixels sub;
   subsample(px, std::clamp(static_cast<int>(px.count / 40), 4, 8), sub);

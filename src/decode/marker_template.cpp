@@ -42,35 +42,89 @@ struct DarknessLoop {
   bool full;
 };
 
+// The model darkness of one pixel at (dx, dy) (px, marker frame), and
+// whether it is used.
 template <bool full>
-MRT_SIMD_CLONES void darkness_pass(const float* __restrict dxs, const float* __restrict dys, int n,
-                                   const DarknessLoop& L, float weight, float* __restrict dark,
-                                   float* __restrict use) {
-  const float fc = L.fc, fs = L.fs, sx = L.shift_x, sy = L.shift_y;
-  const float psx = L.psx, psy = L.psy, psoff = L.psoff, phy = L.phy, hc = L.half_cell;
-  const float cu0 = L.cu[0], cu1 = L.cu[1], cu2 = L.cu[2], cw0 = L.cw[0], cw1 = L.cw[1];
-  const float m0 = L.cell[0], m1 = L.cell[1], m2 = L.cell[2], m3 = L.cell[3], m4 = L.cell[4], m5 = L.cell[5];
-  const float mx0 = L.mx0, mx1 = L.mx1, my = L.my;
+inline float pixel_darkness(float dx, float dy, const DarknessLoop& L, float& used) {
+  const float u = dx * L.fc + dy * L.fs, w = dy * L.fc - dx * L.fs;
+  const float aw = vabs(w);
+  const float sd = vmax(vmax(-u, aw - L.phy), u * L.psx + aw * L.psy - L.psoff);
+  float d = vclamp01(0.5f - sd);
+  if (full) {
+    const float hc = L.half_cell;
+    const float ru0 = vclamp01(hc - vabs(u - L.cu[0])), ru1 = vclamp01(hc - vabs(u - L.cu[1]));
+    const float ru2 = vclamp01(hc - vabs(u - L.cu[2]));
+    const float rw0 = vclamp01(hc - vabs(w - L.cw[0])), rw1 = vclamp01(hc - vabs(w - L.cw[1]));
+    const float cells = rw0 * (ru0 * L.cell[0] + ru1 * L.cell[1] + ru2 * L.cell[2]) +
+                        rw1 * (ru0 * L.cell[3] + ru1 * L.cell[4] + ru2 * L.cell[5]);
+    d = vmin(1.0f, d + cells);
+    used = 1.0f;
+  } else {
+    // The barcode's content is not known yet: don't care.
+    used = 1.0f - static_cast<float>(u > L.mx0) * static_cast<float>(u < L.mx1) * static_cast<float>(aw < L.my);
+  }
+  return d;
+}
+
+// The sums with the darkness computed on the fly: the common case of no
+// motion smear.
+// (`stats`: also the sums a correlation needs; a heading search needs
+// only w and match.)
+template <bool full, bool stats>
+MRT_SIMD_CLONES TemplateSums direct_sums(const float* __restrict dxs, const float* __restrict dys,
+                                         const float* __restrict vs, const float* __restrict ws, int n,
+                                         const DarknessLoop& loop, float white, float inv_span) {
+  const DarknessLoop L = loop;  // a local copy: nothing the loop stores can alias it
+  float w = 0, match = 0, st = 0, stt = 0, ss_ = 0, sss = 0, sts = 0;
+#pragma omp simd reduction(+ : w, match, st, stt, ss_, sss, sts)
   for (int i = 0; i < n; ++i) {
-    const float dx = dxs[i] - sx, dy = dys[i] - sy;
-    const float u = dx * fc + dy * fs, w = dy * fc - dx * fs;
-    const float aw = vabs(w);
-    const float sd = vmax(vmax(-u, aw - phy), u * psx + aw * psy - psoff);
-    float d = vclamp01(0.5f - sd);
-    if (full) {
-      const float ru0 = vclamp01(hc - vabs(u - cu0)), ru1 = vclamp01(hc - vabs(u - cu1));
-      const float ru2 = vclamp01(hc - vabs(u - cu2));
-      const float rw0 = vclamp01(hc - vabs(w - cw0)), rw1 = vclamp01(hc - vabs(w - cw1));
-      const float cells = rw0 * (ru0 * m0 + ru1 * m1 + ru2 * m2) + rw1 * (ru0 * m3 + ru1 * m4 + ru2 * m5);
-      d = vmin(1.0f, d + cells);
-      dark[i] += weight * d;
-    } else {
-      // The barcode's content is not known yet: don't care.
-      const float in_block = static_cast<float>(u > mx0) * static_cast<float>(u < mx1) * static_cast<float>(aw < my);
-      dark[i] += weight * d;
-      use[i] *= 1.0f - in_block;
+    float used;
+    const float t = pixel_darkness<full>(dxs[i], dys[i], L, used);
+    const float u = ws[i] * used;
+    const float s = (white - vs[i]) * inv_span - 0.5f;
+    w += u;
+    match += u * (2 * t - 1) * s;
+    if (stats) {
+      st += u * t;
+      stt += u * t * t;
+      ss_ += u * s;
+      sss += u * s * s;
+      sts += u * t * s;
     }
   }
+  return {w, match, st, stt, ss_, sss, sts};
+}
+
+// One motion position's darkness, added (times `weight`) into dark; use
+// collects the "used" factor.
+template <bool full>
+MRT_SIMD_CLONES void darkness_pass(const float* __restrict dxs, const float* __restrict dys, int n,
+                                   const DarknessLoop& loop, float weight, float* __restrict dark,
+                                   float* __restrict use) {
+  const DarknessLoop L = loop;
+  for (int i = 0; i < n; ++i) {
+    float used;
+    dark[i] += weight * pixel_darkness<full>(dxs[i] - L.shift_x, dys[i] - L.shift_y, L, used);
+    use[i] *= used;
+  }
+}
+
+MRT_SIMD_CLONES TemplateSums sums_of(const float* __restrict dark, const float* __restrict use,
+                                     const float* __restrict vs, int n, float white, float inv_span) {
+  float w = 0, match = 0, st = 0, stt = 0, ss_ = 0, sss = 0, sts = 0;
+#pragma omp simd reduction(+ : w, match, st, stt, ss_, sss, sts)
+  for (int i = 0; i < n; ++i) {
+    const float t = dark[i], u = use[i];
+    const float s = (white - vs[i]) * inv_span - 0.5f;
+    w += u;
+    match += u * (2 * t - 1) * s;
+    st += u * t;
+    stt += u * t * t;
+    ss_ += u * s;
+    sss += u * s * s;
+    sts += u * t * s;
+  }
+  return {w, match, st, stt, ss_, sss, sts};
 }
 
 }  // namespace
@@ -91,16 +145,16 @@ TemplateBlur template_blur(const BlurEstimate& blur, const MarkerFrame& frame) {
   return t;
 }
 
-void marker_darkness(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
-                     const TemplateBlur& blur, std::vector<float>& dark, std::vector<float>& use) {
+TemplateSums template_sums(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
+                           const TemplateBlur& blur, bool stats) {
   const size_t n = px.value.size();
-  dark.assign(n, 0.0f);
-  use.assign(px.weight.begin(), px.weight.end());
-  if (n == 0 || !(radius > 0)) return;
+  const double span = px.white - px.black;
+  if (n == 0 || !(radius > 0) || !(span > 0)) return {};
   const float inv2s = static_cast<float>(1.0 / (2 * blur.soft_edge));
   DarknessLoop L;
   L.fc = static_cast<float>(std::cos(heading) * inv2s);
   L.fs = static_cast<float>(std::sin(heading) * inv2s);
+  L.shift_x = L.shift_y = 0;
   L.psx = static_cast<float>(kPent.sx);
   L.psy = static_cast<float>(kPent.sy);
   L.psoff = static_cast<float>(kPent.soff * radius * inv2s);
@@ -113,18 +167,32 @@ void marker_darkness(const DiscPixels& px, double radius, double heading, const 
   L.mx0 = static_cast<float>((marker::kBarcodeX0 - 0.04) * radius * inv2s);
   L.mx1 = static_cast<float>((marker::kBarcodeX1 + 0.04) * radius * inv2s);
   L.my = static_cast<float>((marker::kBarcodeHalfY + 0.04) * radius * inv2s);
-  // The motion smear as the mean over evenly spaced positions of a box.
+  const float white = static_cast<float>(px.white), inv_span = static_cast<float>(1.0 / span);
+  const int count = static_cast<int>(n);
   const int k = std::max(1, blur.shifts);
+  if (k == 1) {
+    const float *dx = px.dx.data(), *dy = px.dy.data(), *v = px.value.data(), *w = px.weight.data();
+    if (L.full)
+      return stats ? direct_sums<true, true>(dx, dy, v, w, count, L, white, inv_span)
+                   : direct_sums<true, false>(dx, dy, v, w, count, L, white, inv_span);
+    return stats ? direct_sums<false, true>(dx, dy, v, w, count, L, white, inv_span)
+                 : direct_sums<false, false>(dx, dy, v, w, count, L, white, inv_span);
+  }
+  // The motion smear as the mean over evenly spaced positions of a box.
+  static thread_local std::vector<float> dark, use;
+  dark.assign(n, 0.0f);
+  use.assign(px.weight.begin(), px.weight.end());
   const float weight = 1.0f / static_cast<float>(k);
   for (int j = 0; j < k; ++j) {
-    const double f = k == 1 ? 0.0 : static_cast<double>(j) / (k - 1) - 0.5;
-    L.shift_x = static_cast<float>(f * blur.motion_x);
+    const double f = static_cast<double>(j) / (k - 1) - 0.5;
+    L.shift_x = static_cast<float>(f * blur.motion_x);  // px, as the pixels' offsets
     L.shift_y = static_cast<float>(f * blur.motion_y);
     if (L.full)
-      darkness_pass<true>(px.dx.data(), px.dy.data(), static_cast<int>(n), L, weight, dark.data(), use.data());
+      darkness_pass<true>(px.dx.data(), px.dy.data(), count, L, weight, dark.data(), use.data());
     else
-      darkness_pass<false>(px.dx.data(), px.dy.data(), static_cast<int>(n), L, weight, dark.data(), use.data());
+      darkness_pass<false>(px.dx.data(), px.dy.data(), count, L, weight, dark.data(), use.data());
   }
+  return sums_of(dark.data(), use.data(), px.value.data(), count, white, inv_span);
 }
 
 }  // namespace decode

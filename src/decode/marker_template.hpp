@@ -1,6 +1,7 @@
 // The marker as the camera sees it: how dark (0 white .. 1 black) each disc
-// pixel should be for a given heading and ID, blurred as this marker is.
-// Heading fits and validity checks compare it with the pixels.
+// pixel should be for a given heading and ID, blurred as this marker is,
+// compared with the pixels. Heading fits and validity checks are built on
+// the sums this gives.
 #ifndef MRT_DECODE_MARKER_TEMPLATE_HPP
 #define MRT_DECODE_MARKER_TEMPLATE_HPP
 
@@ -46,11 +47,19 @@ struct TemplateBlur {
 // The template blur of a marker with `blur`, read in `frame`.
 TemplateBlur template_blur(const BlurEstimate& blur, const MarkerFrame& frame);
 
-// Darkness of the marker with `ink` at `heading` (marker frame), for every
-// pixel of `px` (padded size), into dark and use (0 in the barcode block
-// when the ink is not known).
-void marker_darkness(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
-                     const TemplateBlur& blur, std::vector<float>& dark, std::vector<float>& use);
+// Sums over the disc pixels of the model darkness t (0 white .. 1 black)
+// of the marker with `ink` at `heading` (marker frame), blurred by `blur`,
+// and of the seen darkness s = (white - value) / span - 1/2, over the
+// pixels used (the barcode block is left out when the ink is not known).
+// Without `stats` only w and match are summed (what a heading search needs).
+struct TemplateSums {
+  double w = 0;      // pixels used
+  double match = 0;  // (2t - 1) s
+  double t = 0, tt = 0, s = 0, ss = 0, ts = 0;
+};
+
+TemplateSums template_sums(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
+                           const TemplateBlur& blur, bool stats);
 
 }  // namespace decode
 }  // namespace mrt

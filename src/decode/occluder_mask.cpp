@@ -5,32 +5,53 @@
 #include <vector>
 
 #include "decode/marker_geometry.hpp"
+#include "decode/simd_loops.hpp"
 
 namespace mrt {
 namespace decode {
 
 namespace {
 
-// The pentagon's edges, once.
-struct PentagonEdges {
-  double nx[marker::kPentagonVertices], ny[marker::kPentagonVertices], off[marker::kPentagonVertices];
-  PentagonEdges() {
-    for (int i = 0; i < marker::kPentagonVertices; ++i) marker::pentagon_edge(i, nx[i], ny[i], off[i]);
-  }
-  // Signed distance in the marker frame (px), > 0 outside.
-  double distance(double u, double w, double radius) const {
-    double sd = -1e9;
-    for (int i = 0; i < marker::kPentagonVertices; ++i) sd = std::max(sd, nx[i] * u + ny[i] * w - off[i] * radius);
-    return sd;
+// The pentagon's slanted edge with |w|: n . (u, |w|) - off, > 0 outside.
+struct SlantedEdge {
+  double nx, ny, off;
+  SlantedEdge() {
+    marker::pentagon_edge(0, nx, ny, off);
+    ny = std::abs(ny);
   }
 };
-const PentagonEdges kPentagon;
+const SlantedEdge kSlant;
 
-// Distance outside the barcode block (px), <= 0 inside.
-double block_distance(double u, double w, double radius) {
-  const double du = std::max(marker::kBarcodeX0 * radius - u, u - marker::kBarcodeX1 * radius);
-  const double dw = std::abs(w) - marker::kBarcodeHalfY * radius;
-  return std::max(du, dw);
+// Which pixels are dark where the marker is white (bit 0) and bright where
+// it is black (bit 1), in one vectorised pass.
+struct RegionTest {
+  float c, s;                 // heading
+  float margin, rim2;         // edge margin, px; rim radius squared
+  float sx, sy, soff, phy;    // pentagon: slanted edge (|w|), top/bottom edge
+  float bx0, bx1, by;         // barcode block
+  float dark_level, bright_level;
+};
+
+MRT_SIMD_CLONES void test_regions(const float* __restrict dxs, const float* __restrict dys,
+                                  const float* __restrict vs, const float* __restrict ws,
+                                  const float* __restrict tops, int n, const RegionTest& t,
+                                  float* __restrict flags) {
+  const RegionTest T = t;
+  for (int i = 0; i < n; ++i) {
+    const float dx = dxs[i], dy = dys[i];
+    const float u = dx * T.c + dy * T.s, w = dy * T.c - dx * T.s;
+    const float aw = vabs(w);
+    // The pentagon's signed distance (its three terms, as marker_template's).
+    const float pd = vmax(vmax(-u, aw - T.phy), u * T.sx + aw * T.sy - T.soff);
+    const float bd = vmax(vmax(T.bx0 - u, u - T.bx1), aw - T.by);
+    const float live = static_cast<float>(ws[i] > 0);
+    const float white_region = static_cast<float>(pd >= T.margin) * static_cast<float>(bd >= T.margin) *
+                               static_cast<float>(dx * dx + dy * dy <= T.rim2);
+    const float dark = white_region * static_cast<float>(vs[i] < T.dark_level);
+    const float bright = static_cast<float>(pd < -T.margin) * static_cast<float>(vs[i] > T.bright_level) *
+                         (1.0f - tops[i]);
+    flags[i] = live * (dark + 2.0f * bright);
+  }
 }
 
 }  // namespace
@@ -40,25 +61,36 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
   OccluderMask out;
   const double span = px.white - px.black;
   if (px.count < 24 || !(span > 10) || !(radius > 1)) return out;
-  const double c = std::cos(heading), s = std::sin(heading);
   // Margins keep the blurred edges of the marker's own parts out.
   const double margin = 0.5 + 1.2 * blur_px;
   const double rim = marker::kRingInner * radius - margin;
-  const double dark_level = px.black + 0.45 * span, bright_level = px.black + 0.55 * span;
-  static thread_local std::vector<int> dark;
+  RegionTest t;
+  t.c = static_cast<float>(std::cos(heading));
+  t.s = static_cast<float>(std::sin(heading));
+  t.margin = static_cast<float>(margin);
+  t.rim2 = static_cast<float>(rim * rim);
+  t.sx = static_cast<float>(kSlant.nx);
+  t.sy = static_cast<float>(kSlant.ny);
+  t.soff = static_cast<float>(kSlant.off * radius);
+  t.phy = static_cast<float>(marker::kPentagon[1][1] * radius);
+  t.bx0 = static_cast<float>(marker::kBarcodeX0 * radius);
+  t.bx1 = static_cast<float>(marker::kBarcodeX1 * radius);
+  t.by = static_cast<float>(marker::kBarcodeHalfY * radius);
+  t.dark_level = static_cast<float>(px.black + 0.45 * span);
+  t.bright_level = static_cast<float>(px.black + 0.55 * span);
+  static thread_local std::vector<float> flags;
+  flags.resize(px.value.size());
+  test_regions(px.dx.data(), px.dy.data(), px.value.data(), px.weight.data(), px.at_top.data(),
+               static_cast<int>(px.count), t, flags.data());
+  static thread_local std::vector<int> dark, bright;
   dark.clear();
-  std::vector<int> bright;
+  bright.clear();
   for (size_t i = 0; i < px.count; ++i) {
-    if (px.weight[i] <= 0) continue;
-    const double dx = px.dx[i], dy = px.dy[i];
-    const double u = dx * c + dy * s, w = dy * c - dx * s;
-    const double pd = kPentagon.distance(u, w, radius);
-    if (pd < -margin && px.value[i] > bright_level && px.at_top[i] == 0) bright.push_back(static_cast<int>(i));
-    if (pd < margin || block_distance(u, w, radius) < margin || dx * dx + dy * dy > rim * rim) continue;
-    if (px.value[i] < dark_level) dark.push_back(static_cast<int>(i));
+    if (flags[i] == 0) continue;
+    (flags[i] >= 2 ? bright : dark).push_back(static_cast<int>(i));
   }
-  // Glints saturate (they are already left out as clipped where the fit is
-  // not bright); what is bright in the pentagon's core and not clipped goes.
+  // Glints saturate (they are left out as clipped elsewhere); what is
+  // bright in the pentagon's core and not clipped goes.
   out.bright = static_cast<int>(bright.size());
   for (int i : bright) {
     px.weight[i] = 0;

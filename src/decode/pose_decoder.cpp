@@ -44,9 +44,9 @@ int floor_even(double v) {
 // ring's inner edge (0.84 R).
 constexpr double kDiscRadius = 0.78;
 constexpr double kRingMidLine = 0.5 * (marker::kRingInner + marker::kRingOuter);
-// Headings closer than this read the same cells (0.2 deg: under 0.03 px at
+// Headings closer than this read the same cells (0.5 deg: under 0.08 px at
 // the barcode's far corner for R = 13).
-constexpr double kSameHeading = 0.2 * M_PI / 180;
+constexpr double kSameHeading = 0.5 * M_PI / 180;
 // How far a glint's glow reaches beyond its clipped heart, px, before blur.
 constexpr double kGlintHaloPx = 2.0;
 
@@ -249,6 +249,7 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   }
   out.heading = static_cast<float>(frame.heading_to_image(fine.heading));
   out.id = id < 0 ? MRT_ID_UNKNOWN : id + (cluster.color == 1 ? 64 : 0);
+  out.id_evidence = id < 0 ? 0.0f : static_cast<float>(code.evidence);
   const double model_q = std::clamp((ncc - 0.5) / 0.5, 0.0, 1.0);
   const double id_q = id < 0 ? 0.0 : std::clamp(code.margin / 0.25, 0.0, 1.0);
   out.confidence = static_cast<float>(std::clamp(ring_q * model_q * (0.5 + 0.5 * id_q), 0.0, 1.0));

@@ -58,10 +58,8 @@ struct DecodeThresholds {
   // pixels less well (lens, glare, dirt, a cable): cells.min_evidence times
   // evidence_outlier_factor when over outlier_share of the pixels fitted no
   // marker, and times evidence_poor_fit_factor when the whole model
-  // correlates below poor_fit_correlation. (Measured over the sweeps of
-  // tests/decode: this keeps 5 of 13 wrong reads for 38 of 1159 right ones
-  // turned unknown.)
-  double evidence_outlier_factor = 8, outlier_share = 0.02;
+  // correlates below poor_fit_correlation.
+  double evidence_outlier_factor = 4, outlier_share = 0.05;
   double evidence_poor_fit_factor = 4, poor_fit_correlation = 0.88;
 };
 
@@ -71,6 +69,7 @@ struct DecoderConfig {
   float radius_max_px = 0;    // (0: MRT_RADIUS_RANGE_LOW / _HIGH x radius_px)
   mrt_bayer bayer = MRT_BAYER_GRBG;
   int num_colors = 1;         // 1: red rings only; 2: red and blue
+  bool unique_ids = true;     // an ID read on two robots of a frame is a misread (resolve_id_conflicts)
   DecodeThresholds thresholds;
 
   RadiusRange radii() const;
@@ -83,6 +82,7 @@ struct DecodedPose {
   mrt_color color = MRT_COLOR_RED;
   float confidence = 0;  // 0..1
   float radius = 0;      // fitted R, px
+  float id_evidence = 0; // how much better the ID fits than any other, residual variances (0: unknown)
 };
 
 // What the decoder measured, for reports, tests and tuning; filled as far

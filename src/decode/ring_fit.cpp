@@ -317,11 +317,11 @@ EdgeFitResult fit_ring_edges(std::vector<RingEdgePoint>& points, double radius_h
   for (int round = 0; e.ok && round < max_rounds && select_inliers(cols, e, radius_hint); ++round)
     e = kasa_start(cols);  // the inliers changed: fit them
   if (!e.ok) return out;
-  gauss_newton(cols, e, 2);
+  gauss_newton(cols, e, 1);
   if (!e.ok) return out;
   if (select_inliers(cols, e, radius_hint)) {
     for (int k = 0; k < 2; ++k) e.has[k] = cols[k].inliers >= 3;
-    gauss_newton(cols, e, 2);
+    gauss_newton(cols, e, 1);
     if (!e.ok) return out;
   }
   // Inlier residuals of the final model.

@@ -94,22 +94,23 @@ void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, R
     const double x0 = span.origin_x + span.r_first * dx, y0 = span.origin_y + span.r_first * dy;
     const double sx = span.step * dx, sy = span.step * dy;
     // The samples lie on a segment, so the ones inside the (convex) box are
-    // a prefix: from the first that leaves it on, the ray has ended.
+    // a prefix: from the first that leaves it on, the ray has ended. Its
+    // length from where the segment crosses the box's sides, nudged until
+    // the exact test agrees.
     auto inside = [&](int j) {
       const double x = x0 + j * sx, y = y0 + j * sy;
       return x >= xlo && y >= ylo && x < xhi && y < yhi;
     };
     int n = 0;
     if (inside(0)) {
-      n = samples;
-      if (!inside(samples - 1)) {
-        int lo = 0, hi = samples - 1;  // inside(lo), !inside(hi)
-        while (hi - lo > 1) {
-          const int m = (lo + hi) / 2;
-          (inside(m) ? lo : hi) = m;
-        }
-        n = hi;
-      }
+      double last = samples - 1;
+      if (sx > 0) last = std::min(last, (xhi - x0) / sx);
+      if (sx < 0) last = std::min(last, (xlo - x0) / sx);
+      if (sy > 0) last = std::min(last, (yhi - y0) / sy);
+      if (sy < 0) last = std::min(last, (ylo - y0) / sy);
+      n = std::min(samples, static_cast<int>(last) + 1);
+      while (n > 1 && !inside(n - 1)) --n;
+      while (n < samples && inside(n)) ++n;
     }
     len[k] = n;
     out.complete[k] = n == samples;

@@ -114,6 +114,7 @@ TEST_CASE("tracker creation rejects bad parameters") {
       {"max_robots 0", [](mrt_params &q) { q.max_robots = 0; }, MRT_INVALID_PARAMETER},
       {"max_candidates 10", [](mrt_params &q) { q.max_candidates = 10; }, MRT_INVALID_PARAMETER},
       {"decode_threads -1", [](mrt_params &q) { q.decode_threads = -1; }, MRT_INVALID_PARAMETER},
+      {"unique_ids 2", [](mrt_params &q) { q.unique_ids = 2; }, MRT_INVALID_PARAMETER},
   };
   for (const Case &c : cases) {
     mrt_params q = good_params();

@@ -129,10 +129,12 @@ TEST_CASE("rendered: noisier, blurrier frames with uneven camera gains", "[decod
   check_accuracy(o);
 }
 
-TEST_CASE("rendered: markers too small for their blur are rejected, not misread", "[decode][rendered]") {
+TEST_CASE("rendered: markers too small for their blur are unknown, not misread", "[decode][rendered]") {
   // R = 8 with 1.2 px blur: cells of 1.6 px blend into their neighbours.
+  // The ring is still found: the robot is reported, its ID unknown where
+  // the cells cannot be told apart, never another robot's.
   std::mt19937 rng(5);
-  int decoded = 0, wrong = 0;
+  int decoded = 0, wrong = 0, unknown = 0;
   for (int variant = 0; variant < 2; ++variant) {
     render::SceneSpec s = id_grid(8, MRT_BAYER_GRBG, variant + 20);
     s.blur_sigma = 1.2;
@@ -144,10 +146,12 @@ TEST_CASE("rendered: markers too small for their blur are rejected, not misread"
       DecodedPose p;
       if (!decode_pose(src, cfg, cluster_at(r.x + 1, r.y - 1), p)) continue;
       ++decoded;
-      wrong += p.id != r.id;
+      unknown += p.id == MRT_ID_UNKNOWN;
+      wrong += p.id != MRT_ID_UNKNOWN && p.id != r.id;
     }
   }
-  std::printf("[decode] rendered R=8 blur 1.2: %d of 128 decoded, %d wrong\n", decoded, wrong);
+  std::printf("[decode] rendered R=8 blur 1.2: %d of 128 decoded, %d unknown, %d wrong\n", decoded, unknown, wrong);
+  CHECK(decoded == 128);
   CHECK(wrong == 0);
 }
 

@@ -54,3 +54,26 @@ TEST_CASE("duplicates: chains, ties, empty and bad input", "[decode][dup]") {
   remove_duplicates(keep, std::nanf(""));  // no radius: nothing to compare against
   CHECK(keep.size() == 2);
 }
+
+TEST_CASE("ID conflicts: one ID on two robots is kept only by a far better fit", "[decode][dup]") {
+  using mrt::decode::resolve_id_conflicts;
+  auto with_evidence = [](DecodedPose p, float e) {
+    p.id_evidence = e;
+    return p;
+  };
+  std::vector<DecodedPose> v = {with_evidence(pose(100, 100, 5, 0.9f), 400),  // 5: far better than its twin
+                                with_evidence(pose(300, 100, 5, 0.9f), 60),
+                                with_evidence(pose(100, 300, 9, 0.9f), 100),  // 9: no read stands out
+                                with_evidence(pose(300, 300, 9, 0.9f), 80),
+                                with_evidence(pose(500, 300, 9, 0.9f), 20),
+                                with_evidence(pose(500, 500, 12, 0.9f), 30),  // 12: once, kept
+                                with_evidence(pose(700, 500, MRT_ID_UNKNOWN, 0.2f), 0)};
+  CHECK(resolve_id_conflicts(v) == 4);
+  REQUIRE(v.size() == 7);  // the robots stay, only their IDs go
+  CHECK(v[0].id == 5);
+  CHECK(v[1].id == MRT_ID_UNKNOWN);
+  for (int k = 2; k < 5; ++k) CHECK(v[k].id == MRT_ID_UNKNOWN);
+  CHECK(v[5].id == 12);
+  CHECK(v[6].id == MRT_ID_UNKNOWN);
+  CHECK(v[1].x == 300);  // positions untouched
+}

@@ -119,6 +119,7 @@ TEST_CASE("1000 robots: all found, none lost to a fixed-size buffer", "[hardenin
     INFO("detector " << d);
     mrt_params p = params(4096, 4096, d);
     p.num_colors = 2;
+    p.unique_ids = 0;  // (the IDs repeat here)
     Outcome o = run(p, s.frame.mosaic, 2000);
     INFO(mrt_last_error() << " candidates " << o.info.candidates << " clusters " << o.info.clusters);
     REQUIRE(o.status == MRT_SUCCESS);
