@@ -62,33 +62,6 @@ inline Kernel make_kernel(cl_program program, const char *name) {
   return Kernel(k);
 }
 
-// set_args(kernel, a, b, c) == clSetKernelArg for each, in order. Buffers are
-// passed as cl_mem; a LocalBytes reserves __local memory.
-struct LocalBytes {
-  size_t bytes;
-};
-
-namespace detail {
-template <typename T>
-inline void set_arg(cl_kernel k, cl_uint i, const T &v) {
-  cl_check(clSetKernelArg(k, i, sizeof(T), &v), "clSetKernelArg");
-}
-inline void set_arg(cl_kernel k, cl_uint i, const LocalBytes &v) {
-  cl_check(clSetKernelArg(k, i, v.bytes, nullptr), "clSetKernelArg(local)");
-}
-template <typename T, cl_int (*R)(T)>
-inline void set_arg(cl_kernel k, cl_uint i, const Handle<T, R> &h) {
-  T v = h.get();
-  cl_check(clSetKernelArg(k, i, sizeof(T), &v), "clSetKernelArg");
-}
-}  // namespace detail
-
-template <typename... Args>
-void set_args(cl_kernel k, const Args &...args) {
-  cl_uint i = 0;
-  (detail::set_arg(k, i++, args), ...);
-}
-
 inline size_t round_up(size_t n, size_t m) { return (n + m - 1) / m * m; }
 
 // Device time of a finished command from its profiling events, in ms; 0

@@ -38,28 +38,99 @@ DetectionPipeline::DetectionPipeline(const cl::Runtime &rt, const DetectionConfi
                              offsets.data());
 
   const cl_program prog = rt.program();
-  segment_ = cl::make_kernel(prog, "segment_colors");
-  sobel_ = cl::make_kernel(prog, "sobel_edges");
-  votes_ = cl::make_kernel(prog, cfg.detector == MRT_DETECTOR_CHT ? "cht_votes" : "csw_votes");
-  compact_ = cl::make_kernel(prog, "compact_candidates");
+  segment_ = cl::TypedKernel<cl::SegmentColorsArg>(prog);
+  bind_segment();
+  sobel_ = cl::TypedKernel<cl::SobelEdgesArg>(prog);
+  bind_sobel();
+  if (cfg.detector == MRT_DETECTOR_CHT) {
+    cht_ = cl::TypedKernel<cl::ChtVotesArg>(prog);
+    bind_cht();
+  } else {
+    csw_ = cl::TypedKernel<cl::CswVotesArg>(prog);
+    bind_csw();
+  }
+  compact_ = cl::TypedKernel<cl::CompactCandidatesArg>(prog);
+  bind_compact();
+}
 
-  const cl_int W = cfg.width, H = cfg.height, gw = cfg.grid_width(), gh = cfg.grid_height();
-  const cl_int bayer = cfg.bayer, step = cfg.step, nc = cfg.num_colors;
-  const mrt_hsv_range &c0 = cfg.colors[0];
-  const mrt_hsv_range &c1 = cfg.num_colors > 1 ? cfg.colors[1] : cfg.colors[0];
-  cl::set_args(segment_.get(), mosaic_, W, W, H, bayer, step, gw, gh, cl_uint(pack_hsv_low(c0)),
-               cl_uint(pack_hsv_high(c0)), cl_uint(pack_hsv_low(c1)), cl_uint(pack_hsv_high(c1)), nc, mask_,
-               mask_blocks_.get());
-  cl::set_args(sobel_.get(), mask_, gw, gh, cl_int(cfg.sobel_threshold), cl_int(cfg.sobel_exact ? 1 : 0), edges_,
-               mask_blocks_.get(), edge_blocks_.get());
-  if (cfg.detector == MRT_DETECTOR_CHT)
-    cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), cl_int(max_offset_), nc, scores_);
-  else
-    // CSW compacts its own scores (kernels/csw.cl): no compaction pass.
-    cl::set_args(votes_.get(), edges_, gw, gh, offsets_, cl_int(cfg.votes), nc, scores_, edge_blocks_.get(),
-                 score_blocks_.get(), cl_int(max_offset_), cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates), counter_, list_);
-  cl::set_args(compact_.get(), scores_, gw, gh, nc, cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates),
-               counter_, list_);
+void DetectionPipeline::bind_segment() {
+  using A = cl::SegmentColorsArg;
+  const mrt_hsv_range &c0 = cfg_.colors[0];
+  const mrt_hsv_range &c1 = cfg_.num_colors > 1 ? cfg_.colors[1] : cfg_.colors[0];
+  set_segment_source(mosaic_, cl_int(cfg_.width));
+  segment_.set(A::width, cl_int(cfg_.width));
+  segment_.set(A::height, cl_int(cfg_.height));
+  segment_.set(A::bayer, cl_int(cfg_.bayer));
+  segment_.set(A::step, cl_int(cfg_.step));
+  segment_.set(A::out_width, cl_int(cfg_.grid_width()));
+  segment_.set(A::out_height, cl_int(cfg_.grid_height()));
+  segment_.set(A::range0_lo, cl_uint(pack_hsv_low(c0)));
+  segment_.set(A::range0_hi, cl_uint(pack_hsv_high(c0)));
+  segment_.set(A::range1_lo, cl_uint(pack_hsv_low(c1)));
+  segment_.set(A::range1_hi, cl_uint(pack_hsv_high(c1)));
+  segment_.set(A::num_colors, cl_int(cfg_.num_colors));
+  segment_.set(A::mask, mask_);
+  segment_.set(A::flags, mask_blocks_);
+}
+
+void DetectionPipeline::bind_sobel() {
+  using A = cl::SobelEdgesArg;
+  sobel_.set(A::mask, mask_);
+  sobel_.set(A::width, cl_int(cfg_.grid_width()));
+  sobel_.set(A::height, cl_int(cfg_.grid_height()));
+  sobel_.set(A::threshold, cl_int(cfg_.sobel_threshold));
+  sobel_.set(A::exact, cl_int(cfg_.sobel_exact ? 1 : 0));
+  sobel_.set(A::edges, edges_);
+  sobel_.set(A::mask_flags, mask_blocks_);
+  sobel_.set(A::edge_flags, edge_blocks_);
+}
+
+void DetectionPipeline::bind_cht() {
+  using A = cl::ChtVotesArg;
+  cht_.set(A::edges, edges_);
+  cht_.set(A::width, cl_int(cfg_.grid_width()));
+  cht_.set(A::height, cl_int(cfg_.grid_height()));
+  cht_.set(A::offsets, offsets_);
+  cht_.set(A::n_points, cl_int(cfg_.votes));
+  cht_.set(A::max_offset, cl_int(max_offset_));
+  cht_.set(A::num_colors, cl_int(cfg_.num_colors));
+  cht_.set(A::scores, scores_);
+}
+
+void DetectionPipeline::bind_csw() {
+  // CSW compacts its own scores (kernels/csw.cl): no compaction pass.
+  using A = cl::CswVotesArg;
+  csw_.set(A::edges, edges_);
+  csw_.set(A::width, cl_int(cfg_.grid_width()));
+  csw_.set(A::height, cl_int(cfg_.grid_height()));
+  csw_.set(A::offsets, offsets_);
+  csw_.set(A::n_points, cl_int(cfg_.votes));
+  csw_.set(A::num_colors, cl_int(cfg_.num_colors));
+  csw_.set(A::scores, scores_);
+  csw_.set(A::edge_flags, edge_blocks_);
+  csw_.set(A::score_flags, score_blocks_);
+  csw_.set(A::reach, cl_int(max_offset_));
+  csw_.set(A::threshold, cl_int(cfg_.vote_threshold));
+  csw_.set(A::capacity, cl_uint(cfg_.max_candidates));
+  csw_.set(A::counter, counter_);
+  csw_.set(A::list, list_);
+}
+
+void DetectionPipeline::bind_compact() {
+  using A = cl::CompactCandidatesArg;
+  compact_.set(A::scores, scores_);
+  compact_.set(A::width, cl_int(cfg_.grid_width()));
+  compact_.set(A::height, cl_int(cfg_.grid_height()));
+  compact_.set(A::num_colors, cl_int(cfg_.num_colors));
+  compact_.set(A::threshold, cl_int(cfg_.vote_threshold));
+  compact_.set(A::capacity, cl_uint(cfg_.max_candidates));
+  compact_.set(A::counter, counter_);
+  compact_.set(A::list, list_);
+}
+
+void DetectionPipeline::set_segment_source(const cl::Buffer &mosaic, cl_int stride) {
+  segment_.set(cl::SegmentColorsArg::mosaic, mosaic);
+  segment_.set(cl::SegmentColorsArg::stride, stride);
 }
 
 void DetectionPipeline::upload_frame(const uint8_t *frame, size_t stride, size_t size) {
@@ -70,7 +141,7 @@ void DetectionPipeline::upload_frame(const uint8_t *frame, size_t stride, size_t
     upload_events_ = 0;
     host_frame_ = cl::make_buffer(rt_.context(), CL_MEM_READ_ONLY | CL_MEM_USE_HOST_PTR, size,
                                   const_cast<uint8_t *>(frame));
-    cl::set_args(segment_.get(), host_frame_, cl_int(stride));
+    set_segment_source(host_frame_, cl_int(stride));
     return;
   }
   use_device_mosaic();
@@ -86,7 +157,7 @@ void DetectionPipeline::upload_frame(const uint8_t *frame, size_t stride, size_t
 void DetectionPipeline::use_device_mosaic() {
   if (!host_frame_) return;
   host_frame_.reset();
-  cl::set_args(segment_.get(), mosaic_, cl_int(cfg_.width));
+  set_segment_source(mosaic_, cl_int(cfg_.width));
 }
 
 void DetectionPipeline::upload_tiles(const uint8_t *const tiles[4], size_t tile_stride) {
@@ -118,7 +189,7 @@ void DetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &total, Dev
   if (cfg_.detector == MRT_DETECTOR_CHT) {
     const size_t tiles = ((gw + t.cht_tile_x - 1) / t.cht_tile_x) * ((gh + t.cht_tile_y - 1) / t.cht_tile_y);
     const size_t cht_global = tiles * t.cht_local, cht_local = t.cht_local;
-    cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), votes_.get(), 1, nullptr, &cht_global, &cht_local, 0,
+    cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), cht_.get(), 1, nullptr, &cht_global, &cht_local, 0,
                                         nullptr, vote_ev.out()),
                  "enqueue cht_votes");
     // Each work-item of compaction scans compact_item_pixels pixels of its
@@ -129,7 +200,7 @@ void DetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &total, Dev
                                         comp_ev.out()),
                  "enqueue compact_candidates");
   } else {
-    enqueue_2d(votes_.get(), gw, gh, vote_ev);  // compacts as it goes
+    enqueue_2d(csw_.get(), gw, gh, vote_ev);  // compacts as it goes
   }
   cl_uint found = 0;
   cl::cl_check(clEnqueueReadBuffer(queue_.get(), counter_.get(), CL_TRUE, 0, sizeof(found), &found, 0, nullptr,

@@ -7,6 +7,7 @@
 
 #include "cl/cl_handles.hpp"
 #include "cl/runtime.hpp"
+#include "cl/typed_kernel.hpp"
 #include "decode/clustering.hpp"
 #include "detect/detection_config.hpp"
 #include "detect/frame_detector.hpp"
@@ -36,13 +37,27 @@ class DetectionPipeline : public FrameDetector {
 
  private:
   void enqueue_2d(cl_kernel k, size_t w, size_t h, cl::Event &ev);
+  // Each kernel's arguments from cfg_ and the buffers, by name; the mosaic
+  // and its stride change per frame (set_segment_source).
+  void bind_segment();
+  void bind_sobel();
+  void bind_cht();
+  void bind_csw();
+  void bind_compact();
+  // The frame segment_colors reads: the mosaic and its row stride, which
+  // always change together.
+  void set_segment_source(const cl::Buffer &mosaic, cl_int stride);
   // Points the segment kernel back at the device mosaic after a zero-copy frame.
   void use_device_mosaic();
 
   const cl::Runtime &rt_;
   DetectionConfig cfg_;
   cl::Queue queue_;
-  cl::Kernel segment_, sobel_, votes_, compact_;
+  cl::TypedKernel<cl::SegmentColorsArg> segment_;
+  cl::TypedKernel<cl::SobelEdgesArg> sobel_;
+  cl::TypedKernel<cl::ChtVotesArg> cht_;  // only the configured detector's
+  cl::TypedKernel<cl::CswVotesArg> csw_;  // votes kernel is made
+  cl::TypedKernel<cl::CompactCandidatesArg> compact_;
   cl::Buffer host_frame_;  // the caller's frame, zero-copy, during one call
   cl::Buffer mosaic_, mask_, edges_, scores_, offsets_, counter_, list_;
   cl::Buffer mask_blocks_, edge_blocks_, score_blocks_;  // one byte per kernel block: any pixel set

@@ -35,6 +35,30 @@ cl::ClError refused(const cl::Runtime &rt, const std::string &why) {
   return cl::ClError(CL_INVALID_BINARY, what + " does not fit the tracker: " + why);
 }
 
+// The run-time arguments that the stages share, as the kernels take them.
+struct StageParams {
+  cl_int height, bayer, num_colors, sobel_threshold, sobel_exact, vote_threshold;
+  cl_uint r0lo, r0hi, r1lo, r1hi;  // packed HSV ranges (kernels/prelude.cl)
+  cl_uint capacity;                // of each band's candidate list
+};
+
+StageParams stage_params(const DetectionConfig &cfg) {
+  const mrt_hsv_range &c1 = cfg.num_colors > 1 ? cfg.colors[1] : cfg.colors[0];
+  StageParams p;
+  p.height = cl_int(cfg.height);
+  p.bayer = cl_int(cfg.bayer);
+  p.num_colors = cl_int(cfg.num_colors);
+  p.sobel_threshold = cl_int(cfg.sobel_threshold);
+  p.sobel_exact = cl_int(cfg.sobel_exact ? 1 : 0);
+  p.vote_threshold = cl_int(cfg.vote_threshold);
+  p.r0lo = pack_hsv_low(cfg.colors[0]);
+  p.r0hi = pack_hsv_high(cfg.colors[0]);
+  p.r1lo = pack_hsv_low(c1);
+  p.r1hi = pack_hsv_high(c1);
+  p.capacity = cl_uint(cfg.max_candidates);
+  return p;
+}
+
 RawCandidate unpack(const cl_uint2 &e) {
   return RawCandidate{uint16_t(e.s[0] & 0xFFFF), uint16_t(e.s[0] >> 16), uint8_t(e.s[1] & 0xFF),
                       uint8_t((e.s[1] >> 8) & 0xFF)};
@@ -68,17 +92,17 @@ StreamDetectionPipeline::StreamDetectionPipeline(const cl::Runtime &rt, const De
   if (!why.empty()) throw refused(rt, why);
 
   const cl_program prog = rt.program();
-  read_ = cl::make_kernel(prog, "stream_read");
-  write_ = cl::make_kernel(prog, "stream_write");
   // The two forms' stream_read differ in their arguments: the emulated one
   // takes (mosaic, height, stream buffer), the channel one the frame's
   // parameters that it sends down the bands.
-  const cl_uint read_args = kernel_args(read_.get());
-  if (read_args == 3) form_ = Form::Emulated;
-  else if (read_args == 10) form_ = Form::Channels;
+  const cl_uint read_args = kernel_args(cl::make_kernel(prog, "stream_read").get());
+  const cl_uint emulated_args = cl::arg_count<cl::StreamReadEmulatedArg>();
+  const cl_uint channel_args = cl::arg_count<cl::StreamReadChannelsArg>();
+  if (read_args == emulated_args) form_ = Form::Emulated;
+  else if (read_args == channel_args) form_ = Form::Channels;
   else
-    throw refused(rt, "its stream_read takes " + std::to_string(read_args) +
-                          " arguments, neither the emulated form's 3 nor the channel form's 10");
+    throw refused(rt, "its stream_read takes " + std::to_string(read_args) + " arguments, neither the emulated form's " +
+                          std::to_string(emulated_args) + " nor the channel form's " + std::to_string(channel_args));
   if ((form_ == Form::Emulated) != sizes_.emulated)
     throw refused(rt, std::string("its kernels are the ") + (form_ == Form::Emulated ? "emulated" : "channel") +
                           " form but its build options say " +
@@ -94,34 +118,84 @@ StreamDetectionPipeline::StreamDetectionPipeline(const cl::Runtime &rt, const De
   list_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, sizeof(cl_uint2) * size_t(cfg.max_candidates) * bands);
   found_.assign(bands, 0);
 
-  const cl_int height = cl_int(H), nc = cfg.num_colors;
-  const cl_uint lo0 = pack_hsv_low(cfg.colors[0]), hi0 = pack_hsv_high(cfg.colors[0]);
-  const mrt_hsv_range &c1 = cfg.num_colors > 1 ? cfg.colors[1] : cfg.colors[0];
-  const cl_uint lo1 = pack_hsv_low(c1), hi1 = pack_hsv_high(c1);
   if (form_ == Form::Channels) {
     // stream_write drains the pipeline while stream_read feeds it: two
     // queues, so that neither waits for the other to end.
     write_queue_ = rt.make_queue();
-    cl::set_args(read_.get(), mosaic_, height, cl_int(cfg.bayer), lo0, hi0, lo1, hi1, nc,
-                 cl_int(cfg.sobel_threshold), cl_int(cfg.sobel_exact ? 1 : 0));
-    cl::set_args(write_.get(), height, nc, cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates), counter_, list_);
+    channel_read_ = cl::TypedKernel<cl::StreamReadChannelsArg>(prog);
+    channel_write_ = cl::TypedKernel<cl::StreamWriteChannelsArg>(prog);
+    bind_channel_ends();
     return;
   }
-  segment_ = cl::make_kernel(prog, "stream_segment");
-  sobel_ = cl::make_kernel(prog, "stream_sobel");
-  csw_ = cl::make_kernel(prog, "stream_csw");
+  emulated_read_ = cl::TypedKernel<cl::StreamReadEmulatedArg>(prog);
+  segment_ = cl::TypedKernel<cl::StreamSegmentArg>(prog);
+  sobel_ = cl::TypedKernel<cl::StreamSobelArg>(prog);
+  csw_ = cl::TypedKernel<cl::StreamCswArg>(prog);
+  emulated_write_ = cl::TypedKernel<cl::StreamWriteEmulatedArg>(prog);
   raw_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, W * H * bands);
   mask_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, grid * bands);
   edges_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, grid * bands);
   scores_ = cl::make_buffer(ctx, CL_MEM_READ_WRITE, grid * bands * 2);
-  cl::set_args(read_.get(), mosaic_, height, raw_);
-  // Band (argument 0) is set per launch.
-  cl::set_args(segment_.get(), cl_int(0), height, cl_int(cfg.bayer), lo0, hi0, lo1, hi1, nc, raw_, mask_);
-  cl::set_args(sobel_.get(), cl_int(0), height, cl_int(cfg.sobel_threshold), cl_int(cfg.sobel_exact ? 1 : 0), mask_,
-               edges_);
-  cl::set_args(csw_.get(), cl_int(0), height, edges_, scores_);
-  cl::set_args(write_.get(), height, nc, cl_int(cfg.vote_threshold), cl_uint(cfg.max_candidates), scores_, counter_,
-               list_);
+  bind_emulated_stages();
+}
+
+void StreamDetectionPipeline::bind_channel_ends() {
+  using Read = cl::StreamReadChannelsArg;
+  const StageParams p = stage_params(cfg_);
+  channel_read_.set(Read::mosaic, mosaic_);
+  channel_read_.set(Read::height, p.height);
+  channel_read_.set(Read::bayer, p.bayer);
+  channel_read_.set(Read::r0lo, p.r0lo);
+  channel_read_.set(Read::r0hi, p.r0hi);
+  channel_read_.set(Read::r1lo, p.r1lo);
+  channel_read_.set(Read::r1hi, p.r1hi);
+  channel_read_.set(Read::num_colors, p.num_colors);
+  channel_read_.set(Read::sobel_threshold, p.sobel_threshold);
+  channel_read_.set(Read::sobel_exact, p.sobel_exact);
+  using Write = cl::StreamWriteChannelsArg;
+  channel_write_.set(Write::height, p.height);
+  channel_write_.set(Write::num_colors, p.num_colors);
+  channel_write_.set(Write::threshold, p.vote_threshold);
+  channel_write_.set(Write::capacity, p.capacity);
+  channel_write_.set(Write::counter, counter_);
+  channel_write_.set(Write::list, list_);
+}
+
+void StreamDetectionPipeline::bind_emulated_stages() {
+  // Each stage's band is set per launch (run_emulated), the rest here.
+  const StageParams p = stage_params(cfg_);
+  using Read = cl::StreamReadEmulatedArg;
+  emulated_read_.set(Read::mosaic, mosaic_);
+  emulated_read_.set(Read::height, p.height);
+  emulated_read_.set(Read::out, raw_);
+  using Seg = cl::StreamSegmentArg;
+  segment_.set(Seg::height, p.height);
+  segment_.set(Seg::bayer, p.bayer);
+  segment_.set(Seg::r0lo, p.r0lo);
+  segment_.set(Seg::r0hi, p.r0hi);
+  segment_.set(Seg::r1lo, p.r1lo);
+  segment_.set(Seg::r1hi, p.r1hi);
+  segment_.set(Seg::num_colors, p.num_colors);
+  segment_.set(Seg::in, raw_);
+  segment_.set(Seg::out, mask_);
+  using Sob = cl::StreamSobelArg;
+  sobel_.set(Sob::height, p.height);
+  sobel_.set(Sob::threshold, p.sobel_threshold);
+  sobel_.set(Sob::exact, p.sobel_exact);
+  sobel_.set(Sob::in, mask_);
+  sobel_.set(Sob::out, edges_);
+  using Csw = cl::StreamCswArg;
+  csw_.set(Csw::height, p.height);
+  csw_.set(Csw::in, edges_);
+  csw_.set(Csw::out, scores_);
+  using Write = cl::StreamWriteEmulatedArg;
+  emulated_write_.set(Write::height, p.height);
+  emulated_write_.set(Write::num_colors, p.num_colors);
+  emulated_write_.set(Write::threshold, p.vote_threshold);
+  emulated_write_.set(Write::capacity, p.capacity);
+  emulated_write_.set(Write::in, scores_);
+  emulated_write_.set(Write::counter, counter_);
+  emulated_write_.set(Write::list, list_);
 }
 
 cl::StreamBand StreamDetectionPipeline::band(int b) const { return cl::stream_band(cfg_, sizes_.radius, sizes_.bands, b); }
@@ -151,16 +225,16 @@ void StreamDetectionPipeline::run_emulated(DeviceTimes &times) {
   cl::Event read_ev, write_ev;
   const size_t nb = static_cast<size_t>(bands);
   std::vector<cl::Event> seg_ev(nb), sob_ev(nb), csw_ev(nb);
-  task(q, read_.get(), read_ev, "enqueue stream_read");
+  task(q, emulated_read_.get(), read_ev, "enqueue stream_read");
   for (cl_int b = 0; b < bands; ++b) {
-    cl::set_args(segment_.get(), b);
+    segment_.set(cl::StreamSegmentArg::band, b);
     task(q, segment_.get(), seg_ev[size_t(b)], "enqueue stream_segment");
-    cl::set_args(sobel_.get(), b);
+    sobel_.set(cl::StreamSobelArg::band, b);
     task(q, sobel_.get(), sob_ev[size_t(b)], "enqueue stream_sobel");
-    cl::set_args(csw_.get(), b);
+    csw_.set(cl::StreamCswArg::band, b);
     task(q, csw_.get(), csw_ev[size_t(b)], "enqueue stream_csw");
   }
-  task(q, write_.get(), write_ev, "enqueue stream_write");
+  task(q, emulated_write_.get(), write_ev, "enqueue stream_write");
   cl::cl_check(clFinish(q), "clFinish(stream pipeline)");
   times.segment_ms = cl::event_ms(read_ev);
   for (int b = 0; b < bands; ++b) {
@@ -177,9 +251,9 @@ void StreamDetectionPipeline::run_channels(DeviceTimes &times) {
   // through it, the reader's pixels followed by the writer's candidates.
   std::lock_guard<std::mutex> lock(rt_.stream_pipeline_mutex());
   cl::Event read_ev, write_ev;
-  task(write_queue_.get(), write_.get(), write_ev, "enqueue stream_write");
+  task(write_queue_.get(), channel_write_.get(), write_ev, "enqueue stream_write");
   cl::cl_check(clFlush(write_queue_.get()), "clFlush(stream_write)");
-  task(read_queue_.get(), read_.get(), read_ev, "enqueue stream_read");
+  task(read_queue_.get(), channel_read_.get(), read_ev, "enqueue stream_read");
   cl::cl_check(clFlush(read_queue_.get()), "clFlush(stream_read)");
   cl::cl_check(clFinish(read_queue_.get()), "clFinish(stream_read)");
   cl::cl_check(clFinish(write_queue_.get()), "clFinish(stream_write)");

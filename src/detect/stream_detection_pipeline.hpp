@@ -22,6 +22,7 @@
 #include "cl/cl_handles.hpp"
 #include "cl/runtime.hpp"
 #include "cl/stream_defines.hpp"
+#include "cl/typed_kernel.hpp"
 #include "detect/detection_config.hpp"
 #include "detect/frame_detector.hpp"
 
@@ -72,6 +73,9 @@ class StreamDetectionPipeline : public FrameDetector {
   cl_mem score_buffer() const { return scores_.get(); }
 
  private:
+  // The kernels' arguments from cfg_ and the buffers, by name.
+  void bind_channel_ends();
+  void bind_emulated_stages();
   void run_emulated(DeviceTimes &times);
   void run_channels(DeviceTimes &times);
   void task(cl_command_queue q, cl_kernel k, cl::Event &ev, const char *what);
@@ -81,7 +85,14 @@ class StreamDetectionPipeline : public FrameDetector {
   cl::StreamSizes sizes_;
   Form form_ = Form::Emulated;
   cl::Queue read_queue_, write_queue_;  // one queue in the emulated form
-  cl::Kernel read_, segment_, sobel_, csw_, write_;
+  // The channel form's two ends, or the emulated form's five stages.
+  cl::TypedKernel<cl::StreamReadChannelsArg> channel_read_;
+  cl::TypedKernel<cl::StreamWriteChannelsArg> channel_write_;
+  cl::TypedKernel<cl::StreamReadEmulatedArg> emulated_read_;
+  cl::TypedKernel<cl::StreamSegmentArg> segment_;
+  cl::TypedKernel<cl::StreamSobelArg> sobel_;
+  cl::TypedKernel<cl::StreamCswArg> csw_;
+  cl::TypedKernel<cl::StreamWriteEmulatedArg> emulated_write_;
   cl::Buffer mosaic_, raw_, mask_, edges_, scores_, counter_, list_;
   cl::Event upload_ev_[4];
   int upload_events_ = 0;

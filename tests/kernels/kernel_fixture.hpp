@@ -13,6 +13,7 @@
 #include "cl/device_tuning.hpp"
 #include "cl/kernel_sources.hpp"
 #include "cl/runtime.hpp"
+#include "cl/typed_kernel.hpp"
 
 namespace mrt::test {
 

@@ -11,31 +11,57 @@ using namespace mrt::test;
 
 namespace {
 
-std::vector<uint8_t> run_votes(const Build &b, const char *kernel,
-                               const std::vector<uint8_t> &edges, int w, int h,
-                               const std::vector<cl_short2> &offsets, int num_colors) {
-  size_t n = static_cast<size_t>(w) * h * num_colors;
-  cl::Kernel k = cl::make_kernel(b.program, kernel);
+std::vector<uint8_t> run_cht(const Build &b, const std::vector<uint8_t> &edges, int w, int h,
+                             const std::vector<cl_short2> &offsets, int num_colors) {
+  using A = cl::ChtVotesArg;
+  const size_t n = static_cast<size_t>(w) * h * num_colors;
+  cl::TypedKernel<A> k(b.program);
   cl::Buffer in = upload(edges);
   cl::Buffer table = upload(offsets);
   cl::Buffer out = filled_buffer<cl_uchar>(n);
-  if (std::string(kernel) == "cht_votes") {
-    const cl::DeviceTuning &t = b.tuning;
-    size_t tiles =
-        ((w + t.cht_tile_x - 1) / t.cht_tile_x) * ((h + t.cht_tile_y - 1) / t.cht_tile_y);
-    cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
-                 cl_int(detect::max_offset(offsets)), cl_int(num_colors), out);
-    size_t global = tiles * t.cht_local, local = t.cht_local;
-    launch(k.get(), 1, &global, &local);
-  } else {
-    // CSW with the edges' block map: it skips blocks, CHT never does.
-    cl::Buffer blocks =
-        upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
-    cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()),
-                 cl_int(num_colors), out, blocks, cl_mem(nullptr), cl_int(detect::max_offset(offsets)), cl_int(1), cl_uint(0),
-                 cl_mem(nullptr), cl_mem(nullptr));
-    launch_pixels(b.tuning, k.get(), w, h);
-  }
+  k.set(A::edges, in);
+  k.set(A::width, cl_int(w));
+  k.set(A::height, cl_int(h));
+  k.set(A::offsets, table);
+  k.set(A::n_points, cl_int(offsets.size()));
+  k.set(A::max_offset, cl_int(detect::max_offset(offsets)));
+  k.set(A::num_colors, cl_int(num_colors));
+  k.set(A::scores, out);
+  const cl::DeviceTuning &t = b.tuning;
+  size_t tiles =
+      ((w + t.cht_tile_x - 1) / t.cht_tile_x) * ((h + t.cht_tile_y - 1) / t.cht_tile_y);
+  size_t global = tiles * t.cht_local, local = t.cht_local;
+  launch(k.get(), 1, &global, &local);
+  return download<uint8_t>(out, n);
+}
+
+// CSW with the edges' block map: it skips blocks, CHT never does.
+std::vector<uint8_t> run_csw(const Build &b, const std::vector<uint8_t> &edges, int w, int h,
+                             const std::vector<cl_short2> &offsets, int num_colors) {
+  using A = cl::CswVotesArg;
+  const size_t n = static_cast<size_t>(w) * h * num_colors;
+  cl::TypedKernel<A> k(b.program);
+  cl::Buffer in = upload(edges);
+  cl::Buffer table = upload(offsets);
+  cl::Buffer out = filled_buffer<cl_uchar>(n);
+  cl::Buffer blocks =
+      upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
+  k.set(A::edges, in);
+  k.set(A::width, cl_int(w));
+  k.set(A::height, cl_int(h));
+  k.set(A::offsets, table);
+  k.set(A::n_points, cl_int(offsets.size()));
+  k.set(A::num_colors, cl_int(num_colors));
+  k.set(A::scores, out);
+  k.set(A::edge_flags, blocks);
+  k.set(A::score_flags, nullptr);
+  k.set(A::reach, cl_int(detect::max_offset(offsets)));
+  // No list: the scores only.
+  k.set(A::threshold, cl_int(1));
+  k.set(A::capacity, cl_uint(0));
+  k.set(A::counter, nullptr);
+  k.set(A::list, nullptr);
+  launch_pixels(b.tuning, k.get(), w, h);
   return download<uint8_t>(out, n);
 }
 
@@ -60,11 +86,11 @@ TEST_CASE("cht_votes equals csw_votes and the voting reference", "[kernels][cht]
           auto dense = random_edges(sz.w, sz.h, 60, num_colors, 6);
           for (const Build &b : builds()) {
             INFO(b.name);
-            auto cht = run_votes(b, "cht_votes", rings, sz.w, sz.h, offsets, num_colors);
-            CHECK(cht == run_votes(b, "csw_votes", rings, sz.w, sz.h, offsets, num_colors));
+            auto cht = run_cht(b, rings, sz.w, sz.h, offsets, num_colors);
+            CHECK(cht == run_csw(b, rings, sz.w, sz.h, offsets, num_colors));
             CHECK(cht == want);
-            CHECK(run_votes(b, "cht_votes", dense, sz.w, sz.h, offsets, num_colors) ==
-                  run_votes(b, "csw_votes", dense, sz.w, sz.h, offsets, num_colors));
+            CHECK(run_cht(b, dense, sz.w, sz.h, offsets, num_colors) ==
+                  run_csw(b, dense, sz.w, sz.h, offsets, num_colors));
           }
         }
 }

@@ -22,12 +22,19 @@ const size_t kGuard = 64;
 
 Compacted run_compact(const Build &b, const std::vector<uint8_t> &scores, int w, int h,
                       int num_colors, int threshold, cl_uint capacity, size_t groups) {
-  cl::Kernel k = cl::make_kernel(b.program, "compact_candidates");
+  using A = cl::CompactCandidatesArg;
+  cl::TypedKernel<A> k(b.program);
   cl::Buffer in = upload(scores);
   cl::Buffer counter = upload(std::vector<cl_uint>{0});
   cl::Buffer list = filled_buffer<cl_uint2>(capacity + kGuard, 0xFF);
-  cl::set_args(k.get(), in, cl_int(w), cl_int(h), cl_int(num_colors), cl_int(threshold), capacity,
-               counter, list);
+  k.set(A::scores, in);
+  k.set(A::width, cl_int(w));
+  k.set(A::height, cl_int(h));
+  k.set(A::num_colors, cl_int(num_colors));
+  k.set(A::threshold, cl_int(threshold));
+  k.set(A::capacity, capacity);
+  k.set(A::counter, counter);
+  k.set(A::list, list);
   size_t local = b.tuning.compact_local, global = groups * local;
   launch(k.get(), 1, &global, &local);
   Compacted out;

@@ -30,16 +30,29 @@ std::vector<uint8_t> run_csw(const Build &b, const std::vector<uint8_t> &edges, 
                              const std::vector<cl_short2> &offsets, int num_colors, bool skip = true,
                              CswOutputs *kept = nullptr) {
   size_t n = static_cast<size_t>(w) * h * num_colors;
-  cl::Kernel k = cl::make_kernel(b.program, "csw_votes");
+  using A = cl::CswVotesArg;
+  cl::TypedKernel<A> k(b.program);
   cl::Buffer in = upload(edges);
   cl::Buffer table = upload(offsets);
   CswOutputs fresh(b, w, h, num_colors);
   CswOutputs &o = kept ? *kept : fresh;
   const int bw = int(b.tuning.pixel_vec), bh = int(b.tuning.pixel_rows);
   cl::Buffer blocks = upload(reference::block_map(edges, w, h, bw, bh));
-  cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()), cl_int(num_colors),
-               o.scores, skip ? blocks.get() : cl_mem(nullptr), skip ? o.blocks.get() : cl_mem(nullptr),
-               cl_int(detect::max_offset(offsets)), cl_int(1), cl_uint(0), cl_mem(nullptr), cl_mem(nullptr));
+  k.set(A::edges, in);
+  k.set(A::width, cl_int(w));
+  k.set(A::height, cl_int(h));
+  k.set(A::offsets, table);
+  k.set(A::n_points, cl_int(offsets.size()));
+  k.set(A::num_colors, cl_int(num_colors));
+  k.set(A::scores, o.scores);
+  k.set(A::edge_flags, skip ? blocks.get() : cl_mem(nullptr));
+  k.set(A::score_flags, skip ? o.blocks.get() : cl_mem(nullptr));
+  k.set(A::reach, cl_int(detect::max_offset(offsets)));
+  // No list: the scores only.
+  k.set(A::threshold, cl_int(1));
+  k.set(A::capacity, cl_uint(0));
+  k.set(A::counter, nullptr);
+  k.set(A::list, nullptr);
   launch_pixels(b.tuning, k.get(), w, h);
   std::vector<uint8_t> scores = download<uint8_t>(o.scores, n);
   if (skip) {
@@ -160,7 +173,8 @@ FusedList run_csw_compact(const Build &b, const std::vector<uint8_t> &edges, int
                           const std::vector<cl_short2> &offsets, int num_colors, int threshold,
                           cl_uint capacity) {
   const size_t guard = 64;
-  cl::Kernel k = cl::make_kernel(b.program, "csw_votes");
+  using A = cl::CswVotesArg;
+  cl::TypedKernel<A> k(b.program);
   cl::Buffer in = upload(edges);
   cl::Buffer table = upload(offsets);
   cl::Buffer out = filled_buffer<cl_uchar>(static_cast<size_t>(w) * h * num_colors);
@@ -168,8 +182,20 @@ FusedList run_csw_compact(const Build &b, const std::vector<uint8_t> &edges, int
   CswOutputs kept(b, w, h, num_colors);
   cl::Buffer counter = upload(std::vector<cl_uint>{0});
   cl::Buffer list = filled_buffer<cl_uint2>(capacity + guard, 0xFF);
-  cl::set_args(k.get(), in, cl_int(w), cl_int(h), table, cl_int(offsets.size()), cl_int(num_colors), out, blocks,
-               kept.blocks, cl_int(detect::max_offset(offsets)), cl_int(threshold), capacity, counter, list);
+  k.set(A::edges, in);
+  k.set(A::width, cl_int(w));
+  k.set(A::height, cl_int(h));
+  k.set(A::offsets, table);
+  k.set(A::n_points, cl_int(offsets.size()));
+  k.set(A::num_colors, cl_int(num_colors));
+  k.set(A::scores, out);
+  k.set(A::edge_flags, blocks);
+  k.set(A::score_flags, kept.blocks);
+  k.set(A::reach, cl_int(detect::max_offset(offsets)));
+  k.set(A::threshold, cl_int(threshold));
+  k.set(A::capacity, capacity);
+  k.set(A::counter, counter);
+  k.set(A::list, list);
   launch_pixels(b.tuning, k.get(), w, h);
   FusedList r;
   r.counter = download<cl_uint>(counter, 1)[0];

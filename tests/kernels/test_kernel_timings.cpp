@@ -49,22 +49,80 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
     const size_t blocks = cl::pixel_items_x(t, size_t(ow)) * cl::pixel_items_y(t, size_t(oh));
     cl::Buffer mask_blocks = filled_buffer<cl_uchar>(blocks), edge_blocks = filled_buffer<cl_uchar>(blocks);
 
-    cl::Kernel seg = cl::make_kernel(prog, "segment_colors");
-    cl::set_args(seg.get(), mosaic_buf, cl_int(w), cl_int(w), cl_int(h), cl_int(MRT_BAYER_GRBG),
-                 cl_int(step), cl_int(ow), cl_int(oh), pack_lo(kRed), pack_hi(kRed), pack_lo(kBlue),
-                 pack_hi(kBlue), cl_int(1), mask, mask_blocks);
-    cl::Kernel sob = cl::make_kernel(prog, "sobel_edges");
-    cl::set_args(sob.get(), mask, cl_int(ow), cl_int(oh), cl_int(32), cl_int(0), edges, mask_blocks,
-                 edge_blocks);
-    cl::Kernel kcsw = cl::make_kernel(prog, "csw_votes");
-    cl::set_args(kcsw.get(), edges, cl_int(ow), cl_int(oh), table, cl_int(16), cl_int(1), csw, edge_blocks, cl_mem(nullptr),
-                 cl_int(detect::max_offset(offsets)), cl_int(10), cl_uint(0), cl_mem(nullptr), cl_mem(nullptr));
-    cl::Kernel kcht = cl::make_kernel(prog, "cht_votes");
-    cl::set_args(kcht.get(), edges, cl_int(ow), cl_int(oh), table, cl_int(16),
-                 cl_int(detect::max_offset(offsets)), cl_int(1), cht);
-    cl::Kernel kcmp = cl::make_kernel(prog, "compact_candidates");
-    cl::set_args(kcmp.get(), csw, cl_int(ow), cl_int(oh), cl_int(1), cl_int(10), capacity, counter,
-                 list);
+    cl::TypedKernel<cl::SegmentColorsArg> seg(prog);
+    {
+      using A = cl::SegmentColorsArg;
+      seg.set(A::mosaic, mosaic_buf);
+      seg.set(A::stride, cl_int(w));
+      seg.set(A::width, cl_int(w));
+      seg.set(A::height, cl_int(h));
+      seg.set(A::bayer, cl_int(MRT_BAYER_GRBG));
+      seg.set(A::step, cl_int(step));
+      seg.set(A::out_width, cl_int(ow));
+      seg.set(A::out_height, cl_int(oh));
+      seg.set(A::range0_lo, pack_lo(kRed));
+      seg.set(A::range0_hi, pack_hi(kRed));
+      seg.set(A::range1_lo, pack_lo(kBlue));
+      seg.set(A::range1_hi, pack_hi(kBlue));
+      seg.set(A::num_colors, cl_int(1));
+      seg.set(A::mask, mask);
+      seg.set(A::flags, mask_blocks);
+    }
+    cl::TypedKernel<cl::SobelEdgesArg> sob(prog);
+    {
+      using A = cl::SobelEdgesArg;
+      sob.set(A::mask, mask);
+      sob.set(A::width, cl_int(ow));
+      sob.set(A::height, cl_int(oh));
+      sob.set(A::threshold, cl_int(32));
+      sob.set(A::exact, cl_int(0));
+      sob.set(A::edges, edges);
+      sob.set(A::mask_flags, mask_blocks);
+      sob.set(A::edge_flags, edge_blocks);
+    }
+    cl::TypedKernel<cl::CswVotesArg> kcsw(prog);
+    {
+      using A = cl::CswVotesArg;
+      kcsw.set(A::edges, edges);
+      kcsw.set(A::width, cl_int(ow));
+      kcsw.set(A::height, cl_int(oh));
+      kcsw.set(A::offsets, table);
+      kcsw.set(A::n_points, cl_int(16));
+      kcsw.set(A::num_colors, cl_int(1));
+      kcsw.set(A::scores, csw);
+      kcsw.set(A::edge_flags, edge_blocks);
+      kcsw.set(A::score_flags, nullptr);
+      kcsw.set(A::reach, cl_int(detect::max_offset(offsets)));
+      // No list: compact_candidates below compacts the scores.
+      kcsw.set(A::threshold, cl_int(10));
+      kcsw.set(A::capacity, cl_uint(0));
+      kcsw.set(A::counter, nullptr);
+      kcsw.set(A::list, nullptr);
+    }
+    cl::TypedKernel<cl::ChtVotesArg> kcht(prog);
+    {
+      using A = cl::ChtVotesArg;
+      kcht.set(A::edges, edges);
+      kcht.set(A::width, cl_int(ow));
+      kcht.set(A::height, cl_int(oh));
+      kcht.set(A::offsets, table);
+      kcht.set(A::n_points, cl_int(16));
+      kcht.set(A::max_offset, cl_int(detect::max_offset(offsets)));
+      kcht.set(A::num_colors, cl_int(1));
+      kcht.set(A::scores, cht);
+    }
+    cl::TypedKernel<cl::CompactCandidatesArg> kcmp(prog);
+    {
+      using A = cl::CompactCandidatesArg;
+      kcmp.set(A::scores, csw);
+      kcmp.set(A::width, cl_int(ow));
+      kcmp.set(A::height, cl_int(oh));
+      kcmp.set(A::num_colors, cl_int(1));
+      kcmp.set(A::threshold, cl_int(10));
+      kcmp.set(A::capacity, capacity);
+      kcmp.set(A::counter, counter);
+      kcmp.set(A::list, list);
+    }
 
     double t_seg = best_ms([&] { return launch_pixels(t, seg.get(), ow, oh); });
     double t_sob = best_ms([&] { return launch_pixels(t, sob.get(), ow, oh); });

@@ -15,10 +15,16 @@ const mrt_bayer kPatterns[] = {MRT_BAYER_GRBG, MRT_BAYER_RGGB, MRT_BAYER_BGGR, M
 
 std::vector<reference::Rgb> run_debayer(const Build &b, const std::vector<uint8_t> &mosaic,
                                         int stride, int w, int h, mrt_bayer bayer) {
-  cl::Kernel k = cl::make_kernel(b.program, "debayer_rgb");
+  using A = cl::DebayerRgbArg;
+  cl::TypedKernel<A> k(b.program);
   cl::Buffer in = upload(mosaic);
   cl::Buffer out = filled_buffer<cl_uchar4>(static_cast<size_t>(w) * h);
-  cl::set_args(k.get(), in, cl_int(stride), cl_int(w), cl_int(h), cl_int(bayer), out);
+  k.set(A::mosaic, in);
+  k.set(A::stride, cl_int(stride));
+  k.set(A::width, cl_int(w));
+  k.set(A::height, cl_int(h));
+  k.set(A::bayer, cl_int(bayer));
+  k.set(A::rgb, out);
   launch_pixels(b.tuning, k.get(), w, h);
   auto px = download<cl_uchar4>(out, static_cast<size_t>(w) * h);
   std::vector<reference::Rgb> rgb;
@@ -30,15 +36,28 @@ std::vector<uint8_t> run_segment(const Build &b, const std::vector<uint8_t> &mos
                                  int w, int h, mrt_bayer bayer, int step,
                                  const mrt_hsv_range ranges[2], int num_colors) {
   int ow = w / step, oh = h / step;
-  cl::Kernel k = cl::make_kernel(b.program, "segment_colors");
+  using A = cl::SegmentColorsArg;
+  cl::TypedKernel<A> k(b.program);
   cl::Buffer in = upload(mosaic);
   cl::Buffer out = filled_buffer<cl_uchar>(static_cast<size_t>(ow) * oh);
   const int bw = int(b.tuning.pixel_vec), bh = int(b.tuning.pixel_rows);
   const size_t blocks = size_t((ow + bw - 1) / bw) * size_t((oh + bh - 1) / bh);
   cl::Buffer flags = filled_buffer<cl_uchar>(blocks);
-  cl::set_args(k.get(), in, cl_int(stride), cl_int(w), cl_int(h), cl_int(bayer), cl_int(step),
-               cl_int(ow), cl_int(oh), pack_lo(ranges[0]), pack_hi(ranges[0]), pack_lo(ranges[1]),
-               pack_hi(ranges[1]), cl_int(num_colors), out, flags);
+  k.set(A::mosaic, in);
+  k.set(A::stride, cl_int(stride));
+  k.set(A::width, cl_int(w));
+  k.set(A::height, cl_int(h));
+  k.set(A::bayer, cl_int(bayer));
+  k.set(A::step, cl_int(step));
+  k.set(A::out_width, cl_int(ow));
+  k.set(A::out_height, cl_int(oh));
+  k.set(A::range0_lo, pack_lo(ranges[0]));
+  k.set(A::range0_hi, pack_hi(ranges[0]));
+  k.set(A::range1_lo, pack_lo(ranges[1]));
+  k.set(A::range1_hi, pack_hi(ranges[1]));
+  k.set(A::num_colors, cl_int(num_colors));
+  k.set(A::mask, out);
+  k.set(A::flags, flags);
   launch_pixels(b.tuning, k.get(), ow, oh);
   std::vector<uint8_t> mask = download<uint8_t>(out, static_cast<size_t>(ow) * oh);
   // The block map Sobel skips by: set exactly where the mask has a pixel.

@@ -28,7 +28,8 @@ size_t block_count(const Build &b, int w, int h) {
 // block map of its own edges.
 std::vector<uint8_t> run_sobel(const Build &b, const std::vector<uint8_t> &mask, int w, int h,
                                int threshold, bool exact, bool skip = true, SobelOutputs *kept = nullptr) {
-  cl::Kernel k = cl::make_kernel(b.program, "sobel_edges");
+  using A = cl::SobelEdgesArg;
+  cl::TypedKernel<A> k(b.program);
   cl::Buffer in = upload(mask);
   const int bw = int(b.tuning.pixel_vec), bh = int(b.tuning.pixel_rows);
   const std::vector<uint8_t> in_map = reference::block_map(mask, w, h, bw, bh);
@@ -36,8 +37,14 @@ std::vector<uint8_t> run_sobel(const Build &b, const std::vector<uint8_t> &mask,
   SobelOutputs fresh(mask.size(), in_map.size());
   SobelOutputs &o = kept ? *kept : fresh;
   cl::Buffer &out = o.edges, &out_blocks = o.blocks;
-  cl::set_args(k.get(), in, cl_int(w), cl_int(h), cl_int(threshold), cl_int(exact ? 1 : 0), out,
-               skip ? in_blocks.get() : cl_mem(nullptr), skip ? out_blocks.get() : cl_mem(nullptr));
+  k.set(A::mask, in);
+  k.set(A::width, cl_int(w));
+  k.set(A::height, cl_int(h));
+  k.set(A::threshold, cl_int(threshold));
+  k.set(A::exact, cl_int(exact ? 1 : 0));
+  k.set(A::edges, out);
+  k.set(A::mask_flags, skip ? in_blocks.get() : cl_mem(nullptr));
+  k.set(A::edge_flags, skip ? out_blocks.get() : cl_mem(nullptr));
   launch_pixels(b.tuning, k.get(), w, h);
   std::vector<uint8_t> edges = download<uint8_t>(out, mask.size());
   if (skip) {
