@@ -5,9 +5,10 @@
 #  - the streaming form emulated for PoCL (-DMRT_STREAM_EMULATE=1);
 #  - the FPGA form (-DINTELFPGA_CL, as aoc defines it) up to the channel
 #    syntax only aoc knows: stream_channels.cl is left out and a check-only
-#    shim stands in for its channel macros (read/write_channel_intel) and for
-#    aoc's get_compute_id. aoc's own attributes (autorun, max_global_work_dim,
-#    num_compute_units) are unknown to clang and only warned about.
+#    shim (kernels/check/fpga_channel_shim.cl) stands in for its channel
+#    macros (read/write_channel_intel) and for aoc's get_compute_id. aoc's
+#    own attributes (autorun, max_global_work_dim, num_compute_units) are
+#    unknown to clang and only warned about.
 # Usage: scripts/check-kernels.sh [CLANG] (default: $CLANG, else clang).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -55,18 +56,9 @@ check "whole program, streaming form emulated" -DMRT_STREAM_EMULATE=1 "$tmp/prog
 check "whole program, streaming form emulated, 4 streams at full resolution" \
   -DMRT_STREAM_EMULATE=1 -DMRT_STREAM_BANDS=4 -DMRT_STREAM_STEP=1 "$tmp/program.cl"
 
-cat > "$tmp/fpga-shim.cl" <<'CL'
-// Check-only stand-ins for kernels/stream_channels.cl (aoc-only syntax).
-#define MRT_STREAM(type) int
-uint mrt_check_read_channel(int band);
-#define MRT_PUT(chan, band, buf, index, value) ((void)(band), (void)(value))
-#define MRT_GET(chan, band, buf, index) ((uchar)mrt_check_read_channel(band))
-#define MRT_GET_NB(chan, band, buf, index, ok) ((ok) = true, (uchar)mrt_check_read_channel(band))
-int get_compute_id(uint dimension);
-CL
 for bands in 1 2 4; do
   check "kernels/stream_pipeline.cl, FPGA form, $bands stream(s)" -DINTELFPGA_CL=202010 \
-    -DMRT_STREAM_BANDS=$bands -include kernels/prelude.cl -include "$tmp/fpga-shim.cl" \
+    -DMRT_STREAM_BANDS=$bands -include kernels/prelude.cl -include kernels/check/fpga_channel_shim.cl \
     kernels/stream_pipeline.cl
 done
 

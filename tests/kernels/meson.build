@@ -14,6 +14,10 @@ test_kernels = executable('test_kernels',
     'test_cht_kernel.cpp',
     'test_compact_kernel.cpp',
     'test_kernel_timings.cpp',
+    'test_kernel_args.cpp',
   ),
+  # The kernel files themselves, for the forms the library does not embed
+  # (test_kernel_args.cpp: the FPGA form through its check shim).
+  cpp_args : ['-DMRT_KERNEL_DIR="@0@"'.format(meson.project_source_root() / 'kernels')],
   dependencies : [catch_dep, mrt_core_dep, kernel_reference_dep, opencv, opencl])
 test('kernels', test_kernels, env : test_env, timeout : 600)
