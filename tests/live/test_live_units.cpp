@@ -24,6 +24,13 @@ TEST_CASE("live options: defaults, layouts and camera settings", "[live]") {
   CHECK(r.options.camera.packet_size == 8192);
   CHECK_FALSE(r.options.camera.packet_resend);
 
+  // The radius range, and 0 = estimate, as in mrt-replay.
+  r = parse_live_options({"--radius", "0", "--radius-min", "10", "--radius-max=20", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.params.radius_px == 0.0f);
+  CHECK(r.options.params.radius_min_px == 10.0f);
+  CHECK(r.options.params.radius_max_px == 20.0f);
+
   r = parse_live_options({"--pixel-format", "BayerRG8", "--bayer", "BGGR", "cam"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
   CHECK(r.options.params.bayer == MRT_BAYER_BGGR);  // an explicit --bayer wins
@@ -47,6 +54,9 @@ TEST_CASE("live options: bad command lines are refused with the reason", "[live]
   CHECK_THAT(error_of({"--frequency", "30", "--trigger", "Line1", "a"}),
              Catch::Contains("exclude"));
   CHECK_THAT(error_of({"--radius", "x", "a"}), Catch::Contains("--radius 'x'"));
+  CHECK_THAT(error_of({"--radius-min", "2", "a"}), Catch::Contains("--radius-min '2'"));
+  CHECK_THAT(error_of({"--radius-min", "20", "--radius-max", "15", "a"}),
+             Catch::Contains("--radius-min 20 is above --radius-max 15"));
   CHECK_THAT(error_of({"--bogus", "a"}), Catch::Contains("unknown option '--bogus'"));
   CHECK_THAT(error_of({"a", "a"}), Catch::Contains("given twice"));
   CHECK_THAT(error_of({"--publish", "nowhere:1", "a"}), Catch::Contains("IPv4"));
@@ -58,7 +68,8 @@ TEST_CASE("live options: --help names every camera setting", "[live]") {
   const std::string h = live_help_text();
   for (const char* o : {"--pixel-format", "--frequency", "--trigger", "--exposure", "--gain",
                         "--packet-size", "--gv-packet-delay", "--gv-socket-buffer-size",
-                        "--gv-packet-resend", "--record", "--publish", "--duration", "--layout"})
+                        "--gv-packet-resend", "--record", "--publish", "--duration", "--layout",
+                        "--radius-min", "--radius-max"})
     CHECK_THAT(h, Catch::Contains(o));
 }
 

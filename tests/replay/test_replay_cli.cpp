@@ -62,6 +62,18 @@ TEST_CASE("command-line mistakes exit 2 with one message", "[replay][cli]") {
   check_one_error(run_replay({}), 2, "no INPUT");
 }
 
+TEST_CASE("bad radius options exit 2 naming the option", "[replay][cli]") {
+  const std::string in = testdata("small16");
+  check_one_error(run_replay({"--radius", "2", in}), 2, "--radius '2': expects a radius in px (4..200), or 0");
+  check_one_error(run_replay({"--radius-min", "3", in}), 2, "--radius-min '3'");
+  check_one_error(run_replay({"--radius-max", "500", in}), 2, "--radius-max '500'");
+  check_one_error(run_replay({"--radius-max", "big", in}), 2, "--radius-max 'big'");
+  check_one_error(run_replay({"--radius-min", "20", "--radius-max", "15", in}), 2,
+                  "--radius-min 20 is above --radius-max 15");
+  check_one_error(run_replay({"--radius", "13", "--radius-min", "14", in}), 2,
+                  "--radius 13 lies outside the radius range");
+}
+
 TEST_CASE("bad inputs exit 1 with one message", "[replay][cli]") {
   TempDir d;
   SECTION("missing folder") {

@@ -22,6 +22,8 @@ TEST_CASE("no options keeps the library defaults", "[replay][options]") {
   CHECK(r.options.params.downscale == d.downscale);
   CHECK(r.options.params.sobel_threshold == d.sobel_threshold);
   CHECK(r.options.params.decode_threads == d.decode_threads);
+  CHECK(r.options.params.radius_min_px == d.radius_min_px);
+  CHECK(r.options.params.radius_max_px == d.radius_max_px);
   CHECK(r.options.device.empty());
   CHECK(r.options.output.empty());
   CHECK_FALSE(r.options.csv);
@@ -44,6 +46,26 @@ TEST_CASE("every tracker option reaches mrt_params", "[replay][options]") {
   CHECK(p.sobel_threshold == 40);
   CHECK(p.decode_threads == 3);
   CHECK(r.options.device == "pocl");
+}
+
+TEST_CASE("the radius options: a range, and 0 for the library's choice", "[replay][options]") {
+  ParseResult r = parse({"--radius", "15", "--radius-min", "11.5", "--radius-max=19", "in"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.params.radius_px == 15.0f);
+  CHECK(r.options.params.radius_min_px == 11.5f);
+  CHECK(r.options.params.radius_max_px == 19.0f);
+
+  // 0 = estimate the radius from the frames; 0 = the default range around it.
+  r = parse({"--radius", "0", "--radius-min", "0", "--radius-max", "0", "in"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.params.radius_px == 0.0f);
+  CHECK(r.options.params.radius_min_px == 0.0f);
+  CHECK(r.options.params.radius_max_px == 0.0f);
+
+  // An estimated radius may be bounded from one side only.
+  r = parse({"--radius", "0", "--radius-max", "30", "in"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.params.radius_max_px == 30.0f);
 }
 
 TEST_CASE("output options", "[replay][options]") {
@@ -87,6 +109,16 @@ TEST_CASE("bad command lines give one reason", "[replay][options]") {
       {{"--radius", "3.9", "x"}, "expects a radius in px (4..200)"},
       {{"--radius", "201", "x"}, "expects a radius in px (4..200)"},
       {{"--radius", "", "x"}, "expects a radius"},
+      {{"--radius", "2", "x"}, "or 0 to estimate it"},
+      {{"--radius", "nan", "x"}, "expects a radius"},
+      {{"--radius-min", "3", "x"}, "--radius-min '3': expects a radius in px (4..200), or 0"},
+      {{"--radius-min", "-1", "x"}, "--radius-min '-1'"},
+      {{"--radius-max", "250", "x"}, "--radius-max '250': expects a radius in px (4..200)"},
+      {{"--radius-max", "12px", "x"}, "--radius-max '12px'"},
+      {{"--radius-min", "20", "--radius-max", "15", "x"}, "--radius-min 20 is above --radius-max 15"},
+      // The range must hold --radius, whether it is given or 0.8 / 1.2 x R.
+      {{"--radius", "13", "--radius-min", "14", "x"}, "--radius 13 lies outside the radius range 14..15.6"},
+      {{"--radius", "13", "--radius-max", "12", "x"}, "--radius 13 lies outside the radius range 10.4..12"},
       {{"--colors", "green", "x"}, "red,blue"},
       {{"--detector", "sift", "x"}, "csw"},
       {{"--sobel-threshold", "0", "x"}, "1..255"},
@@ -129,7 +161,10 @@ TEST_CASE("help lists the library defaults", "[replay][options]") {
   CHECK_THAT(h, Catch::Contains(std::string("[") + mrt_bayer_name(d.bayer) + "]"));
   CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.votes) + "]"));
   CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.sobel_threshold) + "]"));
-  for (const char* opt : {"--radius", "--bayer", "--colors", "--detector", "--votes",
+  CHECK_THAT(h, Catch::Contains("or 0: estimated from the first frame"));
+  CHECK_THAT(h, Catch::Contains("--radius-min PX       smallest ring radius reported, 4..200, 0 = 0.8 x R"));
+  CHECK_THAT(h, Catch::Contains("--radius-max PX       largest ring radius reported, 4..200, 0 = 1.2 x R"));
+  for (const char* opt : {"--radius", "--radius-min", "--radius-max", "--bayer", "--colors", "--detector", "--votes",
                           "--no-downscale", "--device", "--sobel-threshold", "--threads", "--inflight", "--tiles",
                           "--output", "--csv", "--overlay", "--truth", "--truth-json", "--quiet"})
     CHECK_THAT(h, Catch::Contains(opt));

@@ -20,9 +20,10 @@ using mrt::tools::parse_int;
 // handed to its parser rather than parsed a second time here.
 const std::map<std::string, bool>& tracker_options() {
   static const std::map<std::string, bool> t = {
-      {"--radius", true},  {"--bayer", true},   {"--colors", true},          {"--detector", true},
-      {"--votes", true},   {"--threads", true}, {"--sobel-threshold", true}, {"--device", true},
-      {"--no-downscale", false}};
+      {"--radius", true},   {"--radius-min", true}, {"--radius-max", true},
+      {"--bayer", true},    {"--colors", true},     {"--detector", true},
+      {"--votes", true},    {"--threads", true},    {"--sobel-threshold", true},
+      {"--device", true},   {"--no-downscale", false}};
   return t;
 }
 
@@ -302,7 +303,10 @@ std::string live_help_text() {
        "                        is left out (black tile) until it catches up\n"
        "\n"
        "Tracker (as in mrt-replay):\n"
-       "  --radius R            outer ring radius in px [" << radius << "]\n"
+       "  --radius R            outer ring radius in px, 4..200, or 0: estimated from\n"
+       "                        the first frame with rings in it [" << radius << "]\n"
+       "  --radius-min PX       smallest ring radius reported, 4..200, 0 = 0.8 x R [0]\n"
+       "  --radius-max PX       largest ring radius reported, 4..200, 0 = 1.2 x R [0]\n"
        "  --bayer PATTERN       override the pattern implied by --pixel-format\n"
        "  --colors LIST         red, or red,blue\n"
        "  --detector NAME       csw or cht\n"

@@ -43,9 +43,15 @@ bool SessionRecorder::open(const LiveOptions& o, int tile_width, int tile_height
   }
   const char* bayer = mrt_bayer_name(o.params.bayer);
   replay_command_ = "mrt-replay --bayer " + std::string(bayer ? bayer : "GRBG");
-  char radius[32];
-  std::snprintf(radius, sizeof radius, "%g", static_cast<double>(o.params.radius_px));
-  replay_command_ += std::string(" --radius ") + radius;
+  // The radius options as given, so the replay looks for the same rings.
+  auto radius_option = [&](const char* name, float value) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", static_cast<double>(value));
+    replay_command_ += std::string(" ") + name + " " + b;
+  };
+  radius_option("--radius", o.params.radius_px);
+  if (o.params.radius_min_px > 0) radius_option("--radius-min", o.params.radius_min_px);
+  if (o.params.radius_max_px > 0) radius_option("--radius-max", o.params.radius_max_px);
   if (tiles) replay_command_ += " --tiles";
   for (const auto& f : folders_) replay_command_ += " " + (fs::path(dir_) / f).string();
 

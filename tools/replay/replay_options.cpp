@@ -31,6 +31,17 @@ bool parse_crop(const std::string& text, CropRect& out) {
   return true;
 }
 
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// "4..200": the library's range of radii, never a wider one of our own.
+std::string radius_range_text() {
+  return number_text(MRT_RADIUS_MIN_PX) + ".." + number_text(MRT_RADIUS_MAX_PX);
+}
+
 const char* detector_name(mrt_detector d) { return d == MRT_DETECTOR_CHT ? "cht" : "csw"; }
 
 // An option's handler returns "" when the value is fine, or why it is not.
@@ -38,16 +49,36 @@ using OptionSpec = mrt::tools::OptionSpec<ReplayOptions>;
 using mrt::tools::flag_option;
 using mrt::tools::text_option;
 
+// A radius in px within the library's range, or 0, which means `zero_means`.
+OptionSpec radius_option(float mrt_params::*field, const char* zero_means) {
+  return {true, [field, zero_means](const std::string& v, ReplayOptions& o) -> std::string {
+            double r;
+            if (!parse_float(v, 0, MRT_RADIUS_MAX_PX, r) || (r != 0 && r < MRT_RADIUS_MIN_PX))
+              return "expects a radius in px (" + radius_range_text() + "), " + zero_means;
+            o.params.*field = static_cast<float>(r);
+            return "";
+          }};
+}
+
+// The radius options together, as the library will check them when the
+// tracker is made; here a mistake is named by its options and refused
+// before any device is opened. "" when they fit.
+std::string radius_range_error(const mrt_params& p) {
+  const double lo = p.radius_min_px > 0 ? p.radius_min_px : MRT_RADIUS_RANGE_LOW * p.radius_px;
+  const double hi = p.radius_max_px > 0 ? p.radius_max_px : MRT_RADIUS_RANGE_HIGH * p.radius_px;
+  if (p.radius_min_px > 0 && p.radius_max_px > 0 && lo > hi)
+    return "--radius-min " + number_text(lo) + " is above --radius-max " + number_text(hi);
+  if (p.radius_px > 0 && (p.radius_px < lo || p.radius_px > hi))
+    return "--radius " + number_text(p.radius_px) + " lies outside the radius range " + number_text(lo) +
+           ".." + number_text(hi) + " px of --radius-min/--radius-max";
+  return "";
+}
+
 std::map<std::string, OptionSpec> option_table() {
   std::map<std::string, OptionSpec> t;
-  t["--radius"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
-                     double r;
-                     if (!parse_float(v, MRT_RADIUS_MIN_PX, MRT_RADIUS_MAX_PX, r))
-                       return "expects a radius in px (" + std::to_string(int(MRT_RADIUS_MIN_PX)) + ".." +
-                              std::to_string(int(MRT_RADIUS_MAX_PX)) + ")";
-                     o.params.radius_px = static_cast<float>(r);
-                     return "";
-                   }};
+  t["--radius"] = radius_option(&mrt_params::radius_px, "or 0 to estimate it from the frames");
+  t["--radius-min"] = radius_option(&mrt_params::radius_min_px, "or 0 for 0.8 x --radius");
+  t["--radius-max"] = radius_option(&mrt_params::radius_max_px, "or 0 for 1.2 x --radius");
   t["--bayer"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
                     if (mrt_bayer_parse(v.c_str(), &o.params.bayer) != MRT_SUCCESS)
                       return "expects GRBG, RGGB, BGGR or GBRG";
@@ -188,6 +219,7 @@ ParseResult parse_replay_options(const std::vector<std::string>& args) {
     return fail("--tiles needs exactly four inputs (cameras 0..3), got " +
                 std::to_string(o.inputs.size()));
   if (o.overlay_crop && o.overlay.empty()) return fail("--overlay-crop needs --overlay");
+  if (std::string why = radius_range_error(o.params); !why.empty()) return fail(why);
   if (!o.truth_json.empty() && o.truth_dir.empty()) return fail("--truth-json needs --truth");
   r.outcome = ParseOutcome::kRun;
   return r;
@@ -197,8 +229,6 @@ std::string replay_help_text() {
   mrt_params d;
   mrt_params_default(&d);
   const char* bayer = mrt_bayer_name(d.bayer);
-  char radius[32];
-  std::snprintf(radius, sizeof radius, "%g", static_cast<double>(d.radius_px));
   std::ostringstream h;
   h << "Usage: mrt-replay [options] INPUT...\n"
        "Tracks recorded raw Bayer frames offline and prints one JSON line of poses\n"
@@ -209,8 +239,22 @@ std::string replay_help_text() {
        "are replayed one after the other.\n"
        "\n"
        "Tracker (defaults from the library):\n"
-       "  --radius R            outer ring radius in px at full resolution ["
-    << radius
+       "  --radius R            outer ring radius in px at full resolution, "
+    << radius_range_text()
+    << ",\n"
+       "                        or 0: estimated from the first frame with rings in it\n"
+       "                        (each line's radius_px says what was used) ["
+    << number_text(d.radius_px)
+    << "]\n"
+       "  --radius-min PX       smallest ring radius reported, "
+    << radius_range_text() << ", 0 = " << number_text(MRT_RADIUS_RANGE_LOW)
+    << " x R ["
+    << number_text(d.radius_min_px)
+    << "]\n"
+       "  --radius-max PX       largest ring radius reported, "
+    << radius_range_text() << ", 0 = " << number_text(MRT_RADIUS_RANGE_HIGH)
+    << " x R ["
+    << number_text(d.radius_max_px)
     << "]\n"
        "  --bayer PATTERN       GRBG, RGGB, BGGR or GBRG ["
     << (bayer ? bayer : "?")
