@@ -1,7 +1,7 @@
 # mrt-replay: unit tests of its parts, and end-to-end runs of the binary.
 test_replay_units = executable('test_replay_units',
   files('test_replay_options.cpp', 'test_frame_sources.cpp', 'test_writers.cpp',
-        'test_progress.cpp'),
+        'test_progress.cpp', 'test_tracking_summary.cpp'),
   dependencies : [catch_dep, replay_dep, tools_common_dep, opencv, json, threads])
 test('replay-units', test_replay_units, env : test_env, timeout : 120)
 
@@ -12,6 +12,7 @@ replay_cli_env = environment({
   'MRT_TESTDATA' : testdata_dir,
   'POCL_CACHE_DIR' : meson.project_build_root() / 'pocl-cache',
   'MRT_REPLAY_BIN' : mrt_replay_exe.full_path(),
+  'MRT_RENDER_BIN' : mrt_render_exe.full_path(),
 })
-test('replay-cli', test_replay_cli, env : replay_cli_env, depends : [mrt_replay_exe],
+test('replay-cli', test_replay_cli, env : replay_cli_env, depends : [mrt_replay_exe, mrt_render_exe],
   timeout : 900)

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <regex>
 
 #include "common/pgm_io.hpp"
 #include "replay_test_util.hpp"
@@ -32,6 +33,31 @@ void check_one_error(const RunResult& r, int status, const std::string& says) {
 std::vector<std::string> with_device(std::vector<std::string> args) {
   args.insert(args.begin(), {"--device", test_device()});
   return args;
+}
+
+// Renders frames with truth into `dir` with the built mrt-render
+// (MRT_RENDER_BIN); false, with the reason in `why`, when that fails.
+bool render_frames(const std::string& dir, const std::vector<std::string>& args, std::string& why) {
+  const char* bin = std::getenv("MRT_RENDER_BIN");
+  if (!bin) {
+    why = "MRT_RENDER_BIN is not set";
+    return false;
+  }
+  std::string cmd = shell_quote(bin) + " --out " + shell_quote(dir);
+  for (const std::string& a : args) cmd += " " + shell_quote(a);
+  cmd += " >/dev/null 2>&1";
+  if (std::system(cmd.c_str()) == 0) return true;
+  why = "mrt-render failed: " + cmd;
+  return false;
+}
+
+// Two small frames of 12 robots with rings of 13 px, the nominal radius.
+void render_r13(const std::string& dir) {
+  std::string why;
+  INFO(why);
+  REQUIRE(render_frames(dir, {"--frames", "2", "--width", "512", "--height", "512", "--robots", "12",
+                              "--radius", "13", "--seed", "3"},
+                        why));
 }
 
 // Robots of two runs agree when ids match and centres lie within 0.01 px.
@@ -113,10 +139,24 @@ TEST_CASE("small16: one JSON line per frame, in order, scored 100 %", "[replay][
     CHECK(lines[i].contains("flags"));
     CHECK(lines[i]["ms"].get<double>() > 0);
     CHECK_FALSE(lines[i]["robots"].empty());
-    for (const json& robot : lines[i]["robots"])
-      for (const char* key : {"id", "x", "y", "heading", "confidence", "color"})
+    CHECK(lines[i]["radius_px"].get<double>() == 13.0);
+    for (const json& robot : lines[i]["robots"]) {
+      for (const char* key : {"id", "x", "y", "heading", "confidence", "radius", "color"})
         CHECK(robot.contains(key));
+      CHECK(robot["radius"].get<double>() == Approx(13).margin(0.5));
+    }
+    // Only reasons that occurred, each a count under the library's name.
+    if (lines[i].contains("rejected")) {
+      CHECK_FALSE(lines[i]["rejected"].empty());
+      for (const auto& [reason, n] : lines[i]["rejected"].items()) {
+        INFO(reason);
+        CHECK(n.get<int>() > 0);
+      }
+    }
   }
+  CHECK_THAT(r.err, Catch::Contains("robots: 64 found in 4 frames (0 without robots), 0 with unknown ID"));
+  CHECK_THAT(r.err, Catch::Contains("rejected clusters: "));
+  CHECK_THAT(r.err, !Catch::Contains("most rings were rejected"));
   CHECK_THAT(r.err, Catch::Contains("4 frames in") && Catch::Contains("mean ms per frame") &&
                         Catch::Contains("precision 100.000 %"));
   auto score = json::parse(read_file(d / "score.json"));
@@ -152,7 +192,7 @@ TEST_CASE("--output --csv --quiet writes rows to the file only", "[replay][cli]"
   CHECK(r.err.empty());
   auto rows = lines_of(read_file(d / "poses.csv"));
   REQUIRE(rows.size() > 1);
-  CHECK(rows[0] == "frame,source,id,x,y,heading,confidence");
+  CHECK(rows[0] == "frame,source,id,x,y,heading,confidence,radius");
   CHECK(rows[1].rfind("0,000000.pgm,", 0) == 0);
   CHECK(rows.back().rfind("3,000003.pgm,", 0) == 0);
 }
@@ -257,4 +297,51 @@ TEST_CASE("--truth gives what score.py gives on the written poses", "[replay][cl
   json ours = json::parse(read_file(d / "ours.json"));
   json theirs = json::parse(read_file(d / "py.json"));
   CHECK(ours == theirs);
+}
+
+TEST_CASE("--radius 9 on rings of 13 px: rejected for their radius, and the summary says so",
+          "[replay][cli][diagnosis]") {
+  TempDir d;
+  render_r13(d / "r13");
+  RunResult r = run_replay(with_device({"--radius", "9", d / "r13"}));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 2);
+  for (const json& line : lines) {
+    CHECK(line["robots"].empty());
+    CHECK(line["radius_px"].get<double>() == 9.0);
+    REQUIRE(line.contains("rejected"));
+    CHECK(line["rejected"].value("radius out of range", 0) >= 10);
+  }
+  CHECK_THAT(r.err, Catch::Contains("robots: 0 found in 2 frames (2 without robots)"));
+  CHECK_THAT(r.err, Catch::Contains("rejected clusters: ") && Catch::Contains(" radius out of range, "));
+  CHECK_THAT(r.err, Catch::Contains("most rings were rejected as \"radius out of range\": fitted radii ") &&
+                        Catch::Contains("against the range 7.2..10.8 px from --radius 9: try --radius "));
+  // The hint points at the rings' own radius.
+  std::smatch m;
+  REQUIRE(std::regex_search(r.err, m, std::regex("try --radius ([0-9]+)")));
+  CHECK(std::stoi(m[1]) >= 12);
+  CHECK(std::stoi(m[1]) <= 14);
+  // The cause is the summary's last line.
+  CHECK_THAT(lines_of(r.err).back(), Catch::StartsWith("most rings were rejected"));
+}
+
+TEST_CASE("--radius 0 on small16 estimates 13 px and finds every robot", "[replay][cli][diagnosis]") {
+  TempDir d;
+  RunResult r = run_replay(with_device({"--radius", "0", "--truth", testdata("small16"), "--truth-json",
+                                        d / "score.json", testdata("small16")}));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 4);
+  for (const json& line : lines) {
+    CHECK(line["robots"].size() == 16);
+    CHECK(line["radius_px"].get<double>() == Approx(13).margin(0.3));
+    CHECK((line["flags"].get<unsigned>() & 0x4u) == 0);  // MRT_FLAG_RADIUS_UNKNOWN
+  }
+  CHECK_THAT(r.err, Catch::Contains("robots: 64 found in 4 frames"));
+  auto score = json::parse(read_file(d / "score.json"));
+  CHECK(score["recall"].get<double>() == 100.0);
+  CHECK(score["id_accuracy"].get<double>() == 100.0);
 }

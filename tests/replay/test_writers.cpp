@@ -19,11 +19,17 @@ FrameResult sample_result() {
   FrameResult r;
   r.frame = 7;
   r.source = "000007.pgm";
-  r.poses.push_back({812.25f, 100.5f, 1.5708f, 5, MRT_COLOR_RED, 0.93f});
-  r.poses.push_back({10.0f, 20.0f, -3.0f, 70, MRT_COLOR_BLUE, 0.25f});
+  r.poses.push_back({812.25f, 100.5f, 1.5708f, 5, MRT_COLOR_RED, 0.93f, 13.25f});
+  r.poses.push_back({10.0f, 20.0f, -3.0f, 70, MRT_COLOR_BLUE, 0.25f, 12.5f});
   r.flags = MRT_FLAG_ROBOTS_TRUNCATED;
   r.total_ms = 4.5;
+  r.info.radius_px = 13.0f;
   return r;
+}
+
+// A pose as the decoder reports an unreadable marker: no ID, no heading.
+mrt_pose unreadable_pose(float x, float y) {
+  return {x, y, std::nanf(""), MRT_ID_UNKNOWN, MRT_COLOR_RED, 0.2f, 13.0f};
 }
 
 }  // namespace
@@ -44,8 +50,30 @@ TEST_CASE("a JSON line holds MARKER.md's keys and the extras", "[replay][writers
   CHECK(j["robots"][0]["heading"].get<double>() == Approx(1.5708).margin(1e-4));
   CHECK(j["robots"][0]["confidence"].get<double>() == Approx(0.93).margin(1e-3));
   CHECK(j["robots"][0]["color"] == "red");
+  CHECK(j["robots"][0]["radius"].get<double>() == Approx(13.25));
   CHECK(j["robots"][1]["id"] == 70);
   CHECK(j["robots"][1]["color"] == "blue");
+  CHECK(j["radius_px"].get<double>() == Approx(13.0));
+  CHECK_FALSE(j.contains("rejected"));  // nothing rejected: no key
+}
+
+TEST_CASE("a JSON line gives unknown IDs and headings, and rejections per reason", "[replay][writers]") {
+  FrameResult r = sample_result();
+  r.poses.push_back(unreadable_pose(300, 400));
+  r.info.radius_px = 14.637f;  // an estimate
+  r.info.rejected[MRT_REJECT_RADIUS] = 3;
+  r.info.rejected[MRT_REJECT_NO_RING] = 1;
+  auto j = nlohmann::json::parse(format_json_line(r));
+  REQUIRE(j["robots"].size() == 3);
+  CHECK(j["robots"][2]["id"] == -1);
+  CHECK(j["robots"][2]["heading"].is_null());
+  CHECK(j["radius_px"].get<double>() == Approx(14.64).margin(1e-9));
+  // Only the reasons that occurred, named as the library names them.
+  CHECK(j["rejected"] == nlohmann::json({{"radius out of range", 3}, {"no ring", 1}}));
+
+  FrameResult waiting;  // --radius 0 and no ring seen yet
+  waiting.info.flags = MRT_FLAG_RADIUS_UNKNOWN;
+  CHECK(nlohmann::json::parse(format_json_line(waiting))["radius_px"].is_null());
 }
 
 TEST_CASE("a source name with quotes stays valid JSON", "[replay][writers]") {
@@ -57,14 +85,14 @@ TEST_CASE("a source name with quotes stays valid JSON", "[replay][writers]") {
 }
 
 TEST_CASE("CSV gives one row per robot", "[replay][writers]") {
-  CHECK(csv_header() == "frame,source,id,x,y,heading,confidence\n");
+  CHECK(csv_header() == "frame,source,id,x,y,heading,confidence,radius\n");
   auto rows = lines_of(format_csv_rows(sample_result()));
   REQUIRE(rows.size() == 2);
-  CHECK(rows[0] == "7,000007.pgm,5,812.250,100.500,1.5708,0.930");
-  CHECK(rows[1] == "7,000007.pgm,70,10.000,20.000,-3.0000,0.250");
+  CHECK(rows[0] == "7,000007.pgm,5,812.250,100.500,1.5708,0.930,13.25");
+  CHECK(rows[1] == "7,000007.pgm,70,10.000,20.000,-3.0000,0.250,12.50");
   FrameResult comma;
   comma.source = "a,b.pgm";
-  comma.poses.push_back({1, 2, 0, 3, MRT_COLOR_RED, 1});
+  comma.poses.push_back({1, 2, 0, 3, MRT_COLOR_RED, 1, 13});
   CHECK(format_csv_rows(comma).rfind("0,\"a,b.pgm\",3,", 0) == 0);
   FrameResult empty;
   CHECK(format_csv_rows(empty).empty());
@@ -114,9 +142,9 @@ TEST_CASE("truth scoring matches score.py's rules", "[replay][truth]") {
   REQUIRE(s.open(d.str(), err));
   // Frame 0: robot 1 found with the right ID 2 px off, robot 2 with a wrong ID
   // and 0.1 rad off, and one report far from any truth.
-  std::vector<mrt_pose> poses = {{22, 20, 0, 1, MRT_COLOR_RED, 1},
-                                 {60, 60, 1.1f, 9, MRT_COLOR_RED, 1},
-                                 {90, 10, 0, 3, MRT_COLOR_RED, 1}};
+  std::vector<mrt_pose> poses = {{22, 20, 0, 1, MRT_COLOR_RED, 1, 10},
+                                 {60, 60, 1.1f, 9, MRT_COLOR_RED, 1, 10},
+                                 {90, 10, 0, 3, MRT_COLOR_RED, 1, 10}};
   REQUIRE(s.add("000000.pgm", poses, err));
   REQUIRE(s.add("elsewhere.pgm", poses, err));  // no truth: skipped like score.py
   mrt::tools::Summary sum;
@@ -182,8 +210,8 @@ TEST_CASE("OpenCV demosaic codes put red where MARKER.md says", "[replay][overla
 
 TEST_CASE("the overlay draws each robot, low confidence in its own colour", "[replay][overlay]") {
   cv::Mat gray(200, 200, CV_8UC3, cv::Scalar(128, 128, 128));
-  std::vector<mrt_pose> poses = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f},
-                                 {150, 150, 0, 13, MRT_COLOR_RED, 0.2f}};
+  std::vector<mrt_pose> poses = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13},
+                                 {150, 150, 0, 13, MRT_COLOR_RED, 0.2f, 13}};
   cv::Mat out = draw_overlay(gray, poses, 13, std::nullopt);
   REQUIRE(out.size() == cv::Size(400, 400));  // 200 px blown up 2x
   auto changed_near = [&](int cx, int cy, const cv::Vec3b& colour) {
@@ -233,7 +261,7 @@ TEST_CASE("an overlay video gets every frame", "[replay][overlay][video]") {
   f.parts[0].width = 64;
   f.parts[0].height = 64;
   f.parts[0].pixels.assign(64 * 64, 90);
-  std::vector<mrt_pose> poses = {{32, 32, 0, 1, MRT_COLOR_RED, 1}};
+  std::vector<mrt_pose> poses = {{32, 32, 0, 1, MRT_COLOR_RED, 1, 13}};
   bool wrote = true;
   for (int i = 0; i < 3 && wrote; ++i) wrote = w.write(f, poses, err);
   if (!wrote) {

@@ -32,6 +32,22 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
+// 0 is what the library reports while an estimated radius is not known yet.
+std::string radius_text(float radius_px) { return radius_px > 0 ? fixed(radius_px, 2) : "null"; }
+
+// ', "rejected": {"no ring": 2, ...}' in reason order, only reasons that
+// occurred; "" when the frame rejected nothing, so clean frames stay short.
+std::string rejected_member(const mrt_frame_info& info) {
+  std::string members;
+  for (int i = 0; i < MRT_REJECT_REASONS; ++i) {
+    if (info.rejected[i] == 0) continue;
+    const char* name = mrt_reject_reason_name(static_cast<mrt_reject_reason>(i));
+    if (!members.empty()) members += ", ";
+    members += "\"" + std::string(name) + "\": " + std::to_string(info.rejected[i]);
+  }
+  return members.empty() ? "" : ", \"rejected\": {" + members + "}";
+}
+
 }  // namespace
 
 double as_written(double value, int decimals) {
@@ -53,7 +69,8 @@ std::string format_json_line(const FrameResult& r) {
          ", \"confidence\": " + fixed(p.confidence, 3) + ", \"radius\": " + fixed(p.radius, 2) +
          ", \"color\": \"" + color_name(p.color) + "\"}";
   }
-  s += "], \"flags\": " + std::to_string(r.flags) + ", \"ms\": " + fixed(r.total_ms, 3) + "}\n";
+  s += "], \"radius_px\": " + radius_text(r.info.radius_px) + rejected_member(r.info) +
+       ", \"flags\": " + std::to_string(r.flags) + ", \"ms\": " + fixed(r.total_ms, 3) + "}\n";
   return s;
 }
 

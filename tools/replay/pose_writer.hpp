@@ -7,17 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "frame_result.hpp"
 #include "mrt/mrt.h"
 
 namespace mrt::replay {
-
-struct FrameResult {
-  size_t frame = 0;
-  std::string source;
-  std::vector<mrt_pose> poses;
-  uint32_t flags = 0;
-  double total_ms = 0;
-};
 
 // Decimals of the written coordinates and headings. Scoring uses the values
 // as written (as_written) so --truth agrees with score.py run on the output.
@@ -25,7 +18,10 @@ constexpr int kPositionDecimals = 3;
 constexpr int kHeadingDecimals = 4;
 double as_written(double value, int decimals);
 
-// {"frame": 0, "source": "000000.pgm", "robots": [...], "flags": 0, "ms": 1.234}
+// {"frame": 0, "source": "000000.pgm", "robots": [...], "radius_px": 13.00,
+//  "rejected": {"no ring": 2}, "flags": 0, "ms": 1.234}
+// radius_px is null while an estimated radius is still unknown; "rejected"
+// holds only the reasons that occurred and is left out when none did.
 std::string format_json_line(const FrameResult& r);
 // One row per robot; a frame without robots gives no rows.
 std::string format_csv_rows(const FrameResult& r);

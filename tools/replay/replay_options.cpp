@@ -289,7 +289,9 @@ std::string replay_help_text() {
        "\n"
        "Output:\n"
        "  --output FILE         poses to FILE instead of stdout (complete only on success)\n"
-       "  --csv                 CSV rows (frame,source,id,x,y,heading,confidence)\n"
+       "  --csv                 CSV rows (frame,source,id,x,y,heading,confidence,radius)\n"
+       "                        instead of JSON lines (which also give radius_px and the\n"
+       "                        clusters rejected per reason)\n"
        "  --overlay DIR|FILE    draw the poses on colour frames: PNGs in DIR, or a\n"
        "                        video if FILE ends in .mkv (FFV1) or .avi (MJPG)\n"
        "  --overlay-crop X,Y,W,H  draw only this region of each frame\n"
@@ -300,6 +302,11 @@ std::string replay_help_text() {
     << publish::publish_help_text() <<
 #endif
        "  --help, --version\n"
+       "\n"
+       "Robots whose barcode cannot be read have id -1, those without a readable\n"
+       "pentagon a null heading. The summary on stderr counts them and the rejected\n"
+       "clusters per reason, and when frames came out empty or mostly rejected it\n"
+       "names the likely cause (radius, Bayer pattern or colours, focus).\n"
        "\n"
        "Exit status: 0 on success, 1 on bad input or a tracking failure, 2 on a bad\n"
        "command line.\n";

@@ -12,9 +12,11 @@
 
 #include "bounded_queue.hpp"
 #include "frame_stream.hpp"
+#include "likely_cause.hpp"
 #include "overlay_writer.hpp"
 #include "pose_writer.hpp"
 #include "progress.hpp"
+#include "tracking_tally.hpp"
 #include "truth_scoring.hpp"
 #if MRT_REPLAY_PUBLISH
 #include <chrono>
@@ -83,6 +85,7 @@ struct OutputStage {
   std::unique_ptr<OverlayWriter> overlay;
   std::unique_ptr<TruthScoring> truth;
   std::unique_ptr<Progress> progress;
+  TrackingTally tally;
 #if MRT_REPLAY_PUBLISH
   std::unique_ptr<publish::SslPublisher> publisher;
   publish::FieldMapping mapping;
@@ -116,6 +119,7 @@ struct OutputStage {
         queue.cancel();
         return;
       }
+      tally.add(item->result);
       progress->frame_done(item->timings);
     }
   }
@@ -162,6 +166,23 @@ bool track(mrt_tracker* tracker, const Frame& frame, std::vector<mrt_pose>& pose
   return false;
 }
 
+// The clusters the tracker's last call rejected, each with where it was
+// and its fitted radius, for --explain and the summary's likely cause.
+bool fetch_rejections(mrt_tracker* tracker, std::vector<mrt_rejection>& out, std::string& error) {
+  size_t count = 0;
+  mrt_status s = mrt_tracker_rejections(tracker, out.data(), out.size(), &count);
+  if (s == MRT_CAPACITY_TOO_SMALL) {
+    out.resize(count);
+    s = mrt_tracker_rejections(tracker, out.data(), out.size(), &count);
+  }
+  if (s != MRT_SUCCESS) {
+    error = mrt_error("cannot read the rejected clusters", s);
+    return false;
+  }
+  out.resize(count);
+  return true;
+}
+
 // One tracker and its thread. Frames are dealt to the lanes round-robin and
 // collected round-robin, so frame i + 1's upload and kernels overlap frame
 // i's pose decoding while the output keeps input order.
@@ -182,11 +203,16 @@ struct Lane {
         failure.set(e);
         break;
       }
+      if (!fetch_rejections(tracker, t.result.rejections, e)) {
+        failure.set(item->frame.source + ": " + e);
+        break;
+      }
       mrt_tracker_timings(tracker, &t.timings);
       t.result.frame = item->frame.index;
       t.result.source = item->frame.source;
       t.result.poses = poses;
       t.result.flags = info.flags;
+      t.result.info = info;
       t.result.total_ms = t.timings.total_ms;
       // Without an overlay the pixels are not needed downstream.
       if (keep_pixels) t.frame = std::move(item->frame);
@@ -315,6 +341,12 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   if (out.overlay && !out.overlay->finish(error)) return fail(error);
   if (!out.poses.commit(error)) return fail(error);
   out.progress->finish();
+  if (!options.quiet) {
+    std::string summary = format_tally(out.tally);
+    if (const std::string cause = likely_cause(out.tally, options.params); !cause.empty())
+      summary += cause + "\n";
+    std::fputs(summary.c_str(), err);
+  }
 #if MRT_REPLAY_PUBLISH
   if (out.publisher && !options.quiet)
     std::fprintf(err, "published %llu SSL-Vision packets (%llu send failures)\n",
