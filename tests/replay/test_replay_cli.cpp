@@ -60,6 +60,18 @@ void render_r13(const std::string& dir) {
                         why));
 }
 
+// Pixels far more blue and green than red: the cyan of --explain's marks,
+// anti-aliased into the frame; no robot's mark looks so.
+int cyanish_pixels(const cv::Mat& img) {
+  int n = 0;
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+      n += p[0] - p[2] > 40 && p[1] - p[2] > 40;
+    }
+  return n;
+}
+
 // Robots of two runs agree when ids match and centres lie within 0.01 px.
 void check_same_robots(const json& a, const json& b) {
   REQUIRE(a["robots"].size() == b["robots"].size());
@@ -88,7 +100,7 @@ TEST_CASE("command-line mistakes exit 2 with one message", "[replay][cli]") {
   check_one_error(run_replay({}), 2, "no INPUT");
 }
 
-TEST_CASE("bad radius options exit 2 naming the option", "[replay][cli]") {
+TEST_CASE("bad radius options and --explain alone exit 2 naming the option", "[replay][cli]") {
   const std::string in = testdata("small16");
   check_one_error(run_replay({"--radius", "2", in}), 2, "--radius '2': expects a radius in px (4..200), or 0");
   check_one_error(run_replay({"--radius-min", "3", in}), 2, "--radius-min '3'");
@@ -98,6 +110,7 @@ TEST_CASE("bad radius options exit 2 naming the option", "[replay][cli]") {
                   "--radius-min 20 is above --radius-max 15");
   check_one_error(run_replay({"--radius", "13", "--radius-min", "14", in}), 2,
                   "--radius 13 lies outside the radius range");
+  check_one_error(run_replay({"--explain", in}), 2, "--explain needs --overlay");
 }
 
 TEST_CASE("bad inputs exit 1 with one message", "[replay][cli]") {
@@ -344,4 +357,28 @@ TEST_CASE("--radius 0 on small16 estimates 13 px and finds every robot", "[repla
   auto score = json::parse(read_file(d / "score.json"));
   CHECK(score["recall"].get<double>() == 100.0);
   CHECK(score["id_accuracy"].get<double>() == 100.0);
+}
+
+TEST_CASE("--explain draws the rejected clusters on the overlay", "[replay][cli][overlay]") {
+  TempDir d;
+  render_r13(d / "r13");
+  auto overlay = [&](const std::string& name, bool explain) {
+    std::vector<std::string> args = {"--quiet", "--radius", "9", "--overlay", d / name};
+    if (explain) args.push_back("--explain");
+    args.push_back(d / "r13");
+    RunResult r = run_replay(with_device(args));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.exit_code == 0);
+    cv::Mat img = cv::imread(d / (name + "/000000.png"), cv::IMREAD_COLOR);
+    REQUIRE_FALSE(img.empty());
+    return img;
+  };
+  const cv::Mat plain = overlay("plain", false), explained = overlay("explained", true);
+  REQUIRE(plain.size() == explained.size());
+  // Each rejected ring gets a circle and a label: a dozen rings' worth of
+  // cyan more than the frame's own (demosaicing leaves a few such pixels).
+  CHECK(cyanish_pixels(explained) > cyanish_pixels(plain) + 12 * 40);
+  cv::Mat diff;
+  cv::absdiff(plain, explained, diff);
+  CHECK(cv::countNonZero(diff.reshape(1)) > 12 * 40);
 }

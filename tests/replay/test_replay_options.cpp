@@ -26,6 +26,7 @@ TEST_CASE("no options keeps the library defaults", "[replay][options]") {
   CHECK(r.options.params.radius_max_px == d.radius_max_px);
   CHECK(r.options.device.empty());
   CHECK(r.options.output.empty());
+  CHECK_FALSE(r.options.explain);
   CHECK_FALSE(r.options.csv);
   CHECK_FALSE(r.options.tiles);
   CHECK_FALSE(r.options.quiet);
@@ -66,6 +67,15 @@ TEST_CASE("the radius options: a range, and 0 for the library's choice", "[repla
   r = parse({"--radius", "0", "--radius-max", "30", "in"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
   CHECK(r.options.params.radius_max_px == 30.0f);
+}
+
+TEST_CASE("--explain draws on the overlay", "[replay][options]") {
+  ParseResult r = parse({"--overlay", "ov", "--explain", "in"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.explain);
+  r = parse({"--explain", "in"});
+  CHECK(r.outcome == ParseOutcome::kError);
+  CHECK_THAT(r.error, Catch::Contains("--explain needs --overlay"));
 }
 
 TEST_CASE("output options", "[replay][options]") {
@@ -119,6 +129,7 @@ TEST_CASE("bad command lines give one reason", "[replay][options]") {
       // The range must hold --radius, whether it is given or 0.8 / 1.2 x R.
       {{"--radius", "13", "--radius-min", "14", "x"}, "--radius 13 lies outside the radius range 14..15.6"},
       {{"--radius", "13", "--radius-max", "12", "x"}, "--radius 13 lies outside the radius range 10.4..12"},
+      {{"--explain", "x"}, "--explain needs --overlay"},
       {{"--colors", "green", "x"}, "red,blue"},
       {{"--detector", "sift", "x"}, "csw"},
       {{"--sobel-threshold", "0", "x"}, "1..255"},
@@ -164,7 +175,7 @@ TEST_CASE("help lists the library defaults", "[replay][options]") {
   CHECK_THAT(h, Catch::Contains("or 0: estimated from the first frame"));
   CHECK_THAT(h, Catch::Contains("--radius-min PX       smallest ring radius reported, 4..200, 0 = 0.8 x R"));
   CHECK_THAT(h, Catch::Contains("--radius-max PX       largest ring radius reported, 4..200, 0 = 1.2 x R"));
-  for (const char* opt : {"--radius", "--radius-min", "--radius-max", "--bayer", "--colors", "--detector", "--votes",
+  for (const char* opt : {"--radius", "--radius-min", "--radius-max", "--explain", "--bayer", "--colors", "--detector", "--votes",
                           "--no-downscale", "--device", "--sobel-threshold", "--threads", "--inflight", "--tiles",
                           "--output", "--csv", "--overlay", "--truth", "--truth-json", "--quiet"})
     CHECK_THAT(h, Catch::Contains(opt));

@@ -232,18 +232,119 @@ TEST_CASE("the overlay draws each robot, low confidence in its own colour", "[re
   CHECK(crop.size() == cv::Size(500, 250));  // 5x zoom of 100 x 50
 }
 
+namespace {
+
+// Pixels of exactly `colour` in the square of half-side `half` around (cx, cy).
+int count_colour(const cv::Mat& img, int cx, int cy, int half, const cv::Vec3b& colour) {
+  int n = 0;
+  for (int y = std::max(0, cy - half); y < std::min(img.rows, cy + half); ++y)
+    for (int x = std::max(0, cx - half); x < std::min(img.cols, cx + half); ++x) n += img.at<cv::Vec3b>(y, x) == colour;
+  return n;
+}
+
+// Rejections are drawn thin and anti-aliased: their cyan blends with the
+// background, so count pixels far more blue and green than red, which no
+// robot's colours (green, yellow, magenta, white) are.
+int count_cyanish(const cv::Mat& img, int cx, int cy, int half) {
+  int n = 0;
+  for (int y = std::max(0, cy - half); y < std::min(img.rows, cy + half); ++y)
+    for (int x = std::max(0, cx - half); x < std::min(img.cols, cx + half); ++x) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+      n += p[0] - p[2] > 40 && p[1] - p[2] > 40;
+    }
+  return n;
+}
+
+const cv::Vec3b kArrow(0, 230, 255), kWhite(255, 255, 255);
+
+}  // namespace
+
+TEST_CASE("the overlay draws no arrow without a heading", "[replay][overlay]") {
+  cv::Mat gray(100, 100, CV_8UC3, cv::Scalar(128, 128, 128));
+  mrt_pose known = {50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13};
+  mrt_pose no_heading = known;
+  no_heading.heading = std::nanf("");
+  cv::Mat with_arrow = draw_overlay(gray, {known}, 13, std::nullopt);
+  cv::Mat without = draw_overlay(gray, {no_heading}, 13, std::nullopt);
+  // 100 px blown up 5x: the robot at ~(252, 252), its ring 65 px out.
+  CHECK(count_colour(with_arrow, 252, 252, 120, kArrow) > 20);
+  CHECK(count_colour(without, 252, 252, 120, kArrow) == 0);
+  CHECK(count_colour(without, 252, 252, 120, kWhite) > 20);  // still labelled
+}
+
+TEST_CASE("the overlay labels an unknown ID '?'", "[replay][overlay]") {
+  cv::Mat gray(100, 100, CV_8UC3, cv::Scalar(128, 128, 128));
+  mrt_pose known = {50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13};
+  mrt_pose unknown = known;
+  unknown.id = MRT_ID_UNKNOWN;
+  cv::Mat a = draw_overlay(gray, {known}, 13, std::nullopt);
+  cv::Mat b = draw_overlay(gray, {unknown}, 13, std::nullopt);
+  // Drawn in the same place: the label is the only difference, and "?" is
+  // one glyph against "12"'s two.
+  const int label_12 = count_colour(a, 252, 252, 200, kWhite), label_q = count_colour(b, 252, 252, 200, kWhite);
+  CHECK(label_q > 10);
+  CHECK(label_q < label_12);
+}
+
+TEST_CASE("the overlay draws rejected clusters in their own colour", "[replay][overlay]") {
+  cv::Mat gray(200, 200, CV_8UC3, cv::Scalar(128, 128, 128));
+  const std::vector<mrt_pose> robots = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13}};
+  const std::vector<mrt_rejection> rejected = {
+      {150, 50, 16.0f, MRT_REJECT_RADIUS, MRT_COLOR_RED},  // a ring fitted, too big
+      {50, 150, 0.0f, MRT_REJECT_NO_RING, MRT_COLOR_RED},  // no ring fitted: a cross
+  };
+  cv::Mat plain = draw_overlay(gray, robots, 13, std::nullopt);
+  cv::Mat explained = draw_overlay(gray, robots, 13, std::nullopt, rejected);
+  // 2x zoom: the rejections at ~(300, 100) and ~(100, 300).
+  CHECK(count_cyanish(plain, 300, 100, 60) == 0);
+  CHECK(count_cyanish(explained, 300, 100, 60) > 100);
+  CHECK(count_cyanish(explained, 100, 300, 60) > 20);
+  // The circle has the fitted radius (32 px here): seen at its right-hand
+  // edge, and not inside (the label sits below it).
+  CHECK(count_cyanish(explained, 332, 100, 3) > 0);
+  CHECK(count_cyanish(explained, 300, 100, 20) == 0);
+  // The robot is drawn as before, and never in the rejections' colour.
+  CHECK(count_cyanish(explained, 100, 100, 45) == 0);
+  CHECK(count_colour(explained, 100, 100, 45, cv::Vec3b(60, 220, 60)) ==
+        count_colour(plain, 100, 100, 45, cv::Vec3b(60, 220, 60)));
+}
+
+TEST_CASE("an overlay writer draws rejections only with explain", "[replay][overlay]") {
+  TempDir d;
+  Frame f;
+  f.source = "000000.pgm";
+  f.parts.resize(1);
+  f.parts[0].width = f.parts[0].height = 128;
+  f.parts[0].pixels.assign(128 * 128, 100);
+  FrameResult r;
+  r.info.radius_px = 13;
+  r.rejections = {{64, 64, 12.0f, MRT_REJECT_NO_CONTRAST, MRT_COLOR_RED}};
+  std::string err;
+  for (bool explain : {false, true}) {
+    OverlayWriter w;
+    const std::string dir = d / (explain ? "explained" : "plain");
+    REQUIRE(w.open(dir, MRT_BAYER_GRBG, 0, std::nullopt, explain, err));  // radius 0: the frame's
+    REQUIRE(w.write(f, r, err));
+    REQUIRE(w.finish(err));
+    cv::Mat img = cv::imread(dir + "/000000.png", cv::IMREAD_COLOR);
+    REQUIRE_FALSE(img.empty());
+    INFO("explain " << explain);
+    CHECK((count_cyanish(img, 256, 256, 80) > 0) == explain);
+  }
+}
+
 TEST_CASE("overlay PNGs are named after their frames", "[replay][overlay]") {
   TempDir d;
   OverlayWriter w;
   std::string err;
-  REQUIRE(w.open(d / "ov", MRT_BAYER_GRBG, 13, std::nullopt, err));
+  REQUIRE(w.open(d / "ov", MRT_BAYER_GRBG, 13, std::nullopt, false, err));
   Frame f;
   f.source = "video.mkv/000004";
   f.parts.resize(1);
   f.parts[0].width = 64;
   f.parts[0].height = 32;
   f.parts[0].pixels.assign(64 * 32, 100);
-  REQUIRE(w.write(f, {}, err));
+  REQUIRE(w.write(f, FrameResult{}, err));
   REQUIRE(w.finish(err));
   cv::Mat img = cv::imread(d / "ov/000004.png", cv::IMREAD_COLOR);
   REQUIRE_FALSE(img.empty());
@@ -255,15 +356,16 @@ TEST_CASE("an overlay video gets every frame", "[replay][overlay][video]") {
   OverlayWriter w;
   std::string err;
   const std::string path = d / "overlay.mkv";
-  REQUIRE(w.open(path, MRT_BAYER_GRBG, 13, std::nullopt, err));
+  REQUIRE(w.open(path, MRT_BAYER_GRBG, 13, std::nullopt, false, err));
   Frame f;
   f.parts.resize(1);
   f.parts[0].width = 64;
   f.parts[0].height = 64;
   f.parts[0].pixels.assign(64 * 64, 90);
-  std::vector<mrt_pose> poses = {{32, 32, 0, 1, MRT_COLOR_RED, 1, 13}};
+  FrameResult r;
+  r.poses = {{32, 32, 0, 1, MRT_COLOR_RED, 1, 13}};
   bool wrote = true;
-  for (int i = 0; i < 3 && wrote; ++i) wrote = w.write(f, poses, err);
+  for (int i = 0; i < 3 && wrote; ++i) wrote = w.write(f, r, err);
   if (!wrote) {
     WARN("no FFmpeg video writer here: " << err);
     return;

@@ -18,6 +18,8 @@ namespace {
 const cv::Scalar kRingColor(60, 220, 60);
 const cv::Scalar kArrowColor(0, 230, 255);
 const cv::Scalar kLowColor(255, 0, 255);
+// --explain: rejected clusters in cyan, a colour no robot is drawn in.
+const cv::Scalar kRejectColor(255, 255, 0);
 constexpr int kShift = 4;  // sub-pixel drawing: coordinates in 1/16 px
 constexpr double kOne = 1 << kShift;
 
@@ -33,6 +35,102 @@ void dashed_circle(cv::Mat& img, cv::Point2d c, double r, const cv::Scalar& colo
              subpixel(c.x + r * std::cos(a1), c.y + r * std::sin(a1)), color, thickness,
              cv::LINE_AA, kShift);
   }
+}
+
+// Labels of --explain, short enough to sit beside a ring without covering
+// its neighbours; mrt_reject_reason_name gives the full names.
+const char* short_reason(mrt_reject_reason reason) {
+  switch (reason) {
+    case MRT_REJECT_NO_RING: return "no ring";
+    case MRT_REJECT_RING_FAINT: return "faint";
+    case MRT_REJECT_RING_OUTSIDE: return "outside";
+    case MRT_REJECT_RING_BROKEN: return "broken";
+    case MRT_REJECT_RADIUS: return "radius";
+    case MRT_REJECT_RING_WIDTH: return "width";
+    case MRT_REJECT_RING_SHAPE: return "shape";
+    case MRT_REJECT_DISC_COLOURED: return "disc";
+    case MRT_REJECT_NO_CONTRAST: return "contrast";
+    case MRT_REJECT_NOT_A_MARKER: return "pattern";
+    case MRT_REJECT_DUPLICATE: return "dup";
+    default: return "other";
+  }
+}
+
+// Text centred on `centre`, with a dark outline that keeps it readable on
+// white discs and on the floor alike.
+void outlined_label(cv::Mat& img, const std::string& text, cv::Point2d centre, double font, int thick,
+                    const cv::Scalar& color) {
+  int baseline = 0;
+  const cv::Size ts = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, thick, &baseline);
+  const cv::Point at(static_cast<int>(centre.x - ts.width / 2.0), static_cast<int>(centre.y + ts.height / 2.0));
+  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 0, 0), thick + 2, cv::LINE_AA);
+  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, font, color, thick, cv::LINE_AA);
+}
+
+// Where a marker's centre lands in the (cropped, scaled) output image:
+// source pixel (0, 0) covers [0, scale) there.
+cv::Point2d to_output(double x, double y, const cv::Rect& roi, int scale) {
+  return {(x - roi.x + 0.5) * scale - 0.5, (y - roi.y + 0.5) * scale - 0.5};
+}
+
+// Also true for a position that is no number: OpenCV would get garbage.
+bool off_image(const cv::Mat& img, cv::Point2d c, double r) {
+  return !std::isfinite(c.x) || !std::isfinite(c.y) || c.x < -2 * r || c.y < -2 * r || c.x > img.cols + 2 * r ||
+         c.y > img.rows + 2 * r;
+}
+
+void draw_pose(cv::Mat& out, const mrt_pose& p, cv::Point2d c, double r, int thick) {
+  const bool low = p.confidence < kLowConfidence;
+  const cv::Scalar ring = low ? kLowColor : kRingColor;
+  if (low)
+    dashed_circle(out, c, r, ring, thick);
+  else
+    cv::circle(out, subpixel(c.x, c.y), static_cast<int>(std::lround(r * kOne)), ring, thick, cv::LINE_AA,
+               kShift);
+  // No arrow where the heading is unknown: an arrow would claim one.
+  const bool has_heading = std::isfinite(p.heading);
+  if (has_heading) {
+    const cv::Point2d tip(c.x + 1.4 * r * std::cos(p.heading), c.y + 1.4 * r * std::sin(p.heading));
+    cv::arrowedLine(out, subpixel(c.x, c.y), subpixel(tip.x, tip.y), low ? kLowColor : kArrowColor, thick,
+                    cv::LINE_AA, kShift, 0.25);
+  }
+  std::string label = p.id == MRT_ID_UNKNOWN ? "?" : std::to_string(p.id);
+  if (low) {
+    char b[16];
+    std::snprintf(b, sizeof b, " (%.2f)", static_cast<double>(p.confidence));
+    label += b;
+  }
+  // The label sits just behind the robot, where its heading arrow never
+  // is; without a heading, below the ring.
+  const cv::Point2d at = has_heading ? cv::Point2d(c.x - 1.3 * r * std::cos(p.heading),
+                                                   c.y - 1.3 * r * std::sin(p.heading))
+                                     : cv::Point2d(c.x, c.y + 1.3 * r);
+  outlined_label(out, label, at, std::max(0.4, r / 25.0), thick, low ? kLowColor : cv::Scalar(255, 255, 255));
+}
+
+// A rejected cluster: a thin circle of its fitted radius, or a cross where
+// no ring was fitted, and the reason beneath it.
+void draw_rejection(cv::Mat& out, const mrt_rejection& x, cv::Point2d c, double r, double marker_r, int thick) {
+  const int thin = std::max(1, thick / 2);
+  if (r > 0) {
+    cv::circle(out, subpixel(c.x, c.y), static_cast<int>(std::lround(r * kOne)), kRejectColor, thin, cv::LINE_AA,
+               kShift);
+  } else {
+    const double arm = 0.3 * marker_r;
+    cv::line(out, subpixel(c.x - arm, c.y - arm), subpixel(c.x + arm, c.y + arm), kRejectColor, thin, cv::LINE_AA,
+             kShift);
+    cv::line(out, subpixel(c.x - arm, c.y + arm), subpixel(c.x + arm, c.y - arm), kRejectColor, thin, cv::LINE_AA,
+             kShift);
+  }
+  const double below = (r > 0 ? r : 0.3 * marker_r) + 0.35 * marker_r;
+  std::string label = short_reason(x.reason);
+  // A radius rejection is only useful with the radius it was fitted at.
+  if (x.reason == MRT_REJECT_RADIUS && x.radius > 0) {
+    char b[16];
+    std::snprintf(b, sizeof b, " %.1f", static_cast<double>(x.radius));
+    label += b;
+  }
+  outlined_label(out, label, {c.x, c.y + below}, std::max(0.35, marker_r / 32.0), thin, kRejectColor);
 }
 
 std::string lower_extension(const std::string& path) {
@@ -76,7 +174,7 @@ cv::Mat demosaic_frame(const Frame& frame, mrt_bayer bayer) {
 }
 
 cv::Mat draw_overlay(const cv::Mat& bgr, const std::vector<mrt_pose>& poses, float radius_px,
-                     const std::optional<CropRect>& crop) {
+                     const std::optional<CropRect>& crop, const std::vector<mrt_rejection>& rejections) {
   cv::Rect roi(0, 0, bgr.cols, bgr.rows);
   if (crop) roi &= cv::Rect(crop->x, crop->y, crop->width, crop->height);
   if (roi.empty()) roi = cv::Rect(0, 0, bgr.cols, bgr.rows);
@@ -86,50 +184,31 @@ cv::Mat draw_overlay(const cv::Mat& bgr, const std::vector<mrt_pose>& poses, flo
   cv::Mat out;
   cv::resize(bgr(roi), out, cv::Size(), scale, scale, cv::INTER_NEAREST);
   const int thick = std::max(1, static_cast<int>(std::lround(radius_px * scale / 10.0)));
+  const double marker_r = radius_px * scale;
+  // Rejections first, so a found robot's ring stays on top where both meet.
+  for (const mrt_rejection& x : rejections) {
+    const cv::Point2d c = to_output(x.x, x.y, roi, scale);
+    const double r = std::max(0.0f, x.radius) * scale;
+    if (off_image(out, c, std::max(r, marker_r))) continue;
+    draw_rejection(out, x, c, r, marker_r, thick);
+  }
   for (const mrt_pose& p : poses) {
-    // Pixel centres: source pixel (0, 0) covers [0, scale) in the output.
-    const cv::Point2d c((p.x - roi.x + 0.5) * scale - 0.5, (p.y - roi.y + 0.5) * scale - 0.5);
-    const double r = radius_px * scale;
-    if (c.x < -2 * r || c.y < -2 * r || c.x > out.cols + 2 * r || c.y > out.rows + 2 * r) continue;
-    const bool low = p.confidence < kLowConfidence;
-    const cv::Scalar ring = low ? kLowColor : kRingColor;
-    if (low)
-      dashed_circle(out, c, r, ring, thick);
-    else
-      cv::circle(out, subpixel(c.x, c.y), static_cast<int>(std::lround(r * kOne)), ring, thick,
-                 cv::LINE_AA, kShift);
-    const cv::Point2d tip(c.x + 1.4 * r * std::cos(p.heading), c.y + 1.4 * r * std::sin(p.heading));
-    cv::arrowedLine(out, subpixel(c.x, c.y), subpixel(tip.x, tip.y), low ? kLowColor : kArrowColor,
-                    thick, cv::LINE_AA, kShift, 0.25);
-    std::string label = std::to_string(p.id);
-    if (low) {
-      char b[16];
-      std::snprintf(b, sizeof b, " (%.2f)", static_cast<double>(p.confidence));
-      label += b;
-    }
-    const double font = std::max(0.4, r / 25.0);
-    // The label sits just behind the robot, where its heading arrow never is.
-    int baseline = 0;
-    const cv::Size ts = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, font, thick, &baseline);
-    const double bx = c.x - 1.3 * r * std::cos(p.heading),
-                 by = c.y - 1.3 * r * std::sin(p.heading);
-    const cv::Point at(static_cast<int>(bx - ts.width / 2.0),
-                       static_cast<int>(by + ts.height / 2.0));
-    // A dark outline under the label keeps it readable on white discs.
-    cv::putText(out, label, at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 0, 0), thick + 2,
-                cv::LINE_AA);
-    cv::putText(out, label, at, cv::FONT_HERSHEY_SIMPLEX, font,
-                low ? kLowColor : cv::Scalar(255, 255, 255), thick, cv::LINE_AA);
+    const cv::Point2d c = to_output(p.x, p.y, roi, scale);
+    // Each ring as fitted: lenses and camera heights make them differ.
+    const double r = (p.radius > 0 ? p.radius : radius_px) * scale;
+    if (off_image(out, c, r)) continue;
+    draw_pose(out, p, c, r, thick);
   }
   return out;
 }
 
 bool OverlayWriter::open(const std::string& path, mrt_bayer bayer, float radius_px,
-                         std::optional<CropRect> crop, std::string& error) {
+                         std::optional<CropRect> crop, bool explain, std::string& error) {
   path_ = path;
   bayer_ = bayer;
-  radius_px_ = radius_px;
+  if (radius_px > 0) radius_px_ = radius_px;
   crop_ = crop;
+  explain_ = explain;
   const std::string ext = lower_extension(path);
   if (ext == ".mkv" || ext == ".avi") {
     video_ = true;
@@ -146,9 +225,13 @@ bool OverlayWriter::open(const std::string& path, mrt_bayer bayer, float radius_
   return true;
 }
 
-bool OverlayWriter::write(const Frame& frame, const std::vector<mrt_pose>& poses,
-                          std::string& error) {
-  cv::Mat img = draw_overlay(demosaic_frame(frame, bayer_), poses, radius_px_, crop_);
+bool OverlayWriter::write(const Frame& frame, const FrameResult& result, std::string& error) {
+  // The radius the frame was tracked with sizes the marks; it differs from
+  // the option's where that was 0 (estimated).
+  const float radius = result.info.radius_px > 0 ? result.info.radius_px : radius_px_;
+  static const std::vector<mrt_rejection> kNone;
+  cv::Mat img = draw_overlay(demosaic_frame(frame, bayer_), result.poses, radius, crop_,
+                             explain_ ? result.rejections : kNone);
   if (!video_) {
     const std::string name = fs::path(frame.source).stem().string() + ".png";
     const fs::path target = fs::path(path_) / name;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "frame_result.hpp"
 #include "frame_source.hpp"
 #include "mrt/mrt.h"
 #include "replay_options.hpp"
@@ -25,17 +26,23 @@ int opencv_bayer_code(mrt_bayer bayer);
 cv::Mat demosaic_frame(const Frame& frame, mrt_bayer bayer);
 
 // Crops `bgr` (clipped to the frame) and scales small crops up so markers
-// stay legible, then draws ring, heading arrow and ID of each pose.
+// stay legible, then draws ring, heading arrow and ID of each pose ("?" for
+// an unknown ID, no arrow for an unknown heading), and each of
+// `rejections` as a cyan circle of its fitted radius (a cross where none
+// was fitted) labelled with its reason. radius_px sizes lines and labels,
+// and the rings of poses without a fitted radius.
 cv::Mat draw_overlay(const cv::Mat& bgr, const std::vector<mrt_pose>& poses, float radius_px,
-                     const std::optional<CropRect>& crop);
+                     const std::optional<CropRect>& crop, const std::vector<mrt_rejection>& rejections = {});
 
 class OverlayWriter {
  public:
   // A path ending in .mkv (FFV1, lossless) or .avi (MJPG) is a video; any
   // other path is a folder (created if missing) that gets NAME.png per frame.
+  // radius_px 0 (estimated): marks are sized by each frame's tracked radius.
+  // explain: draw the frame's rejected clusters too.
   bool open(const std::string& path, mrt_bayer bayer, float radius_px, std::optional<CropRect> crop,
-            std::string& error);
-  bool write(const Frame& frame, const std::vector<mrt_pose>& poses, std::string& error);
+            bool explain, std::string& error);
+  bool write(const Frame& frame, const FrameResult& result, std::string& error);
   bool finish(std::string& error);
 
  private:
@@ -45,8 +52,9 @@ class OverlayWriter {
   cv::VideoWriter writer_;
   cv::Size video_size_;
   mrt_bayer bayer_ = MRT_BAYER_GRBG;
-  float radius_px_ = 13.0f;
+  float radius_px_ = 13.0f;  // until a frame says what it was tracked with
   std::optional<CropRect> crop_;
+  bool explain_ = false;
 };
 
 }  // namespace mrt::replay

@@ -147,6 +147,7 @@ std::map<std::string, OptionSpec> option_table() {
                          }};
   t["--truth"] = text_option(&ReplayOptions::truth_dir, "a folder of NAME.json files");
   t["--truth-json"] = text_option(&ReplayOptions::truth_json, "a file name");
+  t["--explain"] = flag_option(&ReplayOptions::explain);
   t["--quiet"] = flag_option(&ReplayOptions::quiet);
   return t;
 }
@@ -219,6 +220,7 @@ ParseResult parse_replay_options(const std::vector<std::string>& args) {
     return fail("--tiles needs exactly four inputs (cameras 0..3), got " +
                 std::to_string(o.inputs.size()));
   if (o.overlay_crop && o.overlay.empty()) return fail("--overlay-crop needs --overlay");
+  if (o.explain && o.overlay.empty()) return fail("--explain needs --overlay (it draws there)");
   if (std::string why = radius_range_error(o.params); !why.empty()) return fail(why);
   if (!o.truth_json.empty() && o.truth_dir.empty()) return fail("--truth-json needs --truth");
   r.outcome = ParseOutcome::kRun;
@@ -295,6 +297,8 @@ std::string replay_help_text() {
        "  --overlay DIR|FILE    draw the poses on colour frames: PNGs in DIR, or a\n"
        "                        video if FILE ends in .mkv (FFV1) or .avi (MJPG)\n"
        "  --overlay-crop X,Y,W,H  draw only this region of each frame\n"
+       "  --explain             the overlay also draws every rejected cluster (a cyan\n"
+       "                        circle of its fitted radius, or a cross, and the reason)\n"
        "  --truth DIR           score against DIR/NAME.json like shared/tools/score.py\n"
        "  --truth-json FILE     write the score as one JSON line to FILE\n"
        "  --quiet               no progress or summary on stderr\n"

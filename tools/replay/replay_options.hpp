@@ -26,6 +26,7 @@ struct ReplayOptions {
   bool csv = false;
   std::string overlay;  // folder of PNGs, or a .mkv/.avi video
   std::optional<CropRect> overlay_crop;
+  bool explain = false;  // the overlay also draws every rejected cluster and why
   std::string truth_dir;
   std::string truth_json;
   bool quiet = false;

@@ -109,7 +109,7 @@ struct OutputStage {
     while (auto item = queue.pop()) {
       std::string e;
       bool ok = poses.write(item->result, e);
-      if (ok && overlay) ok = overlay->write(item->frame, item->result.poses, e);
+      if (ok && overlay) ok = overlay->write(item->frame, item->result, e);
       if (ok && truth) ok = truth->add(item->result.source, item->result.poses, e);
 #if MRT_REPLAY_PUBLISH
       if (ok && publisher) send(item->result);
@@ -242,7 +242,7 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   if (!options.overlay.empty()) {
     out.overlay = std::make_unique<OverlayWriter>();
     if (!out.overlay->open(options.overlay, options.params.bayer, options.params.radius_px,
-                           options.overlay_crop, error))
+                           options.overlay_crop, options.explain, error))
       return fail(error);
   }
   if (!out.poses.open(options.output, options.csv, error)) return fail(error);
