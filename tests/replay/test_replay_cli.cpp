@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <regex>
 
 #include "common/pgm_io.hpp"
 #include "replay_test_util.hpp"
@@ -34,6 +35,43 @@ std::vector<std::string> with_device(std::vector<std::string> args) {
   return args;
 }
 
+// Renders frames with truth into `dir` with the built mrt-render
+// (MRT_RENDER_BIN); false, with the reason in `why`, when that fails.
+bool render_frames(const std::string& dir, const std::vector<std::string>& args, std::string& why) {
+  const char* bin = std::getenv("MRT_RENDER_BIN");
+  if (!bin) {
+    why = "MRT_RENDER_BIN is not set";
+    return false;
+  }
+  std::string cmd = shell_quote(bin) + " --out " + shell_quote(dir);
+  for (const std::string& a : args) cmd += " " + shell_quote(a);
+  cmd += " >/dev/null 2>&1";
+  if (std::system(cmd.c_str()) == 0) return true;
+  why = "mrt-render failed: " + cmd;
+  return false;
+}
+
+// Two small frames of 12 robots with rings of 13 px, the nominal radius.
+void render_r13(const std::string& dir) {
+  std::string why;
+  INFO(why);
+  REQUIRE(render_frames(dir, {"--frames", "2", "--width", "512", "--height", "512", "--robots", "12",
+                              "--radius", "13", "--seed", "3"},
+                        why));
+}
+
+// Pixels far more blue and green than red: the cyan of --explain's marks,
+// anti-aliased into the frame; no robot's mark looks so.
+int cyanish_pixels(const cv::Mat& img) {
+  int n = 0;
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+      n += p[0] - p[2] > 40 && p[1] - p[2] > 40;
+    }
+  return n;
+}
+
 // Robots of two runs agree when ids match and centres lie within 0.01 px.
 void check_same_robots(const json& a, const json& b) {
   REQUIRE(a["robots"].size() == b["robots"].size());
@@ -60,6 +98,19 @@ TEST_CASE("command-line mistakes exit 2 with one message", "[replay][cli]") {
   check_one_error(run_replay({"--bayer", "RGBG", testdata("small16")}), 2,
                   "GRBG, RGGB, BGGR or GBRG");
   check_one_error(run_replay({}), 2, "no INPUT");
+}
+
+TEST_CASE("bad radius options and --explain alone exit 2 naming the option", "[replay][cli]") {
+  const std::string in = testdata("small16");
+  check_one_error(run_replay({"--radius", "2", in}), 2, "--radius '2': expects a radius in px (4..200), or 0");
+  check_one_error(run_replay({"--radius-min", "3", in}), 2, "--radius-min '3'");
+  check_one_error(run_replay({"--radius-max", "500", in}), 2, "--radius-max '500'");
+  check_one_error(run_replay({"--radius-max", "big", in}), 2, "--radius-max 'big'");
+  check_one_error(run_replay({"--radius-min", "20", "--radius-max", "15", in}), 2,
+                  "--radius-min 20 is above --radius-max 15");
+  check_one_error(run_replay({"--radius", "13", "--radius-min", "14", in}), 2,
+                  "--radius 13 lies outside the radius range");
+  check_one_error(run_replay({"--explain", in}), 2, "--explain needs --overlay");
 }
 
 TEST_CASE("bad inputs exit 1 with one message", "[replay][cli]") {
@@ -101,10 +152,24 @@ TEST_CASE("small16: one JSON line per frame, in order, scored 100 %", "[replay][
     CHECK(lines[i].contains("flags"));
     CHECK(lines[i]["ms"].get<double>() > 0);
     CHECK_FALSE(lines[i]["robots"].empty());
-    for (const json& robot : lines[i]["robots"])
-      for (const char* key : {"id", "x", "y", "heading", "confidence", "color"})
+    CHECK(lines[i]["radius_px"].get<double>() == 13.0);
+    for (const json& robot : lines[i]["robots"]) {
+      for (const char* key : {"id", "x", "y", "heading", "confidence", "radius", "color"})
         CHECK(robot.contains(key));
+      CHECK(robot["radius"].get<double>() == Approx(13).margin(0.5));
+    }
+    // Only reasons that occurred, each a count under the library's name.
+    if (lines[i].contains("rejected")) {
+      CHECK_FALSE(lines[i]["rejected"].empty());
+      for (const auto& [reason, n] : lines[i]["rejected"].items()) {
+        INFO(reason);
+        CHECK(n.get<int>() > 0);
+      }
+    }
   }
+  CHECK_THAT(r.err, Catch::Contains("robots: 64 found in 4 frames (0 without robots), 0 with unknown ID"));
+  CHECK_THAT(r.err, Catch::Contains("rejected clusters: "));
+  CHECK_THAT(r.err, !Catch::Contains("most rings were rejected"));
   CHECK_THAT(r.err, Catch::Contains("4 frames in") && Catch::Contains("mean ms per frame") &&
                         Catch::Contains("precision 100.000 %"));
   auto score = json::parse(read_file(d / "score.json"));
@@ -140,7 +205,7 @@ TEST_CASE("--output --csv --quiet writes rows to the file only", "[replay][cli]"
   CHECK(r.err.empty());
   auto rows = lines_of(read_file(d / "poses.csv"));
   REQUIRE(rows.size() > 1);
-  CHECK(rows[0] == "frame,source,id,x,y,heading,confidence");
+  CHECK(rows[0] == "frame,source,id,x,y,heading,confidence,radius");
   CHECK(rows[1].rfind("0,000000.pgm,", 0) == 0);
   CHECK(rows.back().rfind("3,000003.pgm,", 0) == 0);
 }
@@ -245,4 +310,75 @@ TEST_CASE("--truth gives what score.py gives on the written poses", "[replay][cl
   json ours = json::parse(read_file(d / "ours.json"));
   json theirs = json::parse(read_file(d / "py.json"));
   CHECK(ours == theirs);
+}
+
+TEST_CASE("--radius 9 on rings of 13 px: rejected for their radius, and the summary says so",
+          "[replay][cli][diagnosis]") {
+  TempDir d;
+  render_r13(d / "r13");
+  RunResult r = run_replay(with_device({"--radius", "9", d / "r13"}));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 2);
+  for (const json& line : lines) {
+    CHECK(line["robots"].empty());
+    CHECK(line["radius_px"].get<double>() == 9.0);
+    REQUIRE(line.contains("rejected"));
+    CHECK(line["rejected"].value("radius out of range", 0) >= 10);
+  }
+  CHECK_THAT(r.err, Catch::Contains("robots: 0 found in 2 frames (2 without robots)"));
+  CHECK_THAT(r.err, Catch::Contains("rejected clusters: ") && Catch::Contains(" radius out of range, "));
+  CHECK_THAT(r.err, Catch::Contains("most rings were rejected as \"radius out of range\": fitted radii ") &&
+                        Catch::Contains("against the range 7.2..10.8 px from --radius 9: try --radius "));
+  // The hint points at the rings' own radius.
+  std::smatch m;
+  REQUIRE(std::regex_search(r.err, m, std::regex("try --radius ([0-9]+)")));
+  CHECK(std::stoi(m[1]) >= 12);
+  CHECK(std::stoi(m[1]) <= 14);
+  // The cause is the summary's last line.
+  CHECK_THAT(lines_of(r.err).back(), Catch::StartsWith("most rings were rejected"));
+}
+
+TEST_CASE("--radius 0 on small16 estimates 13 px and finds every robot", "[replay][cli][diagnosis]") {
+  TempDir d;
+  RunResult r = run_replay(with_device({"--radius", "0", "--truth", testdata("small16"), "--truth-json",
+                                        d / "score.json", testdata("small16")}));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 4);
+  for (const json& line : lines) {
+    CHECK(line["robots"].size() == 16);
+    CHECK(line["radius_px"].get<double>() == Approx(13).margin(0.3));
+    CHECK((line["flags"].get<unsigned>() & 0x4u) == 0);  // MRT_FLAG_RADIUS_UNKNOWN
+  }
+  CHECK_THAT(r.err, Catch::Contains("robots: 64 found in 4 frames"));
+  auto score = json::parse(read_file(d / "score.json"));
+  CHECK(score["recall"].get<double>() == 100.0);
+  CHECK(score["id_accuracy"].get<double>() == 100.0);
+}
+
+TEST_CASE("--explain draws the rejected clusters on the overlay", "[replay][cli][overlay]") {
+  TempDir d;
+  render_r13(d / "r13");
+  auto overlay = [&](const std::string& name, bool explain) {
+    std::vector<std::string> args = {"--quiet", "--radius", "9", "--overlay", d / name};
+    if (explain) args.push_back("--explain");
+    args.push_back(d / "r13");
+    RunResult r = run_replay(with_device(args));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.exit_code == 0);
+    cv::Mat img = cv::imread(d / (name + "/000000.png"), cv::IMREAD_COLOR);
+    REQUIRE_FALSE(img.empty());
+    return img;
+  };
+  const cv::Mat plain = overlay("plain", false), explained = overlay("explained", true);
+  REQUIRE(plain.size() == explained.size());
+  // Each rejected ring gets a circle and a label: a dozen rings' worth of
+  // cyan more than the frame's own (demosaicing leaves a few such pixels).
+  CHECK(cyanish_pixels(explained) > cyanish_pixels(plain) + 12 * 40);
+  cv::Mat diff;
+  cv::absdiff(plain, explained, diff);
+  CHECK(cv::countNonZero(diff.reshape(1)) > 12 * 40);
 }

@@ -19,11 +19,17 @@ FrameResult sample_result() {
   FrameResult r;
   r.frame = 7;
   r.source = "000007.pgm";
-  r.poses.push_back({812.25f, 100.5f, 1.5708f, 5, MRT_COLOR_RED, 0.93f});
-  r.poses.push_back({10.0f, 20.0f, -3.0f, 70, MRT_COLOR_BLUE, 0.25f});
+  r.poses.push_back({812.25f, 100.5f, 1.5708f, 5, MRT_COLOR_RED, 0.93f, 13.25f});
+  r.poses.push_back({10.0f, 20.0f, -3.0f, 70, MRT_COLOR_BLUE, 0.25f, 12.5f});
   r.flags = MRT_FLAG_ROBOTS_TRUNCATED;
   r.total_ms = 4.5;
+  r.info.radius_px = 13.0f;
   return r;
+}
+
+// A pose as the decoder reports an unreadable marker: no ID, no heading.
+mrt_pose unreadable_pose(float x, float y) {
+  return {x, y, std::nanf(""), MRT_ID_UNKNOWN, MRT_COLOR_RED, 0.2f, 13.0f};
 }
 
 }  // namespace
@@ -44,8 +50,30 @@ TEST_CASE("a JSON line holds MARKER.md's keys and the extras", "[replay][writers
   CHECK(j["robots"][0]["heading"].get<double>() == Approx(1.5708).margin(1e-4));
   CHECK(j["robots"][0]["confidence"].get<double>() == Approx(0.93).margin(1e-3));
   CHECK(j["robots"][0]["color"] == "red");
+  CHECK(j["robots"][0]["radius"].get<double>() == Approx(13.25));
   CHECK(j["robots"][1]["id"] == 70);
   CHECK(j["robots"][1]["color"] == "blue");
+  CHECK(j["radius_px"].get<double>() == Approx(13.0));
+  CHECK_FALSE(j.contains("rejected"));  // nothing rejected: no key
+}
+
+TEST_CASE("a JSON line gives unknown IDs and headings, and rejections per reason", "[replay][writers]") {
+  FrameResult r = sample_result();
+  r.poses.push_back(unreadable_pose(300, 400));
+  r.info.radius_px = 14.637f;  // an estimate
+  r.info.rejected[MRT_REJECT_RADIUS] = 3;
+  r.info.rejected[MRT_REJECT_NO_RING] = 1;
+  auto j = nlohmann::json::parse(format_json_line(r));
+  REQUIRE(j["robots"].size() == 3);
+  CHECK(j["robots"][2]["id"] == -1);
+  CHECK(j["robots"][2]["heading"].is_null());
+  CHECK(j["radius_px"].get<double>() == Approx(14.64).margin(1e-9));
+  // Only the reasons that occurred, named as the library names them.
+  CHECK(j["rejected"] == nlohmann::json({{"radius out of range", 3}, {"no ring", 1}}));
+
+  FrameResult waiting;  // --radius 0 and no ring seen yet
+  waiting.info.flags = MRT_FLAG_RADIUS_UNKNOWN;
+  CHECK(nlohmann::json::parse(format_json_line(waiting))["radius_px"].is_null());
 }
 
 TEST_CASE("a source name with quotes stays valid JSON", "[replay][writers]") {
@@ -57,14 +85,14 @@ TEST_CASE("a source name with quotes stays valid JSON", "[replay][writers]") {
 }
 
 TEST_CASE("CSV gives one row per robot", "[replay][writers]") {
-  CHECK(csv_header() == "frame,source,id,x,y,heading,confidence\n");
+  CHECK(csv_header() == "frame,source,id,x,y,heading,confidence,radius\n");
   auto rows = lines_of(format_csv_rows(sample_result()));
   REQUIRE(rows.size() == 2);
-  CHECK(rows[0] == "7,000007.pgm,5,812.250,100.500,1.5708,0.930");
-  CHECK(rows[1] == "7,000007.pgm,70,10.000,20.000,-3.0000,0.250");
+  CHECK(rows[0] == "7,000007.pgm,5,812.250,100.500,1.5708,0.930,13.25");
+  CHECK(rows[1] == "7,000007.pgm,70,10.000,20.000,-3.0000,0.250,12.50");
   FrameResult comma;
   comma.source = "a,b.pgm";
-  comma.poses.push_back({1, 2, 0, 3, MRT_COLOR_RED, 1});
+  comma.poses.push_back({1, 2, 0, 3, MRT_COLOR_RED, 1, 13});
   CHECK(format_csv_rows(comma).rfind("0,\"a,b.pgm\",3,", 0) == 0);
   FrameResult empty;
   CHECK(format_csv_rows(empty).empty());
@@ -114,9 +142,9 @@ TEST_CASE("truth scoring matches score.py's rules", "[replay][truth]") {
   REQUIRE(s.open(d.str(), err));
   // Frame 0: robot 1 found with the right ID 2 px off, robot 2 with a wrong ID
   // and 0.1 rad off, and one report far from any truth.
-  std::vector<mrt_pose> poses = {{22, 20, 0, 1, MRT_COLOR_RED, 1},
-                                 {60, 60, 1.1f, 9, MRT_COLOR_RED, 1},
-                                 {90, 10, 0, 3, MRT_COLOR_RED, 1}};
+  std::vector<mrt_pose> poses = {{22, 20, 0, 1, MRT_COLOR_RED, 1, 10},
+                                 {60, 60, 1.1f, 9, MRT_COLOR_RED, 1, 10},
+                                 {90, 10, 0, 3, MRT_COLOR_RED, 1, 10}};
   REQUIRE(s.add("000000.pgm", poses, err));
   REQUIRE(s.add("elsewhere.pgm", poses, err));  // no truth: skipped like score.py
   mrt::tools::Summary sum;
@@ -182,8 +210,8 @@ TEST_CASE("OpenCV demosaic codes put red where MARKER.md says", "[replay][overla
 
 TEST_CASE("the overlay draws each robot, low confidence in its own colour", "[replay][overlay]") {
   cv::Mat gray(200, 200, CV_8UC3, cv::Scalar(128, 128, 128));
-  std::vector<mrt_pose> poses = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f},
-                                 {150, 150, 0, 13, MRT_COLOR_RED, 0.2f}};
+  std::vector<mrt_pose> poses = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13},
+                                 {150, 150, 0, 13, MRT_COLOR_RED, 0.2f, 13}};
   cv::Mat out = draw_overlay(gray, poses, 13, std::nullopt);
   REQUIRE(out.size() == cv::Size(400, 400));  // 200 px blown up 2x
   auto changed_near = [&](int cx, int cy, const cv::Vec3b& colour) {
@@ -204,18 +232,119 @@ TEST_CASE("the overlay draws each robot, low confidence in its own colour", "[re
   CHECK(crop.size() == cv::Size(500, 250));  // 5x zoom of 100 x 50
 }
 
+namespace {
+
+// Pixels of exactly `colour` in the square of half-side `half` around (cx, cy).
+int count_colour(const cv::Mat& img, int cx, int cy, int half, const cv::Vec3b& colour) {
+  int n = 0;
+  for (int y = std::max(0, cy - half); y < std::min(img.rows, cy + half); ++y)
+    for (int x = std::max(0, cx - half); x < std::min(img.cols, cx + half); ++x) n += img.at<cv::Vec3b>(y, x) == colour;
+  return n;
+}
+
+// Rejections are drawn thin and anti-aliased: their cyan blends with the
+// background, so count pixels far more blue and green than red, which no
+// robot's colours (green, yellow, magenta, white) are.
+int count_cyanish(const cv::Mat& img, int cx, int cy, int half) {
+  int n = 0;
+  for (int y = std::max(0, cy - half); y < std::min(img.rows, cy + half); ++y)
+    for (int x = std::max(0, cx - half); x < std::min(img.cols, cx + half); ++x) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+      n += p[0] - p[2] > 40 && p[1] - p[2] > 40;
+    }
+  return n;
+}
+
+const cv::Vec3b kArrow(0, 230, 255), kWhite(255, 255, 255);
+
+}  // namespace
+
+TEST_CASE("the overlay draws no arrow without a heading", "[replay][overlay]") {
+  cv::Mat gray(100, 100, CV_8UC3, cv::Scalar(128, 128, 128));
+  mrt_pose known = {50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13};
+  mrt_pose no_heading = known;
+  no_heading.heading = std::nanf("");
+  cv::Mat with_arrow = draw_overlay(gray, {known}, 13, std::nullopt);
+  cv::Mat without = draw_overlay(gray, {no_heading}, 13, std::nullopt);
+  // 100 px blown up 5x: the robot at ~(252, 252), its ring 65 px out.
+  CHECK(count_colour(with_arrow, 252, 252, 120, kArrow) > 20);
+  CHECK(count_colour(without, 252, 252, 120, kArrow) == 0);
+  CHECK(count_colour(without, 252, 252, 120, kWhite) > 20);  // still labelled
+}
+
+TEST_CASE("the overlay labels an unknown ID '?'", "[replay][overlay]") {
+  cv::Mat gray(100, 100, CV_8UC3, cv::Scalar(128, 128, 128));
+  mrt_pose known = {50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13};
+  mrt_pose unknown = known;
+  unknown.id = MRT_ID_UNKNOWN;
+  cv::Mat a = draw_overlay(gray, {known}, 13, std::nullopt);
+  cv::Mat b = draw_overlay(gray, {unknown}, 13, std::nullopt);
+  // Drawn in the same place: the label is the only difference, and "?" is
+  // one glyph against "12"'s two.
+  const int label_12 = count_colour(a, 252, 252, 200, kWhite), label_q = count_colour(b, 252, 252, 200, kWhite);
+  CHECK(label_q > 10);
+  CHECK(label_q < label_12);
+}
+
+TEST_CASE("the overlay draws rejected clusters in their own colour", "[replay][overlay]") {
+  cv::Mat gray(200, 200, CV_8UC3, cv::Scalar(128, 128, 128));
+  const std::vector<mrt_pose> robots = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13}};
+  const std::vector<mrt_rejection> rejected = {
+      {150, 50, 16.0f, MRT_REJECT_RADIUS, MRT_COLOR_RED},  // a ring fitted, too big
+      {50, 150, 0.0f, MRT_REJECT_NO_RING, MRT_COLOR_RED},  // no ring fitted: a cross
+  };
+  cv::Mat plain = draw_overlay(gray, robots, 13, std::nullopt);
+  cv::Mat explained = draw_overlay(gray, robots, 13, std::nullopt, rejected);
+  // 2x zoom: the rejections at ~(300, 100) and ~(100, 300).
+  CHECK(count_cyanish(plain, 300, 100, 60) == 0);
+  CHECK(count_cyanish(explained, 300, 100, 60) > 100);
+  CHECK(count_cyanish(explained, 100, 300, 60) > 20);
+  // The circle has the fitted radius (32 px here): seen at its right-hand
+  // edge, and not inside (the label sits below it).
+  CHECK(count_cyanish(explained, 332, 100, 3) > 0);
+  CHECK(count_cyanish(explained, 300, 100, 20) == 0);
+  // The robot is drawn as before, and never in the rejections' colour.
+  CHECK(count_cyanish(explained, 100, 100, 45) == 0);
+  CHECK(count_colour(explained, 100, 100, 45, cv::Vec3b(60, 220, 60)) ==
+        count_colour(plain, 100, 100, 45, cv::Vec3b(60, 220, 60)));
+}
+
+TEST_CASE("an overlay writer draws rejections only with explain", "[replay][overlay]") {
+  TempDir d;
+  Frame f;
+  f.source = "000000.pgm";
+  f.parts.resize(1);
+  f.parts[0].width = f.parts[0].height = 128;
+  f.parts[0].pixels.assign(128 * 128, 100);
+  FrameResult r;
+  r.info.radius_px = 13;
+  r.rejections = {{64, 64, 12.0f, MRT_REJECT_NO_CONTRAST, MRT_COLOR_RED}};
+  std::string err;
+  for (bool explain : {false, true}) {
+    OverlayWriter w;
+    const std::string dir = d / (explain ? "explained" : "plain");
+    REQUIRE(w.open(dir, MRT_BAYER_GRBG, 0, std::nullopt, explain, err));  // radius 0: the frame's
+    REQUIRE(w.write(f, r, err));
+    REQUIRE(w.finish(err));
+    cv::Mat img = cv::imread(dir + "/000000.png", cv::IMREAD_COLOR);
+    REQUIRE_FALSE(img.empty());
+    INFO("explain " << explain);
+    CHECK((count_cyanish(img, 256, 256, 80) > 0) == explain);
+  }
+}
+
 TEST_CASE("overlay PNGs are named after their frames", "[replay][overlay]") {
   TempDir d;
   OverlayWriter w;
   std::string err;
-  REQUIRE(w.open(d / "ov", MRT_BAYER_GRBG, 13, std::nullopt, err));
+  REQUIRE(w.open(d / "ov", MRT_BAYER_GRBG, 13, std::nullopt, false, err));
   Frame f;
   f.source = "video.mkv/000004";
   f.parts.resize(1);
   f.parts[0].width = 64;
   f.parts[0].height = 32;
   f.parts[0].pixels.assign(64 * 32, 100);
-  REQUIRE(w.write(f, {}, err));
+  REQUIRE(w.write(f, FrameResult{}, err));
   REQUIRE(w.finish(err));
   cv::Mat img = cv::imread(d / "ov/000004.png", cv::IMREAD_COLOR);
   REQUIRE_FALSE(img.empty());
@@ -227,15 +356,16 @@ TEST_CASE("an overlay video gets every frame", "[replay][overlay][video]") {
   OverlayWriter w;
   std::string err;
   const std::string path = d / "overlay.mkv";
-  REQUIRE(w.open(path, MRT_BAYER_GRBG, 13, std::nullopt, err));
+  REQUIRE(w.open(path, MRT_BAYER_GRBG, 13, std::nullopt, false, err));
   Frame f;
   f.parts.resize(1);
   f.parts[0].width = 64;
   f.parts[0].height = 64;
   f.parts[0].pixels.assign(64 * 64, 90);
-  std::vector<mrt_pose> poses = {{32, 32, 0, 1, MRT_COLOR_RED, 1}};
+  FrameResult r;
+  r.poses = {{32, 32, 0, 1, MRT_COLOR_RED, 1, 13}};
   bool wrote = true;
-  for (int i = 0; i < 3 && wrote; ++i) wrote = w.write(f, poses, err);
+  for (int i = 0; i < 3 && wrote; ++i) wrote = w.write(f, r, err);
   if (!wrote) {
     WARN("no FFmpeg video writer here: " << err);
     return;

@@ -31,6 +31,17 @@ bool parse_crop(const std::string& text, CropRect& out) {
   return true;
 }
 
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// "4..200": the library's range of radii, never a wider one of our own.
+std::string radius_range_text() {
+  return number_text(MRT_RADIUS_MIN_PX) + ".." + number_text(MRT_RADIUS_MAX_PX);
+}
+
 const char* detector_name(mrt_detector d) { return d == MRT_DETECTOR_CHT ? "cht" : "csw"; }
 
 // An option's handler returns "" when the value is fine, or why it is not.
@@ -38,16 +49,36 @@ using OptionSpec = mrt::tools::OptionSpec<ReplayOptions>;
 using mrt::tools::flag_option;
 using mrt::tools::text_option;
 
+// A radius in px within the library's range, or 0, which means `zero_means`.
+OptionSpec radius_option(float mrt_params::*field, const char* zero_means) {
+  return {true, [field, zero_means](const std::string& v, ReplayOptions& o) -> std::string {
+            double r;
+            if (!parse_float(v, 0, MRT_RADIUS_MAX_PX, r) || (r != 0 && r < MRT_RADIUS_MIN_PX))
+              return "expects a radius in px (" + radius_range_text() + "), " + zero_means;
+            o.params.*field = static_cast<float>(r);
+            return "";
+          }};
+}
+
+// The radius options together, as the library will check them when the
+// tracker is made; here a mistake is named by its options and refused
+// before any device is opened. "" when they fit.
+std::string radius_range_error(const mrt_params& p) {
+  const double lo = p.radius_min_px > 0 ? p.radius_min_px : MRT_RADIUS_RANGE_LOW * p.radius_px;
+  const double hi = p.radius_max_px > 0 ? p.radius_max_px : MRT_RADIUS_RANGE_HIGH * p.radius_px;
+  if (p.radius_min_px > 0 && p.radius_max_px > 0 && lo > hi)
+    return "--radius-min " + number_text(lo) + " is above --radius-max " + number_text(hi);
+  if (p.radius_px > 0 && (p.radius_px < lo || p.radius_px > hi))
+    return "--radius " + number_text(p.radius_px) + " lies outside the radius range " + number_text(lo) +
+           ".." + number_text(hi) + " px of --radius-min/--radius-max";
+  return "";
+}
+
 std::map<std::string, OptionSpec> option_table() {
   std::map<std::string, OptionSpec> t;
-  t["--radius"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
-                     double r;
-                     if (!parse_float(v, MRT_RADIUS_MIN_PX, MRT_RADIUS_MAX_PX, r))
-                       return "expects a radius in px (" + std::to_string(int(MRT_RADIUS_MIN_PX)) + ".." +
-                              std::to_string(int(MRT_RADIUS_MAX_PX)) + ")";
-                     o.params.radius_px = static_cast<float>(r);
-                     return "";
-                   }};
+  t["--radius"] = radius_option(&mrt_params::radius_px, "or 0 to estimate it from the frames");
+  t["--radius-min"] = radius_option(&mrt_params::radius_min_px, "or 0 for 0.8 x --radius");
+  t["--radius-max"] = radius_option(&mrt_params::radius_max_px, "or 0 for 1.2 x --radius");
   t["--bayer"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
                     if (mrt_bayer_parse(v.c_str(), &o.params.bayer) != MRT_SUCCESS)
                       return "expects GRBG, RGGB, BGGR or GBRG";
@@ -116,6 +147,7 @@ std::map<std::string, OptionSpec> option_table() {
                          }};
   t["--truth"] = text_option(&ReplayOptions::truth_dir, "a folder of NAME.json files");
   t["--truth-json"] = text_option(&ReplayOptions::truth_json, "a file name");
+  t["--explain"] = flag_option(&ReplayOptions::explain);
   t["--quiet"] = flag_option(&ReplayOptions::quiet);
   return t;
 }
@@ -188,6 +220,8 @@ ParseResult parse_replay_options(const std::vector<std::string>& args) {
     return fail("--tiles needs exactly four inputs (cameras 0..3), got " +
                 std::to_string(o.inputs.size()));
   if (o.overlay_crop && o.overlay.empty()) return fail("--overlay-crop needs --overlay");
+  if (o.explain && o.overlay.empty()) return fail("--explain needs --overlay (it draws there)");
+  if (std::string why = radius_range_error(o.params); !why.empty()) return fail(why);
   if (!o.truth_json.empty() && o.truth_dir.empty()) return fail("--truth-json needs --truth");
   r.outcome = ParseOutcome::kRun;
   return r;
@@ -197,8 +231,6 @@ std::string replay_help_text() {
   mrt_params d;
   mrt_params_default(&d);
   const char* bayer = mrt_bayer_name(d.bayer);
-  char radius[32];
-  std::snprintf(radius, sizeof radius, "%g", static_cast<double>(d.radius_px));
   std::ostringstream h;
   h << "Usage: mrt-replay [options] INPUT...\n"
        "Tracks recorded raw Bayer frames offline and prints one JSON line of poses\n"
@@ -209,8 +241,22 @@ std::string replay_help_text() {
        "are replayed one after the other.\n"
        "\n"
        "Tracker (defaults from the library):\n"
-       "  --radius R            outer ring radius in px at full resolution ["
-    << radius
+       "  --radius R            outer ring radius in px at full resolution, "
+    << radius_range_text()
+    << ",\n"
+       "                        or 0: estimated from the first frame with rings in it\n"
+       "                        (each line's radius_px says what was used) ["
+    << number_text(d.radius_px)
+    << "]\n"
+       "  --radius-min PX       smallest ring radius reported, "
+    << radius_range_text() << ", 0 = " << number_text(MRT_RADIUS_RANGE_LOW)
+    << " x R ["
+    << number_text(d.radius_min_px)
+    << "]\n"
+       "  --radius-max PX       largest ring radius reported, "
+    << radius_range_text() << ", 0 = " << number_text(MRT_RADIUS_RANGE_HIGH)
+    << " x R ["
+    << number_text(d.radius_max_px)
     << "]\n"
        "  --bayer PATTERN       GRBG, RGGB, BGGR or GBRG ["
     << (bayer ? bayer : "?")
@@ -245,10 +291,14 @@ std::string replay_help_text() {
        "\n"
        "Output:\n"
        "  --output FILE         poses to FILE instead of stdout (complete only on success)\n"
-       "  --csv                 CSV rows (frame,source,id,x,y,heading,confidence)\n"
+       "  --csv                 CSV rows (frame,source,id,x,y,heading,confidence,radius)\n"
+       "                        instead of JSON lines (which also give radius_px and the\n"
+       "                        clusters rejected per reason)\n"
        "  --overlay DIR|FILE    draw the poses on colour frames: PNGs in DIR, or a\n"
        "                        video if FILE ends in .mkv (FFV1) or .avi (MJPG)\n"
        "  --overlay-crop X,Y,W,H  draw only this region of each frame\n"
+       "  --explain             the overlay also draws every rejected cluster (a cyan\n"
+       "                        circle of its fitted radius, or a cross, and the reason)\n"
        "  --truth DIR           score against DIR/NAME.json like shared/tools/score.py\n"
        "  --truth-json FILE     write the score as one JSON line to FILE\n"
        "  --quiet               no progress or summary on stderr\n"
@@ -256,6 +306,11 @@ std::string replay_help_text() {
     << publish::publish_help_text() <<
 #endif
        "  --help, --version\n"
+       "\n"
+       "Robots whose barcode cannot be read have id -1, those without a readable\n"
+       "pentagon a null heading. The summary on stderr counts them and the rejected\n"
+       "clusters per reason, and when frames came out empty or mostly rejected it\n"
+       "names the likely cause (radius, Bayer pattern or colours, focus).\n"
        "\n"
        "Exit status: 0 on success, 1 on bad input or a tracking failure, 2 on a bad\n"
        "command line.\n";
