@@ -35,7 +35,7 @@ TEST_CASE("no options keeps the library defaults", "[replay][options]") {
 TEST_CASE("every tracker option reaches mrt_params", "[replay][options]") {
   ParseResult r = parse({"--radius", "17", "--bayer", "rggb", "--colors=red,blue", "--detector",
                          "cht", "--votes", "32", "--no-downscale", "--device", "pocl",
-                         "--sobel-threshold", "40", "--threads", "3", "in"});
+                         "--sobel-threshold", "40", "--threads", "3", "--repeated-ids", "in"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
   const mrt_params& p = r.options.params;
   CHECK(p.radius_px == 17.0f);
@@ -46,7 +46,9 @@ TEST_CASE("every tracker option reaches mrt_params", "[replay][options]") {
   CHECK(p.downscale == 0);
   CHECK(p.sobel_threshold == 40);
   CHECK(p.decode_threads == 3);
+  CHECK(p.unique_ids == 0);
   CHECK(r.options.device == "pocl");
+  CHECK(parse({"in"}).options.params.unique_ids == 1);
 }
 
 TEST_CASE("the radius options: a range, and 0 for the library's choice", "[replay][options]") {
@@ -176,7 +178,7 @@ TEST_CASE("help lists the library defaults", "[replay][options]") {
   CHECK_THAT(h, Catch::Contains("--radius-min PX       smallest ring radius reported, 4..200, 0 = 0.8 x R"));
   CHECK_THAT(h, Catch::Contains("--radius-max PX       largest ring radius reported, 4..200, 0 = 1.2 x R"));
   for (const char* opt : {"--radius", "--radius-min", "--radius-max", "--explain", "--bayer", "--colors", "--detector", "--votes",
-                          "--no-downscale", "--device", "--sobel-threshold", "--threads", "--inflight", "--tiles",
+                          "--no-downscale", "--repeated-ids", "--device", "--sobel-threshold", "--threads", "--inflight", "--tiles",
                           "--output", "--csv", "--overlay", "--truth", "--truth-json", "--quiet"})
     CHECK_THAT(h, Catch::Contains(opt));
 }

@@ -77,6 +77,15 @@ TEST_CASE("the tally counts robots, unknowns and rejections, most frequent first
         "robots: 3 found in 2 frames (1 without robots), 2 with unknown ID, 1 with unknown heading\n"
         "rejected clusters: 5 duplicate, 2 no ring, 2 no contrast\n");
 
+  // IDs lost to another robot's read are named among the unknown.
+  FrameResult c;
+  c.poses = {robot(MRT_ID_UNKNOWN), robot(MRT_ID_UNKNOWN)};
+  c.info.radius_px = 13;
+  c.info.id_conflicts = 2;
+  t.add(c);
+  CHECK_THAT(format_tally(t), Catch::StartsWith("robots: 5 found in 3 frames (1 without robots), 4 with unknown ID "
+                                                "(2 read as another robot's), 1 with unknown heading\n"));
+
   TrackingTally clean;
   clean.add(frame(4, MRT_REJECT_NO_RING, 0));
   CHECK_THAT(format_tally(clean), Catch::EndsWith("rejected clusters: none\n"));

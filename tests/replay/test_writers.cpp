@@ -55,6 +55,7 @@ TEST_CASE("a JSON line holds MARKER.md's keys and the extras", "[replay][writers
   CHECK(j["robots"][1]["color"] == "blue");
   CHECK(j["radius_px"].get<double>() == Approx(13.0));
   CHECK_FALSE(j.contains("rejected"));  // nothing rejected: no key
+  CHECK_FALSE(j.contains("id_conflicts"));
 }
 
 TEST_CASE("a JSON line gives unknown IDs and headings, and rejections per reason", "[replay][writers]") {
@@ -70,6 +71,10 @@ TEST_CASE("a JSON line gives unknown IDs and headings, and rejections per reason
   CHECK(j["radius_px"].get<double>() == Approx(14.64).margin(1e-9));
   // Only the reasons that occurred, named as the library names them.
   CHECK(j["rejected"] == nlohmann::json({{"radius out of range", 3}, {"no ring", 1}}));
+
+  // Robots whose ID another robot was read as too.
+  r.info.id_conflicts = 2;
+  CHECK(nlohmann::json::parse(format_json_line(r))["id_conflicts"] == 2);
 
   FrameResult waiting;  // --radius 0 and no ring seen yet
   waiting.info.flags = MRT_FLAG_RADIUS_UNKNOWN;

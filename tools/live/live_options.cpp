@@ -23,7 +23,7 @@ const std::map<std::string, bool>& tracker_options() {
       {"--radius", true},   {"--radius-min", true}, {"--radius-max", true},
       {"--bayer", true},    {"--colors", true},     {"--detector", true},
       {"--votes", true},    {"--threads", true},    {"--sobel-threshold", true},
-      {"--device", true},   {"--no-downscale", false}};
+      {"--device", true},   {"--no-downscale", false}, {"--repeated-ids", false}};
   return t;
 }
 
@@ -310,7 +310,7 @@ std::string live_help_text() {
        "  --bayer PATTERN       override the pattern implied by --pixel-format\n"
        "  --colors LIST         red, or red,blue\n"
        "  --detector NAME       csw or cht\n"
-       "  --votes N, --sobel-threshold N, --threads N, --no-downscale\n"
+       "  --votes N, --sobel-threshold N, --threads N, --no-downscale, --repeated-ids\n"
        "  --device SPEC         OpenCL device: cpu, gpu, pocl, N[:M], a name part\n"
        "                        [$MRT_DEVICE, else the first GPU]\n"
        "\n"

@@ -52,6 +52,7 @@ bool SessionRecorder::open(const LiveOptions& o, int tile_width, int tile_height
   radius_option("--radius", o.params.radius_px);
   if (o.params.radius_min_px > 0) radius_option("--radius-min", o.params.radius_min_px);
   if (o.params.radius_max_px > 0) radius_option("--radius-max", o.params.radius_max_px);
+  if (!o.params.unique_ids) replay_command_ += " --repeated-ids";
   if (tiles) replay_command_ += " --tiles";
   for (const auto& f : folders_) replay_command_ += " " + (fs::path(dir_) / f).string();
 

@@ -112,6 +112,10 @@ std::map<std::string, OptionSpec> option_table() {
                            o.params.downscale = 0;
                            return "";
                          }};
+  t["--repeated-ids"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
+                           o.params.unique_ids = 0;
+                           return "";
+                         }};
   t["--device"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
                      o.device = v;
                      return "";
@@ -273,6 +277,9 @@ std::string replay_help_text() {
        "  --no-downscale        detect at full resolution ["
     << (d.downscale ? "downscale 2x" : "full resolution")
     << "]\n"
+       "  --repeated-ids        several robots may carry one ID [each ID is on one\n"
+       "                        robot at most: two robots read as one ID lose it,\n"
+       "                        but for a far better read]\n"
        "  --sobel-threshold N   edge threshold 1..255 ["
     << d.sobel_threshold
     << "]\n"

@@ -42,6 +42,7 @@ void TrackingTally::add(const FrameResult& r) {
     unknown_ids += p.id == MRT_ID_UNKNOWN;
     unknown_headings += std::isnan(p.heading);
   }
+  id_conflicts += r.info.id_conflicts;
   candidates += r.info.candidates;
   for (int i = 0; i < MRT_REJECT_REASONS; ++i) rejected[i] += r.info.rejected[i];
   for (const mrt_rejection& x : r.rejections) {
@@ -60,7 +61,9 @@ uint64_t TrackingTally::rejected_total() const {
 std::string format_tally(const TrackingTally& t) {
   std::string s = "robots: " + std::to_string(t.robots) + " found in " + std::to_string(t.frames) +
                   (t.frames == 1 ? " frame" : " frames") + " (" + std::to_string(t.frames_without_robots) +
-                  " without robots), " + std::to_string(t.unknown_ids) + " with unknown ID, " +
+                  " without robots), " + std::to_string(t.unknown_ids) + " with unknown ID" +
+                  (t.id_conflicts ? " (" + std::to_string(t.id_conflicts) + " read as another robot's)" : std::string()) +
+                  ", " +
                   std::to_string(t.unknown_headings) + " with unknown heading\n";
   std::vector<int> order;
   for (int i = 0; i < MRT_REJECT_REASONS; ++i)
