@@ -165,7 +165,8 @@ int mask_glints(DiscPixels& px, const cv::Mat& raw, double halo) {
   const int reach = static_cast<int>(std::ceil(halo));
   const double halo2 = halo * halo;
   for (size_t i = 0; i < px.count; ++i) {
-    if (px.at_top[i] == 0) continue;
+    // (A site dropped for clipping broadly is a channel's gain, no glint.)
+    if (px.at_top[i] == 0 || px.weight[i] <= 0) continue;
     const int x = px.crop_index[i] % raw.cols, y = px.crop_index[i] / raw.cols;
     for (int dy = -reach; dy <= reach; ++dy)
       for (int dx = -reach; dx <= reach; ++dx) {

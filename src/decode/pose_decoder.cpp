@@ -49,6 +49,120 @@ constexpr double kRingMidLine = 0.5 * (marker::kRingInner + marker::kRingOuter);
 constexpr double kSameHeading = 0.5 * M_PI / 180;
 // How far a glint's glow reaches beyond its clipped heart, px, before blur.
 constexpr double kGlintHaloPx = 2.0;
+// The marker scales tried against the ring's R where that may be off
+// (clipped white, poor fit), and how much smaller a scale's residual must
+// be to be taken.
+constexpr double kScaleSteps[] = {0.94, 0.97, 1.03, 1.06};
+constexpr double kScaleScoreGain = 0.01;
+
+// What the disc says at one marker scale: the levels, the heading from the
+// pentagon, and where that holds, heading and cells refined together.
+struct MarkerRead {
+  double radius = 0;                // the marker's R used, px
+  TemplateBlur tblur;
+  double black = 0, white = 0;
+  bool contrast = false;            // enough disc pixels, black and white apart
+  HeadingFit head;                  // from the pentagon alone
+  double pentagon_correlation = 0;
+  bool pentagon = false;            // the pentagon read (heading known)
+  HeadingFit fine;                  // heading with the cells
+  BarcodeRead code;
+  double model_correlation = 0;     // the whole marker, the cells as read, against the pixels
+  int id = -1;                      // the ID where the cells make it surely enough, else -1
+  double correlation = 0;           // the model reported: with the ID's cells, else the pentagon's
+};
+
+MarkerRead read_marker(Scratch& s, const cv::Rect& valid, const RingFit& ring, double R, const DecodeThresholds& th) {
+  MarkerRead m;
+  m.radius = R;
+  const MarkerFrame& frame = ring.frame;
+  // Site gains from where the blurred ring colour does not reach.
+  const double core_r = std::max(0.3 * R, marker::kRingInner * R - 1.0 - 2.5 * ring.blur.sigma);
+  collect_disc_pixels(s.raw, valid, frame, kDiscRadius * R, core_r, s.disc);
+  m.black = s.disc.black;
+  m.white = s.disc.white;
+  m.contrast = static_cast<int>(s.disc.count) >= th.min_disc_pixels && s.disc.white - s.disc.black >= th.min_disc_contrast;
+  if (!m.contrast) return m;
+
+  m.tblur = template_blur(ring.blur, frame);
+  const TemplateBlur& tblur = m.tblur;
+  mask_glints(s.disc, s.raw, kGlintHaloPx + 1.5 * ring.blur.sigma);
+  HeadingFit head = fit_heading(s.disc, R, tblur);
+  // A cable or a glint over the marker: its pixels out, and the heading
+  // again without them.
+  static thread_local std::vector<cv::Point2d> gaps;
+  gaps.clear();
+  for (int k = 0; k < kRingRays; ++k) {
+    if (!((ring.broken_rays >> k) & 1)) continue;
+    // On the ring's mid-line, in the fitted frame.
+    gaps.emplace_back(kRingMidLine * R * ray_dx(k), kRingMidLine * R * ray_dy(k));
+  }
+  if (head.ok && mask_occluders(s.disc, R, head.heading, ring.blur.sigma, gaps).masked > 0) {
+    const HeadingFit again = fit_heading(s.disc, R, tblur);
+    if (again.ok) head = again;
+  }
+  m.head = head;
+  m.pentagon_correlation = head.ok ? marker_correlation(s.disc, R, head.heading, MarkerInk::pentagon_only(), tblur) : 0;
+  m.pentagon = head.ok && head.score >= th.min_pentagon_score && m.pentagon_correlation >= th.min_pentagon_correlation;
+  if (!m.pentagon) return m;
+
+  const CellBlur cblur = cell_blur(ring.blur, tblur);
+  BarcodeRead code = read_barcode(s.disc, R, head.heading, cblur, th.cells);
+  // Heading and cells refined together: the whole marker pins the heading
+  // better than the pentagon alone, with the cells as read (their darkness
+  // while the ID is not certain yet), and the cells are read again at the
+  // better heading, until the ID holds.
+  HeadingFit fine = head;
+  for (int round = 0; round < 2 && code.ok; ++round) {
+    const MarkerInk ink = code.id >= 0 ? MarkerInk::of_id(code.id) : MarkerInk::of_cells(code.darkness);
+    const HeadingFit next = refine_heading(s.disc, R, fine.heading, ink, tblur);
+    if (!next.ok) break;
+    // A heading that hardly moved reads the same cells.
+    if (std::abs(std::remainder(next.heading - fine.heading, 2 * M_PI)) < kSameHeading) {
+      fine = next;
+      if (code.id >= 0) break;
+      continue;
+    }
+    const BarcodeRead again = read_barcode(s.disc, R, next.heading, cblur, th.cells);
+    if (!again.ok) break;
+    fine = next;
+    const bool held = again.id >= 0 && again.id == code.id;
+    code = again;
+    if (held) break;
+  }
+  m.fine = fine;
+  m.code = code;
+  m.model_correlation = marker_correlation(s.disc, R, fine.heading, MarkerInk::of_id(code.ok ? code.id : -1), tblur);
+  m.id = code.ok ? code.id : -1;
+  m.correlation = m.model_correlation;
+  if (m.id >= 0) {
+    double needed = th.cells.min_evidence;
+    if (code.outliers > th.outlier_share) needed *= th.evidence_outlier_factor;
+    if (m.model_correlation < th.poor_fit_correlation) needed *= th.evidence_poor_fit_factor;
+    // The cells read do not make this marker, or not surely enough: an ID
+    // not to be trusted.
+    if (m.model_correlation < th.min_marker_correlation || code.evidence < needed) {
+      m.id = -1;
+      m.correlation = marker_correlation(s.disc, R, fine.heading, MarkerInk::pentagon_only(), tblur);
+    }
+  }
+  return m;
+}
+
+// The scale of R (1 or one of kScaleSteps) at which the marker as read
+// matches `disc` best, by the heading fit's score.
+double best_marker_scale(const DiscPixels& disc, double R, const MarkerRead& read) {
+  const MarkerInk ink = read.code.id >= 0 ? MarkerInk::of_id(read.code.id) : MarkerInk::of_cells(read.code.darkness);
+  double best_scale = 1.0, best_score = read.fine.score + kScaleScoreGain;
+  for (double f : kScaleSteps) {
+    const HeadingFit h = refine_heading(disc, R * f, read.fine.heading, ink, read.tblur);
+    if (h.ok && h.score > best_score) {
+      best_score = h.score;
+      best_scale = f;
+    }
+  }
+  return best_scale;
+}
 
 }  // namespace
 
@@ -149,46 +263,35 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   if (ring.frame.axis_ratio < th.min_axis_ratio) return reject(diag, MRT_REJECT_RING_SHAPE, "ring too elliptic");
   if (ring.interior > th.max_interior) return reject(diag, MRT_REJECT_DISC_COLOURED, "disc not neutral");
 
-  const MarkerFrame& frame = ring.frame;
-  // Site gains from where the blurred ring colour does not reach.
-  const double core_r = std::max(0.3 * R, marker::kRingInner * R - 1.0 - 2.5 * ring.blur.sigma);
-  collect_disc_pixels(s.raw, valid, frame, kDiscRadius * R, core_r, s.disc);
-  if (diag) {
-    diag->black = s.disc.black;
-    diag->white = s.disc.white;
-  }
-  if (static_cast<int>(s.disc.count) < th.min_disc_pixels || s.disc.white - s.disc.black < th.min_disc_contrast)
-    return reject(diag, MRT_REJECT_NO_CONTRAST, "no black/white contrast in the disc");
-
-  const TemplateBlur tblur = template_blur(ring.blur, frame);
-  mask_glints(s.disc, s.raw, kGlintHaloPx + 1.5 * ring.blur.sigma);
-  HeadingFit head = fit_heading(s.disc, R, tblur);
-  // A cable or a glint over the marker: its pixels out, and the heading
-  // again without them.
-  static thread_local std::vector<cv::Point2d> gaps;
-  gaps.clear();
-  for (int k = 0; k < kRingRays; ++k) {
-    if (!((ring.broken_rays >> k) & 1)) continue;
-    // On the ring's mid-line, in the fitted frame.
-    gaps.emplace_back(kRingMidLine * R * ray_dx(k), kRingMidLine * R * ray_dy(k));
-  }
-  if (head.ok && mask_occluders(s.disc, R, head.heading, ring.blur.sigma, gaps).masked > 0) {
-    const HeadingFit again = fit_heading(s.disc, R, tblur);
-    if (again.ok) head = again;
-  }
-  const double pent_corr =
-      head.ok ? marker_correlation(s.disc, R, head.heading, MarkerInk::pentagon_only(), tblur) : 0;
-  if (diag) {
-    diag->pentagon_score = head.score;
-    diag->pentagon_correlation = pent_corr;
-  }
   const double ring_q = static_cast<double>(ring.rays_good) / std::max(1, ring.rays_visible) *
                         std::exp(-std::pow(ring.residual / (0.03 * R + 0.1), 2));
+  const MarkerFrame& frame = ring.frame;
   out.x = static_cast<float>(frame.cx + x0);
   out.y = static_cast<float>(frame.cy + y0);
   out.color = cluster.color == 1 ? MRT_COLOR_BLUE : MRT_COLOR_RED;
   out.radius = static_cast<float>(R);
-  if (!head.ok || head.score < th.min_pentagon_score || pent_corr < th.min_pentagon_correlation) {
+
+  MarkerRead read = read_marker(s, valid, ring, R, th);
+  // The ring's edges sit where its colour reaches half its peak, and a
+  // clipped white or a smeared ring moves them: the marker's own scale then
+  // differs from the ring's by a few per cent, enough to put cells where
+  // they are not. Where the white clips or the model fits poorly, the
+  // marker is read again at the scale whose model matches it best.
+  if (read.code.ok && (s.disc.white_clips || read.model_correlation < th.poor_fit_correlation)) {
+    const double scale = best_marker_scale(s.disc, R, read);
+    if (scale != 1.0) {
+      MarkerRead again = read_marker(s, valid, ring, R * scale, th);
+      if (again.code.ok && again.model_correlation > read.model_correlation) read = again;
+    }
+  }
+  if (diag) {
+    diag->black = read.black;
+    diag->white = read.white;
+    diag->pentagon_score = read.head.score;
+    diag->pentagon_correlation = read.pentagon_correlation;
+  }
+  if (!read.contrast) return reject(diag, MRT_REJECT_NO_CONTRAST, "no black/white contrast in the disc");
+  if (!read.pentagon) {
     // No pentagon: a clean ring around black and white is still a robot,
     // of unknown heading and ID.
     if (ring.rays_good < ring.rays_visible * th.min_good_rays_without_pentagon)
@@ -199,44 +302,11 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
     if (diag) diag->reject = "";
     return true;
   }
-
-  const CellBlur cblur = cell_blur(ring.blur, tblur);
-  BarcodeRead code = read_barcode(s.disc, R, head.heading, cblur, th.cells);
-  // Heading and cells refined together: the whole marker pins the heading
-  // better than the pentagon alone, with the cells as read (their darkness
-  // while the ID is not certain yet), and the cells are read again at the
-  // better heading, until the ID holds.
-  HeadingFit fine = head;
-  for (int round = 0; round < 2 && code.ok; ++round) {
-    const MarkerInk ink = code.id >= 0 ? MarkerInk::of_id(code.id) : MarkerInk::of_cells(code.darkness);
-    const HeadingFit next = refine_heading(s.disc, R, fine.heading, ink, tblur);
-    if (!next.ok) break;
-    // A heading that hardly moved reads the same cells.
-    if (std::abs(std::remainder(next.heading - fine.heading, 2 * M_PI)) < kSameHeading) {
-      fine = next;
-      if (code.id >= 0) break;
-      continue;
-    }
-    const BarcodeRead again = read_barcode(s.disc, R, next.heading, cblur, th.cells);
-    if (!again.ok) break;
-    fine = next;
-    const bool held = again.id >= 0 && again.id == code.id;
-    code = again;
-    if (held) break;
-  }
-  int id = code.ok ? code.id : -1;
-  double ncc = marker_correlation(s.disc, R, fine.heading, MarkerInk::of_id(id), tblur);
-  if (id >= 0) {
-    double needed = th.cells.min_evidence;
-    if (code.outliers > th.outlier_share) needed *= th.evidence_outlier_factor;
-    if (ncc < th.poor_fit_correlation) needed *= th.evidence_poor_fit_factor;
-    // The cells read do not make this marker, or not surely enough: an ID
-    // not to be trusted.
-    if (ncc < th.min_marker_correlation || code.evidence < needed) {
-      id = -1;
-      ncc = marker_correlation(s.disc, R, fine.heading, MarkerInk::pentagon_only(), tblur);
-    }
-  }
+  // The marker's own scale where it was read at another than the ring's.
+  out.radius = static_cast<float>(read.radius);
+  const BarcodeRead& code = read.code;
+  const int id = read.id;
+  const double ncc = read.correlation;
   if (diag) {
     diag->id_margin = code.margin;
     diag->id_evidence = code.evidence;
@@ -244,10 +314,10 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
     diag->ambiguous_cells = code.ambiguous_cells;
     diag->barcode_residual = code.residual;
     diag->barcode_outliers = code.outliers;
-    diag->marker_score = fine.score;
+    diag->marker_score = read.fine.score;
     diag->correlation = ncc;
   }
-  out.heading = static_cast<float>(frame.heading_to_image(fine.heading));
+  out.heading = static_cast<float>(frame.heading_to_image(read.fine.heading));
   out.id = id < 0 ? MRT_ID_UNKNOWN : id + (cluster.color == 1 ? 64 : 0);
   out.id_evidence = id < 0 ? 0.0f : static_cast<float>(code.evidence);
   const double model_q = std::clamp((ncc - 0.5) / 0.5, 0.0, 1.0);
