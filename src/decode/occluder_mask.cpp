@@ -54,10 +54,105 @@ MRT_SIMD_CLONES void test_regions(const float* __restrict dxs, const float* __re
   }
 }
 
+// A cable across the ring breaks it twice, on opposite sides of its
+// chord: the ring's gaps in two runs give the cable's line through their
+// middles, whatever the disc shows (a cable over the pentagon hides where
+// the white is). Runs of gaps closer than this (radians) are one run.
+constexpr double kGapRunJoin = 3 * 2 * M_PI / 64;
+// Each crossing breaks at least this many rays (one alone is noise).
+constexpr int kMinGapRun = 2;
+// A chord within asin(kMotionAlongSin) of a smear of kMotionGapsPx or more
+// is the smear's.
+constexpr double kMotionGapsPx = 2.0, kMotionAlongSin = 0.35;
+
+struct Chord {
+  bool ok = false;
+  double nx = 0, ny = 0, offset = 0;  // n . (dx, dy) = offset
+  double half_width = 0;              // the wider run's half chord, px
+};
+
+Chord chord_from_gaps(const std::vector<cv::Point2d>& gaps, const cv::Point2d& motion) {
+  Chord c;
+  if (gaps.size() < 2) return c;
+  std::vector<double> angle;
+  angle.reserve(gaps.size());
+  for (const cv::Point2d& g : gaps) angle.push_back(std::atan2(g.y, g.x));
+  std::sort(angle.begin(), angle.end());
+  // Runs of neighbouring angles, around the circle: start after the widest
+  // step between them.
+  const size_t n = angle.size();
+  size_t start = 0;
+  double widest = -1;
+  for (size_t i = 0; i < n; ++i) {
+    const double step = std::remainder(angle[(i + 1) % n] - angle[i], 2 * M_PI);
+    const double wrapped = step < 0 ? step + 2 * M_PI : (n == 1 ? 2 * M_PI : step);
+    if (wrapped > widest) {
+      widest = wrapped;
+      start = (i + 1) % n;
+    }
+  }
+  struct Run {
+    double first, last;
+    int count;
+  };
+  std::vector<Run> runs;
+  for (size_t k = 0; k < n; ++k) {
+    const double a = angle[(start + k) % n];
+    if (!runs.empty()) {
+      double step = a - runs.back().last;
+      if (step < 0) step += 2 * M_PI;
+      if (step <= kGapRunJoin) {
+        runs.back().last = a;
+        ++runs.back().count;
+        continue;
+      }
+    }
+    runs.push_back({a, a, 1});
+  }
+  if (runs.size() < 2) return c;
+  // More runs: the cable's are the two longest (a neighbour or smear adds
+  // short ones).
+  std::stable_sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.count > b.count; });
+  if (runs.size() > 2 && runs[2].count == runs[1].count) return c;
+  runs.resize(2);
+  if (runs[1].count < kMinGapRun) return c;
+  const double r = std::hypot(gaps[0].x, gaps[0].y);
+  cv::Point2d mid[2];
+  double half = 0;
+  for (int k = 0; k < 2; ++k) {
+    double extent = runs[k].last - runs[k].first;
+    if (extent < 0) extent += 2 * M_PI;
+    const double centre = runs[k].first + 0.5 * extent;
+    mid[k] = cv::Point2d(r * std::cos(centre), r * std::sin(centre));
+    // One ray's spacing wider than the rays that missed the ring.
+    half = std::max(half, 0.5 * r * (extent + 2 * M_PI / 64));
+  }
+  const cv::Point2d d = mid[1] - mid[0];
+  const double len = std::hypot(d.x, d.y);
+  // A chord shorter than the radius cuts the ring's edge only, not the disc.
+  if (len < r) return c;
+  // Motion smears the ring thin where it runs along the travel: gaps at
+  // both ends of the motion, which no cable made.
+  const double smear = std::hypot(motion.x, motion.y);
+  if (smear >= kMotionGapsPx && std::abs(d.x * motion.y - d.y * motion.x) < kMotionAlongSin * len * smear) return c;
+  c.nx = -d.y / len;
+  c.ny = d.x / len;
+  c.offset = c.nx * mid[0].x + c.ny * mid[0].y;
+  c.half_width = half;
+  c.ok = true;
+  return c;
+}
+
+// Of the chord's pixels, at least this share must be dark (cable or the
+// marker's own black) for the chord to be taken as a cable.
+constexpr double kChordDarkShare = 0.75;
+// The chord's core tested: this share of its half width.
+constexpr double kChordCoreShare = 0.5;
+
 }  // namespace
 
 OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, double blur_px,
-                            const std::vector<cv::Point2d>& ring_gaps) {
+                            const cv::Point2d& motion, const std::vector<cv::Point2d>& ring_gaps) {
   OccluderMask out;
   const double span = px.white - px.black;
   if (px.count < 24 || !(span > 10) || !(radius > 1)) return out;
@@ -121,8 +216,8 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
     syy += ey * ey;
   }
   const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);  // major axis
-  const double nx = -std::sin(angle), ny = std::cos(angle);    // its normal
-  const double offset = nx * mx + ny * my;
+  double nx = -std::sin(angle), ny = std::cos(angle);  // its normal
+  double offset = nx * mx + ny * my;
   double across = 0, along_lo = 1e9, along_hi = -1e9;
   for (const cv::Point2d& p : pts) {
     across = std::max(across, std::abs(nx * p.x + ny * p.y - offset));
@@ -135,6 +230,30 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
   // motion blur leaves along the direction of travel, or a neighbour.
   out.line = out.dark >= 3 && pts.size() >= 4 && along_hi - along_lo > 0.5 * radius &&
              across < 0.15 * radius + margin;
+  if (!out.line) {
+    // The ring's gaps alone, where the disc's dark pixels made no line.
+    const Chord chord = chord_from_gaps(ring_gaps, motion);
+    if (chord.ok) {
+      // Tested on the chord's core (the gaps make the cable look wider
+      // than it is where it crosses the ring aslant).
+      const double core = std::max(1.0, kChordCoreShare * chord.half_width);
+      const double dark_level = px.black + 0.5 * span;
+      int on = 0, dark_on = 0;
+      for (size_t i = 0; i < px.count; ++i) {
+        if (px.weight[i] <= 0 || std::abs(chord.nx * px.dx[i] + chord.ny * px.dy[i] - chord.offset) > core)
+          continue;
+        ++on;
+        dark_on += px.value[i] < dark_level;
+      }
+        if (on > 0 && dark_on >= kChordDarkShare * on) {
+        out.line = true;
+        nx = chord.nx;
+        ny = chord.ny;
+        offset = chord.offset;
+        across = chord.half_width;
+      }
+    }
+  }
   if (!out.line) {
     for (int i : dark) {
       px.weight[i] = 0;

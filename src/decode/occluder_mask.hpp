@@ -29,11 +29,14 @@ struct OccluderMask {
 
 
 // Finds occluders in `px` for a marker of radius R at `heading` (fitted
-// frame) whose edges are blurred by about `blur_px`, and sets the weight
-// of their pixels to 0. `ring_gaps` are points (fitted frame px) where the
-// ring is broken: a cable crossing the ring leaves gaps on its line.
+// frame) whose edges are blurred by about `blur_px` and smeared by
+// `motion` (fitted frame px), and sets the weight of their pixels to 0.
+// `ring_gaps` are points (fitted frame px) where the ring is broken: a
+// cable crossing the ring leaves two runs of gaps on its line, which give
+// the line even where the cable hides the pentagon (and so the heading the
+// disc's white regions are found from).
 OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, double blur_px,
-                            const std::vector<cv::Point2d>& ring_gaps);
+                            const cv::Point2d& motion, const std::vector<cv::Point2d>& ring_gaps);
 
 // A glint is a bright spot that clips at its heart and brightens its
 // surroundings: where the disc's white itself does not clip (white_clips

@@ -49,6 +49,8 @@ constexpr double kRingMidLine = 0.5 * (marker::kRingInner + marker::kRingOuter);
 constexpr double kSameHeading = 0.5 * M_PI / 180;
 // How far a glint's glow reaches beyond its clipped heart, px, before blur.
 constexpr double kGlintHaloPx = 2.0;
+// How far off a cable's band a ring gap may lie and still be the cable's, px.
+constexpr double kCableGapSlackPx = 1.0;
 // The marker scales tried against the ring's R where that may be off
 // (clipped white, poor fit), and how much smaller a scale's residual must
 // be to be taken.
@@ -70,7 +72,53 @@ struct MarkerRead {
   double model_correlation = 0;     // the whole marker, the cells as read, against the pixels
   int id = -1;                      // the ID where the cells make it surely enough, else -1
   double correlation = 0;           // the model reported: with the ID's cells, else the pentagon's
+  int cable_gaps = 0;               // the ring's broken rays a cable across the marker explains
 };
+
+// The cells read at `head`, heading and cells refined together, the
+// model's correlation, and the ID where the cells make it surely enough.
+void read_cells(const DiscPixels& disc, double R, const HeadingFit& head, const TemplateBlur& tblur,
+                const CellBlur& cblur, const DecodeThresholds& th, MarkerRead& m) {
+  BarcodeRead code = read_barcode(disc, R, head.heading, cblur, th.cells);
+  // Heading and cells refined together: the whole marker pins the heading
+  // better than the pentagon alone, with the cells as read (their darkness
+  // while the ID is not certain yet), and the cells are read again at the
+  // better heading, until the ID holds.
+  HeadingFit fine = head;
+  for (int round = 0; round < 2 && code.ok; ++round) {
+    const MarkerInk ink = code.id >= 0 ? MarkerInk::of_id(code.id) : MarkerInk::of_cells(code.darkness);
+    const HeadingFit next = refine_heading(disc, R, fine.heading, ink, tblur);
+    if (!next.ok) break;
+    // A heading that hardly moved reads the same cells.
+    if (std::abs(std::remainder(next.heading - fine.heading, 2 * M_PI)) < kSameHeading) {
+      fine = next;
+      if (code.id >= 0) break;
+      continue;
+    }
+    const BarcodeRead again = read_barcode(disc, R, next.heading, cblur, th.cells);
+    if (!again.ok) break;
+    fine = next;
+    const bool held = again.id >= 0 && again.id == code.id;
+    code = again;
+    if (held) break;
+  }
+  m.fine = fine;
+  m.code = code;
+  m.model_correlation = marker_correlation(disc, R, fine.heading, MarkerInk::of_id(code.ok ? code.id : -1), tblur);
+  m.id = code.ok ? code.id : -1;
+  m.correlation = m.model_correlation;
+  if (m.id >= 0) {
+    double needed = th.cells.min_evidence;
+    if (code.outliers > th.outlier_share) needed *= th.evidence_outlier_factor;
+    if (m.model_correlation < th.poor_fit_correlation) needed *= th.evidence_poor_fit_factor;
+    // The cells read do not make this marker, or not surely enough: an ID
+    // not to be trusted.
+    if (m.model_correlation < th.min_marker_correlation || code.evidence < needed) {
+      m.id = -1;
+      m.correlation = marker_correlation(disc, R, fine.heading, MarkerInk::pentagon_only(), tblur);
+    }
+  }
+}
 
 MarkerRead read_marker(Scratch& s, const cv::Rect& valid, const RingFit& ring, double R, const DecodeThresholds& th) {
   MarkerRead m;
@@ -97,9 +145,17 @@ MarkerRead read_marker(Scratch& s, const cv::Rect& valid, const RingFit& ring, d
     // On the ring's mid-line, in the fitted frame.
     gaps.emplace_back(kRingMidLine * R * ray_dx(k), kRingMidLine * R * ray_dy(k));
   }
-  if (head.ok && mask_occluders(s.disc, R, head.heading, ring.blur.sigma, gaps).masked > 0) {
-    const HeadingFit again = fit_heading(s.disc, R, tblur);
-    if (again.ok) head = again;
+  if (head.ok) {
+    const OccluderMask occluder =
+        mask_occluders(s.disc, R, head.heading, ring.blur.sigma, cv::Point2d(tblur.motion_x, tblur.motion_y), gaps);
+    if (occluder.line)
+      for (const cv::Point2d& g : gaps)
+        m.cable_gaps += std::abs(occluder.line_nx * g.x + occluder.line_ny * g.y - occluder.line_offset) <=
+                        occluder.half_width + kCableGapSlackPx;
+    if (occluder.masked > 0) {
+      const HeadingFit again = fit_heading(s.disc, R, tblur);
+      if (again.ok) head = again;
+    }
   }
   m.head = head;
   m.pentagon_correlation = head.ok ? marker_correlation(s.disc, R, head.heading, MarkerInk::pentagon_only(), tblur) : 0;
@@ -107,45 +163,7 @@ MarkerRead read_marker(Scratch& s, const cv::Rect& valid, const RingFit& ring, d
   if (!m.pentagon) return m;
 
   const CellBlur cblur = cell_blur(ring.blur, tblur);
-  BarcodeRead code = read_barcode(s.disc, R, head.heading, cblur, th.cells);
-  // Heading and cells refined together: the whole marker pins the heading
-  // better than the pentagon alone, with the cells as read (their darkness
-  // while the ID is not certain yet), and the cells are read again at the
-  // better heading, until the ID holds.
-  HeadingFit fine = head;
-  for (int round = 0; round < 2 && code.ok; ++round) {
-    const MarkerInk ink = code.id >= 0 ? MarkerInk::of_id(code.id) : MarkerInk::of_cells(code.darkness);
-    const HeadingFit next = refine_heading(s.disc, R, fine.heading, ink, tblur);
-    if (!next.ok) break;
-    // A heading that hardly moved reads the same cells.
-    if (std::abs(std::remainder(next.heading - fine.heading, 2 * M_PI)) < kSameHeading) {
-      fine = next;
-      if (code.id >= 0) break;
-      continue;
-    }
-    const BarcodeRead again = read_barcode(s.disc, R, next.heading, cblur, th.cells);
-    if (!again.ok) break;
-    fine = next;
-    const bool held = again.id >= 0 && again.id == code.id;
-    code = again;
-    if (held) break;
-  }
-  m.fine = fine;
-  m.code = code;
-  m.model_correlation = marker_correlation(s.disc, R, fine.heading, MarkerInk::of_id(code.ok ? code.id : -1), tblur);
-  m.id = code.ok ? code.id : -1;
-  m.correlation = m.model_correlation;
-  if (m.id >= 0) {
-    double needed = th.cells.min_evidence;
-    if (code.outliers > th.outlier_share) needed *= th.evidence_outlier_factor;
-    if (m.model_correlation < th.poor_fit_correlation) needed *= th.evidence_poor_fit_factor;
-    // The cells read do not make this marker, or not surely enough: an ID
-    // not to be trusted.
-    if (m.model_correlation < th.min_marker_correlation || code.evidence < needed) {
-      m.id = -1;
-      m.correlation = marker_correlation(s.disc, R, fine.heading, MarkerInk::pentagon_only(), tblur);
-    }
-  }
+  read_cells(s.disc, R, head, tblur, cblur, th, m);
   return m;
 }
 
@@ -294,7 +312,9 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   if (!read.pentagon) {
     // No pentagon: a clean ring around black and white is still a robot,
     // of unknown heading and ID.
-    if (ring.rays_good < ring.rays_visible * th.min_good_rays_without_pentagon)
+    // (The rays a cable broke count: a cable over the pentagon is the
+    // likeliest reason it is unreadable.)
+    if (ring.rays_good + read.cable_gaps < ring.rays_visible * th.min_good_rays_without_pentagon)
       return reject(diag, MRT_REJECT_NOT_A_MARKER, "no pentagon");
     out.heading = std::numeric_limits<float>::quiet_NaN();
     out.id = MRT_ID_UNKNOWN;
@@ -317,7 +337,9 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
     diag->marker_score = read.fine.score;
     diag->correlation = ncc;
   }
-  out.heading = static_cast<float>(frame.heading_to_image(read.fine.heading));
+  const bool heading_known = id >= 0 || read.pentagon_correlation >= th.min_heading_correlation;
+  out.heading = heading_known ? static_cast<float>(frame.heading_to_image(read.fine.heading))
+                              : std::numeric_limits<float>::quiet_NaN();
   out.id = id < 0 ? MRT_ID_UNKNOWN : id + (cluster.color == 1 ? 64 : 0);
   out.id_evidence = id < 0 ? 0.0f : static_cast<float>(code.evidence);
   const double model_q = std::clamp((ncc - 0.5) / 0.5, 0.0, 1.0);

@@ -45,6 +45,11 @@ struct DecodeThresholds {
   double min_disc_contrast = 25;
   // The pentagon-only model at the best heading: match and correlation.
   double min_pentagon_score = 0.25, min_pentagon_correlation = 0.6;
+  // A heading is reported with a known ID (the whole marker fits it), or
+  // without one where the pentagon alone correlates this well: a pentagon
+  // half hidden under a cable matches below it at headings tens of degrees
+  // off, and the heading is then unknown.
+  double min_heading_correlation = 0.75;
   // Correlation of the whole marker (the ID's cells included) with the
   // pixels: clean markers reach >= 0.95 even in noise and blur; below this
   // the cells read are not trusted (the ID becomes unknown).

@@ -155,6 +155,54 @@ TEST_CASE("rendered: markers too small for their blur are unknown, not misread",
   CHECK(wrong == 0);
 }
 
+TEST_CASE("rendered: a cable across the pentagon is masked, the robot kept, never misread", "[decode][rendered]") {
+  // A 4 px cable through each marker's centre hides the pentagon, so the
+  // heading the disc's white regions are found from is unsure: the cable is
+  // found from the two runs of gaps it breaks in the ring.
+  int reported = 0, read = 0, wrong = 0, headed = 0;
+  double head2 = 0;
+  for (int variant = 0; variant < 2; ++variant) {
+    render::SceneSpec s = id_grid(13, MRT_BAYER_GRBG, variant + 30);
+    for (const render::RobotSpec& r : s.robots) {
+      render::Cable c;
+      c.x = r.x;
+      c.y = r.y;
+      c.angle = r.heading + 0.6 + 0.05 * r.id;
+      c.half_length = 40;
+      c.width = 4;
+      s.cables.push_back(c);
+    }
+    const render::RenderedFrame frame = render::render_scene(s);
+    const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
+    DecoderConfig cfg;
+    for (const auto& r : s.robots) {
+      DecodedPose p;
+      if (!decode_pose(src, cfg, cluster_at(r.x + 1, r.y - 1), p)) continue;
+      ++reported;
+      CHECK(std::hypot(p.x - r.x, p.y - r.y) < 0.3);
+      read += p.id == r.id;
+      wrong += p.id != MRT_ID_UNKNOWN && p.id != r.id;
+      if (!std::isnan(p.heading)) {
+        ++headed;
+        const double d = mrt_test::wrap_angle(p.heading - r.heading) * 180 / M_PI;
+        head2 += d * d;
+      }
+    }
+  }
+  const double head_rms = std::sqrt(head2 / std::max(headed, 1));
+  std::printf("[decode] rendered cable over the pentagon: %d of 128 reported, %d read, %d wrong, heading %d (RMS %.2f deg)\n",
+              reported, read, wrong, headed, head_rms);
+  // Measured: 128 reported, 22 read, 1 wrong (two cells under the cable's
+  // edge read black: issue 11 allows 1 % wrong under cables), 101 with a
+  // heading at 3.5 deg RMS; before the ring's gaps gave the cable's line,
+  // 26 were wrong and the headings 40 deg RMS.
+  CHECK(reported == 128);
+  CHECK(wrong <= 1);
+  CHECK(read >= 18);
+  CHECK(headed >= 90);
+  CHECK(head_rms < 5.0);
+}
+
 TEST_CASE("rendered: touching pairs, starts pushed towards the neighbour", "[decode][rendered]") {
   for (double radius : {13.0, 17.0}) {
     render::SceneSpec s;
