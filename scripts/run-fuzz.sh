@@ -16,14 +16,12 @@ flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,addre
        -Iinclude -Isrc -Itools -Itools/common -Itools/replay $(pkg-config --cflags opencv4))
 libs=($(pkg-config --libs opencv4) -pthread)
 
-# The library sources the targets reach, compiled once and shared.
+# The library sources the targets reach, compiled once and shared: the
+# whole decoder (its files change as it grows), and the parsers.
 common_src=(src/api/status.cpp src/api/bayer_names.cpp src/api/params.cpp
             tools/common/pgm_io.cpp tools/common/atomic_file.cpp tools/common/truth_json.cpp
             tools/common/strict_number.cpp tools/replay/replay_options.cpp
-            src/decode/mosaic_source.cpp src/decode/clustering.cpp src/decode/ring_fit.cpp
-            src/decode/disc_pixels.cpp src/decode/heading_fit.cpp src/decode/barcode_reader.cpp
-            src/decode/pose_decoder.cpp src/decode/duplicate_filter.cpp src/decode/cluster_split.cpp
-            src/decode/worker_pool.cpp)
+            src/decode/*.cpp)
 objs=()
 pids=()
 for src in "${common_src[@]}"; do
