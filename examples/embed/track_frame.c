@@ -74,9 +74,13 @@ int main(int argc, char **argv) {
   } else {
     printf("{\"frame\": 0, \"source\": \"%s\", \"device\": \"%s\", \"robots\": [", argv[1],
            mrt_context_device_name(ctx));
-    for (size_t i = 0; i < count; ++i)
-      printf("%s{\"id\": %d, \"x\": %.3f, \"y\": %.3f, \"heading\": %.4f}", i ? ", " : "", poses[i].id,
-             poses[i].x, poses[i].y, poses[i].heading);
+    for (size_t i = 0; i < count; ++i) {
+      /* A robot whose pentagon is unreadable has a NaN heading: null in JSON. */
+      char heading[32] = "null";
+      if (poses[i].heading == poses[i].heading) snprintf(heading, sizeof heading, "%.4f", poses[i].heading);
+      printf("%s{\"id\": %d, \"x\": %.3f, \"y\": %.3f, \"heading\": %s, \"confidence\": %.3f, \"radius\": %.2f}",
+             i ? ", " : "", poses[i].id, poses[i].x, poses[i].y, heading, poses[i].confidence, poses[i].radius);
+    }
     printf("]}\n");
   }
   free(poses);
