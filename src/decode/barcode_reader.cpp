@@ -310,13 +310,13 @@ void normal_equations(const float* X, const float* v, const float* w, int n, con
     }
 }
 
-// The full fit: theta and the span's and cells' columns of the inverse of
-// the (regularised) normal matrix.
+// The full fit: theta, and in `chol` the factor of the (regularised)
+// normal matrix, whose inverse gives the cells' errors.
 // Regularisation: cells pulled weakly towards "undecided" (y_b = S / 2),
 // which keeps cells with few pixels (frame border) from blowing up, and
 // the ring and floor terms towards 0, which keeps sites the ring barely
 // reaches regular.
-bool solve_full(const NormalEquations& ne, double lambda, double* theta, double* inverse) {
+bool solve_full(const NormalEquations& ne, double lambda, double* theta, Cholesky& chol) {
   double A[kColumns * kColumns];
   std::copy(ne.A, ne.A + kColumns * kColumns, A);
   for (int bit = 0; bit < marker::kCells; ++bit) {
@@ -327,12 +327,8 @@ bool solve_full(const NormalEquations& ne, double lambda, double* theta, double*
     A[kSpan * kColumns + kSpan] += 0.25 * lambda;
   }
   for (int c = kRing0; c < kColumns; ++c) A[c * kColumns + c] += lambda;
-  Cholesky chol;
   if (!chol.factor(A, kColumns)) return false;
   chol.solve(ne.b, theta);
-  // Only the span's and the cells' columns are ever read (errors, binary
-  // candidates).
-  if (inverse) chol.inverse_columns(kSpan, kCell0 + marker::kCells, inverse);
   return true;
 }
 
@@ -447,6 +443,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
 
   double theta[kColumns];
   static thread_local NormalEquations ne;
+  Cholesky chol;  // the last round's factor: its inverse gives the errors and candidates
   const double span_guess = std::max(10.0, px.white - px.black);
   double lambda = 0;
   double scale = 0, weigh = 0;
@@ -462,7 +459,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
       for (int bit = 0; bit < marker::kCells; ++bit) trace += ne.A[(kCell0 + bit) * kColumns + kCell0 + bit];
       lambda = 0.02 * trace / marker::kCells;
     }
-    if (!solve_full(ne, lambda, theta, nullptr)) return out;
+    if (!solve_full(ne, lambda, theta, chol)) return out;
     float th[kColumns];
     for (int p = 0; p < kColumns; ++p) th[p] = static_cast<float>(theta[p]);
     residuals(X.data(), v.data(), n, th, e.data());
@@ -509,10 +506,11 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     const double cvm = svm - sv * sm / std::max(sw, 1e-9);
     out.fit_correlation = cvv > 0 && cmm > 0 ? cvm / std::sqrt(cvv * cmm) : 0;
   }
-  // The inverse normal matrix of the final fit: the cells' errors, and the
-  // binary candidates' costs.
+  // The inverse normal matrix of the final fit (the last round's, whose
+  // theta this is): the cells' errors, and the binary candidates' costs.
+  // Only the span's and the cells' columns are ever read.
   double inverse[kColumns * kColumns];
-  if (!solve_full(ne, lambda, theta, inverse)) return out;
+  chol.inverse_columns(kSpan, kCell0 + marker::kCells, inverse);
   const double span = theta[kSpan];
   out.white = theta[kWhite];
   out.black = theta[kWhite] - span;
