@@ -117,9 +117,10 @@ typedef struct mrt_hsv_range {
 #define MRT_RADIUS_MAX_PX 200.0f
 /* The default range of ring radii around radius_px: a lab's cameras hang
  * at slightly different heights and their lenses shrink rings towards the
- * image corners, so rings from 0.8 to 1.2 x radius_px are all found. */
-#define MRT_RADIUS_RANGE_LOW 0.8f
-#define MRT_RADIUS_RANGE_HIGH 1.2f
+ * image corners (a 12 % barrel lens: 0.73 x at a tile's corner), so rings
+ * from 0.75 to 1.25 x radius_px are all found. */
+#define MRT_RADIUS_RANGE_LOW 0.75f
+#define MRT_RADIUS_RANGE_HIGH 1.25f
 
 /* Tracker parameters. Always start from mrt_params_default(), which sets the
  * defaults given after each field, then change what differs. */

@@ -77,8 +77,8 @@ std::string radius_range_error(const mrt_params& p) {
 std::map<std::string, OptionSpec> option_table() {
   std::map<std::string, OptionSpec> t;
   t["--radius"] = radius_option(&mrt_params::radius_px, "or 0 to estimate it from the frames");
-  t["--radius-min"] = radius_option(&mrt_params::radius_min_px, "or 0 for 0.8 x --radius");
-  t["--radius-max"] = radius_option(&mrt_params::radius_max_px, "or 0 for 1.2 x --radius");
+  t["--radius-min"] = radius_option(&mrt_params::radius_min_px, "or 0 for 0.75 x --radius");
+  t["--radius-max"] = radius_option(&mrt_params::radius_max_px, "or 0 for 1.25 x --radius");
   t["--bayer"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
                     if (mrt_bayer_parse(v.c_str(), &o.params.bayer) != MRT_SUCCESS)
                       return "expects GRBG, RGGB, BGGR or GBRG";
