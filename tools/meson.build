@@ -6,6 +6,7 @@ mrt_render_exe = executable('mrt-render', files('mrt-render.cpp'),
 subdir('bench')
 subdir('publish')
 subdir('replay')
+subdir('robustness')
 subdir('live')
 # mrt-clc: offline kernel builds, program binaries and their records.
 mrt_clc_exe = executable('mrt-clc', files('mrt-clc.cpp'),
