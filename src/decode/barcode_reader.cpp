@@ -36,7 +36,10 @@ constexpr double kRingFreeShare = 0.70;
 constexpr double kContaminatedShare = 0.02;
 
 // The pixels a misfit of the model is shared by: a Gaussian blur's
-// footprint, 2 pi sigma^2 (Gaussian-correlated errors' effective area).
+// footprint, 2 pi sigma^2. Smaller counts read more of the R = 8 markers
+// under 1.2 px blur (cells of 1.6 px; of 128: counted once per pixel, 90
+// read and 2 wrong; 1 sigma^2: 69 read; 2 sigma^2: 45; 2 pi sigma^2:
+// none), but 2 sigma^2 lets a second ID under a cable's edge through.
 constexpr double kMisfitFootprint = 2 * M_PI;
 
 
