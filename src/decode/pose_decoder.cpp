@@ -47,6 +47,9 @@ constexpr double kRingMidLine = 0.5 * (marker::kRingInner + marker::kRingOuter);
 // Headings closer than this read the same cells (0.5 deg: under 0.08 px at
 // the barcode's far corner for R = 13).
 constexpr double kSameHeading = 0.5 * M_PI / 180;
+// ... and closer than this for an ID with kSureEvidence times the evidence
+// it needs (2 deg: 0.3 px at the corner; such an ID holds over 1 px).
+constexpr double kSureHeading = 2.0 * M_PI / 180, kSureEvidence = 16;
 // How far a glint's glow reaches beyond its clipped heart, px, before blur.
 constexpr double kGlintHaloPx = 2.0;
 // How far off a cable's band a ring gap may lie and still be the cable's, px.
@@ -89,8 +92,11 @@ void read_cells(const DiscPixels& disc, double R, const HeadingFit& head, const 
     const MarkerInk ink = code.id >= 0 ? MarkerInk::of_id(code.id) : MarkerInk::of_cells(code.darkness);
     const HeadingFit next = refine_heading(disc, R, fine.heading, ink, tblur);
     if (!next.ok) break;
-    // A heading that hardly moved reads the same cells.
-    if (std::abs(std::remainder(next.heading - fine.heading, 2 * M_PI)) < kSameHeading) {
+    // A heading that hardly moved reads the same cells; one that moved a
+    // little does too where the ID stood out far.
+    const double moved = std::abs(std::remainder(next.heading - fine.heading, 2 * M_PI));
+    const bool sure = code.id >= 0 && code.evidence >= kSureEvidence * th.cells.min_evidence && moved < kSureHeading;
+    if (moved < kSameHeading || sure) {
       fine = next;
       if (code.id >= 0) break;
       continue;
