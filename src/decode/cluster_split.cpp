@@ -54,6 +54,8 @@ class CandidateIndex {
 // An orphaned part with fewer candidates than this is the trail between
 // rings, not a robot.
 constexpr int kMinOrphanSupport = 3;
+// Orphans are looked for in parts no wider than this many robots.
+constexpr float kOrphanChainExtent = 8;
 
 // Whether a cluster whose members all score >= threshold is wider than one
 // robot can be and still has weaker members to shed.
@@ -110,7 +112,6 @@ void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, 
   };
   std::vector<Pending> work{{wide, 0}};
   std::vector<Candidate> all, members, kept, orphans;
-  index.query(wide, 0, all);
   const int max_link = max_link_of(scale, link_distance_px);
   while (!work.empty()) {
     Pending p = work.back();
@@ -132,7 +133,14 @@ void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, 
     // A weaker robot between two stronger ones can lose its last votes at
     // the level that parts them: it is kept as the cluster of its own votes,
     // found where they were dropped (a robot's best score is dropped once).
-    orphans_of(kept, all, p.c, next, max_link, orphans);
+    // (Looked for in chains of a few robots: a flood of floor votes comes
+    // apart level by level into thousands of parts, none a lost robot.)
+    orphans.clear();
+    const int extent = std::max(p.c.grid_x1 - p.c.grid_x0, p.c.grid_y1 - p.c.grid_y0) * scale;
+    if (extent <= kOrphanChainExtent * max_extent_px) {
+      index.query(p.c, 0, all);
+      orphans_of(kept, all, p.c, next, max_link, orphans);
+    }
     for (const Cluster& c : cluster_candidates(orphans, scale, link_distance_px))
       if (c.support >= kMinOrphanSupport && c.max_score == weakest) out.push_back(c);
   }
