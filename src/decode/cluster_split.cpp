@@ -103,6 +103,18 @@ void orphans_of(const std::vector<Candidate>& kept, const std::vector<Candidate>
   }
 }
 
+// The median of the candidates' scores (a histogram of the byte).
+int median_score(const std::vector<Candidate>& c) {
+  int hist[256] = {};
+  for (const Candidate& k : c) ++hist[k.score];
+  size_t cum = 0;
+  for (int b = 0; b < 256; ++b) {
+    cum += static_cast<size_t>(hist[b]);
+    if (2 * cum >= c.size()) return b;
+  }
+  return 255;
+}
+
 // One too-wide cluster taken apart level by level; its parts go to `out`.
 void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, float link_distance_px,
                    float max_extent_px, std::vector<Cluster>& out) {
@@ -125,7 +137,13 @@ void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, 
     index.query(p.c, p.threshold, members);
     int weakest = 255;
     for (const auto& k : members) weakest = std::min<int>(weakest, k.score);
-    const int next = std::max(p.threshold, weakest) + 1;
+    int next = std::max(p.threshold, weakest) + 1;
+    // A flood (a floor the colour mask takes, wider than a chain of robots)
+    // drops to its median score at once: its robots' votes stand above the
+    // floor's, and level by level a 250 k flood took 100 ms.
+    const int extent = std::max(p.c.grid_x1 - p.c.grid_x0, p.c.grid_y1 - p.c.grid_y0) * scale;
+    const bool flood = extent > kOrphanChainExtent * max_extent_px;
+    if (flood) next = std::max(next, median_score(members));
     kept.clear();
     for (const auto& k : members)
       if (k.score >= next) kept.push_back(k);
@@ -136,8 +154,7 @@ void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, 
     // (Looked for in chains of a few robots: a flood of floor votes comes
     // apart level by level into thousands of parts, none a lost robot.)
     orphans.clear();
-    const int extent = std::max(p.c.grid_x1 - p.c.grid_x0, p.c.grid_y1 - p.c.grid_y0) * scale;
-    if (extent <= kOrphanChainExtent * max_extent_px) {
+    if (!flood) {
       index.query(p.c, 0, all);
       orphans_of(kept, all, p.c, next, max_link, orphans);
     }
