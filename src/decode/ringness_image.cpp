@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "decode/simd_loops.hpp"
 
@@ -26,13 +27,14 @@ const int kBayerLayout[4][4] = {{1, 0, 2, 1}, {0, 1, 1, 2}, {2, 1, 1, 0}, {1, 2,
 
 // Columns [x0, x1) of interior row y. Every pixel computes both the value a
 // green site and a red/blue site would have and keeps the one of its own
-// site, so the loop has no branch and vectorises. The row holds green sites
-// and one of R or B (`row_colour`); the rounding is OpenCV's bilinear
-// demosaic's.
+// site (`other_site` is 0xFF at the row's red/blue sites, 0 at its green
+// ones), so the loop has no branch; all of it is 8-bit (the means' sums
+// 16-bit), so it vectorises 32 pixels wide. The row holds green sites and
+// one of R or B; the rounding is OpenCV's bilinear demosaic's.
 template <bool row_has_ring>
 MRT_SIMD_CLONES void ringness_row(const uint8_t* __restrict up, const uint8_t* __restrict mid,
-                                  const uint8_t* __restrict dn, int x0, int x1, int green_parity,
-                                  float* __restrict out) {
+                                  const uint8_t* __restrict dn, const uint8_t* __restrict other_site, int x0,
+                                  int x1, float* __restrict out) {
   for (int x = x0; x < x1; ++x) {
     const int left = mid[x - 1], centre = mid[x], right = mid[x + 1], above = up[x], below = dn[x];
     const int horiz = (left + right + 1) >> 1, vert = (above + below + 1) >> 1;
@@ -43,12 +45,28 @@ MRT_SIMD_CLONES void ringness_row(const uint8_t* __restrict up, const uint8_t* _
     // diagonal mean.
     const int g_ring = row_has_ring ? horiz : vert, g_other = vmax(centre, row_has_ring ? vert : horiz);
     const int s_ring = row_has_ring ? centre : diag, s_other = row_has_ring ? vmax(cross, diag) : vmax(cross, centre);
-    const int at_green = vmax(0, g_ring - g_other), at_site = vmax(0, s_ring - s_other);
-    // Blended, not selected: GCC vectorises the product, not the select.
-    const int at_other_site = (x ^ green_parity) & 1;
-    out[x] = static_cast<float>(at_site * at_other_site + at_green * (1 - at_other_site));
+    // max(a, b) - b: a - b clipped at 0, without leaving 8 bits.
+    const uint8_t at_green = static_cast<uint8_t>(vmax(g_ring, g_other) - g_other);
+    const uint8_t at_site = static_cast<uint8_t>(vmax(s_ring, s_other) - s_other);
+    const uint8_t site = other_site[x];
+    out[x] = static_cast<float>(static_cast<uint8_t>((at_site & site) | (at_green & ~site)));
   }
 }
+
+// 0, 0xFF, 0, 0xFF, ...: other_site of a row whose green sites are the
+// even columns; one entry further on, of a row whose green sites are odd.
+const uint8_t* alternating_mask(int width) {
+  static thread_local std::vector<uint8_t> mask;
+  if (mask.size() < static_cast<size_t>(width) + 1) {
+    mask.resize(static_cast<size_t>(width) + 1);
+    for (size_t i = 0; i < mask.size(); ++i) mask[i] = (i & 1) ? 0xFF : 0;
+  }
+  return mask.data();
+}
+
+// A whole number of the widest loop steps: partial ones run pixel by
+// pixel, which costs more than the pixels a full step adds.
+constexpr int kRowStep = 16;
 
 }  // namespace
 
@@ -67,7 +85,14 @@ void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::
   if (box.empty()) return;
   // The crop's outer pixels are 0 (their demosaic would be extrapolated).
   const int ya = std::max(box.y, 1), yb = std::min(box.y + box.height, h - 1);
-  const int xa = std::max(box.x, 1), xb = std::min(box.x + box.width, w - 1);
+  int xa = std::max(box.x, 1), xb = std::min(box.x + box.width, w - 1);
+  if (xb > xa) {
+    // Rows widened to whole loop steps where the crop's interior allows.
+    const int span = (xb - xa + kRowStep - 1) / kRowStep * kRowStep;
+    xb = std::min(w - 1, xa + span);
+    xa = std::max(1, xb - span);
+  }
+  const uint8_t* other_site = alternating_mask(w);
   if (box.y == 0) std::fill(out.ptr<float>(0) + box.x, out.ptr<float>(0) + box.x + box.width, 0.0f);
   if (h > 1 && box.y + box.height == h)
     std::fill(out.ptr<float>(h - 1) + box.x, out.ptr<float>(h - 1) + box.x + box.width, 0.0f);
@@ -81,9 +106,9 @@ void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::
     const int row_colour = even == 1 ? odd : even;
     const uint8_t *up = raw.ptr<uint8_t>(y - 1), *mid = raw.ptr<uint8_t>(y), *dn = raw.ptr<uint8_t>(y + 1);
     if (row_colour == ring_colour)
-      ringness_row<true>(up, mid, dn, xa, xb, green_parity, o);
+      ringness_row<true>(up, mid, dn, other_site + green_parity, xa, xb, o);
     else
-      ringness_row<false>(up, mid, dn, xa, xb, green_parity, o);
+      ringness_row<false>(up, mid, dn, other_site + green_parity, xa, xb, o);
   }
 }
 

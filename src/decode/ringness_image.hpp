@@ -20,8 +20,9 @@ void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out);
 // (cvtColor Bayer..2BGR) on every pixel but the crop's outer one, which is
 // set to 0 (demosaiced values there are extrapolated; nothing reads them).
 // No BGR image, no per-channel planes.
-// With `roi`, only the pixels inside it are computed (the others are left
-// as they were: keep readers inside roi).
+// With `roi`, the pixels inside it are computed, and those of its rows up
+// to a few more columns (the loop's full steps); the others are left as
+// they were: keep readers inside roi.
 void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out,
                           const cv::Rect* roi = nullptr);
 

@@ -40,3 +40,32 @@ TEST_CASE("ringness from the mosaic equals the demosaiced ringness", "[decode][r
     }
   }
 }
+
+TEST_CASE("ringness from the mosaic inside a rectangle equals the whole crop's there", "[decode][ringness]") {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> byte(0, 255);
+  cv::Mat raw(66, 66, CV_8UC1);
+  for (int y = 0; y < raw.rows; ++y)
+    for (int x = 0; x < raw.cols; ++x) raw.at<uint8_t>(y, x) = static_cast<uint8_t>(byte(rng));
+  // Inside, at the crop's edges, wider than the crop, a column, empty.
+  const cv::Rect rois[] = {{11, 9, 44, 44}, {0, 0, 20, 17}, {50, 40, 16, 26}, {-5, 3, 80, 7}, {33, 0, 1, 66}, {5, 5, 0, 0}};
+  for (int pattern = 0; pattern < 4; ++pattern) {
+    for (const cv::Rect& roi : rois) {
+      cv::Mat whole, part(raw.size(), CV_32F, cv::Scalar(-1));
+      ringness_from_mosaic(raw, static_cast<mrt_bayer>(pattern), 0, whole);
+      ringness_from_mosaic(raw, static_cast<mrt_bayer>(pattern), 0, part, &roi);
+      const cv::Rect in = roi & cv::Rect(0, 0, raw.cols, raw.rows);
+      int bad = 0, outside_rows = 0;
+      for (int y = 0; y < raw.rows; ++y)
+        for (int x = 0; x < raw.cols; ++x) {
+          const float got = part.at<float>(y, x);
+          if (in.contains(cv::Point(x, y)) && got != whole.at<float>(y, x)) ++bad;
+          // Rows outside the rectangle are left as they were.
+          if ((y < in.y || y >= in.y + in.height) && got != -1) ++outside_rows;
+        }
+      INFO("pattern " << pattern << " roi " << roi);
+      CHECK(bad == 0);
+      CHECK(outside_rows == 0);
+    }
+  }
+}
