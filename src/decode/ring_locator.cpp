@@ -75,7 +75,7 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, const RadiusRan
                  bool wide_search) {
   RingFit fit;
   fit.rays_total = kRingRays;
-  if (ringness.empty() || ringness.type() != CV_32F || !(radii.nominal > 1) || !std::isfinite(cx) ||
+  if (ringness.empty() || ringness.type() != CV_8UC4 || !(radii.nominal > 1) || !std::isfinite(cx) ||
       !std::isfinite(cy))
     return fit;
   const cv::Rect inside = valid & cv::Rect(0, 0, ringness.cols, ringness.rows);
@@ -170,12 +170,12 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, const RadiusRan
   const double rin2 = r_in * r_in;
   for (int y = std::max(inside.y, static_cast<int>(c.cy - r_in));
        y <= std::min(inside.y + inside.height - 1, static_cast<int>(c.cy + r_in) + 1); ++y) {
-    const float* row = ringness.ptr<float>(y);
+    const uint32_t* row = ringness.ptr<uint32_t>(y);
     // Without a branch per pixel: the circle test mispredicts at every run end.
     for (int x = std::max(inside.x, static_cast<int>(c.cx - r_in));
          x <= std::min(inside.x + inside.width - 1, static_cast<int>(c.cx + r_in) + 1); ++x) {
       const bool in = (x - c.cx) * (x - c.cx) + (y - c.cy) * (y - c.cy) <= rin2;
-      sum += in ? std::max(0.0f, row[x]) : 0.0f;
+      sum += in ? static_cast<float>(row[x] & 0xFF) : 0.0f;  // the pixel's own ringness: the low byte
       cnt += in;
     }
   }

@@ -21,20 +21,37 @@ struct RayDirections {
 };
 const RayDirections kRayDir;
 
-// Bilinear samples x0 + j sx, y0 + j sy for j < n, all of whose 2 x 2
-// neighbourhoods lie in the image (the caller checked).
-MRT_SIMD_CLONES void sample_ray(const float* __restrict base, int stride, float x0, float y0, float sx,
-                                float sy, int n, float* __restrict out) {
-  for (int j = 0; j < n; ++j) {
-    const float x = x0 + static_cast<float>(j) * sx, y = y0 + static_cast<float>(j) * sy;
+// Bilinear samples x0 + j sx, y0 + j sy for j < count (a whole number of
+// SIMD steps, so no sample runs alone) from ringness_from_mosaic's
+// neighbourhoods, clamped to [0, x_max] x [0, y_max] (the caller keeps the
+// samples it uses inside). Returns the maximum of the first `used`
+// samples (0 for none; ringness is >= 0): the ray's peak, for the ring's
+// typical level.
+MRT_SIMD_CLONES float sample_ray(const uint32_t* __restrict quads, int stride, float x0, float y0, float sx,
+                                 float sy, float x_max, float y_max, int used, int count, float* __restrict out) {
+  float peak = 0;
+#pragma omp simd reduction(max : peak)
+  for (int j = 0; j < count; ++j) {
+    const float x = vclamp(x0 + static_cast<float>(j) * sx, 0.0f, x_max);
+    const float y = vclamp(y0 + static_cast<float>(j) * sy, 0.0f, y_max);
     const int ix = static_cast<int>(x), iy = static_cast<int>(y);
     const float fx = x - static_cast<float>(ix), fy = y - static_cast<float>(iy);
-    const int i = iy * stride + ix;
-    const float a = base[i], b = base[i + 1], c = base[i + stride], d = base[i + stride + 1];
+    const uint32_t q = quads[iy * stride + ix];
+    const float a = static_cast<float>(q & 0xFF), b = static_cast<float>((q >> 8) & 0xFF);
+    const float c = static_cast<float>((q >> 16) & 0xFF), d = static_cast<float>(q >> 24);
     const float top = a + (b - a) * fx, bottom = c + (d - c) * fx;
-    out[j] = top + (bottom - top) * fy;
+    const float v = top + (bottom - top) * fy;
+    out[j] = v;
+    // 1 for the samples used, 0 after: arithmetic, not a comparison, which
+    // GCC would split the loop at (into loops of any length, with tails).
+    const float counts = static_cast<float>(((j - used) >> 31) & 1);
+    peak = vmax(peak, v * counts);
   }
+  return peak;
 }
+
+// Samples per sample_ray call come in multiples of this (AVX2: 8 floats).
+constexpr int kSampleStep = 8;
 
 double median_of(std::vector<double>& v) {
   if (v.empty()) return 0;
@@ -44,21 +61,26 @@ double median_of(std::vector<double>& v) {
 }
 
 // The run of one ray's profile that is this ring: the first run above
-// `weak` whose peak reaches `strong`, else the highest run above `weak`.
-// Returns the peak's index, or -1.
+// `weak` whose peak reaches `strong`, else the highest run above `weak`
+// (runs start at sample 1 or later). Returns the peak's index (the first
+// of equal ones), or -1.
 int ring_run_peak(const float* p, int n, float weak, float strong) {
-  int best = -1;
-  for (int j = 1; j < n;) {
-    if (p[j] < weak) {
-      ++j;
-      continue;
-    }
-    int peak = j;
-    for (; j < n && p[j] >= weak; ++j)
+  // The first strong sample is in the run wanted (no earlier run reaches
+  // `strong`): its run's ends, and the run's peak.
+  int first_strong = 1;
+  while (first_strong < n && p[first_strong] < strong) ++first_strong;
+  if (first_strong < n) {
+    int begin = first_strong;
+    while (begin > 1 && p[begin - 1] >= weak) --begin;
+    int peak = begin;
+    for (int j = begin + 1; j < n && p[j] >= weak; ++j)
       if (p[j] > p[peak]) peak = j;
-    if (p[peak] >= strong) return peak;
-    if (best < 0 || p[peak] > p[best]) best = peak;
+    return peak;
   }
+  // No run reaches `strong`: the highest sample above `weak`.
+  int best = -1;
+  for (int j = 1; j < n; ++j)
+    if (p[j] >= weak && (best < 0 || p[j] > p[best])) best = j;
   return best;
 }
 
@@ -74,18 +96,23 @@ void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, R
   out.visible = 0;
   out.rays = 0;
   out.points.clear();
+  out.points.reserve(2 * kRingRays);
   for (RayCrossing& c : out.crossing) c = RayCrossing{};
   std::fill(out.complete, out.complete + kRingRays, false);
   const int samples = std::max(4, static_cast<int>((span.r_last - span.r_first) / span.step) + 1);
+  const int padded = (samples + kSampleStep - 1) / kSampleStep * kSampleStep;
   const int ray_step = std::max(1, span.ray_step);
   static thread_local std::vector<float> prof;  // ray-major: ray k / ray_step, then sample
-  prof.resize(static_cast<size_t>(kRingRays / ray_step + 1) * samples);
+  prof.resize(static_cast<size_t>(kRingRays / ray_step + 1) * padded);
   int len[kRingRays] = {};
+  float peak[kRingRays];
   // Bilinear sampling reads (x + 1, y + 1): keep one pixel inside `valid`.
   const double xlo = valid.x, ylo = valid.y;
   const double xhi = valid.x + valid.width - 1.001, yhi = valid.y + valid.height - 1.001;
-  const float* base = img.ptr<float>(0);
-  const int stride = static_cast<int>(img.step1());
+  const uint32_t* quads = img.ptr<uint32_t>(0);
+  const int stride = static_cast<int>(img.step / sizeof(uint32_t));
+  // Where a sample's neighbourhood stays in the image (the padding's).
+  const float x_max = static_cast<float>(img.cols - 1), y_max = static_cast<float>(img.rows - 1);
   static thread_local std::vector<double> maxima;
   maxima.clear();
   for (int k = 0; k < kRingRays; k += ray_step) {
@@ -114,18 +141,15 @@ void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, R
     }
     len[k] = n;
     out.complete[k] = n == samples;
-    float* p = &prof[static_cast<size_t>(k / ray_step) * samples];
-    sample_ray(base, stride, static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(sx),
-               static_cast<float>(sy), n, p);
-    if (n == samples) maxima.push_back(*std::max_element(p, p + n));
+    float* p = &prof[static_cast<size_t>(k / ray_step) * padded];
+    peak[k] = sample_ray(quads, stride, static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(sx),
+                         static_cast<float>(sy), x_max, y_max, n, n > 0 ? padded : 0, p);
+    if (n == samples) maxima.push_back(peak[k]);
   }
   if (maxima.size() < static_cast<size_t>(out.rays / 4)) {
     maxima.clear();
     for (int k = 0; k < kRingRays; k += ray_step)
-      if (len[k] > 0) {
-        const float* p = &prof[static_cast<size_t>(k / ray_step) * samples];
-        maxima.push_back(*std::max_element(p, p + len[k]));
-      }
+      if (len[k] > 0) maxima.push_back(peak[k]);
   }
   out.level = median_of(maxima);
   if (!(out.level > 0)) return;
@@ -136,7 +160,7 @@ void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, R
   // typical level is the steadier of the two where both serve.
   const float weak = static_cast<float>(0.3 * out.level), strong = static_cast<float>(0.5 * out.level);
   for (int k = 0; k < kRingRays; k += ray_step) {
-    const float* p = &prof[static_cast<size_t>(k / ray_step) * samples];
+    const float* p = &prof[static_cast<size_t>(k / ray_step) * padded];
     const int n = len[k];
     if (n == samples) ++out.visible;
     if (n < 2 || p[0] >= strong) continue;

@@ -50,7 +50,8 @@ struct RayScan {
   bool complete[kRingRays] = {};  // the ray stayed in the crop over all its samples
 };
 
-// Casts the rays of `span` over `ringness` (CV_32F), sampling only inside
+// Casts the rays of `span` over `ringness` (ringness_from_mosaic's
+// neighbourhoods, CV_8UC4), sampling only inside
 // `valid` (rays stop where they leave it, so mirrored border pixels never
 // count).
 void cast_rays(const cv::Mat& ringness, const cv::Rect& valid, const RaySpan& span, RayScan& out);

@@ -34,7 +34,7 @@ const int kBayerLayout[4][4] = {{1, 0, 2, 1}, {0, 1, 1, 2}, {2, 1, 1, 0}, {1, 2,
 template <bool row_has_ring>
 MRT_SIMD_CLONES void ringness_row(const uint8_t* __restrict up, const uint8_t* __restrict mid,
                                   const uint8_t* __restrict dn, const uint8_t* __restrict other_site, int x0,
-                                  int x1, float* __restrict out) {
+                                  int x1, uint8_t* __restrict out) {
   for (int x = x0; x < x1; ++x) {
     const int left = mid[x - 1], centre = mid[x], right = mid[x + 1], above = up[x], below = dn[x];
     const int horiz = (left + right + 1) >> 1, vert = (above + below + 1) >> 1;
@@ -49,8 +49,16 @@ MRT_SIMD_CLONES void ringness_row(const uint8_t* __restrict up, const uint8_t* _
     const uint8_t at_green = static_cast<uint8_t>(vmax(g_ring, g_other) - g_other);
     const uint8_t at_site = static_cast<uint8_t>(vmax(s_ring, s_other) - s_other);
     const uint8_t site = other_site[x];
-    out[x] = static_cast<float>(static_cast<uint8_t>((at_site & site) | (at_green & ~site)));
+    out[x] = static_cast<uint8_t>((at_site & site) | (at_green & ~site));
   }
+}
+
+// Neighbourhoods [x0, x1) of one row from its ringness and the next row's.
+MRT_SIMD_CLONES void quad_row(const uint8_t* __restrict row, const uint8_t* __restrict next, int x0, int x1,
+                              uint32_t* __restrict out) {
+  for (int x = x0; x < x1; ++x)
+    out[x] = static_cast<uint32_t>(row[x]) | static_cast<uint32_t>(row[x + 1]) << 8 |
+             static_cast<uint32_t>(next[x]) << 16 | static_cast<uint32_t>(next[x + 1]) << 24;
 }
 
 // 0, 0xFF, 0, 0xFF, ...: other_site of a row whose green sites are the
@@ -64,15 +72,24 @@ const uint8_t* alternating_mask(int width) {
   return mask.data();
 }
 
-// A whole number of the widest loop steps: partial ones run pixel by
-// pixel, which costs more than the pixels a full step adds.
-constexpr int kRowStep = 16;
+// [a, b) grown to a whole number of `step`s inside [lo, hi) where that
+// fits: a partial loop step runs pixel by pixel, which costs more than the
+// pixels a full one adds.
+void widen(int& a, int& b, int step, int lo, int hi) {
+  if (b <= a) return;
+  const int span = (b - a + step - 1) / step * step;
+  b = std::min(hi, a + span);
+  a = std::max(lo, b - span);
+}
+
+// The widest steps of ringness_row and quad_row (AVX2: 32 and 8 pixels).
+constexpr int kRingnessStep = 16, kQuadStep = 8;
 
 }  // namespace
 
 void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out,
                           const cv::Rect* roi) {
-  out.create(raw.size(), CV_32F);
+  out.create(raw.size(), CV_8UC4);
   const int w = raw.cols, h = raw.rows;
   if (raw.empty() || raw.type() != CV_8UC1) {
     out.setTo(0);
@@ -83,32 +100,38 @@ void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::
   const cv::Rect all(0, 0, w, h);
   const cv::Rect box = roi ? (*roi & all) : all;
   if (box.empty()) return;
-  // The crop's outer pixels are 0 (their demosaic would be extrapolated).
-  const int ya = std::max(box.y, 1), yb = std::min(box.y + box.height, h - 1);
-  int xa = std::max(box.x, 1), xb = std::min(box.x + box.width, w - 1);
-  if (xb > xa) {
-    // Rows widened to whole loop steps where the crop's interior allows.
-    const int span = (xb - xa + kRowStep - 1) / kRowStep * kRowStep;
-    xb = std::min(w - 1, xa + span);
-    xa = std::max(1, xb - span);
-  }
+  // Neighbourhoods of columns [qa, qb) read ringness columns [qa, qb], of
+  // which the interior ones [ra, rb) are computed; the crop's outer pixels
+  // are 0 (their demosaic would be extrapolated), and so is the column
+  // beyond it.
+  int qa = box.x, qb = box.x + box.width;
+  widen(qa, qb, kQuadStep, 0, w);
+  int ra = std::max(qa, 1), rb = std::min(qb + 1, w - 1);
+  widen(ra, rb, kRingnessStep, 1, w - 1);
   const uint8_t* other_site = alternating_mask(w);
-  if (box.y == 0) std::fill(out.ptr<float>(0) + box.x, out.ptr<float>(0) + box.x + box.width, 0.0f);
-  if (h > 1 && box.y + box.height == h)
-    std::fill(out.ptr<float>(h - 1) + box.x, out.ptr<float>(h - 1) + box.x + box.width, 0.0f);
-  for (int y = ya; y < yb; ++y) {
-    float* o = out.ptr<float>(y);
-    if (box.x == 0) o[0] = 0;
-    if (box.x + box.width == w) o[w - 1] = 0;
-    if (xb <= xa) continue;
+  static thread_local std::vector<uint8_t> ring_rows[2];
+  auto ringness_of_row = [&](int y, std::vector<uint8_t>& r) {
+    r.resize(static_cast<size_t>(w) + 1);
+    r[0] = r[static_cast<size_t>(w) - 1] = r[static_cast<size_t>(w)] = 0;
+    if (y <= 0 || y >= h - 1 || rb <= ra) {
+      std::fill(r.begin() + qa, r.begin() + qb + 1, uint8_t{0});
+      return;
+    }
     const int even = layout[(y & 1) * 2], odd = layout[(y & 1) * 2 + 1];
     const int green_parity = even == 1 ? 0 : 1;
     const int row_colour = even == 1 ? odd : even;
     const uint8_t *up = raw.ptr<uint8_t>(y - 1), *mid = raw.ptr<uint8_t>(y), *dn = raw.ptr<uint8_t>(y + 1);
     if (row_colour == ring_colour)
-      ringness_row<true>(up, mid, dn, other_site + green_parity, xa, xb, o);
+      ringness_row<true>(up, mid, dn, other_site + green_parity, ra, rb, r.data());
     else
-      ringness_row<false>(up, mid, dn, other_site + green_parity, xa, xb, o);
+      ringness_row<false>(up, mid, dn, other_site + green_parity, ra, rb, r.data());
+  };
+  ringness_of_row(box.y, ring_rows[0]);
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    std::vector<uint8_t>& row = ring_rows[(y - box.y) & 1];
+    std::vector<uint8_t>& next = ring_rows[(y - box.y + 1) & 1];
+    ringness_of_row(y + 1, next);
+    quad_row(row.data(), next.data(), qa, qb, out.ptr<uint32_t>(y));
   }
 }
 

@@ -20,6 +20,7 @@ namespace decode {
 inline float vmin(float a, float b) { return a < b ? a : b; }
 inline float vmax(float a, float b) { return a > b ? a : b; }
 inline float vclamp01(float v) { return vmin(1.0f, vmax(0.0f, v)); }
+inline float vclamp(float v, float lo, float hi) { return vmin(hi, vmax(lo, v)); }
 inline float vabs(float v) { return v < 0 ? -v : v; }
 inline double vmin(double a, double b) { return a < b ? a : b; }
 inline double vmax(double a, double b) { return a > b ? a : b; }

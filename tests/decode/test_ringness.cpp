@@ -1,5 +1,6 @@
 // ringness_from_mosaic against the OpenCV path it replaces (cvtColor
-// bilinear demosaic + ringness_image): equal on every pixel but the outer one.
+// bilinear demosaic + ringness_image): equal on every pixel but the outer one,
+// and each pixel's neighbourhood the ringness of its neighbours.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -10,6 +11,26 @@
 #include "decode/ringness_image.hpp"
 
 using namespace mrt::decode;
+
+namespace {
+
+// Neighbourhood pixels that disagree with the ringness they hold: byte k
+// of (x, y) is the ringness of (x + (k & 1), y + (k >> 1)), 0 beyond the crop.
+int bad_neighbourhoods(const cv::Mat& quads, const cv::Rect& where) {
+  int bad = 0;
+  for (int y = where.y; y < where.y + where.height; ++y)
+    for (int x = where.x; x < where.x + where.width; ++x) {
+      const uint32_t q = ringness_quad(quads, x, y);
+      for (int k = 0; k < 4; ++k) {
+        const int nx = x + (k & 1), ny = y + (k >> 1);
+        const int want = nx < quads.cols && ny < quads.rows ? ringness_at(quads, nx, ny) : 0;
+        bad += static_cast<int>((q >> (8 * k)) & 0xFF) != want;
+      }
+    }
+  return bad;
+}
+
+}  // namespace
 
 TEST_CASE("ringness from the mosaic equals the demosaiced ringness", "[decode][ringness]") {
   std::mt19937 rng(42);
@@ -29,13 +50,20 @@ TEST_CASE("ringness from the mosaic equals the demosaiced ringness", "[decode][r
         ringness_image(bgr, color, want);
         ringness_from_mosaic(raw, static_cast<mrt_bayer>(pattern), color, got);
         REQUIRE(got.size() == raw.size());
-        REQUIRE(got.type() == CV_32F);
-        int bad = 0;
-        for (int y = 1; y < size.height - 1; ++y)
-          for (int x = 1; x < size.width - 1; ++x)
-            if (got.at<float>(y, x) != want.at<float>(y, x)) ++bad;
+        REQUIRE(got.type() == CV_8UC4);
+        int bad = 0, outer = 0;
+        for (int y = 0; y < size.height; ++y)
+          for (int x = 0; x < size.width; ++x) {
+            const bool on_edge = x == 0 || y == 0 || x == size.width - 1 || y == size.height - 1;
+            if (on_edge)
+              outer += ringness_at(got, x, y) != 0;
+            else
+              bad += ringness_at(got, x, y) != want.at<float>(y, x);
+          }
         INFO("size " << size.width << "x" << size.height << " pattern " << pattern << " colour " << color);
         CHECK(bad == 0);
+        CHECK(outer == 0);
+        CHECK(bad_neighbourhoods(got, cv::Rect(0, 0, size.width, size.height)) == 0);
       }
     }
   }
@@ -51,17 +79,18 @@ TEST_CASE("ringness from the mosaic inside a rectangle equals the whole crop's t
   const cv::Rect rois[] = {{11, 9, 44, 44}, {0, 0, 20, 17}, {50, 40, 16, 26}, {-5, 3, 80, 7}, {33, 0, 1, 66}, {5, 5, 0, 0}};
   for (int pattern = 0; pattern < 4; ++pattern) {
     for (const cv::Rect& roi : rois) {
-      cv::Mat whole, part(raw.size(), CV_32F, cv::Scalar(-1));
+      cv::Mat whole, part(raw.size(), CV_8UC4, cv::Scalar::all(7));
       ringness_from_mosaic(raw, static_cast<mrt_bayer>(pattern), 0, whole);
       ringness_from_mosaic(raw, static_cast<mrt_bayer>(pattern), 0, part, &roi);
       const cv::Rect in = roi & cv::Rect(0, 0, raw.cols, raw.rows);
+      const uint32_t untouched = 0x07070707u;  // the Scalar::all(7) it was filled with
       int bad = 0, outside_rows = 0;
       for (int y = 0; y < raw.rows; ++y)
         for (int x = 0; x < raw.cols; ++x) {
-          const float got = part.at<float>(y, x);
-          if (in.contains(cv::Point(x, y)) && got != whole.at<float>(y, x)) ++bad;
+          const uint32_t got = ringness_quad(part, x, y);
+          if (in.contains(cv::Point(x, y)) && got != ringness_quad(whole, x, y)) ++bad;
           // Rows outside the rectangle are left as they were.
-          if ((y < in.y || y >= in.y + in.height) && got != -1) ++outside_rows;
+          if ((y < in.y || y >= in.y + in.height) && got != untouched) ++outside_rows;
         }
       INFO("pattern " << pattern << " roi " << roi);
       CHECK(bad == 0);
