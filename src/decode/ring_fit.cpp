@@ -112,6 +112,62 @@ MRT_SIMD_CLONES void abs_residuals(const double* __restrict xs, const double* __
   }
 }
 
+// How many inliers' residuals lie below `lo` and below `hi`, of how many.
+struct BelowCounts {
+  double below_lo = 0, below_hi = 0, inliers = 0;
+};
+
+MRT_SIMD_CLONES BelowCounts count_below(const double* __restrict res, const double* __restrict in, int count,
+                                        double lo, double hi) {
+  double below_lo = 0, below_hi = 0, inliers = 0;
+#pragma omp simd reduction(+ : below_lo, below_hi, inliers)
+  for (int i = 0; i < count; ++i) {
+    below_lo += res[i] < lo ? in[i] : 0.0;
+    below_hi += res[i] < hi ? in[i] : 0.0;
+    inliers += in[i];
+  }
+  return {below_lo, below_hi, inliers};
+}
+
+// The points within `thr` become the inliers (in = 1, else 0).
+struct FlagUpdate {
+  double inliers = 0, changed = 0;
+};
+
+MRT_SIMD_CLONES FlagUpdate flag_inliers(const double* __restrict res, int count, double thr, double* __restrict in) {
+  double inliers = 0, changed = 0;
+#pragma omp simd reduction(+ : inliers, changed)
+  for (int i = 0; i < count; ++i) {
+    const double now = res[i] < thr ? 1.0 : 0.0;
+    changed += vabs(now - in[i]);
+    inliers += now;
+    in[i] = now;
+  }
+  return {inliers, changed};
+}
+
+// The inliers' squared residuals to one kind's ellipse, and their number.
+struct ResidualSums {
+  double ee = 0, n = 0;
+};
+
+MRT_SIMD_CLONES ResidualSums residual_sums(const double* __restrict xs, const double* __restrict ys,
+                                           const double* __restrict in, int count, double ca, double cb, double r,
+                                           double p, double q) {
+  double ee = 0, n = 0;
+#pragma omp simd reduction(+ : ee, n)
+  for (int i = 0; i < count; ++i) {
+    const double dx = xs[i] - ca, dy = ys[i] - cb;
+    const double rho = vmax(std::sqrt(dx * dx + dy * dy), 1e-9);
+    const double w = rho > 1e-6 ? in[i] : 0.0;
+    const double c = dx / rho, s = dy / rho;
+    const double e = rho - (r + p * (c * c - s * s) + q * (2 * c * s));
+    ee += w * e * e;
+    n += w;
+  }
+  return {ee, n};
+}
+
 // Solves the symmetric positive definite n x n system A x = b (row-major,
 // n <= kParams) by Cholesky; false when a pivot vanishes.
 bool solve_spd(double* A, double* b, int n, double* x) {
@@ -233,57 +289,57 @@ void gauss_newton(const KindColumns cols[2], RingEllipses& e, int steps) {
   e.ok = std::isfinite(e.cx) && std::isfinite(e.cy) && std::isfinite(e.radius[0]) && std::isfinite(e.radius[1]);
 }
 
-// The median v[n / 2] of v[0, n) (reordering v), except that any value
-// below lo stands for a median below lo, and above hi for one above hi: the
-// caller clamps it to [lo, hi] anyway. Two counting passes settle most
-// calls without the selection, whose comparisons the branch predictor
-// mostly gets wrong.
-double median_or_clamped(double* v, size_t n, double lo, double hi) {
-  size_t below_lo = 0, below_hi = 0;
-  for (size_t i = 0; i < n; ++i) {
-    below_lo += v[i] < lo;
-    below_hi += v[i] < hi;
-  }
-  const size_t m = n / 2;
-  if (below_lo > m) return lo * 0.5;
-  if (below_hi <= m) return hi * 2.0;
-  std::nth_element(v, v + m, v + n);
-  return v[m];
-}
-
 // Re-selects the inliers of both kinds against `e`: within 3 robust sigmas
 // of the inliers' residuals, clamped so that sub-pixel noise does not thin
 // them (floor) and a neighbour's ring (>= 0.16 R away) stays out (cap).
 // Returns whether any flag changed.
 bool select_inliers(KindColumns cols[2], const RingEllipses& e, double radius_hint) {
   static thread_local std::vector<double> res[2], used;
-  used.clear();
+  constexpr double kSigmas = 3.0 * 1.4826;  // robust sigmas of the threshold, from the median |residual|
+  const double floor_thr = 0.35, cap_thr = std::max(floor_thr, 0.12 * radius_hint);
+  // The median residual matters only between these (the threshold is
+  // clamped beyond): counting the residuals below them settles most calls
+  // without selecting the median.
+  const double lo = floor_thr / kSigmas, hi = cap_thr / kSigmas;
+  BelowCounts below;
   for (int k = 0; k < 2; ++k) {
     const int n = static_cast<int>(cols[k].x.size());
     res[k].resize(n);
     if (!e.has[k]) {
       std::fill(res[k].begin(), res[k].end(), 1e9);
-      continue;
+    } else {
+      abs_residuals(cols[k].x.data(), cols[k].y.data(), n, e.cx, e.cy, e.radius[k], e.cos2[k], e.sin2[k],
+                    res[k].data());
     }
-    abs_residuals(cols[k].x.data(), cols[k].y.data(), n, e.cx, e.cy, e.radius[k], e.cos2[k], e.sin2[k],
-                  res[k].data());
-    for (int i = 0; i < n; ++i)
-      if (cols[k].in[i] > 0) used.push_back(res[k][i]);
+    const BelowCounts c = count_below(res[k].data(), cols[k].in.data(), n, lo, hi);
+    below.below_lo += c.below_lo;
+    below.below_hi += c.below_hi;
+    below.inliers += c.inliers;
   }
-  const double floor_thr = 0.35, cap_thr = std::max(floor_thr, 0.12 * radius_hint);
-  const double med = used.empty() ? 0.0
-                                  : median_or_clamped(used.data(), used.size(), floor_thr / (3.0 * 1.4826),
-                                                      cap_thr / (3.0 * 1.4826));
-  const double thr = std::clamp(3.0 * 1.4826 * med, floor_thr, cap_thr);
+  // The median is the (inliers / 2)-th smallest inlier residual.
+  const double middle = std::floor(below.inliers / 2);
+  double med = 0;
+  if (below.inliers == 0)
+    med = 0;
+  else if (below.below_lo > middle)
+    med = 0.5 * lo;  // any median below lo: the threshold's floor
+  else if (below.below_hi <= middle)
+    med = 2.0 * hi;  // any median above hi: its cap
+  else {
+    used.clear();
+    for (int k = 0; k < 2; ++k)
+      for (size_t i = 0; i < cols[k].x.size(); ++i)
+        if (cols[k].in[i] > 0) used.push_back(res[k][i]);
+    const size_t m = used.size() / 2;
+    std::nth_element(used.begin(), used.begin() + static_cast<std::ptrdiff_t>(m), used.end());
+    med = used[m];
+  }
+  const double thr = std::clamp(kSigmas * med, floor_thr, cap_thr);
   bool changed = false;
   for (int k = 0; k < 2; ++k) {
-    cols[k].inliers = 0;
-    for (size_t i = 0; i < cols[k].x.size(); ++i) {
-      const bool in = res[k][i] < thr;
-      changed |= in != (cols[k].in[i] > 0);
-      cols[k].in[i] = in ? 1.0 : 0.0;
-      cols[k].inliers += in;
-    }
+    const FlagUpdate u = flag_inliers(res[k].data(), static_cast<int>(cols[k].x.size()), thr, cols[k].in.data());
+    cols[k].inliers = static_cast<int>(u.inliers);
+    changed |= u.changed > 0;
   }
   return changed;
 }
@@ -293,20 +349,29 @@ bool select_inliers(KindColumns cols[2], const RingEllipses& e, double radius_hi
 EdgeFitResult fit_ring_edges(std::vector<RingEdgePoint>& points, double radius_hint, double ox, double oy,
                              int max_rounds) {
   static thread_local KindColumns cols[2];
+  int filled[2] = {0, 0};
   for (KindColumns& c : cols) {
-    c.x.clear();
-    c.y.clear();
-    c.in.clear();
-    c.index.clear();
+    c.x.resize(points.size());
+    c.y.resize(points.size());
+    c.in.resize(points.size());
+    c.index.resize(points.size());
     c.inliers = 0;
   }
   for (size_t i = 0; i < points.size(); ++i) {
-    KindColumns& c = cols[points[i].kind == EdgeKind::Outer ? 1 : 0];
-    c.x.push_back(points[i].x - ox);
-    c.y.push_back(points[i].y - oy);
-    c.in.push_back(points[i].inlier ? 1.0 : 0.0);
-    c.index.push_back(static_cast<int>(i));
+    const int k = points[i].kind == EdgeKind::Outer ? 1 : 0;
+    KindColumns& c = cols[k];
+    const int at = filled[k]++;
+    c.x[at] = points[i].x - ox;
+    c.y[at] = points[i].y - oy;
+    c.in[at] = points[i].inlier ? 1.0 : 0.0;
+    c.index[at] = static_cast<int>(i);
     c.inliers += points[i].inlier;
+  }
+  for (int k = 0; k < 2; ++k) {
+    cols[k].x.resize(filled[k]);
+    cols[k].y.resize(filled[k]);
+    cols[k].in.resize(filled[k]);
+    cols[k].index.resize(filled[k]);
   }
   EdgeFitResult out;
   if (cols[0].inliers + cols[1].inliers < 6) return out;
@@ -329,8 +394,9 @@ EdgeFitResult fit_ring_edges(std::vector<RingEdgePoint>& points, double radius_h
   int n = 0;
   for (int k = 0; k < 2; ++k) {
     if (!e.has[k]) continue;
-    const StepSums s = step_sums(cols[k].x.data(), cols[k].y.data(), cols[k].in.data(),
-                                 static_cast<int>(cols[k].x.size()), e.cx, e.cy, e.radius[k], e.cos2[k], e.sin2[k]);
+    const ResidualSums s = residual_sums(cols[k].x.data(), cols[k].y.data(), cols[k].in.data(),
+                                         static_cast<int>(cols[k].x.size()), e.cx, e.cy, e.radius[k], e.cos2[k],
+                                         e.sin2[k]);
     ss += s.ee;
     n += static_cast<int>(s.n + 0.5);
     out.inliers[k] = static_cast<int>(s.n + 0.5);
