@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include "decode/marker_geometry.hpp"
 
@@ -42,16 +41,33 @@ struct FwhmTable {
 };
 const FwhmTable kFwhm;
 
-// Least squares of y = A + B cos 2t + C sin 2t over weighted rows.
-bool fit_second_harmonic(const std::vector<double>& c2, const std::vector<double>& s2, const std::vector<double>& y,
-                         const std::vector<double>& w, double out[3]) {
+// The rays that measured the ring's width: cos 2t, sin 2t of the ray's
+// angle t, the squared width, and the row's weight (1, or 0 for an outlier).
+struct WidthRows {
+  int n = 0;
+  double c2[kRingRays], s2[kRingRays], width2[kRingRays], w[kRingRays];
+};
+
+// Least squares of y = A + B cos 2t + C sin 2t over the weighted rows.
+bool fit_second_harmonic(const WidthRows& rows, double out[3]) {
+  // The normal equations' sums of w (1, c2, s2)_p (1, c2, s2)_q and
+  // w (1, c2, s2)_p y, each product taken in that order.
   double M[3][3] = {}, v[3] = {};
-  for (size_t i = 0; i < y.size(); ++i) {
-    const double row[3] = {1.0, c2[i], s2[i]};
-    for (int p = 0; p < 3; ++p) {
-      for (int q = 0; q < 3; ++q) M[p][q] += w[i] * row[p] * row[q];
-      v[p] += w[i] * row[p] * y[i];
-    }
+  for (int i = 0; i < rows.n; ++i) {
+    const double w = rows.w[i], c = rows.c2[i], s = rows.s2[i], y = rows.width2[i];
+    const double wc = w * c, ws = w * s;
+    M[0][0] += w;
+    M[0][1] += wc;
+    M[0][2] += ws;
+    M[1][0] += wc;
+    M[1][1] += wc * c;
+    M[1][2] += wc * s;
+    M[2][0] += ws;
+    M[2][1] += ws * c;
+    M[2][2] += ws * s;
+    v[0] += w * y;
+    v[1] += wc * y;
+    v[2] += ws * y;
   }
   // A weak pull of the harmonics to 0 keeps few, one-sided rays regular.
   M[1][1] += 1.0;
@@ -112,11 +128,7 @@ BlurEstimate estimate_blur(const RayScan& scan, const RingEllipses& ellipses, do
   if (!ellipses.has[0] || !ellipses.has[1] || !(radius > 1)) return out;
   bool inner_in[kRingRays] = {}, outer_in[kRingRays] = {};
   for (const RingEdgePoint& p : scan.points) (p.kind == EdgeKind::Inner ? inner_in : outer_in)[p.ray] |= p.inlier;
-  static thread_local std::vector<double> c2, s2, width2, w;
-  c2.clear();
-  s2.clear();
-  width2.clear();
-  w.clear();
+  WidthRows rows;
   const double ring_width = (marker::kRingOuter - marker::kRingInner) * radius;
   double printed_sum = 0;
   for (int k = 0; k < kRingRays; ++k) {
@@ -127,12 +139,13 @@ BlurEstimate estimate_blur(const RayScan& scan, const RingEllipses& ellipses, do
     // The printed width along this ray scales with the ring's local radius.
     const double local = 0.5 * (ellipses.radius_at(0, dx, dy) + ellipses.radius_at(1, dx, dy));
     printed_sum += ring_width * local / (0.5 * (marker::kRingInner + marker::kRingOuter) * radius);
-    c2.push_back(dx * dx - dy * dy);
-    s2.push_back(2 * dx * dy);
-    width2.push_back(width * width);
-    w.push_back(1.0);
+    rows.c2[rows.n] = dx * dx - dy * dy;
+    rows.s2[rows.n] = 2 * dx * dy;
+    rows.width2[rows.n] = width * width;
+    rows.w[rows.n] = 1.0;
+    ++rows.n;
   }
-  out.rays = static_cast<int>(width2.size());
+  out.rays = rows.n;
   if (out.rays < 6) return out;
   const double printed = printed_sum / out.rays;
   // The squared half-peak width across the ring, as a second harmonic of
@@ -140,24 +153,24 @@ BlurEstimate estimate_blur(const RayScan& scan, const RingEllipses& ellipses, do
   // L |cos(t - a)| at angle t, which adds (L^2 / 2)(1 + cos 2(t - a)) to the
   // squared width where the motion dominates the ring's own width.
   double h[3];
-  if (!fit_second_harmonic(c2, s2, width2, w, h)) return out;
+  if (!fit_second_harmonic(rows, h)) return out;
   // One round against outliers (a ray through a glint or a cable's edge).
-  std::vector<double> dev(width2.size());
-  for (size_t i = 0; i < width2.size(); ++i) dev[i] = std::abs(width2[i] - (h[0] + h[1] * c2[i] + h[2] * s2[i]));
-  std::vector<double> sorted = dev;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double cut = std::max(3.0 * 1.4826 * sorted[sorted.size() / 2], 0.05 * printed * printed);
-  for (size_t i = 0; i < width2.size(); ++i) w[i] = dev[i] <= cut ? 1.0 : 0.0;
-  if (!fit_second_harmonic(c2, s2, width2, w, h)) return out;
+  double dev[kRingRays], sorted[kRingRays];
+  for (int i = 0; i < rows.n; ++i)
+    sorted[i] = dev[i] = std::abs(rows.width2[i] - (h[0] + h[1] * rows.c2[i] + h[2] * rows.s2[i]));
+  std::nth_element(sorted, sorted + rows.n / 2, sorted + rows.n);
+  const double cut = std::max(3.0 * 1.4826 * sorted[rows.n / 2], 0.05 * printed * printed);
+  for (int i = 0; i < rows.n; ++i) rows.w[i] = dev[i] <= cut ? 1.0 : 0.0;
+  if (!fit_second_harmonic(rows, h)) return out;
   const double amp = std::hypot(h[1], h[2]);
   // Ray-to-ray scatter alone makes a harmonic too, the larger the blurrier
   // the ring: it is motion only when it stands out of that scatter (four
   // standard errors of the harmonic's amplitude) and is over 1.5 px.
   double ss = 0, used = 0;
-  for (size_t i = 0; i < width2.size(); ++i) {
-    const double r = width2[i] - (h[0] + h[1] * c2[i] + h[2] * s2[i]);
-    ss += w[i] * r * r;
-    used += w[i];
+  for (int i = 0; i < rows.n; ++i) {
+    const double r = rows.width2[i] - (h[0] + h[1] * rows.c2[i] + h[2] * rows.s2[i]);
+    ss += rows.w[i] * r * r;
+    used += rows.w[i];
   }
   const double amp_error = used > 3 ? std::sqrt(ss / (used - 3)) * std::sqrt(2.0 / used) : 1e9;
   double motion = kMotionFromWidth * std::sqrt(2.0 * amp);
