@@ -40,6 +40,14 @@ constexpr double kBlackShare = 0.10, kWhiteShare = 0.85;
 // when one site clips over this share of its pixels.
 constexpr double kClippedWhite = 235, kClippedSiteShare = 0.3;
 
+// Resized to `n` real entries plus zeros up to `padded` (only the padding
+// is written here: the caller fills every real entry).
+template <typename T>
+void size_padded(std::vector<T>& v, size_t n, size_t padded) {
+  v.resize(padded);
+  std::fill(v.begin() + static_cast<std::ptrdiff_t>(n), v.end(), T{});
+}
+
 }  // namespace
 
 void subsample(const DiscPixels& in, int step, DiscPixels& out) {
@@ -176,13 +184,13 @@ void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, const Marker
   next.resize(out.bucket_end.size());
   for (size_t b = 0; b < next.size(); ++b) next[b] = b ? out.bucket_end[b - 1] : 0;
   const size_t padded = (n + kPad - 1) / kPad * kPad;
-  out.dx.assign(padded, 0.0f);
-  out.dy.assign(padded, 0.0f);
-  out.value.assign(padded, 0.0f);
-  out.site.assign(padded, 0.0f);
-  out.at_top.assign(padded, 0.0f);
-  out.weight.assign(padded, 0.0f);
-  out.crop_index.assign(padded, 0);
+  size_padded(out.dx, n, padded);
+  size_padded(out.dy, n, padded);
+  size_padded(out.value, n, padded);
+  size_padded(out.site, n, padded);
+  size_padded(out.at_top, n, padded);
+  size_padded(out.weight, n, padded);
+  size_padded(out.crop_index, n, padded);
   // A site that clips over a good part of the disc while others do not (a
   // channel's gain) says nothing reliable: its pixels are left out (weight
   // 0), and the other sites' gains come from their own means.
