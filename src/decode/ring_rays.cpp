@@ -115,6 +115,12 @@ void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, R
   const float x_max = static_cast<float>(img.cols - 1), y_max = static_cast<float>(img.rows - 1);
   static thread_local std::vector<double> maxima;
   maxima.clear();
+  // Every sample of every ray is inside when the disc they span is (with a
+  // margin far above the rounding of their positions): no ray needs its
+  // length found.
+  const double reach = std::max(std::abs(span.r_first), std::abs(span.r_first + (samples - 1) * span.step)) + 1e-6;
+  const bool all_inside = span.origin_x - reach >= xlo && span.origin_y - reach >= ylo &&
+                          span.origin_x + reach < xhi && span.origin_y + reach < yhi;
   for (int k = 0; k < kRingRays; k += ray_step) {
     ++out.rays;
     const double dx = kRayDir.dx[k], dy = kRayDir.dy[k];
@@ -129,7 +135,9 @@ void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, R
       return x >= xlo && y >= ylo && x < xhi && y < yhi;
     };
     int n = 0;
-    if (inside(0)) {
+    if (all_inside) {
+      n = samples;
+    } else if (inside(0)) {
       double last = samples - 1;
       if (sx > 0) last = std::min(last, (xhi - x0) / sx);
       if (sx < 0) last = std::min(last, (xlo - x0) / sx);
