@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "decode/marker_geometry.hpp"
 
@@ -52,6 +54,58 @@ Pass narrow_pass(const cv::Mat& ringness, const cv::Rect& inside, double radius,
   return cast_and_fit(ringness, inside, span, radius, 5);
 }
 
+// The first narrow pass from the detector's centre reads only the pixels
+// of near_ring_box (clipped to the valid ones): its rays end inside it.
+// decode_pose asks for it twice when the ring needs the wide search, once
+// on the ringness of that box and once on the whole crop's, which holds
+// the same values there: the second ask is answered from the first's
+// pass, kept with the pixels it read and checked against them.
+class FirstPassMemo {
+ public:
+  // The pass kept for (cx, cy, nominal) on `read`, if those pixels of
+  // `ringness` are still the ones it read; forgotten either way.
+  bool take(const cv::Mat& ringness, const cv::Rect& read, double cx, double cy, double nominal, Pass& out) {
+    if (!held_) return false;
+    held_ = false;
+    if (cx != cx_ || cy != cy_ || nominal != nominal_ || read != read_ || !same_pixels(ringness)) return false;
+    out = std::move(pass_);
+    return true;
+  }
+
+  void keep(const cv::Mat& ringness, const cv::Rect& read, double cx, double cy, double nominal, Pass&& pass) {
+    held_ = true;
+    cx_ = cx;
+    cy_ = cy;
+    nominal_ = nominal;
+    read_ = read;
+    pixels_.resize(static_cast<size_t>(read.area()));
+    for (int y = 0; y < read.height; ++y)
+      std::memcpy(&pixels_[static_cast<size_t>(y) * read.width], ringness.ptr<uint32_t>(read.y + y) + read.x,
+                  sizeof(uint32_t) * read.width);
+    pass_ = std::move(pass);
+  }
+
+ private:
+  bool same_pixels(const cv::Mat& ringness) const {
+    for (int y = 0; y < read_.height; ++y)
+      if (std::memcmp(&pixels_[static_cast<size_t>(y) * read_.width], ringness.ptr<uint32_t>(read_.y + y) + read_.x,
+                      sizeof(uint32_t) * read_.width) != 0)
+        return false;
+    return true;
+  }
+
+  bool held_ = false;
+  double cx_ = 0, cy_ = 0, nominal_ = 0;
+  cv::Rect read_;
+  std::vector<uint32_t> pixels_;
+  Pass pass_;
+};
+
+FirstPassMemo& first_pass_memo() {
+  static thread_local FirstPassMemo memo;
+  return memo;
+}
+
 // R of a fitted pass: the edges' mean radius against the printed mid-line
 // (only the inner edge: against the inner radius).
 double fitted_radius(const RingEllipses& e) {
@@ -85,13 +139,17 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, const RadiusRan
 
   // The detector's centre is usually within a pixel or two: one narrow
   // pass at the nominal size mostly suffices.
-  Pass pass = narrow_pass(ringness, inside, radii.nominal, cx, cy);
+  const cv::Rect first_read = inside & near_ring_box(cx, cy, radii);
+  Pass pass;
+  if (!first_pass_memo().take(ringness, first_read, cx, cy, radii.nominal, pass))
+    pass = narrow_pass(ringness, inside, radii.nominal, cx, cy);
   const RingEllipses* e = &pass.fit.ellipses;
   const bool near_start =
       e->ok && std::hypot(e->cx - cx, e->cy - cy) < kStartTolerance * radii.nominal;
   const bool same_size = std::abs(fitted_radius(*e) - radii.nominal) < kSizeTolerance * radii.nominal;
   if (!(near_start && same_size) && !wide_search) {
     fit.needs_wide = true;
+    first_pass_memo().keep(ringness, first_read, cx, cy, radii.nominal, std::move(pass));
     return fit;
   }
   if (!near_start) {
