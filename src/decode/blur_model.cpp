@@ -160,8 +160,13 @@ BlurEstimate estimate_blur(const RayScan& scan, const RingEllipses& ellipses, do
     sorted[i] = dev[i] = std::abs(rows.width2[i] - (h[0] + h[1] * rows.c2[i] + h[2] * rows.s2[i]));
   std::nth_element(sorted, sorted + rows.n / 2, sorted + rows.n);
   const double cut = std::max(3.0 * 1.4826 * sorted[rows.n / 2], 0.05 * printed * printed);
-  for (int i = 0; i < rows.n; ++i) rows.w[i] = dev[i] <= cut ? 1.0 : 0.0;
-  if (!fit_second_harmonic(rows, h)) return out;
+  int outliers = 0;
+  for (int i = 0; i < rows.n; ++i) {
+    rows.w[i] = dev[i] <= cut ? 1.0 : 0.0;
+    outliers += rows.w[i] == 0;
+  }
+  // With no outlier the fit would be the same one again.
+  if (outliers > 0 && !fit_second_harmonic(rows, h)) return out;
   const double amp = std::hypot(h[1], h[2]);
   // Ray-to-ray scatter alone makes a harmonic too, the larger the blurrier
   // the ring: it is motion only when it stands out of that scatter (four
