@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "decode/marker_geometry.hpp"
+#include "decode/simd_loops.hpp"
 
 namespace mrt {
 namespace decode {
@@ -104,6 +105,40 @@ class FirstPassMemo {
 FirstPassMemo& first_pass_memo() {
   static thread_local FirstPassMemo memo;
   return memo;
+}
+
+// The ringness of the pixels within r of a centre: its sum and their
+// number (integers: the sum is exact in any order).
+struct DiscRingness {
+  int sum = 0, pixels = 0;
+};
+
+// Columns [x0, x1] of one row, dy2 the row's squared distance from the
+// centre. Branch-free (the circle test would mispredict at every run end)
+// and vectorised.
+MRT_SIMD_CLONES void disc_row_ringness(const uint32_t* __restrict row, int x0, int x1, double cx, double dy2, double r2,
+                       DiscRingness& out) {
+  int sum = 0, pixels = 0;
+#pragma omp simd reduction(+ : sum, pixels)
+  for (int x = x0; x <= x1; ++x) {
+    const double dx = x - cx;
+    const int in = dx * dx + dy2 <= r2 ? 1 : 0;
+    sum += static_cast<int>(row[x] & 0xFF) & -in;  // the pixel's own ringness: the low byte
+    pixels += in;
+  }
+  out.sum += sum;
+  out.pixels += pixels;
+}
+
+DiscRingness disc_ringness(const cv::Mat& ringness, const cv::Rect& inside, double cx, double cy, double r) {
+  DiscRingness out;
+  const int x0 = std::max(inside.x, static_cast<int>(cx - r));
+  const int x1 = std::min(inside.x + inside.width - 1, static_cast<int>(cx + r) + 1);
+  const int y0 = std::max(inside.y, static_cast<int>(cy - r));
+  const int y1 = std::min(inside.y + inside.height - 1, static_cast<int>(cy + r) + 1);
+  for (int y = y0; y <= y1; ++y)
+    disc_row_ringness(ringness.ptr<uint32_t>(y), x0, x1, cx, (y - cy) * (y - cy), r * r, out);
+  return out;
 }
 
 // R of a fitted pass: the edges' mean radius against the printed mid-line
@@ -223,21 +258,8 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, const RadiusRan
 
   // Ringness well inside the disc: ~0 for a marker, high for a solid red disc.
   const double r_in = 0.6 * fit.radius * std::min(1.0, fit.frame.axis_ratio);
-  double sum = 0;
-  int cnt = 0;
-  const double rin2 = r_in * r_in;
-  for (int y = std::max(inside.y, static_cast<int>(c.cy - r_in));
-       y <= std::min(inside.y + inside.height - 1, static_cast<int>(c.cy + r_in) + 1); ++y) {
-    const uint32_t* row = ringness.ptr<uint32_t>(y);
-    // Without a branch per pixel: the circle test mispredicts at every run end.
-    for (int x = std::max(inside.x, static_cast<int>(c.cx - r_in));
-         x <= std::min(inside.x + inside.width - 1, static_cast<int>(c.cx + r_in) + 1); ++x) {
-      const bool in = (x - c.cx) * (x - c.cx) + (y - c.cy) * (y - c.cy) <= rin2;
-      sum += in ? static_cast<float>(row[x] & 0xFF) : 0.0f;  // the pixel's own ringness: the low byte
-      cnt += in;
-    }
-  }
-  fit.interior = cnt && fit.level > 0 ? sum / cnt / fit.level : 1;
+  const DiscRingness disc = disc_ringness(ringness, inside, c.cx, c.cy, r_in);
+  fit.interior = disc.pixels && fit.level > 0 ? static_cast<double>(disc.sum) / disc.pixels / fit.level : 1;
   fit.ok = c.has[0] && fit.rays_good >= 3 && fit.radius > 0;
   return fit;
 }
