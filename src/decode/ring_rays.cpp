@@ -21,36 +21,51 @@ struct RayDirections {
 };
 const RayDirections kRayDir;
 
-// Bilinear samples x0 + j sx, y0 + j sy for j < count (a whole number of
-// SIMD steps, so no sample runs alone) from ringness_from_mosaic's
+// One ray's samples: x0 + j sx, y0 + j sy, of which the first `used` are
+// the ray's (the others pad it to whole SIMD steps).
+struct RayLine {
+  float x0 = 0, y0 = 0, sx = 0, sy = 0;
+  int used = 0;
+};
+
+// Bilinear samples of `rays` rays, `count` each (a whole number of SIMD
+// steps, so no sample runs alone), from ringness_from_mosaic's
 // neighbourhoods, clamped to [0, x_max] x [0, y_max] (the caller keeps the
-// samples it uses inside). Returns the maximum of the first `used`
-// samples (0 for none; ringness is >= 0): the ray's peak, for the ring's
-// typical level.
-MRT_SIMD_CLONES float sample_ray(const uint32_t* __restrict quads, int stride, float x0, float y0, float sx,
-                                 float sy, float x_max, float y_max, int used, int count, float* __restrict out) {
-  float peak = 0;
+// samples it uses inside): ray r's at prof + r * count, and the maximum of
+// its used samples at peaks[r] (0 for none; ringness is >= 0), the ray's
+// peak for the ring's typical level. One call for all rays: a call per ray
+// costs a third of its samples.
+MRT_SIMD_CLONES void sample_rays(const uint32_t* __restrict quads, int stride, float x_max, float y_max,
+                                 const RayLine* __restrict lines, int rays, int count, float* __restrict prof,
+                                 float* __restrict peaks) {
+  for (int r = 0; r < rays; ++r) {
+    const RayLine line = lines[r];
+    float* out = prof + static_cast<ptrdiff_t>(r) * count;
+    const int samples = line.used > 0 ? count : 0;
+    float peak = 0;
 #pragma omp simd reduction(max : peak)
-  for (int j = 0; j < count; ++j) {
-    const float x = vclamp(x0 + static_cast<float>(j) * sx, 0.0f, x_max);
-    const float y = vclamp(y0 + static_cast<float>(j) * sy, 0.0f, y_max);
-    const int ix = static_cast<int>(x), iy = static_cast<int>(y);
-    const float fx = x - static_cast<float>(ix), fy = y - static_cast<float>(iy);
-    const uint32_t q = quads[iy * stride + ix];
-    const float a = static_cast<float>(q & 0xFF), b = static_cast<float>((q >> 8) & 0xFF);
-    const float c = static_cast<float>((q >> 16) & 0xFF), d = static_cast<float>(q >> 24);
-    const float top = a + (b - a) * fx, bottom = c + (d - c) * fx;
-    const float v = top + (bottom - top) * fy;
-    out[j] = v;
-    // 1 for the samples used, 0 after: arithmetic, not a comparison, which
-    // GCC would split the loop at (into loops of any length, with tails).
-    const float counts = static_cast<float>(((j - used) >> 31) & 1);
-    peak = vmax(peak, v * counts);
+    for (int j = 0; j < samples; ++j) {
+      const float x = vclamp(line.x0 + static_cast<float>(j) * line.sx, 0.0f, x_max);
+      const float y = vclamp(line.y0 + static_cast<float>(j) * line.sy, 0.0f, y_max);
+      const int ix = static_cast<int>(x), iy = static_cast<int>(y);
+      const float fx = x - static_cast<float>(ix), fy = y - static_cast<float>(iy);
+      const uint32_t q = quads[iy * stride + ix];
+      const float a = static_cast<float>(q & 0xFF), b = static_cast<float>((q >> 8) & 0xFF);
+      const float c = static_cast<float>((q >> 16) & 0xFF), d = static_cast<float>(q >> 24);
+      const float top = a + (b - a) * fx, bottom = c + (d - c) * fx;
+      const float v = top + (bottom - top) * fy;
+      out[j] = v;
+      // 1 for the samples used, 0 after: arithmetic, not a comparison,
+      // which GCC would split the loop at (into loops of any length, with
+      // tails).
+      const float counts = static_cast<float>(((j - line.used) >> 31) & 1);
+      peak = vmax(peak, v * counts);
+    }
+    peaks[r] = peak;
   }
-  return peak;
 }
 
-// Samples per sample_ray call come in multiples of this (AVX2: 8 floats).
+// Samples per ray come in multiples of this (AVX2: 8 floats).
 constexpr int kSampleStep = 8;
 
 double median_of(std::vector<double>& v) {
@@ -105,6 +120,7 @@ void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, R
   static thread_local std::vector<float> prof;  // ray-major: ray k / ray_step, then sample
   prof.resize(static_cast<size_t>(kRingRays / ray_step + 1) * padded);
   int len[kRingRays] = {};
+  RayLine lines[kRingRays];
   float peak[kRingRays];
   // Bilinear sampling reads (x + 1, y + 1): keep one pixel inside `valid`.
   const double xlo = valid.x, ylo = valid.y;
@@ -149,15 +165,16 @@ void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, R
     }
     len[k] = n;
     out.complete[k] = n == samples;
-    float* p = &prof[static_cast<size_t>(k / ray_step) * padded];
-    peak[k] = sample_ray(quads, stride, static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(sx),
-                         static_cast<float>(sy), x_max, y_max, n, n > 0 ? padded : 0, p);
-    if (n == samples) maxima.push_back(peak[k]);
+    lines[k / ray_step] = {static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(sx),
+                           static_cast<float>(sy), n};
   }
+  sample_rays(quads, stride, x_max, y_max, lines, out.rays, padded, prof.data(), peak);
+  for (int k = 0; k < kRingRays; k += ray_step)
+    if (len[k] == samples) maxima.push_back(peak[k / ray_step]);
   if (maxima.size() < static_cast<size_t>(out.rays / 4)) {
     maxima.clear();
     for (int k = 0; k < kRingRays; k += ray_step)
-      if (len[k] > 0) maxima.push_back(peak[k]);
+      if (len[k] > 0) maxima.push_back(peak[k / ray_step]);
   }
   out.level = median_of(maxima);
   if (!(out.level > 0)) return;
