@@ -319,13 +319,13 @@ bool select_inliers(KindColumns cols[2], const RingEllipses& e, double radius_hi
   // The median is the (inliers / 2)-th smallest inlier residual.
   const double middle = std::floor(below.inliers / 2);
   double med = 0;
-  if (below.inliers == 0)
+  if (below.inliers == 0) {
     med = 0;
-  else if (below.below_lo > middle)
+  } else if (below.below_lo > middle) {
     med = 0.5 * lo;  // any median below lo: the threshold's floor
-  else if (below.below_hi <= middle)
+  } else if (below.below_hi <= middle) {
     med = 2.0 * hi;  // any median above hi: its cap
-  else {
+  } else {
     used.clear();
     for (int k = 0; k < 2; ++k)
       for (size_t i = 0; i < cols[k].x.size(); ++i)

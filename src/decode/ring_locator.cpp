@@ -116,8 +116,8 @@ struct DiscRingness {
 // Columns [x0, x1] of one row, dy2 the row's squared distance from the
 // centre. Branch-free (the circle test would mispredict at every run end)
 // and vectorised.
-MRT_SIMD_CLONES void disc_row_ringness(const uint32_t* __restrict row, int x0, int x1, double cx, double dy2, double r2,
-                       DiscRingness& out) {
+MRT_SIMD_CLONES void disc_row_ringness(const uint32_t* __restrict row, int x0, int x1, double cx, double dy2,
+                                       double r2, DiscRingness& out) {
   int sum = 0, pixels = 0;
 #pragma omp simd reduction(+ : sum, pixels)
   for (int x = x0; x <= x1; ++x) {

@@ -51,9 +51,8 @@ struct RayScan {
 };
 
 // Casts the rays of `span` over `ringness` (ringness_from_mosaic's
-// neighbourhoods, CV_8UC4), sampling only inside
-// `valid` (rays stop where they leave it, so mirrored border pixels never
-// count).
+// neighbourhoods, CV_8UC4), sampling only inside `valid` (rays stop where
+// they leave it, so mirrored border pixels never count).
 void cast_rays(const cv::Mat& ringness, const cv::Rect& valid, const RaySpan& span, RayScan& out);
 
 // Unit direction of ray k.

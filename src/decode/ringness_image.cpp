@@ -1,6 +1,7 @@
 #include "decode/ringness_image.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

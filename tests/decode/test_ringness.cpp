@@ -76,7 +76,8 @@ TEST_CASE("ringness from the mosaic inside a rectangle equals the whole crop's t
   for (int y = 0; y < raw.rows; ++y)
     for (int x = 0; x < raw.cols; ++x) raw.at<uint8_t>(y, x) = static_cast<uint8_t>(byte(rng));
   // Inside, at the crop's edges, wider than the crop, a column, empty.
-  const cv::Rect rois[] = {{11, 9, 44, 44}, {0, 0, 20, 17}, {50, 40, 16, 26}, {-5, 3, 80, 7}, {33, 0, 1, 66}, {5, 5, 0, 0}};
+  const cv::Rect rois[] = {{11, 9, 44, 44}, {0, 0, 20, 17}, {50, 40, 16, 26},
+                           {-5, 3, 80, 7},  {33, 0, 1, 66}, {5, 5, 0, 0}};
   for (int pattern = 0; pattern < 4; ++pattern) {
     for (const cv::Rect& roi : rois) {
       cv::Mat whole, part(raw.size(), CV_8UC4, cv::Scalar::all(7));
