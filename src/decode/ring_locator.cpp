@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "decode/marker_geometry.hpp"
+#include "decode/simd_loops.hpp"
 
 namespace mrt {
 namespace decode {
@@ -52,6 +55,92 @@ Pass narrow_pass(const cv::Mat& ringness, const cv::Rect& inside, double radius,
   return cast_and_fit(ringness, inside, span, radius, 5);
 }
 
+// The first narrow pass from the detector's centre reads only the pixels
+// of near_ring_box (clipped to the valid ones): its rays end inside it.
+// decode_pose asks for it twice when the ring needs the wide search, once
+// on the ringness of that box and once on the whole crop's, which holds
+// the same values there: the second ask is answered from the first's
+// pass, kept with the pixels it read and checked against them.
+class FirstPassMemo {
+ public:
+  // The pass kept for (cx, cy, nominal) on `read`, if those pixels of
+  // `ringness` are still the ones it read; forgotten either way.
+  bool take(const cv::Mat& ringness, const cv::Rect& read, double cx, double cy, double nominal, Pass& out) {
+    if (!held_) return false;
+    held_ = false;
+    if (cx != cx_ || cy != cy_ || nominal != nominal_ || read != read_ || !same_pixels(ringness)) return false;
+    out = std::move(pass_);
+    return true;
+  }
+
+  void keep(const cv::Mat& ringness, const cv::Rect& read, double cx, double cy, double nominal, Pass&& pass) {
+    held_ = true;
+    cx_ = cx;
+    cy_ = cy;
+    nominal_ = nominal;
+    read_ = read;
+    pixels_.resize(static_cast<size_t>(read.area()));
+    for (int y = 0; y < read.height; ++y)
+      std::memcpy(&pixels_[static_cast<size_t>(y) * read.width], ringness.ptr<uint32_t>(read.y + y) + read.x,
+                  sizeof(uint32_t) * read.width);
+    pass_ = std::move(pass);
+  }
+
+ private:
+  bool same_pixels(const cv::Mat& ringness) const {
+    for (int y = 0; y < read_.height; ++y)
+      if (std::memcmp(&pixels_[static_cast<size_t>(y) * read_.width], ringness.ptr<uint32_t>(read_.y + y) + read_.x,
+                      sizeof(uint32_t) * read_.width) != 0)
+        return false;
+    return true;
+  }
+
+  bool held_ = false;
+  double cx_ = 0, cy_ = 0, nominal_ = 0;
+  cv::Rect read_;
+  std::vector<uint32_t> pixels_;
+  Pass pass_;
+};
+
+FirstPassMemo& first_pass_memo() {
+  static thread_local FirstPassMemo memo;
+  return memo;
+}
+
+// The ringness of the pixels within r of a centre: its sum and their
+// number (integers: the sum is exact in any order).
+struct DiscRingness {
+  int sum = 0, pixels = 0;
+};
+
+// Columns [x0, x1] of one row, dy2 the row's squared distance from the
+// centre. Branch-free (the circle test would mispredict at every run end)
+// and vectorised.
+MRT_SIMD_CLONES void disc_row_ringness(const uint32_t* __restrict row, int x0, int x1, double cx, double dy2,
+                                       double r2, DiscRingness& out) {
+  int sum = 0, pixels = 0;
+#pragma omp simd reduction(+ : sum, pixels)
+  for (int x = x0; x <= x1; ++x) {
+    const double dx = x - cx;
+    const int in = dx * dx + dy2 <= r2 ? 1 : 0;
+    sum += static_cast<int>(row[x] & 0xFF) & -in;  // the pixel's own ringness: the low byte
+    pixels += in;
+  }
+  out.sum += sum;
+  out.pixels += pixels;
+}
+
+DiscRingness disc_ringness(const cv::Mat& ringness, const cv::Rect& inside, double cx, double cy, double r) {
+  DiscRingness out;
+  const int x0 = std::max(inside.x, static_cast<int>(cx - r));
+  const int x1 = std::min(inside.x + inside.width - 1, static_cast<int>(cx + r) + 1);
+  const int y0 = std::max(inside.y, static_cast<int>(cy - r));
+  const int y1 = std::min(inside.y + inside.height - 1, static_cast<int>(cy + r) + 1);
+  for (int y = y0; y <= y1; ++y)
+    disc_row_ringness(ringness.ptr<uint32_t>(y), x0, x1, cx, (y - cy) * (y - cy), r * r, out);
+  return out;
+}
+
 // R of a fitted pass: the edges' mean radius against the printed mid-line
 // (only the inner edge: against the inner radius).
 double fitted_radius(const RingEllipses& e) {
@@ -75,7 +164,7 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, const RadiusRan
                  bool wide_search) {
   RingFit fit;
   fit.rays_total = kRingRays;
-  if (ringness.empty() || ringness.type() != CV_32F || !(radii.nominal > 1) || !std::isfinite(cx) ||
+  if (ringness.empty() || ringness.type() != CV_8UC4 || !(radii.nominal > 1) || !std::isfinite(cx) ||
       !std::isfinite(cy))
     return fit;
   const cv::Rect inside = valid & cv::Rect(0, 0, ringness.cols, ringness.rows);
@@ -85,13 +174,17 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, const RadiusRan
 
   // The detector's centre is usually within a pixel or two: one narrow
   // pass at the nominal size mostly suffices.
-  Pass pass = narrow_pass(ringness, inside, radii.nominal, cx, cy);
+  const cv::Rect first_read = inside & near_ring_box(cx, cy, radii);
+  Pass pass;
+  if (!first_pass_memo().take(ringness, first_read, cx, cy, radii.nominal, pass))
+    pass = narrow_pass(ringness, inside, radii.nominal, cx, cy);
   const RingEllipses* e = &pass.fit.ellipses;
   const bool near_start =
       e->ok && std::hypot(e->cx - cx, e->cy - cy) < kStartTolerance * radii.nominal;
   const bool same_size = std::abs(fitted_radius(*e) - radii.nominal) < kSizeTolerance * radii.nominal;
   if (!(near_start && same_size) && !wide_search) {
     fit.needs_wide = true;
+    first_pass_memo().keep(ringness, first_read, cx, cy, radii.nominal, std::move(pass));
     return fit;
   }
   if (!near_start) {
@@ -165,21 +258,8 @@ RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, const RadiusRan
 
   // Ringness well inside the disc: ~0 for a marker, high for a solid red disc.
   const double r_in = 0.6 * fit.radius * std::min(1.0, fit.frame.axis_ratio);
-  double sum = 0;
-  int cnt = 0;
-  const double rin2 = r_in * r_in;
-  for (int y = std::max(inside.y, static_cast<int>(c.cy - r_in));
-       y <= std::min(inside.y + inside.height - 1, static_cast<int>(c.cy + r_in) + 1); ++y) {
-    const float* row = ringness.ptr<float>(y);
-    // Without a branch per pixel: the circle test mispredicts at every run end.
-    for (int x = std::max(inside.x, static_cast<int>(c.cx - r_in));
-         x <= std::min(inside.x + inside.width - 1, static_cast<int>(c.cx + r_in) + 1); ++x) {
-      const bool in = (x - c.cx) * (x - c.cx) + (y - c.cy) * (y - c.cy) <= rin2;
-      sum += in ? std::max(0.0f, row[x]) : 0.0f;
-      cnt += in;
-    }
-  }
-  fit.interior = cnt && fit.level > 0 ? sum / cnt / fit.level : 1;
+  const DiscRingness disc = disc_ringness(ringness, inside, c.cx, c.cy, r_in);
+  fit.interior = disc.pixels && fit.level > 0 ? static_cast<double>(disc.sum) / disc.pixels / fit.level : 1;
   fit.ok = c.has[0] && fit.rays_good >= 3 && fit.radius > 0;
   return fit;
 }
