@@ -149,7 +149,10 @@ typedef struct mrt_params {
   float radius_max_px;  /* largest ring radius reported, px; 0 = MRT_RADIUS_RANGE_HIGH x radius_px: 0 */
   int unique_ids;       /* 1: each ID is on one robot at most, so two robots read as one ID are at
                            least one misread: the one that fits it far better keeps it, the other(s)
-                           become MRT_ID_UNKNOWN (mrt_frame_info.id_conflicts); 0: IDs repeat: 1 */
+                           become MRT_ID_UNKNOWN (mrt_frame_info.id_conflicts); and a robot whose
+                           cells leave a few IDs, all but one held surely by other robots of the
+                           frame, carries that one (mrt_frame_info.ids_by_elimination); 0: IDs
+                           repeat: 1 */
 } mrt_params;
 
 MRT_API void mrt_params_default(mrt_params *params);
@@ -240,6 +243,9 @@ typedef struct mrt_frame_info {
   uint32_t id_conflicts;   /* of unknown_ids: read as an ID another robot in the frame held as well */
   float radius_px;         /* the radius_px the frame was tracked with (the estimate when it was 0) */
   float radius_median_px;  /* median fitted radius of the frame's robots, 0 if none */
+  uint32_t ids_by_elimination; /* robots whose ID the cells left to a few, all but one held by other
+                                  robots of the frame (unique_ids): they carry that one, with a
+                                  confidence that counts the ID as unread */
 } mrt_frame_info;
 
 /* One rejected cluster of the last tracking call, for drawing and

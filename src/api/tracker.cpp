@@ -154,6 +154,7 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
     info->unknown_ids = r.decoded.unknown_ids;
     info->unknown_headings = r.decoded.unknown_headings;
     info->id_conflicts = r.decoded.id_conflicts;
+    info->ids_by_elimination = r.decoded.ids_by_elimination;
     info->radius_px = t->params.radius_px;
     std::vector<float> radii;
     for (const auto &f : found) radii.push_back(f.radius);

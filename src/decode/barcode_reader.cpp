@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "decode/marker_geometry.hpp"
@@ -579,8 +580,13 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   const double var_evidence = (contaminated ? weigh * weigh : var) + misfit_var * (footprint - 1);
   // (Candidates of the clipped, uncontaminated fit are compared at its
   // levels, by their plain squares.)
+  // Every ID compared, with its cost (at most the 2^6 subsets plus six
+  // one-cell changes), for the candidate list.
+  std::pair<double, int> compared[(1 << marker::kCells) + marker::kCells];
+  int num_compared = 0;
   auto consider = [&](int id) {
     const double cost = cost_of(id);
+    compared[num_compared++] = {cost, id};
     if (cost < best) {
       second = best;
       best = cost;
@@ -600,6 +606,19 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     if (!((uncertain >> bit) & 1)) consider(base ^ (1 << bit));
   out.evidence = (second - best) / var_evidence;
   out.id = out.evidence >= decide.min_evidence ? best_id : -1;
+  // The closest candidates, each once (a one-cell change may repeat a
+  // subset), for the frame's elimination of IDs other robots hold
+  // (assign_ids_by_elimination).
+  std::sort(compared, compared + num_compared);
+  for (int k = 0; k < num_compared; ++k) {
+    if (k > 0 && compared[k].second == compared[k - 1].second && compared[k].first == compared[k - 1].first) continue;
+    const double behind = (compared[k].first - best) / var_evidence;
+    if (out.num_candidates == BarcodeRead::kMaxCandidates) {
+      out.unlisted_behind = behind;
+      break;
+    }
+    out.candidates[out.num_candidates++] = IdCandidate{compared[k].second, behind};
+  }
   return out;
 }
 

@@ -9,6 +9,8 @@
 #ifndef MRT_DECODE_BARCODE_READER_HPP
 #define MRT_DECODE_BARCODE_READER_HPP
 
+#include <cmath>
+
 #include "decode/disc_pixels.hpp"
 #include "decode/marker_template.hpp"
 
@@ -27,6 +29,13 @@ struct BarcodeDecision {
   double min_evidence = 16.0;
 };
 
+// One ID the cells could make, and how much worse it fits than the best
+// one, in the evidence's residual variances (0 for the best).
+struct IdCandidate {
+  int id = -1;
+  double behind = 0;
+};
+
 struct BarcodeRead {
   int id = -1;                              // 0..63; -1 when the evidence is too weak
   double darkness[6] = {0, 0, 0, 0, 0, 0};  // fitted per cell: ~1 black, ~0 white
@@ -38,6 +47,14 @@ struct BarcodeRead {
   double fit_correlation = 0;  // of the pixels with the fitted model, over the pixels used
   int ambiguous_cells = 0;                  // cells not sure from their darkness alone
   double evidence = 0;    // the ID's fit against the next best, residual variances
+  // The best-fitting IDs of those compared, best first (candidates[0].id is
+  // the best's, read or not). Every ID compared but not listed is at least
+  // `unlisted_behind` behind the best: +inf when the list holds them all
+  // (the IDs not compared differ from the best in a sure cell).
+  static constexpr int kMaxCandidates = 8;
+  IdCandidate candidates[kMaxCandidates];
+  int num_candidates = 0;
+  double unlisted_behind = HUGE_VAL;
   bool ok = false;        // the fit ran (a read, maybe with ambiguous cells)
 };
 

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "decode/duplicate_filter.hpp"
+#include "decode/id_elimination.hpp"
 
 namespace mrt {
 namespace decode {
@@ -42,7 +43,10 @@ FrameDecode decode_all(const MosaicSource& src, const DecoderConfig& cfg, const 
     out.rejections.push_back(Rejection{p.x, p.y, p.radius, MRT_REJECT_DUPLICATE, p.color == MRT_COLOR_BLUE ? 1 : 0});
     ++out.rejected[MRT_REJECT_DUPLICATE];
   }
-  if (cfg.unique_ids) out.id_conflicts = static_cast<uint32_t>(resolve_id_conflicts(out.poses));
+  if (cfg.unique_ids) {
+    out.id_conflicts = static_cast<uint32_t>(resolve_id_conflicts(out.poses));
+    out.ids_by_elimination = static_cast<uint32_t>(assign_ids_by_elimination(out.poses, cfg.thresholds));
+  }
   std::sort(out.poses.begin(), out.poses.end(), [](const DecodedPose& a, const DecodedPose& b) {
     return std::tie(a.id, a.x, a.y, a.heading) < std::tie(b.id, b.x, b.y, b.heading);
   });

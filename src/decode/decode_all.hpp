@@ -27,6 +27,7 @@ struct FrameDecode {
   uint32_t rejected[MRT_REJECT_REASONS] = {};
   uint32_t unknown_ids = 0, unknown_headings = 0;  // among poses
   uint32_t id_conflicts = 0;                       // of unknown_ids: read as an ID another robot held too
+  uint32_t ids_by_elimination = 0;                 // IDs given because the others the cells allow are held
 };
 
 // Decodes each cluster (threads: 0 = hardware concurrency), drops clusters

@@ -3,7 +3,7 @@ mrt_decode = static_library('mrt_decode',
   files('mosaic_source.cpp', 'clustering.cpp', 'ringness_image.cpp', 'ring_rays.cpp', 'ring_fit.cpp',
         'ring_locator.cpp', 'blur_model.cpp', 'marker_template.cpp', 'disc_pixels.cpp',
         'heading_fit.cpp', 'occluder_mask.cpp', 'barcode_reader.cpp', 'pose_decoder.cpp',
-        'duplicate_filter.cpp', 'decode_all.cpp', 'cluster_split.cpp', 'worker_pool.cpp'),
+        'duplicate_filter.cpp', 'id_elimination.cpp', 'decode_all.cpp', 'cluster_split.cpp', 'worker_pool.cpp'),
   dependencies : [mrt_base_dep, opencv, threads],
   # The hot loops are plain C++ the compiler vectorises (simd_loops.hpp):
   # -fopenmp-simd lets their reductions vectorise (no OpenMP runtime),

@@ -74,6 +74,8 @@ struct MarkerRead {
   BarcodeRead code;
   double model_correlation = 0;     // the whole marker, the cells as read, against the pixels
   int id = -1;                      // the ID where the cells make it surely enough, else -1
+  double needed_evidence = 0;       // what an ID of this read needs (the fit's quality raises it)
+  bool cells_fit = false;           // the cells as read make a marker (an ID left unknown for evidence alone)
   double correlation = 0;           // the model reported: with the ID's cells, else the pentagon's
   int cable_gaps = 0;               // the ring's broken rays a cable across the marker explains
 };
@@ -113,10 +115,15 @@ void read_cells(const DiscPixels& disc, double R, const HeadingFit& head, const 
   m.model_correlation = marker_correlation(disc, R, fine.heading, MarkerInk::of_id(code.ok ? code.id : -1), tblur);
   m.id = code.ok ? code.id : -1;
   m.correlation = m.model_correlation;
+  double needed = th.cells.min_evidence;
+  if (code.outliers > th.outlier_share) needed *= th.evidence_outlier_factor;
+  // (Without a read ID the model correlated is the pentagon's: the cells'
+  // own fit says how well the marker model holds.)
+  const double model_fit = m.id >= 0 ? m.model_correlation : code.fit_correlation;
+  if (model_fit < th.poor_fit_correlation) needed *= th.evidence_poor_fit_factor;
+  m.needed_evidence = needed;
+  m.cells_fit = code.ok && model_fit >= th.min_marker_correlation;
   if (m.id >= 0) {
-    double needed = th.cells.min_evidence;
-    if (code.outliers > th.outlier_share) needed *= th.evidence_outlier_factor;
-    if (m.model_correlation < th.poor_fit_correlation) needed *= th.evidence_poor_fit_factor;
     // The cells read do not make this marker, or not surely enough: an ID
     // not to be trusted.
     if (m.model_correlation < th.min_marker_correlation || code.evidence < needed) {
@@ -348,6 +355,17 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
                               : std::numeric_limits<float>::quiet_NaN();
   out.id = id < 0 ? MRT_ID_UNKNOWN : id + (cluster.color == 1 ? 64 : 0);
   out.id_evidence = id < 0 ? 0.0f : static_cast<float>(code.evidence);
+  if (id < 0 && heading_known && read.cells_fit) {
+    // The cells were read at a heading that holds: the IDs they allow, for
+    // the frame to rule out those other robots hold.
+    IdAlternatives& alt = out.alternatives;
+    const int colour_offset = cluster.color == 1 ? 64 : 0;
+    for (int k = 0; k < code.num_candidates; ++k)
+      alt.ids[k] = IdCandidate{code.candidates[k].id + colour_offset, code.candidates[k].behind};
+    alt.count = code.num_candidates;
+    alt.unlisted_behind = code.unlisted_behind;
+    alt.needed_evidence = read.needed_evidence;
+  }
   const double model_q = std::clamp((ncc - 0.5) / 0.5, 0.0, 1.0);
   const double id_q = id < 0 ? 0.0 : std::clamp(code.margin / 0.25, 0.0, 1.0);
   out.confidence = static_cast<float>(std::clamp(ring_q * model_q * (0.5 + 0.5 * id_q), 0.0, 1.0));

@@ -59,6 +59,17 @@ struct DecodeThresholds {
   // contrast: a robot hidden under a cable is better unknown than lost.
   double min_good_rays_without_pentagon = 0.8;
   BarcodeDecision cells;
+  // IDs by elimination (id_elimination.hpp), where each ID is on one robot:
+  // the ID given must fit about as well as the read's best (behind it by
+  // less than elimination_max_behind times the read's needed evidence), and
+  // every other free ID behind the given one by elimination_evidence_factor
+  // times that evidence. Measured on 4-frame sets of 64 robots (cables 4 px
+  // on 30 %, moderate mix, blur 2.0 px): with the read's own bar alone
+  // (1 and 1), 5 of 34 IDs given were wrong (cells misread, the true ID not
+  // among the close ones: the ID given then fits well behind the best);
+  // with these, none of 17.
+  double elimination_max_behind = 0.25;
+  double elimination_evidence_factor = 2;
   // The evidence an ID needs grows where the marker model describes the
   // pixels less well (lens, glare, dirt, a cable): cells.min_evidence times
   // evidence_outlier_factor when over outlier_share of the pixels fitted no
@@ -80,6 +91,17 @@ struct DecoderConfig {
   RadiusRange radii() const;
 };
 
+// Where a robot's ID is unknown but its cells narrowed it to a few IDs:
+// those IDs (colour offset included) with how far each fits behind the
+// best, and the evidence an ID of this read needs, for the frame's
+// elimination of the IDs other robots hold (id_elimination.hpp).
+struct IdAlternatives {
+  IdCandidate ids[BarcodeRead::kMaxCandidates];
+  int count = 0;                    // 0: not narrowed (or the ID is known)
+  double unlisted_behind = HUGE_VAL;  // every ID not listed fits at least this far behind the best
+  double needed_evidence = 0;
+};
+
 struct DecodedPose {
   float x = 0, y = 0;  // ring centre, frame px
   float heading = 0;   // radians, (-pi, pi]; NaN when unreadable
@@ -88,6 +110,7 @@ struct DecodedPose {
   float confidence = 0;  // 0..1
   float radius = 0;      // fitted R, px
   float id_evidence = 0; // how much better the ID fits than any other, residual variances (0: unknown)
+  IdAlternatives alternatives;  // where id is -1 and the cells still narrow it down
 };
 
 // What the decoder measured, for reports, tests and tuning; filled as far

@@ -1,7 +1,7 @@
 # Decode tests: clustering, mosaic access, the pose decoder on the shared
 # sample frames and, with our renderer, on every ID at many headings.
 decode_test_src = files('test_support.cpp', 'test_clustering.cpp', 'test_mosaic_source.cpp',
-                        'test_duplicates.cpp', 'test_cluster_split.cpp', 'test_decoder_samples.cpp', 'test_ringness.cpp',
+                        'test_duplicates.cpp', 'test_id_elimination.cpp', 'test_cluster_split.cpp', 'test_decoder_samples.cpp', 'test_ringness.cpp',
                         'test_ring_locator.cpp')
 decode_test_deps = [catch_dep, mrt_decode_dep, json]
 if is_variable('render_dep')

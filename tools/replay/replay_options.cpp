@@ -279,7 +279,9 @@ std::string replay_help_text() {
     << "]\n"
        "  --repeated-ids        several robots may carry one ID [each ID is on one\n"
        "                        robot at most: two robots read as one ID lose it,\n"
-       "                        but for a far better read]\n"
+       "                        but for a far better read, and a robot whose cells\n"
+       "                        leave a few IDs, all but one held by others, gets\n"
+       "                        that one]\n"
        "  --sobel-threshold N   edge threshold 1..255 ["
     << d.sobel_threshold
     << "]\n"

@@ -43,6 +43,7 @@ void TrackingTally::add(const FrameResult& r) {
     unknown_headings += std::isnan(p.heading);
   }
   id_conflicts += r.info.id_conflicts;
+  ids_by_elimination += r.info.ids_by_elimination;
   candidates += r.info.candidates;
   for (int i = 0; i < MRT_REJECT_REASONS; ++i) rejected[i] += r.info.rejected[i];
   for (const mrt_rejection& x : r.rejections) {
@@ -63,6 +64,9 @@ std::string format_tally(const TrackingTally& t) {
                   (t.frames == 1 ? " frame" : " frames") + " (" + std::to_string(t.frames_without_robots) +
                   " without robots), " + std::to_string(t.unknown_ids) + " with unknown ID" +
                   (t.id_conflicts ? " (" + std::to_string(t.id_conflicts) + " read as another robot's)" : std::string()) +
+                  (t.ids_by_elimination ? ", " + std::to_string(t.ids_by_elimination) +
+                                              " by elimination (the other IDs their cells allow are other robots')"
+                                        : std::string()) +
                   ", " +
                   std::to_string(t.unknown_headings) + " with unknown heading\n";
   std::vector<int> order;

@@ -32,6 +32,7 @@ struct TrackingTally {
   size_t frames_radius_unknown = 0;  // --radius 0 and no ring seen yet to measure it from
   uint64_t robots = 0, unknown_ids = 0, unknown_headings = 0;
   uint64_t id_conflicts = 0;  // of unknown_ids: an ID another robot of the frame was read as too
+  uint64_t ids_by_elimination = 0;  // IDs given because every other the cells allow was another robot's
   uint64_t candidates = 0;
   uint64_t rejected[MRT_REJECT_REASONS] = {};
   RadiusHistogram rejected_radii[MRT_REJECT_REASONS];  // fitted radii of the rejected clusters

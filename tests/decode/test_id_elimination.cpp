@@ -1,0 +1,105 @@
+// assign_ids_by_elimination (src/decode/id_elimination.hpp): an ID the
+// cells left to a few is given only where every other close one is held,
+// the one given fits about as well as the read's best, and no other robot
+// is left with it.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "decode/id_elimination.hpp"
+
+using mrt::decode::DecodedPose;
+using mrt::decode::DecodeThresholds;
+using mrt::decode::IdCandidate;
+using mrt::decode::assign_ids_by_elimination;
+
+namespace {
+
+DecodedPose sure(int id) {
+  DecodedPose p;
+  p.id = id;
+  p.id_evidence = 500;
+  return p;
+}
+
+// An unknown ID whose read listed `ids` (id, behind the best) and needs
+// `needed`; IDs not listed are `unlisted` behind.
+DecodedPose narrowed(std::initializer_list<std::pair<int, double>> ids, double needed = 16,
+                     double unlisted = HUGE_VAL) {
+  DecodedPose p;
+  p.id = MRT_ID_UNKNOWN;
+  int k = 0;
+  for (const auto& c : ids) p.alternatives.ids[k++] = IdCandidate{c.first, c.second};
+  p.alternatives.count = k;
+  p.alternatives.needed_evidence = needed;
+  p.alternatives.unlisted_behind = unlisted;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("ID elimination: the one free ID of a close pair is given", "[decode][ids]") {
+  const DecodeThresholds th;
+  // A cable over one cell: 5 and 7 fit alike; 5 is read surely elsewhere.
+  std::vector<DecodedPose> v = {sure(5), narrowed({{5, 0.0}, {7, 0.1}, {13, 200}})};
+  CHECK(assign_ids_by_elimination(v, th) == 1);
+  CHECK(v[0].id == 5);
+  CHECK(v[1].id == 7);
+  // Its evidence is against the next free ID, 13.
+  CHECK(v[1].id_evidence == Approx(199.9));
+  CHECK(v[1].alternatives.count == 0);
+}
+
+TEST_CASE("ID elimination: rounds go on as IDs are given", "[decode][ids]") {
+  const DecodeThresholds th;
+  // 7 is given in the first round, which leaves 9 for the third robot.
+  std::vector<DecodedPose> v = {sure(5), narrowed({{5, 0.0}, {7, 0.0}}), narrowed({{7, 0.0}, {9, 1.0}, {11, 300}})};
+  CHECK(assign_ids_by_elimination(v, th) == 2);
+  CHECK(v[1].id == 7);
+  CHECK(v[2].id == 9);
+}
+
+TEST_CASE("ID elimination: nothing is given where it would be a guess", "[decode][ids]") {
+  const DecodeThresholds th;
+  SECTION("two free IDs fit alike") {
+    std::vector<DecodedPose> v = {sure(5), narrowed({{5, 0.0}, {7, 0.0}, {13, 0.5}})};
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+    CHECK(v[1].id == MRT_ID_UNKNOWN);
+  }
+  SECTION("the next free ID is closer than the factor times the needed evidence") {
+    std::vector<DecodedPose> v = {sure(5), narrowed({{5, 0.0}, {7, 0.0}, {13, 0.9 * th.elimination_evidence_factor * 16}})};
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+  }
+  SECTION("the unlisted IDs are too close") {
+    std::vector<DecodedPose> v = {sure(5), narrowed({{5, 0.0}, {7, 0.0}}, 16, 20)};
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+  }
+  SECTION("the free ID fits far behind the read's best: the cells were misread") {
+    std::vector<DecodedPose> v = {sure(5), narrowed({{5, 0.0}, {7, 0.5 * 16}, {13, 300}})};
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+    CHECK(v[1].id == MRT_ID_UNKNOWN);
+  }
+  SECTION("two robots are left with the same ID") {
+    std::vector<DecodedPose> v = {sure(5), narrowed({{5, 0.0}, {7, 0.0}}), narrowed({{5, 0.0}, {7, 0.2}})};
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+    CHECK(v[1].id == MRT_ID_UNKNOWN);
+    CHECK(v[2].id == MRT_ID_UNKNOWN);
+  }
+  SECTION("no heading: the cells were read at a heading that does not hold") {
+    std::vector<DecodedPose> v = {sure(5), narrowed({{5, 0.0}, {7, 0.0}})};
+    v[1].heading = std::numeric_limits<float>::quiet_NaN();
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+  }
+  SECTION("every close ID is held") {
+    std::vector<DecodedPose> v = {sure(5), sure(7), narrowed({{5, 0.0}, {7, 0.0}})};
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+  }
+  SECTION("a read without alternatives") {
+    std::vector<DecodedPose> v = {sure(5), narrowed({})};
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+  }
+}
