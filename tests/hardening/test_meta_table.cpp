@@ -9,6 +9,7 @@
 #include "common/truth_json.hpp"
 #include "frame_source.hpp"
 #include "replay/replay_test_util.hpp"
+#include "skip_policy.hpp"
 
 using namespace replay_test;
 
@@ -68,8 +69,8 @@ TEST_CASE("a truncated video gives whole frames, then an end or an error", "[har
     cv::VideoWriter wr(video, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 30.0,
                        cv::Size(128, 64), false);
     if (!wr.isOpened()) {
-      WARN("this OpenCV cannot write FFV1; truncated video not tested");
-      return;
+      // OpenCV alone decides: no code of ours runs before this.
+      MRT_SKIP_OR_FAIL("ffv1", "this OpenCV cannot write FFV1; truncated video not tested");
     }
     cv::Mat m(64, 128, CV_8UC1);
     for (int i = 0; i < 20; ++i) {

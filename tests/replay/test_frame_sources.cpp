@@ -5,6 +5,7 @@
 #include "common/pgm_io.hpp"
 #include "frame_stream.hpp"
 #include "replay_test_util.hpp"
+#include "../skip_policy.hpp"
 
 using namespace mrt::replay;
 using namespace replay_test;
@@ -179,8 +180,8 @@ TEST_CASE("an FFV1 gray video replays its mosaics unchanged", "[replay][sources]
     cv::VideoWriter wr(video, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 30.0,
                        cv::Size(w, h), false);
     if (!wr.isOpened()) {
-      WARN("this OpenCV cannot write FFV1; video input not tested");
-      return;
+      // OpenCV alone decides: no code of ours runs before this.
+      MRT_SKIP_OR_FAIL("ffv1", "this OpenCV cannot write FFV1; video input not tested");
     }
     for (int i = 0; i < 3; ++i) {
       std::vector<uint8_t> pixels = pattern(w, h, i);

@@ -7,6 +7,7 @@
 
 #include "common/pgm_io.hpp"
 #include "replay_test_util.hpp"
+#include "../skip_policy.hpp"
 
 using namespace replay_test;
 using nlohmann::json;
@@ -254,8 +255,8 @@ TEST_CASE("a lossless video replays like its frames", "[replay][cli][video]") {
     cv::VideoWriter wr(video, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 30.0,
                        cv::Size(1024, 1024), false);
     if (!wr.isOpened()) {
-      WARN("this OpenCV cannot write FFV1; video replay not tested");
-      return;
+      // OpenCV alone decides: no code of ours runs before this.
+      MRT_SKIP_OR_FAIL("ffv1", "this OpenCV cannot write FFV1; video replay not tested");
     }
     for (const char* name : kFrames) {
       cv::Mat m = cv::imread(testdata(std::string("small16/") + name), cv::IMREAD_UNCHANGED);
@@ -300,8 +301,7 @@ TEST_CASE("--truth gives what score.py gives on the written poses", "[replay][cl
   REQUIRE(r.exit_code == 0);
   const std::string score_py = testdata("../tools/score.py");
   if (!fs::exists(score_py) || std::system("python3 -c pass >/dev/null 2>&1") != 0) {
-    WARN("no python3 or shared/tools/score.py: comparison skipped");
-    return;
+    MRT_SKIP_OR_FAIL("score", "no python3 or shared/tools/score.py: comparison not made");
   }
   const std::string cmd = "python3 " + shell_quote(score_py) + " " +
                           shell_quote(testdata("small16")) + " " + shell_quote(d / "poses.json") +

@@ -8,6 +8,7 @@
 #include "overlay_writer.hpp"
 #include "pose_writer.hpp"
 #include "replay_test_util.hpp"
+#include "../skip_policy.hpp"
 #include "truth_scoring.hpp"
 
 using namespace mrt::replay;
@@ -357,6 +358,9 @@ TEST_CASE("overlay PNGs are named after their frames", "[replay][overlay]") {
 }
 
 TEST_CASE("an overlay video gets every frame", "[replay][overlay][video]") {
+  // Decided before the writer runs, by OpenCV alone: a writer that fails
+  // where OpenCV itself writes FFV1 is a broken writer, not a missing codec.
+  if (!mrt_skip::ffv1_works(true)) MRT_SKIP_OR_FAIL("ffv1", "this OpenCV cannot write colour FFV1");
   TempDir d;
   OverlayWriter w;
   std::string err;
@@ -369,11 +373,9 @@ TEST_CASE("an overlay video gets every frame", "[replay][overlay][video]") {
   f.parts[0].pixels.assign(64 * 64, 90);
   FrameResult r;
   r.poses = {{32, 32, 0, 1, MRT_COLOR_RED, 1, 13}};
-  bool wrote = true;
-  for (int i = 0; i < 3 && wrote; ++i) wrote = w.write(f, r, err);
-  if (!wrote) {
-    WARN("no FFmpeg video writer here: " << err);
-    return;
+  for (int i = 0; i < 3; ++i) {
+    INFO("frame " << i << ": " << err);
+    REQUIRE(w.write(f, r, err));
   }
   REQUIRE(w.finish(err));
   cv::VideoCapture cap(path, cv::CAP_FFMPEG);
