@@ -45,6 +45,25 @@ struct CacheEnv {
   ~CacheEnv() { setenv("MRT_PROGRAM_CACHE", "off", 1); }
 };
 
+// Sets (or, given nullptr, unsets) an environment variable; restores it.
+struct EnvVar {
+  EnvVar(const char *name, const char *value) : name_(name) {
+    if (const char *old = std::getenv(name)) old_ = old, had_ = true;
+    if (value)
+      setenv(name, value, 1);
+    else
+      unsetenv(name);
+  }
+  ~EnvVar() {
+    if (had_)
+      setenv(name_.c_str(), old_.c_str(), 1);
+    else
+      unsetenv(name_.c_str());
+  }
+  std::string name_, old_;
+  bool had_ = false;
+};
+
 }  // namespace
 
 TEST_CASE("the program cache serves the second start-up and survives damage", "[cache]") {
@@ -83,10 +102,27 @@ TEST_CASE("the program cache serves the second start-up and survives damage", "[
 }
 
 TEST_CASE("MRT_PROGRAM_CACHE=off builds from source every time and stores nothing", "[cache]") {
-  const std::string dir = fresh_dir("cache-off");
-  CacheEnv env("off");
-  CHECK(mrt::cl::Runtime::create("pocl")->program_origin() == Origin::Source);
-  CHECK(mrt::cl::Runtime::create("pocl")->program_origin() == Origin::Source);
-  CHECK(entries(dir).empty());
-  CHECK_FALSE(mrt::cl::ProgramCache::from_environment().enabled());
+  // "off" leaves no folder to name, so the folders the library would
+  // otherwise choose are handed to it: $XDG_CACHE_HOME and $HOME.
+  const std::string xdg = fresh_dir("cache-off-xdg"), home = fresh_dir("cache-off-home");
+  EnvVar xdg_env("XDG_CACHE_HOME", xdg.c_str()), home_env("HOME", home.c_str());
+  {
+    CacheEnv env("off");
+    CHECK_FALSE(mrt::cl::ProgramCache::from_environment().enabled());
+    CHECK(mrt::cl::Runtime::create("pocl")->program_origin() == Origin::Source);
+    CHECK(mrt::cl::Runtime::create("pocl")->program_origin() == Origin::Source);
+    CHECK(entries(xdg).empty());
+    CHECK(entries(home).empty());
+  }
+  // The same folders with the cache on: the library does write there, so
+  // the empty folders above are the "off" at work, not a cache that went
+  // elsewhere.
+  {
+    EnvVar unset("MRT_PROGRAM_CACHE", nullptr);
+    REQUIRE(mrt::cl::ProgramCache::from_environment().dir() == xdg + "/mrt");
+    CHECK(mrt::cl::Runtime::create("pocl")->program_origin() == Origin::Source);
+    CHECK(entries(xdg + "/mrt").size() == 2);
+    CHECK(mrt::cl::Runtime::create("pocl")->program_origin() == Origin::Cache);
+    CHECK(entries(home).empty());
+  }
 }
