@@ -26,11 +26,17 @@ std::vector<std::string> frame_names(const std::string &dir) {
   return names;
 }
 
-mrt::tools::Summary run_set(const std::string &set, mrt_detector detector, int downscale) {
+struct SetResult {
+  mrt::tools::Summary summary;
+  WorstError worst;
+};
+
+SetResult run_set(const std::string &set, mrt_detector detector, int downscale) {
   const std::string dir = testdata(set);
   const auto names = frame_names(dir);
   REQUIRE(!names.empty());
   mrt::tools::Scorer scorer;
+  WorstError worst;
   for (const auto &name : names) {
     mrt::tools::Truth truth;
     mrt::tools::GrayImage img;
@@ -46,20 +52,20 @@ mrt::tools::Summary run_set(const std::string &set, mrt_detector detector, int d
     p.detector = detector;
     p.downscale = downscale;
     Tracker t = make_tracker(p);
-    scorer.add_frame(truth, scored(track(t.get(), img.pixels)));
+    const auto poses = scored(track(t.get(), img.pixels));
+    worst.add(truth, poses, scorer.add_frame(truth, poses));
   }
-  return scorer.summary();
+  return {scorer.summary(), worst};
 }
 
-void require_golden(const mrt::tools::Summary &s) {
-  INFO("P " << s.pooled_precision << " R " << s.pooled_recall << " ID " << s.id_accuracy << " pos "
-            << s.pos_rms_px << " head " << s.heading_rms_deg.value_or(-1) << " fp " << s.fp << " fn " << s.fn);
+void require_golden(const SetResult &r) {
+  const mrt::tools::Summary &s = r.summary;
+  INFO("P " << s.pooled_precision << " R " << s.pooled_recall << " ID " << s.id_accuracy << " fp " << s.fp
+            << " fn " << s.fn);
   CHECK(s.pooled_precision == 100.0);
   CHECK(s.pooled_recall == 100.0);
   CHECK(s.id_accuracy == 100.0);
-  CHECK(s.pos_rms_px <= 0.3);
-  REQUIRE(s.heading_rms_deg.has_value());
-  CHECK(*s.heading_rms_deg <= 1.5);
+  check_ideal_accuracy(s, r.worst);
 }
 
 }  // namespace

@@ -43,14 +43,21 @@ mrt_params params_for(const Rendered &r) {
   return p;
 }
 
-void check_summary(const mrt::tools::Summary &s, double min_pct) {
-  INFO("P " << s.pooled_precision << " R " << s.pooled_recall << " ID " << s.id_accuracy << " pos "
-            << s.pos_rms_px << " head " << s.heading_rms_deg.value_or(-1) << " fp " << s.fp << " fn " << s.fn);
+// Scores `poses` against the frame's truth: counts at least `min_pct`, and
+// the pose accuracy of ideal frames.
+void check_poses(const mrt::tools::Truth &truth, const std::vector<mrt_pose> &poses, double min_pct,
+                 double heading_rms_deg = 0.5) {
+  mrt::tools::Scorer scorer;
+  WorstError worst;
+  const auto sp = scored(poses);
+  worst.add(truth, sp, scorer.add_frame(truth, sp));
+  const mrt::tools::Summary s = scorer.summary();
+  INFO("P " << s.pooled_precision << " R " << s.pooled_recall << " ID " << s.id_accuracy << " fp " << s.fp
+            << " fn " << s.fn);
   CHECK(s.pooled_precision >= min_pct);
   CHECK(s.pooled_recall >= min_pct);
   CHECK(s.id_accuracy >= min_pct);
-  CHECK(s.pos_rms_px <= 0.3);
-  CHECK(s.heading_rms_deg.value_or(99) <= 1.5);
+  check_ideal_accuracy(s, worst, heading_rms_deg);
 }
 
 }  // namespace
@@ -71,9 +78,7 @@ TEST_CASE("rendered sets of 4..128 robots, both detectors and scales", "[golden]
         p.downscale = down;
         if (set.blue > 0) p.num_colors = 2;
         Tracker t = make_tracker(p);
-        mrt::tools::Scorer scorer;
-        scorer.add_frame(rr.truth, scored(track(t.get(), rr.frame.mosaic)));
-        check_summary(scorer.summary(), 99.9);
+        check_poses(rr.truth, track(t.get(), rr.frame.mosaic), 99.9, set.robots < 16 ? 0.75 : 0.5);
       }
     }
   }
@@ -93,9 +98,7 @@ TEST_CASE("128 robots with two ring colours get ids 0..127", "[rendered]") {
     blue += q.color == MRT_COLOR_BLUE;
   }
   CHECK(blue > 32);
-  mrt::tools::Scorer scorer;
-  scorer.add_frame(r.truth, scored(poses));
-  check_summary(scorer.summary(), 99.9);
+  check_poses(r.truth, poses, 99.9);
 }
 
 TEST_CASE("four camera tiles give the frame's poses, seam robots once", "[rendered][tiles]") {
@@ -130,9 +133,7 @@ TEST_CASE("four camera tiles give the frame's poses, seam robots once", "[render
   for (const auto &g : r.truth.robots)
     on_seam += std::abs(g.x - tw) < r.scene.radius_px || std::abs(g.y - th) < r.scene.radius_px;
   CHECK(on_seam >= 2);
-  mrt::tools::Scorer scorer;
-  scorer.add_frame(r.truth, scored(poses));
-  check_summary(scorer.summary(), 100.0);
+  check_poses(r.truth, poses, 100.0);
 }
 
 TEST_CASE("a too-small pose array reports the count needed", "[rendered]") {
