@@ -87,10 +87,15 @@ void report(const char* what, const Outcome& o) {
   for (size_t i = 0; i < o.notes.size() && i < 12; ++i) std::printf("    %s\n", o.notes[i].c_str());
 }
 
-void check_accuracy(const Outcome& o, double pos_rms = 0.3, double head_rms = 1.5) {
+// The RMS with margin over what the decoder achieves on ideal frames
+// (0.018..0.032 px, 0.20..0.32 deg), and every single robot within 1 px
+// and 5 degrees, which an RMS over hundreds of robots would not notice.
+void check_accuracy(const Outcome& o, double pos_rms = 0.05, double head_rms = 0.5) {
   CHECK(o.misses == 0);
   CHECK(o.stats.pos_rms() <= pos_rms);
   CHECK(o.stats.head_rms_deg() <= head_rms);
+  CHECK(o.stats.pos_max <= 1.0);
+  CHECK(o.stats.head_max <= 5.0);
   CHECK(o.stats.id_ok == o.stats.n);
 }
 
@@ -126,7 +131,7 @@ TEST_CASE("rendered: noisier, blurrier frames with uneven camera gains", "[decod
     decode_scene(s, 1, 0.3, rng, o);
   }
   report("R=13 noise 6 blur 1.0", o);
-  check_accuracy(o);
+  check_accuracy(o, 0.1, 1.0);  // not ideal: measured 0.037 px, 0.40 deg
 }
 
 TEST_CASE("rendered: markers too small for their blur are unknown, not misread", "[decode][rendered]") {
@@ -286,10 +291,8 @@ TEST_CASE("rendered: rings cut by the frame border", "[decode][rendered]") {
   Outcome o;
   decode_scene(s, 1, 0.2, rng, o);
   report("border-cut rings R=13", o);
-  CHECK(o.misses == 0);
-  CHECK(o.stats.id_ok == o.stats.n);
-  CHECK(o.stats.pos_rms() <= 0.3);
-  CHECK(o.stats.head_rms_deg() <= 1.5);
+  // Part of each ring is off the frame: measured 0.022 px, 0.53 deg RMS.
+  check_accuracy(o, 0.05, 1.0);
 }
 
 TEST_CASE("rendered: blue rings with two colours, and colour mismatch rejected", "[decode][rendered]") {

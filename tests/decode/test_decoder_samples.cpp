@@ -86,8 +86,12 @@ void check_set(const std::string& set, size_t expected_frames) {
                 r.stats.pos_max, r.stats.head_rms_deg(), r.stats.head_max, 100 * r.stats.id_rate(),
                 1e6 * r.seconds / std::max(1, r.trials));
     CHECK(r.misses == 0);
-    CHECK(r.stats.pos_rms() <= 0.3);
-    CHECK(r.stats.head_rms_deg() <= 1.5);
+    // Measured: small16 0.023 px / 0.19 deg, arena64 0.021 / 0.26,
+    // rggb-r17 0.034 / 0.12; the worst robot 0.074 px, 1.43 deg.
+    CHECK(r.stats.pos_rms() <= 0.05);
+    CHECK(r.stats.head_rms_deg() <= 0.5);
+    CHECK(r.stats.pos_max <= 1.0);
+    CHECK(r.stats.head_max <= 5.0);
     CHECK(r.stats.id_ok == r.stats.n);
   }
 }
