@@ -10,6 +10,7 @@
 #include "decode/decode_all.hpp"
 #include "decode/pose_decoder.hpp"
 #include "marker_renderer.hpp"
+#include "robot_once.hpp"
 #include "test_support.hpp"
 
 using namespace mrt::decode;
@@ -366,6 +367,11 @@ TEST_CASE("rendered: tiled source decodes robots on the camera seams", "[decode]
     CHECK(a[i].heading == b[i].heading);
     CHECK(a[i].id == b[i].id);
   }
+  // Equal to the untiled decode is not enough: both could be wrong the same
+  // way. Each seam robot is decoded once, where the scene put it.
+  std::vector<mrt_test::TruthRobot> truth;
+  for (const auto& r : s.robots) truth.push_back({r.id, r.x, r.y, r.heading, 0});
+  mrt_test::check_each_robot_once(truth, b, 1.0, 5.0);
 }
 
 TEST_CASE("rendered: distractors are rejected", "[decode][rendered]") {

@@ -10,6 +10,7 @@
 
 #include "decode/decode_all.hpp"
 #include "decode/pose_decoder.hpp"
+#include "robot_once.hpp"
 #include "test_support.hpp"
 
 using namespace mrt::decode;
@@ -169,8 +170,12 @@ TEST_CASE("decode_all on the arena frames finds every robot once", "[decode][sam
     clusters.push_back(cluster_at(std::nan(""), 5));
     const auto one = decode_all(src, config_of(f), clusters, 1).poses;
     const auto many = decode_all(src, config_of(f), clusters, 0).poses;
+    INFO(f.name);
     REQUIRE(one.size() == f.robots.size());
     REQUIRE(many.size() == one.size());
+    // Once each, by ID and place: not a count that a duplicate and a miss
+    // could make up.
+    mrt_test::check_each_robot_once(f.robots, one, 1.0, 5.0);
     for (size_t i = 0; i < one.size(); ++i) {
       CHECK(one[i].id == many[i].id);
       CHECK(one[i].x == many[i].x);

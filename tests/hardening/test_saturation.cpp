@@ -128,9 +128,18 @@ TEST_CASE("1000 robots: all found, none lost to a fixed-size buffer", "[hardenin
     mrt::tools::Scorer scorer;
     const mrt::tools::FrameScore f = scorer.add_frame(s.truth, scored(o.poses));
     INFO("tp " << f.tp << " fp " << f.fp << " fn " << f.fn << " ids " << f.id_correct);
-    CHECK(f.tp >= 990);
-    CHECK(f.fp <= 5);
-    CHECK(f.id_correct >= f.tp - 5);
+    // All found: every one of the 1000 truth robots matched, at its pose
+    // and with its ID, not a count that 10 misses and a few strays could
+    // make up.
+    CHECK(f.tp == 1000);
+    CHECK(f.fn == 0);
+    CHECK(f.fp == 0);
+    CHECK(f.id_correct == 1000);
+    WorstError worst;
+    worst.add(s.truth, scored(o.poses), f);
+    INFO("worst robot: " << worst.pos_px << " px, " << worst.heading_deg << " deg");
+    CHECK(worst.pos_px <= 1.0);
+    CHECK(worst.heading_deg <= 5.0);
 
     // max_robots below the count: exactly max_robots, and the flag.
     p.max_robots = 300;
