@@ -26,7 +26,9 @@ class CellTable {
 
   // Index of `key`, inserting `next` when absent; sets `inserted`.
   uint32_t find_or_insert(uint64_t key, uint32_t next, bool& inserted) {
+    ++lookups;
     for (size_t i = slot(key);; i = (i + 1) & mask_) {
+      ++probes;
       if (keys_[i] == key) {
         inserted = false;
         return values_[i];
@@ -42,11 +44,16 @@ class CellTable {
 
   // Index of `key`, or -1.
   int64_t find(uint64_t key) const {
+    ++lookups;
     for (size_t i = slot(key);; i = (i + 1) & mask_) {
+      ++probes;
       if (keys_[i] == key) return values_[i];
       if (keys_[i] == kEmpty) return -1;
     }
   }
+
+  // Counted for ClusterWork.
+  mutable uint64_t lookups = 0, probes = 0;
 
  private:
   size_t slot(uint64_t key) const {
@@ -98,7 +105,7 @@ int box_gap(const Box& a, const Box& b) {
 }  // namespace
 
 std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int scale,
-                                        float link_distance_px) {
+                                        float link_distance_px, ClusterWork* work) {
   std::vector<Cluster> out;
   if (!cand || n == 0) return out;
   scale = std::max(scale, 1);
@@ -153,6 +160,7 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
 
   std::vector<uint32_t> parent(cells);
   std::iota(parent.begin(), parent.end(), 0u);
+  uint64_t cell_pairs = 0, candidate_pairs = 0;
   if (max_link >= 0) {
     // Half of the 8-neighbourhood: each adjacent pair of cells is seen once.
     static const int kNeighbours[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
@@ -168,12 +176,14 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
         const uint32_t o = static_cast<uint32_t>(other);
         if (find_root(parent, c) == find_root(parent, o)) continue;
         if (box_gap(box[c], box[o]) > max_link) continue;
+        ++cell_pairs;
         // One linking pair is enough: each cell is already one component.
         bool linked = false;
         for (uint32_t a = start[c]; a < start[c + 1] && !linked; ++a) {
           const Candidate& p = cand[order[a]];
           for (uint32_t b = start[o]; b < start[o + 1]; ++b) {
             const Candidate& q = cand[order[b]];
+            ++candidate_pairs;
             if (std::abs(p.x - q.x) <= max_link && std::abs(p.y - q.y) <= max_link) {
               linked = true;
               break;
@@ -184,6 +194,7 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
       }
     }
   }
+  if (work) *work = {table.lookups, table.probes, cell_pairs, candidate_pairs};
 
   // Integer sums keep the means exact, hence independent of input order.
   struct Acc {

@@ -36,12 +36,20 @@ struct Cluster {
 // candidates link when max(|dx|, |dy|) * scale < link_distance_px.
 // Expected O(n): grid hashing and union-find. The result depends only on the
 // set of candidates, not their order, and is sorted by (color, y, x).
+// The work one call did, counted where `work` is given (tests bound it
+// against the promise above instead of timing it): slots looked at in the
+// cell hash table, cell pairs examined, and candidate pairs compared.
+struct ClusterWork {
+  uint64_t hash_lookups = 0, hash_probes = 0, cell_pairs = 0, candidate_pairs = 0;
+};
+
 std::vector<Cluster> cluster_candidates(const Candidate* candidates, size_t count, int scale,
-                                        float link_distance_px);
+                                        float link_distance_px, ClusterWork* work = nullptr);
 
 inline std::vector<Cluster> cluster_candidates(const std::vector<Candidate>& candidates,
-                                               int scale, float link_distance_px) {
-  return cluster_candidates(candidates.data(), candidates.size(), scale, link_distance_px);
+                                               int scale, float link_distance_px,
+                                               ClusterWork* work = nullptr) {
+  return cluster_candidates(candidates.data(), candidates.size(), scale, link_distance_px, work);
 }
 
 }  // namespace decode

@@ -133,8 +133,12 @@ TEST_CASE("clustering: result does not depend on candidate order", "[decode][clu
   }
 }
 
-TEST_CASE("clustering: 1M candidates quickly", "[decode][cluster]") {
+TEST_CASE("clustering: 1M candidates in linear work", "[decode][cluster]") {
   // A dense 1000 x 1000 block (one huge component) plus 100k scattered ones.
+  // Not timed (wall clock differs by machine, load and sanitizer build):
+  // the work the call counts is bounded by what its design promises,
+  // expected O(n). A quadratic pass over the block's million candidates
+  // would compare ~5e11 pairs.
   std::vector<Candidate> v;
   v.reserve(1100000);
   for (int y = 0; y < 1000; ++y)
@@ -142,11 +146,33 @@ TEST_CASE("clustering: 1M candidates quickly", "[decode][cluster]") {
   std::mt19937 rng(9);
   std::uniform_int_distribution<int> pos(2000, 65535);
   for (int i = 0; i < 100000; ++i) v.push_back(cand(pos(rng), pos(rng), 5));
+  mrt::decode::ClusterWork work;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto c = cluster_candidates(v, 1, 10.0f);
+  const auto c = cluster_candidates(v, 1, 10.0f, &work);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[decode] clustering of %zu candidates: %.1f ms, %zu clusters\n", v.size(), 1e3 * s, c.size());
-  CHECK(s < 1.5);
+  std::printf("[decode] clustering of %zu candidates: %.1f ms, %zu clusters; %llu hash lookups, %llu probes, "
+              "%llu cell pairs, %llu candidate pairs\n",
+              v.size(), 1e3 * s, c.size(), (unsigned long long)work.hash_lookups,
+              (unsigned long long)work.hash_probes, (unsigned long long)work.cell_pairs,
+              (unsigned long long)work.candidate_pairs);
+  const uint64_t n = v.size();
+  // Cells of side 10 (link distance 10 px at scale 1): one insert per
+  // candidate, four neighbour look-ups per cell.
+  const uint64_t side = 10;
+  CHECK(work.hash_lookups <= 5 * n);
+  CHECK(work.hash_lookups >= n);
+  // A table at most half full: a few probes per look-up on average, not a
+  // scan of clustered slots.
+  CHECK(work.hash_probes <= 3 * work.hash_lookups);
+  // At most four neighbour cells per cell, and at most side^2 distinct
+  // positions in a cell: every candidate meets at most 4 side^2 others.
+  CHECK(work.cell_pairs <= 4 * n);
+  CHECK(work.candidate_pairs <= 4 * side * side * n);
+  // What the early exit on the first linking pair achieves on this input:
+  // 10.9M comparisons (about 10 per candidate, 1055 per cell pair of
+  // 100 x 100 possible); twice that is a regression, not noise (the count
+  // does not depend on the machine).
+  CHECK(work.candidate_pairs <= 20 * n);
   REQUIRE(c.size() > 1000);
   const auto big = std::max_element(c.begin(), c.end(), [](const Cluster& a, const Cluster& b) {
     return a.support < b.support;

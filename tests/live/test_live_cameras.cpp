@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <map>
+#include <sstream>
 #include <regex>
 #include <set>
 #include <filesystem>
@@ -43,6 +44,22 @@ std::vector<std::string> live_command(const std::vector<std::string>& extra) {
   a.insert(a.end(), extra.begin(), extra.end());
   for (int c = 0; c < kCameras; ++c) a.push_back(camera_address(c));
   return a;
+}
+
+// The kernel's count of UDP datagrams dropped for a full socket receive
+// buffer (RcvbufErrors in /proc/net/snmp, for the whole network namespace);
+// -1 when it cannot be read.
+long udp_receive_buffer_errors() {
+  std::ifstream in("/proc/net/snmp");
+  std::string names, values;
+  while (std::getline(in, names)) {
+    if (names.rfind("Udp: ", 0) != 0 || !std::getline(in, values)) continue;
+    std::istringstream n(names), v(values);
+    std::string name, value;
+    while (n >> name && v >> value)
+      if (name == "RcvbufErrors") return std::stol(value);
+  }
+  return -1;
 }
 
 // "camera N: C frames completed (...), D dropped, M packets missing, ...,
@@ -303,9 +320,11 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     extra.insert(extra.end(), {"--publish", "127.0.0.1:" + std::to_string(sink.port()),
                                "--publish-scale", "2"});
   }
+  const long kernel_drops_before = udp_receive_buffer_errors();
   Child live(live_command(extra), tmp / "out.txt", tmp / "err.txt");
   const int rc = live.wait(90);
   sink.finish();
+  const long kernel_drops = udp_receive_buffer_errors() - kernel_drops_before;
   const std::string err = read_text(tmp / "err.txt");
   INFO(err);
   REQUIRE(rc == 0);
@@ -318,8 +337,18 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     for (const auto& [c, s] : cams) {
       INFO("camera " << c);
       CHECK(s.completed >= 50);
-      CHECK(s.dropped == 0);
-      CHECK(s.missing == 0);
+      // No loss is simulated here: a frame may only be lost where the
+      // kernel dropped a datagram for a full socket buffer (a loaded
+      // machine), and each such frame costs at least one of those. Where
+      // the kernel dropped nothing, mrt-live must have every frame.
+      REQUIRE(kernel_drops_before >= 0);
+      INFO("kernel UDP receive buffer drops during the run: " << kernel_drops);
+      CHECK(s.dropped <= kernel_drops);
+      CHECK(s.missing <= kernel_drops);
+      if (kernel_drops == 0) {
+        CHECK(s.dropped == 0);
+        CHECK(s.missing == 0);
+      }
     }
     const DropCheck drops = check_drops(arena, cams, lines);
     INFO(drops.text);

@@ -75,16 +75,28 @@ TEST_CASE("the bounded queue keeps order and stops on cancel", "[replay][queue]"
   CHECK(expected == 100);
   CHECK(refused == 0);
 
+  // Order by events, not by a sleep that the blocked thread may not have
+  // reached yet: a shared tick orders "main cancels" against "the second
+  // push returns". A push that did not block on the full queue returns
+  // before main's tick (main waits for the first push, then gives the
+  // thread time to reach the second); one that blocks returns after it.
   BoundedQueue<int> c(1);
+  std::atomic<int> tick{0}, first_done{0}, second_returned{0}, cancel_tick{0};
   std::atomic<bool> first{false}, second{true};
   std::thread blocked([&] {
     first = c.push(1);
+    first_done = ++tick;
     second = c.push(2);  // blocks on the full queue until cancel()
+    second_returned = ++tick;
   });
+  while (first_done.load() == 0) std::this_thread::yield();
+  // Not a check: only room for a push that does not block to return.
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  cancel_tick = ++tick;
   c.cancel();
   blocked.join();
   CHECK(first);
   CHECK_FALSE(second);
+  CHECK(second_returned > cancel_tick);
   CHECK_FALSE(c.pop());
 }
