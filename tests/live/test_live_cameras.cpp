@@ -352,12 +352,18 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     }
     const DropCheck drops = check_drops(arena, cams, lines);
     INFO(drops.text);
-    // No camera frame is used twice: frame IDs only grow.
-    std::vector<uint64_t> last(kCameras, 0);
+    // No camera frame is used twice: frame IDs only grow, counted on past
+    // the 16-bit wrap (..., 65535, 1, 2, ...: the simulator starts at 65401,
+    // so a slow start-up sees the wrap within the run).
+    std::vector<uint64_t> last(kCameras, 0), raw_last(kCameras, 0), wraps(kCameras, 0);
     for (const auto& l : lines)
       for (int c = 0; c < kCameras; ++c) {
         REQUIRE_FALSE(l["cameras"][c].is_null());
-        const uint64_t id = l["cameras"][c]["frame_id"].get<uint64_t>();
+        const uint64_t raw = l["cameras"][c]["frame_id"].get<uint64_t>();
+        if (raw < raw_last[c] && raw_last[c] - raw > 32768) ++wraps[c];
+        raw_last[c] = raw;
+        const uint64_t id = raw + 65535 * wraps[c];
+        INFO("camera " << c << " frame ID " << raw << " after " << wraps[c] << " wraps");
         CHECK(id > last[c]);
         last[c] = id;
       }
