@@ -600,20 +600,28 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   // The numbers are the point of the run: always shown.
   std::printf("%s\n", err.c_str());
   REQUIRE(rc == 0);
+  // Warm after the first 30 s (PoCL, buffers and the pose vectors warm
+  // up), or half the run if shorter; the leak check runs whenever 20 s or
+  // more are left after that, the default 60 s run included.
+  const double warm_s = std::min(30.0, seconds / 2);
+  const bool leak_check = seconds - warm_s >= 20;
+  if (leak_check) REQUIRE(rss.size() >= 2);
   if (!rss.empty()) {
-    // After the first 30 s (PoCL, buffers and the pose vectors warm up).
     long warm = rss.front().second, peak = 0;
     for (const auto& [t, kb] : rss) {
-      if (t <= 30) warm = kb;
+      if (t <= warm_s) warm = kb;
       peak = std::max(peak, kb);
     }
-    std::printf("soak: mrt-live RSS %zu samples: first %.1f MiB, at 30 s %.1f MiB, last %.1f MiB "
-                "(%.0f s), max %.1f MiB, growth after 30 s %+.1f MiB\n",
-                rss.size(), rss.front().second / 1024.0, warm / 1024.0, rss.back().second / 1024.0,
-                rss.back().first, peak / 1024.0, (rss.back().second - warm) / 1024.0);
+    std::printf("soak: mrt-live RSS %zu samples: first %.1f MiB, at %.0f s %.1f MiB, last %.1f MiB "
+                "(%.0f s), max %.1f MiB, growth after %.0f s %+.1f MiB\n",
+                rss.size(), rss.front().second / 1024.0, warm_s, warm / 1024.0, rss.back().second / 1024.0,
+                rss.back().first, peak / 1024.0, warm_s, (rss.back().second - warm) / 1024.0);
     // Flat: the latency samples kept for the summary's percentiles are
     // 8 bytes a frame; anything past a few MiB is a leak.
-    if (seconds >= 120) CHECK(rss.back().second - warm < 16 * 1024);
+    if (leak_check) {
+      CHECK(rss.back().first - warm_s >= 15);  // the check spans the run, not its last seconds
+      CHECK(rss.back().second - warm < 16 * 1024);
+    }
   }
   const auto cams = summary_of(err);
   REQUIRE(cams.size() == kCameras);
