@@ -15,6 +15,7 @@ test_kernels = executable('test_kernels',
     'test_compact_kernel.cpp',
     'test_kernel_timings.cpp',
     'test_kernel_args.cpp',
+    'test_circle_offsets.cpp',
   ),
   # The kernel files themselves, for the forms the library does not embed
   # (test_kernel_args.cpp: the FPGA form through its check shim).
