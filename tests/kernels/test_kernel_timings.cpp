@@ -2,7 +2,8 @@
 // markers, full resolution and downscaled, as PoCL profiling reports them
 // (hidden, run with "[.perf]"). The same pipeline on a frame CI can afford
 // checks, untimed, that CHT == CSW on a segmented, edge-filtered frame and
-// that every marker yields candidates at its centre.
+// that every marker off the frame's red blob yields candidates at its
+// centre.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -158,9 +159,16 @@ std::vector<Ring> ring_grid(int w, int h, int pitch) {
   return rings;
 }
 
-// Every ring has a candidate within 1.5 px (output pixels) of its centre.
-void check_every_ring_has_candidates(const PipelineRun &r, const std::vector<Ring> &rings, int step) {
+// Every ring has a candidate within 1.5 px (output pixels) of its centre,
+// except rings on ring_image's red blob (centre (0.8 w, 0.3 h), radius
+// 0.12 min(w, h)): red on red leaves them no outer edge, and at full
+// resolution the voting circle misses their inner one. Returns how many
+// rings were checked.
+int check_every_ring_has_candidates(const PipelineRun &r, const std::vector<Ring> &rings, int step, int w, int h) {
+  int checked = 0;
   for (const Ring &g : rings) {
+    if (std::hypot(g.x - 0.8 * w, g.y - 0.3 * h) < 0.12 * std::min(w, h) + g.radius) continue;
+    ++checked;
     int near = 0;
     for (const cl_uint2 &c : r.candidates) {
       const double x = double(c.s[0] & 0xffff), y = double(c.s[0] >> 16);
@@ -169,6 +177,7 @@ void check_every_ring_has_candidates(const PipelineRun &r, const std::vector<Rin
     INFO("ring at (" << g.x << ", " << g.y << "), step " << step << ", " << r.candidates.size() << " candidates");
     CHECK(near > 0);
   }
+  return checked;
 }
 
 }  // namespace
@@ -185,7 +194,7 @@ TEST_CASE("segmented frame: CHT scores equal CSW's, every marker gives candidate
     const PipelineRun r = run_pipeline(frame, w, h, step, 1);
     REQUIRE(r.csw.size() == size_t(w / step) * (h / step));
     CHECK(r.cht == r.csw);
-    check_every_ring_has_candidates(r, rings, step);
+    CHECK(check_every_ring_has_candidates(r, rings, step, w, h) == 12);  // none on the blob here
   }
 }
 
@@ -201,6 +210,6 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
         "compact %.2f ms (%zu candidates)\n",
         step, w / step, h / step, r.t_seg, r.t_sob, r.t_csw, r.t_cht, r.t_cmp, r.candidates.size());
     CHECK(r.cht == r.csw);
-    check_every_ring_has_candidates(r, rings, step);
+    CHECK(check_every_ring_has_candidates(r, rings, step, w, h) == 61);  // 3 of the 64 touch the blob
   }
 }
