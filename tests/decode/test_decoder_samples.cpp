@@ -10,6 +10,7 @@
 
 #include "decode/decode_all.hpp"
 #include "decode/pose_decoder.hpp"
+#include "robot_once.hpp"
 #include "test_support.hpp"
 
 using namespace mrt::decode;
@@ -86,8 +87,12 @@ void check_set(const std::string& set, size_t expected_frames) {
                 r.stats.pos_max, r.stats.head_rms_deg(), r.stats.head_max, 100 * r.stats.id_rate(),
                 1e6 * r.seconds / std::max(1, r.trials));
     CHECK(r.misses == 0);
-    CHECK(r.stats.pos_rms() <= 0.3);
-    CHECK(r.stats.head_rms_deg() <= 1.5);
+    // Measured: small16 0.023 px / 0.19 deg, arena64 0.021 / 0.26,
+    // rggb-r17 0.034 / 0.12; the worst robot 0.074 px, 1.43 deg.
+    CHECK(r.stats.pos_rms() <= 0.05);
+    CHECK(r.stats.head_rms_deg() <= 0.5);
+    CHECK(r.stats.pos_max <= 1.0);
+    CHECK(r.stats.head_max <= 5.0);
     CHECK(r.stats.id_ok == r.stats.n);
   }
 }
@@ -165,8 +170,12 @@ TEST_CASE("decode_all on the arena frames finds every robot once", "[decode][sam
     clusters.push_back(cluster_at(std::nan(""), 5));
     const auto one = decode_all(src, config_of(f), clusters, 1).poses;
     const auto many = decode_all(src, config_of(f), clusters, 0).poses;
+    INFO(f.name);
     REQUIRE(one.size() == f.robots.size());
     REQUIRE(many.size() == one.size());
+    // Once each, by ID and place: not a count that a duplicate and a miss
+    // could make up.
+    mrt_test::check_each_robot_once(f.robots, one, 1.0, 5.0);
     for (size_t i = 0; i < one.size(); ++i) {
       CHECK(one[i].id == many[i].id);
       CHECK(one[i].x == many[i].x);

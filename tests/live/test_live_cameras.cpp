@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <map>
+#include <sstream>
 #include <regex>
 #include <set>
 #include <filesystem>
@@ -43,6 +44,22 @@ std::vector<std::string> live_command(const std::vector<std::string>& extra) {
   a.insert(a.end(), extra.begin(), extra.end());
   for (int c = 0; c < kCameras; ++c) a.push_back(camera_address(c));
   return a;
+}
+
+// The kernel's count of UDP datagrams dropped for a full socket receive
+// buffer (RcvbufErrors in /proc/net/snmp, for the whole network namespace);
+// -1 when it cannot be read.
+long udp_receive_buffer_errors() {
+  std::ifstream in("/proc/net/snmp");
+  std::string names, values;
+  while (std::getline(in, names)) {
+    if (names.rfind("Udp: ", 0) != 0 || !std::getline(in, values)) continue;
+    std::istringstream n(names), v(values);
+    std::string name, value;
+    while (n >> name && v >> value)
+      if (name == "RcvbufErrors") return std::stol(value);
+  }
+  return -1;
 }
 
 // "camera N: C frames completed (...), D dropped, M packets missing, ...,
@@ -303,9 +320,11 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     extra.insert(extra.end(), {"--publish", "127.0.0.1:" + std::to_string(sink.port()),
                                "--publish-scale", "2"});
   }
+  const long kernel_drops_before = udp_receive_buffer_errors();
   Child live(live_command(extra), tmp / "out.txt", tmp / "err.txt");
   const int rc = live.wait(90);
   sink.finish();
+  const long kernel_drops = udp_receive_buffer_errors() - kernel_drops_before;
   const std::string err = read_text(tmp / "err.txt");
   INFO(err);
   REQUIRE(rc == 0);
@@ -318,17 +337,33 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     for (const auto& [c, s] : cams) {
       INFO("camera " << c);
       CHECK(s.completed >= 50);
-      CHECK(s.dropped == 0);
-      CHECK(s.missing == 0);
+      // No loss is simulated here: a frame may only be lost where the
+      // kernel dropped a datagram for a full socket buffer (a loaded
+      // machine), and each such frame costs at least one of those. Where
+      // the kernel dropped nothing, mrt-live must have every frame.
+      REQUIRE(kernel_drops_before >= 0);
+      INFO("kernel UDP receive buffer drops during the run: " << kernel_drops);
+      CHECK(s.dropped <= kernel_drops);
+      CHECK(s.missing <= kernel_drops);
+      if (kernel_drops == 0) {
+        CHECK(s.dropped == 0);
+        CHECK(s.missing == 0);
+      }
     }
     const DropCheck drops = check_drops(arena, cams, lines);
     INFO(drops.text);
-    // No camera frame is used twice: frame IDs only grow.
-    std::vector<uint64_t> last(kCameras, 0);
+    // No camera frame is used twice: frame IDs only grow, counted on past
+    // the 16-bit wrap (..., 65535, 1, 2, ...: the simulator starts at 65401,
+    // so a slow start-up sees the wrap within the run).
+    std::vector<uint64_t> last(kCameras, 0), raw_last(kCameras, 0), wraps(kCameras, 0);
     for (const auto& l : lines)
       for (int c = 0; c < kCameras; ++c) {
         REQUIRE_FALSE(l["cameras"][c].is_null());
-        const uint64_t id = l["cameras"][c]["frame_id"].get<uint64_t>();
+        const uint64_t raw = l["cameras"][c]["frame_id"].get<uint64_t>();
+        if (raw < raw_last[c] && raw_last[c] - raw > 32768) ++wraps[c];
+        raw_last[c] = raw;
+        const uint64_t id = raw + 65535 * wraps[c];
+        INFO("camera " << c << " frame ID " << raw << " after " << wraps[c] << " wraps");
         CHECK(id > last[c]);
         last[c] = id;
       }
@@ -565,20 +600,28 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   // The numbers are the point of the run: always shown.
   std::printf("%s\n", err.c_str());
   REQUIRE(rc == 0);
+  // Warm after the first 30 s (PoCL, buffers and the pose vectors warm
+  // up), or half the run if shorter; the leak check runs whenever 20 s or
+  // more are left after that, the default 60 s run included.
+  const double warm_s = std::min(30.0, seconds / 2);
+  const bool leak_check = seconds - warm_s >= 20;
+  if (leak_check) REQUIRE(rss.size() >= 2);
   if (!rss.empty()) {
-    // After the first 30 s (PoCL, buffers and the pose vectors warm up).
     long warm = rss.front().second, peak = 0;
     for (const auto& [t, kb] : rss) {
-      if (t <= 30) warm = kb;
+      if (t <= warm_s) warm = kb;
       peak = std::max(peak, kb);
     }
-    std::printf("soak: mrt-live RSS %zu samples: first %.1f MiB, at 30 s %.1f MiB, last %.1f MiB "
-                "(%.0f s), max %.1f MiB, growth after 30 s %+.1f MiB\n",
-                rss.size(), rss.front().second / 1024.0, warm / 1024.0, rss.back().second / 1024.0,
-                rss.back().first, peak / 1024.0, (rss.back().second - warm) / 1024.0);
+    std::printf("soak: mrt-live RSS %zu samples: first %.1f MiB, at %.0f s %.1f MiB, last %.1f MiB "
+                "(%.0f s), max %.1f MiB, growth after %.0f s %+.1f MiB\n",
+                rss.size(), rss.front().second / 1024.0, warm_s, warm / 1024.0, rss.back().second / 1024.0,
+                rss.back().first, peak / 1024.0, warm_s, (rss.back().second - warm) / 1024.0);
     // Flat: the latency samples kept for the summary's percentiles are
     // 8 bytes a frame; anything past a few MiB is a leak.
-    if (seconds >= 120) CHECK(rss.back().second - warm < 16 * 1024);
+    if (leak_check) {
+      CHECK(rss.back().first - warm_s >= 15);  // the check spans the run, not its last seconds
+      CHECK(rss.back().second - warm < 16 * 1024);
+    }
   }
   const auto cams = summary_of(err);
   REQUIRE(cams.size() == kCameras);
