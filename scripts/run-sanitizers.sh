@@ -39,7 +39,9 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   # would drown the report, and the decode is where our threads are.
   # The same build holds mrt-live (aravis and publishing on) for the live run
   # below.
-  [ -d build-tsan ] || meson setup build-tsan "${setup_opts[@]}" -Daravis=auto -Dpublish=auto \
+  live_features=(-Daravis=auto -Dpublish=auto)
+  [ "${MRT_REQUIRE_ALL:-0}" = 1 ] && live_features=(-Daravis=enabled -Dpublish=enabled)
+  [ -d build-tsan ] || meson setup build-tsan "${setup_opts[@]}" "${live_features[@]}" \
     -Db_sanitize=thread
   live_targets=()
   if meson introspect build-tsan --targets | grep -q '"name": "mrt-live"'; then
@@ -81,5 +83,10 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
     [ "$rc" = 0 ] || { echo "live tests failed with mrt-live under ThreadSanitizer" >&2; exit 1; }
   else
     echo "== ThreadSanitizer: mrt-live not built (aravis missing), live run skipped"
+    # In CI every suite is required.
+    if [ "${MRT_REQUIRE_ALL:-0}" = 1 ]; then
+      echo "run-sanitizers: mrt-live is required (MRT_REQUIRE_ALL=1) but aravis is missing" >&2
+      exit 1
+    fi
   fi
 fi

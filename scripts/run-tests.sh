@@ -1,8 +1,28 @@
 #!/usr/bin/env bash
 # Builds mrt and runs the whole test suite on PoCL (the README's test command).
+# With MRT_REQUIRE_ALL=1 (as .ci/run sets it) every optional part is
+# required: the build fails, naming the dependency, rather than leave out the
+# suites that need Catch2, aravis or protobuf-c.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ -d build ] || meson setup build
+features=()
+if [ "${MRT_REQUIRE_ALL:-0}" = 1 ]; then
+  features=(-Dtests=enabled -Daravis=enabled -Dpublish=enabled)
+fi
+if [ -d build ]; then
+  # An existing build dir is reconfigured, so that it holds what is asked.
+  [ "${#features[@]}" -eq 0 ] || meson configure build "${features[@]}"
+else
+  meson setup build "${features[@]}"
+fi
 ninja -C build -j"$(nproc)"
 export POCL_CACHE_DIR="$PWD/build/pocl-cache"
 meson test -C build --print-errorlogs --num-processes 1 "$@"
+# A run that ran nothing (a suite list that matched no test, a build that
+# left the tests out) is not a pass.
+ran=$(python3 -c 'import json,sys; print(sum(1 for _ in open(sys.argv[1])))' build/meson-logs/testlog.json)
+if [ "$ran" -eq 0 ]; then
+  echo "run-tests: no test ran" >&2
+  exit 1
+fi
+echo "run-tests: $ran test(s) ran"
