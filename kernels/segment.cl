@@ -222,6 +222,37 @@ MRT_INLINE mrt_vint mrt_in_range_vec(mrt_vint r, mrt_vint g, mrt_vint b, uint lo
   return vs_ok & h_ok;
 }
 
+// White balance: per region of the frame, channel gains in fixed point
+// (MRT_WB_ONE = 1.0), packed R | G << 10 | B << 20 into one uint of the
+// wb_gains table (src/detect/white_balance.hpp packs them). Regions are
+// wb_region_width x wb_region_height full-resolution pixels, multiples of
+// the largest item, so each item lies in one region and reads one entry.
+#define MRT_WB_SHIFT 8
+#define MRT_WB_ONE (1 << MRT_WB_SHIFT)
+#define MRT_WB_FIELD_BITS 10
+#define MRT_WB_FIELD_MASK ((1u << MRT_WB_FIELD_BITS) - 1u)
+#define MRT_WB_IDENTITY \
+  ((uint)MRT_WB_ONE | ((uint)MRT_WB_ONE << MRT_WB_FIELD_BITS) | ((uint)MRT_WB_ONE << (2 * MRT_WB_FIELD_BITS)))
+
+MRT_INLINE int mrt_wb_gain(uint wb, int channel) {
+  return (int)((wb >> (channel * MRT_WB_FIELD_BITS)) & MRT_WB_FIELD_MASK);
+}
+
+// The gains entry of the region holding full-resolution pixel (x, y).
+MRT_INLINE uint mrt_region_gains(__global const uint* wb_gains, int wb_cols, int wb_rows, int wb_region_width,
+                                 int wb_region_height, int x, int y) {
+  int col = mrt_min(x / wb_region_width, wb_cols - 1);
+  int row = mrt_min(y / wb_region_height, wb_rows - 1);
+  return wb_gains[row * wb_cols + col];
+}
+
+// A debayered channel times its gain, rounded, clipped at 255: with gain
+// MRT_WB_ONE the channel itself.
+MRT_INLINE mrt_vint mrt_apply_gain(mrt_vint c, int gain) {
+  mrt_vint v = (c * gain + (MRT_WB_ONE / 2)) >> MRT_WB_SHIFT;
+  return v < 255 ? v : (mrt_vint)(255);
+}
+
 // The least max - min a pixel of range (lo, hi) can have: with V >= v_lo
 // and S = round(255 d / V) >= s_lo, d >= V (2 s_lo - 1) / 510 >= v_lo (2 s_lo
 // - 1) / 510.
@@ -241,26 +272,50 @@ MRT_INLINE int mrt_may_hold_colour(mrt_vuchar hi, mrt_vuchar lo, uchar v_min, uc
   return mrt_any_vuchar(MRT_AS_VUCHAR((hi >= (mrt_vuchar)v_min) & (spread >= (mrt_vuchar)d_min)));
 }
 
-MRT_INLINE int mrt_window_may_hold_colour(mrt_window w, uchar v_min, uchar d_min) {
+// The same bound after white balance gains between g_min and g_max: each
+// balanced channel lies in [(lo g_min + half) >> shift, (hi g_max + half) >>
+// shift], so V <= that upper end and max - min < (hi g_max - lo g_min) / one
+// + 1.
+MRT_INLINE int mrt_may_hold_balanced_colour(mrt_vuchar hi, mrt_vuchar lo, int v_min, int d_min, int g_min,
+                                            int g_max) {
+  mrt_vint h = MRT_CONVERT(int)(hi) * g_max, l = MRT_CONVERT(int)(lo) * g_min;
+  return mrt_any((h + MRT_WB_ONE / 2 >= v_min * MRT_WB_ONE) & (h - l + MRT_WB_ONE >= d_min * MRT_WB_ONE));
+}
+
+// The pre-test for a region's gains wb (the plain byte test without gains).
+MRT_INLINE int mrt_may_hold_colour_wb(mrt_vuchar hi, mrt_vuchar lo, int v_min, int d_min, uint wb) {
+  if (wb == MRT_WB_IDENTITY) return mrt_may_hold_colour(hi, lo, (uchar)v_min, (uchar)d_min);
+  int g0 = mrt_wb_gain(wb, 0), g1 = mrt_wb_gain(wb, 1), g2 = mrt_wb_gain(wb, 2);
+  return mrt_may_hold_balanced_colour(hi, lo, v_min, d_min, mrt_min(g0, mrt_min(g1, g2)),
+                                      mrt_max(g0, mrt_max(g1, g2)));
+}
+
+MRT_INLINE int mrt_window_may_hold_colour(mrt_window w, int v_min, int d_min, uint wb) {
   mrt_vuchar hi0, lo0, hi1, lo1, hi2, lo2;
   mrt_minmax3(w.ul, w.u, w.ur, &hi0, &lo0);
   mrt_minmax3(w.l, w.c, w.r, &hi1, &lo1);
   mrt_minmax3(w.dl, w.d, w.dr, &hi2, &lo2);
   mrt_minmax3(hi0, hi1, hi2, &hi0, &hi1);
   mrt_minmax3(lo0, lo1, lo2, &lo1, &lo0);
-  return mrt_may_hold_colour(hi0, lo0, v_min, d_min);
+  return mrt_may_hold_colour_wb(hi0, lo0, v_min, d_min, wb);
 }
 
-// The mask bits of one row of sites from their window (pre-test first).
+// The mask bits of one row of sites from their window (pre-test first),
+// white balanced by the region's gains wb.
 MRT_INLINE mrt_vint mrt_segment_sites(mrt_window w, int may, int bayer, int step, int ox0, mrt_vint x,
                                       int y, uint range0_lo, uint range0_hi, uint range1_lo,
-                                      uint range1_hi, int num_colors) {
+                                      uint range1_hi, int num_colors, uint wb) {
   if (!may) return (mrt_vint)(0);
   mrt_vint r, g, b;
   if ((step & 1) == 0)
     mrt_debayer_site_vec(w, bayer, ox0 * step, y, &r, &g, &b);
   else
     mrt_debayer_vec(w, bayer, x, y, &r, &g, &b);
+  if (wb != MRT_WB_IDENTITY) {
+    r = mrt_apply_gain(r, mrt_wb_gain(wb, 0));
+    g = mrt_apply_gain(g, mrt_wb_gain(wb, 1));
+    b = mrt_apply_gain(b, mrt_wb_gain(wb, 2));
+  }
   mrt_vint bits = mrt_in_range_vec(r, g, b, range0_lo, range0_hi) & 1;
   if (num_colors == 2) bits |= mrt_in_range_vec(r, g, b, range1_lo, range1_hi) & 2;
   return bits;
@@ -273,7 +328,7 @@ MRT_INLINE mrt_vint mrt_segment_sites(mrt_window w, int may, int bayer, int step
 MRT_INLINE int mrt_segment_inner_item(__global const uchar* mosaic, int stride, int height, int bayer,
                                       int step, int ox0, int oy0, int out_width, int out_height,
                                       uint range0_lo, uint range0_hi, uint range1_lo, uint range1_hi,
-                                      int num_colors, int v_min, int d_min, int aligned,
+                                      int num_colors, int v_min, int d_min, uint wb, int aligned,
                                       __global uchar* mask) {
   mrt_vint x = (ox0 + MRT_LANES) * step;
   __global const uchar* col = mosaic + ox0 * step - 1;
@@ -295,12 +350,12 @@ MRT_INLINE int mrt_segment_inner_item(__global const uchar* mosaic, int stride, 
     mrt_vuchar hi, lo, unused;
     mrt_minmax3(top.hi, mid.hi, bot.hi, &hi, &unused);
     mrt_minmax3(top.lo, mid.lo, bot.lo, &unused, &lo);
-    if (!mrt_may_hold_colour(hi, lo, (uchar)v_min, (uchar)d_min)) {
+    if (!mrt_may_hold_colour_wb(hi, lo, v_min, d_min, wb)) {
       mrt_store_vuchar((mrt_vuchar)(0), dst, aligned);
     } else {
       mrt_vuchar bits = MRT_CONVERT(uchar)(mrt_segment_sites(mrt_window_at(up, at, dn, step), 1, bayer, step,
                                                              ox0, x, y, range0_lo, range0_hi, range1_lo,
-                                                             range1_hi, num_colors));
+                                                             range1_hi, num_colors, wb));
       mrt_store_vuchar(bits, dst, aligned);
       seen |= bits;
     }
@@ -328,8 +383,9 @@ MRT_INLINE int mrt_segment_inner_item(__global const uchar* mosaic, int stride, 
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void segment_colors(__global const uchar* mosaic, int stride, int width, int height, int bayer,
                     int step, int out_width, int out_height, uint range0_lo, uint range0_hi,
-                    uint range1_lo, uint range1_hi, int num_colors, __global uchar* mask,
-                    __global uchar* flags) {
+                    uint range1_lo, uint range1_hi, int num_colors, __global const uint* wb_gains,
+                    int wb_cols, int wb_rows, int wb_region_width, int wb_region_height,
+                    __global uchar* mask, __global uchar* flags) {
   int ox0 = get_global_id(0) * MRT_PIXEL_VEC;
   int oy0 = get_global_id(1) * MRT_PIXEL_ROWS;
   if (ox0 >= out_width || oy0 >= out_height) return;
@@ -341,6 +397,7 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
     d_min = mrt_min(d_min, mrt_range_min_spread(range1_lo));
   }
   int x0 = ox0 * step;
+  uint wb = mrt_region_gains(wb_gains, wb_cols, wb_rows, wb_region_width, wb_region_height, x0, oy0 * step);
   int any_set;
   if ((step == 1 || step == 2) && x0 >= 1 && ox0 + MRT_PIXEL_VEC <= out_width &&
       x0 + (MRT_PIXEL_VEC - 1) * step + 1 < width) {
@@ -348,16 +405,16 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
     // step and colour counts, so each call is compiled for its own.
     if (step == 2 && num_colors == 1)
       any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 2, ox0, oy0, out_width, out_height,
-                                       range0_lo, range0_hi, range1_lo, range1_hi, 1, v_min, d_min, aligned,
-                                       mask);
+                                       range0_lo, range0_hi, range1_lo, range1_hi, 1, v_min, d_min, wb,
+                                       aligned, mask);
     else if (step == 2)
       any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 2, ox0, oy0, out_width, out_height,
-                                       range0_lo, range0_hi, range1_lo, range1_hi, 2, v_min, d_min, aligned,
-                                       mask);
+                                       range0_lo, range0_hi, range1_lo, range1_hi, 2, v_min, d_min, wb,
+                                       aligned, mask);
     else
       any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 1, ox0, oy0, out_width, out_height,
                                        range0_lo, range0_hi, range1_lo, range1_hi, num_colors, v_min, d_min,
-                                       aligned, mask);
+                                       wb, aligned, mask);
   } else {
     mrt_vint seen = (mrt_vint)(0);
     for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
@@ -365,9 +422,9 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
       if (oy >= out_height) break;
       int y = oy * step;
       mrt_window w = mrt_load_window(mosaic, stride, width, height, step, ox0, out_width, y);
-      int may = mrt_window_may_hold_colour(w, (uchar)v_min, (uchar)d_min);
+      int may = mrt_window_may_hold_colour(w, v_min, d_min, wb);
       mrt_vint bits = mrt_segment_sites(w, may, bayer, step, ox0, x, y, range0_lo, range0_hi, range1_lo,
-                                        range1_hi, num_colors);
+                                        range1_hi, num_colors, wb);
       // Lanes past out_width hold no site (their debayer used the wrong
       // colours): only stored lanes count for the block map.
       seen |= bits & (ox0 + MRT_LANES < out_width);

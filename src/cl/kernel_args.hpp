@@ -67,7 +67,8 @@ static_assert(nth_name("a, bc,d", 1) == "bc" && nth_name("a, bc,d", 2) == "d" &&
 // kernels/segment.cl
 MRT_KERNEL_ARGS(SegmentColorsArg, "segment_colors",
                 mosaic, stride, width, height, bayer, step, out_width, out_height, range0_lo, range0_hi,
-                range1_lo, range1_hi, num_colors, mask, flags);
+                range1_lo, range1_hi, num_colors, wb_gains, wb_cols, wb_rows, wb_region_width,
+                wb_region_height, mask, flags);
 // The plain demosaic, which only the kernel tests launch.
 MRT_KERNEL_ARGS(DebayerRgbArg, "debayer_rgb",
                 mosaic, stride, width, height, bayer, rgb);

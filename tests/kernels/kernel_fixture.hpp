@@ -14,6 +14,7 @@
 #include "cl/kernel_sources.hpp"
 #include "cl/runtime.hpp"
 #include "cl/typed_kernel.hpp"
+#include "decode/white_balance.hpp"
 
 namespace mrt::test {
 
@@ -118,6 +119,27 @@ inline double launch_pixels(const cl::DeviceTuning &t, cl_kernel k, int w, int h
   size_t global[2] = {cl::round_up(cl::pixel_items_x(t, static_cast<size_t>(w)), local[0]),
                       cl::round_up(cl::pixel_items_y(t, static_cast<size_t>(h)), local[1])};
   return launch(k, 2, global, local);
+}
+
+// Binds segment_colors' white balance arguments to wb's grid and gains
+// table; the returned buffer must live as long as the binding is used.
+inline cl::Buffer bind_white_balance(cl::TypedKernel<cl::SegmentColorsArg> &k, const decode::WhiteBalance &wb) {
+  using A = cl::SegmentColorsArg;
+  cl::Buffer table = upload(wb.packed());
+  k.set(A::wb_gains, table);
+  k.set(A::wb_cols, cl_int(wb.grid.cols));
+  k.set(A::wb_rows, cl_int(wb.grid.rows));
+  k.set(A::wb_region_width, cl_int(wb.grid.region_width));
+  k.set(A::wb_region_height, cl_int(wb.grid.region_height));
+  return table;
+}
+
+// Gains 1 everywhere, one region over a w x h frame.
+inline decode::WhiteBalance no_white_balance(int w, int h) {
+  decode::WhiteBalance wb;
+  wb.grid = decode::make_region_grid(w, h, 1, 1);
+  wb.gains.resize(1);
+  return wb;
 }
 
 }  // namespace mrt::test

@@ -68,6 +68,7 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
       seg.set(A::mask, mask);
       seg.set(A::flags, mask_blocks);
     }
+    const cl::Buffer gains = bind_white_balance(seg, no_white_balance(w, h));
     cl::TypedKernel<cl::SobelEdgesArg> sob(prog);
     {
       using A = cl::SobelEdgesArg;

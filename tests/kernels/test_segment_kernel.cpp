@@ -34,7 +34,8 @@ std::vector<reference::Rgb> run_debayer(const Build &b, const std::vector<uint8_
 
 std::vector<uint8_t> run_segment(const Build &b, const std::vector<uint8_t> &mosaic, int stride,
                                  int w, int h, mrt_bayer bayer, int step,
-                                 const mrt_hsv_range ranges[2], int num_colors) {
+                                 const mrt_hsv_range ranges[2], int num_colors,
+                                 const decode::WhiteBalance *wb = nullptr) {
   int ow = w / step, oh = h / step;
   using A = cl::SegmentColorsArg;
   cl::TypedKernel<A> k(b.program);
@@ -58,6 +59,7 @@ std::vector<uint8_t> run_segment(const Build &b, const std::vector<uint8_t> &mos
   k.set(A::num_colors, cl_int(num_colors));
   k.set(A::mask, out);
   k.set(A::flags, flags);
+  const cl::Buffer gains = bind_white_balance(k, wb ? *wb : no_white_balance(w, h));
   launch_pixels(b.tuning, k.get(), ow, oh);
   std::vector<uint8_t> mask = download<uint8_t>(out, static_cast<size_t>(ow) * oh);
   // The block map Sobel skips by: set exactly where the mask has a pixel.
@@ -110,6 +112,27 @@ mrt_hsv_range range_on_values(const std::vector<reference::Rgb> &rgb, std::mt199
   r.v_low = static_cast<uint8_t>(v_lo / 2);
   r.v_high = static_cast<uint8_t>(std::max(v_hi, 200));
   return r;
+}
+
+// The reference's form of a white balance.
+reference::RegionGains reference_gains(const decode::WhiteBalance &wb) {
+  reference::RegionGains g;
+  g.cols = wb.grid.cols;
+  g.rows = wb.grid.rows;
+  g.region_width = wb.grid.region_width;
+  g.region_height = wb.grid.region_height;
+  for (const decode::ChannelGains &c : wb.gains) g.gains.push_back({c.r, c.g, c.b});
+  return g;
+}
+
+// A cols x rows white balance over w x h with gains drawn from lo..hi (of 1).
+decode::WhiteBalance random_white_balance(int w, int h, int cols, int rows, double lo, double hi,
+                                          std::mt19937 &rng) {
+  decode::WhiteBalance wb;
+  wb.grid = decode::make_region_grid(w, h, cols, rows);
+  std::uniform_int_distribution<int> gain(int(lo * decode::kGainOne), int(hi * decode::kGainOne));
+  for (int i = 0; i < wb.grid.count(); ++i) wb.gains.push_back({gain(rng), gain(rng), gain(rng)});
+  return wb;
 }
 
 }  // namespace
@@ -249,4 +272,77 @@ TEST_CASE("segment_colors covers the corners of the HSV box", "[kernels][segment
           CHECK(run_segment(build, m, w, w, h, bayer, step, b, 2) == want);
         }
       }
+}
+
+TEST_CASE("segment_colors balances each region by its own gains, as the reference does", "[kernels][segment][white-balance]") {
+  // 2 x 2 and 3 x 1 grids (regions of 128 and 64 px: whole items on every
+  // build), gains from 0.5 to 2 so that rings leave and enter the ranges,
+  // on rings and on random bytes (the pre-test must never drop a pixel the
+  // balanced colour puts in range).
+  const int w = 192, h = 130;
+  const mrt_hsv_range red_blue[2] = {kRed, kBlue};
+  std::mt19937 rng(5);
+  for (mrt_bayer bayer : kPatterns)
+    for (int step : {1, 2})
+      for (auto [cols, rows] : {std::pair{2, 2}, std::pair{3, 1}}) {
+        INFO("bayer " << mrt_bayer_name(bayer) << " step " << step << " grid " << cols << "x" << rows);
+        const decode::WhiteBalance wb = random_white_balance(w, h, cols, rows, 0.5, 2.0, rng);
+        const reference::RegionGains ref = reference_gains(wb);
+        auto rings = mosaic(ring_image(w, h, some_rings(w, h, 13, bayer + 3), 9), w, h, w, bayer, 10);
+        auto random = random_bytes(static_cast<size_t>(w) * h, 50 + bayer);
+        for (const auto *m : {&rings, &random}) {
+          auto want = reference::segment(*m, w, w, h, bayer, step, red_blue, 2, &ref);
+          for (const Build &b : builds()) {
+            INFO(b.name);
+            CHECK(run_segment(b, *m, w, w, h, bayer, step, red_blue, 2, &wb) == want);
+          }
+        }
+      }
+}
+
+TEST_CASE("segment_colors with gains 1 in every region is the unbalanced mask", "[kernels][segment][white-balance]") {
+  const int w = 130, h = 66;
+  const mrt_hsv_range red_blue[2] = {kRed, kBlue};
+  decode::WhiteBalance ones;
+  ones.grid = decode::make_region_grid(w, h, 2, 2);
+  ones.gains.resize(size_t(ones.grid.count()));
+  for (mrt_bayer bayer : kPatterns)
+    for (int step : {1, 2}) {
+      auto rings = mosaic(ring_image(w, h, some_rings(w, h, 13, bayer), 9), w, h, w, bayer, 10);
+      auto want = reference::segment(rings, w, w, h, bayer, step, red_blue, 2);
+      for (const Build &b : builds()) {
+        INFO(b.name << " bayer " << mrt_bayer_name(bayer) << " step " << step);
+        CHECK(run_segment(b, rings, w, w, h, bayer, step, red_blue, 2, &ones) == want);
+      }
+    }
+}
+
+TEST_CASE("a camera's red gain turns its floor red, its white balance gains clean it",
+          "[kernels][segment][white-balance]") {
+  // The test image through a camera with R x 1.35 (issue 11's white
+  // balance error): the grey-brown floor passes the red range. Balanced
+  // with the inverse gain (as grey_world_gains measures it), the mask is
+  // nearly the untinted image's again: the ring's red clipped at 255 in the
+  // camera and comes back darker (189), so its blurred edge pixels drop out.
+  const int w = 128, h = 128;
+  const mrt_hsv_range red_blue[2] = {kRed, kBlue};
+  const double red_gain = 1.35;
+  auto img = ring_image(w, h, some_rings(w, h, 13, 2), 9);
+  auto tinted = img;
+  for (reference::Rgb &c : tinted) c.r = std::min(255, int(c.r * red_gain + 0.5));
+  auto count_red = [](const std::vector<uint8_t> &mask) {
+    return long(std::count_if(mask.begin(), mask.end(), [](uint8_t b) { return b & 1; }));
+  };
+  const Build &b = builds()[0];
+  const long clean = count_red(run_segment(b, mosaic(img, w, h, w, MRT_BAYER_GRBG, 10), w, w, h, MRT_BAYER_GRBG,
+                                           1, red_blue, 1));
+  const auto raw = mosaic(tinted, w, h, w, MRT_BAYER_GRBG, 10);
+  const long unbalanced = count_red(run_segment(b, raw, w, w, h, MRT_BAYER_GRBG, 1, red_blue, 1));
+  decode::WhiteBalance wb = no_white_balance(w, h);
+  wb.gains[0].r = int(decode::kGainOne / red_gain + 0.5);
+  const long balanced = count_red(run_segment(b, raw, w, w, h, MRT_BAYER_GRBG, 1, red_blue, 1, &wb));
+  INFO("red pixels: clean " << clean << ", tinted " << unbalanced << ", balanced " << balanced);
+  CHECK(unbalanced > 3 * clean);
+  CHECK(balanced <= clean + clean / 20);
+  CHECK(balanced >= clean - clean / 5);
 }

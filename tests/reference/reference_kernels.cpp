@@ -82,15 +82,24 @@ bool in_range(Hsv hsv, const mrt_hsv_range &r) {
   return h_ok && hsv.s >= r.s_low && hsv.s <= r.s_high && hsv.v >= r.v_low && hsv.v <= r.v_high;
 }
 
+Rgb balance(Rgb c, const RegionGains &g, int x, int y) {
+  const int col = std::min(x / g.region_width, g.cols - 1), row = std::min(y / g.region_height, g.rows - 1);
+  const std::array<int, 3> &k = g.gains[static_cast<size_t>(row) * g.cols + col];
+  auto times = [](int v, int gain) { return std::min(255, static_cast<int>(std::floor(v * gain / 256.0 + 0.5))); };
+  return {times(c.r, k[0]), times(c.g, k[1]), times(c.b, k[2])};
+}
+
 std::vector<uint8_t> segment(const std::vector<uint8_t> &mosaic, int stride, int width, int height,
                              mrt_bayer bayer, int step, const mrt_hsv_range ranges[2],
-                             int num_colors) {
+                             int num_colors, const RegionGains *gains) {
   std::vector<Rgb> rgb = debayer(mosaic, stride, width, height, bayer);
   int ow = width / step, oh = height / step;
   std::vector<uint8_t> mask(static_cast<size_t>(ow) * oh);
   for (int oy = 0; oy < oh; ++oy) {
     for (int ox = 0; ox < ow; ++ox) {
-      Hsv hsv = rgb_to_hsv(rgb[static_cast<size_t>(oy * step) * width + ox * step]);
+      Rgb c = rgb[static_cast<size_t>(oy * step) * width + ox * step];
+      if (gains) c = balance(c, *gains, ox * step, oy * step);
+      Hsv hsv = rgb_to_hsv(c);
       uint8_t bits = 0;
       for (int c = 0; c < num_colors; ++c)
         if (in_range(hsv, ranges[c])) bits |= static_cast<uint8_t>(1 << c);

@@ -3,6 +3,7 @@
 // straightforward loops, so that a disagreement points at the kernel.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -42,11 +43,24 @@ std::vector<Rgb> debayer(const std::vector<uint8_t> &mosaic, int stride, int wid
 Hsv rgb_to_hsv(Rgb c);
 bool in_range(Hsv hsv, const mrt_hsv_range &range);
 
-// Colour mask at every step-th site: bit c set when colour c is in range.
+// White balance gains per region: a cols x rows grid of region_width x
+// region_height px regions (the last column and row reach to the frame's
+// edge), each with R, G, B gains in 1/256 (256 = 1).
+struct RegionGains {
+  int cols = 1, rows = 1, region_width = 1, region_height = 1;
+  std::vector<std::array<int, 3>> gains;  // row-major
+};
+
+// A debayered colour of pixel (x, y) balanced by its region's gains: each
+// channel times its gain, rounded half up, clipped at 255.
+Rgb balance(Rgb c, const RegionGains &gains, int x, int y);
+
+// Colour mask at every step-th site: bit c set when colour c is in range,
+// of the debayered colour balanced by `gains` where given.
 // (width / step) x (height / step).
 std::vector<uint8_t> segment(const std::vector<uint8_t> &mosaic, int stride, int width, int height,
                              mrt_bayer bayer, int step, const mrt_hsv_range ranges[2],
-                             int num_colors);
+                             int num_colors, const RegionGains *gains = nullptr);
 
 // Edge bits of the 1/8-normalised 3x3 Sobel of each mask bit (as 0/255),
 // borders clamped.
