@@ -18,7 +18,7 @@ namespace {
 
 // Per-thread scratch: decode_pose runs once per robot per frame.
 struct Scratch {
-  cv::Mat raw, ringness;
+  cv::Mat raw, balanced, ringness;
   DiscPixels disc;
 };
 
@@ -235,18 +235,27 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   const int x0 = floor_even(cluster.x - half), y0 = floor_even(cluster.y - half);
   const int size = 2 * half + 2;
   src.copy_crop(x0, y0, size, size, s.raw);
+  // The ring colour is read white balanced. The disc is not: its reading
+  // measures each site's own white and black (collect_disc_pixels), and
+  // balancing would only move a clipped channel's flat white.
+  const cv::Mat* ring_colours = &s.raw;
+  if (cfg.white_balance && !cfg.white_balance->identity()) {
+    s.raw.copyTo(s.balanced);
+    apply_white_balance(s.balanced, x0, y0, cfg.bayer, *cfg.white_balance);
+    ring_colours = &s.balanced;
+  }
   const cv::Rect valid = cv::Rect(-x0, -y0, src.width(), src.height()) & cv::Rect(0, 0, size, size);
   // Ringness straight from the mosaic, first only around the start, which
   // is all the first narrow pass reads; the whole crop when the ring is off
   // the start or of another size.
   const double sx = cluster.x - x0, sy = cluster.y - y0;
   const cv::Rect near = near_ring_box(sx, sy, radii);
-  ringness_from_mosaic(s.raw, cfg.bayer, cluster.color, s.ringness, &near);
+  ringness_from_mosaic(*ring_colours, cfg.bayer, cluster.color, s.ringness, &near);
   // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
   const cv::Rect inner = valid & cv::Rect(1, 1, size - 2, size - 2);
   RingFit ring = fit_ring(s.ringness, inner & near, radii, sx, sy, false);
   if (ring.needs_wide) {
-    ringness_from_mosaic(s.raw, cfg.bayer, cluster.color, s.ringness);
+    ringness_from_mosaic(*ring_colours, cfg.bayer, cluster.color, s.ringness);
     ring = fit_ring(s.ringness, inner, radii, sx, sy, true);
   }
   const double R = ring.radius;

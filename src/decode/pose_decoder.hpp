@@ -10,6 +10,7 @@
 #include "decode/clustering.hpp"
 #include "decode/mosaic_source.hpp"
 #include "decode/ring_locator.hpp"
+#include "decode/white_balance.hpp"
 #include "mrt/mrt.h"
 
 namespace mrt {
@@ -75,6 +76,9 @@ struct DecoderConfig {
   mrt_bayer bayer = MRT_BAYER_GRBG;
   int num_colors = 1;         // 1: red rings only; 2: red and blue
   bool unique_ids = true;     // an ID read on two robots of a frame is a misread (resolve_id_conflicts)
+  // The frame's white balance, which each crop is balanced with before its
+  // ring colour is read; null: none (gains 1). Must outlive the decoding.
+  const WhiteBalance* white_balance = nullptr;
   DecodeThresholds thresholds;
 
   RadiusRange radii() const;

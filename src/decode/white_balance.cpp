@@ -1,0 +1,182 @@
+#include "decode/white_balance.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace mrt {
+namespace decode {
+
+namespace {
+
+// Colour of the four sites of a 2 x 2 block (row by row) per pattern:
+// 0 = R, 1 = G, 2 = B.
+constexpr int kSiteColours[4][4] = {{1, 0, 2, 1}, {0, 1, 1, 2}, {2, 1, 1, 0}, {1, 2, 0, 1}};
+
+// Grey world: every kSampleCells-th 2 x 2 cell in each direction (every
+// 8th pixel): 16 K cells of a 1024 x 1024 camera, a fraction of a
+// millisecond.
+constexpr int kSampleCells = 4;
+// Cells with a channel at or above this are clipped (a white disc with a
+// boosted channel), those with one below kDarkLevel mostly noise: neither
+// says what the camera's tint is.
+constexpr int kClipLevel = 250;
+constexpr int kDarkLevel = 12;
+// Too few cells measured: the region keeps gains 1.
+constexpr int kMinCells = 64;
+// Ratios are binned by log2, kBinsPerOctave bins an octave, over kOctaves
+// either side of 1 (ratios beyond clip to the end bins; the gains clip to
+// kGainMin..kGainMax anyway).
+constexpr int kBinsPerOctave = 128;
+constexpr int kOctaves = 2;
+constexpr int kBins = 2 * kOctaves * kBinsPerOctave + 1;
+// Gains within 4 % of 1 stay 1: the default HSV ranges hold rings under
+// far more, and sensor noise moves a balanced camera's medians by about a
+// per cent.
+constexpr double kDeadband = 0.04;
+
+int gain_of_bin(int bin) {
+  const double ratio = std::exp2(double(bin - kOctaves * kBinsPerOctave) / kBinsPerOctave);
+  if (std::abs(ratio - 1.0) <= kDeadband) return kGainOne;
+  return std::clamp(int(std::lround(ratio * kGainOne)), kGainMin, kGainMax);
+}
+
+// log2(v / 2) in bins for v = 0..510 (twice a level, so that the mean of
+// the two green sites is exact); v = 0 is never read.
+const std::array<int, 511>& log_bins() {
+  static const std::array<int, 511> table = [] {
+    std::array<int, 511> t{};
+    for (int v = 1; v < 511; ++v) t[size_t(v)] = int(std::lround(std::log2(v / 2.0) * kBinsPerOctave));
+    return t;
+  }();
+  return table;
+}
+
+int median_bin(const std::vector<int>& histogram, int total) {
+  int seen = 0;
+  for (int b = 0; b < kBins; ++b) {
+    seen += histogram[size_t(b)];
+    if (2 * seen >= total) return b;
+  }
+  return kOctaves * kBinsPerOctave;
+}
+
+}  // namespace
+
+int RegionGrid::region_of(int x, int y) const {
+  const int col = std::clamp(x / region_width, 0, cols - 1);
+  const int row = std::clamp(y / region_height, 0, rows - 1);
+  return row * cols + col;
+}
+
+cv::Rect RegionGrid::bounds(int i) const {
+  const int col = i % cols, row = i / cols;
+  const int x0 = col * region_width, y0 = row * region_height;
+  const int x1 = col == cols - 1 ? width : std::min(width, x0 + region_width);
+  const int y1 = row == rows - 1 ? height : std::min(height, y0 + region_height);
+  return cv::Rect(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+}
+
+RegionGrid make_region_grid(int width, int height, int cols, int rows) {
+  RegionGrid g;
+  g.width = width;
+  g.height = height;
+  auto side = [](int length, int parts) {
+    const int each = (std::max(length, 1) + parts - 1) / parts;
+    return (each + kRegionAlignPx - 1) / kRegionAlignPx * kRegionAlignPx;
+  };
+  g.region_width = side(width, std::max(cols, 1));
+  g.region_height = side(height, std::max(rows, 1));
+  // Rounding up may leave trailing regions empty: drop them.
+  g.cols = std::clamp((width + g.region_width - 1) / g.region_width, 1, std::max(cols, 1));
+  g.rows = std::clamp((height + g.region_height - 1) / g.region_height, 1, std::max(rows, 1));
+  return g;
+}
+
+bool WhiteBalance::identity() const {
+  return std::all_of(gains.begin(), gains.end(), [](const ChannelGains& g) { return g.identity(); });
+}
+
+std::vector<uint32_t> WhiteBalance::packed() const {
+  std::vector<uint32_t> out;
+  out.reserve(gains.size());
+  for (const ChannelGains& g : gains) out.push_back(g.packed());
+  return out;
+}
+
+int WhiteBalance::corrected_regions() const {
+  return int(std::count_if(gains.begin(), gains.end(), [](const ChannelGains& g) { return !g.identity(); }));
+}
+
+std::vector<ChannelGains> grey_world_gains(const MosaicSource& src, mrt_bayer bayer, const RegionGrid& grid) {
+  std::vector<ChannelGains> out(size_t(grid.count()));
+  if (src.empty()) return out;
+  const int* colours = kSiteColours[std::clamp(int(bayer), 0, 3)];
+  const auto& lg = log_bins();
+  std::vector<int> red_hist(kBins), blue_hist(kBins);
+  for (int i = 0; i < grid.count(); ++i) {
+    const cv::Rect box = grid.bounds(i) & cv::Rect(0, 0, src.width(), src.height());
+    std::fill(red_hist.begin(), red_hist.end(), 0);
+    std::fill(blue_hist.begin(), blue_hist.end(), 0);
+    int cells = 0;
+    // Cells start on even pixels, so their sites have the frame's pattern.
+    const int x_first = (box.x + 1) & ~1, y_first = (box.y + 1) & ~1;
+    for (int y = y_first; y + 1 < box.y + box.height; y += 2 * kSampleCells)
+      for (int x = x_first; x + 1 < box.x + box.width; x += 2 * kSampleCells) {
+        const int v[4] = {src.at(x, y), src.at(x + 1, y), src.at(x, y + 1), src.at(x + 1, y + 1)};
+        int sum[3] = {0, 0, 0};
+        bool usable = true;
+        for (int k = 0; k < 4; ++k) {
+          usable &= v[k] >= kDarkLevel && v[k] < kClipLevel;
+          sum[colours[k]] += v[k];
+        }
+        if (!usable) continue;
+        // Twice each level: green is the sum of its two sites.
+        const int green = lg[size_t(sum[1])];
+        auto bin = [&](int twice) {
+          return std::clamp(green - lg[size_t(twice)] + kOctaves * kBinsPerOctave, 0, kBins - 1);
+        };
+        ++red_hist[size_t(bin(2 * sum[0]))];
+        ++blue_hist[size_t(bin(2 * sum[2]))];
+        ++cells;
+      }
+    if (cells < kMinCells) continue;
+    out[size_t(i)].r = gain_of_bin(median_bin(red_hist, cells));
+    out[size_t(i)].b = gain_of_bin(median_bin(blue_hist, cells));
+  }
+  return out;
+}
+
+void apply_white_balance(cv::Mat& raw, int x0, int y0, mrt_bayer bayer, const WhiteBalance& wb) {
+  if (wb.gains.empty() || wb.identity()) return;
+  const int* colours = kSiteColours[std::clamp(int(bayer), 0, 3)];
+  const RegionGrid& g = wb.grid;
+  for (int r = 0; r < raw.rows; ++r) {
+    uint8_t* row = raw.ptr<uint8_t>(r);
+    const int y = y0 + r;
+    // Runs of one region along the row: the gains of its three sites'
+    // colours at the row's two parities.
+    int c = 0;
+    while (c < raw.cols) {
+      const int x = x0 + c;
+      const ChannelGains& gains = wb.gains[size_t(g.region_of(x, y))];
+      // Left of the frame the first column's region holds; inside, the run
+      // ends at the region's right edge (the last column's holds to the end).
+      const int col = std::clamp(x / g.region_width, 0, g.cols - 1);
+      const int run_end = x < 0 ? std::min(raw.cols, -x0)
+                                : (col == g.cols - 1 ? raw.cols : std::min(raw.cols, (col + 1) * g.region_width - x0));
+      if (!gains.identity()) {
+        const int gain_even = gains.of_channel(colours[2 * (y & 1)]);
+        const int gain_odd = gains.of_channel(colours[2 * (y & 1) + 1]);
+        for (int k = c; k < run_end; ++k) {
+          const int gain = ((x0 + k) & 1) ? gain_odd : gain_even;
+          row[k] = uint8_t(std::min(255, (row[k] * gain + kGainOne / 2) >> kGainShift));
+        }
+      }
+      c = std::max(run_end, c + 1);
+    }
+  }
+}
+
+}  // namespace decode
+}  // namespace mrt
