@@ -150,7 +150,19 @@ typedef struct mrt_params {
   int unique_ids;       /* 1: each ID is on one robot at most, so two robots read as one ID are at
                            least one misread: the one that fits it far better keeps it, the other(s)
                            become MRT_ID_UNKNOWN (mrt_frame_info.id_conflicts); 0: IDs repeat: 1 */
+  int white_balance;    /* 1: automatic white balance per region: each frame, channel gains (R and B
+                           relative to G) are measured per region of a white_balance_cols x
+                           white_balance_rows grid over the frame from its neutral floor (grey world,
+                           so a camera whose rings are not found at all is corrected on its first
+                           frame), and the ring colours are read through them; gains within 4 % of 1
+                           are taken as 1. 0: the frame's colours as they are: 1 */
+  int white_balance_cols; /* regions across the frame, 1..MRT_WHITE_BALANCE_MAX_REGIONS: 2 (the
+                           2 x 2 camera tiles; region sides are rounded up to 64 px) */
+  int white_balance_rows; /* regions down the frame, 1..MRT_WHITE_BALANCE_MAX_REGIONS: 2 */
 } mrt_params;
+
+/* The most white balance regions per side (mrt_params.white_balance_cols, _rows). */
+#define MRT_WHITE_BALANCE_MAX_REGIONS 16
 
 MRT_API void mrt_params_default(mrt_params *params);
 
@@ -240,6 +252,9 @@ typedef struct mrt_frame_info {
   uint32_t id_conflicts;   /* of unknown_ids: read as an ID another robot in the frame held as well */
   float radius_px;         /* the radius_px the frame was tracked with (the estimate when it was 0) */
   float radius_median_px;  /* median fitted radius of the frame's robots, 0 if none */
+  uint32_t white_balanced_regions; /* white balance regions whose gains were not 1 (0 when off) */
+  float white_balance_gains[3];    /* the largest correction of the frame: R, G, B gains of the region
+                                      whose gains are furthest from 1 (1, 1, 1 when none) */
 } mrt_frame_info;
 
 /* One rejected cluster of the last tracking call, for drawing and

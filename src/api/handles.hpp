@@ -6,6 +6,7 @@
 
 #include "cl/runtime.hpp"
 #include "decode/pose_decoder.hpp"
+#include "decode/white_balance.hpp"
 #include "decode/worker_pool.hpp"
 #include "detect/frame_detector.hpp"
 #include "mrt/mrt.h"
@@ -31,4 +32,7 @@ struct mrt_tracker {
   // radius_px was 0 and no frame has shown rings to measure it from yet:
   // pipeline and decoder wait for it.
   bool radius_unknown = false;
+  // The current frame's per-region gains (all 1 with params.white_balance
+  // off); the device pipeline and the decoder read the frame through them.
+  mrt::decode::WhiteBalance white_balance;
 };

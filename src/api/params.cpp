@@ -105,6 +105,13 @@ mrt_status validate_params(const mrt_params &p, std::string &m) {
   if (p.max_candidates < 1024 || p.max_candidates > (1 << 24)) return bad("max_candidates must be 1024..16777216");
   if (p.decode_threads < 0 || p.decode_threads > 256) return bad("decode_threads must be 0..256");
   if (p.unique_ids != 0 && p.unique_ids != 1) return bad("unique_ids must be 0 or 1");
+  if (p.white_balance != 0 && p.white_balance != 1)
+    return bad("white_balance must be 0 or 1 (got " + std::to_string(p.white_balance) + ")");
+  for (const auto &[name, n] : {std::pair<const char *, int>{"white_balance_cols", p.white_balance_cols},
+                                std::pair<const char *, int>{"white_balance_rows", p.white_balance_rows}})
+    if (n < 1 || n > MRT_WHITE_BALANCE_MAX_REGIONS)
+      return bad(std::string(name) + " must be 1.." + std::to_string(MRT_WHITE_BALANCE_MAX_REGIONS) + " (got " +
+                 std::to_string(n) + ")");
   return MRT_SUCCESS;
 }
 
@@ -170,4 +177,7 @@ extern "C" void mrt_params_default(mrt_params *p) {
   p->max_robots = 1024;
   p->max_candidates = 262144;
   p->unique_ids = 1;
+  p->white_balance = 1;
+  p->white_balance_cols = 2;
+  p->white_balance_rows = 2;
 }

@@ -25,6 +25,7 @@ double ms_since(Clock::time_point t0) {
 void configure_for_radius(mrt_tracker *t) {
   t->pipeline = mrt::detect::make_frame_detector(*t->ctx->runtime, mrt::detection_config(t->params));
   t->decoder = mrt::decoder_config(t->params);
+  t->decoder.white_balance = &t->white_balance;
   t->link_distance = mrt::effective_cluster_distance(t->params);
 }
 
@@ -71,6 +72,29 @@ FrameResult detect_and_decode(mrt_tracker *t, mrt::detect::FrameDetector &detect
   return r;
 }
 
+// The frame's per-region gains, before anything reads its colours.
+void measure_white_balance(mrt_tracker *t, const mrt::decode::MosaicSource &source) {
+  if (!t->params.white_balance) return;
+  t->white_balance.gains = mrt::decode::grey_world_gains(source, t->params.bayer, t->white_balance.grid);
+}
+
+// The gains of the region furthest from 1 (by the largest |log gain|), as
+// floats; 1, 1, 1 when none is corrected.
+void report_white_balance(const mrt::decode::WhiteBalance &wb, mrt_frame_info &info) {
+  info.white_balanced_regions = uint32_t(wb.corrected_regions());
+  mrt::decode::ChannelGains furthest;
+  double furthest_off = 0;
+  for (const auto &g : wb.gains)
+    for (int c = 0; c < 3; ++c) {
+      const double off = std::abs(std::log(double(g.of_channel(c)) / mrt::decode::kGainOne));
+      if (off > furthest_off) {
+        furthest_off = off;
+        furthest = g;
+      }
+    }
+  for (int c = 0; c < 3; ++c) info.white_balance_gains[c] = float(furthest.of_channel(c)) / mrt::decode::kGainOne;
+}
+
 // radius_px = 0: the frame is tracked at each step of the radius search,
 // and the step that finds the most robots (those with a heading) gives
 // the radius, the median of their fitted ones. False when no step finds
@@ -84,7 +108,10 @@ bool estimate_radius(mrt_tracker *t, const Upload &upload, const mrt::decode::Mo
     p.radius_min_px = p.radius_max_px = 0;
     auto detector = mrt::detect::make_frame_detector(*t->ctx->runtime, mrt::detection_config(p));
     upload(*detector);
-    const FrameResult r = detect_and_decode(t, *detector, mrt::decoder_config(p), mrt::effective_cluster_distance(p), source);
+    detector->set_white_balance(t->white_balance);
+    mrt::decode::DecoderConfig decoder = mrt::decoder_config(p);
+    decoder.white_balance = &t->white_balance;
+    const FrameResult r = detect_and_decode(t, *detector, decoder, mrt::effective_cluster_distance(p), source);
     std::vector<float> radii;
     for (const auto &pose : r.decoded.poses)
       if (!std::isnan(pose.heading)) radii.push_back(pose.radius);
@@ -108,11 +135,13 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
                           mrt_pose *poses, size_t capacity, size_t *count, mrt_frame_info *info,
                           Clock::time_point start) {
   t->rejections.clear();
+  measure_white_balance(t, source);
   if (t->radius_unknown && !estimate_radius(t, upload, source)) {
     *count = 0;
     if (info) {
       *info = mrt_frame_info{};
       info->flags = MRT_FLAG_RADIUS_UNKNOWN;
+      report_white_balance(t->white_balance, *info);
     }
     t->timings = mrt_timings{};
     t->timings.total_ms = ms_since(start);
@@ -120,6 +149,7 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
     return MRT_SUCCESS;
   }
   upload(*t->pipeline);
+  t->pipeline->set_white_balance(t->white_balance);
   FrameResult r = detect_and_decode(t, *t->pipeline, t->decoder, t->link_distance, source);
   std::vector<mrt::decode::DecodedPose> &found = r.decoded.poses;
 
@@ -155,6 +185,7 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
     info->unknown_headings = r.decoded.unknown_headings;
     info->id_conflicts = r.decoded.id_conflicts;
     info->radius_px = t->params.radius_px;
+    report_white_balance(t->white_balance, *info);
     std::vector<float> radii;
     for (const auto &f : found) radii.push_back(f.radius);
     if (!radii.empty()) {
@@ -204,6 +235,10 @@ mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params, mrt_tr
     // The streaming form where the context's program is a streaming
     // binary (an .aocx, or mrt-clc --stream for PoCL): refused, with
     // MRT_INVALID_BINARY, when it was built for other sizes than params.
+    const mrt_params &p = t->params;
+    t->white_balance.grid = mrt::decode::make_region_grid(p.width, p.height, p.white_balance ? p.white_balance_cols : 1,
+                                                          p.white_balance ? p.white_balance_rows : 1);
+    t->white_balance.gains.assign(size_t(t->white_balance.grid.count()), mrt::decode::ChannelGains{});
     t->radius_unknown = params->radius_px == 0;
     if (!t->radius_unknown) configure_for_radius(t.get());
     t->decode_pool = std::make_unique<mrt::decode::WorkerPool>(params->decode_threads);

@@ -1,6 +1,8 @@
 #include "detect/detection_pipeline.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "detect/circle_offsets.hpp"
 
@@ -71,6 +73,39 @@ void DetectionPipeline::bind_segment() {
   segment_.set(A::num_colors, cl_int(cfg_.num_colors));
   segment_.set(A::mask, mask_);
   segment_.set(A::flags, mask_blocks_);
+  // Gains 1 (one region) until the tracker measures the frame's.
+  decode::WhiteBalance none;
+  none.grid = decode::make_region_grid(cfg_.width, cfg_.height, 1, 1);
+  none.gains.resize(1);
+  set_white_balance(none);
+}
+
+void DetectionPipeline::set_white_balance(const decode::WhiteBalance &wb) {
+  using A = cl::SegmentColorsArg;
+  const std::vector<uint32_t> table = wb.packed();
+  if (table.empty() || table.size() != size_t(wb.grid.count()))
+    throw std::invalid_argument("white balance: " + std::to_string(table.size()) + " gains for " +
+                                std::to_string(wb.grid.count()) + " regions");
+  // Each work-item reads one region's gains: regions must not cut items.
+  const auto &tune = rt_.tuning();
+  const int item_w = int(tune.pixel_vec) * cfg_.step, item_h = int(tune.pixel_rows) * cfg_.step;
+  if (wb.grid.region_width % item_w || wb.grid.region_height % item_h)
+    throw std::invalid_argument("white balance regions of " + std::to_string(wb.grid.region_width) + " x " +
+                                std::to_string(wb.grid.region_height) + " px cut the segment kernel's " +
+                                std::to_string(item_w) + " x " + std::to_string(item_h) + " px items");
+  if (table.size() != wb_regions_) {
+    wb_gains_ = cl::make_buffer(rt_.context(), CL_MEM_READ_ONLY, sizeof(cl_uint) * table.size());
+    wb_regions_ = table.size();
+    segment_.set(A::wb_gains, wb_gains_);
+  }
+  // Blocking: the table is the caller's, and a few bytes.
+  cl::cl_check(clEnqueueWriteBuffer(queue_.get(), wb_gains_.get(), CL_TRUE, 0, sizeof(cl_uint) * table.size(),
+                                    table.data(), 0, nullptr, nullptr),
+               "upload white balance gains");
+  segment_.set(A::wb_cols, cl_int(wb.grid.cols));
+  segment_.set(A::wb_rows, cl_int(wb.grid.rows));
+  segment_.set(A::wb_region_width, cl_int(wb.grid.region_width));
+  segment_.set(A::wb_region_height, cl_int(wb.grid.region_height));
 }
 
 void DetectionPipeline::bind_sobel() {

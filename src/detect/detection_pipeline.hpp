@@ -24,6 +24,8 @@ class DetectionPipeline : public FrameDetector {
   void upload_frame(const uint8_t *frame, size_t stride, size_t size) override;
   // Copies four 2 x 2 camera tiles straight into their quadrants.
   void upload_tiles(const uint8_t *const tiles[4], size_t tile_stride) override;
+  // Copies the gains table to the device (a few bytes) and binds its grid.
+  void set_white_balance(const decode::WhiteBalance &wb) override;
   // Runs the kernels on the uploaded mosaic. `total` is the number of
   // candidates found, which exceeds out.size() when the list saturated.
   void run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times) override;
@@ -61,6 +63,8 @@ class DetectionPipeline : public FrameDetector {
   cl::Buffer host_frame_;  // the caller's frame, zero-copy, during one call
   cl::Buffer mosaic_, mask_, edges_, scores_, offsets_, counter_, list_;
   cl::Buffer mask_blocks_, edge_blocks_, score_blocks_;  // one byte per kernel block: any pixel set
+  cl::Buffer wb_gains_;  // packed per-region gains (decode::WhiteBalance::packed)
+  size_t wb_regions_ = 0;
   int max_offset_ = 0;
   cl::Event upload_ev_[4];
   int upload_events_ = 0;

@@ -16,6 +16,7 @@
 #include "cl/cl_handles.hpp"
 #include "cl/runtime.hpp"
 #include "decode/clustering.hpp"
+#include "decode/white_balance.hpp"
 #include "detect/detection_config.hpp"
 
 namespace mrt::detect {
@@ -40,6 +41,10 @@ class FrameDetector {
   virtual void upload_frame(const uint8_t *frame, size_t stride, size_t size) = 0;
   // Copies four 2 x 2 camera tiles straight into their quadrants.
   virtual void upload_tiles(const uint8_t *const tiles[4], size_t tile_stride) = 0;
+  // The per-region gains the next run() segments with (until set again;
+  // gains 1 at first). The streaming form segments unbalanced: its
+  // pipeline takes no per-region table (the decoder still balances).
+  virtual void set_white_balance(const decode::WhiteBalance &wb) { (void)wb; }
   // Runs the kernels on the uploaded mosaic. `total` is the number of
   // candidates found, which exceeds out.size() (at most
   // config().max_candidates) when the list saturated.
