@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 #include "api_fixture.hpp"
@@ -115,6 +116,9 @@ TEST_CASE("tracker creation rejects bad parameters") {
       {"max_candidates 10", [](mrt_params &q) { q.max_candidates = 10; }, MRT_INVALID_PARAMETER},
       {"decode_threads -1", [](mrt_params &q) { q.decode_threads = -1; }, MRT_INVALID_PARAMETER},
       {"unique_ids 2", [](mrt_params &q) { q.unique_ids = 2; }, MRT_INVALID_PARAMETER},
+      {"white_balance 2", [](mrt_params &q) { q.white_balance = 2; }, MRT_INVALID_PARAMETER},
+      {"white_balance_cols 0", [](mrt_params &q) { q.white_balance_cols = 0; }, MRT_INVALID_PARAMETER},
+      {"white_balance_rows 17", [](mrt_params &q) { q.white_balance_rows = 17; }, MRT_INVALID_PARAMETER},
   };
   for (const Case &c : cases) {
     mrt_params q = good_params();
@@ -171,4 +175,36 @@ TEST_CASE("odd tiles are refused") {
   const uint8_t *tiles[4] = {tile.data(), tile.data(), tile.data(), tile.data()};
   size_t n = 0;
   CHECK(mrt_track_tiles(t.get(), tiles, 127, tile.size(), nullptr, 0, &n, nullptr) == MRT_INVALID_DIMENSIONS);
+}
+
+TEST_CASE("white balance parameters: defaults, the grid's range, errors naming the field") {
+  mrt_params d;
+  mrt_params_default(&d);
+  CHECK(d.white_balance == 1);
+  CHECK(d.white_balance_cols == 2);
+  CHECK(d.white_balance_rows == 2);
+  struct Case {
+    void (*tweak)(mrt_params &);
+    const char *field;
+  };
+  const Case cases[] = {
+      {[](mrt_params &q) { q.white_balance = -1; }, "white_balance must be 0 or 1 (got -1)"},
+      {[](mrt_params &q) { q.white_balance_cols = 0; }, "white_balance_cols must be 1..16 (got 0)"},
+      {[](mrt_params &q) { q.white_balance_rows = 99; }, "white_balance_rows must be 1..16 (got 99)"},
+  };
+  for (const Case &c : cases) {
+    mrt_params q = good_params();
+    c.tweak(q);
+    CHECK(create_with(q) == MRT_INVALID_PARAMETER);
+    CHECK_THAT(mrt_last_error(), Catch::Contains(c.field));
+  }
+  // Every grid of the range, and off, make a tracker.
+  for (auto [cols, rows, on] : {std::tuple{1, 1, 1}, std::tuple{16, 16, 1}, std::tuple{3, 5, 1}, std::tuple{2, 2, 0}}) {
+    mrt_params q = good_params();
+    q.white_balance_cols = cols;
+    q.white_balance_rows = rows;
+    q.white_balance = on;
+    INFO(cols << "x" << rows << " on " << on);
+    CHECK(create_with(q) == MRT_SUCCESS);
+  }
 }

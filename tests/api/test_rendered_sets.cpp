@@ -2,7 +2,10 @@
 // counts 4..128, both detectors, both scales, two ring colours, camera seams
 // through the four-tile call, a saturating clutter frame and a too-small
 // pose array.
+#include <cmath>
+#include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "api_fixture.hpp"
@@ -173,4 +176,92 @@ TEST_CASE("dense red clutter returns in bounded time with the saturation flag", 
   CHECK(info.candidates > 4096);
   CHECK(poses.size() <= size_t(p.max_robots));
   CHECK(poses.empty());  // noise holds no marker: nothing may be reported as one
+}
+
+namespace {
+
+// Truth robots in the top-left camera tile, and how many of them a pose
+// lies within 0.5 R of.
+std::pair<int, int> top_left_found(const Rendered &r, const std::vector<mrt_pose> &poses) {
+  int in_tile = 0, found = 0;
+  for (const auto &robot : r.truth.robots) {
+    if (robot.x >= r.frame.width / 2 || robot.y >= r.frame.height / 2) continue;
+    ++in_tile;
+    for (const auto &p : poses)
+      if (std::hypot(p.x - robot.x, p.y - robot.y) <= 0.5 * r.scene.radius_px) {
+        ++found;
+        break;
+      }
+  }
+  return {in_tile, found};
+}
+
+}  // namespace
+
+TEST_CASE("a camera 30 % off in white balance loses its robots without white balance, keeps them with it",
+          "[rendered][white-balance]") {
+  // Camera 0 (top left) with R x 1.3, B x 0.7 (issue 11's +-30 %): its grey
+  // floor turns red enough to pass the red range, and the ring edges drown.
+  Rendered r;
+  {
+    mrt::render::LayoutSpec l;
+    l.width = l.height = 2048;
+    l.robots = 64;
+    l.seed = 311;
+    r.scene = mrt::render::random_scene(l);
+    r.scene.seed = 311;
+    r.scene.white_balance[0][0] = 1.3;
+    r.scene.white_balance[0][2] = 0.7;
+    r.frame = mrt::render::render_scene(r.scene);
+    r.truth = mrt::render::truth_from_scene(r.scene);
+  }
+  mrt_params off = params_for(r);
+  off.white_balance = 0;
+  Tracker plain = make_tracker(off);
+  mrt_frame_info info{};
+  const auto unbalanced = track(plain.get(), r.frame.mosaic, &info);
+  CHECK(info.white_balanced_regions == 0);
+  const auto [in_tile, lost_found] = top_left_found(r, unbalanced);
+  REQUIRE(in_tile >= 8);
+  INFO("camera 0: " << in_tile << " robots, " << lost_found << " found without white balance");
+  CHECK(lost_found <= in_tile / 2);
+
+  Tracker balanced = make_tracker(params_for(r));
+  const auto poses = track(balanced.get(), r.frame.mosaic, &info);
+  CHECK(info.white_balanced_regions == 1);
+  // The gains undo the camera's: R about 1 / 1.3, B about 1 / 0.7.
+  CHECK(info.white_balance_gains[0] == Approx(1 / 1.3).epsilon(0.05));
+  CHECK(info.white_balance_gains[1] == 1.0f);
+  CHECK(info.white_balance_gains[2] == Approx(1 / 0.7).epsilon(0.05));
+  const auto [tile_again, found] = top_left_found(r, poses);
+  INFO("camera 0: " << found << " of " << tile_again << " found with white balance");
+  CHECK(found == tile_again);
+  mrt::tools::Scorer scorer;
+  scorer.add_frame(r.truth, scored(poses));
+  const mrt::tools::Summary s = scorer.summary();
+  INFO("recall " << s.pooled_recall << " ID " << s.id_accuracy);
+  CHECK(s.pooled_recall >= 99.0);
+  CHECK(s.pooled_precision >= 99.0);
+  CHECK(s.id_accuracy >= 95.0);
+}
+
+TEST_CASE("balanced cameras get gains 1: white balance on and off give the same poses", "[rendered][white-balance]") {
+  const Rendered r = render(2048, 64, 1064);
+  mrt_params off = params_for(r);
+  off.white_balance = 0;
+  Tracker plain = make_tracker(off), balanced = make_tracker(params_for(r));
+  mrt_frame_info info{};
+  const auto want = track(plain.get(), r.frame.mosaic);
+  const auto got = track(balanced.get(), r.frame.mosaic, &info);
+  CHECK(info.white_balanced_regions == 0);
+  CHECK(info.white_balance_gains[0] == 1.0f);
+  CHECK(info.white_balance_gains[2] == 1.0f);
+  REQUIRE(got.size() == want.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    INFO("pose " << i);
+    CHECK(got[i].id == want[i].id);
+    CHECK(got[i].x == want[i].x);
+    CHECK(got[i].y == want[i].y);
+    CHECK(std::memcmp(&got[i].heading, &want[i].heading, sizeof(float)) == 0);
+  }
 }

@@ -35,7 +35,8 @@ TEST_CASE("no options keeps the library defaults", "[replay][options]") {
 TEST_CASE("every tracker option reaches mrt_params", "[replay][options]") {
   ParseResult r = parse({"--radius", "17", "--bayer", "rggb", "--colors=red,blue", "--detector",
                          "cht", "--votes", "32", "--no-downscale", "--device", "pocl",
-                         "--sobel-threshold", "40", "--threads", "3", "--repeated-ids", "in"});
+                         "--sobel-threshold", "40", "--threads", "3", "--repeated-ids", "--no-white-balance",
+                         "--white-balance-grid", "3x1", "in"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
   const mrt_params& p = r.options.params;
   CHECK(p.radius_px == 17.0f);
@@ -47,7 +48,17 @@ TEST_CASE("every tracker option reaches mrt_params", "[replay][options]") {
   CHECK(p.sobel_threshold == 40);
   CHECK(p.decode_threads == 3);
   CHECK(p.unique_ids == 0);
+  CHECK(p.white_balance == 0);
+  CHECK(p.white_balance_cols == 3);
+  CHECK(p.white_balance_rows == 1);
   CHECK(r.options.device == "pocl");
+  CHECK(parse({"in"}).options.params.white_balance == 1);
+  for (const char* bad : {"2", "0x2", "2x17", "axb", "2x"}) {
+    INFO(bad);
+    const ParseResult e = parse({"--white-balance-grid", bad, "in"});
+    CHECK(e.outcome == ParseOutcome::kError);
+    CHECK_THAT(e.error, Catch::Contains("--white-balance-grid") && Catch::Contains("COLSxROWS"));
+  }
   CHECK(parse({"in"}).options.params.unique_ids == 1);
 }
 
@@ -178,7 +189,7 @@ TEST_CASE("help lists the library defaults", "[replay][options]") {
   CHECK_THAT(h, Catch::Contains("--radius-min PX       smallest ring radius reported, 4..200, 0 = 0.75 x R"));
   CHECK_THAT(h, Catch::Contains("--radius-max PX       largest ring radius reported, 4..200, 0 = 1.25 x R"));
   for (const char* opt : {"--radius", "--radius-min", "--radius-max", "--explain", "--bayer", "--colors", "--detector", "--votes",
-                          "--no-downscale", "--repeated-ids", "--device", "--sobel-threshold", "--threads", "--inflight", "--tiles",
+                          "--no-downscale", "--repeated-ids", "--no-white-balance", "--white-balance-grid", "--device", "--sobel-threshold", "--threads", "--inflight", "--tiles",
                           "--output", "--csv", "--overlay", "--truth", "--truth-json", "--quiet"})
     CHECK_THAT(h, Catch::Contains(opt));
 }

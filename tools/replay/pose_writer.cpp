@@ -71,6 +71,9 @@ std::string format_json_line(const FrameResult& r) {
   }
   s += "], \"radius_px\": " + radius_text(r.info.radius_px) + rejected_member(r.info) +
        (r.info.id_conflicts ? ", \"id_conflicts\": " + std::to_string(r.info.id_conflicts) : std::string()) +
+       (r.info.white_balanced_regions
+            ? ", \"white_balanced_regions\": " + std::to_string(r.info.white_balanced_regions)
+            : std::string()) +
        ", \"flags\": " + std::to_string(r.flags) + ", \"ms\": " + fixed(r.total_ms, 3) + "}\n";
   return s;
 }

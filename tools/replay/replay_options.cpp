@@ -116,6 +116,23 @@ std::map<std::string, OptionSpec> option_table() {
                            o.params.unique_ids = 0;
                            return "";
                          }};
+  t["--no-white-balance"] = {false, [](const std::string&, ReplayOptions& o) -> std::string {
+                               o.params.white_balance = 0;
+                               return "";
+                             }};
+  t["--white-balance-grid"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                                 const std::string range = "1.." + std::to_string(MRT_WHITE_BALANCE_MAX_REGIONS);
+                                 const std::string expects = "expects COLSxROWS, each " + range + " (e.g. 2x2)";
+                                 const size_t x = v.find('x');
+                                 if (x == std::string::npos) return expects;
+                                 long cols, rows;
+                                 if (!parse_int(v.substr(0, x), 1, MRT_WHITE_BALANCE_MAX_REGIONS, cols) ||
+                                     !parse_int(v.substr(x + 1), 1, MRT_WHITE_BALANCE_MAX_REGIONS, rows))
+                                   return expects;
+                                 o.params.white_balance_cols = static_cast<int>(cols);
+                                 o.params.white_balance_rows = static_cast<int>(rows);
+                                 return "";
+                               }};
   t["--device"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
                      o.device = v;
                      return "";
@@ -280,6 +297,13 @@ std::string replay_help_text() {
        "  --repeated-ids        several robots may carry one ID [each ID is on one\n"
        "                        robot at most: two robots read as one ID lose it,\n"
        "                        but for a far better read]\n"
+       "  --no-white-balance    read the colours as they are [automatic white balance\n"
+       "                        per region: gains measured on each frame's floor]\n"
+       "  --white-balance-grid CxR  white balance regions across and down the frame,\n"
+       "                        1.."
+    << MRT_WHITE_BALANCE_MAX_REGIONS << " each ["
+    << d.white_balance_cols << "x" << d.white_balance_rows
+    << ": the 2 x 2 camera tiles]\n"
        "  --sobel-threshold N   edge threshold 1..255 ["
     << d.sobel_threshold
     << "]\n"
