@@ -68,7 +68,7 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
       seg.set(A::mask, mask);
       seg.set(A::flags, mask_blocks);
     }
-    const cl::Buffer gains = bind_white_balance(seg, no_white_balance(w, h));
+    cl::Buffer gains = bind_white_balance(seg, no_white_balance(w, h));
     cl::TypedKernel<cl::SobelEdgesArg> sob(prog);
     {
       using A = cl::SobelEdgesArg;
@@ -125,7 +125,18 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
       kcmp.set(A::list, list);
     }
 
+    // With a 2 x 2 white balance 30 % off in every region (the balanced
+    // colour's pre-test and the gains), then back to gains 1.
+    decode::WhiteBalance off_balance;
+    off_balance.grid = decode::make_region_grid(w, h, 2, 2);
+    for (int i = 0; i < off_balance.grid.count(); ++i)
+      off_balance.gains.push_back({decode::kGainOne * 13 / 10, decode::kGainOne, decode::kGainOne * 7 / 10});
+    gains = bind_white_balance(seg, off_balance);
+    const double t_seg_balanced = best_ms([&] { return launch_pixels(t, seg.get(), ow, oh); });
+    gains = bind_white_balance(seg, no_white_balance(w, h));
     double t_seg = best_ms([&] { return launch_pixels(t, seg.get(), ow, oh); });
+    std::printf("step %d: segment %.2f ms with gains 1, %.2f ms with 2 x 2 gains 1.3 / 1 / 0.7\n", step, t_seg,
+                t_seg_balanced);
     double t_sob = best_ms([&] { return launch_pixels(t, sob.get(), ow, oh); });
     double t_csw = best_ms([&] { return launch_pixels(t, kcsw.get(), ow, oh); });
     size_t tiles =

@@ -42,10 +42,13 @@ THRESHOLDS = {
     "glints-30": Thresholds(99.5, 99.5, 94.5, 5.0, 1.5),      # measured 100, 100, 94.92, 4.30, 0.78; target ID 95, wrong 1
     "exposure-0.4": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),   # measured 100, 100, 100, 0, 0
     "exposure-2.0": Thresholds(99.5, 99.5, 95.5, 4.5, 0.5),   # measured 100, 100, 96.09, 3.91, 0; target ID 99
-    "white-balance-30": Thresholds(75.5, 99.0, 96.0, 4.0, 1.0),  # measured 76.17, 100, 96.92, 3.08, 0 (195 found); target recall 99.5, ID 99
+    # With automatic white balance (mrt_params.white_balance; without it:
+    # 76.17, 100, 96.92, 3.08, 0, 195 found). The recovered camera's
+    # robots are found, some of its white-clipped discs unread.
+    "white-balance-30": Thresholds(99.5, 99.5, 94.5, 5.5, 0.5),  # measured 100, 100, 94.92, 5.08, 0; target ID 99
     "noise-10": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),       # measured 100, 100, 100, 0, 0
-    "moderate": Thresholds(99.5, 99.5, 90.0, 8.5, 2.0),       # measured 100, 100, 90.62, 7.81, 1.56; target ID 97
-    "harsh": Thresholds(64.5, 99.0, 0.5, 99.5, 1.0),          # measured 65.23, 100, 1.20, 98.80, 0 (167 found); target recall 97, ID 90
+    "moderate": Thresholds(99.5, 99.5, 92.0, 8.0, 0.5),       # measured 100, 100, 92.58, 7.42, 0 (white balance on); target ID 97
+    "harsh": Thresholds(69.5, 99.0, 7.5, 92.0, 1.5),          # measured 70.31, 100, 8.33, 91.11, 0.56 (180 found, white balance on); target recall 97, ID 90
 }
 
 # (figure in the tool's JSON, its name, threshold field, whether it is a floor)

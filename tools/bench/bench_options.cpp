@@ -118,6 +118,9 @@ ParseResult parse_bench_options(const std::vector<std::string>& args) {
     } else if (opt == "--no-opencv") {
       if (!no_value()) return fail("--no-opencv takes no value");
       o.opencv = false;
+    } else if (opt == "--no-white-balance") {
+      if (!no_value()) return fail("--no-white-balance takes no value");
+      o.white_balance = false;
     } else if (opt == "--quick") {
       if (!no_value()) return fail("--quick takes no value");
       o.quick = true;
@@ -158,6 +161,7 @@ Options:
                     its own thread with its own frames (default 2)
   --seed N          scene seed (default 1)
   --no-opencv       skip the OpenCV CPU baseline
+  --no-white-balance  mrt without its automatic white balance
   --quick           CI smoke run: sets 1024x16,2048x64, 3 reps, 1 warm-up,
                     2 frames (explicit options still win)
   --json FILE       also write the results as one JSON object; '-' writes it

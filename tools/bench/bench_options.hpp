@@ -25,6 +25,7 @@ struct BenchOptions {
   int inflight = 2;          // throughput measured for K = 1 .. inflight trackers
   std::vector<SetSpec> sets;
   bool opencv = true;
+  bool white_balance = true;  // mrt_params.white_balance
   bool quick = false;
   std::string json;          // "" = none, "-" = stdout
   unsigned long long seed = 1;

@@ -37,7 +37,8 @@ struct MrtSetRunner::Worker {
 
 MrtSetRunner::MrtSetRunner(mrt_context* ctx, const FrameSet& set, const BenchOptions& o)
     : set_(set), options_(o) {
-  const mrt_params params = params_for(set);
+  mrt_params params = params_for(set);
+  params.white_balance = o.white_balance ? 1 : 0;
   const int k_max = std::max(1, o.inflight);
   for (int k = 0; k < k_max; ++k) {
     auto w = std::make_unique<Worker>();
