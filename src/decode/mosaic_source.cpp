@@ -45,16 +45,6 @@ MosaicSource::MosaicSource(const uint8_t* const tiles[4], int width, int height,
   tiled_ = true;
 }
 
-// Pointer to pixel (x, y); in tiled mode the row continues only up to the
-// tile's right edge.
-const uint8_t* MosaicSource::row_ptr(int y, int x) const {
-  if (!tiled_) return tiles_[0] + static_cast<size_t>(y) * stride_ + x;
-  const int hw = width_ / 2, hh = height_ / 2;
-  const int t = (y >= hh ? 2 : 0) + (x >= hw ? 1 : 0);
-  return tiles_[t] + static_cast<size_t>(y - (y >= hh ? hh : 0)) * stride_ + (x - (x >= hw ? hw : 0));
-}
-
-uint8_t MosaicSource::at(int x, int y) const { return *row_ptr(y, x); }
 
 void MosaicSource::copy_crop(int x0, int y0, int w, int h, cv::Mat& out) const {
   w = std::max(w, 0);

@@ -29,8 +29,9 @@ class MosaicSource {
   bool empty() const { return width_ <= 0 || height_ <= 0; }
   bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
 
-  // The pixel at (x, y), which must lie inside the frame.
-  uint8_t at(int x, int y) const;
+  // The pixel at (x, y), which must lie inside the frame (inline: the white
+  // balance statistics read thousands a frame).
+  uint8_t at(int x, int y) const { return *row_ptr(y, x); }
 
   // Fills `out` (CV_8UC1, h x w) with the frame from (x0, y0). Pixels outside
   // the frame are mirrored reflect-101, which keeps the Bayer parity, so a
@@ -38,7 +39,14 @@ class MosaicSource {
   void copy_crop(int x0, int y0, int w, int h, cv::Mat& out) const;
 
  private:
-  const uint8_t* row_ptr(int y, int x) const;
+  // Pointer to pixel (x, y); in tiled mode the row continues only up to the
+  // tile's right edge.
+  const uint8_t* row_ptr(int y, int x) const {
+    if (!tiled_) return tiles_[0] + static_cast<size_t>(y) * stride_ + x;
+    const int hw = width_ / 2, hh = height_ / 2;
+    const int t = (y >= hh ? 2 : 0) + (x >= hw ? 1 : 0);
+    return tiles_[t] + static_cast<size_t>(y - (y >= hh ? hh : 0)) * stride_ + (x - (x >= hw ? hw : 0));
+  }
 
   const uint8_t* tiles_[4] = {nullptr, nullptr, nullptr, nullptr};
   size_t stride_ = 0;

@@ -13,10 +13,12 @@ namespace {
 // 0 = R, 1 = G, 2 = B.
 constexpr int kSiteColours[4][4] = {{1, 0, 2, 1}, {0, 1, 1, 2}, {2, 1, 1, 0}, {1, 2, 0, 1}};
 
-// Grey world: every kSampleCells-th 2 x 2 cell in each direction (every
-// 8th pixel): 16 K cells of a 1024 x 1024 camera, a fraction of a
-// millisecond.
-constexpr int kSampleCells = 4;
+// Grey world: every kSampleColumnCells-th 2 x 2 cell of every
+// kSampleRowCells-th row of cells (every 8th pixel of every 32nd row): 4 K
+// cells of a 1024 x 1024 camera, whose median ratio is good to well under a
+// per cent. Few rows, read along: the time is the mosaic rows fetched from
+// memory, about 0.1 ms for a 2048 x 2048 frame.
+constexpr int kSampleColumnCells = 4, kSampleRowCells = 16;
 // Cells with a channel at or above this are clipped (a white disc with a
 // boosted channel), those with one below kDarkLevel mostly noise: neither
 // says what the camera's tint is.
@@ -121,8 +123,8 @@ std::vector<ChannelGains> grey_world_gains(const MosaicSource& src, mrt_bayer ba
     int cells = 0;
     // Cells start on even pixels, so their sites have the frame's pattern.
     const int x_first = (box.x + 1) & ~1, y_first = (box.y + 1) & ~1;
-    for (int y = y_first; y + 1 < box.y + box.height; y += 2 * kSampleCells)
-      for (int x = x_first; x + 1 < box.x + box.width; x += 2 * kSampleCells) {
+    for (int y = y_first; y + 1 < box.y + box.height; y += 2 * kSampleRowCells)
+      for (int x = x_first; x + 1 < box.x + box.width; x += 2 * kSampleColumnCells) {
         const int v[4] = {src.at(x, y), src.at(x + 1, y), src.at(x, y + 1), src.at(x + 1, y + 1)};
         int sum[3] = {0, 0, 0};
         bool usable = true;

@@ -35,6 +35,12 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
   const cl::DeviceTuning &t = runtime().tuning();
   cl_program prog = runtime().program();
   cl::Buffer mosaic_buf = upload(frame);
+  std::vector<reference::Rgb> tinted_image = ring_image(w, h, rings, 1);
+  for (reference::Rgb &c : tinted_image) {
+    c.r = int(c.r / 1.3 + 0.5);
+    c.b = std::min(255, int(c.b / 0.7 + 0.5));
+  }
+  cl::Buffer tinted_buf = upload(mosaic(tinted_image, w, h, w, MRT_BAYER_GRBG, 2));
   std::printf("device: %s\n", runtime().device_name().c_str());
 
   for (int step : {2, 1}) {
@@ -125,18 +131,21 @@ TEST_CASE("kernel times on a 2048 x 2048 frame", "[.perf]") {
       kcmp.set(A::list, list);
     }
 
-    // With a 2 x 2 white balance 30 % off in every region (the balanced
-    // colour's pre-test and the gains), then back to gains 1.
-    decode::WhiteBalance off_balance;
-    off_balance.grid = decode::make_region_grid(w, h, 2, 2);
-    for (int i = 0; i < off_balance.grid.count(); ++i)
-      off_balance.gains.push_back({decode::kGainOne * 13 / 10, decode::kGainOne, decode::kGainOne * 7 / 10});
-    gains = bind_white_balance(seg, off_balance);
+    // The frame through cameras 30 % off (R / 1.3, B / 0.7 in every
+    // region) balanced back by gains 1.3 / 1 / 0.7, as the tracker would:
+    // the cost of balancing, with the floor grey again.
+    decode::WhiteBalance balance;
+    balance.grid = decode::make_region_grid(w, h, 2, 2);
+    for (int i = 0; i < balance.grid.count(); ++i)
+      balance.gains.push_back({decode::kGainOne * 13 / 10, decode::kGainOne, decode::kGainOne * 7 / 10});
+    gains = bind_white_balance(seg, balance);
+    seg.set(cl::SegmentColorsArg::mosaic, tinted_buf);
     const double t_seg_balanced = best_ms([&] { return launch_pixels(t, seg.get(), ow, oh); });
+    seg.set(cl::SegmentColorsArg::mosaic, mosaic_buf);
     gains = bind_white_balance(seg, no_white_balance(w, h));
     double t_seg = best_ms([&] { return launch_pixels(t, seg.get(), ow, oh); });
-    std::printf("step %d: segment %.2f ms with gains 1, %.2f ms with 2 x 2 gains 1.3 / 1 / 0.7\n", step, t_seg,
-                t_seg_balanced);
+    std::printf("step %d: segment %.2f ms with gains 1, %.2f ms on 30 %% off cameras balanced by 2 x 2 gains\n", step,
+                t_seg, t_seg_balanced);
     double t_sob = best_ms([&] { return launch_pixels(t, sob.get(), ow, oh); });
     double t_csw = best_ms([&] { return launch_pixels(t, kcsw.get(), ow, oh); });
     size_t tiles =
