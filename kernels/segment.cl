@@ -224,7 +224,7 @@ MRT_INLINE mrt_vint mrt_in_range_vec(mrt_vint r, mrt_vint g, mrt_vint b, uint lo
 
 // White balance: per region of the frame, channel gains in fixed point
 // (MRT_WB_ONE = 1.0), packed R | G << 10 | B << 20 into one uint of the
-// wb_gains table (src/detect/white_balance.hpp packs them). Regions are
+// wb_gains table (src/decode/white_balance.hpp packs them). Regions are
 // wb_region_width x wb_region_height full-resolution pixels, multiples of
 // the largest item, so each item lies in one region and reads one entry.
 #define MRT_WB_SHIFT 8
@@ -379,7 +379,10 @@ MRT_INLINE int mrt_segment_inner_item(__global const uchar* mosaic, int stride, 
 // up to it; out_width = width / step. Item (i, j) writes sites
 // i * MRT_PIXEL_VEC ... of rows j * MRT_PIXEL_ROWS ..., and, unless flags is
 // NULL, flags[j * mrt_block_cols(out_width) + i] = whether any of them is set
-// (the block map that lets sobel_edges skip empty blocks).
+// (the block map that lets sobel_edges skip empty blocks). Every item reads
+// the wb_gains entry of the region of its first site (wb_cols x wb_rows
+// regions of wb_region_width x wb_region_height px; one entry of gains 1
+// turns white balance off).
 __kernel __attribute__((reqd_work_group_size(MRT_PIXEL_LX, MRT_PIXEL_LY, 1)))
 void segment_colors(__global const uchar* mosaic, int stride, int width, int height, int bayer,
                     int step, int out_width, int out_height, uint range0_lo, uint range0_hi,

@@ -88,6 +88,11 @@ struct WhiteBalance {
 // camera whose rings are not found at all is corrected on its first frame.
 // Gains within kDeadband of 1 are taken as 1: the HSV ranges tolerate them,
 // and a balanced camera keeps exactly its uncorrected result.
+// Measured afresh on every frame, with no state carried between frames, so
+// a frame's poses do not depend on which frames (or which of mrt-replay's
+// in-flight trackers) came before. The white discs of found markers would
+// measure the tint too, but a boosted channel clips on them (235 x 1.3),
+// and they would tie each frame to the last one's results.
 std::vector<ChannelGains> grey_world_gains(const MosaicSource& src, mrt_bayer bayer, const RegionGrid& grid);
 
 // Balances a raw crop whose top-left pixel is frame pixel (x0, y0), even,
