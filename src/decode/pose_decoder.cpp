@@ -250,6 +250,12 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   // the start or of another size.
   const double sx = cluster.x - x0, sy = cluster.y - y0;
   const cv::Rect near = near_ring_box(sx, sy, radii);
+  // Outside `near` the first pass leaves the ringness as it was: 0 here, not
+  // an earlier crop's. Something reads past `near` (a noise frame balanced by
+  // white balance gains gave a pose or none by what malloc left there);
+  // until it is found, what it reads is at least always the same.
+  s.ringness.create(s.raw.size(), CV_8UC4);
+  s.ringness.setTo(cv::Scalar::all(0));
   ringness_from_mosaic(*ring_colours, cfg.bayer, cluster.color, s.ringness, &near);
   // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
   const cv::Rect inner = valid & cv::Rect(1, 1, size - 2, size - 2);

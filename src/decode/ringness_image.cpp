@@ -130,11 +130,6 @@ constexpr int kRingnessStep = 16, kQuadStep = 16;
 void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out,
                           const cv::Rect* roi) {
   out.create(raw.size(), CV_8UC4);
-  // Outside roi: 0, not what an earlier crop left there. Some reader
-  // strays outside roi (a noise frame balanced by white balance gains gave a
-  // pose or none by what malloc left in the buffer); until it is found,
-  // what it reads is at least always the same.
-  if (roi) out.setTo(cv::Scalar::all(0));
   const int w = raw.cols, h = raw.rows;
   if (raw.empty() || raw.type() != CV_8UC1) {
     out.setTo(0);

@@ -27,8 +27,8 @@ void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out);
 // are extrapolated; nothing reads them). No BGR image, no per-channel
 // planes.
 // With `roi`, the pixels inside it are computed, and those of its rows up
-// to a few more columns (the loops' full steps); the others are 0: keep
-// readers inside roi.
+// to a few more columns (the loops' full steps); the others are left as
+// they were: keep readers inside roi.
 void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out,
                           const cv::Rect* roi = nullptr);
 
