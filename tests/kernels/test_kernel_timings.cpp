@@ -68,6 +68,7 @@ PipelineRun run_pipeline(const std::vector<uint8_t> &frame, int w, int h, int st
     seg.set(A::mask, mask);
     seg.set(A::flags, mask_blocks);
   }
+  cl::Buffer gains = bind_white_balance(seg, no_white_balance(w, h));
   cl::TypedKernel<cl::SobelEdgesArg> sob(prog);
   {
     using A = cl::SobelEdgesArg;

@@ -73,6 +73,9 @@ std::string format_json_line(const FrameResult& r) {
        (r.info.id_conflicts ? ", \"id_conflicts\": " + std::to_string(r.info.id_conflicts) : std::string()) +
        (r.info.ids_by_elimination ? ", \"ids_by_elimination\": " + std::to_string(r.info.ids_by_elimination)
                                   : std::string()) +
+       (r.info.white_balanced_regions
+            ? ", \"white_balanced_regions\": " + std::to_string(r.info.white_balanced_regions)
+            : std::string()) +
        ", \"flags\": " + std::to_string(r.flags) + ", \"ms\": " + fixed(r.total_ms, 3) + "}\n";
   return s;
 }
