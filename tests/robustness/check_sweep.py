@@ -24,31 +24,37 @@ Thresholds = collections.namedtuple("Thresholds", "recall_min precision_min id_m
 
 # All in %. Each is what the code achieved when it was set (the comment's
 # "measured": recall, precision, ID, unknown, wrong, on PoCL at commit
-# 39e1127) with about one robot of slack, rounded outward to half a percent,
-# so that any lost or misread robot beyond that fails. Where today's code is
-# below issue 11's target, the threshold guards today's level and the comment
-# gives the target ("target ..."); raise it as the code gets there. Recall and precision are
+# 16615b1: IDs by elimination and automatic white balance) with about one robot
+# of slack, rounded outward to half a percent, so that any lost or misread
+# robot beyond that fails. Where today's code is below issue 11's target,
+# the threshold guards today's level and the comment gives the target
+# ("target ..."); raise it as the code gets there. Recall and precision are
 # over all 256 robots, ID, unknown and wrong over those found.
 THRESHOLDS = {
     # The control: if this fails too, the optics are not what broke.
     "ideal": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),          # measured 100, 100, 100, 0, 0
     # Ring radius 0.8 x radius_px, the low end of the default radius range.
     "radius-0.8": Thresholds(98.0, 99.5, 99.0, 1.0, 0.5),     # measured 98.83, 100, 99.61, 0.40, 0; target recall 99.5
-    "distortion-12": Thresholds(93.5, 99.5, 99.5, 0.5, 0.5),  # measured 94.14, 100, 100, 0, 0; target recall 99.5
+    # The tiles' corners squash rings to axis ratio ~0.7 at ~0.7 R, past
+    # what the 0.92 R voting circle sees.
+    "distortion-12": Thresholds(95.0, 99.5, 99.5, 0.5, 0.5),  # measured 95.70, 100, 100, 0, 0; target recall 99.5
     "tilt-30": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),        # measured 100, 100, 100, 0, 0
-    "blur-2.0": Thresholds(99.5, 99.5, 89.0, 11.0, 0.5),      # measured 100, 100, 89.84, 10.16, 0; target ID 99
-    "motion-8": Thresholds(99.5, 99.5, 97.5, 2.0, 1.5),       # measured 100, 100, 98.05, 1.17, 0.78; target ID 99, wrong 0.5
-    "cable-4": Thresholds(99.5, 99.5, 79.5, 20.0, 1.0),       # measured 100, 100, 80.08, 19.53, 0.39; target ID 95
-    "glints-30": Thresholds(99.5, 99.5, 94.5, 5.0, 1.5),      # measured 100, 100, 94.92, 4.30, 0.78; target ID 95, wrong 1
+    "blur-2.0": Thresholds(99.5, 99.5, 90.5, 9.0, 1.0),       # measured 100, 100, 91.02, 8.59, 0.39; target ID 99, wrong 0.5
+    "motion-8": Thresholds(99.5, 99.5, 98.0, 1.5, 1.5),       # measured 100, 100, 98.44, 0.78, 0.78; target ID 99, wrong 0.5
+    "cable-4": Thresholds(99.5, 99.5, 80.0, 19.5, 1.0),       # measured 100, 100, 80.86, 18.75, 0.39; target ID 95
+    "glints-30": Thresholds(99.5, 99.5, 95.5, 4.0, 1.5),      # measured 100, 100, 96.09, 3.12, 0.78; target wrong 1
     "exposure-0.4": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),   # measured 100, 100, 100, 0, 0
-    "exposure-2.0": Thresholds(99.5, 99.5, 95.5, 4.5, 0.5),   # measured 100, 100, 96.09, 3.91, 0; target ID 99
+    "exposure-2.0": Thresholds(99.5, 99.5, 96.0, 4.0, 0.5),   # measured 100, 100, 96.48, 3.52, 0; target ID 99
     # With automatic white balance (mrt_params.white_balance; without it:
     # 76.17, 100, 96.92, 3.08, 0, 195 found). The recovered camera's
     # robots are found, some of its white-clipped discs unread.
-    "white-balance-30": Thresholds(99.5, 99.5, 94.5, 5.5, 0.5),  # measured 100, 100, 94.92, 5.08, 0; target ID 99
+    "white-balance-30": Thresholds(99.5, 99.5, 95.5, 4.5, 0.5),  # measured 100, 100, 96.09, 3.91, 0; target ID 99
     "noise-10": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),       # measured 100, 100, 100, 0, 0
-    "moderate": Thresholds(99.5, 99.5, 92.0, 8.0, 0.5),       # measured 100, 100, 92.58, 7.42, 0 (white balance on); target ID 97
-    "harsh": Thresholds(69.5, 99.0, 7.5, 92.0, 1.5),          # measured 70.31, 100, 8.33, 91.11, 0.56 (180 found, white balance on); target recall 97, ID 90
+    "moderate": Thresholds(99.5, 99.5, 92.5, 7.0, 1.0),       # measured 100, 100, 93.36, 6.25, 0.39; target ID 97
+    # Blur 1.6 px with motion up to 8 px smears the 2.6 px cells away; the
+    # rest of the mix then takes what evidence is left (see the note of
+    # issue 11).
+    "harsh": Thresholds(70.5, 99.0, 7.5, 92.5, 1.0),          # measured 71.09, 100, 8.24, 91.76, 0 (182 found); target recall 97, ID 90
 }
 
 # (figure in the tool's JSON, its name, threshold field, whether it is a floor)
