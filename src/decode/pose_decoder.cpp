@@ -344,6 +344,8 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
     // likeliest reason it is unreadable.)
     if (ring.rays_good + read.cable_gaps < ring.rays_visible * th.min_good_rays_without_pentagon)
       return reject(diag, MRT_REJECT_NOT_A_MARKER, "no pentagon");
+    if (ring_q < th.min_ring_quality_unread)
+      return reject(diag, MRT_REJECT_NOT_A_MARKER, "no pentagon, and a ragged ring");
     out.heading = std::numeric_limits<float>::quiet_NaN();
     out.id = MRT_ID_UNKNOWN;
     out.confidence = static_cast<float>(std::clamp(0.2 * ring_q, 0.0, 1.0));
@@ -366,6 +368,8 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
     diag->correlation = ncc;
   }
   const bool heading_known = id >= 0 || read.pentagon_correlation >= th.min_heading_correlation;
+  if (!heading_known && id < 0 && ring_q < th.min_ring_quality_unread)
+    return reject(diag, MRT_REJECT_NOT_A_MARKER, "neither heading nor ID read, and a ragged ring");
   out.heading = heading_known ? static_cast<float>(frame.heading_to_image(read.fine.heading))
                               : std::numeric_limits<float>::quiet_NaN();
   out.id = id < 0 ? MRT_ID_UNKNOWN : id + (cluster.color == 1 ? 64 : 0);

@@ -59,6 +59,12 @@ struct DecodeThresholds {
   // this share of its visible rays has an inlier edge and its disc has
   // contrast: a robot hidden under a cable is better unknown than lost.
   double min_good_rays_without_pentagon = 0.8;
+  // A robot reported with neither heading nor ID stands on its ring alone:
+  // the ring's quality (the good rays' share times the edge fit's
+  // exp(-(residual / (0.03 R + 0.1))^2)) must reach this. Robots under
+  // cables measured 0.8..0.9, those of the harsh mix down to 0.12; an arc
+  // of red speckle at the frame's edge, a false robot, 0.035.
+  double min_ring_quality_unread = 0.065;
   BarcodeDecision cells;
   // IDs by elimination (id_elimination.hpp), where each ID is on one robot:
   // the ID given must fit about as well as the read's best (behind it by
