@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 
 #include "marker_renderer.hpp"
 
@@ -165,7 +166,9 @@ TEST_CASE("bad scenes are refused with a message", "[render]") {
   SceneSpec s = clean_scene(0, 16);
   CHECK_THROWS_WITH(render_scene(s), Catch::Contains("width"));
   s = clean_scene(16, 16);
-  s.bayer = static_cast<mrt_bayer>(9);
+  // Stored as a C caller would: casting 9 to the enum is itself undefined.
+  const int not_a_pattern = 9;
+  std::memcpy(&s.bayer, &not_a_pattern, sizeof not_a_pattern);
   CHECK_THROWS_WITH(render_scene(s), Catch::Contains("Bayer"));
   s = clean_scene(16, 16);
   s.robots = {{64, 8, 8, 0, MRT_COLOR_RED}};

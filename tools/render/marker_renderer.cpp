@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -24,7 +25,13 @@ void validate(const SceneSpec& s) {
   auto bad = [](const std::string& why) { throw std::invalid_argument("render: " + why); };
   if (s.width < 1 || s.height < 1 || s.width > 32768 || s.height > 32768)
     bad("width and height must be 1..32768");
-  if (!mrt_bayer_name(s.bayer)) bad("invalid Bayer pattern");
+  // Read as the int it is: any int may have been stored there (a C caller,
+  // a table of bad specs), and loading an out-of-range value as the enum is
+  // undefined.
+  int bayer = 0;
+  static_assert(sizeof bayer == sizeof s.bayer, "mrt_bayer is int-sized");
+  std::memcpy(&bayer, &s.bayer, sizeof bayer);
+  if (bayer < MRT_BAYER_GRBG || bayer > MRT_BAYER_GBRG) bad("invalid Bayer pattern");
   if (!(s.radius_px > 0 && s.radius_px <= 10000)) bad("radius must be positive");
   if (!(s.noise_sigma >= 0 && s.noise_sigma <= 255)) bad("noise sigma must be 0..255");
   if (!(s.blur_sigma >= 0 && s.blur_sigma <= 50)) bad("blur sigma must be 0..50");
