@@ -33,10 +33,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   DecodedPose out;
   DecodeDiagnostics diag;
   if (decode_pose(src, cfg, c, out, &diag)) {
-    // What the tracker would report as a robot must be a valid pose.
+    // What the tracker would report as a robot must be a valid pose. By
+    // contract (DecodedPose, mrt_pose) a found ring whose cells or pentagon
+    // cannot be read is still reported: id -1 (MRT_ID_UNKNOWN), heading NaN.
     const float pi = 3.14159274f;
-    if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.heading) ||
-        !(out.heading >= -pi && out.heading <= pi) || out.id < 0 || out.id > 127 ||
+    if (!std::isfinite(out.x) || !std::isfinite(out.y) ||
+        !(std::isnan(out.heading) || (out.heading >= -pi && out.heading <= pi)) || out.id < -1 || out.id > 127 ||
         !(out.confidence >= 0.0f && out.confidence <= 1.0f))
       std::abort();
   } else if (!diag.reject || !*diag.reject) {
