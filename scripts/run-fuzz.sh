@@ -3,6 +3,9 @@
 # libclang-rt-14-dev) and runs each for a bounded time on its seed corpus.
 # Any crash, sanitizer report, leak, timeout or out-of-memory fails the run;
 # the input that caused it is kept under build-fuzz/findings/.
+# fuzz_track runs libmrt on OpenCL: PoCL (not instrumented) under ASan, as
+# scripts/run-sanitizers.sh runs the hardening tests, with the same LSan
+# suppressions (the OpenCL stack only).
 #   scripts/run-fuzz.sh [SECONDS_PER_TARGET]   (default 30)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,21 +14,33 @@ out="$PWD/build-fuzz"
 mkdir -p "$out/obj" "$out/findings"
 CXX="${CXX_FUZZ:-clang++}"
 # Host code only: OpenCV is linked as Debian ships it (not instrumented).
+# No target_clones (src/decode/simd_loops.hpp): clang 14 refuses them on the
+# decoder's function templates, and one clone is what fuzzing needs.
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
        -fno-sanitize-recover=undefined -DCL_TARGET_OPENCL_VERSION=120
+       -DMRT_NO_SIMD_CLONES
        -Iinclude -Isrc -Itools -Itools/common -Itools/replay $(pkg-config --cflags opencv4))
-libs=($(pkg-config --libs opencv4) -pthread)
+libs=($(pkg-config --libs opencv4) $(pkg-config --libs OpenCL) -pthread)
+# The kernels, embedded as the meson build does (src/meson.build).
+mkdir -p "$out/gen"
+kernels=(kernels/prelude.cl kernels/segment.cl kernels/sobel.cl kernels/csw.cl kernels/cht.cl
+         kernels/compact.cl kernels/stream_channels.cl kernels/stream_pipeline.cl)
+python3 scripts/embed_kernels.py "$out/gen/kernel_sources.cpp.new" "${kernels[@]}"
+cmp -s "$out/gen/kernel_sources.cpp.new" "$out/gen/kernel_sources.cpp" ||
+  mv "$out/gen/kernel_sources.cpp.new" "$out/gen/kernel_sources.cpp"
+rm -f "$out/gen/kernel_sources.cpp.new"
 
 # The library sources the targets reach, compiled once and shared: the
-# whole decoder (its files change as it grows), and the parsers.
-common_src=(src/api/status.cpp src/api/bayer_names.cpp src/api/params.cpp
+# whole library (decoder, OpenCL runtime, detection, C API: their files
+# change as they grow), the parsers and mrt-replay's frame readers.
+common_src=(src/api/*.cpp src/cl/*.cpp src/detect/*.cpp src/decode/*.cpp "$out/gen/kernel_sources.cpp"
             tools/common/pgm_io.cpp tools/common/atomic_file.cpp tools/common/truth_json.cpp
             tools/common/strict_number.cpp tools/replay/replay_options.cpp
-            src/decode/*.cpp)
+            tools/replay/frame_source.cpp tools/replay/frame_stream.cpp)
 objs=()
 pids=()
 for src in "${common_src[@]}"; do
-  obj="$out/obj/$(echo "$src" | tr / _).o"
+  obj="$out/obj/$(echo "${src#"$out"/}" | tr / _).o"
   objs+=("$obj")
   if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ]; then
     "$CXX" "${flags[@]}" -c "$src" -o "$obj" &
@@ -36,8 +51,13 @@ for src in "${common_src[@]}"; do
 done
 for p in "${pids[@]}"; do wait "$p"; done
 
+# fuzz_track: the program cache in the build folder (PoCL's kernel build
+# takes seconds, once), PoCL's own cache where the caller wants it.
+export MRT_PROGRAM_CACHE="$out/program-cache"
+export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$out/pocl-cache}"
+export LSAN_OPTIONS="suppressions=$PWD/tests/hardening/sanitizer-suppressions/lsan.supp:print_suppressions=0"
 status=0
-for target in pgm truth replay_options decode; do
+for target in pgm truth replay_options decode png video track; do
   exe="$out/fuzz_$target"
   "$CXX" "${flags[@]/fuzzer-no-link/fuzzer}" "tests/fuzz/fuzz_$target.cpp" "${objs[@]}" "${libs[@]}" -o "$exe"
   # A scratch copy of the seeds: what libFuzzer adds must not land in git.
