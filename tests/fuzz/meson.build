@@ -7,8 +7,12 @@ fuzz_targets = {
   'truth' : [files('fuzz_truth.cpp'), [tools_common_dep]],
   'replay_options' : [files('fuzz_replay_options.cpp'), [replay_dep, mrt_core_dep]],
   'decode' : [files('fuzz_decode.cpp'), [mrt_decode_dep]],
+  'png' : [files('fuzz_png.cpp'), [replay_dep, tools_common_dep]],
+  'video' : [files('fuzz_video.cpp'), [replay_dep, tools_common_dep]],
+  # Through libmrt's C API on OpenCL (PoCL in the tests).
+  'track' : [files('fuzz_track.cpp'), [mrt_dep]],
 }
 foreach name, t : fuzz_targets
   exe = executable('fuzz_' + name + '_corpus', t[0] + files('corpus_main.cpp'), dependencies : t[1])
-  test('fuzz-corpus-' + name, exe, args : [fuzz_corpus / name], timeout : 60)
+  test('fuzz-corpus-' + name, exe, args : [fuzz_corpus / name], env : test_env, timeout : 120)
 endforeach
