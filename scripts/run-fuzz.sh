@@ -64,11 +64,16 @@ for target in pgm truth replay_options decode png video track; do
   work="$out/corpus/$target"
   mkdir -p "$work"
   cp -n tests/fuzz/corpus/"$target"/* "$work"/
-  echo "== fuzz_$target: ${seconds}s"
+  # The PNG and video readers are thin layers of checks over libpng and
+  # FFmpeg: half the time covers them (hundreds of thousands and ~7000 runs)
+  # and keeps the CI run's growth for the three new targets near 2 minutes.
+  t="$seconds"
+  case "$target" in png | video) t=$(( seconds > 1 ? seconds / 2 : 1 )) ;; esac
+  echo "== fuzz_$target: ${t}s"
   # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding;
   # halt_on_error makes UBSan reports fatal like ASan's.
   if ! UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
-      "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      "$exe" -max_total_time="$t" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$out/findings/${target}-" "$work" \
       >"$out/fuzz_$target.log" 2>&1; then
     echo "fuzz_$target FOUND A PROBLEM (log: $out/fuzz_$target.log):"
