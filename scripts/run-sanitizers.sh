@@ -13,7 +13,18 @@ jobs="$(nproc)"
 # -O1 -g, the sanitizers' usual setting: -O2 doubles the build (Catch2's
 # main alone takes ~3 minutes under ASan at -O2 here) for no extra findings.
 # The features the sanitized tests do not use are left out as well.
-setup_opts=(-Dbuildtype=custom -Doptimization=1 -Ddebug=true -Db_lundef=false)
+# Line tables only (-g1) for the reports' stack traces: full debug info
+# makes the instrumented build a good part slower for nothing they print.
+setup_opts=(-Dbuildtype=custom -Doptimization=1 -Ddebug=false -Dc_args=-g1 -Dcpp_args=-g1 -Db_lundef=false)
+# The kernel caches (PoCL's and mrt's program cache) seeded from the normal
+# build's, warm from scripts/run-tests.sh where it ran first: the kernels
+# are the same whatever the host code is built with, and both caches check
+# their keys. It saves the sanitized runs their kernel builds.
+seed_caches() {
+  for cache in pocl-cache program-cache; do
+    if [ -d "build/$cache" ] && [ ! -e "$1/$cache" ]; then cp -r "build/$cache" "$1/$cache"; fi
+  done
+}
 
 if [ "$what" = all ] || [ "$what" = asan ]; then
   [ -d build-asan ] || meson setup build-asan "${setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
@@ -25,6 +36,7 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
     tests/api/test_api tests/render/test_render tests/replay/test_replay_cli \
     tests/fuzz/fuzz_pgm_corpus tests/fuzz/fuzz_truth_corpus tests/fuzz/fuzz_replay_options_corpus \
     tests/fuzz/fuzz_decode_corpus
+  seed_caches build-asan
   export POCL_CACHE_DIR="$PWD/build-asan/pocl-cache"
   # Leaks and UB are failures; the suppressions name only the OpenCL stack.
   export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1"
@@ -49,6 +61,7 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
     live_targets=(tools/live/mrt-live)
   fi
   ninja -C build-tsan -j"$jobs" tests/hardening/test_decode_threads "${live_targets[@]}"
+  seed_caches build-tsan
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   echo "== ThreadSanitizer"
   meson test -C build-tsan --no-rebuild --print-errorlogs decode-threads
