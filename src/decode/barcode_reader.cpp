@@ -606,19 +606,16 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     if (!((uncertain >> bit) & 1)) consider(base ^ (1 << bit));
   out.evidence = (second - best) / var_evidence;
   out.id = out.evidence >= decide.min_evidence ? best_id : -1;
-  // The closest candidates, each once (a one-cell change may repeat a
-  // subset), for the frame's elimination of IDs other robots hold
-  // (assign_ids_by_elimination).
-  std::sort(compared, compared + num_compared);
-  for (int k = 0; k < num_compared; ++k) {
-    if (k > 0 && compared[k].second == compared[k - 1].second && compared[k].first == compared[k - 1].first) continue;
-    const double behind = (compared[k].first - best) / var_evidence;
-    if (out.num_candidates == BarcodeRead::kMaxCandidates) {
-      out.unlisted_behind = behind;
-      break;
-    }
-    out.candidates[out.num_candidates++] = IdCandidate{compared[k].second, behind};
-  }
+  // The closest candidates, for the frame's elimination of IDs other robots
+  // hold (assign_ids_by_elimination), and the best of the rest. Each ID is
+  // compared once: a one-cell change flips a sure cell, which no subset of
+  // the uncertain ones does.
+  const int listed = std::min(num_compared, BarcodeRead::kMaxCandidates + 1);
+  std::sort(compared, compared + num_compared);  // (faster than a partial sort of ~70)
+  out.num_candidates = std::min(listed, BarcodeRead::kMaxCandidates);
+  for (int k = 0; k < out.num_candidates; ++k)
+    out.candidates[k] = IdCandidate{compared[k].second, (compared[k].first - best) / var_evidence};
+  if (listed > out.num_candidates) out.unlisted_behind = (compared[listed - 1].first - best) / var_evidence;
   return out;
 }
 
