@@ -13,19 +13,30 @@ opencv = dependency('opencv4', modules : ['opencv_core', 'opencv_imgproc', 'open
 threads = dependency('threads')
 # nlohmann-json: ground-truth and pose JSON (tools, tests). A well-kept parser
 # beats a hand-written one for files that come from other programs.
-json = dependency('nlohmann_json')
-catch2 = dependency('catch2', required : get_option('tests'))
-aravis = dependency('aravis-0.8', required : get_option('aravis'))
-protobuf_c = dependency('libprotobuf-c', required : get_option('publish'))
+build_tools = get_option('tools')
+# The tests drive the tools (mrt-render frames, mrt-replay runs): no tests without them.
+if get_option('tests').enabled() and not build_tools
+  error('-Dtests=enabled needs -Dtools=true: the tests run the tools')
+endif
+catch2 = dependency('catch2', required : get_option('tests').disable_auto_if(not build_tools))
+json = dependency('nlohmann_json', required : build_tools)
+aravis = dependency('aravis-0.8', required : get_option('aravis').disable_auto_if(not build_tools))
+protobuf_c = dependency('libprotobuf-c', required : get_option('publish').disable_auto_if(not build_tools))
 python = import('python').find_installation('python3')
 
 public_inc = include_directories('include')
 
 subdir('kernels')
 subdir('src')
-subdir('tools')
+if build_tools
+  subdir('tools')
+endif
 if catch2.found()
   subdir('tests')
+endif
+# The Python module `mrt` (pip install . builds only libmrt's parts and this).
+if get_option('python').enabled()
+  subdir('python')
 endif
 
 install_headers('include/mrt/mrt.h', subdir : 'mrt')
@@ -38,7 +49,9 @@ pkg.generate(libmrt,
 summary({
   'OpenCL' : opencl.found(),
   'OpenCV' : opencv.version(),
+  'tools' : build_tools,
   'tests (Catch2)' : catch2.found(),
+  'Python module' : get_option('python').enabled(),
   'mrt-live (aravis)' : aravis.found(),
   'pose publishing (protobuf-c)' : protobuf_c.found(),
 }, section : 'Features')

@@ -1,0 +1,316 @@
+/* mrt.Tracker: one mrt_tracker with its context. Frames go to
+ * mrt_track_frame / mrt_track_tiles with the GIL released; a per-tracker
+ * lock serialises calls from several Python threads (the C tracker is not
+ * thread-safe), while separate trackers run in parallel. */
+#include "mrt_py.h"
+#include <string.h>
+
+typedef struct tracker_object {
+  PyObject_HEAD
+  mrtpy_context *context; /* strong reference: the context outlives its tracker */
+  mrt_tracker *handle;
+  mrt_params params;      /* as created, stride resolved (0 -> width) */
+  PyThread_type_lock lock;
+  mrt_pose *poses;        /* params.max_robots of them: a call reports no more */
+  size_t pose_capacity;
+  mrtpy_staging staging;  /* frames whose layout must be copied */
+  mrt_frame_info info;    /* of the last successful call */
+  int tracked;            /* a call has succeeded: info and timings are set */
+} tracker_object;
+
+/* Takes the tracker's lock; waits with the GIL released when another
+ * thread holds it, so that thread can finish. */
+static void lock_tracker(tracker_object *self) {
+  if (PyThread_acquire_lock(self->lock, NOWAIT_LOCK)) return;
+  Py_BEGIN_ALLOW_THREADS
+  PyThread_acquire_lock(self->lock, WAIT_LOCK);
+  Py_END_ALLOW_THREADS
+}
+
+static void unlock_tracker(tracker_object *self) { PyThread_release_lock(self->lock); }
+
+static int tracker_init(tracker_object *self, PyObject *args, PyObject *kwargs) {
+  if (PyTuple_GET_SIZE(args) != 0) {
+    PyErr_SetString(PyExc_TypeError, "Tracker() takes keywords only: Tracker(width=, height=, radius=, ...)");
+    return -1;
+  }
+  if (self->handle) {
+    PyErr_SetString(PyExc_TypeError, "Tracker is already initialised");
+    return -1;
+  }
+  PyObject *device = NULL;
+  PyObject *params_kwargs = kwargs ? PyDict_Copy(kwargs) : PyDict_New();
+  if (!params_kwargs) return -1;
+  device = PyDict_GetItemString(params_kwargs, "device"); /* borrowed */
+  Py_XINCREF(device);
+  if (device) PyDict_DelItemString(params_kwargs, "device");
+
+  mrt_params params;
+  mrt_params_default(&params);
+  int rc = mrtpy_params_set_from_kwargs(&params, params_kwargs);
+  Py_DECREF(params_kwargs);
+  if (rc < 0) {
+    Py_XDECREF(device);
+    return -1;
+  }
+
+  PyObject *context;
+  if (device && PyObject_TypeCheck(device, &mrtpy_ContextType)) {
+    context = device;
+    Py_INCREF(context);
+  } else {
+    PyObject *spec = device ? device : PyUnicode_FromString("pocl");
+    context = spec ? mrtpy_context_open(spec) : NULL;
+    if (!device) Py_XDECREF(spec);
+  }
+  Py_XDECREF(device);
+  if (!context) return -1;
+
+  mrt_tracker *handle = NULL;
+  mrt_status s;
+  Py_BEGIN_ALLOW_THREADS
+  s = mrt_tracker_create(((mrtpy_context *)context)->handle, &params, &handle);
+  Py_END_ALLOW_THREADS
+  if (s != MRT_SUCCESS) {
+    mrtpy_raise_status(s);
+    Py_DECREF(context);
+    return -1;
+  }
+  self->poses = PyMem_RawMalloc(sizeof(mrt_pose) * (size_t)params.max_robots);
+  self->lock = PyThread_allocate_lock();
+  if (!self->poses || !self->lock) {
+    mrt_tracker_destroy(handle);
+    Py_DECREF(context);
+    PyErr_NoMemory();
+    return -1;
+  }
+  self->pose_capacity = (size_t)params.max_robots;
+  if (params.stride == 0) params.stride = params.width;
+  self->params = params;
+  self->context = (mrtpy_context *)context;
+  self->handle = handle;
+  return 0;
+}
+
+static void tracker_dealloc(tracker_object *self) {
+  if (self->handle) mrt_tracker_destroy(self->handle);
+  Py_XDECREF(self->context); /* after the tracker: a context outlives its trackers */
+  if (self->lock) PyThread_free_lock(self->lock);
+  PyMem_RawFree(self->poses);
+  mrtpy_staging_free(&self->staging);
+  Py_TYPE(self)->tp_free((PyObject *)self);
+}
+
+static int check_ready(tracker_object *self) {
+  if (self->handle) return 0;
+  PyErr_SetString(PyExc_TypeError, "Tracker was not initialised (Tracker.__init__ failed or was not called)");
+  return -1;
+}
+
+/* The poses of a successful call as a structured array of the mrt_pose dtype. */
+static PyObject *poses_to_array(tracker_object *self, size_t count) {
+  PyArray_Descr *descr = mrtpy_pose_descr();
+  if (!descr) {
+    PyErr_SetString(PyExc_ImportError, "mrt: the pose dtype was not registered (import mrt, not mrt._mrt)");
+    return NULL;
+  }
+  npy_intp n = (npy_intp)count;
+  Py_INCREF(descr); /* PyArray_NewFromDescr steals it */
+  PyObject *out = PyArray_NewFromDescr(&PyArray_Type, descr, 1, &n, NULL, NULL, 0, NULL);
+  if (out && count) memcpy(PyArray_DATA((PyArrayObject *)out), self->poses, count * sizeof(mrt_pose));
+  return out;
+}
+
+/* Ends a tracking call: raises on failure, keeps info on success. */
+static PyObject *finish_call(tracker_object *self, mrt_status s, size_t count, const mrt_frame_info *info) {
+  if (s != MRT_SUCCESS) return mrtpy_raise_status(s);
+  self->info = *info;
+  self->tracked = 1;
+  return poses_to_array(self, count < self->pose_capacity ? count : self->pose_capacity);
+}
+
+static PyObject *tracker_track(tracker_object *self, PyObject *frame) {
+  if (check_ready(self) < 0) return NULL;
+  lock_tracker(self);
+  mrtpy_frame_view view;
+  const mrt_params *p = &self->params;
+  if (mrtpy_frame_view_acquire(frame, p->height, p->width, (size_t)p->stride, "frame", &self->staging, 0, &view) < 0) {
+    unlock_tracker(self);
+    return NULL;
+  }
+  mrt_frame_info info;
+  memset(&info, 0, sizeof info);
+  size_t count = 0;
+  mrt_status s;
+  Py_BEGIN_ALLOW_THREADS
+  s = mrt_track_frame(self->handle, view.bytes, view.size, self->poses, self->pose_capacity, &count, &info);
+  Py_END_ALLOW_THREADS
+  PyObject *out = finish_call(self, s, count, &info);
+  mrtpy_frame_view_release(&view);
+  unlock_tracker(self);
+  return out;
+}
+
+static PyObject *tracker_track_tiles(tracker_object *self, PyObject *tiles) {
+  if (check_ready(self) < 0) return NULL;
+  PyObject *seq = PySequence_Fast(tiles, "tiles must be a sequence of 4 arrays (top-left, top-right, bottom-left, bottom-right)");
+  if (!seq) return NULL;
+  if (PySequence_Fast_GET_SIZE(seq) != 4) {
+    PyErr_Format(PyExc_TypeError, "tiles must hold 4 frames (2 x 2: top-left, top-right, bottom-left, bottom-right), not %zd",
+                 PySequence_Fast_GET_SIZE(seq));
+    Py_DECREF(seq);
+    return NULL;
+  }
+  const int tw = self->params.width / 2, th = self->params.height / 2;
+  /* One tile_stride for all four: the first tile's rows if they are
+   * contiguous, so tiles cut from one buffer alike go without a copy. */
+  size_t tile_stride = (size_t)tw;
+  PyObject *first = PySequence_Fast_GET_ITEM(seq, 0);
+  if (PyArray_Check(first) && PyArray_NDIM((PyArrayObject *)first) == 2 &&
+      PyArray_STRIDE((PyArrayObject *)first, 1) == 1 && PyArray_STRIDE((PyArrayObject *)first, 0) >= tw)
+    tile_stride = (size_t)PyArray_STRIDE((PyArrayObject *)first, 0);
+  const size_t tile_bytes = tile_stride * (size_t)th;
+
+  lock_tracker(self);
+  mrtpy_frame_view views[4];
+  memset(views, 0, sizeof views);
+  PyObject *out = NULL;
+  if (mrtpy_staging_reserve(&self->staging, 4 * tile_bytes) < 0) goto done;
+  for (int i = 0; i < 4; ++i) {
+    char what[16];
+    PyOS_snprintf(what, sizeof what, "tiles[%d]", i);
+    if (mrtpy_frame_view_acquire(PySequence_Fast_GET_ITEM(seq, i), th, tw, tile_stride, what, &self->staging,
+                                 (size_t)i * tile_bytes, &views[i]) < 0)
+      goto done;
+  }
+  {
+    const uint8_t *ptrs[4] = {views[0].bytes, views[1].bytes, views[2].bytes, views[3].bytes};
+    size_t tile_size = views[0].size;
+    for (int i = 1; i < 4; ++i)
+      if (views[i].size < tile_size) tile_size = views[i].size;
+    mrt_frame_info info;
+    memset(&info, 0, sizeof info);
+    size_t count = 0;
+    mrt_status s;
+    Py_BEGIN_ALLOW_THREADS
+    s = mrt_track_tiles(self->handle, ptrs, tile_stride, tile_size, self->poses, self->pose_capacity, &count, &info);
+    Py_END_ALLOW_THREADS
+    out = finish_call(self, s, count, &info);
+  }
+done:
+  for (int i = 0; i < 4; ++i) mrtpy_frame_view_release(&views[i]);
+  unlock_tracker(self);
+  Py_DECREF(seq);
+  return out;
+}
+
+static PyObject *tracker_rejections(tracker_object *self, PyObject *unused) {
+  (void)unused;
+  if (check_ready(self) < 0) return NULL;
+  PyArray_Descr *descr = mrtpy_rejection_descr();
+  if (!descr) {
+    PyErr_SetString(PyExc_ImportError, "mrt: the rejection dtype was not registered (import mrt, not mrt._mrt)");
+    return NULL;
+  }
+  lock_tracker(self);
+  size_t count = 0;
+  mrt_status s = mrt_tracker_rejections(self->handle, NULL, 0, &count);
+  PyObject *out = NULL;
+  if (s == MRT_SUCCESS || s == MRT_CAPACITY_TOO_SMALL) {
+    npy_intp n = (npy_intp)count;
+    Py_INCREF(descr);
+    out = PyArray_NewFromDescr(&PyArray_Type, descr, 1, &n, NULL, NULL, 0, NULL);
+    if (out && count) {
+      s = mrt_tracker_rejections(self->handle, (mrt_rejection *)PyArray_DATA((PyArrayObject *)out), count, &count);
+      if (s != MRT_SUCCESS) Py_CLEAR(out);
+    } else {
+      s = MRT_SUCCESS;
+    }
+  }
+  if (!out && s != MRT_SUCCESS && !PyErr_Occurred()) mrtpy_raise_status(s);
+  unlock_tracker(self);
+  return out;
+}
+
+static PyObject *tracker_frame_info(tracker_object *self, void *closure) {
+  (void)closure;
+  if (check_ready(self) < 0) return NULL;
+  if (!self->tracked) Py_RETURN_NONE;
+  lock_tracker(self);
+  PyObject *out = mrtpy_frame_info_to_dict(&self->info);
+  unlock_tracker(self);
+  return out;
+}
+
+static PyObject *tracker_timings(tracker_object *self, void *closure) {
+  (void)closure;
+  if (check_ready(self) < 0) return NULL;
+  if (!self->tracked) Py_RETURN_NONE;
+  lock_tracker(self);
+  mrt_timings t;
+  mrt_status s = mrt_tracker_timings(self->handle, &t);
+  PyObject *out = s == MRT_SUCCESS ? mrtpy_timings_to_dict(&t) : mrtpy_raise_status(s);
+  unlock_tracker(self);
+  return out;
+}
+
+static PyObject *tracker_params(tracker_object *self, void *closure) {
+  (void)closure;
+  if (check_ready(self) < 0) return NULL;
+  return mrtpy_params_to_dict(&self->params);
+}
+
+static PyObject *tracker_context(tracker_object *self, void *closure) {
+  (void)closure;
+  if (check_ready(self) < 0) return NULL;
+  Py_INCREF(self->context);
+  return (PyObject *)self->context;
+}
+
+static PyObject *tracker_shape(tracker_object *self, void *closure) {
+  (void)closure;
+  if (check_ready(self) < 0) return NULL;
+  return Py_BuildValue("(ii)", self->params.height, self->params.width);
+}
+
+static PyMethodDef tracker_methods[] = {
+    {"track", (PyCFunction)tracker_track, METH_O,
+     "track(frame) -> poses\n\nTracks one arena frame: a 2-D uint8 array of (height, width), any strides, or a\n"
+     "buffer of stride * (height - 1) + width bytes. Returns a structured array of mrt.POSE_DTYPE\n"
+     "(x, y, heading, id, color, confidence, radius), sorted by id then x."},
+    {"track_tiles", (PyCFunction)tracker_track_tiles, METH_O,
+     "track_tiles([t0, t1, t2, t3]) -> poses\n\nTracks four camera tiles laid 2 x 2 (top-left, top-right,\n"
+     "bottom-left, bottom-right), each a (height/2, width/2) uint8 array; poses in arena pixels."},
+    {"rejections", (PyCFunction)tracker_rejections, METH_NOARGS,
+     "rejections() -> array of mrt.REJECTION_DTYPE: the clusters the last call rejected, with\n"
+     "their reason (an index into mrt.REJECT_REASONS)."},
+    {NULL, NULL, 0, NULL},
+};
+
+static PyGetSetDef tracker_getset[] = {
+    {"frame_info", (getter)tracker_frame_info, NULL,
+     "mrt_frame_info of the last successful call as a dict (rejected: counts per reason name); None before", NULL},
+    {"timings", (getter)tracker_timings, NULL, "per-stage times of the last successful call, ms (dict); None before",
+     NULL},
+    {"params", (getter)tracker_params, NULL, "the mrt_params the tracker was made with (dict)", NULL},
+    {"context", (getter)tracker_context, NULL, "the tracker's mrt.Context", NULL},
+    {"shape", (getter)tracker_shape, NULL, "(height, width) of the frames it takes", NULL},
+    {NULL, NULL, NULL, NULL, NULL},
+};
+
+PyTypeObject mrtpy_TrackerType = {
+    PyVarObject_HEAD_INIT(NULL, 0)
+    .tp_name = "mrt.Tracker",
+    .tp_basicsize = sizeof(tracker_object),
+    .tp_flags = Py_TPFLAGS_DEFAULT,
+    .tp_doc = "Tracker(width=, height=, radius=13.0, bayer='GRBG', device='pocl', **params)\n\n"
+              "Every mrt_params field is a keyword (radius is radius_px; colors a list of\n"
+              "(h_low, h_high, s_low, s_high, v_low, v_high) tuples; detector 'csw' or 'cht'), defaulting\n"
+              "to mrt_params_default(): see mrt.default_params(). device is a spec of mrt_context_create\n"
+              "or an mrt.Context to share. Calls on one tracker from several threads take turns.",
+    .tp_new = PyType_GenericNew,
+    .tp_init = (initproc)tracker_init,
+    .tp_dealloc = (destructor)tracker_dealloc,
+    .tp_methods = tracker_methods,
+    .tp_getset = tracker_getset,
+};
