@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds mrt and runs the whole test suite on PoCL (the README's test command).
+# Builds mrt and runs the whole test suite on PoCL (the README's test command):
+# the meson tests, then the Python package's (scripts/run-python-tests.sh).
 # With MRT_REQUIRE_ALL=1 (as .ci/run sets it) every optional part is
 # required: the build fails, naming the dependency, rather than leave out the
 # suites that need Catch2, aravis or protobuf-c.
@@ -26,3 +27,8 @@ if [ "$ran" -eq 0 ]; then
   exit 1
 fi
 echo "run-tests: $ran test(s) ran"
+# The Python package (pip install . into build/py-venv, then pytest), with
+# the whole suite only: a run of chosen meson suites stays that.
+if [ "$#" -eq 0 ]; then
+  bash scripts/run-python-tests.sh
+fi
