@@ -2,7 +2,9 @@
  * `stride` bytes). A 2-D uint8 array whose rows already are that is passed
  * as it is (no copy); any other layout (a strided view, a flipped one, a
  * Fortran-ordered array, a tracker stride other than the array's) is copied
- * row by row into the tracker's staging buffer. Any object with the buffer
+ * row by row into the tracker's staging buffer (by mrtpy_frame_view_fill,
+ * which needs no GIL, so the copy of a large frame does not stop other
+ * threads). Any object with the buffer
  * protocol is read through numpy, so its dtype and shape are checked alike. */
 #include "mrt_py.h"
 #include <string.h>
@@ -107,10 +109,15 @@ int mrtpy_frame_view_acquire(PyObject *obj, int rows, int cols, size_t stride, c
     mrtpy_frame_view_release(out);
     return -1;
   }
-  uint8_t *dst = staging->data + staging_offset;
-  copy_rows(a, rows, cols, dst, stride);
-  out->bytes = dst;
+  out->copy_to = staging->data + staging_offset;
+  out->rows = rows;
+  out->cols = cols;
+  out->bytes = out->copy_to;
   return 0;
+}
+
+void mrtpy_frame_view_fill(const mrtpy_frame_view *view) {
+  if (view->copy_to) copy_rows(view->array, view->rows, view->cols, view->copy_to, view->stride);
 }
 
 void mrtpy_frame_view_release(mrtpy_frame_view *view) {

@@ -53,6 +53,8 @@ typedef struct mrtpy_frame_view {
   const uint8_t *bytes;  /* what the C API reads: the array's data, or staging */
   size_t stride;         /* bytes per row at `bytes` */
   size_t size;           /* readable bytes at `bytes` that the call needs */
+  uint8_t *copy_to;      /* staging to copy the array into first (== bytes), or NULL: no copy */
+  int rows, cols;        /* of the copy */
 } mrtpy_frame_view;
 
 /* A growable scratch buffer for frames that must be copied (non-contiguous
@@ -66,9 +68,13 @@ typedef struct mrtpy_staging {
  * laid out with `stride`) as C-API input; copies it into staging at
  * `staging_offset` when its layout is not rows of `stride` contiguous bytes.
  * `what` names the argument in messages ("frame", "tiles[2]").
- * 0 on success, -1 with TypeError or mrt.Error set. */
+ * 0 on success, -1 with TypeError or mrt.Error set. The copy itself is
+ * left to mrtpy_frame_view_fill. */
 int mrtpy_frame_view_acquire(PyObject *obj, int rows, int cols, size_t stride, const char *what,
                              mrtpy_staging *staging, size_t staging_offset, mrtpy_frame_view *out);
+/* Copies the frame into staging where acquire said so; touches no Python
+ * object, so it runs with the GIL released (the view holds the array). */
+void mrtpy_frame_view_fill(const mrtpy_frame_view *view);
 void mrtpy_frame_view_release(mrtpy_frame_view *view);
 /* Grows staging to at least size bytes (never shrinks, so views into it
  * stay valid once reserved). 0, or -1 with MemoryError. */

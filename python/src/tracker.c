@@ -143,6 +143,7 @@ static PyObject *tracker_track(tracker_object *self, PyObject *frame) {
   size_t count = 0;
   mrt_status s;
   Py_BEGIN_ALLOW_THREADS
+  mrtpy_frame_view_fill(&view);
   s = mrt_track_frame(self->handle, view.bytes, view.size, self->poses, self->pose_capacity, &count, &info);
   Py_END_ALLOW_THREADS
   PyObject *out = finish_call(self, s, count, &info);
@@ -193,6 +194,7 @@ static PyObject *tracker_track_tiles(tracker_object *self, PyObject *tiles) {
     size_t count = 0;
     mrt_status s;
     Py_BEGIN_ALLOW_THREADS
+    for (int i = 0; i < 4; ++i) mrtpy_frame_view_fill(&views[i]);
     s = mrt_track_tiles(self->handle, ptrs, tile_stride, tile_size, self->poses, self->pose_capacity, &count, &info);
     Py_END_ALLOW_THREADS
     out = finish_call(self, s, count, &info);
