@@ -11,14 +11,14 @@ add_project_arguments('-DCL_TARGET_OPENCL_VERSION=120', language : ['c', 'cpp'])
 opencl = dependency('OpenCL')
 opencv = dependency('opencv4', modules : ['opencv_core', 'opencv_imgproc', 'opencv_imgcodecs', 'opencv_videoio'])
 threads = dependency('threads')
-# nlohmann-json: ground-truth and pose JSON (tools, tests). A well-kept parser
-# beats a hand-written one for files that come from other programs.
 build_tools = get_option('tools')
 # The tests drive the tools (mrt-render frames, mrt-replay runs): no tests without them.
 if get_option('tests').enabled() and not build_tools
   error('-Dtests=enabled needs -Dtools=true: the tests run the tools')
 endif
 catch2 = dependency('catch2', required : get_option('tests').disable_auto_if(not build_tools))
+# nlohmann-json: ground-truth and pose JSON (tools, tests). A well-kept parser
+# beats a hand-written one for files that come from other programs.
 json = dependency('nlohmann_json', required : build_tools)
 aravis = dependency('aravis-0.8', required : get_option('aravis').disable_auto_if(not build_tools))
 protobuf_c = dependency('libprotobuf-c', required : get_option('publish').disable_auto_if(not build_tools))
