@@ -6,7 +6,9 @@ and from inside the C call (mrt_timings.total_ms, the C API's own steady
 clock from entry to return); their difference is the binding's overhead:
 argument checks, the frame view, the tracker lock, GIL release and
 re-acquire, and the result array. Prints one line per case, medians and
-90th percentiles in microseconds.
+90th percentiles in microseconds. c_call_overhead.c beside it times the
+same blank frames from C the same way, as the baseline (what the C call
+itself spends outside its own clock).
 
     python python/bench/bench_overhead.py   # with mrt installed (pip install .) [--reps 2000] [--device pocl]
 """
