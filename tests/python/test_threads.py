@@ -53,3 +53,33 @@ def test_context_outlives_a_tracker_made_on_a_temporary_one(small16):
     context = tracker.context
     del context  # the tracker holds its own reference
     assert len(tracker.track(frames[0][1])) == len(truth["robots"])
+
+
+def test_tracking_releases_the_gil(context):
+    """With a switch interval far longer than the test, a thread running
+    Python code keeps the GIL until it releases it itself: the main thread
+    gets to run (and stop the worker) only if track() releases it."""
+    import numpy as np
+    import sys
+
+    tracker = mrt.Tracker(width=64, height=64, device=context)
+    frame = np.zeros((64, 64), np.uint8)
+    calls, state = 200, {"stop": False, "done": 0}
+
+    def worker():
+        for _ in range(calls):
+            if state["stop"]:
+                break
+            tracker.track(frame)
+            state["done"] += 1
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        t = threading.Thread(target=worker)
+        t.start()
+        state["stop"] = True  # runs while the worker is inside track(), or after all its calls
+        t.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert state["done"] < calls
