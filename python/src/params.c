@@ -65,13 +65,17 @@ static const param_field *find_field(const char *name) {
   return NULL;
 }
 
+/* Ints: anything with __index__ (int, bool, numpy's integers), not floats. */
 static int to_int(PyObject *value, const char *name, int *out) {
-  if (!PyLong_Check(value)) {
+  if (!PyIndex_Check(value)) {
     PyErr_Format(PyExc_TypeError, "%s must be an int, not %.100s", name, Py_TYPE(value)->tp_name);
     return -1;
   }
+  PyObject *index = PyNumber_Index(value);
+  if (!index) return -1;
   int overflow = 0;
-  long v = PyLong_AsLongAndOverflow(value, &overflow);
+  long v = PyLong_AsLongAndOverflow(index, &overflow);
+  Py_DECREF(index);
   if (v == -1 && PyErr_Occurred()) return -1;
   if (overflow || v < INT_MIN || v > INT_MAX) {
     mrtpy_raise_message(MRT_INVALID_PARAMETER, "%s = %R does not fit a C int", name, value);
@@ -81,8 +85,10 @@ static int to_int(PyObject *value, const char *name, int *out) {
   return 0;
 }
 
+/* Floats: any real number (int, float, numpy's scalars), not str. */
 static int to_float(PyObject *value, const char *name, float *out) {
-  if (!PyLong_Check(value) && !PyFloat_Check(value)) {
+  if (!PyFloat_Check(value) && !PyIndex_Check(value) &&
+      !(Py_TYPE(value)->tp_as_number && Py_TYPE(value)->tp_as_number->nb_float)) {
     PyErr_Format(PyExc_TypeError, "%s must be a number, not %.100s", name, Py_TYPE(value)->tp_name);
     return -1;
   }
@@ -94,7 +100,7 @@ static int to_float(PyObject *value, const char *name, float *out) {
 
 /* An enum field: its name (matched by `parse`) or its int value. */
 static int set_bayer(PyObject *value, mrt_bayer *out) {
-  if (PyLong_Check(value)) {
+  if (PyIndex_Check(value)) {
     int v;
     if (to_int(value, "bayer", &v) < 0) return -1;
     *out = (mrt_bayer)v; /* mrt_tracker_create refuses values outside the enum */
@@ -115,7 +121,7 @@ static int set_bayer(PyObject *value, mrt_bayer *out) {
 }
 
 static int set_detector(PyObject *value, mrt_detector *out) {
-  if (PyLong_Check(value)) {
+  if (PyIndex_Check(value)) {
     int v;
     if (to_int(value, "detector", &v) < 0) return -1;
     *out = (mrt_detector)v; /* mrt_tracker_create refuses values outside the enum */

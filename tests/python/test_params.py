@@ -26,3 +26,20 @@ def test_colors_say_how_many(context):
     assert one["num_colors"] == 1 and one["colors"][0] == red
     two = mrt.Tracker(width=256, height=256, colors=[red, blue], device=context).params
     assert two["num_colors"] == 2 and two["colors"] == [red, blue]
+
+
+def test_numpy_scalars_are_numbers(context):
+    import numpy as np
+
+    p = mrt.Tracker(width=np.int64(256), height=np.uint16(128), radius=np.float32(12.5), votes=np.int32(32),
+                    device=context).params
+    assert (p["width"], p["height"], p["radius_px"], p["votes"]) == (256, 128, 12.5, 32)
+
+
+def test_float_for_an_int_field_is_refused(context):
+    import pytest
+
+    with pytest.raises(TypeError, match="votes must be an int, not float"):
+        mrt.Tracker(width=256, height=256, votes=16.0, device=context)
+    with pytest.raises(TypeError, match="radius_px must be a number, not str"):
+        mrt.Tracker(width=256, height=256, radius="13", device=context)
