@@ -152,6 +152,25 @@ static PyObject *tracker_track(tracker_object *self, PyObject *frame) {
   return out;
 }
 
+/* The C call takes one tile_stride for all four tiles: the row stride they
+ * share when all four are 2-D arrays of contiguous rows with the same one
+ * (four views into one mosaic buffer go without a copy); otherwise the tile
+ * width, and tiles laid out differently are copied (a 1-D buffer is then
+ * read as rows of the tile width). */
+static size_t shared_tile_stride(PyObject *seq, int tile_width) {
+  npy_intp shared = -1;
+  for (int i = 0; i < 4; ++i) {
+    PyObject *tile = PySequence_Fast_GET_ITEM(seq, i);
+    if (!PyArray_Check(tile) || PyArray_NDIM((PyArrayObject *)tile) != 2 ||
+        PyArray_STRIDE((PyArrayObject *)tile, 1) != 1)
+      return (size_t)tile_width;
+    const npy_intp row = PyArray_STRIDE((PyArrayObject *)tile, 0);
+    if (row < tile_width || (shared >= 0 && row != shared)) return (size_t)tile_width;
+    shared = row;
+  }
+  return (size_t)shared;
+}
+
 static PyObject *tracker_track_tiles(tracker_object *self, PyObject *tiles) {
   if (check_ready(self) < 0) return NULL;
   PyObject *seq = PySequence_Fast(tiles, "tiles must be a sequence of 4 arrays (top-left, top-right, bottom-left, bottom-right)");
@@ -163,13 +182,7 @@ static PyObject *tracker_track_tiles(tracker_object *self, PyObject *tiles) {
     return NULL;
   }
   const int tw = self->params.width / 2, th = self->params.height / 2;
-  /* One tile_stride for all four: the first tile's rows if they are
-   * contiguous, so tiles cut from one buffer alike go without a copy. */
-  size_t tile_stride = (size_t)tw;
-  PyObject *first = PySequence_Fast_GET_ITEM(seq, 0);
-  if (PyArray_Check(first) && PyArray_NDIM((PyArrayObject *)first) == 2 &&
-      PyArray_STRIDE((PyArrayObject *)first, 1) == 1 && PyArray_STRIDE((PyArrayObject *)first, 0) >= tw)
-    tile_stride = (size_t)PyArray_STRIDE((PyArrayObject *)first, 0);
+  const size_t tile_stride = shared_tile_stride(seq, tw);
   const size_t tile_bytes = tile_stride * (size_t)th;
 
   lock_tracker(self);

@@ -73,6 +73,8 @@ def test_tiles_as_views_and_copies(frame_and_poses):
     assert same(tracker.track_tiles(copies), poses)
     mixed = [copies[0], views[1], np.asfortranarray(views[2]), copies[3].tobytes()]
     assert same(tracker.track_tiles(mixed), poses)
+    views_and_bytes = views[:3] + [copies[3].tobytes()]  # the bytes are rows of the tile width
+    assert same(tracker.track_tiles(views_and_bytes), poses)
 
 
 def test_blank_frame_finds_nothing(context):
