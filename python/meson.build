@@ -21,9 +21,9 @@ extension_map = meson.current_source_dir() / 'src' / 'extension.map'
 py.extension_module('_mrt',
   files('src/module.c', 'src/error.c', 'src/params.c', 'src/records.c', 'src/frame_view.c',
         'src/context.c', 'src/tracker.c'),
-  include_directories : public_inc,
-  link_with : [mrt_core, mrt_base],
-  dependencies : [py.dependency(), numpy_dep, opencl, mrt_decode_dep, threads],
+  # mrt_core_dep: mrt_core (with mrt_base), the public headers, OpenCL and
+  # the decoder: whatever libmrt.so is linked from.
+  dependencies : [py.dependency(), numpy_dep, mrt_core_dep, threads],
   link_args : ['-Wl,--version-script=' + extension_map],
   link_depends : 'src/extension.map',
   # A C++ library inside: link with the C++ driver for its runtime.
