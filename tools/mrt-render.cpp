@@ -13,6 +13,7 @@
 #include "optics_spec.hpp"
 #include "pgm_io.hpp"
 #include "scene_truth.hpp"
+#include "sequence_scene.hpp"
 #include "truth_json.hpp"
 
 namespace {
@@ -39,6 +40,32 @@ const char kUsage[] =
     "                       (its size, pattern and radius; no distractors; the\n"
     "                       robots stay where it says, in the undistorted scene)\n"
     "  --help               this text\n"
+    "\n"
+    "Sequences (--sequence): robots keep their IDs over the frames and drive\n"
+    "smooth paths forward (heading = direction of travel): segments of constant\n"
+    "velocity, turns and accelerations, bouncing off the walls (the frame edge\n"
+    "less 1.5 R) and off each other (centres never under 2 R). --touching F asks\n"
+    "for F * robots / 2 touching pairs: they drive in convoy, straight, 2.0..2.1 R\n"
+    "apart, 0.5..1.5 s, then turn apart; two robots that meet form a new one while\n"
+    "fewer convoys drive. Robots put on a camera seam head across it. Truth per\n"
+    "frame as shared/testdata/seq16: \"fps\", and per robot \"vx\", \"vy\" (px/s at\n"
+    "mid-exposure) and \"visible\" (false when hidden); the ID is the real one.\n"
+    "The floor and lighting stay, the noise is each frame's own. Lens distortion\n"
+    "and radius scales are refused (robots cross the seams).\n"
+    "  --sequence           render a sequence (options below need it)\n"
+    "  --fps F              frames per second (default 30)\n"
+    "  --max-speed V        top speed in px/s (default 340); the slowest is 0.3 V\n"
+    "  --max-turn W         top turn rate in rad/s (default 1.5)\n"
+    "  --max-accel A        top acceleration in px/s^2 (default 400)\n"
+    "  --exposure-ms T      motion blur: each marker smeared over velocity * T\n"
+    "                       (default 0: sharp); --motion-blur is for single frames\n"
+    "  --misprint-fraction F  share of (frame, robot) markers printed that frame\n"
+    "                       with one wrong barcode cell (a code no robot wears\n"
+    "                       where one cell gives one), 0..1 (default 0)\n"
+    "  --hide-fraction F    share of (frame, robot) markers not drawn that frame,\n"
+    "                       as if occluded, 0..1 (default 0)\n"
+    "  --hide-robot ID:FROM:TO  hide the robot of truth ID over frames FROM..TO,\n"
+    "                       both included (0.3 s at 30 fps: 10:18); repeatable\n"
     "\n"
     "Optics of a real rig, off by default. Options are taken in order: --optics\n"
     "sets all of them, later ones override it. Cameras are the 2x2 tiles of the\n"
@@ -152,6 +179,9 @@ int main(int argc, char** argv) {
   mrt::render::OpticsSpec optics;
   mrt_bayer bayer = MRT_BAYER_GRBG;
   uint64_t seed = 1;
+  bool sequence = false, layout_motion_asked = false;
+  mrt::render::SequenceSpec seq_spec;
+  std::string sequence_option;  // the first sequence-only option seen, for the error without --sequence
 
   for (int i = 1; i < argc; ++i) {
     const std::string opt = argv[i];
@@ -161,6 +191,10 @@ int main(int argc, char** argv) {
     }
     if (opt == "--no-seams") {
       layout.across_seams = false;
+      continue;
+    }
+    if (opt == "--sequence") {
+      sequence = true;
       continue;
     }
     if (opt.rfind("--", 0) != 0) die("unexpected argument '" + opt + "' (see --help)");
@@ -186,8 +220,13 @@ int main(int argc, char** argv) {
     } else if (opt == "--distortion") optics.distortion = parse_camera_range(opt, val, 0, 0.15);
     else if (opt == "--radius-scale") optics.radius_scale = parse_camera_range(opt, val, 0.25, 4);
     else if (opt == "--tilt") optics.tilt_deg = parse_double(opt, val, 0, 60);
-    else if (opt == "--motion-blur") optics.motion_blur_px = parse_double(opt, val, 0, 200);
-    else if (opt == "--motion-fraction") optics.motion_fraction = parse_double(opt, val, 0, 1);
+    else if (opt == "--motion-blur") {
+      optics.motion_blur_px = parse_double(opt, val, 0, 200);
+      layout_motion_asked = true;
+    } else if (opt == "--motion-fraction") {
+      optics.motion_fraction = parse_double(opt, val, 0, 1);
+      layout_motion_asked = true;
+    }
     else if (opt == "--cables") optics.cable_fraction = parse_double(opt, val, 0, 1);
     else if (opt == "--cable-width") optics.cable_width_px = parse_double(opt, val, 0.5, 100);
     else if (opt == "--glints") optics.glint_fraction = parse_double(opt, val, 0, 1);
@@ -214,9 +253,31 @@ int main(int argc, char** argv) {
       }
     } else if (opt == "--seed") seed = parse_seed(val);
     else if (opt == "--from-truth") from_truth = val;
-    else die("unknown option '" + opt + "' (see --help)");
+    else if (opt == "--fps" || opt == "--max-speed" || opt == "--max-turn" || opt == "--max-accel" ||
+             opt == "--exposure-ms" || opt == "--misprint-fraction" || opt == "--hide-fraction" ||
+             opt == "--hide-robot") {
+      if (sequence_option.empty()) sequence_option = opt;
+      if (opt == "--fps") seq_spec.fps = parse_double(opt, val, 0.1, 10000);
+      else if (opt == "--max-speed") seq_spec.max_speed_px_s = parse_double(opt, val, 0.001, 100000);
+      else if (opt == "--max-turn") seq_spec.max_turn_rad_s = parse_double(opt, val, 0, 100);
+      else if (opt == "--max-accel") seq_spec.max_accel_px_s2 = parse_double(opt, val, 0, 1e6);
+      else if (opt == "--exposure-ms") seq_spec.exposure_ms = parse_double(opt, val, 0, 1000);
+      else if (opt == "--misprint-fraction") seq_spec.misprint_fraction = parse_double(opt, val, 0, 1);
+      else if (opt == "--hide-fraction") seq_spec.hide_fraction = parse_double(opt, val, 0, 1);
+      else {
+        mrt::render::HiddenSpan span;
+        std::string why;
+        if (!mrt::render::parse_hidden_span(val, span, why)) die("--hide-robot " + why);
+        seq_spec.hidden_spans.push_back(span);
+      }
+    } else die("unknown option '" + opt + "' (see --help)");
   }
   if (out_dir.empty()) die("--out DIR is required (see --help)");
+  if (!sequence && !sequence_option.empty()) die(sequence_option + " needs --sequence (see --help)");
+  if (sequence && !from_truth.empty()) die("--from-truth and --sequence do not go together");
+  if (sequence && layout_motion_asked)
+    die("--sequence blurs markers along their velocity: use --exposure-ms, not --motion-blur or --motion-fraction");
+  if (sequence) optics.motion_blur_px = 0;  // a preset's random smear: the velocity's takes its place
   mrt::render::apply_optics(optics, seed, layout, imaging);
 
   mrt::tools::Truth base_truth;
@@ -226,6 +287,39 @@ int main(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) die(out_dir + ": cannot create folder: " + ec.message());
+
+  if (sequence) {
+    seq_spec.frames = frames;
+    seq_spec.seed = seed;
+    try {
+      const mrt::render::Sequence seq = mrt::render::make_sequence(seq_spec, layout, imaging, bayer);
+      for (long f = 0; f < frames; ++f) {
+        const mrt::render::RenderedFrame frame = mrt::render::render_scene(mrt::render::sequence_frame_scene(seq, f));
+        char name[32];
+        std::snprintf(name, sizeof name, "%06ld", f);
+        const std::string stem = (std::filesystem::path(out_dir) / name).string();
+        if (!mrt::tools::write_pgm(stem + ".pgm", frame.mosaic.data(), frame.width, frame.height,
+                                   static_cast<size_t>(frame.width), err) ||
+            !mrt::tools::write_truth(stem + ".json", mrt::render::sequence_frame_truth(seq, f), err))
+          die(err);
+      }
+      long bounces = 0, convoys = 0;
+      for (const auto& e : seq.motion.events) {
+        bounces += e.kind == mrt::render::MotionEvent::WallBounce || e.kind == mrt::render::MotionEvent::RobotBounce;
+        convoys += e.kind == mrt::render::MotionEvent::ConvoyFormed;
+      }
+      long convoy_frames = 0;
+      for (const auto& c : seq.motion.convoys) convoy_frames += !c.empty();
+      std::fprintf(stderr,
+                   "mrt-render: %ld frames of %zu robots: %ld bounces, %ld convoys formed on the way, "
+                   "touching pairs in %ld frames, %ld markers hidden, %ld misprinted\n",
+                   frames, seq.robots.size(), bounces, convoys, convoy_frames, seq.faults.hidden_slots,
+                   seq.faults.misprinted_slots);
+    } catch (const std::exception& e) {
+      die(e.what());
+    }
+    return 0;
+  }
 
   try {
     for (long f = 0; f < frames; ++f) {

@@ -82,6 +82,15 @@ bool parse_truth(const std::string& text, Truth& out, std::string& error) {
     error = "truth: \"radius_px\" must be positive";
     return false;
   }
+  if (j.contains("fps")) {
+    double fps = 0;
+    if (!get_number(j, "fps", "truth", fps, error)) return false;
+    if (fps <= 0) {
+      error = "truth: \"fps\" must be positive";
+      return false;
+    }
+    t.fps = fps;
+  }
   auto robots = j.find("robots");
   if (robots == j.end() || !robots->is_array()) {
     error = "truth: missing or non-array \"robots\"";
@@ -108,6 +117,23 @@ bool parse_truth(const std::string& text, Truth& out, std::string& error) {
         return false;
       }
       tr.radius = radius;
+    }
+    for (const char* key : {"vx", "vy"})
+      if (r.contains(key)) {
+        double v = 0;
+        if (!get_number(r, key, where, v, error)) return false;
+        (key[1] == 'x' ? tr.vx : tr.vy) = v;
+      }
+    if (tr.vx.has_value() != tr.vy.has_value()) {
+      error = where + ": \"vx\" and \"vy\" come together";
+      return false;
+    }
+    if (r.contains("visible")) {
+      if (!r["visible"].is_boolean()) {
+        error = where + ": \"visible\" is not true or false";
+        return false;
+      }
+      tr.visible = r["visible"].get<bool>();
     }
     auto c = r.find("color");
     if (c != r.end()) {
@@ -150,13 +176,16 @@ std::string format_truth(const Truth& t) {
   const char* bn = mrt_bayer_name(t.bayer);
   std::string s = "{\"width\": " + std::to_string(t.width) + ", \"height\": " +
                   std::to_string(t.height) + ", \"bayer\": \"" + (bn ? bn : "GRBG") +
-                  "\", \"radius_px\": " + num(t.radius_px) + ", \"robots\": [";
+                  "\", \"radius_px\": " + num(t.radius_px) +
+                  (t.fps ? ", \"fps\": " + num(*t.fps) : std::string()) + ", \"robots\": [";
   for (size_t i = 0; i < t.robots.size(); ++i) {
     const TruthRobot& r = t.robots[i];
     if (i) s += ", ";
     s += "{\"id\": " + std::to_string(r.id) + ", \"x\": " + num(r.x) + ", \"y\": " + num(r.y) +
          ", \"heading\": " + num(r.heading) + ", \"color\": \"" + color_name(r.color) + "\"" +
-         (r.radius ? ", \"radius\": " + num(*r.radius) : std::string()) + "}";
+         (r.radius ? ", \"radius\": " + num(*r.radius) : std::string()) +
+         (r.vx && r.vy ? ", \"vx\": " + num(*r.vx) + ", \"vy\": " + num(*r.vy) : std::string()) +
+         (r.visible ? std::string(", \"visible\": ") + (*r.visible ? "true" : "false") : std::string()) + "}";
   }
   return s + "]}";
 }
@@ -167,12 +196,14 @@ bool write_truth(const std::string& path, const Truth& truth, std::string& error
     return false;
   }
   // JSON has no NaN/inf: nlohmann would write null, which nothing reads back.
-  bool finite = std::isfinite(truth.radius_px) && truth.radius_px > 0;
+  bool finite = std::isfinite(truth.radius_px) && truth.radius_px > 0 &&
+                (!truth.fps || (std::isfinite(*truth.fps) && *truth.fps > 0));
   for (const TruthRobot& r : truth.robots)
     finite = finite && std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.heading) &&
-             (!r.radius || (std::isfinite(*r.radius) && *r.radius > 0));
+             (!r.radius || (std::isfinite(*r.radius) && *r.radius > 0)) &&
+             r.vx.has_value() == r.vy.has_value() && (!r.vx || (std::isfinite(*r.vx) && std::isfinite(*r.vy)));
   if (!finite) {
-    error = path + ": non-finite or non-positive number in truth";
+    error = path + ": non-finite or non-positive number in truth (or vx without vy)";
     return false;
   }
   return write_file_atomically(

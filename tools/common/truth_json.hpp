@@ -17,12 +17,19 @@ struct TruthRobot {
   // radius in px where cameras or lenses make it differ from radius_px;
   // absent = not known.
   std::optional<double> radius = std::nullopt;
+  // Sequence truth (shared/testdata/seq16, read by shared/tools/score_tracks.py):
+  // the true velocity at the frame's mid-exposure in px/s, and whether the
+  // marker shows at all ("visible": false = hidden, as if occluded; the robot
+  // is still there). Absent in single-frame truth.
+  std::optional<double> vx = std::nullopt, vy = std::nullopt;
+  std::optional<bool> visible = std::nullopt;
 };
 
 struct Truth {
   int width = 0, height = 0;
   mrt_bayer bayer = MRT_BAYER_GRBG;
   double radius_px = 13.0;
+  std::optional<double> fps = std::nullopt;  // frames per second of a sequence
   std::vector<TruthRobot> robots;
 };
 

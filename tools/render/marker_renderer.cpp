@@ -49,9 +49,9 @@ void validate(const SceneSpec& s) {
   }
   if (!(s.tilt_deg >= 0 && s.tilt_deg <= 60)) bad("tilt must be 0..60 degrees");
   for (const RobotSpec& r : s.robots) {
-    if (r.id < 0 || r.id > 63 || !std::isfinite(r.x) || !std::isfinite(r.y) ||
-        !std::isfinite(r.heading))
-      bad("robot with id outside 0..63 or a non-finite pose");
+    if (r.id < 0 || r.id > 63 || r.printed_id < -1 || r.printed_id > 63 || !std::isfinite(r.x) ||
+        !std::isfinite(r.y) || !std::isfinite(r.heading))
+      bad("robot with id outside 0..63, printed id outside -1..63 or a non-finite pose");
     // The cost grows with the length: one marker position per px of travel.
     if (!(std::hypot(r.motion_x, r.motion_y) <= 200)) bad("robot motion must be at most 200 px");
   }
@@ -142,6 +142,7 @@ void paint_marker(Image& img, const SceneSpec& s, const Lenses& lenses, const Ro
   const MarkerView view = marker_view(s, r);
   const MarkerMapping mapping(view, r.heading);
   const double inv = 1.0 / view.radius, travel = std::hypot(r.motion_x, r.motion_y);
+  const int printed = r.printed_id >= 0 ? r.printed_id : r.id;
   // At most 1 px between positions.
   const int instants = travel > 0 ? static_cast<int>(std::ceil(travel)) + 1 : 1;
   // Only "outside" can be decided from the centre: inner parts are too thin
@@ -166,7 +167,7 @@ void paint_marker(Image& img, const SceneSpec& s, const Lenses& lenses, const Ro
       const double t = instants > 1 ? i / (instants - 1.0) - 0.5 : 0.0;
       double u, v;
       mapping.to_marker(x - (r.x + t * r.motion_x), y - (r.y + t * r.motion_y), u, v);
-      acc += marker_part_colour(marker_part_at(u, v, r.id), r.color, c) ? cv::Vec3f(c.r, c.g, c.b)
+      acc += marker_part_colour(marker_part_at(u, v, printed), r.color, c) ? cv::Vec3f(c.r, c.g, c.b)
                                                                         : under;
     }
     return instants > 1 ? acc * (1.0f / instants) : acc;
@@ -272,6 +273,8 @@ RenderedFrame render_scene(const SceneSpec& s) {
   // Lighting: a linear ramp in a seed-chosen direction, scaled so its extreme
   // over the frame is exactly +-light_gradient.
   Rng rng(s.seed ^ 0x5E5502ull);
+  Rng own_noise = Rng::stream(s.noise_seed, 0x7015Eull);
+  Rng& noise = s.noise_seed ? own_noise : rng;
   const double dir = rng.uniform(-M_PI, M_PI), ca = std::cos(dir), sa = std::sin(dir);
   const double norm = s.light_gradient / (std::fabs(ca) + std::fabs(sa));
   std::vector<float> lx(w), ly(h);
@@ -301,7 +304,7 @@ RenderedFrame render_scene(const SceneSpec& s) {
     for (int x = 0; x < w; ++x) {
       const int c = chan[y & 1][x & 1];
       float v = row[x][c] * (1.0f + lx[x] + ly[y]) * (x < w / 2 ? g_left : g_right)[c];
-      if (sigma > 0) v += sigma * static_cast<float>(rng.gaussian());
+      if (sigma > 0) v += sigma * static_cast<float>(noise.gaussian());
       dst[x] = static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
     }
   }

@@ -247,7 +247,7 @@ void add_robot_imperfections(const LayoutSpec& s, SceneSpec& scene) {
   add_glints(s, scene);
 }
 
-SceneSpec random_scene(const LayoutSpec& s) {
+SceneSpec random_scene(const LayoutSpec& s, LayoutRoles* roles) {
   validate(s);
   Rng rng(s.seed);
   const double r = s.radius_px;
@@ -269,6 +269,15 @@ SceneSpec random_scene(const LayoutSpec& s) {
     if (!placer.place_touching_pair()) fail("a touching pair");
   while (static_cast<int>(placer.points().size()) < s.robots)
     if (!placer.place_random()) fail("a robot");
+  if (roles) {  // the placer's order: seam robots, then pairs, then the rest
+    roles->partner.assign(s.robots, -1);
+    roles->seam.assign(s.robots, LayoutRoles::NoSeam);
+    for (int k = 0; k < n_seam; ++k) roles->seam[k] = k % 3;
+    for (int k = 0; k < n_pairs; ++k) {
+      roles->partner[n_seam + 2 * k] = n_seam + 2 * k + 1;
+      roles->partner[n_seam + 2 * k + 1] = n_seam + 2 * k;
+    }
+  }
 
   SceneSpec scene;
   scene.width = s.width;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "scene_spec.hpp"
 
@@ -34,6 +35,14 @@ struct LayoutSpec {
   double glint_fraction = 0;   // share with one specular glint on the marker
 };
 
+// What random_scene made of each robot (in the scene's robot order), for
+// sequences that set the scene moving (sequence_motion.hpp).
+struct LayoutRoles {
+  enum Seam { NoSeam = -1, VerticalSeam = 0, HorizontalSeam = 1, FourCameraCorner = 2 };
+  std::vector<int> partner;  // the other robot of its touching pair, -1 for none
+  std::vector<int> seam;     // the seam it was put on (a Seam)
+};
+
 // Markers never overlap (centres >= R_a + R_b apart, R of each one's camera)
 // and distractors keep 1.3R away from every marker centre. Positions are
 // rounded to 1e-4 px and headings to 1e-6 rad, the precision of the truth
@@ -47,7 +56,8 @@ struct LayoutSpec {
 // cut by a seam.
 // Throws std::invalid_argument for a bad spec and std::runtime_error when the
 // robots or distractors do not fit.
-SceneSpec random_scene(const LayoutSpec& spec);
+// `roles`, when given, is filled with each robot's role.
+SceneSpec random_scene(const LayoutSpec& spec, LayoutRoles* roles = nullptr);
 
 // The per-robot imperfections of `spec` (motion, cables, glints, seeded by
 // spec.seed) added to the robots of `scene`, as random_scene does; for

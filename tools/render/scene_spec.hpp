@@ -18,6 +18,9 @@ struct RobotSpec {
   // Displacement over the exposure, centred on (x, y): the marker is drawn
   // time-averaged from (x, y) - motion / 2 to (x, y) + motion / 2.
   double motion_x = 0, motion_y = 0;
+  // The barcode drawn, where it is not `id`'s (a misprint, 0..63); -1 draws
+  // `id`. The truth keeps `id`.
+  int printed_id = -1;
 };
 
 // Flat-coloured shapes that look like ring colour but are not markers.
@@ -71,6 +74,10 @@ struct SceneSpec {
   double exposure[4] = {1, 1, 1, 1};
   double white_balance[4][3] = {{1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}};
   uint64_t seed = 1;
+  // The sensor noise's own seed, for frames of one scene that differ only in
+  // their noise (a sequence keeps floor and lighting from `seed`); 0 draws the
+  // noise from `seed` as well.
+  uint64_t noise_seed = 0;
 };
 
 struct RenderedFrame {
