@@ -45,7 +45,7 @@ TEST_CASE("truth is written in MARKER.md's layout", "[truth]") {
 }
 
 TEST_CASE("the shared truth files re-serialise byte for byte", "[truth]") {
-  for (const char* set : {"small16", "arena64", "rggb-r17"}) {
+  for (const char* set : {"small16", "arena64", "rggb-r17", "seq16"}) {
     const auto p = mrt_test::testdata_dir() / set / "000000.json";
     INFO(p);
     Truth t;
@@ -135,5 +135,57 @@ TEST_CASE("truth: the optional per-robot radius is read and written, absent stay
   }
   mrt_test::ScratchDir dir("truthr");
   t.robots[1].radius = std::nan("");
+  CHECK_FALSE(mrt::tools::write_truth(dir.file("t.json"), t, err));
+}
+
+TEST_CASE("truth: sequence keys (fps, vx, vy, visible) are read and written, absent stays absent",
+          "[truth][sequence]") {
+  Truth t;
+  t.width = t.height = 64;
+  t.fps = 30.0;
+  t.robots = {{5, 10.5, 20.25, 0.5, MRT_COLOR_RED}, {6, 30, 40, -1, MRT_COLOR_BLUE}};
+  t.robots[0].vx = -194.548;
+  t.robots[0].vy = 259.023;
+  t.robots[0].visible = false;
+  const std::string text = mrt::tools::format_truth(t);
+  CHECK(text.find("\"radius_px\": 13.0, \"fps\": 30.0, \"robots\"") != std::string::npos);
+  CHECK(text.find("\"color\": \"red\", \"vx\": -194.548, \"vy\": 259.023, \"visible\": false}") !=
+        std::string::npos);
+  CHECK(text.find("\"color\": \"blue\"}") != std::string::npos);
+  Truth r;
+  std::string err;
+  REQUIRE(mrt::tools::parse_truth(text, r, err));
+  REQUIRE(r.fps.has_value());
+  CHECK(*r.fps == 30.0);
+  REQUIRE(r.robots.size() == 2);
+  CHECK(r.robots[0].vx == -194.548);
+  CHECK(r.robots[0].vy == 259.023);
+  CHECK(r.robots[0].visible == false);
+  CHECK_FALSE(r.robots[1].vx.has_value());
+  CHECK_FALSE(r.robots[1].visible.has_value());
+  CHECK(mrt::tools::format_truth(r) == text);
+
+  const std::string head = "{\"width\": 64, \"height\": 64, \"bayer\": \"GRBG\", \"radius_px\": 13.0, ";
+  const std::string robot = "{\"id\": 1, \"x\": 1, \"y\": 1, \"heading\": 0";
+  struct Case {
+    std::string text;
+    const char* expect;
+  };
+  const std::vector<Case> cases = {
+      {head + "\"fps\": 0, \"robots\": []}", "fps"},
+      {head + "\"fps\": \"30\", \"robots\": []}", "fps"},
+      {head + "\"robots\": [" + robot + ", \"vx\": 1}]}", "vy"},
+      {head + "\"robots\": [" + robot + ", \"vx\": 1, \"vy\": null}]}", "vy"},
+      {head + "\"robots\": [" + robot + ", \"visible\": 1}]}", "visible"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.text);
+    CHECK_FALSE(mrt::tools::parse_truth(c.text, r, err));
+    CHECK(err.find(c.expect) != std::string::npos);
+  }
+  mrt_test::ScratchDir dir("truths");
+  t.robots[1].vx = 1.0;  // without vy
+  CHECK_FALSE(mrt::tools::write_truth(dir.file("t.json"), t, err));
+  t.robots[1].vy = std::nan("");
   CHECK_FALSE(mrt::tools::write_truth(dir.file("t.json"), t, err));
 }
