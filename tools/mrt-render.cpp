@@ -51,7 +51,8 @@ const char kUsage[] =
     "frame as shared/testdata/seq16: \"fps\", and per robot \"vx\", \"vy\" (px/s at\n"
     "mid-exposure) and \"visible\" (false when hidden); the ID is the real one.\n"
     "The floor and lighting stay, the noise is each frame's own. Lens distortion\n"
-    "and radius scales are refused (robots cross the seams).\n"
+    "and radius scales are refused (robots cross the seams). --distractors is 0\n"
+    "unless given (robots would drive over them, seq16 has none).\n"
     "  --sequence           render a sequence (options below need it)\n"
     "  --fps F              frames per second (default 30)\n"
     "  --max-speed V        top speed in px/s (default 340); the slowest is 0.3 V\n"
@@ -179,7 +180,7 @@ int main(int argc, char** argv) {
   mrt::render::OpticsSpec optics;
   mrt_bayer bayer = MRT_BAYER_GRBG;
   uint64_t seed = 1;
-  bool sequence = false, layout_motion_asked = false;
+  bool sequence = false, layout_motion_asked = false, distractors_asked = false;
   mrt::render::SequenceSpec seq_spec;
   std::string sequence_option;  // the first sequence-only option seen, for the error without --sequence
 
@@ -211,7 +212,10 @@ int main(int argc, char** argv) {
         die(std::string("--bayer: unknown pattern '") + val + "' (use GRBG, RGGB, BGGR or GBRG)");
     } else if (opt == "--blue-fraction") layout.blue_fraction = parse_double(opt, val, 0, 1);
     else if (opt == "--touching") layout.touching_fraction = parse_double(opt, val, 0, 1);
-    else if (opt == "--distractors") layout.distractors = static_cast<int>(parse_int(opt, val, 0, 10000));
+    else if (opt == "--distractors") {
+      layout.distractors = static_cast<int>(parse_int(opt, val, 0, 10000));
+      distractors_asked = true;
+    }
     else if (opt == "--noise") optics.noise_sigma = parse_double(opt, val, 0, 255);
     else if (opt == "--blur") optics.blur_sigma = parse_double(opt, val, 0, 50);
     else if (opt == "--optics") {
@@ -278,6 +282,9 @@ int main(int argc, char** argv) {
   if (sequence && layout_motion_asked)
     die("--sequence blurs markers along their velocity: use --exposure-ms, not --motion-blur or --motion-fraction");
   if (sequence) optics.motion_blur_px = 0;  // a preset's random smear: the velocity's takes its place
+  // Robots would drive over them, with the floor right at the ring where a
+  // robot's body would hide it; asked for, they are there.
+  if (sequence && !distractors_asked) layout.distractors = 0;
   mrt::render::apply_optics(optics, seed, layout, imaging);
 
   mrt::tools::Truth base_truth;

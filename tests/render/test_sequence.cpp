@@ -37,6 +37,7 @@ struct Seq16Like {
     layout.width = layout.height = 768;
     layout.robots = 12;
     layout.touching_fraction = 0.35;  // two pairs
+    layout.distractors = 0;           // as mrt-render --sequence: robots would drive over them
   }
   Sequence make() const { return make_sequence(spec, layout, SceneSpec{}, MRT_BAYER_GRBG); }
 };
