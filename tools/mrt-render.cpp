@@ -296,6 +296,11 @@ int main(int argc, char** argv) {
   if (ec) die(out_dir + ": cannot create folder: " + ec.message());
 
   if (sequence) {
+    for (int k = 0; k < 4; ++k)
+      if (layout.distortion[k] != 0 || layout.radius_scale[k] != 1)
+        die("--sequence takes no lens distortion or radius scales (robots cross the seams, where a lens "
+            "would show them twice, and touch at one R): --optics moderate and harsh set them; add "
+            "--distortion 0 --radius-scale 1 after --optics");
     seq_spec.frames = frames;
     seq_spec.seed = seed;
     try {
