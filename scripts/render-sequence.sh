@@ -5,9 +5,9 @@
 # smearing markers along their velocity, 1 % of markers misprinted with one
 # wrong cell, 2 % hidden, touching pairs in convoy, robots crossing seams):
 #   small    like ../shared/testdata/seq16: 30 frames of 768², 12 robots, robot 2
-#            (one of a touching pair) hidden 0.3 s (frames 10..18); ~1.5 s here
+#            (one of a touching pair) hidden 0.3 s (frames 10..18); ~1.5 s
 #   arena64  the track filter's targets: 300 frames of 2048², 64 robots, robot 5
-#            hidden 0.3 s (frames 100..108); ~3 min here (add --frames 1000
+#            hidden 0.3 s (frames 100..108); ~75 s of CPU (add --frames 1000
 #            for the full run)
 # Later options override the preset's (mrt-render --help lists them all).
 # MRT_RENDER names the mrt-render binary (default: build/tools/mrt-render).
