@@ -262,7 +262,8 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   // white balance gains gave a pose or none by what malloc left there);
   // until it is found, what it reads is at least always the same.
   s.ringness.create(s.raw.size(), CV_8UC4);
-  s.ringness.setTo(cv::Scalar::all(0));
+  // (memset, not setTo: OpenCV's generic fill costs ~10 k instructions here.)
+  for (int y = 0; y < s.ringness.rows; ++y) std::memset(s.ringness.ptr(y), 0, s.ringness.cols * s.ringness.elemSize());
   ringness_from_mosaic(*ring_colours, cfg.bayer, cluster.color, s.ringness, &near);
   // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
   const cv::Rect inner = valid & cv::Rect(1, 1, size - 2, size - 2);
