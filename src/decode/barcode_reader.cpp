@@ -179,48 +179,52 @@ MRT_SIMD_CLONES void residuals(const float* __restrict X, const float* __restric
   }
 }
 
-// The Cholesky factor of an n x n symmetric positive definite matrix
-// (n <= kColumns), for solves and the inverse.
+// The Cholesky factor of an N x N symmetric positive definite matrix, for
+// solves and the inverse. N is a compile-time size: the loops' bounds are
+// known, so the compiler unrolls them (the same operations in the same
+// order as loops over a run-time n, a third of the instructions).
+template <int N>
 struct Cholesky {
-  int n = 0;
-  double L[kColumns * kColumns];
+  double L[N * N];
 
   // A row-major (lower part read); false when a pivot vanishes.
-  bool factor(const double* A, int size) {
-    n = size;
-    for (int i = 0; i < n; ++i)
+  bool factor(const double* A) {
+    for (int i = 0; i < N; ++i)
       for (int j = 0; j <= i; ++j) {
-        double sum = A[i * n + j];
-        for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
+        double sum = A[i * N + j];
+        for (int k = 0; k < j; ++k) sum -= L[i * N + k] * L[j * N + k];
         if (i == j) {
           if (!(sum > 1e-9)) return false;
-          L[i * n + i] = std::sqrt(sum);
+          L[i * N + i] = std::sqrt(sum);
         } else {
-          L[i * n + j] = sum / L[j * n + j];
+          L[i * N + j] = sum / L[j * N + j];
         }
       }
     return true;
   }
-  void solve(const double* b, double* x) const {
-    double y[kColumns];
-    for (int i = 0; i < n; ++i) {
+  // x = A^-1 b, where b[i] = 0 for i < first (the forward pass starts there:
+  // the entries before it are 0 whatever L holds).
+  void solve(const double* b, double* x, int first = 0) const {
+    double y[N];
+    for (int i = 0; i < first; ++i) y[i] = 0;
+    for (int i = first; i < N; ++i) {
       double sum = b[i];
-      for (int k = 0; k < i; ++k) sum -= L[i * n + k] * y[k];
-      y[i] = sum / L[i * n + i];
+      for (int k = first; k < i; ++k) sum -= L[i * N + k] * y[k];
+      y[i] = sum / L[i * N + i];
     }
-    for (int i = n - 1; i >= 0; --i) {
+    for (int i = N - 1; i >= 0; --i) {
       double sum = y[i];
-      for (int k = i + 1; k < n; ++k) sum -= L[k * n + i] * x[k];
-      x[i] = sum / L[i * n + i];
+      for (int k = i + 1; k < N; ++k) sum -= L[k * N + i] * x[k];
+      x[i] = sum / L[i * N + i];
     }
   }
-  // Columns [first, last) of A^-1 (row-major n x n; the rest untouched).
+  // Columns [first, last) of A^-1 (row-major N x N; the rest untouched).
   void inverse_columns(int first, int last, double* out) const {
     for (int p = first; p < last; ++p) {
-      double unit[kColumns] = {}, col[kColumns];
+      double unit[N] = {}, col[N];
       unit[p] = 1;
-      solve(unit, col);
-      for (int q = 0; q < n; ++q) out[q * n + p] = col[q];
+      solve(unit, col, p);
+      for (int q = 0; q < N; ++q) out[q * N + p] = col[q];
     }
   }
 };
@@ -320,7 +324,7 @@ void normal_equations(const float* X, const float* v, const float* w, int n, con
 // which keeps cells with few pixels (frame border) from blowing up, and
 // the ring and floor terms towards 0, which keeps sites the ring barely
 // reaches regular.
-bool solve_full(const NormalEquations& ne, double lambda, double* theta, Cholesky& chol) {
+bool solve_full(const NormalEquations& ne, double lambda, double* theta, Cholesky<kColumns>& chol) {
   double A[kColumns * kColumns];
   std::copy(ne.A, ne.A + kColumns * kColumns, A);
   for (int bit = 0; bit < marker::kCells; ++bit) {
@@ -331,7 +335,7 @@ bool solve_full(const NormalEquations& ne, double lambda, double* theta, Cholesk
     A[kSpan * kColumns + kSpan] += 0.25 * lambda;
   }
   for (int c = kRing0; c < kColumns; ++c) A[c * kColumns + c] += lambda;
-  if (!chol.factor(A, kColumns)) return false;
+  if (!chol.factor(A)) return false;
   chol.solve(ne.b, theta);
   return true;
 }
@@ -354,8 +358,8 @@ double binary_cells_cost(const double* theta, const double* inverse, int bits) {
                      bj * bk * inv(kSpan, kSpan);
     }
   }
-  Cholesky chol;
-  if (!chol.factor(M, m)) return 1e300;
+  Cholesky<m> chol;
+  if (!chol.factor(M)) return 1e300;
   double x[m];
   chol.solve(d, x);
   double cost = 0;
@@ -447,7 +451,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
 
   double theta[kColumns];
   static thread_local NormalEquations ne;
-  Cholesky chol;  // the last round's factor: its inverse gives the errors and candidates
+  Cholesky<kColumns> chol;  // the last round's factor: its inverse gives the errors and candidates
   const double span_guess = std::max(10.0, px.white - px.black);
   double lambda = 0;
   double scale = 0, weigh = 0;
