@@ -25,10 +25,12 @@ inline float vmin(float a, float b) { return a < b ? a : b; }
 inline float vmax(float a, float b) { return a > b ? a : b; }
 inline float vclamp01(float v) { return vmin(1.0f, vmax(0.0f, v)); }
 inline float vclamp(float v, float lo, float hi) { return vmin(hi, vmax(lo, v)); }
-inline float vabs(float v) { return v < 0 ? -v : v; }
 inline double vmin(double a, double b) { return a < b ? a : b; }
 inline double vmax(double a, double b) { return a > b ? a : b; }
-inline double vabs(double v) { return v < 0 ? -v : v; }
+// |v| by clearing the sign bit (one and, not a compare and a blend); it
+// differs from v < 0 ? -v : v only on -0, which every caller treats as 0.
+inline float vabs(float v) { return __builtin_fabsf(v); }
+inline double vabs(double v) { return __builtin_fabs(v); }
 inline int vmin(int a, int b) { return a < b ? a : b; }
 inline int vmax(int a, int b) { return a > b ? a : b; }
 
