@@ -387,6 +387,70 @@ double median_abs(const std::vector<float>& e, const std::vector<float>& w, size
   return 0.5 * kBins;
 }
 
+// Of the pixels [0, count): how many are in the fit (base weight > 0), and
+// how many of those lie beyond `limit` (|residual|). Branch-free, so it
+// vectorises; integer counts, so in any order.
+struct FarCount {
+  int used = 0, far = 0;
+};
+
+MRT_SIMD_CLONES FarCount count_far(const float* __restrict e, const float* __restrict wbase, int count,
+                                   double limit) {
+  int used = 0, far = 0;
+#pragma omp simd reduction(+ : used, far)
+  for (int i = 0; i < count; ++i) {
+    const int in = wbase[i] > 0 ? 1 : 0;
+    used += in;
+    far += in & (static_cast<double>(vabs(e[i])) > limit ? 1 : 0);
+  }
+  return {used, far};
+}
+
+// The next round's weights of pixels [0, count) into w: Tukey's biweight
+// at `c` once the fit is robust (else 1) for the pixels in the fit, 0 for
+// the others; with `censor`, clipped pixels the fit puts below the top
+// count fully. Returns how many pixels changed between in and out of the
+// fit.
+MRT_SIMD_CLONES int tukey_weights(const float* __restrict e, const float* __restrict wbase,
+                                  const float* __restrict weight, const float* __restrict at_top, int count, double c,
+                                  bool robust, bool censor, float* __restrict w) {
+  int flipped = 0;
+#pragma omp simd reduction(+ : flipped)
+  for (int i = 0; i < count; ++i) {
+    const double r = e[i] / c;
+    const double t = 1 - r * r;
+    const float tukey = vabs(r) < 1 ? static_cast<float>(t * t) : 0.0f;
+    float wi = wbase[i] > 0 ? (robust ? tukey : 1.0f) : 0.0f;
+    const bool clipped_below = censor && weight[i] > 0 && at_top[i] > 0 && e[i] > 0;
+    wi = clipped_below ? 1.0f : wi;
+    flipped += (wi > 0) != (w[i] > 0) ? 1 : 0;
+    w[i] = wi;
+  }
+  return flipped;
+}
+
+// The weighted sums the correlation of the pixels v with the model v - e
+// needs.
+struct CorrelationSums {
+  double w = 0, v = 0, m = 0, vv = 0, mm = 0, vm = 0;
+};
+
+MRT_SIMD_CLONES CorrelationSums correlation_sums(const float* __restrict w, const float* __restrict v,
+                                                 const float* __restrict e, int count) {
+  double sw = 0, sv = 0, sm = 0, svv = 0, smm = 0, svm = 0;
+#pragma omp simd reduction(+ : sw, sv, sm, svv, smm, svm)
+  for (int i = 0; i < count; ++i) {
+    const double wi = w[i], vi = v[i], mi = v[i] - e[i];
+    sw += wi;
+    sv += wi * vi;
+    sm += wi * mi;
+    svv += wi * vi * vi;
+    smm += wi * mi * mi;
+    svm += wi * vi * mi;
+  }
+  return {sw, sv, sm, svv, smm, svm};
+}
+
 }  // namespace
 
 CellBlur cell_blur(const BlurEstimate& blur, const TemplateBlur& tblur) {
@@ -476,40 +540,20 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     // pixels' own noise: a cable over a tenth of the disc drags a first
     // least-squares fit so far that its residuals hide the cable.
     weigh = std::min(scale, 3 * std::max(px.noise, 1.0));
-    int far = 0, used = 0;
-    for (size_t i = 0; i < count; ++i) {
-      if (wbase[i] <= 0) continue;
-      ++used;
-      far += std::abs(e[i]) > 4.685 * weigh;
-    }
+    const FarCount counted = count_far(e.data(), wbase.data(), static_cast<int>(count), 4.685 * weigh);
+    const int far = counted.far, used = counted.used;
     out.outliers = used ? static_cast<double>(far) / used : 0;
     robust |= far > kContaminatedShare * used;
     // The next round's weights: Tukey's once outliers showed; clipped
     // pixels count where the fit puts them below the sensor's top.
-    const double c = 4.685 * weigh;
-    int flipped = 0;
-    for (size_t i = 0; i < count; ++i) {
-      const double r = e[i] / c;
-      float wi = wbase[i] > 0 ? (!robust ? 1.0f : std::abs(r) < 1 ? static_cast<float>((1 - r * r) * (1 - r * r)) : 0.0f)
-                              : 0.0f;
-      if (censor && px.weight[i] > 0 && px.at_top[i] > 0 && e[i] > 0) wi = 1.0f;
-      flipped += (wi > 0) != (w[i] > 0);
-      w[i] = wi;
-    }
+    const int flipped = tukey_weights(e.data(), wbase.data(), px.weight.data(), px.at_top.data(),
+                                      static_cast<int>(count), 4.685 * weigh, robust, censor, w.data());
     if (!robust && flipped == 0) break;
     if (robust && far <= kContaminatedShare * used && flipped == 0) break;
   }
   {
-    double sw = 0, sv = 0, sm = 0, svv = 0, smm = 0, svm = 0;
-    for (size_t i = 0; i < count; ++i) {
-      const double wi = w[i], vi = v[i], mi = v[i] - e[i];
-      sw += wi;
-      sv += wi * vi;
-      sm += wi * mi;
-      svv += wi * vi * vi;
-      smm += wi * mi * mi;
-      svm += wi * vi * mi;
-    }
+    const CorrelationSums c = correlation_sums(w.data(), v.data(), e.data(), static_cast<int>(count));
+    const double sw = c.w, sv = c.v, sm = c.m, svv = c.vv, smm = c.mm, svm = c.vm;
     const double cvv = svv - sv * sv / std::max(sw, 1e-9), cmm = smm - sm * sm / std::max(sw, 1e-9);
     const double cvm = svm - sv * sm / std::max(sw, 1e-9);
     out.fit_correlation = cvv > 0 && cmm > 0 ? cvm / std::sqrt(cvv * cmm) : 0;
