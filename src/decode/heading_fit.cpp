@@ -46,13 +46,29 @@ HeadingFit parabolic_peak(const DiscPixels& px, double radius, const MarkerInk& 
   return fit;
 }
 
+// (s - 1/2) is +-1/2 on clean black and white: a perfect match scores ~1.
+double match_of(const TemplateSums& m) { return m.w > 0 ? 2.0 * m.match / m.w : 0; }
+
+// The coarse search's headings, 2 pi k / kCoarse, with their cosines and
+// sines (computed once, as template_sums would for each call).
+constexpr int kCoarse = 24;
+struct CoarseHeadings {
+  double a[kCoarse], c[kCoarse], s[kCoarse];
+  CoarseHeadings() {
+    for (int k = 0; k < kCoarse; ++k) {
+      a[k] = 2 * M_PI * k / kCoarse;
+      c[k] = std::cos(a[k]);
+      s[k] = std::sin(a[k]);
+    }
+  }
+};
+const CoarseHeadings kCoarseHeadings;
+
 }  // namespace
 
 double marker_match(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
                     const TemplateBlur& blur) {
-  const TemplateSums m = template_sums(px, radius, heading, ink, blur, false);
-  // (s - 1/2) is +-1/2 on clean black and white: a perfect match scores ~1.
-  return m.w > 0 ? 2.0 * m.match / m.w : 0;
+  return match_of(template_sums(px, radius, heading, ink, blur, false));
 }
 
 double marker_correlation(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
@@ -71,16 +87,16 @@ HeadingFit fit_heading(const DiscPixels& px, double radius, const TemplateBlur& 
   // disc, so the match peak is far wider than the step; 16 steps of 22.5
   // degrees found the same peaks, but left the final headings less precise
   // (small16 0.22 against 0.19 deg RMS).
-  constexpr int kCoarse = 24;
   static thread_local DiscPixels sub;
   subsample(px, std::clamp(static_cast<int>(px.count / 40), 4, 8), sub);
   double best = -1e9, best_a = 0;
+  const CoarseHeadings& coarse = kCoarseHeadings;
   for (int k = 0; k < kCoarse; ++k) {
-    const double a = 2 * M_PI * k / kCoarse;
-    const double m = marker_match(sub, radius, a, MarkerInk::pentagon_only(), blur);
+    const double m =
+        match_of(template_sums(sub, radius, coarse.c[k], coarse.s[k], MarkerInk::pentagon_only(), blur, false));
     if (m > best) {
       best = m;
-      best_a = a;
+      best_a = coarse.a[k];
     }
   }
   // One wide parabolic step is enough here: refine_heading finishes the job.

@@ -147,13 +147,18 @@ TemplateBlur template_blur(const BlurEstimate& blur, const MarkerFrame& frame) {
 
 TemplateSums template_sums(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
                            const TemplateBlur& blur, bool stats) {
+  return template_sums(px, radius, std::cos(heading), std::sin(heading), ink, blur, stats);
+}
+
+TemplateSums template_sums(const DiscPixels& px, double radius, double cos_heading, double sin_heading,
+                           const MarkerInk& ink, const TemplateBlur& blur, bool stats) {
   const size_t n = px.value.size();
   const double span = px.white - px.black;
   if (n == 0 || !(radius > 0) || !(span > 0)) return {};
   const float inv2s = static_cast<float>(1.0 / (2 * blur.soft_edge));
   DarknessLoop L;
-  L.fc = static_cast<float>(std::cos(heading) * inv2s);
-  L.fs = static_cast<float>(std::sin(heading) * inv2s);
+  L.fc = static_cast<float>(cos_heading * inv2s);
+  L.fs = static_cast<float>(sin_heading * inv2s);
   L.shift_x = L.shift_y = 0;
   L.psx = static_cast<float>(kPent.sx);
   L.psy = static_cast<float>(kPent.sy);

@@ -61,6 +61,11 @@ struct TemplateSums {
 TemplateSums template_sums(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
                            const TemplateBlur& blur, bool stats);
 
+// The same with the heading given by its cosine and sine (a search over
+// fixed headings takes them from a table instead of a sincos per call).
+TemplateSums template_sums(const DiscPixels& px, double radius, double cos_heading, double sin_heading,
+                           const MarkerInk& ink, const TemplateBlur& blur, bool stats);
+
 }  // namespace decode
 }  // namespace mrt
 
