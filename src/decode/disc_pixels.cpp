@@ -9,18 +9,6 @@ namespace decode {
 
 namespace {
 
-void pad(DiscPixels& px) {
-  while (px.value.size() % kPad) {
-    px.dx.push_back(0);
-    px.dy.push_back(0);
-    px.value.push_back(0);
-    px.weight.push_back(0);
-    px.site.push_back(0);
-    px.at_top.push_back(0);
-    px.crop_index.push_back(0);
-  }
-}
-
 // The k-th smallest value of an 8-bit histogram.
 float kth_value(const int* hist, size_t k) {
   size_t cum = 0;
@@ -51,24 +39,28 @@ void size_padded(std::vector<T>& v, size_t n, size_t padded) {
 }  // namespace
 
 void subsample(const DiscPixels& in, int step, DiscPixels& out) {
-  out.dx.clear();
-  out.dy.clear();
-  out.value.clear();
-  out.weight.clear();
-  out.site.clear();
-  out.at_top.clear();
-  out.crop_index.clear();
-  for (size_t i = 0; i < in.count; i += std::max(step, 1)) {
-    out.site.push_back(in.site[i]);
-    out.at_top.push_back(in.at_top[i]);
-    out.crop_index.push_back(in.crop_index[i]);
-    out.dx.push_back(in.dx[i]);
-    out.dy.push_back(in.dy[i]);
-    out.value.push_back(in.value[i]);
-    out.weight.push_back(1.0f);
+  // Sized once and filled by index (a push_back per entry of seven vectors
+  // cost more than the copies).
+  const size_t stride = static_cast<size_t>(std::max(step, 1));
+  const size_t n = in.count ? (in.count - 1) / stride + 1 : 0;
+  const size_t padded = (n + kPad - 1) / kPad * kPad;
+  size_padded(out.dx, n, padded);
+  size_padded(out.dy, n, padded);
+  size_padded(out.value, n, padded);
+  size_padded(out.weight, n, padded);
+  size_padded(out.site, n, padded);
+  size_padded(out.at_top, n, padded);
+  size_padded(out.crop_index, n, padded);
+  for (size_t j = 0, i = 0; j < n; ++j, i += stride) {
+    out.site[j] = in.site[i];
+    out.at_top[j] = in.at_top[i];
+    out.crop_index[j] = in.crop_index[i];
+    out.dx[j] = in.dx[i];
+    out.dy[j] = in.dy[i];
+    out.value[j] = in.value[i];
+    out.weight[j] = 1.0f;
   }
-  out.count = out.value.size();
-  pad(out);
+  out.count = n;
   out.black = in.black;
   out.white = in.white;
   out.clipped = in.clipped;
