@@ -85,25 +85,38 @@ inline float smooth_bump(float z, float inv_width) {
 // turn). For the pentagon's obtuse corners rho = cos 47.6 deg.
 const float kObtuseCorner = static_cast<float>(std::asin(std::cos(47.6 * M_PI / 180)) / (2 * M_PI));
 
-// The design columns of up to kChunk pixels, each its own array: the loop
-// that fills them vectorises only when it can see that its thirteen output
-// streams do not overlap, which offsets into one buffer would not show.
-constexpr int kChunk = 64;
-struct BasisChunk {
-  float col[kColumns][kChunk];
-};
+// Stores or adds one design value.
+template <bool add>
+inline void put(float* __restrict col, int i, float value) {
+  if (add)
+    col[i] += value;
+  else
+    col[i] = value;
+}
 
-// One motion position's blurred basis of pixels [0, count) (count <=
-// kChunk), scaled by L.weight, into out (assigned, not added).
-MRT_SIMD_CLONES void basis_chunk(const float* __restrict dxs, const float* __restrict dys,
-                                 const float* __restrict sites, int count, const BasisLoop& L, BasisChunk& out) {
+// One motion position's blurred basis of pixels [0, n), scaled by
+// L.weight, into the design columns X (column-major, stride n): stored, or
+// with `add` added. Without `ring` the ring's and the floor's columns are
+// not computed (a read of the pixels short of the ring leaves them out).
+// `omp simd`: the thirteen columns are disjoint ranges of X, which the
+// compiler could not see from the pointers.
+template <bool ring, bool add>
+MRT_SIMD_CLONES void basis_columns(const float* __restrict dxs, const float* __restrict dys,
+                                   const float* __restrict sites, int n, const BasisLoop& L, float* X) {
   const float c = L.c, s = L.s, iw = L.inv_width, R = L.radius, k = L.weight;
   const float sx = L.shift_x, sy = L.shift_y, obtuse = kObtuseCorner;
   const float ue0 = -0.16f * R, ue1 = -0.36f * R, ue2 = -0.56f * R, ue3 = -0.76f * R;
   const float we0 = -0.2f * R, we2 = 0.2f * R;
   const float ring_in = static_cast<float>(marker::kRingInner) * R, ring_out = R;
   const float phy = kPent.half_y * R, psx = kPent.sx, psy = kPent.sy, psoff = kPent.soff * R;
-  for (int i = 0; i < count; ++i) {
+  const size_t stride = static_cast<size_t>(n);
+  float* const white_col = X + kWhite * stride;
+  float* const span_col = X + kSpan * stride;
+  float* const cell_col = X + kCell0 * stride;
+  float* const ring_col = X + kRing0 * stride;
+  float* const floor_col = X + kFloor * stride;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
     const float dx = dxs[i] - sx, dy = dys[i] - sy;
     const float u = dx * c + dy * s, w = dy * c - dx * s;
     // The blurred pentagon: the product of its five blurred half-planes,
@@ -117,54 +130,51 @@ MRT_SIMD_CLONES void basis_chunk(const float* __restrict dxs, const float* __res
     const float Ss_up = smooth_cdf(s_up, iw), Ss_dn = smooth_cdf(s_dn, iw);
     const float corner_up = obtuse * smooth_bump(t_up, iw) * smooth_bump(s_up, iw);
     const float corner_dn = obtuse * smooth_bump(t_dn, iw) * smooth_bump(s_dn, iw);
-    out.col[kWhite][i] = k;
-    out.col[kSpan][i] = -k * back * ((St_up * Ss_up + corner_up) * (St_dn * Ss_dn + corner_dn));
+    put<add>(white_col, i, k);
+    put<add>(span_col, i, -k * back * ((St_up * Ss_up + corner_up) * (St_dn * Ss_dn + corner_dn)));
     const float eu0 = smooth_cdf(u - ue0, iw), eu1 = smooth_cdf(u - ue1, iw);
     const float eu2 = smooth_cdf(u - ue2, iw), eu3 = smooth_cdf(u - ue3, iw);
     const float ew0 = smooth_cdf(w - we0, iw), ew1 = smooth_cdf(w, iw), ew2 = smooth_cdf(w - we2, iw);
     const float r0 = ew0 - ew1, r1 = ew1 - ew2;
     const float c0 = eu1 - eu0, c1 = eu2 - eu1, c2 = eu3 - eu2;
-    out.col[kCell0 + 0][i] = -k * c0 * r0;
-    out.col[kCell0 + 1][i] = -k * c1 * r0;
-    out.col[kCell0 + 2][i] = -k * c2 * r0;
-    out.col[kCell0 + 3][i] = -k * c0 * r1;
-    out.col[kCell0 + 4][i] = -k * c1 * r1;
-    out.col[kCell0 + 5][i] = -k * c2 * r1;
-    const float r = std::sqrt(dx * dx + dy * dy);
-    const float beyond = smooth_cdf(r - ring_out, iw);
-    const float krg = k * (smooth_cdf(r - ring_in, iw) - beyond);
-    const float site = sites[i];
-    out.col[kRing0 + 0][i] = -static_cast<float>(site == 0.0f) * krg;
-    out.col[kRing0 + 1][i] = -static_cast<float>(site == 1.0f) * krg;
-    out.col[kRing0 + 2][i] = -static_cast<float>(site == 2.0f) * krg;
-    out.col[kRing0 + 3][i] = -static_cast<float>(site == 3.0f) * krg;
-    out.col[kFloor][i] = -k * beyond;
+    put<add>(cell_col, i, -k * c0 * r0);
+    put<add>(cell_col + stride, i, -k * c1 * r0);
+    put<add>(cell_col + 2 * stride, i, -k * c2 * r0);
+    put<add>(cell_col + 3 * stride, i, -k * c0 * r1);
+    put<add>(cell_col + 4 * stride, i, -k * c1 * r1);
+    put<add>(cell_col + 5 * stride, i, -k * c2 * r1);
+    if (ring) {
+      const float r = std::sqrt(dx * dx + dy * dy);
+      const float beyond = smooth_cdf(r - ring_out, iw);
+      const float krg = k * (smooth_cdf(r - ring_in, iw) - beyond);
+      const float site = sites[i];
+      put<add>(ring_col, i, -static_cast<float>(site == 0.0f) * krg);
+      put<add>(ring_col + stride, i, -static_cast<float>(site == 1.0f) * krg);
+      put<add>(ring_col + 2 * stride, i, -static_cast<float>(site == 2.0f) * krg);
+      put<add>(ring_col + 3 * stride, i, -static_cast<float>(site == 3.0f) * krg);
+      put<add>(floor_col, i, -k * beyond);
+    }
   }
-}
-
-MRT_SIMD_CLONES void add_column(const float* __restrict from, int count, float* __restrict to) {
-  for (int i = 0; i < count; ++i) to[i] += from[i];
-}
-
-MRT_SIMD_CLONES void copy_column(const float* __restrict from, int count, float* __restrict to) {
-  for (int i = 0; i < count; ++i) to[i] = from[i];
 }
 
 // One motion position's blurred basis of all n pixels into the design
 // columns X (column-major, stride n): the first position stores, the others
-// add.
-void add_basis(const DiscPixels& px, int n, const BasisLoop& L, bool first, float* X) {
-  static thread_local BasisChunk chunk;
-  for (int i0 = 0; i0 < n; i0 += kChunk) {
-    const int count = std::min(kChunk, n - i0);
-    basis_chunk(px.dx.data() + i0, px.dy.data() + i0, px.site.data() + i0, count, L, chunk);
-    for (int p = 0; p < kColumns; ++p) {
-      float* to = X + static_cast<size_t>(p) * n + i0;
-      if (first)
-        copy_column(chunk.col[p], count, to);
-      else
-        add_column(chunk.col[p], count, to);
-    }
+// add. Without `ring` the ring's and floor's columns are 0 (their
+// parameters solve to 0, and residuals reads them).
+void add_basis(const DiscPixels& px, int n, const BasisLoop& L, bool first, bool ring, float* X) {
+  const float *dx = px.dx.data(), *dy = px.dy.data(), *site = px.site.data();
+  if (ring) {
+    if (first)
+      basis_columns<true, false>(dx, dy, site, n, L, X);
+    else
+      basis_columns<true, true>(dx, dy, site, n, L, X);
+    return;
+  }
+  if (first) {
+    basis_columns<false, false>(dx, dy, site, n, L, X);
+    std::fill(X + static_cast<size_t>(kRing0) * n, X + static_cast<size_t>(kColumns) * n, 0.0f);
+  } else {
+    basis_columns<false, true>(dx, dy, site, n, L, X);
   }
 }
 
@@ -495,7 +505,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     const double f = passes == 1 ? 0.0 : static_cast<double>(j) / (passes - 1) - 0.5;
     L.shift_x = static_cast<float>(f * blur.motion_x);
     L.shift_y = static_cast<float>(f * blur.motion_y);
-    add_basis(px, n, L, j == 0, X.data());
+    add_basis(px, n, L, j == 0, !near_only, X.data());
   }
   // Pixels at the sensor's top: where the disc's white itself clips
   // (overexposure) they say only "at least this bright", so they are left
