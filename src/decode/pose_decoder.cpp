@@ -181,18 +181,22 @@ MarkerRead read_marker(Scratch& s, const cv::Rect& valid, const RingFit& ring, d
 }
 
 // The scale of R (1 or one of kScaleSteps) at which the marker as read
-// matches `disc` best, by the heading fit's score.
+// matches `disc` best, by the heading fit's score. A scale moves the
+// heading's optimum by a fraction of a degree, so each scale is matched at
+// the heading read and only the best of them is refined (5 to 8 template
+// sums where refining each took 16 or more).
 double best_marker_scale(const DiscPixels& disc, double R, const MarkerRead& read) {
   const MarkerInk ink = read.code.id >= 0 ? MarkerInk::of_id(read.code.id) : MarkerInk::of_cells(read.code.darkness);
-  double best_scale = 1.0, best_score = read.fine.score + kScaleScoreGain;
+  double best_scale = 1.0, best_match = -HUGE_VAL;
   for (double f : kScaleSteps) {
-    const HeadingFit h = refine_heading(disc, R * f, read.fine.heading, ink, read.tblur);
-    if (h.ok && h.score > best_score) {
-      best_score = h.score;
+    const double m = marker_match(disc, R * f, read.fine.heading, ink, read.tblur);
+    if (m > best_match) {
+      best_match = m;
       best_scale = f;
     }
   }
-  return best_scale;
+  const HeadingFit h = refine_heading(disc, R * best_scale, read.fine.heading, ink, read.tblur);
+  return h.ok && h.score > read.fine.score + kScaleScoreGain ? best_scale : 1.0;
 }
 
 }  // namespace
