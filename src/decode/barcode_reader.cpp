@@ -278,12 +278,14 @@ constexpr int kGramColumns = kColumns + 1;
 
 // Columns left out (the ring's and the floor's where the pixels used lie
 // beyond their reach) get an identity row: their parameters solve to 0.
-void normal_equations(const float* X, const float* v, const float* w, int n, const bool* present,
+// With `unit_weights` (every weight 1, or 0 on rows where X and v are 0)
+// the columns are their own weighted copies.
+void normal_equations(const float* X, const float* v, const float* w, int n, const bool* present, bool unit_weights,
                       NormalEquations& ne) {
   static thread_local std::vector<float> weighted;
   weighted.resize(static_cast<size_t>(kGramColumns) * n);
   const float* col[kGramColumns + 3];
-  float* wcol[kGramColumns + 3];
+  const float* wcol[kGramColumns + 3];
   static thread_local std::vector<float> zeros;
   zeros.assign(static_cast<size_t>(n), 0.0f);
   int used[kGramColumns + 3], m = 0;
@@ -292,8 +294,13 @@ void normal_equations(const float* X, const float* v, const float* w, int n, con
     const float* x = p < kColumns ? X + static_cast<size_t>(p) * n : v;
     used[m] = p;
     col[m] = x;
-    wcol[m] = weighted.data() + static_cast<size_t>(p) * n;
-    weigh_column(x, w, n, wcol[m]);
+    if (unit_weights) {
+      wcol[m] = x;
+    } else {
+      float* weighted_col = weighted.data() + static_cast<size_t>(p) * n;
+      weigh_column(x, w, n, weighted_col);
+      wcol[m] = weighted_col;
+    }
     ++m;
   }
   const int blocks = (m + 3) / 4;
@@ -507,6 +514,11 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     L.shift_y = static_cast<float>(f * blur.motion_y);
     add_basis(px, n, L, j == 0, !near_only, X.data());
   }
+  // The padding rows' design is 0, as their values and weights are (so
+  // unit weights need no weighted copies of the columns).
+  for (int p = 0; p < kColumns; ++p)
+    std::fill(X.begin() + static_cast<std::ptrdiff_t>(p) * n + static_cast<std::ptrdiff_t>(count),
+              X.begin() + static_cast<std::ptrdiff_t>(p + 1) * n, 0.0f);
   // Pixels at the sensor's top: where the disc's white itself clips
   // (overexposure) they say only "at least this bright", so they are left
   // out of the first fit and afterwards count only where the fit would put
@@ -534,7 +546,11 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   // no marker (a cable across it, a glint on it), and while clipped pixels
   // change sides.
   for (int round = 0; round < 6; ++round) {
-    normal_equations(X.data(), v.data(), w.data(), n, present, ne);
+    // All weights 1 (the first round, mostly): X's padding rows are 0, so
+    // the columns need no weighted copies.
+    bool unit = true;
+    for (size_t i = 0; i < count; ++i) unit &= w[i] == 1.0f;
+    normal_equations(X.data(), v.data(), w.data(), n, present, unit, ne);
     if (round == 0) {
       // The cells' pull towards "undecided": 2 % of a cell's own weight.
       double trace = 0;
