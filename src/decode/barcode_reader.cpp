@@ -85,25 +85,38 @@ inline float smooth_bump(float z, float inv_width) {
 // turn). For the pentagon's obtuse corners rho = cos 47.6 deg.
 const float kObtuseCorner = static_cast<float>(std::asin(std::cos(47.6 * M_PI / 180)) / (2 * M_PI));
 
-// The design columns of up to kChunk pixels, each its own array: the loop
-// that fills them vectorises only when it can see that its thirteen output
-// streams do not overlap, which offsets into one buffer would not show.
-constexpr int kChunk = 64;
-struct BasisChunk {
-  float col[kColumns][kChunk];
-};
+// Stores or adds one design value.
+template <bool add>
+inline void put(float* __restrict col, int i, float value) {
+  if (add)
+    col[i] += value;
+  else
+    col[i] = value;
+}
 
-// One motion position's blurred basis of pixels [0, count) (count <=
-// kChunk), scaled by L.weight, into out (assigned, not added).
-MRT_SIMD_CLONES void basis_chunk(const float* __restrict dxs, const float* __restrict dys,
-                                 const float* __restrict sites, int count, const BasisLoop& L, BasisChunk& out) {
+// One motion position's blurred basis of pixels [0, n), scaled by
+// L.weight, into the design columns X (column-major, stride n): stored, or
+// with `add` added. Without `ring` the ring's and the floor's columns are
+// not computed (a read of the pixels short of the ring leaves them out).
+// `omp simd`: the thirteen columns are disjoint ranges of X, which the
+// compiler could not see from the pointers.
+template <bool ring, bool add>
+MRT_SIMD_CLONES void basis_columns(const float* __restrict dxs, const float* __restrict dys,
+                                   const float* __restrict sites, int n, const BasisLoop& L, float* X) {
   const float c = L.c, s = L.s, iw = L.inv_width, R = L.radius, k = L.weight;
   const float sx = L.shift_x, sy = L.shift_y, obtuse = kObtuseCorner;
   const float ue0 = -0.16f * R, ue1 = -0.36f * R, ue2 = -0.56f * R, ue3 = -0.76f * R;
   const float we0 = -0.2f * R, we2 = 0.2f * R;
   const float ring_in = static_cast<float>(marker::kRingInner) * R, ring_out = R;
   const float phy = kPent.half_y * R, psx = kPent.sx, psy = kPent.sy, psoff = kPent.soff * R;
-  for (int i = 0; i < count; ++i) {
+  const size_t stride = static_cast<size_t>(n);
+  float* const white_col = X + kWhite * stride;
+  float* const span_col = X + kSpan * stride;
+  float* const cell_col = X + kCell0 * stride;
+  float* const ring_col = X + kRing0 * stride;
+  float* const floor_col = X + kFloor * stride;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
     const float dx = dxs[i] - sx, dy = dys[i] - sy;
     const float u = dx * c + dy * s, w = dy * c - dx * s;
     // The blurred pentagon: the product of its five blurred half-planes,
@@ -117,54 +130,51 @@ MRT_SIMD_CLONES void basis_chunk(const float* __restrict dxs, const float* __res
     const float Ss_up = smooth_cdf(s_up, iw), Ss_dn = smooth_cdf(s_dn, iw);
     const float corner_up = obtuse * smooth_bump(t_up, iw) * smooth_bump(s_up, iw);
     const float corner_dn = obtuse * smooth_bump(t_dn, iw) * smooth_bump(s_dn, iw);
-    out.col[kWhite][i] = k;
-    out.col[kSpan][i] = -k * back * ((St_up * Ss_up + corner_up) * (St_dn * Ss_dn + corner_dn));
+    put<add>(white_col, i, k);
+    put<add>(span_col, i, -k * back * ((St_up * Ss_up + corner_up) * (St_dn * Ss_dn + corner_dn)));
     const float eu0 = smooth_cdf(u - ue0, iw), eu1 = smooth_cdf(u - ue1, iw);
     const float eu2 = smooth_cdf(u - ue2, iw), eu3 = smooth_cdf(u - ue3, iw);
     const float ew0 = smooth_cdf(w - we0, iw), ew1 = smooth_cdf(w, iw), ew2 = smooth_cdf(w - we2, iw);
     const float r0 = ew0 - ew1, r1 = ew1 - ew2;
     const float c0 = eu1 - eu0, c1 = eu2 - eu1, c2 = eu3 - eu2;
-    out.col[kCell0 + 0][i] = -k * c0 * r0;
-    out.col[kCell0 + 1][i] = -k * c1 * r0;
-    out.col[kCell0 + 2][i] = -k * c2 * r0;
-    out.col[kCell0 + 3][i] = -k * c0 * r1;
-    out.col[kCell0 + 4][i] = -k * c1 * r1;
-    out.col[kCell0 + 5][i] = -k * c2 * r1;
-    const float r = std::sqrt(dx * dx + dy * dy);
-    const float beyond = smooth_cdf(r - ring_out, iw);
-    const float krg = k * (smooth_cdf(r - ring_in, iw) - beyond);
-    const float site = sites[i];
-    out.col[kRing0 + 0][i] = -static_cast<float>(site == 0.0f) * krg;
-    out.col[kRing0 + 1][i] = -static_cast<float>(site == 1.0f) * krg;
-    out.col[kRing0 + 2][i] = -static_cast<float>(site == 2.0f) * krg;
-    out.col[kRing0 + 3][i] = -static_cast<float>(site == 3.0f) * krg;
-    out.col[kFloor][i] = -k * beyond;
+    put<add>(cell_col, i, -k * c0 * r0);
+    put<add>(cell_col + stride, i, -k * c1 * r0);
+    put<add>(cell_col + 2 * stride, i, -k * c2 * r0);
+    put<add>(cell_col + 3 * stride, i, -k * c0 * r1);
+    put<add>(cell_col + 4 * stride, i, -k * c1 * r1);
+    put<add>(cell_col + 5 * stride, i, -k * c2 * r1);
+    if (ring) {
+      const float r = std::sqrt(dx * dx + dy * dy);
+      const float beyond = smooth_cdf(r - ring_out, iw);
+      const float krg = k * (smooth_cdf(r - ring_in, iw) - beyond);
+      const float site = sites[i];
+      put<add>(ring_col, i, -static_cast<float>(site == 0.0f) * krg);
+      put<add>(ring_col + stride, i, -static_cast<float>(site == 1.0f) * krg);
+      put<add>(ring_col + 2 * stride, i, -static_cast<float>(site == 2.0f) * krg);
+      put<add>(ring_col + 3 * stride, i, -static_cast<float>(site == 3.0f) * krg);
+      put<add>(floor_col, i, -k * beyond);
+    }
   }
-}
-
-MRT_SIMD_CLONES void add_column(const float* __restrict from, int count, float* __restrict to) {
-  for (int i = 0; i < count; ++i) to[i] += from[i];
-}
-
-MRT_SIMD_CLONES void copy_column(const float* __restrict from, int count, float* __restrict to) {
-  for (int i = 0; i < count; ++i) to[i] = from[i];
 }
 
 // One motion position's blurred basis of all n pixels into the design
 // columns X (column-major, stride n): the first position stores, the others
-// add.
-void add_basis(const DiscPixels& px, int n, const BasisLoop& L, bool first, float* X) {
-  static thread_local BasisChunk chunk;
-  for (int i0 = 0; i0 < n; i0 += kChunk) {
-    const int count = std::min(kChunk, n - i0);
-    basis_chunk(px.dx.data() + i0, px.dy.data() + i0, px.site.data() + i0, count, L, chunk);
-    for (int p = 0; p < kColumns; ++p) {
-      float* to = X + static_cast<size_t>(p) * n + i0;
-      if (first)
-        copy_column(chunk.col[p], count, to);
-      else
-        add_column(chunk.col[p], count, to);
-    }
+// add. Without `ring` the ring's and floor's columns are 0 (their
+// parameters solve to 0, and residuals reads them).
+void add_basis(const DiscPixels& px, int n, const BasisLoop& L, bool first, bool ring, float* X) {
+  const float *dx = px.dx.data(), *dy = px.dy.data(), *site = px.site.data();
+  if (ring) {
+    if (first)
+      basis_columns<true, false>(dx, dy, site, n, L, X);
+    else
+      basis_columns<true, true>(dx, dy, site, n, L, X);
+    return;
+  }
+  if (first) {
+    basis_columns<false, false>(dx, dy, site, n, L, X);
+    std::fill(X + static_cast<size_t>(kRing0) * n, X + static_cast<size_t>(kColumns) * n, 0.0f);
+  } else {
+    basis_columns<false, true>(dx, dy, site, n, L, X);
   }
 }
 
@@ -179,48 +189,52 @@ MRT_SIMD_CLONES void residuals(const float* __restrict X, const float* __restric
   }
 }
 
-// The Cholesky factor of an n x n symmetric positive definite matrix
-// (n <= kColumns), for solves and the inverse.
+// The Cholesky factor of an N x N symmetric positive definite matrix, for
+// solves and the inverse. N is a compile-time size: the loops' bounds are
+// known, so the compiler unrolls them (the same operations in the same
+// order as loops over a run-time n, a third of the instructions).
+template <int N>
 struct Cholesky {
-  int n = 0;
-  double L[kColumns * kColumns];
+  double L[N * N];
 
   // A row-major (lower part read); false when a pivot vanishes.
-  bool factor(const double* A, int size) {
-    n = size;
-    for (int i = 0; i < n; ++i)
+  bool factor(const double* A) {
+    for (int i = 0; i < N; ++i)
       for (int j = 0; j <= i; ++j) {
-        double sum = A[i * n + j];
-        for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
+        double sum = A[i * N + j];
+        for (int k = 0; k < j; ++k) sum -= L[i * N + k] * L[j * N + k];
         if (i == j) {
           if (!(sum > 1e-9)) return false;
-          L[i * n + i] = std::sqrt(sum);
+          L[i * N + i] = std::sqrt(sum);
         } else {
-          L[i * n + j] = sum / L[j * n + j];
+          L[i * N + j] = sum / L[j * N + j];
         }
       }
     return true;
   }
-  void solve(const double* b, double* x) const {
-    double y[kColumns];
-    for (int i = 0; i < n; ++i) {
+  // x = A^-1 b, where b[i] = 0 for i < first (the forward pass starts there:
+  // the entries before it are 0 whatever L holds).
+  void solve(const double* b, double* x, int first = 0) const {
+    double y[N];
+    for (int i = 0; i < first; ++i) y[i] = 0;
+    for (int i = first; i < N; ++i) {
       double sum = b[i];
-      for (int k = 0; k < i; ++k) sum -= L[i * n + k] * y[k];
-      y[i] = sum / L[i * n + i];
+      for (int k = first; k < i; ++k) sum -= L[i * N + k] * y[k];
+      y[i] = sum / L[i * N + i];
     }
-    for (int i = n - 1; i >= 0; --i) {
+    for (int i = N - 1; i >= 0; --i) {
       double sum = y[i];
-      for (int k = i + 1; k < n; ++k) sum -= L[k * n + i] * x[k];
-      x[i] = sum / L[i * n + i];
+      for (int k = i + 1; k < N; ++k) sum -= L[k * N + i] * x[k];
+      x[i] = sum / L[i * N + i];
     }
   }
-  // Columns [first, last) of A^-1 (row-major n x n; the rest untouched).
+  // Columns [first, last) of A^-1 (row-major N x N; the rest untouched).
   void inverse_columns(int first, int last, double* out) const {
     for (int p = first; p < last; ++p) {
-      double unit[kColumns] = {}, col[kColumns];
+      double unit[N] = {}, col[N];
       unit[p] = 1;
-      solve(unit, col);
-      for (int q = 0; q < n; ++q) out[q * n + p] = col[q];
+      solve(unit, col, p);
+      for (int q = 0; q < N; ++q) out[q * N + p] = col[q];
     }
   }
 };
@@ -264,12 +278,14 @@ constexpr int kGramColumns = kColumns + 1;
 
 // Columns left out (the ring's and the floor's where the pixels used lie
 // beyond their reach) get an identity row: their parameters solve to 0.
-void normal_equations(const float* X, const float* v, const float* w, int n, const bool* present,
+// With `unit_weights` (every weight 1, or 0 on rows where X and v are 0)
+// the columns are their own weighted copies.
+void normal_equations(const float* X, const float* v, const float* w, int n, const bool* present, bool unit_weights,
                       NormalEquations& ne) {
   static thread_local std::vector<float> weighted;
   weighted.resize(static_cast<size_t>(kGramColumns) * n);
   const float* col[kGramColumns + 3];
-  float* wcol[kGramColumns + 3];
+  const float* wcol[kGramColumns + 3];
   static thread_local std::vector<float> zeros;
   zeros.assign(static_cast<size_t>(n), 0.0f);
   int used[kGramColumns + 3], m = 0;
@@ -278,8 +294,13 @@ void normal_equations(const float* X, const float* v, const float* w, int n, con
     const float* x = p < kColumns ? X + static_cast<size_t>(p) * n : v;
     used[m] = p;
     col[m] = x;
-    wcol[m] = weighted.data() + static_cast<size_t>(p) * n;
-    weigh_column(x, w, n, wcol[m]);
+    if (unit_weights) {
+      wcol[m] = x;
+    } else {
+      float* weighted_col = weighted.data() + static_cast<size_t>(p) * n;
+      weigh_column(x, w, n, weighted_col);
+      wcol[m] = weighted_col;
+    }
     ++m;
   }
   const int blocks = (m + 3) / 4;
@@ -320,7 +341,7 @@ void normal_equations(const float* X, const float* v, const float* w, int n, con
 // which keeps cells with few pixels (frame border) from blowing up, and
 // the ring and floor terms towards 0, which keeps sites the ring barely
 // reaches regular.
-bool solve_full(const NormalEquations& ne, double lambda, double* theta, Cholesky& chol) {
+bool solve_full(const NormalEquations& ne, double lambda, double* theta, Cholesky<kColumns>& chol) {
   double A[kColumns * kColumns];
   std::copy(ne.A, ne.A + kColumns * kColumns, A);
   for (int bit = 0; bit < marker::kCells; ++bit) {
@@ -331,7 +352,7 @@ bool solve_full(const NormalEquations& ne, double lambda, double* theta, Cholesk
     A[kSpan * kColumns + kSpan] += 0.25 * lambda;
   }
   for (int c = kRing0; c < kColumns; ++c) A[c * kColumns + c] += lambda;
-  if (!chol.factor(A, kColumns)) return false;
+  if (!chol.factor(A)) return false;
   chol.solve(ne.b, theta);
   return true;
 }
@@ -354,8 +375,8 @@ double binary_cells_cost(const double* theta, const double* inverse, int bits) {
                      bj * bk * inv(kSpan, kSpan);
     }
   }
-  Cholesky chol;
-  if (!chol.factor(M, m)) return 1e300;
+  Cholesky<m> chol;
+  if (!chol.factor(M)) return 1e300;
   double x[m];
   chol.solve(d, x);
   double cost = 0;
@@ -381,6 +402,70 @@ double median_abs(const std::vector<float>& e, const std::vector<float>& w, size
     if (2 * cum > m) return 0.5 * b + 0.25;
   }
   return 0.5 * kBins;
+}
+
+// Of the pixels [0, count): how many are in the fit (base weight > 0), and
+// how many of those lie beyond `limit` (|residual|). Branch-free, so it
+// vectorises; integer counts, so in any order.
+struct FarCount {
+  int used = 0, far = 0;
+};
+
+MRT_SIMD_CLONES FarCount count_far(const float* __restrict e, const float* __restrict wbase, int count,
+                                   double limit) {
+  int used = 0, far = 0;
+#pragma omp simd reduction(+ : used, far)
+  for (int i = 0; i < count; ++i) {
+    const int in = wbase[i] > 0 ? 1 : 0;
+    used += in;
+    far += in & (static_cast<double>(vabs(e[i])) > limit ? 1 : 0);
+  }
+  return {used, far};
+}
+
+// The next round's weights of pixels [0, count) into w: Tukey's biweight
+// at `c` once the fit is robust (else 1) for the pixels in the fit, 0 for
+// the others; with `censor`, clipped pixels the fit puts below the top
+// count fully. Returns how many pixels changed between in and out of the
+// fit.
+MRT_SIMD_CLONES int tukey_weights(const float* __restrict e, const float* __restrict wbase,
+                                  const float* __restrict weight, const float* __restrict at_top, int count, double c,
+                                  bool robust, bool censor, float* __restrict w) {
+  int flipped = 0;
+#pragma omp simd reduction(+ : flipped)
+  for (int i = 0; i < count; ++i) {
+    const double r = e[i] / c;
+    const double t = 1 - r * r;
+    const float tukey = vabs(r) < 1 ? static_cast<float>(t * t) : 0.0f;
+    float wi = wbase[i] > 0 ? (robust ? tukey : 1.0f) : 0.0f;
+    const bool clipped_below = censor && weight[i] > 0 && at_top[i] > 0 && e[i] > 0;
+    wi = clipped_below ? 1.0f : wi;
+    flipped += (wi > 0) != (w[i] > 0) ? 1 : 0;
+    w[i] = wi;
+  }
+  return flipped;
+}
+
+// The weighted sums the correlation of the pixels v with the model v - e
+// needs.
+struct CorrelationSums {
+  double w = 0, v = 0, m = 0, vv = 0, mm = 0, vm = 0;
+};
+
+MRT_SIMD_CLONES CorrelationSums correlation_sums(const float* __restrict w, const float* __restrict v,
+                                                 const float* __restrict e, int count) {
+  double sw = 0, sv = 0, sm = 0, svv = 0, smm = 0, svm = 0;
+#pragma omp simd reduction(+ : sw, sv, sm, svv, smm, svm)
+  for (int i = 0; i < count; ++i) {
+    const double wi = w[i], vi = v[i], mi = v[i] - e[i];
+    sw += wi;
+    sv += wi * vi;
+    sm += wi * mi;
+    svv += wi * vi * vi;
+    smm += wi * mi * mi;
+    svm += wi * vi * mi;
+  }
+  return {sw, sv, sm, svv, smm, svm};
 }
 
 }  // namespace
@@ -427,8 +512,13 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     const double f = passes == 1 ? 0.0 : static_cast<double>(j) / (passes - 1) - 0.5;
     L.shift_x = static_cast<float>(f * blur.motion_x);
     L.shift_y = static_cast<float>(f * blur.motion_y);
-    add_basis(px, n, L, j == 0, X.data());
+    add_basis(px, n, L, j == 0, !near_only, X.data());
   }
+  // The padding rows' design is 0, as their values and weights are (so
+  // unit weights need no weighted copies of the columns).
+  for (int p = 0; p < kColumns; ++p)
+    std::fill(X.begin() + static_cast<std::ptrdiff_t>(p) * n + static_cast<std::ptrdiff_t>(count),
+              X.begin() + static_cast<std::ptrdiff_t>(p + 1) * n, 0.0f);
   // Pixels at the sensor's top: where the disc's white itself clips
   // (overexposure) they say only "at least this bright", so they are left
   // out of the first fit and afterwards count only where the fit would put
@@ -447,7 +537,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
 
   double theta[kColumns];
   static thread_local NormalEquations ne;
-  Cholesky chol;  // the last round's factor: its inverse gives the errors and candidates
+  Cholesky<kColumns> chol;  // the last round's factor: its inverse gives the errors and candidates
   const double span_guess = std::max(10.0, px.white - px.black);
   double lambda = 0;
   double scale = 0, weigh = 0;
@@ -456,7 +546,11 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   // no marker (a cable across it, a glint on it), and while clipped pixels
   // change sides.
   for (int round = 0; round < 6; ++round) {
-    normal_equations(X.data(), v.data(), w.data(), n, present, ne);
+    // All weights 1 (the first round, mostly): X's padding rows are 0, so
+    // the columns need no weighted copies.
+    bool unit = true;
+    for (size_t i = 0; i < count; ++i) unit &= w[i] == 1.0f;
+    normal_equations(X.data(), v.data(), w.data(), n, present, unit, ne);
     if (round == 0) {
       // The cells' pull towards "undecided": 2 % of a cell's own weight.
       double trace = 0;
@@ -472,40 +566,20 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     // pixels' own noise: a cable over a tenth of the disc drags a first
     // least-squares fit so far that its residuals hide the cable.
     weigh = std::min(scale, 3 * std::max(px.noise, 1.0));
-    int far = 0, used = 0;
-    for (size_t i = 0; i < count; ++i) {
-      if (wbase[i] <= 0) continue;
-      ++used;
-      far += std::abs(e[i]) > 4.685 * weigh;
-    }
+    const FarCount counted = count_far(e.data(), wbase.data(), static_cast<int>(count), 4.685 * weigh);
+    const int far = counted.far, used = counted.used;
     out.outliers = used ? static_cast<double>(far) / used : 0;
     robust |= far > kContaminatedShare * used;
     // The next round's weights: Tukey's once outliers showed; clipped
     // pixels count where the fit puts them below the sensor's top.
-    const double c = 4.685 * weigh;
-    int flipped = 0;
-    for (size_t i = 0; i < count; ++i) {
-      const double r = e[i] / c;
-      float wi = wbase[i] > 0 ? (!robust ? 1.0f : std::abs(r) < 1 ? static_cast<float>((1 - r * r) * (1 - r * r)) : 0.0f)
-                              : 0.0f;
-      if (censor && px.weight[i] > 0 && px.at_top[i] > 0 && e[i] > 0) wi = 1.0f;
-      flipped += (wi > 0) != (w[i] > 0);
-      w[i] = wi;
-    }
+    const int flipped = tukey_weights(e.data(), wbase.data(), px.weight.data(), px.at_top.data(),
+                                      static_cast<int>(count), 4.685 * weigh, robust, censor, w.data());
     if (!robust && flipped == 0) break;
     if (robust && far <= kContaminatedShare * used && flipped == 0) break;
   }
   {
-    double sw = 0, sv = 0, sm = 0, svv = 0, smm = 0, svm = 0;
-    for (size_t i = 0; i < count; ++i) {
-      const double wi = w[i], vi = v[i], mi = v[i] - e[i];
-      sw += wi;
-      sv += wi * vi;
-      sm += wi * mi;
-      svv += wi * vi * vi;
-      smm += wi * mi * mi;
-      svm += wi * vi * mi;
-    }
+    const CorrelationSums c = correlation_sums(w.data(), v.data(), e.data(), static_cast<int>(count));
+    const double sw = c.w, sv = c.v, sm = c.m, svv = c.vv, smm = c.mm, svm = c.vm;
     const double cvv = svv - sv * sv / std::max(sw, 1e-9), cmm = smm - sm * sm / std::max(sw, 1e-9);
     const double cvm = svm - sv * sm / std::max(sw, 1e-9);
     out.fit_correlation = cvv > 0 && cmm > 0 ? cvm / std::sqrt(cvv * cmm) : 0;

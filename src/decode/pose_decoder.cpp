@@ -181,18 +181,22 @@ MarkerRead read_marker(Scratch& s, const cv::Rect& valid, const RingFit& ring, d
 }
 
 // The scale of R (1 or one of kScaleSteps) at which the marker as read
-// matches `disc` best, by the heading fit's score.
+// matches `disc` best, by the heading fit's score. A scale moves the
+// heading's optimum by a fraction of a degree, so each scale is matched at
+// the heading read and only the best of them is refined (5 to 8 template
+// sums where refining each took 16 or more).
 double best_marker_scale(const DiscPixels& disc, double R, const MarkerRead& read) {
   const MarkerInk ink = read.code.id >= 0 ? MarkerInk::of_id(read.code.id) : MarkerInk::of_cells(read.code.darkness);
-  double best_scale = 1.0, best_score = read.fine.score + kScaleScoreGain;
+  double best_scale = 1.0, best_match = -HUGE_VAL;
   for (double f : kScaleSteps) {
-    const HeadingFit h = refine_heading(disc, R * f, read.fine.heading, ink, read.tblur);
-    if (h.ok && h.score > best_score) {
-      best_score = h.score;
+    const double m = marker_match(disc, R * f, read.fine.heading, ink, read.tblur);
+    if (m > best_match) {
+      best_match = m;
       best_scale = f;
     }
   }
-  return best_scale;
+  const HeadingFit h = refine_heading(disc, R * best_scale, read.fine.heading, ink, read.tblur);
+  return h.ok && h.score > read.fine.score + kScaleScoreGain ? best_scale : 1.0;
 }
 
 }  // namespace
@@ -262,7 +266,8 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   // white balance gains gave a pose or none by what malloc left there);
   // until it is found, what it reads is at least always the same.
   s.ringness.create(s.raw.size(), CV_8UC4);
-  s.ringness.setTo(cv::Scalar::all(0));
+  // (memset, not setTo: OpenCV's generic fill costs ~10 k instructions here.)
+  for (int y = 0; y < s.ringness.rows; ++y) std::memset(s.ringness.ptr(y), 0, s.ringness.cols * s.ringness.elemSize());
   ringness_from_mosaic(*ring_colours, cfg.bayer, cluster.color, s.ringness, &near);
   // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
   const cv::Rect inner = valid & cv::Rect(1, 1, size - 2, size - 2);
