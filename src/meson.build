@@ -11,6 +11,8 @@ mrt_base_dep = declare_dependency(link_with : mrt_base,
 
 # Host-side clustering and pose decoding (OpenCV, no OpenCL).
 subdir('decode')
+# The multi-robot filter (tracks over time).
+subdir('track')
 
 # The kernels, embedded into the library at build time.
 kernel_sources_cpp = custom_target('kernel_sources',
@@ -37,15 +39,16 @@ mrt_core = static_library('mrt_core',
     'api/params.cpp',
     'api/context.cpp',
     'api/tracker.cpp',
+    'api/filter.cpp',
   ) + [kernel_sources_cpp],
   include_directories : [public_inc, src_inc],
-  dependencies : [opencl, mrt_decode_dep],
+  dependencies : [opencl, mrt_decode_dep, mrt_track_dep],
   link_with : [mrt_base],
   gnu_symbol_visibility : 'hidden',
   pic : true)
 mrt_core_dep = declare_dependency(link_with : mrt_core,
   include_directories : [public_inc, src_inc],
-  dependencies : [opencl, mrt_decode_dep])
+  dependencies : [opencl, mrt_decode_dep, mrt_track_dep])
 
 libmrt_map = meson.current_source_dir() / 'libmrt.map'
 libmrt = library('mrt',

@@ -334,6 +334,89 @@ MRT_API mrt_status mrt_tracker_rejections(const mrt_tracker *tracker, mrt_reject
 /* Per-stage times of the tracker's last successful tracking call. */
 MRT_API mrt_status mrt_tracker_timings(const mrt_tracker *tracker, mrt_timings *out);
 
+/* ----------------------------------------------------------------------- */
+/* Filter: tracks over time                                                 */
+/*
+ * A multi-robot filter on the poses of successive frames: one
+ * constant-velocity Kalman filter per track on x, y and heading (heading
+ * wrapped), global association of each frame's poses to the tracks, an ID
+ * voted over recent frames, tracks that coast through missed detections.
+ * It works in the units of the poses it is given: arena pixels from
+ * mrt_track_frame, or the caller's own (field mm) when it maps them first;
+ * the speed, acceleration and noise parameters are in the same units.
+ * Defaults are in pixels for the nominal marker (R = 13 px for a 10 cm
+ * marker, so 260 px per metre) on robots of 1-2 m/s.
+ *
+ * A filter is NOT thread-safe (one per thread, or serialise calls); it
+ * needs no context and no device.
+ */
+
+typedef struct mrt_filter mrt_filter;
+
+typedef struct mrt_filter_params {
+  /* Gating: a pose can continue a track only where a robot can get to. */
+  double max_speed;          /* units/s; 700 px/s = 2.7 m/s at 260 px/m. Bounds a new track's first step */
+  double max_acceleration;   /* units/s^2; 4000 px/s^2 = 15 m/s^2 (bumps included): the largest
+                                departure from the predicted path, a t^2 / 2 after t unseen */
+  double gate_sigmas;        /* 4: the gate adds this many standard deviations of the prediction */
+  /* The Kalman model. */
+  double position_noise;     /* units; 0.15 px: a pose's RMS error per axis (decoder, blur) */
+  double heading_noise;      /* rad; 0.02 (1.1 deg): a heading's RMS error */
+  double acceleration_noise; /* units/s^2; 800 px/s^2 = 3 m/s^2: RMS acceleration (process noise) */
+  double angular_acceleration_noise; /* rad/s^2; 40: RMS angular acceleration */
+  /* Track life. */
+  double coast_s;            /* 0.5: a confirmed track unseen this long ends (visibility falls to 0) */
+  double tentative_coast_s;  /* 0.1: the same for a track not yet confirmed */
+  int confirm_hits;          /* 3: poses that make a track confirmed */
+  size_t max_tracks;         /* 1024: new poses start no track past this many */
+  /* IDs. */
+  double id_memory_s;        /* 1.0: time constant of the ID vote's memory */
+  double id_min_support;     /* 0.5: summed confidence an ID needs before a track reports it */
+  double id_switch_ratio;    /* 2.0: a track's ID changes only to an ID with this many times its support */
+  double id_mismatch_cost;   /* 9: association cost (as a squared Mahalanobis distance) of a pose whose
+                                read ID differs from the track's */
+} mrt_filter_params;
+
+/* One track (mrt_filter_tracks). */
+typedef struct mrt_track {
+  uint32_t track;      /* track number: stays with its robot for the track's life, never reused */
+  int id;              /* voted ID, MRT_ID_UNKNOWN until one has support (or while a better
+                          supported track holds it) */
+  mrt_color color;     /* ring colour */
+  float x, y;          /* filtered position at the last update's timestamp, units of the poses */
+  float heading;       /* filtered heading, rad in (-pi, pi]; NaN until a pose had a heading */
+  float vx, vy;        /* velocity, units/s */
+  float omega;         /* angular velocity, rad/s (0 without heading) */
+  float visibility;    /* 1 when seen at the last update, falling linearly to 0 at the coast time */
+  float age_s;         /* since the track's first pose */
+  float since_seen_s;  /* since its last pose (0 when seen at the last update) */
+  uint32_t hits;       /* poses the track took */
+  int confirmed;       /* 1 once it took confirm_hits poses */
+  float id_support;    /* the reported ID's vote, summed decayed confidence (0 without ID) */
+} mrt_track;
+
+/* The documented defaults above. */
+MRT_API void mrt_filter_params_default(mrt_filter_params *params);
+/* MRT_INVALID_PARAMETER, with a message naming the field, for a value out of
+ * range (every length, speed, noise and time > 0 and finite; confirm_hits
+ * >= 1; max_tracks >= 1; id_switch_ratio >= 1; costs >= 0). */
+MRT_API mrt_status mrt_filter_create(const mrt_filter_params *params, mrt_filter **out);
+MRT_API void mrt_filter_destroy(mrt_filter *filter);
+/* One frame's poses (count of them; poses may be NULL when count is 0),
+ * taken at timestamp_s (seconds, any origin, increasing from call to call).
+ * Every pose is checked before the filter changes: a NaN or infinite x or
+ * y, an infinite heading (NaN is "no heading"), an id outside -1..127, a
+ * confidence outside 0..1 or a colour outside the enum give
+ * MRT_INVALID_VALUE naming the pose and field; a timestamp not after the
+ * last one MRT_INVALID_VALUE naming timestamp_s. */
+MRT_API mrt_status mrt_filter_update(mrt_filter *filter, const mrt_pose *poses, size_t count,
+                                     double timestamp_s);
+/* The tracks after the last update, by track number, up to capacity of them;
+ * *count is set to how many there are. MRT_CAPACITY_TOO_SMALL when
+ * capacity < *count (the first capacity are filled). */
+MRT_API mrt_status mrt_filter_tracks(const mrt_filter *filter, mrt_track *out, size_t capacity,
+                                     size_t *count);
+
 #ifdef __cplusplus
 }
 #endif

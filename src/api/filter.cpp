@@ -1,0 +1,196 @@
+// mrt_filter_*: the C boundary of the multi-robot filter (src/track/).
+// Everything the caller gives is checked here, before the filter changes,
+// so a bad call leaves the tracks as they were.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "api/guard.hpp"
+#include "track/track_table.hpp"
+
+struct mrt_filter {
+  explicit mrt_filter(const mrt::track::FilterConfig &config) : table(config) {}
+  mrt::track::TrackTable table;
+  std::vector<mrt::track::Measurement> frame;  // reused from call to call
+  bool has_update = false;
+};
+
+namespace {
+
+using mrt::track::FilterConfig;
+
+mrt_filter_params params_from(const FilterConfig &c) {
+  mrt_filter_params p{};
+  p.max_speed = c.max_speed;
+  p.max_acceleration = c.max_acceleration;
+  p.gate_sigmas = c.gate_sigmas;
+  p.position_noise = c.position_noise;
+  p.heading_noise = c.heading_noise;
+  p.acceleration_noise = c.acceleration_noise;
+  p.angular_acceleration_noise = c.angular_acceleration_noise;
+  p.coast_s = c.coast_s;
+  p.tentative_coast_s = c.tentative_coast_s;
+  p.confirm_hits = c.confirm_hits;
+  p.max_tracks = c.max_tracks;
+  p.id_memory_s = c.id_memory_s;
+  p.id_min_support = c.id_min_support;
+  p.id_switch_ratio = c.id_switch_ratio;
+  p.id_mismatch_cost = c.id_mismatch_cost;
+  return p;
+}
+
+FilterConfig config_from(const mrt_filter_params &p) {
+  FilterConfig c;
+  c.max_speed = p.max_speed;
+  c.max_acceleration = p.max_acceleration;
+  c.gate_sigmas = p.gate_sigmas;
+  c.position_noise = p.position_noise;
+  c.heading_noise = p.heading_noise;
+  c.acceleration_noise = p.acceleration_noise;
+  c.angular_acceleration_noise = p.angular_acceleration_noise;
+  c.coast_s = p.coast_s;
+  c.tentative_coast_s = p.tentative_coast_s;
+  c.confirm_hits = p.confirm_hits;
+  c.max_tracks = p.max_tracks;
+  c.id_memory_s = p.id_memory_s;
+  c.id_min_support = p.id_min_support;
+  c.id_switch_ratio = p.id_switch_ratio;
+  c.id_mismatch_cost = p.id_mismatch_cost;
+  return c;
+}
+
+// An empty string, or what is wrong with the first bad field.
+std::string params_problem(const mrt_filter_params &p) {
+  struct Positive {
+    const char *name;
+    double value;
+  };
+  const Positive positive[] = {
+      {"max_speed", p.max_speed},
+      {"max_acceleration", p.max_acceleration},
+      {"gate_sigmas", p.gate_sigmas},
+      {"position_noise", p.position_noise},
+      {"heading_noise", p.heading_noise},
+      {"acceleration_noise", p.acceleration_noise},
+      {"angular_acceleration_noise", p.angular_acceleration_noise},
+      {"coast_s", p.coast_s},
+      {"tentative_coast_s", p.tentative_coast_s},
+      {"id_memory_s", p.id_memory_s},
+      {"id_min_support", p.id_min_support},
+  };
+  for (const Positive &f : positive)
+    if (!(std::isfinite(f.value) && f.value > 0))
+      return std::string(f.name) + " is " + std::to_string(f.value) + ", must be finite and > 0";
+  if (!(std::isfinite(p.id_switch_ratio) && p.id_switch_ratio >= 1))
+    return "id_switch_ratio is " + std::to_string(p.id_switch_ratio) + ", must be finite and >= 1";
+  if (!(std::isfinite(p.id_mismatch_cost) && p.id_mismatch_cost >= 0 &&
+        p.id_mismatch_cost < FilterConfig::kMissCost / 4))
+    return "id_mismatch_cost is " + std::to_string(p.id_mismatch_cost) + ", must be in 0 .. " +
+           std::to_string(FilterConfig::kMissCost / 4);
+  if (p.confirm_hits < 1) return "confirm_hits is " + std::to_string(p.confirm_hits) + ", must be >= 1";
+  if (p.max_tracks < 1) return "max_tracks is 0, must be >= 1";
+  return {};
+}
+
+// An empty string, or what is wrong with poses[i].
+std::string pose_problem(const mrt_pose &pose, size_t i) {
+  const std::string at = "poses[" + std::to_string(i) + "].";
+  if (!std::isfinite(pose.x)) return at + "x is " + std::to_string(pose.x) + ", must be finite";
+  if (!std::isfinite(pose.y)) return at + "y is " + std::to_string(pose.y) + ", must be finite";
+  if (std::isinf(pose.heading)) return at + "heading is infinite (NaN means none)";
+  if (pose.id < MRT_ID_UNKNOWN || pose.id > 127)
+    return at + "id is " + std::to_string(pose.id) + ", must be -1 (unknown) .. 127";
+  if (!(pose.confidence >= 0 && pose.confidence <= 1))
+    return at + "confidence is " + std::to_string(pose.confidence) + ", must be in 0 .. 1";
+  if (pose.color != MRT_COLOR_RED && pose.color != MRT_COLOR_BLUE)
+    return at + "color is " + std::to_string(int(pose.color)) + ", not an mrt_color";
+  return {};
+}
+
+mrt_track track_out(const mrt::track::TrackTable &table, const mrt::track::Track &t) {
+  mrt_track o{};
+  o.track = t.number;
+  o.id = t.reported_id;
+  o.color = t.color == 1 ? MRT_COLOR_BLUE : MRT_COLOR_RED;
+  o.x = float(t.x.value);
+  o.y = float(t.y.value);
+  o.heading = t.has_heading ? float(mrt::track::wrap_angle(t.heading.value)) : NAN;
+  o.vx = float(t.x.rate);
+  o.vy = float(t.y.rate);
+  o.omega = t.has_heading ? float(t.heading.rate) : 0.0f;
+  o.visibility = float(table.visibility(t));
+  o.age_s = float(table.time_s() - t.first_s);
+  o.since_seen_s = float(table.time_s() - t.last_seen_s);
+  o.hits = t.hits;
+  o.confirmed = table.confirmed(t) ? 1 : 0;
+  o.id_support = float(t.reported_support);
+  return o;
+}
+
+}  // namespace
+
+extern "C" {
+
+void mrt_filter_params_default(mrt_filter_params *params) {
+  if (params) *params = params_from(FilterConfig{});
+}
+
+mrt_status mrt_filter_create(const mrt_filter_params *params, mrt_filter **out) {
+  return mrt::guard("mrt_filter_create", [&] {
+    if (!out) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_create: out is NULL");
+    *out = nullptr;
+    if (!params) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_create: params is NULL");
+    const std::string problem = params_problem(*params);
+    if (!problem.empty()) return mrt::fail(MRT_INVALID_PARAMETER, "mrt_filter_create: " + problem);
+    *out = new mrt_filter(config_from(*params));
+    return MRT_SUCCESS;
+  });
+}
+
+void mrt_filter_destroy(mrt_filter *filter) { delete filter; }
+
+mrt_status mrt_filter_update(mrt_filter *filter, const mrt_pose *poses, size_t count, double timestamp_s) {
+  return mrt::guard("mrt_filter_update", [&] {
+    if (!filter) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: filter is NULL");
+    if (!poses && count > 0) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: poses is NULL but count > 0");
+    if (!std::isfinite(timestamp_s))
+      return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: timestamp_s is " + std::to_string(timestamp_s) +
+                                              ", must be finite");
+    if (filter->has_update && !(timestamp_s > filter->table.time_s()))
+      return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: timestamp_s " + std::to_string(timestamp_s) +
+                                              " is not after the last update's " +
+                                              std::to_string(filter->table.time_s()));
+    for (size_t i = 0; i < count; ++i) {
+      const std::string problem = pose_problem(poses[i], i);
+      if (!problem.empty()) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: " + problem);
+    }
+    filter->frame.resize(count);
+    for (size_t i = 0; i < count; ++i) {
+      const mrt_pose &p = poses[i];
+      filter->frame[i] = mrt::track::Measurement{p.x, p.y, p.heading, p.id, p.color == MRT_COLOR_BLUE ? 1 : 0,
+                                                  p.confidence};
+    }
+    filter->table.update(filter->frame, timestamp_s);
+    filter->has_update = true;
+    return MRT_SUCCESS;
+  });
+}
+
+mrt_status mrt_filter_tracks(const mrt_filter *filter, mrt_track *out, size_t capacity, size_t *count) {
+  return mrt::guard("mrt_filter_tracks", [&] {
+    if (!filter) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_tracks: filter is NULL");
+    if (!count) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_tracks: count is NULL");
+    *count = 0;
+    if (!out && capacity > 0) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_tracks: out is NULL but capacity > 0");
+    const auto &tracks = filter->table.tracks();
+    const size_t n = tracks.size();
+    *count = n;
+    for (size_t i = 0; i < n && i < capacity; ++i) out[i] = track_out(filter->table, tracks[i]);
+    if (capacity < n)
+      return mrt::fail(MRT_CAPACITY_TOO_SMALL, "mrt_filter_tracks: the array holds " + std::to_string(capacity) +
+                                                   " but there are " + std::to_string(n) + " tracks");
+    return MRT_SUCCESS;
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,46 @@
+#include "track/cv_kalman.hpp"
+
+#include <cmath>
+
+namespace mrt::track {
+
+double wrap_angle(double a) {
+  constexpr double kPi = 3.14159265358979323846;
+  a = std::remainder(a, 2 * kPi);  // [-pi, pi]
+  return a <= -kPi ? a + 2 * kPi : a;
+}
+
+void CvAxis::start(double measured, double value_var, double rate_var) {
+  value = measured;
+  rate = 0;
+  p_vv = value_var;
+  p_vr = 0;
+  p_rr = rate_var;
+}
+
+void CvAxis::predict(double dt, double accel_rms) {
+  value += rate * dt;
+  // P = F P F' + Q, F = [1 dt; 0 1], Q = a^2 [dt^4/4 dt^3/2; dt^3/2 dt^2].
+  const double q = accel_rms * accel_rms;
+  const double dt2 = dt * dt;
+  p_vv += 2 * dt * p_vr + dt2 * p_rr + q * dt2 * dt2 / 4;
+  p_vr += dt * p_rr + q * dt2 * dt / 2;
+  p_rr += q * dt2;
+}
+
+void CvAxis::update(double measured, double meas_var, bool wrapped) {
+  double innovation = measured - value;
+  if (wrapped) innovation = wrap_angle(innovation);
+  const double s = p_vv + meas_var;
+  const double k_value = p_vv / s, k_rate = p_vr / s;
+  value += k_value * innovation;
+  rate += k_rate * innovation;
+  if (wrapped) value = wrap_angle(value);
+  // P = (I - K H) P, in the order that reads each term before it changes.
+  const double vv = p_vv, vr = p_vr;
+  p_rr -= k_rate * vr;
+  p_vr -= k_value * vr;
+  p_vv -= k_value * vv;
+}
+
+}  // namespace mrt::track
