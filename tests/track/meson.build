@@ -1,0 +1,10 @@
+# The multi-robot filter (src/track/): its units, the C API's bad input, and
+# the issue-13 targets on synthetic detection streams from known trajectories.
+track_support = static_library('track_support',
+  files('synthetic_world.cpp', 'detection_stream.cpp', 'track_scoring.cpp'),
+  dependencies : [mrt_dep])
+track_support_dep = declare_dependency(link_with : track_support, dependencies : [mrt_dep])
+test_track = executable('test_track',
+  files('test_filter_synthetic.cpp'),
+  dependencies : [catch_dep, track_support_dep, mrt_track_dep])
+test('track', test_track, env : test_env, timeout : 120, suite : 'track')
