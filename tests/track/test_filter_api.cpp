@@ -1,0 +1,206 @@
+// Bad input to every mrt_filter_* call: the right status, a message naming
+// the field, no crash, and a filter left as it was.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "mrt/mrt.h"
+
+namespace {
+
+bool error_names(const char *what) { return std::string(mrt_last_error()).find(what) != std::string::npos; }
+
+mrt_pose pose_at(float x, float y, int id) { return mrt_pose{x, y, 0.0f, id, MRT_COLOR_RED, 0.9f, 13.0f}; }
+
+struct Filter {
+  Filter() {
+    mrt_filter_params p;
+    mrt_filter_params_default(&p);
+    REQUIRE(mrt_filter_create(&p, &f) == MRT_SUCCESS);
+  }
+  ~Filter() { mrt_filter_destroy(f); }
+  std::vector<mrt_track> tracks() const {
+    std::vector<mrt_track> out(64);
+    size_t n = 0;
+    REQUIRE(mrt_filter_tracks(f, out.data(), out.size(), &n) == MRT_SUCCESS);
+    out.resize(n);
+    return out;
+  }
+  mrt_filter *f = nullptr;
+};
+
+}  // namespace
+
+TEST_CASE("filter parameters out of range are refused, naming the field") {
+  mrt_filter *f = reinterpret_cast<mrt_filter *>(0x1);
+  CHECK(mrt_filter_create(nullptr, &f) == MRT_INVALID_VALUE);
+  CHECK(f == nullptr);
+  mrt_filter_params p;
+  mrt_filter_params_default(&p);
+  CHECK(mrt_filter_create(&p, nullptr) == MRT_INVALID_VALUE);
+  struct Case {
+    const char *field;
+    void (*spoil)(mrt_filter_params &);
+  };
+  const Case cases[] = {
+      {"max_speed", [](mrt_filter_params &q) { q.max_speed = 0; }},
+      {"max_acceleration", [](mrt_filter_params &q) { q.max_acceleration = std::nan(""); }},
+      {"gate_sigmas", [](mrt_filter_params &q) { q.gate_sigmas = -1; }},
+      {"position_noise", [](mrt_filter_params &q) { q.position_noise = std::numeric_limits<double>::infinity(); }},
+      {"heading_noise", [](mrt_filter_params &q) { q.heading_noise = 0; }},
+      {"acceleration_noise", [](mrt_filter_params &q) { q.acceleration_noise = -3; }},
+      {"angular_acceleration_noise", [](mrt_filter_params &q) { q.angular_acceleration_noise = 0; }},
+      {"coast_s", [](mrt_filter_params &q) { q.coast_s = 0; }},
+      {"tentative_coast_s", [](mrt_filter_params &q) { q.tentative_coast_s = std::nan(""); }},
+      {"id_memory_s", [](mrt_filter_params &q) { q.id_memory_s = 0; }},
+      {"id_min_support", [](mrt_filter_params &q) { q.id_min_support = -0.5; }},
+      {"id_switch_ratio", [](mrt_filter_params &q) { q.id_switch_ratio = 0.5; }},
+      {"id_mismatch_cost", [](mrt_filter_params &q) { q.id_mismatch_cost = -1; }},
+      {"confirm_hits", [](mrt_filter_params &q) { q.confirm_hits = 0; }},
+      {"max_tracks", [](mrt_filter_params &q) { q.max_tracks = 0; }},
+  };
+  for (const Case &c : cases) {
+    INFO(c.field);
+    mrt_filter_params bad = p;
+    c.spoil(bad);
+    f = reinterpret_cast<mrt_filter *>(0x1);
+    CHECK(mrt_filter_create(&bad, &f) == MRT_INVALID_PARAMETER);
+    CHECK(f == nullptr);
+    CHECK(error_names(c.field));
+  }
+}
+
+TEST_CASE("bad poses and timestamps leave the filter as it was") {
+  Filter filter;
+  const mrt_pose one = pose_at(100, 100, 5);
+  REQUIRE(mrt_filter_update(filter.f, &one, 1, 1.0) == MRT_SUCCESS);
+  const std::vector<mrt_track> before = filter.tracks();
+  REQUIRE(before.size() == 1);
+
+  CHECK(mrt_filter_update(nullptr, &one, 1, 2.0) == MRT_INVALID_VALUE);
+  CHECK(mrt_filter_update(filter.f, nullptr, 1, 2.0) == MRT_INVALID_VALUE);
+  CHECK(error_names("poses is NULL"));
+  CHECK(mrt_filter_update(filter.f, &one, 1, 1.0) == MRT_INVALID_VALUE);
+  CHECK(error_names("timestamp_s"));
+  CHECK(mrt_filter_update(filter.f, &one, 1, 0.5) == MRT_INVALID_VALUE);
+  CHECK(error_names("timestamp_s"));
+  CHECK(mrt_filter_update(filter.f, &one, 1, std::nan("")) == MRT_INVALID_VALUE);
+  CHECK(error_names("timestamp_s"));
+
+  struct Case {
+    const char *field;
+    void (*spoil)(mrt_pose &);
+  };
+  const Case cases[] = {
+      {"poses[1].x", [](mrt_pose &q) { q.x = NAN; }},
+      {"poses[1].y", [](mrt_pose &q) { q.y = INFINITY; }},
+      {"poses[1].heading", [](mrt_pose &q) { q.heading = -INFINITY; }},
+      {"poses[1].id", [](mrt_pose &q) { q.id = 128; }},
+      {"poses[1].id", [](mrt_pose &q) { q.id = -2; }},
+      {"poses[1].confidence", [](mrt_pose &q) { q.confidence = 1.5f; }},
+      {"poses[1].confidence", [](mrt_pose &q) { q.confidence = NAN; }},
+      {"poses[1].color", [](mrt_pose &q) { q.color = static_cast<mrt_color>(7); }},
+  };
+  for (const Case &c : cases) {
+    INFO(c.field);
+    mrt_pose frame[2] = {pose_at(101, 100, 5), pose_at(500, 500, 6)};
+    c.spoil(frame[1]);
+    CHECK(mrt_filter_update(filter.f, frame, 2, 2.0) == MRT_INVALID_VALUE);
+    CHECK(error_names(c.field));
+  }
+  // Nothing moved: same tracks, same time.
+  const std::vector<mrt_track> after = filter.tracks();
+  REQUIRE(after.size() == before.size());
+  CHECK(after[0].x == before[0].x);
+  CHECK(after[0].age_s == before[0].age_s);
+  // A NaN heading is "no heading", not an error.
+  mrt_pose no_heading = pose_at(101, 100, 5);
+  no_heading.heading = NAN;
+  CHECK(mrt_filter_update(filter.f, &no_heading, 1, 2.0) == MRT_SUCCESS);
+  // An empty frame is a frame.
+  CHECK(mrt_filter_update(filter.f, nullptr, 0, 3.0) == MRT_SUCCESS);
+}
+
+TEST_CASE("mrt_filter_tracks: NULL arguments and a small array") {
+  Filter filter;
+  const mrt_pose frame[3] = {pose_at(100, 100, 1), pose_at(300, 100, 2), pose_at(500, 100, 3)};
+  REQUIRE(mrt_filter_update(filter.f, frame, 3, 0.0) == MRT_SUCCESS);
+  size_t n = 99;
+  mrt_track out[2];
+  CHECK(mrt_filter_tracks(nullptr, out, 2, &n) == MRT_INVALID_VALUE);
+  CHECK(mrt_filter_tracks(filter.f, out, 2, nullptr) == MRT_INVALID_VALUE);
+  CHECK(mrt_filter_tracks(filter.f, nullptr, 2, &n) == MRT_INVALID_VALUE);
+  CHECK(mrt_filter_tracks(filter.f, nullptr, 0, &n) == MRT_CAPACITY_TOO_SMALL);
+  CHECK(n == 3);
+  CHECK(mrt_filter_tracks(filter.f, out, 2, &n) == MRT_CAPACITY_TOO_SMALL);
+  CHECK(n == 3);
+  CHECK(out[0].track == 1);
+  CHECK(out[1].track == 2);
+  CHECK(error_names("3 tracks"));
+  mrt_filter_destroy(nullptr);  // like free(NULL)
+}
+
+TEST_CASE("a track: heading wrapped, visibility falls while it coasts, then it ends") {
+  Filter filter;
+  // One robot at 300 px/s along +x, heading near pi, turning through it.
+  for (int f = 0; f < 30; ++f) {
+    mrt_pose p = pose_at(100 + 10.0f * f, 200, 9);
+    p.heading = float(std::remainder(3.0 + 0.02 * f, 2 * M_PI));
+    REQUIRE(mrt_filter_update(filter.f, &p, 1, f / 30.0) == MRT_SUCCESS);
+  }
+  std::vector<mrt_track> t = filter.tracks();
+  REQUIRE(t.size() == 1);
+  CHECK(t[0].id == 9);
+  CHECK(t[0].confirmed == 1);
+  CHECK(t[0].visibility == 1.0f);
+  CHECK(t[0].vx == Approx(300).margin(3));
+  CHECK(std::abs(t[0].vy) < 3);
+  CHECK(t[0].omega == Approx(0.6).margin(0.05));
+  CHECK(std::abs(std::remainder(t[0].heading - (3.0 + 0.58), 2 * M_PI)) < 0.02);
+  CHECK(t[0].heading > -float(M_PI));
+  CHECK(t[0].heading <= float(M_PI));
+  // Unseen: it coasts on at its velocity, visibility falling, for coast_s.
+  REQUIRE(mrt_filter_update(filter.f, nullptr, 0, 30 / 30.0 + 0.25) == MRT_SUCCESS);
+  t = filter.tracks();
+  REQUIRE(t.size() == 1);
+  CHECK(t[0].visibility == Approx(0.5).margin(0.07));
+  CHECK(t[0].since_seen_s == Approx(0.25 + 1 / 30.0).margin(1e-4));
+  CHECK(t[0].x == Approx(100 + 290 + 300 * (0.25 + 1 / 30.0)).margin(3));
+  REQUIRE(mrt_filter_update(filter.f, nullptr, 0, 30 / 30.0 + 0.6) == MRT_SUCCESS);
+  CHECK(filter.tracks().empty());
+}
+
+TEST_CASE("IDs: a misread or an unknown read never moves a track's ID; two tracks never report one ID") {
+  Filter filter;
+  for (int f = 0; f < 20; ++f) {
+    // Robot A reads 7, robot B (touching A) reads 8, except that at frame 10
+    // A reads 8 and at frame 11 B reads -1, at 12 both read 7.
+    int a = 7, b = 8;
+    if (f == 10) a = 8;
+    if (f == 11) b = MRT_ID_UNKNOWN;
+    if (f == 12) a = b = 7;
+    const mrt_pose frame[2] = {pose_at(100 + 5.0f * f, 100, a), pose_at(100 + 5.0f * f, 126, b)};
+    REQUIRE(mrt_filter_update(filter.f, frame, 2, f / 30.0) == MRT_SUCCESS);
+    const std::vector<mrt_track> t = filter.tracks();
+    REQUIRE(t.size() == 2);
+    INFO("frame " << f);
+    CHECK(t[0].id == 7);
+    CHECK(t[1].id == 8);
+  }
+  // A new track whose reads are all an ID another track holds better
+  // reports none.
+  Filter second;
+  for (int f = 0; f < 10; ++f) {
+    std::vector<mrt_pose> frame = {pose_at(100, 100, 3)};
+    if (f >= 5) frame.push_back(pose_at(600, 600, 3));  // a second robot misread as 3, from frame 5
+    REQUIRE(mrt_filter_update(second.f, frame.data(), frame.size(), f / 30.0) == MRT_SUCCESS);
+  }
+  const std::vector<mrt_track> t = second.tracks();
+  REQUIRE(t.size() == 2);
+  CHECK(t[0].id == 3);
+  CHECK(t[1].id == MRT_ID_UNKNOWN);
+}
