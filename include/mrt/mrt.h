@@ -356,8 +356,10 @@ typedef struct mrt_filter mrt_filter;
 typedef struct mrt_filter_params {
   /* Gating: a pose can continue a track only where a robot can get to. */
   double max_speed;          /* units/s; 700 px/s = 2.7 m/s at 260 px/m. Bounds a new track's first step */
-  double max_acceleration;   /* units/s^2; 4000 px/s^2 = 15 m/s^2 (bumps included): the largest
-                                departure from the predicted path, a t^2 / 2 after t unseen */
+  double max_acceleration;   /* units/s^2; 20000 px/s^2 = 77 m/s^2: a bump's, not a drive's (a robot
+                                bouncing off a wall at 1.2 m/s reverses within a 30 fps frame): the
+                                largest departure from the predicted path, a t^2 / 2 after t unseen,
+                                at most the predicted step plus max_speed's step */
   double gate_sigmas;        /* 4: the gate adds this many standard deviations of the prediction */
   /* The Kalman model. */
   double position_noise;     /* units; 0.15 px: a pose's RMS error per axis (decoder, blur) */

@@ -12,11 +12,15 @@ namespace mrt::track {
 struct FilterConfig {
   // Gating. The largest speed bounds the step of a track whose velocity is
   // not known yet (one pose); the largest acceleration bounds how far a
-  // robot can leave the path its filter predicts, a t^2 / 2 after t unseen.
-  // 700 px/s is 2.7 m/s at 260 px/m; 4000 px/s^2 (15 m/s^2) lets two
-  // robots bump into each other and still be followed.
+  // robot can leave the path its filter predicts, a t^2 / 2 after t unseen
+  // (and never more than the predicted step plus the largest speed's).
+  // 700 px/s is 2.7 m/s at 260 px/m. 20000 px/s^2 (77 m/s^2) is not a
+  // drive's acceleration but a bump's: a robot that hits a wall or another
+  // robot at 1.2 m/s and bounces back reverses within one 30 fps frame
+  // (shared/testdata/seq16 has such bounces), 11 px off its prediction;
+  // still below the 2 R = 26 px between touching robots' centres.
   double max_speed = 700.0;
-  double max_acceleration = 4000.0;
+  double max_acceleration = 20000.0;
   // The gate adds this many standard deviations of the prediction and the
   // pose's noise to the acceleration bound.
   double gate_sigmas = 4.0;

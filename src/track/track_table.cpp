@@ -31,7 +31,8 @@ void TrackTable::end_expired() {
 
 // Every (track, pose) pair a robot could make: the pose lies within the
 // distance the largest acceleration takes the robot off its predicted path
-// since it was last seen, plus gate_sigmas of the prediction's and the
+// since it was last seen (at most the predicted step and the largest
+// speed's step), plus gate_sigmas of the prediction's and the
 // pose's noise (a track of one pose has a rate variance of
 // (max_speed / gate_sigmas)^2, so its gate holds the largest speed's step).
 // Its cost is the pair's negative log-likelihood, plus the ID mismatch.
@@ -45,7 +46,12 @@ void TrackTable::gate(const std::vector<Measurement> &frame) {
     const Track &t = tracks_[ti];
     const double unseen = now_s_ - t.last_seen_s;
     const double spread = std::max(t.x_seen.predicted_var(unseen), t.y_seen.predicted_var(unseen)) + meas_var;
-    const double reach = 0.5 * config_.max_acceleration * unseen * unseen + config_.gate_sigmas * std::sqrt(spread);
+    // A bump can reverse a robot within a frame, but no robot can end up
+    // further from its prediction than the predicted step plus its own
+    // largest step.
+    const double swerve = std::min(0.5 * config_.max_acceleration * unseen * unseen,
+                                   (std::hypot(t.x.rate, t.y.rate) + config_.max_speed) * unseen);
+    const double reach = swerve + config_.gate_sigmas * std::sqrt(spread);
     const double sx = t.x.innovation_var(meas_var), sy = t.y.innovation_var(meas_var);
     const double log_det = std::log(sx * sy);
     const int held = t.vote.held();

@@ -8,3 +8,8 @@ test_track = executable('test_track',
   files('test_filter_synthetic.cpp', 'test_filter_api.cpp'),
   dependencies : [catch_dep, track_support_dep, mrt_track_dep])
 test('track', test_track, env : test_env, timeout : 120, suite : 'track')
+# mrt-replay --track on the rendered sequence, scored by shared/tools/score_tracks.py.
+test('track-seq16', python,
+  args : [files('check_seq16_tracks.py'), mrt_replay_exe, testdata_dir,
+          meson.project_source_root() / '..' / 'shared' / 'tools' / 'score_tracks.py'],
+  env : test_env, depends : [mrt_replay_exe], timeout : 300, suite : 'track')

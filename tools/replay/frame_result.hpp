@@ -19,6 +19,8 @@ struct FrameResult {
   double total_ms = 0;
   mrt_frame_info info{};                  // counts per reject reason, radius tracked with
   std::vector<mrt_rejection> rejections;  // each rejected cluster (--explain, the summary)
+  bool has_tracks = false;                // --track: the filter's tracks after this frame
+  std::vector<mrt_track> tracks;
 };
 
 }  // namespace mrt::replay

@@ -48,6 +48,25 @@ std::string rejected_member(const mrt_frame_info& info) {
   return members.empty() ? "" : ", \"rejected\": {" + members + "}";
 }
 
+// ', "tracks": [{"track": 3, "id": 5, "x": ..., "visibility": 1.000}, ...]'
+// (shared/MARKER.md, Tracks); "" without --track.
+std::string tracks_member(const FrameResult& r) {
+  if (!r.has_tracks) return "";
+  std::string s = ", \"tracks\": [";
+  for (size_t i = 0; i < r.tracks.size(); ++i) {
+    const mrt_track& t = r.tracks[i];
+    if (i) s += ", ";
+    s += "{\"track\": " + std::to_string(t.track) + ", \"id\": " + std::to_string(t.id) +
+         ", \"x\": " + fixed(t.x, kPositionDecimals) + ", \"y\": " + fixed(t.y, kPositionDecimals) +
+         ", \"heading\": " + fixed(t.heading, kHeadingDecimals) + ", \"vx\": " + fixed(t.vx, 2) +
+         ", \"vy\": " + fixed(t.vy, 2) + ", \"omega\": " + fixed(t.omega, 3) +
+         ", \"visibility\": " + fixed(t.visibility, 3) + ", \"age_s\": " + fixed(t.age_s, 3) +
+         ", \"since_seen_s\": " + fixed(t.since_seen_s, 3) + ", \"confirmed\": " +
+         (t.confirmed ? "true" : "false") + ", \"color\": \"" + color_name(t.color) + "\"}";
+  }
+  return s + "]";
+}
+
 }  // namespace
 
 double as_written(double value, int decimals) {
@@ -69,7 +88,7 @@ std::string format_json_line(const FrameResult& r) {
          ", \"confidence\": " + fixed(p.confidence, 3) + ", \"radius\": " + fixed(p.radius, 2) +
          ", \"color\": \"" + color_name(p.color) + "\"}";
   }
-  s += "], \"radius_px\": " + radius_text(r.info.radius_px) + rejected_member(r.info) +
+  s += "]" + tracks_member(r) + ", \"radius_px\": " + radius_text(r.info.radius_px) + rejected_member(r.info) +
        (r.info.id_conflicts ? ", \"id_conflicts\": " + std::to_string(r.info.id_conflicts) : std::string()) +
        (r.info.ids_by_elimination ? ", \"ids_by_elimination\": " + std::to_string(r.info.ids_by_elimination)
                                   : std::string()) +

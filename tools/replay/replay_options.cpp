@@ -170,6 +170,13 @@ std::map<std::string, OptionSpec> option_table() {
   t["--truth-json"] = text_option(&ReplayOptions::truth_json, "a file name");
   t["--explain"] = flag_option(&ReplayOptions::explain);
   t["--quiet"] = flag_option(&ReplayOptions::quiet);
+  t["--track"] = flag_option(&ReplayOptions::track);
+  t["--fps"] = {true, [](const std::string& v, ReplayOptions& o) -> std::string {
+                  double fps;
+                  if (!parse_float(v, 0, 100000, fps) || fps <= 0) return "expects frames per second, > 0 and <= 100000";
+                  o.fps = fps;
+                  return "";
+                }};
   return t;
 }
 
@@ -178,6 +185,7 @@ std::map<std::string, OptionSpec> option_table() {
 ParseResult parse_replay_options(const std::vector<std::string>& args) {
   ParseResult r;
   mrt_params_default(&r.options.params);
+  mrt_filter_params_default(&r.options.filter);
   auto fail = [&](const std::string& why) {
     r.outcome = ParseOutcome::kError;
     r.error = why;
@@ -335,6 +343,11 @@ std::string replay_help_text() {
        "  --truth DIR           score against DIR/NAME.json like shared/tools/score.py\n"
        "  --truth-json FILE     write the score as one JSON line to FILE\n"
        "  --quiet               no progress or summary on stderr\n"
+       "  --track               also filter the poses over time (the library's\n"
+       "                        mrt_filter): a \"tracks\" array per line, each with\n"
+       "                        track (a number that stays with its robot), id, x, y,\n"
+       "                        heading, vx, vy (px/s), omega (rad/s), visibility\n"
+       "  --fps F               the frames' rate, for --track's frame times [30]\n"
 #if MRT_REPLAY_PUBLISH
     << publish::publish_help_text() <<
 #endif

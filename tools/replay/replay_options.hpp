@@ -30,6 +30,9 @@ struct ReplayOptions {
   std::string truth_dir;
   std::string truth_json;
   bool quiet = false;
+  bool track = false;            // --track: the filter's tracks on every line
+  double fps = 30;               // --fps: frame rate the frames were taken at
+  mrt_filter_params filter{};    // mrt_filter_params_default() (--track)
 #if MRT_REPLAY_PUBLISH
   publish::PublishOptions publish;  // --publish*: SSL-Vision packets per frame
 #endif

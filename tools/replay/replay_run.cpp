@@ -15,6 +15,7 @@
 #include "likely_cause.hpp"
 #include "overlay_writer.hpp"
 #include "pose_writer.hpp"
+#include "track_stage.hpp"
 #include "progress.hpp"
 #include "tracking_tally.hpp"
 #include "truth_scoring.hpp"
@@ -85,6 +86,7 @@ struct OutputStage {
   std::unique_ptr<OverlayWriter> overlay;
   std::unique_ptr<TruthScoring> truth;
   std::unique_ptr<Progress> progress;
+  std::unique_ptr<TrackStage> tracks;  // --track
   TrackingTally tally;
 #if MRT_REPLAY_PUBLISH
   std::unique_ptr<publish::SslPublisher> publisher;
@@ -108,7 +110,8 @@ struct OutputStage {
   void run(BoundedQueue<TrackedItem>& queue, FirstError& failure) {
     while (auto item = queue.pop()) {
       std::string e;
-      bool ok = poses.write(item->result, e);
+      bool ok = !tracks || tracks->add(item->result, e);
+      ok = ok && poses.write(item->result, e);
       if (ok && overlay) ok = overlay->write(item->frame, item->result, e);
       if (ok && truth) ok = truth->add(item->result.source, item->result.poses, e);
 #if MRT_REPLAY_PUBLISH
@@ -244,6 +247,10 @@ int run_replay(const ReplayOptions& options, FILE* err) {
     if (!out.overlay->open(options.overlay, options.params.bayer, options.params.radius_px,
                            options.overlay_crop, options.explain, error))
       return fail(error);
+  }
+  if (options.track) {
+    out.tracks = std::make_unique<TrackStage>();
+    if (!out.tracks->open(options.filter, options.fps, error)) return fail(error);
   }
   if (!out.poses.open(options.output, options.csv, error)) return fail(error);
 
