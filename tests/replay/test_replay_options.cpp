@@ -110,6 +110,21 @@ TEST_CASE("output options", "[replay][options]") {
   CHECK(r.options.quiet);
 }
 
+TEST_CASE("--track and --fps", "[replay][options]") {
+  ParseResult r = parse({"x"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK_FALSE(r.options.track);
+  CHECK(r.options.fps == 30);
+  mrt_filter_params d;
+  mrt_filter_params_default(&d);
+  CHECK(r.options.filter.max_speed == d.max_speed);
+  CHECK(r.options.filter.coast_s == d.coast_s);
+  r = parse({"--track", "--fps", "59.94", "x"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.track);
+  CHECK(r.options.fps == Approx(59.94));
+}
+
 TEST_CASE("--tiles needs four inputs", "[replay][options]") {
   CHECK(parse({"--tiles", "a", "b", "c", "d"}).outcome == ParseOutcome::kRun);
   ParseResult r = parse({"--tiles", "a", "b", "c"});
@@ -155,6 +170,10 @@ TEST_CASE("bad command lines give one reason", "[replay][options]") {
       {{"--truth-json", "s", "x"}, "needs --truth"},
       {{"x", "--radius"}, "needs a value"},
       {{"--csv=yes", "x"}, "takes no value"},
+      {{"--fps", "0", "--track", "x"}, "--fps '0': expects frames per second"},
+      {{"--fps", "-30", "x"}, "expects frames per second"},
+      {{"--fps", "fast", "x"}, "expects frames per second"},
+      {{"--track=1", "x"}, "takes no value"},
   };
   for (const Case& c : cases) {
     ParseResult r = parse(c.args);

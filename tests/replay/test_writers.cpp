@@ -59,6 +59,41 @@ TEST_CASE("a JSON line holds MARKER.md's keys and the extras", "[replay][writers
   CHECK_FALSE(j.contains("id_conflicts"));
 }
 
+TEST_CASE("a JSON line holds the tracks with --track, and no tracks key without", "[replay][writers]") {
+  FrameResult r = sample_result();
+  CHECK_FALSE(nlohmann::json::parse(format_json_line(r)).contains("tracks"));
+  r.has_tracks = true;
+  mrt_track t{};
+  t.track = 4;
+  t.id = 5;
+  t.x = 812.125f;
+  t.y = 100.5f;
+  t.heading = std::nanf("");
+  t.vx = 250.5f;
+  t.vy = -20.25f;
+  t.omega = 0.5f;
+  t.visibility = 0.75f;
+  t.confirmed = 1;
+  r.tracks.push_back(t);
+  auto j = nlohmann::json::parse(format_json_line(r));
+  REQUIRE(j["tracks"].size() == 1);
+  const auto &k = j["tracks"][0];
+  CHECK(k["track"] == 4);
+  CHECK(k["id"] == 5);
+  CHECK(k["x"].get<double>() == Approx(812.125));
+  CHECK(k["y"].get<double>() == Approx(100.5));
+  CHECK(k["heading"].is_null());
+  CHECK(k["vx"].get<double>() == Approx(250.5));
+  CHECK(k["vy"].get<double>() == Approx(-20.25));
+  CHECK(k["omega"].get<double>() == Approx(0.5));
+  CHECK(k["visibility"].get<double>() == Approx(0.75));
+  CHECK(k["confirmed"] == true);
+  CHECK(k["color"] == "red");
+  // An empty track set is an empty array, not a missing key.
+  r.tracks.clear();
+  CHECK(nlohmann::json::parse(format_json_line(r))["tracks"].empty());
+}
+
 TEST_CASE("a JSON line gives unknown IDs and headings, and rejections per reason", "[replay][writers]") {
   FrameResult r = sample_result();
   r.poses.push_back(unreadable_pose(300, 400));
