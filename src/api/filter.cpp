@@ -94,6 +94,11 @@ std::string params_problem(const mrt_filter_params &p) {
 
 // An empty string, or what is wrong with poses[i].
 std::string pose_problem(const mrt_pose &pose, size_t i) {
+  // The message is made only for a bad pose: a frame of good ones costs no allocation.
+  const bool good = std::isfinite(pose.x) && std::isfinite(pose.y) && !std::isinf(pose.heading) &&
+                    pose.id >= MRT_ID_UNKNOWN && pose.id <= 127 && pose.confidence >= 0 && pose.confidence <= 1 &&
+                    (pose.color == MRT_COLOR_RED || pose.color == MRT_COLOR_BLUE);
+  if (good) return {};
   const std::string at = "poses[" + std::to_string(i) + "].";
   if (!std::isfinite(pose.x)) return at + "x is " + std::to_string(pose.x) + ", must be finite";
   if (!std::isfinite(pose.y)) return at + "y is " + std::to_string(pose.y) + ", must be finite";

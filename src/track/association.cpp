@@ -32,16 +32,18 @@ void Association::assign(uint32_t tracks, uint32_t poses, std::vector<GatedPair>
     if (a != b) parent_[a] = b;
   }
   // Pairs by group (the track's root), then solved group by group.
+  group_of_track_.resize(tracks);
+  for (uint32_t t = 0; t < tracks; ++t) group_of_track_[t] = root(t);
   std::sort(pairs.begin(), pairs.end(), [&](const GatedPair &a, const GatedPair &b) {
-    const uint32_t ra = root(a.track), rb = root(b.track);
+    const uint32_t ra = group_of_track_[a.track], rb = group_of_track_[b.track];
     return ra != rb ? ra < rb : (a.track != b.track ? a.track < b.track : a.pose < b.pose);
   });
   local_track_.assign(tracks, -1);
   local_pose_.assign(poses, -1);
   for (size_t i = 0; i < pairs.size();) {
-    const uint32_t group = root(pairs[i].track);
+    const uint32_t group = group_of_track_[pairs[i].track];
     size_t j = i + 1;
-    while (j < pairs.size() && root(pairs[j].track) == group) ++j;
+    while (j < pairs.size() && group_of_track_[pairs[j].track] == group) ++j;
     solve_group(pairs.data() + i, pairs.data() + j, pose_of_track, track_of_pose);
     i = j;
   }

@@ -34,7 +34,7 @@ class Association {
   void solve_group(const GatedPair *begin, const GatedPair *end, std::vector<int> &pose_of_track,
                    std::vector<int> &track_of_pose);
 
-  std::vector<uint32_t> parent_;
+  std::vector<uint32_t> parent_, group_of_track_;
   std::vector<int> local_track_, local_pose_;
   std::vector<uint32_t> group_tracks_, group_poses_;
   std::vector<double> cost_;

@@ -4,8 +4,9 @@
 
 namespace mrt::track {
 
-void IdVote::decay(double dt, const IdVoteRules &rules) {
-  const double keep = std::exp(-dt / rules.memory_s);
+double IdVote::keep_over(double dt, const IdVoteRules &rules) { return std::exp(-dt / rules.memory_s); }
+
+void IdVote::decay(double keep) {
   for (Entry &e : entries_) e.support *= keep;
 }
 

@@ -20,8 +20,10 @@ class IdVote {
  public:
   static constexpr int kUnknown = -1;
 
-  // Decays every support by dt seconds' worth.
-  void decay(double dt, const IdVoteRules &rules);
+  // The factor a support keeps over dt seconds (one exp for a whole frame).
+  static double keep_over(double dt, const IdVoteRules &rules);
+  // Multiplies every support by keep (keep_over's).
+  void decay(double keep);
   // Adds one pose's read (kUnknown adds nothing), then re-elects.
   void add(int id, double confidence, const IdVoteRules &rules);
 

@@ -15,11 +15,12 @@ double TrackTable::visibility(const Track &t) const {
 }
 
 void TrackTable::predict_all(double dt) {
+  const double keep = IdVote::keep_over(dt, id_rules_);
   for (Track &t : tracks_) {
     t.x.predict(dt, config_.acceleration_noise);
     t.y.predict(dt, config_.acceleration_noise);
     if (t.has_heading) t.heading.predict(dt, config_.angular_acceleration_noise);
-    t.vote.decay(dt, id_rules_);
+    t.vote.decay(keep);
   }
 }
 
@@ -116,18 +117,15 @@ void TrackTable::settle_ids() {
   constexpr int kIds = 128;  // 0..63 red, 64..127 blue
   std::array<int, kIds> owner;
   owner.fill(-1);
+  // Tracks by their held ID's support, strongest first (ties by table order).
   id_order_.resize(tracks_.size());
-  for (uint32_t i = 0; i < tracks_.size(); ++i) id_order_[i] = i;
-  std::sort(id_order_.begin(), id_order_.end(), [&](uint32_t a, uint32_t b) {
-    const double sa = tracks_[a].vote.support(tracks_[a].vote.held());
-    const double sb = tracks_[b].vote.support(tracks_[b].vote.held());
-    return sa != sb ? sa > sb : a < b;
-  });
+  for (uint32_t i = 0; i < tracks_.size(); ++i) id_order_[i] = {-tracks_[i].vote.support(tracks_[i].vote.held()), i};
+  std::sort(id_order_.begin(), id_order_.end());
   for (Track &t : tracks_) {
     t.reported_id = IdVote::kUnknown;
     t.reported_support = 0;
   }
-  for (uint32_t i : id_order_) {
+  for (const auto &[minus_support, i] : id_order_) {
     Track &t = tracks_[i];
     const int held = t.vote.held();
     if (held == IdVote::kUnknown || held >= kIds || owner[size_t(held)] >= 0) continue;
@@ -135,7 +133,7 @@ void TrackTable::settle_ids() {
     t.reported_id = held;
     t.reported_support = t.vote.support(held);
   }
-  for (uint32_t i : id_order_) {
+  for (const auto &[minus_support, i] : id_order_) {
     Track &t = tracks_[i];
     if (t.vote.held() == IdVote::kUnknown || t.reported_id != IdVote::kUnknown) continue;
     double support = 0;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "track/association.hpp"
@@ -71,7 +72,7 @@ class TrackTable {
   std::vector<uint32_t> by_x_;
   std::vector<GatedPair> pairs_;
   std::vector<int> pose_of_track_, track_of_pose_;
-  std::vector<uint32_t> id_order_;
+  std::vector<std::pair<double, uint32_t>> id_order_;
   Association association_;
 };
 

@@ -13,3 +13,6 @@ test('track-seq16', python,
   args : [files('check_seq16_tracks.py'), mrt_replay_exe, testdata_dir,
           meson.project_source_root() / '..' / 'shared' / 'tools' / 'score_tracks.py'],
   env : test_env, depends : [mrt_replay_exe], timeout : 300, suite : 'track')
+# Not a test: the filter's time per frame at 256 robots (issue 13: <= 0.1 ms).
+bench_filter = executable('bench_filter', files('bench_filter.cpp'),
+  dependencies : [track_support_dep])
