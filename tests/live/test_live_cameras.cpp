@@ -315,7 +315,7 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
   const bool publish = std::getenv("MRT_PROTOC") != nullptr;
   UdpSink sink;
   std::vector<std::string> extra = {"--duration", "6", "--record", tmp / "rec", "--output",
-                                    tmp / "poses.jsonl"};
+                                    tmp / "poses.jsonl", "--track"};
   if (publish) {
     extra.insert(extra.end(), {"--publish", "127.0.0.1:" + std::to_string(sink.port()),
                                "--publish-scale", "2"});
@@ -380,6 +380,26 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     const int differing = differing_lines(lines, scenes(), replay_reference(scenes(), tmp), shown);
     INFO(shown);
     CHECK(differing == 0);
+  }
+
+  SECTION("--track: every line has tracks, timed by the capture clock in seconds") {
+    // The fake cameras cycle through still scenes (robots jump between
+    // them), so this checks the output and its clock, not the following:
+    // tests/track does that on moving robots.
+    double oldest = 0;
+    for (const auto& l : lines) {
+      REQUIRE(l.contains("tracks"));
+      for (const auto& t : l["tracks"]) {
+        for (const char* key : {"track", "id", "x", "y", "heading", "vx", "vy", "omega", "visibility"})
+          REQUIRE(t.contains(key));
+        oldest = std::max(oldest, t["age_s"].get<double>());
+      }
+    }
+    CHECK(!lines.back()["tracks"].empty());
+    // The oldest track's age is in seconds of the capture clock: over 1 s
+    // of a 6 s run (not nanoseconds, not frame counts).
+    CHECK(oldest > 1.0);
+    CHECK(oldest < 10.0);
   }
 
   SECTION("the recording replays to the same poses, with every frame's metadata") {

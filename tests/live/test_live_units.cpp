@@ -35,6 +35,14 @@ TEST_CASE("live options: defaults, layouts and camera settings", "[live]") {
   REQUIRE(r.outcome == ParseOutcome::kRun);
   CHECK(r.options.params.bayer == MRT_BAYER_BGGR);  // an explicit --bayer wins
 
+  CHECK_FALSE(r.options.track);
+  r = parse_live_options({"--track", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.track);
+  mrt_filter_params d;
+  mrt_filter_params_default(&d);
+  CHECK(r.options.filter.coast_s == d.coast_s);
+
   r = parse_live_options({"--layout", "3x1", "a", "b", "c"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
   CHECK(r.options.columns == 3);

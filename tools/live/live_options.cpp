@@ -137,6 +137,7 @@ std::map<std::string, OptionSpec> option_table() {
   t["--record"] = text_option(&LiveOptions::record_dir, "a folder");
   t["--output"] = text_option(&LiveOptions::output, "a file name");
   t["--quiet"] = flag_option(&LiveOptions::quiet);
+  t["--track"] = flag_option(&LiveOptions::track);
   return t;
 }
 
@@ -155,6 +156,7 @@ bool bayer_of_pixel_format(const std::string& f, mrt_bayer& out) {
 
 ParseResult parse_live_options(const std::vector<std::string>& args) {
   ParseResult r;
+  mrt_filter_params_default(&r.options.filter);
   auto fail = [&](const std::string& why) {
     r.outcome = ParseOutcome::kError;
     r.error = why;
@@ -324,6 +326,9 @@ std::string live_help_text() {
 #endif
     << "  --duration S          stop after S seconds [until Ctrl-C]\n"
        "  --quiet               no status line each second (the summary stays)\n"
+       "  --track               also filter the poses over time (the library's\n"
+       "                        mrt_filter, at each frame's capture time): a \"tracks\"\n"
+       "                        array per line, as mrt-replay --track gives\n"
        "  --help, --version\n"
        "\n"
        "A status line goes to stderr each second: per camera frames/s, completed and\n"

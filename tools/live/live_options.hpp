@@ -41,6 +41,8 @@ struct LiveOptions {
   mrt_params params{};               // tracker options, parsed by mrt-replay's parser
   std::string device;
   bool quiet = false;                // no status lines
+  bool track = false;                // --track: the filter's tracks on every line, timed by capture
+  mrt_filter_params filter{};        // mrt_filter_params_default() (--track)
 #if MRT_LIVE_PUBLISH
   mrt::publish::PublishOptions publish;
 #endif

@@ -16,6 +16,7 @@
 #include "live_record.hpp"
 #include "live_status.hpp"
 #include "pose_writer.hpp"
+#include "track_stage.hpp"
 #if MRT_LIVE_PUBLISH
 #include "ssl_publisher.hpp"
 #endif
@@ -116,6 +117,13 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     recorder = std::make_unique<SessionRecorder>();
     if (!recorder->open(o, tw, th, error)) return fail(error);
     say("mrt-live: recording to " + o.record_dir + "; replay with: " + recorder->replay_command());
+  }
+  std::unique_ptr<mrt::replay::TrackStage> tracks;  // --track
+  double last_track_time = 0;
+  bool have_track_time = false;
+  if (o.track) {
+    tracks = std::make_unique<mrt::replay::TrackStage>();
+    if (!tracks->open(o.filter, error)) return fail(error);
   }
 #if MRT_LIVE_PUBLISH
   std::unique_ptr<mrt::publish::SslPublisher> publisher;
@@ -260,6 +268,18 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       }
     }
     unpin_all();
+    if (tracks) {
+      // The newest tile's host capture time; the filter needs increasing
+      // times, and two frames matched from the same captures share theirs.
+      double t = static_cast<double>(capture_host_ns) * 1e-9;
+      if (have_track_time && t <= last_track_time) t = last_track_time + 1e-6;
+      last_track_time = t;
+      have_track_time = true;
+      if (!tracks->add(result, t, error)) {
+        rc = fail(error);
+        break;
+      }
+    }
     std::string text = mrt::replay::format_json_line(result);
     const double latency_ms = static_cast<double>(steady_ns() - newest_arrival) * 1e-6;
     // Same line as mrt-replay's, plus where the frame came from.

@@ -87,6 +87,7 @@ struct OutputStage {
   std::unique_ptr<TruthScoring> truth;
   std::unique_ptr<Progress> progress;
   std::unique_ptr<TrackStage> tracks;  // --track
+  double fps = 30;                     // --fps: frame n was taken at n / fps
   TrackingTally tally;
 #if MRT_REPLAY_PUBLISH
   std::unique_ptr<publish::SslPublisher> publisher;
@@ -110,7 +111,7 @@ struct OutputStage {
   void run(BoundedQueue<TrackedItem>& queue, FirstError& failure) {
     while (auto item = queue.pop()) {
       std::string e;
-      bool ok = !tracks || tracks->add(item->result, e);
+      bool ok = !tracks || tracks->add(item->result, double(item->result.frame) / fps, e);
       ok = ok && poses.write(item->result, e);
       if (ok && overlay) ok = overlay->write(item->frame, item->result, e);
       if (ok && truth) ok = truth->add(item->result.source, item->result.poses, e);
@@ -250,7 +251,8 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   }
   if (options.track) {
     out.tracks = std::make_unique<TrackStage>();
-    if (!out.tracks->open(options.filter, options.fps, error)) return fail(error);
+    if (!out.tracks->open(options.filter, error)) return fail(error);
+    out.fps = options.fps;
   }
   if (!out.poses.open(options.output, options.csv, error)) return fail(error);
 

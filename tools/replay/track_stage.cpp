@@ -10,15 +10,14 @@ std::string library_error(const std::string &what, mrt_status s) {
 
 TrackStage::~TrackStage() { mrt_filter_destroy(filter_); }
 
-bool TrackStage::open(const mrt_filter_params &params, double fps, std::string &error) {
-  fps_ = fps;
+bool TrackStage::open(const mrt_filter_params &params, std::string &error) {
   const mrt_status s = mrt_filter_create(&params, &filter_);
   if (s != MRT_SUCCESS) error = library_error("--track: cannot create the filter", s);
   return s == MRT_SUCCESS;
 }
 
-bool TrackStage::add(FrameResult &r, std::string &error) {
-  mrt_status s = mrt_filter_update(filter_, r.poses.data(), r.poses.size(), double(r.frame) / fps_);
+bool TrackStage::add(FrameResult &r, double timestamp_s, std::string &error) {
+  mrt_status s = mrt_filter_update(filter_, r.poses.data(), r.poses.size(), timestamp_s);
   if (s != MRT_SUCCESS) {
     error = library_error("--track: frame " + std::to_string(r.frame), s);
     return false;
