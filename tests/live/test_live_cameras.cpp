@@ -402,9 +402,9 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     CHECK(oldest < 10.0);
   }
 
-  SECTION("the recording replays to the same poses, with every frame's metadata") {
+  SECTION("the recording replays to the same poses and tracks, with every frame's metadata") {
     const std::string rec = tmp / "rec";
-    Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--bayer", "GRBG", "--tiles",
+    Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--bayer", "GRBG", "--track", "--tiles",
                   rec + "/cam0", rec + "/cam1", rec + "/cam2", rec + "/cam3", "--output",
                   tmp / "replay.jsonl"},
                  tmp / "rout.txt", tmp / "rerr.txt");
@@ -418,6 +418,8 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
       INFO("frame " << i);
       CHECK(again[i]["source"] == lines[i]["source"]);
       CHECK(again[i]["robots"] == lines[i]["robots"]);
+      // --track: timed by the recording's capture times, the same tracks.
+      CHECK(again[i]["tracks"] == lines[i]["tracks"]);
       CHECK(meta[i]["cameras"] == lines[i]["cameras"]);
     }
     CHECK(read_text(rec + "/session.json").find("--tiles") != std::string::npos);

@@ -119,8 +119,6 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     say("mrt-live: recording to " + o.record_dir + "; replay with: " + recorder->replay_command());
   }
   std::unique_ptr<mrt::replay::TrackStage> tracks;  // --track
-  double last_track_time = 0;
-  bool have_track_time = false;
   if (o.track) {
     tracks = std::make_unique<mrt::replay::TrackStage>();
     if (!tracks->open(o.filter, error)) return fail(error);
@@ -269,13 +267,9 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     }
     unpin_all();
     if (tracks) {
-      // The newest tile's host capture time; the filter needs increasing
-      // times, and two frames matched from the same captures share theirs.
-      double t = static_cast<double>(capture_host_ns) * 1e-9;
-      if (have_track_time && t <= last_track_time) t = last_track_time + 1e-6;
-      last_track_time = t;
-      have_track_time = true;
-      if (!tracks->add(result, t, error)) {
+      // At the newest tile's host capture time (a recording's frames.jsonl
+      // keeps it, so mrt-replay --track times the frames alike).
+      if (!tracks->add(result, static_cast<double>(capture_host_ns) * 1e-9, error)) {
         rc = fail(error);
         break;
       }

@@ -6,7 +6,7 @@ replay_publish_args = publish_found ? ['-DMRT_REPLAY_PUBLISH=1'] : []
 mrt_replay_lib = static_library('mrt_replay',
   files('replay_options.cpp', 'frame_source.cpp', 'frame_stream.cpp', 'pose_writer.cpp',
         'overlay_writer.cpp', 'progress.cpp', 'truth_scoring.cpp', 'tracking_tally.cpp',
-        'likely_cause.cpp', 'track_stage.cpp', 'replay_run.cpp'),
+        'likely_cause.cpp', 'track_stage.cpp', 'capture_times.cpp', 'replay_run.cpp'),
   cpp_args : replay_publish_args,
   dependencies : [mrt_dep, tools_common_dep, opencv, threads] + replay_publish_deps)
 # The define travels with the dependency: ReplayOptions' layout depends on it.

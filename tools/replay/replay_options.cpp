@@ -347,7 +347,9 @@ std::string replay_help_text() {
        "                        mrt_filter): a \"tracks\" array per line, each with\n"
        "                        track (a number that stays with its robot), id, x, y,\n"
        "                        heading, vx, vy (px/s), omega (rad/s), visibility\n"
-       "  --fps F               the frames' rate, for --track's frame times [30]\n"
+       "  --fps F               the frames' rate, for --track's frame times [30]; an\n"
+       "                        mrt-live recording (DIR/camN with DIR/frames.jsonl)\n"
+       "                        is timed by its capture times instead\n"
 #if MRT_REPLAY_PUBLISH
     << publish::publish_help_text() <<
 #endif

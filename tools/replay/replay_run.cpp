@@ -15,6 +15,7 @@
 #include "likely_cause.hpp"
 #include "overlay_writer.hpp"
 #include "pose_writer.hpp"
+#include "capture_times.hpp"
 #include "track_stage.hpp"
 #include "progress.hpp"
 #include "tracking_tally.hpp"
@@ -87,7 +88,23 @@ struct OutputStage {
   std::unique_ptr<TruthScoring> truth;
   std::unique_ptr<Progress> progress;
   std::unique_ptr<TrackStage> tracks;  // --track
-  double fps = 30;                     // --fps: frame n was taken at n / fps
+  double fps = 30;                     // --fps: frame n was taken at n / fps, unless
+  std::optional<CaptureTimes> capture; // a recording's frames.jsonl gives its capture time
+
+  // The time --track filters a frame at.
+  bool frame_time(const FrameResult& r, double& t, std::string& e) const {
+    if (!capture) {
+      t = double(r.frame) / fps;
+      return true;
+    }
+    const std::optional<double> s = capture->seconds(r.source);
+    if (!s) {
+      e = "--track: " + capture->path() + " has no capture time for " + r.source;
+      return false;
+    }
+    t = *s;
+    return true;
+  }
   TrackingTally tally;
 #if MRT_REPLAY_PUBLISH
   std::unique_ptr<publish::SslPublisher> publisher;
@@ -111,7 +128,8 @@ struct OutputStage {
   void run(BoundedQueue<TrackedItem>& queue, FirstError& failure) {
     while (auto item = queue.pop()) {
       std::string e;
-      bool ok = !tracks || tracks->add(item->result, double(item->result.frame) / fps, e);
+      double t = 0;
+      bool ok = !tracks || (frame_time(item->result, t, e) && tracks->add(item->result, t, e));
       ok = ok && poses.write(item->result, e);
       if (ok && overlay) ok = overlay->write(item->frame, item->result, e);
       if (ok && truth) ok = truth->add(item->result.source, item->result.poses, e);
@@ -253,6 +271,8 @@ int run_replay(const ReplayOptions& options, FILE* err) {
     out.tracks = std::make_unique<TrackStage>();
     if (!out.tracks->open(options.filter, error)) return fail(error);
     out.fps = options.fps;
+    out.capture = CaptureTimes::of_inputs(options.inputs, error);
+    if (!error.empty()) return fail(error);
   }
   if (!out.poses.open(options.output, options.csv, error)) return fail(error);
 

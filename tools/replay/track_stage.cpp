@@ -17,6 +17,9 @@ bool TrackStage::open(const mrt_filter_params &params, std::string &error) {
 }
 
 bool TrackStage::add(FrameResult &r, double timestamp_s, std::string &error) {
+  if (started_ && timestamp_s <= last_s_) timestamp_s = last_s_ + kTimeStepS;
+  started_ = true;
+  last_s_ = timestamp_s;
   mrt_status s = mrt_filter_update(filter_, r.poses.data(), r.poses.size(), timestamp_s);
   if (s != MRT_SUCCESS) {
     error = library_error("--track: frame " + std::to_string(r.frame), s);

@@ -19,11 +19,17 @@ class TrackStage {
   ~TrackStage();
 
   bool open(const mrt_filter_params &params, std::string &error);
-  // Filters r.poses at timestamp_s (after the last frame's) and fills r.tracks.
+  // Filters r.poses at timestamp_s and fills r.tracks. A time not after
+  // the last frame's (two arena frames whose newest tiles were captured at
+  // the same instant) is taken 1 us after it: the filter needs increasing
+  // times.
   bool add(FrameResult &r, double timestamp_s, std::string &error);
 
  private:
+  static constexpr double kTimeStepS = 1e-6;
   mrt_filter *filter_ = nullptr;
+  bool started_ = false;
+  double last_s_ = 0;
 };
 
 }  // namespace mrt::replay
