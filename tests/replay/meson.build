@@ -1,7 +1,7 @@
 # mrt-replay: unit tests of its parts, and end-to-end runs of the binary.
 test_replay_units = executable('test_replay_units',
   files('test_replay_options.cpp', 'test_frame_sources.cpp', 'test_writers.cpp',
-        'test_progress.cpp', 'test_tracking_summary.cpp'),
+        'test_progress.cpp', 'test_tracking_summary.cpp', 'test_capture_times.cpp'),
   dependencies : [catch_dep, replay_dep, tools_common_dep, opencv, json, threads])
 test('replay-units', test_replay_units, env : test_env, timeout : 120)
 
