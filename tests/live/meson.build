@@ -9,6 +9,7 @@ if aravis.found()
     'MRT_LIVE_BIN' : mrt_live_exe.full_path(),
     'MRT_REPLAY_BIN' : mrt_replay_exe.full_path(),
     'MRT_SSL_PROTO' : meson.project_source_root() / 'tools' / 'publish' / 'ssl_vision.proto',
+    'MRT_SSL_TRACKED_PROTO' : meson.project_source_root() / 'tools' / 'publish' / 'ssl_tracked.proto',
   })
   if publish_found and protoc.found()
     live_test_env.set('MRT_PROTOC', protoc.full_path())

@@ -69,4 +69,22 @@ SslFrame decode_with_protoc(const std::vector<uint8_t>& packet, const std::strin
   return f;
 }
 
+std::string decode_tracked_with_protoc(const std::vector<uint8_t>& packet, const std::string& scratch) {
+  {
+    std::ofstream out(scratch, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(packet.data()), static_cast<std::streamsize>(packet.size()));
+  }
+  const std::filesystem::path proto = env_or_die("MRT_SSL_TRACKED_PROTO");
+  const std::string cmd = "'" + env_or_die("MRT_PROTOC") + "' --decode=TrackerWrapperPacket --proto_path='" +
+                          proto.parent_path().string() + "' '" + proto.filename().string() + "' < '" + scratch +
+                          "'";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + cmd);
+  std::string text;
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
+  if (::pclose(p) != 0) throw std::runtime_error("protoc failed on the packet: " + cmd);
+  return text;
+}
+
 }  // namespace live_test

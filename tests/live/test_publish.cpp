@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <sstream>
 
 #include "live_test_util.hpp"
 #include "ssl_text.hpp"
@@ -131,4 +132,75 @@ TEST_CASE("mrt-replay --publish: one SSL-Vision packet per frame, with the print
     CHECK(f.robots[0].x == Approx((robots[0]["x"].get<double>() - 512) * 2).margin(1e-2));
     CHECK(f.robots[0].y == Approx(-(robots[0]["y"].get<double>() - 512) * 2).margin(1e-2));
   }
+}
+
+namespace {
+
+// The numbers protoc printed after each "key: " in its text form, in order.
+std::vector<double> values_of(const std::string& text, const std::string& key) {
+  std::vector<double> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const size_t b = line.find_first_not_of(' ');
+    if (b != std::string::npos && line.compare(b, key.size() + 2, key + ": ") == 0)
+      out.push_back(std::strtod(line.c_str() + b + key.size() + 2, nullptr));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("mrt-replay --publish-tracked: one TrackerWrapperPacket per frame, with the printed tracks",
+          "[publish][replay]") {
+  LoopbackReceiver rx(30);
+  TempDir tmp;
+  const std::string data = std::string(env_or_die("MRT_TESTDATA")) + "/seq16";
+  // 3.846 mm per px: the 10 cm marker of R = 13 px.
+  Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--track", "--radius", "13", "--publish-tracked",
+                rx.target(), "--publish-scale", "3.846", data},
+               tmp / "out.jsonl", tmp / "err.txt");
+  INFO(read_text(tmp / "err.txt"));
+  REQUIRE(replay.wait(120) == 0);
+  const std::vector<nlohmann::json> lines = json_lines(tmp / "out.jsonl");
+  REQUIRE(lines.size() == 30);
+  std::vector<uint8_t> buf(65536);
+  std::string uuid;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    INFO("frame " << i);
+    const ssize_t got = ::recv(rx.fd, buf.data(), buf.size(), 0);
+    REQUIRE(got > 0);
+    const std::string text = decode_tracked_with_protoc({buf.begin(), buf.begin() + got}, tmp / "pkt.bin");
+    CHECK(text.find("source_name: \"mrt\"") != std::string::npos);
+    const size_t u = text.find("uuid: \"");
+    REQUIRE(u != std::string::npos);
+    const std::string this_uuid = text.substr(u + 7, 36);
+    if (uuid.empty()) uuid = this_uuid;
+    CHECK(this_uuid == uuid);  // one source, one UUID for the run
+    REQUIRE(values_of(text, "frame_number") == std::vector<double>{double(i)});
+    // Tracks with an ID and a heading, in the line's order (the format
+    // requires both).
+    std::vector<nlohmann::json> sent;
+    for (const auto& t : lines[i]["tracks"])
+      if (t["id"].get<int>() >= 0 && !t["heading"].is_null()) sent.push_back(t);
+    REQUIRE(!sent.empty());
+    const std::vector<double> ids = values_of(text, "id"), xs = values_of(text, "x"), ys = values_of(text, "y");
+    REQUIRE(ids.size() == sent.size());
+    // x, y come in pairs: pos then vel, per robot. Metres about the arena
+    // centre (384, 384), y up.
+    REQUIRE(xs.size() == 2 * sent.size());
+    const double m = 3.846e-3;
+    CHECK(ids[0] == sent[0]["id"].get<int>() % 64);
+    CHECK(xs[0] == Approx((sent[0]["x"].get<double>() - 384) * m).margin(1e-5));
+    CHECK(ys[0] == Approx(-(sent[0]["y"].get<double>() - 384) * m).margin(1e-5));
+    CHECK(xs[1] == Approx(sent[0]["vx"].get<double>() * m).margin(1e-4));
+    CHECK(ys[1] == Approx(-sent[0]["vy"].get<double>() * m).margin(1e-4));
+  }
+}
+
+TEST_CASE("mrt-replay --publish-tracked needs --track", "[publish][replay]") {
+  TempDir tmp;
+  Child replay({env_or_die("MRT_REPLAY_BIN"), "--publish-tracked", "127.0.0.1:9", "x"}, tmp / "out.jsonl",
+               tmp / "err.txt");
+  CHECK(replay.wait(30) == 2);
+  CHECK(read_text(tmp / "err.txt").find("--publish-tracked needs --track") != std::string::npos);
 }

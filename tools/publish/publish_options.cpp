@@ -6,7 +6,7 @@ namespace mrt::publish {
 
 bool is_publish_option(const std::string& name) {
   return name == "--publish" || name == "--publish-scale" || name == "--publish-origin" ||
-         name == "--publish-camera-id";
+         name == "--publish-camera-id" || name == "--publish-tracked";
 }
 
 std::string apply_publish_option(const std::string& name, const std::string& value,
@@ -16,6 +16,13 @@ std::string apply_publish_option(const std::string& name, const std::string& val
     PublishTarget t;
     if (!parse_publish_target(value, t, error)) return error;
     out.target = t;
+    return "";
+  }
+  if (name == "--publish-tracked") {
+    PublishTarget t;
+    t.port = kTrackedPort;
+    if (!parse_publish_target(value, t, error, kTrackedPort)) return error;
+    out.tracked_target = t;
     return "";
   }
   if (name == "--publish-scale") {
@@ -48,6 +55,9 @@ std::string publish_help_text() {
          "  --publish-origin X,Y  arena pixel at field (0, 0); field y points up the\n"
          "                        image, orientation = -heading [the arena centre]\n"
          "  --publish-camera-id N camera_id of the packets [0]\n"
+         "  --publish-tracked ADDR:PORT  (with --track) send the tracks as SSL tracked\n"
+         "                        packets (TrackerWrapperPacket: metres, m/s) [ADDR alone\n"
+         "                        means port 10010, :PORT the group 224.5.23.2]\n"
          "                        Red rings are sent as robots_yellow, blue rings as\n"
          "                        robots_blue, robot_id = marker ID mod 64.\n";
 }

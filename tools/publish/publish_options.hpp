@@ -11,6 +11,7 @@ namespace mrt::publish {
 
 struct PublishOptions {
   std::optional<PublishTarget> target;  // set by --publish
+  std::optional<PublishTarget> tracked_target;  // set by --publish-tracked (TrackerWrapperPacket)
   FieldMapping mapping;
   bool origin_given = false;  // else the tool puts field (0, 0) at the arena centre
   unsigned camera_id = 0;

@@ -15,8 +15,10 @@
 
 namespace mrt::publish {
 
-bool parse_publish_target(const std::string& text, PublishTarget& out, std::string& error) {
+bool parse_publish_target(const std::string& text, PublishTarget& out, std::string& error,
+                          uint16_t default_port) {
   PublishTarget t;
+  t.port = default_port;
   std::string addr = text, port;
   if (size_t colon = text.rfind(':'); colon != std::string::npos) {
     addr = text.substr(0, colon);
@@ -125,11 +127,14 @@ bool SslPublisher::send(const DetectionFrame& frame, const FieldMapping& map, st
   timespec now{};
   ::clock_gettime(CLOCK_REALTIME, &now);
   const double t_sent = static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9;
-  const std::vector<uint8_t> bytes = encode_wrapper_packet(frame, map, t_sent);
+  return send_bytes(encode_wrapper_packet(frame, map, t_sent), "frame " + std::to_string(frame.frame_number),
+                    error);
+}
+
+bool SslPublisher::send_bytes(const std::vector<uint8_t>& bytes, const std::string& what, std::string& error) {
   // 65507 bytes is the most one UDP datagram holds (about 2000 robots).
   if (bytes.size() > 65507) {
-    error = "frame " + std::to_string(frame.frame_number) + ": packet of " +
-            std::to_string(bytes.size()) + " bytes exceeds one UDP datagram, not sent";
+    error = what + ": packet of " + std::to_string(bytes.size()) + " bytes exceeds one UDP datagram, not sent";
     return false;
   }
   const ssize_t n = ::sendto(fd_, bytes.data(), bytes.size(), 0,

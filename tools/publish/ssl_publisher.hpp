@@ -22,8 +22,11 @@ struct PublishTarget {
   uint16_t port = 10006;
 };
 
-// "ADDR:PORT", "ADDR" (port 10006) or ":PORT" (address 224.5.23.2).
-bool parse_publish_target(const std::string& text, PublishTarget& out, std::string& error);
+// "ADDR:PORT", "ADDR" (port default_port) or ":PORT" (address 224.5.23.2).
+bool parse_publish_target(const std::string& text, PublishTarget& out, std::string& error,
+                          uint16_t default_port = 10006);
+// The SSL tracked format's port (TrackerWrapperPacket, 224.5.23.2:10010).
+constexpr uint16_t kTrackedPort = 10010;
 // "X,Y" in pixels.
 bool parse_origin(const std::string& text, FieldMapping& out, std::string& error);
 
@@ -52,6 +55,8 @@ class SslPublisher {
   bool open(const PublishTarget& target, std::string& error);
   // A send failure is returned, not fatal: a busy network must not stop tracking.
   bool send(const DetectionFrame& frame, const FieldMapping& map, std::string& error);
+  // Any serialised packet (the tracked format's too), with the same limits.
+  bool send_bytes(const std::vector<uint8_t>& bytes, const std::string& what, std::string& error);
   uint64_t packets_sent() const { return sent_; }
 
  private:

@@ -252,6 +252,9 @@ ParseResult parse_replay_options(const std::vector<std::string>& args) {
   if (o.explain && o.overlay.empty()) return fail("--explain needs --overlay (it draws there)");
   if (std::string why = radius_range_error(o.params); !why.empty()) return fail(why);
   if (!o.truth_json.empty() && o.truth_dir.empty()) return fail("--truth-json needs --truth");
+#if MRT_REPLAY_PUBLISH
+  if (o.publish.tracked_target && !o.track) return fail("--publish-tracked needs --track (it sends the tracks)");
+#endif
   r.outcome = ParseOutcome::kRun;
   return r;
 }

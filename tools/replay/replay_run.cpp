@@ -24,6 +24,7 @@
 #include <chrono>
 
 #include "ssl_publisher.hpp"
+#include "tracked_packet.hpp"
 #endif
 
 namespace mrt::replay {
@@ -123,6 +124,21 @@ struct OutputStage {
     std::string e;
     if (!publisher->send(f, mapping, e)) ++publish_failures;  // the network must not stop a replay
   }
+
+  // --publish-tracked: the frame's tracks as a TrackerWrapperPacket, stamped
+  // with the send time as the detection packets are.
+  std::unique_ptr<publish::SslPublisher> tracked_publisher;
+  std::string tracked_uuid;
+  void send_tracked(const FrameResult& r) {
+    publish::TrackedFrameOut f;
+    f.frame_number = static_cast<uint32_t>(r.frame);
+    f.timestamp = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    f.tracks = r.tracks;
+    std::string e;
+    if (!tracked_publisher->send_bytes(publish::encode_tracker_packet(f, mapping, tracked_uuid),
+                                       "frame " + std::to_string(r.frame), e))
+      ++publish_failures;
+  }
 #endif
 
   void run(BoundedQueue<TrackedItem>& queue, FirstError& failure) {
@@ -135,6 +151,7 @@ struct OutputStage {
       if (ok && truth) ok = truth->add(item->result.source, item->result.poses, e);
 #if MRT_REPLAY_PUBLISH
       if (ok && publisher) send(item->result);
+      if (ok && tracked_publisher) send_tracked(item->result);
 #endif
       if (!ok) {
         failure.set(e);
@@ -318,15 +335,20 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   }
 
 #if MRT_REPLAY_PUBLISH
+  out.mapping = options.publish.mapping;
+  if (!options.publish.origin_given) {
+    out.mapping.origin_x = params.width / 2.0;
+    out.mapping.origin_y = params.height / 2.0;
+  }
   if (options.publish.target) {
     out.publisher = std::make_unique<publish::SslPublisher>();
     if (!out.publisher->open(*options.publish.target, error)) return fail(error);
-    out.mapping = options.publish.mapping;
-    if (!options.publish.origin_given) {
-      out.mapping.origin_x = params.width / 2.0;
-      out.mapping.origin_y = params.height / 2.0;
-    }
     out.camera_id = options.publish.camera_id;
+  }
+  if (options.publish.tracked_target) {
+    out.tracked_publisher = std::make_unique<publish::SslPublisher>();
+    if (!out.tracked_publisher->open(*options.publish.tracked_target, error)) return fail(error);
+    out.tracked_uuid = publish::random_uuid();
   }
 #endif
   out.progress =
@@ -381,6 +403,9 @@ int run_replay(const ReplayOptions& options, FILE* err) {
     std::fprintf(err, "published %llu SSL-Vision packets (%llu send failures)\n",
                  static_cast<unsigned long long>(out.publisher->packets_sent()),
                  static_cast<unsigned long long>(out.publish_failures));
+  if (out.tracked_publisher && !options.quiet)
+    std::fprintf(err, "published %llu SSL tracked packets\n",
+                 static_cast<unsigned long long>(out.tracked_publisher->packets_sent()));
 #endif
   if (out.truth) {
     tools::Summary summary;
