@@ -42,6 +42,19 @@ TEST_CASE("live options: defaults, layouts and camera settings", "[live]") {
   mrt_filter_params d;
   mrt_filter_params_default(&d);
   CHECK(r.options.filter.coast_s == d.coast_s);
+#if MRT_LIVE_PUBLISH
+  r = parse_live_options({"--track", "--publish-tracked", ":10012", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  REQUIRE(r.options.publish.tracked_target);
+  CHECK(r.options.publish.tracked_target->address == "224.5.23.2");
+  CHECK(r.options.publish.tracked_target->port == 10012);
+  r = parse_live_options({"--track", "--publish-tracked", "10.0.0.9", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.publish.tracked_target->port == 10010);  // the tracked format's port
+  r = parse_live_options({"--publish-tracked", "10.0.0.9", "cam"});
+  CHECK(r.outcome == ParseOutcome::kError);
+  CHECK_THAT(r.error, Catch::Contains("--publish-tracked needs --track"));
+#endif
 
   r = parse_live_options({"--layout", "3x1", "a", "b", "c"});
   REQUIRE(r.outcome == ParseOutcome::kRun);

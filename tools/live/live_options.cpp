@@ -253,6 +253,9 @@ ParseResult parse_live_options(const std::vector<std::string>& args) {
     return fail("--x-offset and --y-offset must be even, or the Bayer pattern shifts");
   if (!o.camera.trigger.empty() && o.camera.frequency > 0)
     return fail("--frequency and --trigger exclude each other");
+#if MRT_LIVE_PUBLISH
+  if (o.publish.tracked_target && !o.track) return fail("--publish-tracked needs --track (it sends the tracks)");
+#endif
   r.outcome = ParseOutcome::kRun;
   return r;
 }

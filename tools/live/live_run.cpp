@@ -19,6 +19,7 @@
 #include "track_stage.hpp"
 #if MRT_LIVE_PUBLISH
 #include "ssl_publisher.hpp"
+#include "tracked_packet.hpp"
 #endif
 
 namespace mrt::live {
@@ -133,6 +134,13 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
   if (o.publish.target) {
     publisher = std::make_unique<mrt::publish::SslPublisher>();
     if (!publisher->open(*o.publish.target, error)) return fail(error);
+  }
+  // --publish-tracked: the tracks as TrackerWrapperPackets, one UUID per run.
+  std::unique_ptr<mrt::publish::SslPublisher> tracked_publisher;
+  const std::string tracked_uuid = mrt::publish::random_uuid();
+  if (o.publish.tracked_target) {
+    tracked_publisher = std::make_unique<mrt::publish::SslPublisher>();
+    if (!tracked_publisher->open(*o.publish.tracked_target, error)) return fail(error);
   }
   std::string last_publish_error;
 #endif
@@ -299,6 +307,18 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       df.t_capture_camera = static_cast<double>(capture_camera_ns) * 1e-9;
       // A send failure is reported once per kind, not once per frame.
       if (!publisher->send(df, mapping, error) && error != last_publish_error) {
+        say("mrt-live: " + error);
+        last_publish_error = error;
+      }
+    }
+    if (tracked_publisher) {
+      mrt::publish::TrackedFrameOut tf;
+      tf.frame_number = static_cast<uint32_t>(index);
+      tf.timestamp = static_cast<double>(capture_host_ns) * 1e-9;  // the capture time the filter used
+      tf.tracks = result.tracks;
+      if (!tracked_publisher->send_bytes(mrt::publish::encode_tracker_packet(tf, mapping, tracked_uuid),
+                                         "frame " + std::to_string(index), error) &&
+          error != last_publish_error) {
         say("mrt-live: " + error);
         last_publish_error = error;
       }
