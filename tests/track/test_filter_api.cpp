@@ -35,6 +35,27 @@ struct Filter {
 
 }  // namespace
 
+TEST_CASE("filter defaults are the ones mrt.h documents") {
+  mrt_filter_params p;
+  mrt_filter_params_default(&p);
+  CHECK(p.max_speed == 700);
+  CHECK(p.max_acceleration == 20000);
+  CHECK(p.gate_sigmas == 4);
+  CHECK(p.position_noise == 0.15);
+  CHECK(p.heading_noise == 0.02);
+  CHECK(p.acceleration_noise == 800);
+  CHECK(p.angular_acceleration_noise == 40);
+  CHECK(p.coast_s == 0.5);
+  CHECK(p.tentative_coast_s == 0.1);
+  CHECK(p.confirm_hits == 3);
+  CHECK(p.max_tracks == 1024);
+  CHECK(p.id_memory_s == 1.0);
+  CHECK(p.id_min_support == 0.5);
+  CHECK(p.id_switch_ratio == 2.0);
+  CHECK(p.id_mismatch_cost == 9);
+  mrt_filter_params_default(nullptr);  // ignored, like the other *_default calls
+}
+
 TEST_CASE("filter parameters out of range are refused, naming the field") {
   mrt_filter *f = reinterpret_cast<mrt_filter *>(0x1);
   CHECK(mrt_filter_create(nullptr, &f) == MRT_INVALID_VALUE);
