@@ -400,14 +400,15 @@ typedef struct mrt_track {
 /* The documented defaults above. */
 MRT_API void mrt_filter_params_default(mrt_filter_params *params);
 /* MRT_INVALID_PARAMETER, with a message naming the field, for a value out of
- * range (every length, speed, noise and time > 0 and finite; confirm_hits
- * >= 1; max_tracks >= 1; id_switch_ratio >= 1; costs >= 0). */
+ * range (every length, speed, noise and time > 0 and finite, below bounds
+ * far past any robot's (the message names them; times <= 3600 s);
+ * confirm_hits >= 1; max_tracks >= 1; id_switch_ratio >= 1; costs >= 0). */
 MRT_API mrt_status mrt_filter_create(const mrt_filter_params *params, mrt_filter **out);
 MRT_API void mrt_filter_destroy(mrt_filter *filter);
 /* One frame's poses (count of them; poses may be NULL when count is 0),
  * taken at timestamp_s (seconds, any origin, increasing from call to call).
- * Every pose is checked before the filter changes: a NaN or infinite x or
- * y, an infinite heading (NaN is "no heading"), an id outside -1..127, a
+ * Every pose is checked before the filter changes: a NaN, infinite or
+ * |value| > 1e7 x or y, an infinite heading (NaN is "no heading"), an id outside -1..127, a
  * confidence outside 0..1 or a colour outside the enum give
  * MRT_INVALID_VALUE naming the pose and field; a timestamp not after the
  * last one MRT_INVALID_VALUE naming timestamp_s. */

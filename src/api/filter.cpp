@@ -19,6 +19,12 @@ namespace {
 
 using mrt::track::FilterConfig;
 
+// The longest time parameter (s), and the largest |x|, |y| of a pose: far
+// past any arena in px or mm, and small enough that a track's state stays
+// finite.
+constexpr double kMaxTimeS = 3600;
+constexpr float kMaxCoordinate = 1e7f;
+
 mrt_filter_params params_from(const FilterConfig &c) {
   mrt_filter_params p{};
   p.max_speed = c.max_speed;
@@ -61,26 +67,29 @@ FilterConfig config_from(const mrt_filter_params &p) {
 
 // An empty string, or what is wrong with the first bad field.
 std::string params_problem(const mrt_filter_params &p) {
+  // Upper bounds far past any robot's (in px or mm), low enough that the
+  // filter's squares and fourth powers of them stay finite in double.
   struct Positive {
     const char *name;
-    double value;
+    double value, most;
   };
   const Positive positive[] = {
-      {"max_speed", p.max_speed},
-      {"max_acceleration", p.max_acceleration},
-      {"gate_sigmas", p.gate_sigmas},
-      {"position_noise", p.position_noise},
-      {"heading_noise", p.heading_noise},
-      {"acceleration_noise", p.acceleration_noise},
-      {"angular_acceleration_noise", p.angular_acceleration_noise},
-      {"coast_s", p.coast_s},
-      {"tentative_coast_s", p.tentative_coast_s},
-      {"id_memory_s", p.id_memory_s},
-      {"id_min_support", p.id_min_support},
+      {"max_speed", p.max_speed, 1e7},
+      {"max_acceleration", p.max_acceleration, 1e9},
+      {"gate_sigmas", p.gate_sigmas, 100},
+      {"position_noise", p.position_noise, 1e6},
+      {"heading_noise", p.heading_noise, 10},
+      {"acceleration_noise", p.acceleration_noise, 1e9},
+      {"angular_acceleration_noise", p.angular_acceleration_noise, 1e6},
+      {"coast_s", p.coast_s, kMaxTimeS},
+      {"tentative_coast_s", p.tentative_coast_s, kMaxTimeS},
+      {"id_memory_s", p.id_memory_s, kMaxTimeS},
+      {"id_min_support", p.id_min_support, 1e6},
   };
   for (const Positive &f : positive)
-    if (!(std::isfinite(f.value) && f.value > 0))
-      return std::string(f.name) + " is " + std::to_string(f.value) + ", must be finite and > 0";
+    if (!(std::isfinite(f.value) && f.value > 0 && f.value <= f.most))
+      return std::string(f.name) + " is " + std::to_string(f.value) + ", must be > 0 and <= " +
+             std::to_string(f.most);
   if (!(std::isfinite(p.id_switch_ratio) && p.id_switch_ratio >= 1))
     return "id_switch_ratio is " + std::to_string(p.id_switch_ratio) + ", must be finite and >= 1";
   if (!(std::isfinite(p.id_mismatch_cost) && p.id_mismatch_cost >= 0 &&
@@ -95,13 +104,14 @@ std::string params_problem(const mrt_filter_params &p) {
 // An empty string, or what is wrong with poses[i].
 std::string pose_problem(const mrt_pose &pose, size_t i) {
   // The message is made only for a bad pose: a frame of good ones costs no allocation.
-  const bool good = std::isfinite(pose.x) && std::isfinite(pose.y) && !std::isinf(pose.heading) &&
+  const bool good = std::abs(pose.x) <= kMaxCoordinate && std::abs(pose.y) <= kMaxCoordinate &&
+                    !std::isinf(pose.heading) &&
                     pose.id >= MRT_ID_UNKNOWN && pose.id <= 127 && pose.confidence >= 0 && pose.confidence <= 1 &&
                     (pose.color == MRT_COLOR_RED || pose.color == MRT_COLOR_BLUE);
   if (good) return {};
   const std::string at = "poses[" + std::to_string(i) + "].";
-  if (!std::isfinite(pose.x)) return at + "x is " + std::to_string(pose.x) + ", must be finite";
-  if (!std::isfinite(pose.y)) return at + "y is " + std::to_string(pose.y) + ", must be finite";
+  if (!(std::abs(pose.x) <= kMaxCoordinate)) return at + "x is " + std::to_string(pose.x) + ", must be finite, |x| <= 1e7";
+  if (!(std::abs(pose.y) <= kMaxCoordinate)) return at + "y is " + std::to_string(pose.y) + ", must be finite, |y| <= 1e7";
   if (std::isinf(pose.heading)) return at + "heading is infinite (NaN means none)";
   if (pose.id < MRT_ID_UNKNOWN || pose.id > 127)
     return at + "id is " + std::to_string(pose.id) + ", must be -1 (unknown) .. 127";

@@ -69,6 +69,8 @@ TEST_CASE("filter parameters out of range are refused, naming the field") {
   };
   const Case cases[] = {
       {"max_speed", [](mrt_filter_params &q) { q.max_speed = 0; }},
+      {"max_speed", [](mrt_filter_params &q) { q.max_speed = 1e300; }},
+      {"coast_s", [](mrt_filter_params &q) { q.coast_s = 7200; }},
       {"max_acceleration", [](mrt_filter_params &q) { q.max_acceleration = std::nan(""); }},
       {"gate_sigmas", [](mrt_filter_params &q) { q.gate_sigmas = -1; }},
       {"position_noise", [](mrt_filter_params &q) { q.position_noise = std::numeric_limits<double>::infinity(); }},
@@ -119,6 +121,8 @@ TEST_CASE("bad poses and timestamps leave the filter as it was") {
   const Case cases[] = {
       {"poses[1].x", [](mrt_pose &q) { q.x = NAN; }},
       {"poses[1].y", [](mrt_pose &q) { q.y = INFINITY; }},
+      {"poses[1].x", [](mrt_pose &q) { q.x = 3e7f; }},
+      {"poses[1].y", [](mrt_pose &q) { q.y = -1e30f; }},
       {"poses[1].heading", [](mrt_pose &q) { q.heading = -INFINITY; }},
       {"poses[1].id", [](mrt_pose &q) { q.id = 128; }},
       {"poses[1].id", [](mrt_pose &q) { q.id = -2; }},
