@@ -57,7 +57,7 @@ export MRT_PROGRAM_CACHE="$out/program-cache"
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$out/pocl-cache}"
 export LSAN_OPTIONS="suppressions=$PWD/tests/hardening/sanitizer-suppressions/lsan.supp:print_suppressions=0"
 status=0
-for target in pgm truth replay_options decode png video track; do
+for target in pgm truth replay_options decode png video track filter; do
   exe="$out/fuzz_$target"
   "$CXX" "${flags[@]/fuzzer-no-link/fuzzer}" "tests/fuzz/fuzz_$target.cpp" "${objs[@]}" "${libs[@]}" -o "$exe"
   # A scratch copy of the seeds: what libFuzzer adds must not land in git.

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "api/enum_value.hpp"
 #include "api/guard.hpp"
 #include "track/track_table.hpp"
 
@@ -17,6 +18,7 @@ struct mrt_filter {
 
 namespace {
 
+using mrt::enum_value;
 using mrt::track::FilterConfig;
 
 // The longest time parameter (s), and the largest |x|, |y| of a pose: far
@@ -107,7 +109,7 @@ std::string pose_problem(const mrt_pose &pose, size_t i) {
   const bool good = std::abs(pose.x) <= kMaxCoordinate && std::abs(pose.y) <= kMaxCoordinate &&
                     !std::isinf(pose.heading) &&
                     pose.id >= MRT_ID_UNKNOWN && pose.id <= 127 && pose.confidence >= 0 && pose.confidence <= 1 &&
-                    (pose.color == MRT_COLOR_RED || pose.color == MRT_COLOR_BLUE);
+                    (enum_value(pose.color) == MRT_COLOR_RED || enum_value(pose.color) == MRT_COLOR_BLUE);
   if (good) return {};
   const std::string at = "poses[" + std::to_string(i) + "].";
   if (!(std::abs(pose.x) <= kMaxCoordinate)) return at + "x is " + std::to_string(pose.x) + ", must be finite, |x| <= 1e7";
@@ -117,8 +119,8 @@ std::string pose_problem(const mrt_pose &pose, size_t i) {
     return at + "id is " + std::to_string(pose.id) + ", must be -1 (unknown) .. 127";
   if (!(pose.confidence >= 0 && pose.confidence <= 1))
     return at + "confidence is " + std::to_string(pose.confidence) + ", must be in 0 .. 1";
-  if (pose.color != MRT_COLOR_RED && pose.color != MRT_COLOR_BLUE)
-    return at + "color is " + std::to_string(int(pose.color)) + ", not an mrt_color";
+  if (const int color = enum_value(pose.color); color != MRT_COLOR_RED && color != MRT_COLOR_BLUE)
+    return at + "color is " + std::to_string(color) + ", not an mrt_color";
   return {};
 }
 
@@ -182,7 +184,7 @@ mrt_status mrt_filter_update(mrt_filter *filter, const mrt_pose *poses, size_t c
     filter->frame.resize(count);
     for (size_t i = 0; i < count; ++i) {
       const mrt_pose &p = poses[i];
-      filter->frame[i] = mrt::track::Measurement{p.x, p.y, p.heading, p.id, p.color == MRT_COLOR_BLUE ? 1 : 0,
+      filter->frame[i] = mrt::track::Measurement{p.x, p.y, p.heading, p.id, enum_value(p.color) == MRT_COLOR_BLUE ? 1 : 0,
                                                   p.confidence};
     }
     filter->table.update(filter->frame, timestamp_s);

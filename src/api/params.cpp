@@ -1,4 +1,5 @@
 #include "api/params.hpp"
+#include "api/enum_value.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,17 +11,6 @@ namespace {
 // Largest frame side: candidate coordinates are 16 bit and the buffers of a
 // 16k x 16k frame are already 256 MiB each.
 constexpr int kMaxSide = 16384;
-
-// The value a C caller stored in an enum field, read as the int it is: C lets
-// any int live there, and loading an out-of-range value as the C++ enum type
-// is undefined (UBSan's -fsanitize=enum reports it).
-template <typename Enum>
-int enum_value(const Enum &e) {
-  static_assert(sizeof(Enum) == sizeof(int), "mrt enums are int-sized");
-  int v;
-  std::memcpy(&v, &e, sizeof v);
-  return v;
-}
 
 bool hsv_ok(const mrt_hsv_range &r) {
   return r.h_low < 180 && r.h_high < 180 && r.s_low <= r.s_high && r.v_low <= r.v_high;

@@ -11,6 +11,8 @@ fuzz_targets = {
   'video' : [files('fuzz_video.cpp'), [replay_dep, tools_common_dep]],
   # Through libmrt's C API on OpenCL (PoCL in the tests).
   'track' : [files('fuzz_track.cpp'), [mrt_dep]],
+  # The multi-robot filter through the C API (no OpenCL).
+  'filter' : [files('fuzz_filter.cpp'), [mrt_dep]],
 }
 foreach name, t : fuzz_targets
   exe = executable('fuzz_' + name + '_corpus', t[0] + files('corpus_main.cpp'), dependencies : t[1])
