@@ -30,12 +30,12 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   [ -d build-asan ] || meson setup build-asan "${setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
     -Db_sanitize=address,undefined
   tests=(hardening hardening-cli decode replay-units api render replay-cli track
-         fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode)
+         fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter)
   ninja -C build-asan -j"$jobs" tests/hardening/test_hardening tests/hardening/test_hardening_cli \
     tools/replay/mrt-replay tools/mrt-render tests/decode/test_decode tests/replay/test_replay_units \
     tests/api/test_api tests/render/test_render tests/replay/test_replay_cli \
     tests/fuzz/fuzz_pgm_corpus tests/fuzz/fuzz_truth_corpus tests/fuzz/fuzz_replay_options_corpus \
-    tests/fuzz/fuzz_decode_corpus tests/track/test_track
+    tests/fuzz/fuzz_decode_corpus tests/fuzz/fuzz_filter_corpus tests/track/test_track
   seed_caches build-asan
   export POCL_CACHE_DIR="$PWD/build-asan/pocl-cache"
   # Leaks and UB are failures; the suppressions name only the OpenCL stack.
