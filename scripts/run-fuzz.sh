@@ -33,7 +33,7 @@ rm -f "$out/gen/kernel_sources.cpp.new"
 # The library sources the targets reach, compiled once and shared: the
 # whole library (decoder, OpenCL runtime, detection, C API: their files
 # change as they grow), the parsers and mrt-replay's frame readers.
-common_src=(src/api/*.cpp src/cl/*.cpp src/detect/*.cpp src/decode/*.cpp "$out/gen/kernel_sources.cpp"
+common_src=(src/api/*.cpp src/cl/*.cpp src/detect/*.cpp src/decode/*.cpp src/track/*.cpp "$out/gen/kernel_sources.cpp"
             tools/common/pgm_io.cpp tools/common/atomic_file.cpp tools/common/truth_json.cpp
             tools/common/strict_number.cpp tools/replay/replay_options.cpp
             tools/replay/frame_source.cpp tools/replay/frame_stream.cpp)
@@ -57,7 +57,7 @@ export MRT_PROGRAM_CACHE="$out/program-cache"
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$out/pocl-cache}"
 export LSAN_OPTIONS="suppressions=$PWD/tests/hardening/sanitizer-suppressions/lsan.supp:print_suppressions=0"
 status=0
-for target in pgm truth replay_options decode png video track; do
+for target in pgm truth replay_options decode png video track filter; do
   exe="$out/fuzz_$target"
   "$CXX" "${flags[@]/fuzzer-no-link/fuzzer}" "tests/fuzz/fuzz_$target.cpp" "${objs[@]}" "${libs[@]}" -o "$exe"
   # A scratch copy of the seeds: what libFuzzer adds must not land in git.

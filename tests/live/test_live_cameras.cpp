@@ -315,7 +315,7 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
   const bool publish = std::getenv("MRT_PROTOC") != nullptr;
   UdpSink sink;
   std::vector<std::string> extra = {"--duration", "6", "--record", tmp / "rec", "--output",
-                                    tmp / "poses.jsonl"};
+                                    tmp / "poses.jsonl", "--track"};
   if (publish) {
     extra.insert(extra.end(), {"--publish", "127.0.0.1:" + std::to_string(sink.port()),
                                "--publish-scale", "2"});
@@ -382,9 +382,29 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     CHECK(differing == 0);
   }
 
-  SECTION("the recording replays to the same poses, with every frame's metadata") {
+  SECTION("--track: every line has tracks, timed by the capture clock in seconds") {
+    // The fake cameras cycle through still scenes (robots jump between
+    // them), so this checks the output and its clock, not the following:
+    // tests/track does that on moving robots.
+    double oldest = 0;
+    for (const auto& l : lines) {
+      REQUIRE(l.contains("tracks"));
+      for (const auto& t : l["tracks"]) {
+        for (const char* key : {"track", "id", "x", "y", "heading", "vx", "vy", "omega", "visibility"})
+          REQUIRE(t.contains(key));
+        oldest = std::max(oldest, t["age_s"].get<double>());
+      }
+    }
+    CHECK(!lines.back()["tracks"].empty());
+    // The oldest track's age is in seconds of the capture clock: over 1 s
+    // of a 6 s run (not nanoseconds, not frame counts).
+    CHECK(oldest > 1.0);
+    CHECK(oldest < 10.0);
+  }
+
+  SECTION("the recording replays to the same poses and tracks, with every frame's metadata") {
     const std::string rec = tmp / "rec";
-    Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--bayer", "GRBG", "--tiles",
+    Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--bayer", "GRBG", "--track", "--tiles",
                   rec + "/cam0", rec + "/cam1", rec + "/cam2", rec + "/cam3", "--output",
                   tmp / "replay.jsonl"},
                  tmp / "rout.txt", tmp / "rerr.txt");
@@ -398,6 +418,8 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
       INFO("frame " << i);
       CHECK(again[i]["source"] == lines[i]["source"]);
       CHECK(again[i]["robots"] == lines[i]["robots"]);
+      // --track: timed by the recording's capture times, the same tracks.
+      CHECK(again[i]["tracks"] == lines[i]["tracks"]);
       CHECK(meta[i]["cameras"] == lines[i]["cameras"]);
     }
     CHECK(read_text(rec + "/session.json").find("--tiles") != std::string::npos);

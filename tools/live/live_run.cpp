@@ -16,8 +16,10 @@
 #include "live_record.hpp"
 #include "live_status.hpp"
 #include "pose_writer.hpp"
+#include "track_stage.hpp"
 #if MRT_LIVE_PUBLISH
 #include "ssl_publisher.hpp"
+#include "tracked_packet.hpp"
 #endif
 
 namespace mrt::live {
@@ -117,6 +119,11 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     if (!recorder->open(o, tw, th, error)) return fail(error);
     say("mrt-live: recording to " + o.record_dir + "; replay with: " + recorder->replay_command());
   }
+  std::unique_ptr<mrt::replay::TrackStage> tracks;  // --track
+  if (o.track) {
+    tracks = std::make_unique<mrt::replay::TrackStage>();
+    if (!tracks->open(o.filter, error)) return fail(error);
+  }
 #if MRT_LIVE_PUBLISH
   std::unique_ptr<mrt::publish::SslPublisher> publisher;
   mrt::publish::FieldMapping mapping = o.publish.mapping;
@@ -127,6 +134,13 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
   if (o.publish.target) {
     publisher = std::make_unique<mrt::publish::SslPublisher>();
     if (!publisher->open(*o.publish.target, error)) return fail(error);
+  }
+  // --publish-tracked: the tracks as TrackerWrapperPackets, one UUID per run.
+  std::unique_ptr<mrt::publish::SslPublisher> tracked_publisher;
+  const std::string tracked_uuid = mrt::publish::random_uuid();
+  if (o.publish.tracked_target) {
+    tracked_publisher = std::make_unique<mrt::publish::SslPublisher>();
+    if (!tracked_publisher->open(*o.publish.tracked_target, error)) return fail(error);
   }
   std::string last_publish_error;
 #endif
@@ -260,6 +274,14 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       }
     }
     unpin_all();
+    if (tracks) {
+      // At the newest tile's host capture time (a recording's frames.jsonl
+      // keeps it, so mrt-replay --track times the frames alike).
+      if (!tracks->add(result, static_cast<double>(capture_host_ns) * 1e-9, error)) {
+        rc = fail(error);
+        break;
+      }
+    }
     std::string text = mrt::replay::format_json_line(result);
     const double latency_ms = static_cast<double>(steady_ns() - newest_arrival) * 1e-6;
     // Same line as mrt-replay's, plus where the frame came from.
@@ -285,6 +307,18 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       df.t_capture_camera = static_cast<double>(capture_camera_ns) * 1e-9;
       // A send failure is reported once per kind, not once per frame.
       if (!publisher->send(df, mapping, error) && error != last_publish_error) {
+        say("mrt-live: " + error);
+        last_publish_error = error;
+      }
+    }
+    if (tracked_publisher) {
+      mrt::publish::TrackedFrameOut tf;
+      tf.frame_number = static_cast<uint32_t>(index);
+      tf.timestamp = static_cast<double>(capture_host_ns) * 1e-9;  // the capture time the filter used
+      tf.tracks = result.tracks;
+      if (!tracked_publisher->send_bytes(mrt::publish::encode_tracker_packet(tf, mapping, tracked_uuid),
+                                         "frame " + std::to_string(index), error) &&
+          error != last_publish_error) {
         say("mrt-live: " + error);
         last_publish_error = error;
       }

@@ -15,6 +15,8 @@
 #include "likely_cause.hpp"
 #include "overlay_writer.hpp"
 #include "pose_writer.hpp"
+#include "capture_times.hpp"
+#include "track_stage.hpp"
 #include "progress.hpp"
 #include "tracking_tally.hpp"
 #include "truth_scoring.hpp"
@@ -22,6 +24,7 @@
 #include <chrono>
 
 #include "ssl_publisher.hpp"
+#include "tracked_packet.hpp"
 #endif
 
 namespace mrt::replay {
@@ -85,6 +88,24 @@ struct OutputStage {
   std::unique_ptr<OverlayWriter> overlay;
   std::unique_ptr<TruthScoring> truth;
   std::unique_ptr<Progress> progress;
+  std::unique_ptr<TrackStage> tracks;  // --track
+  double fps = 30;                     // --fps: frame n was taken at n / fps, unless
+  std::optional<CaptureTimes> capture; // a recording's frames.jsonl gives its capture time
+
+  // The time --track filters a frame at.
+  bool frame_time(const FrameResult& r, double& t, std::string& e) const {
+    if (!capture) {
+      t = double(r.frame) / fps;
+      return true;
+    }
+    const std::optional<double> s = capture->seconds(r.source);
+    if (!s) {
+      e = "--track: " + capture->path() + " has no capture time for " + r.source;
+      return false;
+    }
+    t = *s;
+    return true;
+  }
   TrackingTally tally;
 #if MRT_REPLAY_PUBLISH
   std::unique_ptr<publish::SslPublisher> publisher;
@@ -103,16 +124,34 @@ struct OutputStage {
     std::string e;
     if (!publisher->send(f, mapping, e)) ++publish_failures;  // the network must not stop a replay
   }
+
+  // --publish-tracked: the frame's tracks as a TrackerWrapperPacket, stamped
+  // with the send time as the detection packets are.
+  std::unique_ptr<publish::SslPublisher> tracked_publisher;
+  std::string tracked_uuid;
+  void send_tracked(const FrameResult& r) {
+    publish::TrackedFrameOut f;
+    f.frame_number = static_cast<uint32_t>(r.frame);
+    f.timestamp = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    f.tracks = r.tracks;
+    std::string e;
+    if (!tracked_publisher->send_bytes(publish::encode_tracker_packet(f, mapping, tracked_uuid),
+                                       "frame " + std::to_string(r.frame), e))
+      ++publish_failures;
+  }
 #endif
 
   void run(BoundedQueue<TrackedItem>& queue, FirstError& failure) {
     while (auto item = queue.pop()) {
       std::string e;
-      bool ok = poses.write(item->result, e);
+      double t = 0;
+      bool ok = !tracks || (frame_time(item->result, t, e) && tracks->add(item->result, t, e));
+      ok = ok && poses.write(item->result, e);
       if (ok && overlay) ok = overlay->write(item->frame, item->result, e);
       if (ok && truth) ok = truth->add(item->result.source, item->result.poses, e);
 #if MRT_REPLAY_PUBLISH
       if (ok && publisher) send(item->result);
+      if (ok && tracked_publisher) send_tracked(item->result);
 #endif
       if (!ok) {
         failure.set(e);
@@ -245,6 +284,13 @@ int run_replay(const ReplayOptions& options, FILE* err) {
                            options.overlay_crop, options.explain, error))
       return fail(error);
   }
+  if (options.track) {
+    out.tracks = std::make_unique<TrackStage>();
+    if (!out.tracks->open(options.filter, error)) return fail(error);
+    out.fps = options.fps;
+    out.capture = CaptureTimes::of_inputs(options.inputs, error);
+    if (!error.empty()) return fail(error);
+  }
   if (!out.poses.open(options.output, options.csv, error)) return fail(error);
 
   const std::optional<size_t> total = stream->frame_count();
@@ -289,15 +335,20 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   }
 
 #if MRT_REPLAY_PUBLISH
+  out.mapping = options.publish.mapping;
+  if (!options.publish.origin_given) {
+    out.mapping.origin_x = params.width / 2.0;
+    out.mapping.origin_y = params.height / 2.0;
+  }
   if (options.publish.target) {
     out.publisher = std::make_unique<publish::SslPublisher>();
     if (!out.publisher->open(*options.publish.target, error)) return fail(error);
-    out.mapping = options.publish.mapping;
-    if (!options.publish.origin_given) {
-      out.mapping.origin_x = params.width / 2.0;
-      out.mapping.origin_y = params.height / 2.0;
-    }
     out.camera_id = options.publish.camera_id;
+  }
+  if (options.publish.tracked_target) {
+    out.tracked_publisher = std::make_unique<publish::SslPublisher>();
+    if (!out.tracked_publisher->open(*options.publish.tracked_target, error)) return fail(error);
+    out.tracked_uuid = publish::random_uuid();
   }
 #endif
   out.progress =
@@ -352,6 +403,9 @@ int run_replay(const ReplayOptions& options, FILE* err) {
     std::fprintf(err, "published %llu SSL-Vision packets (%llu send failures)\n",
                  static_cast<unsigned long long>(out.publisher->packets_sent()),
                  static_cast<unsigned long long>(out.publish_failures));
+  if (out.tracked_publisher && !options.quiet)
+    std::fprintf(err, "published %llu SSL tracked packets\n",
+                 static_cast<unsigned long long>(out.tracked_publisher->packets_sent()));
 #endif
   if (out.truth) {
     tools::Summary summary;
