@@ -1,5 +1,9 @@
+# The one place the version is written: mrt_version.h (MRT_VERSION_*) and
+# the soname (libmrt.so.MAJOR) come from it. Bump the minor for additions,
+# the major for anything that breaks a program built against an older header
+# (README.md, "Versions and ABI").
 project('mrt', ['c', 'cpp'],
-  version : '0.1.0',
+  version : '1.0.0',
   license : 'MIT',
   meson_version : '>= 1.0',
   default_options : ['cpp_std=c++17', 'c_std=c11', 'warning_level=2',
@@ -20,6 +24,7 @@ protobuf_c = dependency('libprotobuf-c', required : get_option('publish'))
 python = import('python').find_installation('python3')
 
 public_inc = include_directories('include')
+subdir('include/mrt')
 
 subdir('kernels')
 subdir('src')
@@ -29,6 +34,8 @@ if catch2.found()
 endif
 
 install_headers('include/mrt/mrt.h', subdir : 'mrt')
+# The marker contract the header cites, installed beside the library's docs.
+install_data('docs/marker.md', install_dir : get_option('datadir') / 'doc' / 'mrt')
 pkg = import('pkgconfig')
 pkg.generate(libmrt,
   name : 'mrt',

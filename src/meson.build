@@ -54,7 +54,7 @@ libmrt = library('mrt',
   link_depends : 'libmrt.map',
   dependencies : [opencl, opencv, threads],
   version : meson.project_version(),
-  soversion : '0',
+  soversion : meson.project_version().split('.')[0],
   gnu_symbol_visibility : 'hidden',
   install : true)
 mrt_dep = declare_dependency(link_with : libmrt, include_directories : public_inc)

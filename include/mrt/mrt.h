@@ -6,7 +6,9 @@
  * can fail returns an mrt_status; mrt_status_string() names it and
  * mrt_last_error() gives the detailed message of the calling thread's last
  * failure (for instance the list of OpenCL devices found when a device spec
- * matched none).
+ * matched none). Every call that returns an mrt_status sets that message
+ * when it fails (MRT_CAPACITY_TOO_SMALL included) and clears it ("") when it
+ * returns MRT_SUCCESS; calls that return no status leave it as it is.
  *
  * Thread safety:
  *  - mrt_status_string, mrt_version*, mrt_params_default, mrt_bayer_* are
@@ -17,10 +19,22 @@
  *  - An mrt_tracker is NOT thread-safe: use one tracker per thread, or
  *    serialise calls on it yourself. Separate trackers (on the same or on
  *    different contexts) may be used from separate threads at once.
- *  - A context must outlive every tracker made from it.
+ *  - mrt_context_destroy may come before the destroy of its trackers: the
+ *    context's device, queue and kernels live on until its last tracker is
+ *    destroyed (the trackers keep it alive), only the handle is gone.
  *
- * Coordinates follow shared/MARKER.md: x right, y down, centre of the
- * top-left pixel at (0, 0); heading = atan2(fy, fx) in (-pi, pi].
+ * Coordinates, the marker and the pose format follow mrt's marker contract,
+ * installed with this header as share/doc/mrt/marker.md (docs/marker.md in
+ * the source tree): x right, y down, centre of the top-left pixel at (0, 0);
+ * heading = atan2(fy, fx) in (-pi, pi].
+ *
+ * Versions and binary compatibility (README.md, "Versions and ABI"): the
+ * soname is libmrt.so.MAJOR; a minor version only adds (functions, enum
+ * values, struct fields at the end of a struct); anything that would break
+ * a program built against an older header of the same major bumps the major.
+ * Structs grow without breaking older programs because the library learns
+ * the caller's struct sizes from mrt_params (struct_size, pose_size, ...),
+ * which mrt_params_default() fills in as the program was compiled.
  */
 #ifndef MRT_MRT_H
 #define MRT_MRT_H
@@ -32,10 +46,9 @@
 extern "C" {
 #endif
 
-#define MRT_VERSION_MAJOR 0
-#define MRT_VERSION_MINOR 1
-#define MRT_VERSION_PATCH 0
-#define MRT_VERSION_STRING "0.1.0"
+/* MRT_VERSION_MAJOR/MINOR/PATCH/STRING and MRT_CHECK_VERSION(major, minor,
+ * patch), generated from meson.build. */
+#include <mrt/mrt_version.h>
 
 #if defined(_WIN32)
 #define MRT_API __declspec(dllexport)
@@ -57,7 +70,8 @@ typedef enum mrt_status {
   MRT_BUILD_PROGRAM_FAILURE = -11,  /* CL_BUILD_PROGRAM_FAILURE: kernels failed to build */
   MRT_INVALID_VALUE = -30,          /* CL_INVALID_VALUE: a NULL pointer or bad argument */
   MRT_INVALID_BINARY = -42,         /* CL_INVALID_BINARY: a program binary that does not fit */
-  MRT_INVALID_BUFFER_SIZE = -61,    /* CL_INVALID_BUFFER_SIZE: buffer smaller than stride x height */
+  MRT_INVALID_BUFFER_SIZE = -61,    /* CL_INVALID_BUFFER_SIZE: a frame or tile buffer smaller than its
+                                       image, stride * (height - 1) + width bytes */
   MRT_OPENCL_ERROR = -2000,         /* another OpenCL failure (see mrt_last_error) */
   MRT_INVALID_DIMENSIONS = -2001,   /* width/height zero, odd, too large, or stride < width */
   MRT_INVALID_BAYER_PATTERN = -2002,/* not one of GRBG, RGGB, BGGR, GBRG */
@@ -71,10 +85,15 @@ typedef enum mrt_status {
  * Never NULL; unknown values give "unknown mrt_status". */
 MRT_API const char *mrt_status_string(mrt_status status);
 
-/* Detailed message of the calling thread's last failed call ("" if none). */
+/* Detailed message of the calling thread's last call that returned a status:
+ * the failure's message, or "" when that call returned MRT_SUCCESS (or no
+ * call has returned a status yet on this thread). Valid until the thread's
+ * next call that returns a status. */
 MRT_API const char *mrt_last_error(void);
 
-/* Version of the library actually linked (compare with MRT_VERSION_*). */
+/* Version of the library actually loaded (compare with MRT_VERSION_* of the
+ * header the program was compiled against: the same major, and a minor at
+ * least the header's, run it). */
 MRT_API void mrt_version(int *major, int *minor, int *patch);
 MRT_API const char *mrt_version_string(void);
 
@@ -112,8 +131,13 @@ typedef struct mrt_hsv_range {
 } mrt_hsv_range;
 
 /* The ring radii the decoder handles (mrt_params.radius_px, radius_min_px,
- * radius_max_px), in px. */
+ * radius_max_px), in px: MRT_RADIUS_MIN_PX..MRT_RADIUS_MAX_PX at full
+ * resolution (downscale = 0). Detection on the 2x downscaled frame
+ * (downscale = 1, the default) needs radius_px >= MRT_RADIUS_MIN_DOWNSCALED_PX;
+ * mrt_tracker_create refuses a smaller one with MRT_INVALID_PARAMETER naming
+ * radius_px and downscale. */
 #define MRT_RADIUS_MIN_PX 4.0f
+#define MRT_RADIUS_MIN_DOWNSCALED_PX 8.0f
 #define MRT_RADIUS_MAX_PX 200.0f
 /* The default range of ring radii around radius_px: a lab's cameras hang
  * at slightly different heights and their lenses shrink rings towards the
@@ -123,19 +147,37 @@ typedef struct mrt_hsv_range {
 #define MRT_RADIUS_RANGE_HIGH 1.25f
 
 /* Tracker parameters. Always start from mrt_params_default(), which sets the
- * defaults given after each field, then change what differs. */
+ * defaults given after each field, then change what differs.
+ *
+ * The first five fields are the sizes of the public structs as the program
+ * was compiled; mrt_params_default() sets them (sizeof of this header's
+ * structs) and a program leaves them alone. With them a library newer than
+ * the header reads only the mrt_params fields within struct_size (later
+ * fields take their defaults) and writes only pose_size bytes per pose (the
+ * pose array's element stride), frame_info_size bytes of mrt_frame_info,
+ * rejection_size per mrt_rejection and timings_size of mrt_timings. A size
+ * below its MRT_*_MIN_SIZE, above this library's struct, or not a multiple
+ * of 4 gives MRT_INVALID_PARAMETER naming the field (a struct zeroed by hand
+ * instead of mrt_params_default() has struct_size 0). */
 typedef struct mrt_params {
+  size_t struct_size;    /* sizeof(mrt_params) */
+  size_t pose_size;      /* sizeof(mrt_pose) */
+  size_t frame_info_size;/* sizeof(mrt_frame_info) */
+  size_t rejection_size; /* sizeof(mrt_rejection) */
+  size_t timings_size;   /* sizeof(mrt_timings) */
   int width;            /* arena frame width in px; no default (0): must be set, even */
   int height;           /* arena frame height in px; no default (0): must be set, even */
   int stride;           /* bytes per row of the frame; 0 (default) means width */
   mrt_bayer bayer;      /* MRT_BAYER_GRBG */
-  float radius_px;      /* outer ring radius R at full resolution, MRT_RADIUS_MIN_PX..MRT_RADIUS_MAX_PX,
-                           or 0: estimated from the first frame with rings in it (mrt_frame_info.radius_px
-                           says what is used): 13.0 */
+  float radius_px;      /* outer ring radius R at full resolution, MRT_RADIUS_MIN_PX..MRT_RADIUS_MAX_PX
+                           (from MRT_RADIUS_MIN_DOWNSCALED_PX with downscale = 1), or 0: estimated from
+                           the first frame with rings in it (mrt_frame_info.radius_px says what is
+                           used): 13.0 */
   int num_colors;       /* ring colours to look for, 1 (red) or 2 (red, blue): 1 */
   mrt_hsv_range colors[2]; /* red {160,20, 70,255, 40,255}; blue {95,135, 70,255, 40,255}: wide
                               enough for a camera's white balance +-30 %, blur and 0.4 x exposure */
-  int downscale;        /* 1: detect on the 2x downscaled frame (faster), 0: full res: 1 */
+  int downscale;        /* 1: detect on the 2x downscaled frame (faster; radius_px from
+                           MRT_RADIUS_MIN_DOWNSCALED_PX), 0: full res: 1 */
   mrt_detector detector;/* MRT_DETECTOR_CSW */
   int votes;            /* points on the detection circle, 16 or 32: 16 */
   int vote_threshold;   /* votes needed for a centre candidate; 0 = 62.5 % of votes: 0 */
@@ -167,7 +209,21 @@ typedef struct mrt_params {
 /* The most white balance regions per side (mrt_params.white_balance_cols, _rows). */
 #define MRT_WHITE_BALANCE_MAX_REGIONS 16
 
-MRT_API void mrt_params_default(mrt_params *params);
+/* The smallest struct sizes the library takes (mrt_params.struct_size etc.):
+ * the fields every version has had. */
+#define MRT_PARAMS_MIN_SIZE (offsetof(mrt_params, height) + sizeof(int))
+#define MRT_POSE_MIN_SIZE (2 * sizeof(float))       /* x, y */
+#define MRT_FRAME_INFO_MIN_SIZE sizeof(uint32_t)    /* flags */
+#define MRT_REJECTION_MIN_SIZE (2 * sizeof(float))  /* x, y */
+#define MRT_TIMINGS_MIN_SIZE sizeof(double)         /* upload_ms */
+
+/* The defaults, for a params struct of struct_size bytes (its size in the
+ * header the caller was compiled with): the fields within struct_size are
+ * set (bytes past this library's own struct are zeroed), struct_size is
+ * recorded, and pose_size etc. are this library's sizes. Call it through
+ * mrt_params_default(), which then records the caller's struct sizes.
+ * Does nothing when params is NULL or struct_size < MRT_PARAMS_MIN_SIZE. */
+MRT_API void mrt_params_default_sized(mrt_params *params, size_t struct_size);
 
 /* ----------------------------------------------------------------------- */
 /* Context: one OpenCL device, its queue and its built kernels.             */
@@ -178,16 +234,20 @@ typedef struct mrt_context mrt_context;
  *   "cpu", "gpu", "accelerator"  first device of that type;
  *   "pocl"                        the PoCL platform;
  *   "N" or "N:M"                  platform N (device M) in enumeration order;
- *   any other text                a case-insensitive substring of the
- *                                 platform or device name;
- *   a path to an existing file    a program binary (an .aocx for FPGAs) made
- *                                 by tools/mrt-clc, with its FILE.mrtmeta
- *                                 record beside it; a binary whose record
+ *   "binary:FILE", or a path      a program binary (an .aocx for FPGAs) made
+ *   with a '/' in it ("./k.bin",  by tools/mrt-clc, with its FILE.mrtmeta
+ *   "/opt/k.aocx")                record beside it; a binary whose record
  *                                 names another kernel source, device, driver
  *                                 or build options is refused with
- *                                 MRT_INVALID_BINARY.
- * NULL or "" reads the environment variable MRT_DEVICE, and if that is unset
- * takes the first GPU, else the first device found.
+ *                                 MRT_INVALID_BINARY, a file that does not
+ *                                 exist or cannot be read with MRT_IO_ERROR
+ *                                 naming it;
+ *   any other text                a case-insensitive substring of the
+ *                                 platform or device name (never a file, even
+ *                                 where a file of that name exists in the
+ *                                 working directory: "pocl" is PoCL).
+ * NULL or "" reads the environment variable MRT_DEVICE (the same spec), and
+ * if that is unset takes the first GPU, else the first device found.
  * Kernels built from source are kept in an on-disk program cache keyed by
  * device, driver, kernel source and options, so later start-ups skip the
  * build: $MRT_PROGRAM_CACHE names its folder ("off" disables it), default
@@ -195,6 +255,8 @@ typedef struct mrt_context mrt_context;
  * When nothing matches: MRT_DEVICE_NOT_FOUND, and mrt_last_error() lists the
  * platforms and devices that were found. */
 MRT_API mrt_status mrt_context_create(const char *spec, mrt_context **out);
+/* Releases the handle. Trackers made from it keep working: the device,
+ * queue and kernels are freed with the last of them. */
 MRT_API void mrt_context_destroy(mrt_context *ctx);
 /* "platform / device" of the context; valid while the context lives. */
 MRT_API const char *mrt_context_device_name(const mrt_context *ctx);
@@ -272,8 +334,9 @@ typedef struct mrt_rejection {
   mrt_color color;
 } mrt_rejection;
 
-/* Per-stage times of the last tracking call, in milliseconds. Device stages
- * come from OpenCL profiling events; host stages from a steady clock. */
+/* Per-stage times of the last call that tracked a frame, in milliseconds.
+ * Device stages come from OpenCL profiling events; host stages from a
+ * steady clock. */
 typedef struct mrt_timings {
   double upload_ms;     /* host -> device copy of the mosaic */
   double segment_ms;    /* debayer + HSV + colour mask (+ downscale) */
@@ -286,8 +349,24 @@ typedef struct mrt_timings {
   double total_ms;      /* wall time of the whole call */
 } mrt_timings;
 
+/* The defaults and this header's struct sizes (see mrt_params): inline, so
+ * that the sizes are those the calling program was compiled with. */
+static inline void mrt_params_default(mrt_params *params) {
+  mrt_params_default_sized(params, sizeof(mrt_params));
+  if (params) {
+    params->pose_size = sizeof(mrt_pose);
+    params->frame_info_size = sizeof(mrt_frame_info);
+    params->rejection_size = sizeof(mrt_rejection);
+    params->timings_size = sizeof(mrt_timings);
+  }
+}
+
 /* Creates a tracker on ctx: device buffers for the frame size and its own
- * command queue (the kernels were built with the context, so this is quick).
+ * command queue. The kernels were built (or loaded from the program cache)
+ * with the context, but creation does not launch them, and an OpenCL
+ * driver may compile a kernel for the device at its first launch (PoCL
+ * does: seconds per kernel on a cold cache), so the first frame is slow
+ * unless mrt_tracker_warm_up() ran first.
  * Bad parameters give
  * MRT_INVALID_DIMENSIONS, MRT_INVALID_BAYER_PATTERN or MRT_INVALID_PARAMETER
  * with a message naming the field.
@@ -303,14 +382,29 @@ MRT_API mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params
                                       mrt_tracker **out);
 MRT_API void mrt_tracker_destroy(mrt_tracker *tracker);
 
+/* Launches every kernel the tracker uses once, on a blank frame of its size,
+ * so that a driver that compiles kernels at their first launch (PoCL) does
+ * so now and the first real frame is as fast as the rest. Optional: without
+ * it the first tracking call compiles them. Leaves what the tracker reports
+ * (poses, mrt_frame_info, rejections, timings) as it was; later frames track
+ * exactly as without it. A tracker with radius_px = 0 warms up the detector
+ * of its first radius guess. MRT_INVALID_VALUE for a NULL tracker; an OpenCL
+ * failure gives its status. */
+MRT_API mrt_status mrt_tracker_warm_up(mrt_tracker *tracker);
+
 /* Tracks one arena frame: `frame` holds height rows of `stride` bytes
- * (params.stride), `size` is the number of bytes readable at `frame`
- * (at least stride * (height - 1) + width).
+ * (params.stride), `size` is the number of bytes readable at `frame`:
+ * at least stride * (height - 1) + width (the last row needs no padding),
+ * else MRT_INVALID_BUFFER_SIZE; more is fine and is not read.
  * Fills poses[0 .. min(*count, capacity)) sorted by id then x, and sets
  * *count to the number of robots found. If capacity < *count the call
  * returns MRT_CAPACITY_TOO_SMALL after filling `capacity` poses (the most
  * confident ones), so the caller can grow its array and knows by how much.
- * poses may be NULL when capacity is 0. info may be NULL. */
+ * MRT_CAPACITY_TOO_SMALL still tracked the frame: info, rejections and
+ * timings are that frame's, as after MRT_SUCCESS. poses is an array of
+ * elements params.pose_size bytes apart (sizeof(mrt_pose) as compiled);
+ * it may be NULL when capacity is 0. info may be NULL. A call that fails
+ * otherwise leaves info, rejections and timings as they were. */
 MRT_API mrt_status mrt_track_frame(mrt_tracker *tracker, const uint8_t *frame, size_t size,
                                    mrt_pose *poses, size_t capacity, size_t *count,
                                    mrt_frame_info *info);
@@ -325,13 +419,16 @@ MRT_API mrt_status mrt_track_tiles(mrt_tracker *tracker, const uint8_t *const ti
                                    size_t tile_stride, size_t tile_size, mrt_pose *poses,
                                    size_t capacity, size_t *count, mrt_frame_info *info);
 
-/* The clusters the last tracking call rejected, up to capacity of them;
+/* The clusters rejected by the last call that tracked a frame, up to
+ * capacity of them (elements params.rejection_size bytes apart);
  * *count is set to how many there were. MRT_CAPACITY_TOO_SMALL when
  * capacity < *count (the first capacity are filled). */
 MRT_API mrt_status mrt_tracker_rejections(const mrt_tracker *tracker, mrt_rejection *out, size_t capacity,
                                           size_t *count);
 
-/* Per-stage times of the tracker's last successful tracking call. */
+/* Per-stage times of the tracker's last call that tracked a frame (one
+ * that returned MRT_SUCCESS or MRT_CAPACITY_TOO_SMALL); params.timings_size
+ * bytes of *out are written. MRT_INVALID_VALUE before the first such call. */
 MRT_API mrt_status mrt_tracker_timings(const mrt_tracker *tracker, mrt_timings *out);
 
 #ifdef __cplusplus

@@ -19,6 +19,7 @@ mrt_status mrt_bayer_parse(const char *name, mrt_bayer *out) {
       same = std::toupper(static_cast<unsigned char>(name[c])) == kNames[i][c];
     if (same) {
       *out = static_cast<mrt_bayer>(i);
+      mrt::clear_error();  // a call that returns a status clears the last error on success (mrt.h)
       return MRT_SUCCESS;
     }
   }

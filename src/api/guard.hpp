@@ -22,6 +22,8 @@ mrt_status guard(const char *function, Body &&body) noexcept {
     return s;
   } catch (const cl::DeviceNotFound &e) {
     return fail(MRT_DEVICE_NOT_FOUND, std::string(function) + ": " + e.what());
+  } catch (const cl::FileError &e) {
+    return fail(MRT_IO_ERROR, std::string(function) + ": " + e.what());
   } catch (const cl::BuildFailure &e) {
     return fail(MRT_BUILD_PROGRAM_FAILURE, std::string(function) + ": " + e.what());
   } catch (const cl::ClError &e) {

@@ -11,12 +11,19 @@
 #include "detect/frame_detector.hpp"
 #include "mrt/mrt.h"
 
+// The handle only: the runtime is shared with every tracker made from it,
+// so mrt_context_destroy before mrt_tracker_destroy leaves the trackers a
+// live device, queue and program.
 struct mrt_context {
-  std::unique_ptr<mrt::cl::Runtime> runtime;
+  std::shared_ptr<mrt::cl::Runtime> runtime;
 };
 
 struct mrt_tracker {
-  mrt_context *ctx = nullptr;
+  // Declared first, so destroyed last: the pipeline below holds references
+  // into the runtime.
+  std::shared_ptr<mrt::cl::Runtime> runtime;
+  // The caller's params as read through params.struct_size (fields past it
+  // at their defaults), stride resolved.
   mrt_params params{};
   // The NDRange or the streaming form, as the context's program holds them.
   std::unique_ptr<mrt::detect::FrameDetector> pipeline;
@@ -35,4 +42,7 @@ struct mrt_tracker {
   // The current frame's per-region gains (all 1 with params.white_balance
   // off); the device pipeline and the decoder read the frame through them.
   mrt::decode::WhiteBalance white_balance;
+  // mrt_tracker_warm_up's blank frame, which a device that reads host
+  // memory in place still points at until the next frame is uploaded.
+  std::vector<uint8_t> warm_up_frame;
 };

@@ -22,6 +22,18 @@ int enum_value(const Enum &e) {
   return v;
 }
 
+// One struct size field of mrt_params against its struct: the caller's
+// sizeof of an older or the same header, so at least the fields every
+// version has had, at most this library's struct, and whole 4-byte fields.
+bool struct_size_ok(const char *field, size_t size, size_t min, size_t own, std::string &m) {
+  if (size >= min && size <= own && size % 4 == 0) return true;
+  m = std::string(field) + " is " + std::to_string(size) + ": it must be sizeof of the struct in the mrt.h the " +
+      "program was compiled with, " + std::to_string(min) + ".." + std::to_string(own) +
+      " bytes and a multiple of 4, as mrt_params_default() sets it" +
+      (size > own ? " (was the program compiled against a newer mrt.h than this library?)" : "");
+  return false;
+}
+
 bool hsv_ok(const mrt_hsv_range &r) {
   return r.h_low < 180 && r.h_high < 180 && r.s_low <= r.s_high && r.v_low <= r.v_high;
 }
@@ -44,6 +56,27 @@ float effective_radius_max(const mrt_params &p) {
 
 float effective_cluster_distance(const mrt_params &p) {
   return p.cluster_distance > 0 ? p.cluster_distance : 0.8f * p.radius_px;
+}
+
+mrt_status read_params(const mrt_params &caller, mrt_params &out, std::string &m) {
+  if (!struct_size_ok("struct_size", caller.struct_size, MRT_PARAMS_MIN_SIZE, sizeof(mrt_params), m))
+    return MRT_INVALID_PARAMETER;
+  mrt_params_default_sized(&out, sizeof(mrt_params));
+  // The caller's struct is only struct_size bytes long: nothing past it is read.
+  std::memcpy(&out, &caller, caller.struct_size);
+  // A caller whose struct ends before a size field is older than the
+  // struct that field names: it cannot have grown since, take ours.
+  const struct {
+    const char *name;
+    size_t mrt_params::*field;
+    size_t min, own;
+  } sizes[] = {{"pose_size", &mrt_params::pose_size, MRT_POSE_MIN_SIZE, sizeof(mrt_pose)},
+               {"frame_info_size", &mrt_params::frame_info_size, MRT_FRAME_INFO_MIN_SIZE, sizeof(mrt_frame_info)},
+               {"rejection_size", &mrt_params::rejection_size, MRT_REJECTION_MIN_SIZE, sizeof(mrt_rejection)},
+               {"timings_size", &mrt_params::timings_size, MRT_TIMINGS_MIN_SIZE, sizeof(mrt_timings)}};
+  for (const auto &s : sizes)
+    if (!struct_size_ok(s.name, out.*s.field, s.min, s.own, m)) return MRT_INVALID_PARAMETER;
+  return MRT_SUCCESS;
 }
 
 mrt_status validate_params(const mrt_params &p, std::string &m) {
@@ -85,8 +118,11 @@ mrt_status validate_params(const mrt_params &p, std::string &m) {
     return bad("radius_px (" + std::to_string(p.radius_px) + ") lies outside radius_min_px..radius_max_px (" +
                std::to_string(lo) + ".." + std::to_string(hi) + ")");
   if (p.downscale != 0 && p.downscale != 1) return bad("downscale must be 0 or 1");
-  if (p.downscale && p.radius_px != 0 && p.radius_px < 8.0f)
-    return bad("radius_px below 8 px leaves too few pixels after the 2x downscale: set downscale = 0");
+  if (p.downscale && p.radius_px != 0 && p.radius_px < MRT_RADIUS_MIN_DOWNSCALED_PX)
+    return bad("radius_px " + std::to_string(p.radius_px) + " is below " +
+               std::to_string(int(MRT_RADIUS_MIN_DOWNSCALED_PX)) +
+               " px, the least with downscale = 1 (too few pixels after the 2x downscale): set downscale = 0 "
+               "for radii from " + std::to_string(int(MRT_RADIUS_MIN_PX)) + " px");
   if (p.num_colors != 1 && p.num_colors != 2) return bad("num_colors must be 1 or 2");
   for (int c = 0; c < p.num_colors; ++c)
     if (!hsv_ok(p.colors[c]))
@@ -151,7 +187,8 @@ std::vector<float> radius_search_steps(const mrt_params &p) {
   // Each step's default range, 0.8 .. 1.2 of it, meets the next's: a ratio
   // of 1.4 leaves them overlapping by a few per cent either side.
   constexpr float kRatio = 1.4f;
-  const float lo = std::max(p.radius_min_px > 0 ? p.radius_min_px : MRT_RADIUS_MIN_PX, p.downscale ? 8.0f : 0.0f);
+  const float lo = std::max(p.radius_min_px > 0 ? p.radius_min_px : MRT_RADIUS_MIN_PX,
+                            p.downscale ? MRT_RADIUS_MIN_DOWNSCALED_PX : 0.0f);
   const float hi = p.radius_max_px > 0 ? p.radius_max_px : MRT_RADIUS_MAX_PX;
   std::vector<float> steps;
   for (float r = lo / MRT_RADIUS_RANGE_LOW; r * MRT_RADIUS_RANGE_LOW <= hi; r *= kRatio)
@@ -162,9 +199,15 @@ std::vector<float> radius_search_steps(const mrt_params &p) {
 
 }  // namespace mrt
 
-extern "C" void mrt_params_default(mrt_params *p) {
-  if (!p) return;
-  *p = mrt_params{};
+extern "C" void mrt_params_default_sized(mrt_params *caller, size_t struct_size) {
+  if (!caller || struct_size < MRT_PARAMS_MIN_SIZE) return;
+  mrt_params d{};
+  mrt_params *p = &d;
+  p->struct_size = struct_size;
+  p->pose_size = sizeof(mrt_pose);
+  p->frame_info_size = sizeof(mrt_frame_info);
+  p->rejection_size = sizeof(mrt_rejection);
+  p->timings_size = sizeof(mrt_timings);
   p->bayer = MRT_BAYER_GRBG;
   p->radius_px = 13.0f;
   p->num_colors = 1;
@@ -180,4 +223,9 @@ extern "C" void mrt_params_default(mrt_params *p) {
   p->white_balance = 1;
   p->white_balance_cols = 2;
   p->white_balance_rows = 2;
+  // A caller's struct from a newer header is longer than ours: its fields
+  // past ours are zeroed (and mrt_tracker_create refuses that size, naming
+  // struct_size); an older header's struct gets the fields it has.
+  if (struct_size > sizeof d) std::memset(reinterpret_cast<char *>(caller) + sizeof d, 0, struct_size - sizeof d);
+  std::memcpy(caller, &d, std::min(struct_size, sizeof d));
 }

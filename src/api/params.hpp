@@ -3,6 +3,7 @@
 // cannot drift apart.
 #pragma once
 
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,18 @@ namespace mrt {
 
 // MRT_SUCCESS, or the status and a message naming the bad field.
 mrt_status validate_params(const mrt_params &p, std::string &message);
+
+// The caller's params as this library's struct: the fields within the
+// caller's struct_size copied, the rest at their defaults; the struct
+// sizes checked (MRT_INVALID_PARAMETER naming the field). The other fields
+// are not validated here (validate_params).
+mrt_status read_params(const mrt_params &caller, mrt_params &out, std::string &message);
+
+// Writes the first `size` bytes of `value` to `dst`: a caller compiled
+// against an older header gets the fields its struct has (its size was
+// checked by read_params against sizeof(T)).
+template <typename T>
+void write_prefix(void *dst, const T &value, size_t size);
 
 // Resolved values of the "0 = automatic" fields.
 int effective_stride(const mrt_params &p);
@@ -31,5 +44,10 @@ decode::DecoderConfig decoder_config(const mrt_params &p);
 // markers' size: a geometric series whose default ranges (0.8 .. 1.2 x)
 // overlap, within radius_min_px .. radius_max_px where those are set.
 std::vector<float> radius_search_steps(const mrt_params &p);
+
+template <typename T>
+void write_prefix(void *dst, const T &value, size_t size) {
+  std::memcpy(dst, &value, size < sizeof(T) ? size : sizeof(T));
+}
 
 }  // namespace mrt

@@ -31,7 +31,8 @@ const char *mrt_status_string(mrt_status status) {
     case MRT_BUILD_PROGRAM_FAILURE: return "MRT_BUILD_PROGRAM_FAILURE: the kernels failed to build";
     case MRT_INVALID_VALUE: return "MRT_INVALID_VALUE: a NULL pointer or an invalid argument";
     case MRT_INVALID_BINARY: return "MRT_INVALID_BINARY: the program binary does not fit this device or source";
-    case MRT_INVALID_BUFFER_SIZE: return "MRT_INVALID_BUFFER_SIZE: the buffer is smaller than the frame";
+    case MRT_INVALID_BUFFER_SIZE:
+      return "MRT_INVALID_BUFFER_SIZE: the buffer is smaller than the frame (stride * (height - 1) + width bytes)";
     case MRT_OPENCL_ERROR: return "MRT_OPENCL_ERROR: an OpenCL call failed";
     case MRT_INVALID_DIMENSIONS: return "MRT_INVALID_DIMENSIONS: width, height or stride are invalid";
     case MRT_INVALID_BAYER_PATTERN: return "MRT_INVALID_BAYER_PATTERN: unknown Bayer pattern";

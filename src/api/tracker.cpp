@@ -23,7 +23,7 @@ double ms_since(Clock::time_point t0) {
 
 // The detector and decoder for the tracker's radius_px.
 void configure_for_radius(mrt_tracker *t) {
-  t->pipeline = mrt::detect::make_frame_detector(*t->ctx->runtime, mrt::detection_config(t->params));
+  t->pipeline = mrt::detect::make_frame_detector(*t->runtime, mrt::detection_config(t->params));
   t->decoder = mrt::decoder_config(t->params);
   t->decoder.white_balance = &t->white_balance;
   t->link_distance = mrt::effective_cluster_distance(t->params);
@@ -106,7 +106,7 @@ bool estimate_radius(mrt_tracker *t, const Upload &upload, const mrt::decode::Mo
     mrt_params p = t->params;
     p.radius_px = step;
     p.radius_min_px = p.radius_max_px = 0;
-    auto detector = mrt::detect::make_frame_detector(*t->ctx->runtime, mrt::detection_config(p));
+    auto detector = mrt::detect::make_frame_detector(*t->runtime, mrt::detection_config(p));
     upload(*detector);
     detector->set_white_balance(t->white_balance);
     mrt::decode::DecoderConfig decoder = mrt::decoder_config(p);
@@ -123,7 +123,7 @@ bool estimate_radius(mrt_tracker *t, const Upload &upload, const mrt::decode::Mo
   if (best_count == 0) return false;
   std::nth_element(best_radii.begin(), best_radii.begin() + best_radii.size() / 2, best_radii.end());
   t->params.radius_px = std::clamp(best_radii[best_radii.size() / 2], MRT_RADIUS_MIN_PX, MRT_RADIUS_MAX_PX);
-  if (t->params.downscale) t->params.radius_px = std::max(t->params.radius_px, 8.0f);
+  if (t->params.downscale) t->params.radius_px = std::max(t->params.radius_px, MRT_RADIUS_MIN_DOWNSCALED_PX);
   t->radius_unknown = false;
   configure_for_radius(t);
   return true;
@@ -134,21 +134,24 @@ bool estimate_radius(mrt_tracker *t, const Upload &upload, const mrt::decode::Mo
 mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decode::MosaicSource &source,
                           mrt_pose *poses, size_t capacity, size_t *count, mrt_frame_info *info,
                           Clock::time_point start) {
-  t->rejections.clear();
   measure_white_balance(t, source);
   if (t->radius_unknown && !estimate_radius(t, upload, source)) {
     *count = 0;
     if (info) {
-      *info = mrt_frame_info{};
-      info->flags = MRT_FLAG_RADIUS_UNKNOWN;
-      report_white_balance(t->white_balance, *info);
+      mrt_frame_info out{};
+      out.flags = MRT_FLAG_RADIUS_UNKNOWN;
+      report_white_balance(t->white_balance, out);
+      mrt::write_prefix(info, out, t->params.frame_info_size);
     }
+    t->rejections.clear();
     t->timings = mrt_timings{};
     t->timings.total_ms = ms_since(start);
     t->has_timings = true;
     return MRT_SUCCESS;
   }
   upload(*t->pipeline);
+  // The pipeline reads this frame now, no longer warm-up's blank one.
+  std::vector<uint8_t>().swap(t->warm_up_frame);
   t->pipeline->set_white_balance(t->white_balance);
   FrameResult r = detect_and_decode(t, *t->pipeline, t->decoder, t->link_distance, source);
   std::vector<mrt::decode::DecodedPose> &found = r.decoded.poses;
@@ -169,31 +172,36 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
   std::sort(found.begin(), found.begin() + filled, [](const auto &a, const auto &b) {
     return a.id != b.id ? a.id < b.id : a.x < b.x;
   });
+  // The caller's poses are pose_size bytes apart (its sizeof(mrt_pose)).
+  const size_t pose_size = t->params.pose_size;
   for (size_t i = 0; i < filled; ++i) {
     const auto &f = found[i];
-    poses[i] = mrt_pose{f.x, f.y, f.heading, f.id, f.color, f.confidence, f.radius};
+    mrt::write_prefix(reinterpret_cast<char *>(poses) + i * pose_size,
+                      mrt_pose{f.x, f.y, f.heading, f.id, f.color, f.confidence, f.radius}, pose_size);
   }
   *count = n;
   if (info) {
-    *info = mrt_frame_info{};
-    info->flags = flags;
-    info->candidates = r.candidates;
-    info->clusters = uint32_t(r.clusters);
-    info->robots = uint32_t(n);
-    std::copy(r.decoded.rejected, r.decoded.rejected + MRT_REJECT_REASONS, info->rejected);
-    info->unknown_ids = r.decoded.unknown_ids;
-    info->unknown_headings = r.decoded.unknown_headings;
-    info->id_conflicts = r.decoded.id_conflicts;
-    info->ids_by_elimination = r.decoded.ids_by_elimination;
-    info->radius_px = t->params.radius_px;
-    report_white_balance(t->white_balance, *info);
+    mrt_frame_info out{};
+    out.flags = flags;
+    out.candidates = r.candidates;
+    out.clusters = uint32_t(r.clusters);
+    out.robots = uint32_t(n);
+    std::copy(r.decoded.rejected, r.decoded.rejected + MRT_REJECT_REASONS, out.rejected);
+    out.unknown_ids = r.decoded.unknown_ids;
+    out.unknown_headings = r.decoded.unknown_headings;
+    out.id_conflicts = r.decoded.id_conflicts;
+    out.ids_by_elimination = r.decoded.ids_by_elimination;
+    out.radius_px = t->params.radius_px;
+    report_white_balance(t->white_balance, out);
     std::vector<float> radii;
     for (const auto &f : found) radii.push_back(f.radius);
     if (!radii.empty()) {
       std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-      info->radius_median_px = radii[radii.size() / 2];
+      out.radius_median_px = radii[radii.size() / 2];
     }
+    mrt::write_prefix(info, out, t->params.frame_info_size);
   }
+  t->rejections.clear();
   t->rejections.reserve(r.decoded.rejections.size());
   for (const auto &rej : r.decoded.rejections)
     t->rejections.push_back(
@@ -202,6 +210,8 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
   const mrt::detect::DeviceTimes &dt = r.device;
   t->timings = mrt_timings{dt.upload_ms, dt.segment_ms, dt.sobel_ms, dt.detect_ms, dt.compact_ms,
                            dt.readback_ms, r.cluster_ms, r.decode_ms, ms_since(start)};
+  // MRT_CAPACITY_TOO_SMALL below still tracked this frame: its timings,
+  // rejections and info stand, as the header says.
   t->has_timings = true;
   if (capacity < n)
     return mrt::fail(MRT_CAPACITY_TOO_SMALL, "pose array holds " + std::to_string(capacity) + " but " +
@@ -227,12 +237,14 @@ mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params, mrt_tr
     if (!ctx || !ctx->runtime) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_create: ctx is NULL");
     if (!params) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_create: params is NULL");
     std::string why;
-    mrt_status s = mrt::validate_params(*params, why);
+    mrt_params read;
+    mrt_status s = mrt::read_params(*params, read, why);
+    if (s == MRT_SUCCESS) s = mrt::validate_params(read, why);
     if (s != MRT_SUCCESS) return mrt::fail(s, "mrt_tracker_create: " + why);
     auto t = std::make_unique<mrt_tracker>();
-    t->ctx = ctx;
-    t->params = *params;
-    t->params.stride = mrt::effective_stride(*params);
+    t->runtime = ctx->runtime;
+    t->params = read;
+    t->params.stride = mrt::effective_stride(read);
     // The streaming form where the context's program is a streaming
     // binary (an .aocx, or mrt-clc --stream for PoCL): refused, with
     // MRT_INVALID_BINARY, when it was built for other sizes than params.
@@ -240,15 +252,48 @@ mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params, mrt_tr
     t->white_balance.grid = mrt::decode::make_region_grid(p.width, p.height, p.white_balance ? p.white_balance_cols : 1,
                                                           p.white_balance ? p.white_balance_rows : 1);
     t->white_balance.gains.assign(size_t(t->white_balance.grid.count()), mrt::decode::ChannelGains{});
-    t->radius_unknown = params->radius_px == 0;
+    t->radius_unknown = p.radius_px == 0;
     if (!t->radius_unknown) configure_for_radius(t.get());
-    t->decode_pool = std::make_unique<mrt::decode::WorkerPool>(params->decode_threads);
+    t->decode_pool = std::make_unique<mrt::decode::WorkerPool>(p.decode_threads);
     *out = t.release();
     return MRT_SUCCESS;
   });
 }
 
 void mrt_tracker_destroy(mrt_tracker *tracker) { delete tracker; }
+
+mrt_status mrt_tracker_warm_up(mrt_tracker *t) {
+  return mrt::guard("mrt_tracker_warm_up", [&] {
+    if (!t) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_warm_up: tracker is NULL");
+    // A tracker still measuring its radius has no pipeline yet: the
+    // detector of its first guess launches the same kernels.
+    std::unique_ptr<mrt::detect::FrameDetector> first_guess;
+    mrt::detect::FrameDetector *detector = t->pipeline.get();
+    if (!detector) {
+      mrt_params p = t->params;
+      p.radius_px = mrt::radius_search_steps(t->params).front();
+      p.radius_min_px = p.radius_max_px = 0;
+      first_guess = mrt::detect::make_frame_detector(*t->runtime, mrt::detection_config(p));
+      detector = first_guess.get();
+    }
+    const mrt_params &p = t->params;
+    // Blank: no candidates, so nothing reaches the decoder; kept until the
+    // next frame's upload, as the device may read it in place (PoCL).
+    t->warm_up_frame.assign(size_t(p.stride) * size_t(p.height), 0);
+    detector->upload_frame(t->warm_up_frame.data(), size_t(p.stride), t->warm_up_frame.size());
+    detector->set_white_balance(t->white_balance);
+    std::vector<mrt::detect::RawCandidate> candidates;
+    uint32_t total = 0;
+    mrt::detect::DeviceTimes times;
+    try {
+      detector->run(candidates, total, times);
+    } catch (...) {
+      clFinish(detector->queue());
+      throw;
+    }
+    return MRT_SUCCESS;
+  });
+}
 
 mrt_status mrt_track_frame(mrt_tracker *t, const uint8_t *frame, size_t size, mrt_pose *poses, size_t capacity,
                            size_t *count, mrt_frame_info *info) {
@@ -265,7 +310,9 @@ mrt_status mrt_track_frame(mrt_tracker *t, const uint8_t *frame, size_t size, mr
                                                     " bytes, a " + std::to_string(p.width) + " x " +
                                                     std::to_string(p.height) + " frame with stride " +
                                                     std::to_string(p.stride) + " needs " + std::to_string(need));
-    const Upload upload = [&](mrt::detect::FrameDetector &d) { d.upload_frame(frame, size_t(p.stride), size); };
+    // The frame's own extent, not the caller's size: a larger buffer is
+    // fine, and nothing past the frame is read (nor handed to OpenCL).
+    const Upload upload = [&](mrt::detect::FrameDetector &d) { d.upload_frame(frame, size_t(p.stride), need); };
     mrt::decode::MosaicSource source(frame, p.width, p.height, size_t(p.stride));
     return track_uploaded(t, upload, source, poses, capacity, count, info, start);
   });
@@ -307,7 +354,9 @@ mrt_status mrt_tracker_rejections(const mrt_tracker *t, mrt_rejection *out, size
     if (!out && capacity > 0) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_rejections: out is NULL but capacity > 0");
     const size_t n = t->rejections.size();
     *count = n;
-    std::copy(t->rejections.begin(), t->rejections.begin() + std::min(n, capacity), out);
+    const size_t size = t->params.rejection_size;  // the caller's sizeof(mrt_rejection)
+    for (size_t i = 0; i < std::min(n, capacity); ++i)
+      mrt::write_prefix(reinterpret_cast<char *>(out) + i * size, t->rejections[i], size);
     if (capacity < n)
       return mrt::fail(MRT_CAPACITY_TOO_SMALL, "mrt_tracker_rejections: the array holds " + std::to_string(capacity) +
                                                    " but " + std::to_string(n) + " clusters were rejected");
@@ -316,10 +365,13 @@ mrt_status mrt_tracker_rejections(const mrt_tracker *t, mrt_rejection *out, size
 }
 
 mrt_status mrt_tracker_timings(const mrt_tracker *t, mrt_timings *out) {
-  if (!t || !out) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_timings: NULL argument");
-  if (!t->has_timings) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_timings: no frame tracked yet");
-  *out = t->timings;
-  return MRT_SUCCESS;
+  return mrt::guard("mrt_tracker_timings", [&] {
+    if (!t) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_timings: tracker is NULL");
+    if (!out) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_timings: out is NULL");
+    if (!t->has_timings) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_timings: no frame tracked yet");
+    mrt::write_prefix(out, t->timings, t->params.timings_size);
+    return MRT_SUCCESS;
+  });
 }
 
 }  // extern "C"

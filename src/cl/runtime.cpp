@@ -3,7 +3,9 @@
 
 #include <sys/stat.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "cl/device_select.hpp"
@@ -15,9 +17,13 @@ namespace mrt::cl {
 
 namespace {
 
-bool is_regular_file(const std::string &path) {
+// Throws FileError, naming the file, unless `path` is a regular file.
+void require_regular_file(const std::string &path) {
   struct stat st {};
-  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+  if (stat(path.c_str(), &st) != 0)
+    throw FileError("program binary '" + path + "': " + std::strerror(errno) +
+                    " (a device spec with a '/' or 'binary:' names a program binary file)");
+  if (!S_ISREG(st.st_mode)) throw FileError("program binary '" + path + "' is not a regular file");
 }
 
 Program program_from_source(cl_context ctx, cl_device_id device, const std::string &options) {
@@ -47,7 +53,9 @@ struct LoadedBinary {
 
 LoadedBinary read_binary(const std::string &path) {
   LoadedBinary b;
-  if (!read_file(path, b.bytes) || b.bytes.empty()) throw invalid_binary(path, "empty or unreadable");
+  require_regular_file(path);
+  if (!read_file(path, b.bytes)) throw FileError("program binary '" + path + "' could not be read");
+  if (b.bytes.empty()) throw invalid_binary(path, "empty");
   std::vector<unsigned char> meta;
   if (!read_file(record_path(path), meta))
     throw invalid_binary(path, "no record '" + record_path(path) +
@@ -68,6 +76,12 @@ LoadedBinary read_binary(const std::string &path) {
 
 }  // namespace
 
+std::string binary_path_of_spec(const std::string &spec) {
+  static const std::string kPrefix = "binary:";
+  if (spec.compare(0, kPrefix.size(), kPrefix) == 0) return spec.substr(kPrefix.size());
+  return spec.find('/') != std::string::npos ? spec : std::string();
+}
+
 std::string Runtime::program_options(const DeviceTuning &tuning, const std::string &extra) {
   std::string o = "-cl-std=CL1.2 " + tuning_defines(tuning);
   if (!extra.empty()) o += " " + extra;
@@ -87,7 +101,10 @@ std::unique_ptr<Runtime> Runtime::create(const char *spec_in, const std::string 
     const char *env = std::getenv("MRT_DEVICE");
     if (env) spec = env;
   }
-  const bool binary = is_regular_file(spec);
+  const std::string binary_path = binary_path_of_spec(spec);
+  const bool binary = !binary_path.empty() || spec == "binary:";
+  if (binary && binary_path.empty()) throw FileError("device spec 'binary:' names no file");
+  if (binary) spec = binary_path;
   LoadedBinary bin;
   DeviceEntry entry;
   if (binary) {

@@ -81,4 +81,16 @@ class BuildFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A file the caller named (a program binary) that does not exist or cannot
+// be read: MRT_IO_ERROR at the C boundary, not a device that was not found.
+class FileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The program binary a device spec names, or "" for a device spec: only
+// "binary:FILE" or a path with a '/' in it is a file, so that "pocl" or
+// "gpu" stay devices whatever files the working directory holds.
+std::string binary_path_of_spec(const std::string &spec);
+
 }  // namespace mrt::cl

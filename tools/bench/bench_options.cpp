@@ -147,8 +147,9 @@ per-stage times, latency, throughput, accuracy and mrt's speed-up.
 
 Options:
   --device SPEC     OpenCL device for mrt (see mrt_context_create: cpu, gpu,
-                    pocl, N:M, a name substring); default MRT_DEVICE or the
-                    library's choice
+                    pocl, N:M, a name substring, or a program binary named
+                    by a path with a '/' or binary:FILE); default MRT_DEVICE
+                    or the library's choice
   --sets LIST       comma-separated SIZExROBOTS[b] sets, b = half the rings
                     blue (two colours); default
                     2048x4,2048x16,2048x64,2048x128,2048x256,1024x64,4096x64
