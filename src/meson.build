@@ -52,7 +52,9 @@ libmrt = library('mrt',
   link_whole : [mrt_core, mrt_base],
   link_args : ['-Wl,--version-script=' + libmrt_map],
   link_depends : 'libmrt.map',
-  dependencies : [opencl, opencv, threads],
+  # No OpenCV: nothing in the library uses it (decode/image.hpp), and its
+  # libraries would load X11, GLX, LAPACK and TBB into every embedder.
+  dependencies : [opencl, threads],
   version : meson.project_version(),
   soversion : meson.project_version().split('.')[0],
   gnu_symbol_visibility : 'hidden',

@@ -56,6 +56,9 @@ int main(int argc, char **argv) {
   mrt_tracker *tracker = NULL;
   mrt_status s = mrt_context_create(NULL, &ctx);
   if (s == MRT_SUCCESS) s = mrt_tracker_create(ctx, &params, &tracker);
+  /* Compile the kernels now (PoCL does at first launch) rather than in the
+   * first frame's call. */
+  if (s == MRT_SUCCESS) s = mrt_tracker_warm_up(tracker);
   size_t count = 0, capacity = 64;
   mrt_pose *poses = malloc(capacity * sizeof *poses);
   if (s == MRT_SUCCESS && poses) {
@@ -84,8 +87,9 @@ int main(int argc, char **argv) {
     printf("]}\n");
   }
   free(poses);
-  mrt_tracker_destroy(tracker);
+  /* Either order: a tracker keeps its context's device and kernels alive. */
   mrt_context_destroy(ctx);
+  mrt_tracker_destroy(tracker);
   free(frame);
   return s == MRT_SUCCESS ? 0 : 1;
 }

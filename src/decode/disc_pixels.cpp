@@ -80,7 +80,7 @@ size_t DiscPixels::within(double r) const {
   return bucket_end[b];
 }
 
-void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, const MarkerFrame& f, double max_r,
+void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame& f, double max_r,
                          double core_r, DiscPixels& out) {
   out.dx.clear();
   out.dy.clear();
@@ -95,7 +95,7 @@ void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, const Marker
   out.clipped = 0;
   out.white_clips = false;
   out.noise = 0;
-  const cv::Rect box = valid & cv::Rect(0, 0, raw.cols, raw.rows);
+  const Rect box = valid & Rect(0, 0, raw.cols, raw.rows);
   if (box.empty() || !std::isfinite(f.cx) || !std::isfinite(f.cy) || !(max_r > 0)) return;
   // The disc is an ellipse in the image: its half-extent is max_r over the
   // smaller of the map's two scales.

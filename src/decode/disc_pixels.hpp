@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include <opencv2/core.hpp>
+#include "decode/image.hpp"
 
 #include "decode/marker_frame.hpp"
 
@@ -44,13 +44,13 @@ struct DiscPixels {
   size_t within(double r) const;
 };
 
-// Pixels of `raw` (CV_8UC1, even crop origin: pixel parity is Bayer site
+// Pixels of `raw` (kGray8, even crop origin: pixel parity is Bayer site
 // parity) within `max_r` px of the ring centre in `frame`'s normalised
 // coordinates and inside `valid`, each Bayer site's values divided by its
 // gain (measured within `core_r` px, where no blurred ring colour reaches),
 // with percentile black / white levels (the pentagon covers about a
 // quarter of the disc, white well over half).
-void collect_disc_pixels(const cv::Mat& raw, const cv::Rect& valid, const MarkerFrame& frame, double max_r,
+void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame& frame, double max_r,
                          double core_r, DiscPixels& out);
 
 // Every `step`-th real pixel of `in`, padded again (no radius order).

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cstring>
 
-#include <opencv2/imgproc.hpp>
-
 namespace mrt {
 namespace decode {
 
@@ -46,10 +44,10 @@ MosaicSource::MosaicSource(const uint8_t* const tiles[4], int width, int height,
 }
 
 
-void MosaicSource::copy_crop(int x0, int y0, int w, int h, cv::Mat& out) const {
+void MosaicSource::copy_crop(int x0, int y0, int w, int h, Image& out) const {
   w = std::max(w, 0);
   h = std::max(h, 0);
-  out.create(h, w, CV_8UC1);
+  out.create(h, w, kGray8);
   if (empty()) {
     out.setTo(0);
     return;
@@ -83,16 +81,6 @@ mrt_bayer bayer_at(mrt_bayer frame, int x0, int y0) {
     if (std::equal(shifted, shifted + 4, kLayout[p])) return static_cast<mrt_bayer>(p);
   }
   return frame;
-}
-
-int opencv_bayer_to_bgr(mrt_bayer pattern) {
-  switch (pattern) {
-    case MRT_BAYER_RGGB: return cv::COLOR_BayerBG2BGR;
-    case MRT_BAYER_BGGR: return cv::COLOR_BayerRG2BGR;
-    case MRT_BAYER_GBRG: return cv::COLOR_BayerGR2BGR;
-    case MRT_BAYER_GRBG:
-    default: return cv::COLOR_BayerGB2BGR;
-  }
 }
 
 }  // namespace decode

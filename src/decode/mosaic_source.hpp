@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include <opencv2/core.hpp>
+#include "decode/image.hpp"
 
 #include "mrt/mrt.h"
 
@@ -33,10 +33,10 @@ class MosaicSource {
   // balance statistics read thousands a frame).
   uint8_t at(int x, int y) const { return *row_ptr(y, x); }
 
-  // Fills `out` (CV_8UC1, h x w) with the frame from (x0, y0). Pixels outside
+  // Fills `out` (kGray8, h x w) with the frame from (x0, y0). Pixels outside
   // the frame are mirrored reflect-101, which keeps the Bayer parity, so a
   // crop with even (x0, y0) always has the frame's pattern.
-  void copy_crop(int x0, int y0, int w, int h, cv::Mat& out) const;
+  void copy_crop(int x0, int y0, int w, int h, Image& out) const;
 
  private:
   // Pointer to pixel (x, y); in tiled mode the row continues only up to the
@@ -58,11 +58,6 @@ class MosaicSource {
 // The pattern of a crop whose top-left pixel is (x0, y0) of a frame whose
 // top-left pixel has pattern `frame`: an odd offset swaps columns/rows.
 mrt_bayer bayer_at(mrt_bayer frame, int x0, int y0);
-
-// The OpenCV cvtColor code that demosaics a mosaic of `pattern` to BGR.
-// OpenCV names a pattern by the second row's 2nd and 3rd pixels, so sensor
-// RGGB is OpenCV's "BayerBG".
-int opencv_bayer_to_bgr(mrt_bayer pattern);
 
 }  // namespace decode
 }  // namespace mrt

@@ -71,12 +71,12 @@ struct Chord {
   double half_width = 0;              // the wider run's half chord, px
 };
 
-Chord chord_from_gaps(const std::vector<cv::Point2d>& gaps, const cv::Point2d& motion) {
+Chord chord_from_gaps(const std::vector<Point2d>& gaps, const Point2d& motion) {
   Chord c;
   if (gaps.size() < 2) return c;
   std::vector<double> angle;
   angle.reserve(gaps.size());
-  for (const cv::Point2d& g : gaps) angle.push_back(std::atan2(g.y, g.x));
+  for (const Point2d& g : gaps) angle.push_back(std::atan2(g.y, g.x));
   std::sort(angle.begin(), angle.end());
   // Runs of neighbouring angles, around the circle: start after the widest
   // step between them.
@@ -117,17 +117,17 @@ Chord chord_from_gaps(const std::vector<cv::Point2d>& gaps, const cv::Point2d& m
   runs.resize(2);
   if (runs[1].count < kMinGapRun) return c;
   const double r = std::hypot(gaps[0].x, gaps[0].y);
-  cv::Point2d mid[2];
+  Point2d mid[2];
   double half = 0;
   for (int k = 0; k < 2; ++k) {
     double extent = runs[k].last - runs[k].first;
     if (extent < 0) extent += 2 * M_PI;
     const double centre = runs[k].first + 0.5 * extent;
-    mid[k] = cv::Point2d(r * std::cos(centre), r * std::sin(centre));
+    mid[k] = Point2d(r * std::cos(centre), r * std::sin(centre));
     // One ray's spacing wider than the rays that missed the ring.
     half = std::max(half, 0.5 * r * (extent + 2 * M_PI / 64));
   }
-  const cv::Point2d d = mid[1] - mid[0];
+  const Point2d d = mid[1] - mid[0];
   const double len = std::hypot(d.x, d.y);
   // A chord shorter than the radius cuts the ring's edge only, not the disc.
   if (len < r) return c;
@@ -152,7 +152,7 @@ constexpr double kChordCoreShare = 0.5;
 }  // namespace
 
 OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, double blur_px,
-                            const cv::Point2d& motion, const std::vector<cv::Point2d>& ring_gaps) {
+                            const Point2d& motion, const std::vector<Point2d>& ring_gaps) {
   OccluderMask out;
   const double span = px.white - px.black;
   if (px.count < 24 || !(span > 10) || !(radius > 1)) return out;
@@ -194,22 +194,22 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
   out.dark = static_cast<int>(dark.size());
   // Dark pixels and ring gaps together: a cable shows in both, and a cable
   // along the barcode block shows mostly in the gaps.
-  static thread_local std::vector<cv::Point2d> pts;
+  static thread_local std::vector<Point2d> pts;
   pts.clear();
   for (int i : dark) pts.emplace_back(px.dx[i], px.dy[i]);
-  for (const cv::Point2d& g : ring_gaps) pts.push_back(g);
+  for (const Point2d& g : ring_gaps) pts.push_back(g);
   if (pts.size() < 3) return out;
   // The points' principal axis: a cable when they spread along it and
   // hardly across.
   double mx = 0, my = 0;
-  for (const cv::Point2d& p : pts) {
+  for (const Point2d& p : pts) {
     mx += p.x;
     my += p.y;
   }
   mx /= pts.size();
   my /= pts.size();
   double sxx = 0, sxy = 0, syy = 0;
-  for (const cv::Point2d& p : pts) {
+  for (const Point2d& p : pts) {
     const double ex = p.x - mx, ey = p.y - my;
     sxx += ex * ex;
     sxy += ex * ey;
@@ -219,7 +219,7 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
   double nx = -std::sin(angle), ny = std::cos(angle);  // its normal
   double offset = nx * mx + ny * my;
   double across = 0, along_lo = 1e9, along_hi = -1e9;
-  for (const cv::Point2d& p : pts) {
+  for (const Point2d& p : pts) {
     across = std::max(across, std::abs(nx * p.x + ny * p.y - offset));
     const double t = ny * p.x - nx * p.y;
     along_lo = std::min(along_lo, t);
@@ -275,11 +275,11 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
   return out;
 }
 
-int mask_glints(DiscPixels& px, const cv::Mat& raw, double halo) {
+int mask_glints(DiscPixels& px, const Image& raw, double halo) {
   if (px.clipped == 0 || px.white_clips || raw.empty()) return 0;
   // The clipped pixels' halo, on the crop.
-  static thread_local cv::Mat near;
-  near.create(raw.size(), CV_8UC1);
+  static thread_local Image near;
+  near.create(raw.size(), kGray8);
   near.setTo(0);
   const int reach = static_cast<int>(std::ceil(halo));
   const double halo2 = halo * halo;

@@ -11,7 +11,7 @@
 
 #include <vector>
 
-#include <opencv2/core.hpp>
+#include "decode/image.hpp"
 
 #include "decode/disc_pixels.hpp"
 
@@ -36,14 +36,14 @@ struct OccluderMask {
 // the line even where the cable hides the pentagon (and so the heading the
 // disc's white regions are found from).
 OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, double blur_px,
-                            const cv::Point2d& motion, const std::vector<cv::Point2d>& ring_gaps);
+                            const Point2d& motion, const std::vector<Point2d>& ring_gaps);
 
 // A glint is a bright spot that clips at its heart and brightens its
 // surroundings: where the disc's white itself does not clip (white_clips
 // of DiscPixels), the pixels
 // within `halo` px of a clipped one in `raw` (the crop `px` came from) get
 // weight 0. Returns how many.
-int mask_glints(DiscPixels& px, const cv::Mat& raw, double halo);
+int mask_glints(DiscPixels& px, const Image& raw, double halo);
 
 }  // namespace decode
 }  // namespace mrt

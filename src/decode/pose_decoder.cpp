@@ -18,7 +18,7 @@ namespace {
 
 // Per-thread scratch: decode_pose runs once per robot per frame.
 struct Scratch {
-  cv::Mat raw, balanced, ringness;
+  Image raw, balanced, ringness;
   DiscPixels disc;
 };
 
@@ -133,7 +133,7 @@ void read_cells(const DiscPixels& disc, double R, const HeadingFit& head, const 
   }
 }
 
-MarkerRead read_marker(Scratch& s, const cv::Rect& valid, const RingFit& ring, double R, const DecodeThresholds& th) {
+MarkerRead read_marker(Scratch& s, const Rect& valid, const RingFit& ring, double R, const DecodeThresholds& th) {
   MarkerRead m;
   m.radius = R;
   const MarkerFrame& frame = ring.frame;
@@ -151,7 +151,7 @@ MarkerRead read_marker(Scratch& s, const cv::Rect& valid, const RingFit& ring, d
   HeadingFit head = fit_heading(s.disc, R, tblur);
   // A cable or a glint over the marker: its pixels out, and the heading
   // again without them.
-  static thread_local std::vector<cv::Point2d> gaps;
+  static thread_local std::vector<Point2d> gaps;
   gaps.clear();
   for (int k = 0; k < kRingRays; ++k) {
     if (!((ring.broken_rays >> k) & 1)) continue;
@@ -160,9 +160,9 @@ MarkerRead read_marker(Scratch& s, const cv::Rect& valid, const RingFit& ring, d
   }
   if (head.ok) {
     const OccluderMask occluder =
-        mask_occluders(s.disc, R, head.heading, ring.blur.sigma, cv::Point2d(tblur.motion_x, tblur.motion_y), gaps);
+        mask_occluders(s.disc, R, head.heading, ring.blur.sigma, Point2d(tblur.motion_x, tblur.motion_y), gaps);
     if (occluder.line)
-      for (const cv::Point2d& g : gaps)
+      for (const Point2d& g : gaps)
         m.cable_gaps += std::abs(occluder.line_nx * g.x + occluder.line_ny * g.y - occluder.line_offset) <=
                         occluder.half_width + kCableGapSlackPx;
     if (occluder.masked > 0) {
@@ -245,27 +245,27 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   // The ring colour is read white balanced. The disc is not: its reading
   // measures each site's own white and black (collect_disc_pixels), and
   // balancing would only move a clipped channel's flat white.
-  const cv::Mat* ring_colours = &s.raw;
+  const Image* ring_colours = &s.raw;
   if (cfg.white_balance && !cfg.white_balance->identity()) {
     s.raw.copyTo(s.balanced);
     apply_white_balance(s.balanced, x0, y0, cfg.bayer, *cfg.white_balance);
     ring_colours = &s.balanced;
   }
-  const cv::Rect valid = cv::Rect(-x0, -y0, src.width(), src.height()) & cv::Rect(0, 0, size, size);
+  const Rect valid = Rect(-x0, -y0, src.width(), src.height()) & Rect(0, 0, size, size);
   // Ringness straight from the mosaic, first only around the start, which
   // is all the first narrow pass reads; the whole crop when the ring is off
   // the start or of another size.
   const double sx = cluster.x - x0, sy = cluster.y - y0;
-  const cv::Rect near = near_ring_box(sx, sy, radii);
+  const Rect near = near_ring_box(sx, sy, radii);
   // Outside `near` the first pass leaves the ringness as it was: 0 here, not
   // an earlier crop's. Something reads past `near` (a noise frame balanced by
   // white balance gains gave a pose or none by what malloc left there);
   // until it is found, what it reads is at least always the same.
-  s.ringness.create(s.raw.size(), CV_8UC4);
-  s.ringness.setTo(cv::Scalar::all(0));
+  s.ringness.create(s.raw.size(), kQuad8);
+  s.ringness.setTo(0);
   ringness_from_mosaic(*ring_colours, cfg.bayer, cluster.color, s.ringness, &near);
   // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
-  const cv::Rect inner = valid & cv::Rect(1, 1, size - 2, size - 2);
+  const Rect inner = valid & Rect(1, 1, size - 2, size - 2);
   RingFit ring = fit_ring(s.ringness, inner & near, radii, sx, sy, false);
   if (ring.needs_wide) {
     ringness_from_mosaic(*ring_colours, cfg.bayer, cluster.color, s.ringness);

@@ -36,7 +36,7 @@ struct Pass {
   double radius = 0;  // R the pass was cast for
 };
 
-Pass cast_and_fit(const cv::Mat& ringness, const cv::Rect& inside, const RaySpan& span, double radius, int rounds) {
+Pass cast_and_fit(const Image& ringness, const Rect& inside, const RaySpan& span, double radius, int rounds) {
   Pass p;
   p.radius = radius;
   cast_rays(ringness, inside, span, p.scan);
@@ -44,7 +44,7 @@ Pass cast_and_fit(const cv::Mat& ringness, const cv::Rect& inside, const RaySpan
   return p;
 }
 
-Pass narrow_pass(const cv::Mat& ringness, const cv::Rect& inside, double radius, double ox, double oy) {
+Pass narrow_pass(const Image& ringness, const Rect& inside, double radius, double ox, double oy) {
   RaySpan span;
   span.origin_x = ox;
   span.origin_y = oy;
@@ -65,7 +65,7 @@ class FirstPassMemo {
  public:
   // The pass kept for (cx, cy, nominal) on `read`, if those pixels of
   // `ringness` are still the ones it read; forgotten either way.
-  bool take(const cv::Mat& ringness, const cv::Rect& read, double cx, double cy, double nominal, Pass& out) {
+  bool take(const Image& ringness, const Rect& read, double cx, double cy, double nominal, Pass& out) {
     if (!held_) return false;
     held_ = false;
     if (cx != cx_ || cy != cy_ || nominal != nominal_ || read != read_ || !same_pixels(ringness)) return false;
@@ -73,7 +73,7 @@ class FirstPassMemo {
     return true;
   }
 
-  void keep(const cv::Mat& ringness, const cv::Rect& read, double cx, double cy, double nominal, Pass&& pass) {
+  void keep(const Image& ringness, const Rect& read, double cx, double cy, double nominal, Pass&& pass) {
     held_ = true;
     cx_ = cx;
     cy_ = cy;
@@ -87,7 +87,7 @@ class FirstPassMemo {
   }
 
  private:
-  bool same_pixels(const cv::Mat& ringness) const {
+  bool same_pixels(const Image& ringness) const {
     for (int y = 0; y < read_.height; ++y)
       if (std::memcmp(&pixels_[static_cast<size_t>(y) * read_.width], ringness.ptr<uint32_t>(read_.y + y) + read_.x,
                       sizeof(uint32_t) * read_.width) != 0)
@@ -97,7 +97,7 @@ class FirstPassMemo {
 
   bool held_ = false;
   double cx_ = 0, cy_ = 0, nominal_ = 0;
-  cv::Rect read_;
+  Rect read_;
   std::vector<uint32_t> pixels_;
   Pass pass_;
 };
@@ -130,7 +130,7 @@ MRT_SIMD_CLONES void disc_row_ringness(const uint32_t* __restrict row, int x0, i
   out.pixels += pixels;
 }
 
-DiscRingness disc_ringness(const cv::Mat& ringness, const cv::Rect& inside, double cx, double cy, double r) {
+DiscRingness disc_ringness(const Image& ringness, const Rect& inside, double cx, double cy, double r) {
   DiscRingness out;
   const int x0 = std::max(inside.x, static_cast<int>(cx - r));
   const int x1 = std::min(inside.x + inside.width - 1, static_cast<int>(cx + r) + 1);
@@ -151,30 +151,30 @@ double fitted_radius(const RingEllipses& e) {
 
 }  // namespace
 
-cv::Rect near_ring_box(double cx, double cy, const RadiusRange& radii) {
+Rect near_ring_box(double cx, double cy, const RadiusRange& radii) {
   // The first narrow pass reaches kNarrowLast R from the start, and
   // bilinear sampling one pixel beyond.
   const double reach = kNarrowLast * radii.nominal + 2;
   const int x0 = static_cast<int>(std::floor(cx - reach)), y0 = static_cast<int>(std::floor(cy - reach));
   const int x1 = static_cast<int>(std::ceil(cx + reach)), y1 = static_cast<int>(std::ceil(cy + reach));
-  return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+  return Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
 }
 
-RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, const RadiusRange& radii, double cx, double cy,
+RingFit fit_ring(const Image& ringness, const Rect& valid, const RadiusRange& radii, double cx, double cy,
                  bool wide_search) {
   RingFit fit;
   fit.rays_total = kRingRays;
-  if (ringness.empty() || ringness.type() != CV_8UC4 || !(radii.nominal > 1) || !std::isfinite(cx) ||
+  if (ringness.empty() || ringness.type() != kQuad8 || !(radii.nominal > 1) || !std::isfinite(cx) ||
       !std::isfinite(cy))
     return fit;
-  const cv::Rect inside = valid & cv::Rect(0, 0, ringness.cols, ringness.rows);
+  const Rect inside = valid & Rect(0, 0, ringness.cols, ringness.rows);
   if (inside.width < 4 || inside.height < 4) return fit;
   const double r_lo = std::max(1.0, std::min(radii.min, radii.nominal));
   const double r_hi = std::max(radii.max, radii.nominal);
 
   // The detector's centre is usually within a pixel or two: one narrow
   // pass at the nominal size mostly suffices.
-  const cv::Rect first_read = inside & near_ring_box(cx, cy, radii);
+  const Rect first_read = inside & near_ring_box(cx, cy, radii);
   Pass pass;
   if (!first_pass_memo().take(ringness, first_read, cx, cy, radii.nominal, pass))
     pass = narrow_pass(ringness, inside, radii.nominal, cx, cy);

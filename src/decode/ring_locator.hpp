@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-#include <opencv2/core.hpp>
+#include "decode/image.hpp"
 
 #include "decode/blur_model.hpp"
 #include "decode/marker_frame.hpp"
@@ -41,14 +41,14 @@ struct RingFit {
 };
 
 // The pixels the first narrow pass from (cx, cy) reads.
-cv::Rect near_ring_box(double cx, double cy, const RadiusRange& radii);
+Rect near_ring_box(double cx, double cy, const RadiusRange& radii);
 
-// `ringness` is ringness_from_mosaic's (CV_8UC4); `valid` is the rectangle
+// `ringness` is ringness_from_mosaic's (kQuad8); `valid` is the rectangle
 // of it that holds frame pixels; (cx, cy) the detector's centre in crop
 // pixels. With wide_search = false only a narrow pass at the nominal radius
 // from (cx, cy) runs, and needs_wide is set when the ring is off the start
 // or of another size, which needs the ringness of the whole crop.
-RingFit fit_ring(const cv::Mat& ringness, const cv::Rect& valid, const RadiusRange& radii, double cx, double cy,
+RingFit fit_ring(const Image& ringness, const Rect& valid, const RadiusRange& radii, double cx, double cy,
                  bool wide_search);
 
 }  // namespace decode

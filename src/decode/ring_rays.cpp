@@ -10,14 +10,16 @@
 namespace mrt {
 namespace decode {
 
+constexpr double kPi = 3.14159265358979323846;
+
 namespace {
 
 struct RayDirections {
   double dx[kRingRays], dy[kRingRays];
   RayDirections() {
     for (int k = 0; k < kRingRays; ++k) {
-      dx[k] = std::cos(2 * CV_PI * k / kRingRays);
-      dy[k] = std::sin(2 * CV_PI * k / kRingRays);
+      dx[k] = std::cos(2 * kPi * k / kRingRays);
+      dy[k] = std::sin(2 * kPi * k / kRingRays);
     }
   }
 };
@@ -106,7 +108,7 @@ int ring_run_peak(const float* p, int n, float weak, float strong) {
 double ray_dx(int k) { return kRayDir.dx[k]; }
 double ray_dy(int k) { return kRayDir.dy[k]; }
 
-void cast_rays(const cv::Mat& img, const cv::Rect& valid, const RaySpan& span, RayScan& out) {
+void cast_rays(const Image& img, const Rect& valid, const RaySpan& span, RayScan& out) {
   out.origin_x = span.origin_x;
   out.origin_y = span.origin_y;
   out.level = 0;

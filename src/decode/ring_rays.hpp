@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include <opencv2/core.hpp>
+#include "decode/image.hpp"
 
 namespace mrt {
 namespace decode {
@@ -51,9 +51,9 @@ struct RayScan {
 };
 
 // Casts the rays of `span` over `ringness` (ringness_from_mosaic's
-// neighbourhoods, CV_8UC4), sampling only inside `valid` (rays stop where
+// neighbourhoods, kQuad8), sampling only inside `valid` (rays stop where
 // they leave it, so mirrored border pixels never count).
-void cast_rays(const cv::Mat& ringness, const cv::Rect& valid, const RaySpan& span, RayScan& out);
+void cast_rays(const Image& ringness, const Rect& valid, const RaySpan& span, RayScan& out);
 
 // Unit direction of ray k.
 double ray_dx(int k);

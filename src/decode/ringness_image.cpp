@@ -10,17 +10,6 @@
 namespace mrt {
 namespace decode {
 
-void ringness_image(const cv::Mat& bgr, int color, cv::Mat& out) {
-  // Saturating 8-bit arithmetic: negative ringness (the other colours) is
-  // as good as 0 for finding the ring, and OpenCV vectorises all of it.
-  static thread_local cv::Mat planes[3], others, diff;
-  cv::split(bgr, planes);
-  const int ring = color == 1 ? 0 : 2;  // B or R plane
-  cv::max(planes[1], planes[color == 1 ? 2 : 0], others);
-  cv::subtract(planes[ring], others, diff);
-  diff.convertTo(out, CV_32F);
-}
-
 namespace {
 
 // Colours of a pattern's 2 x 2 block, row-major: 0 R, 1 G, 2 B.
@@ -127,18 +116,18 @@ constexpr int kRingnessStep = 16, kQuadStep = 16;
 
 }  // namespace
 
-void ringness_from_mosaic(const cv::Mat& raw, mrt_bayer pattern, int color, cv::Mat& out,
-                          const cv::Rect* roi) {
-  out.create(raw.size(), CV_8UC4);
+void ringness_from_mosaic(const Image& raw, mrt_bayer pattern, int color, Image& out,
+                          const Rect* roi) {
+  out.create(raw.size(), kQuad8);
   const int w = raw.cols, h = raw.rows;
-  if (raw.empty() || raw.type() != CV_8UC1) {
+  if (raw.empty() || raw.type() != kGray8) {
     out.setTo(0);
     return;
   }
   const int* layout = kBayerLayout[std::clamp(static_cast<int>(pattern), 0, 3)];
   const int ring_colour = color == 1 ? 2 : 0;
-  const cv::Rect all(0, 0, w, h);
-  const cv::Rect box = roi ? (*roi & all) : all;
+  const Rect all(0, 0, w, h);
+  const Rect box = roi ? (*roi & all) : all;
   if (box.empty()) return;
   // Neighbourhoods of columns [qa, qb) read ringness columns [qa, qb], of
   // which the interior ones [ra, rb) are computed; the crop's outer pixels

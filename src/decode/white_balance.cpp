@@ -71,12 +71,12 @@ int RegionGrid::region_of(int x, int y) const {
   return row * cols + col;
 }
 
-cv::Rect RegionGrid::bounds(int i) const {
+Rect RegionGrid::bounds(int i) const {
   const int col = i % cols, row = i / cols;
   const int x0 = col * region_width, y0 = row * region_height;
   const int x1 = col == cols - 1 ? width : std::min(width, x0 + region_width);
   const int y1 = row == rows - 1 ? height : std::min(height, y0 + region_height);
-  return cv::Rect(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+  return Rect(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
 }
 
 RegionGrid make_region_grid(int width, int height, int cols, int rows) {
@@ -117,7 +117,7 @@ std::vector<ChannelGains> grey_world_gains(const MosaicSource& src, mrt_bayer ba
   const auto& lg = log_bins();
   std::vector<int> red_hist(kBins), blue_hist(kBins);
   for (int i = 0; i < grid.count(); ++i) {
-    const cv::Rect box = grid.bounds(i) & cv::Rect(0, 0, src.width(), src.height());
+    const Rect box = grid.bounds(i) & Rect(0, 0, src.width(), src.height());
     std::fill(red_hist.begin(), red_hist.end(), 0);
     std::fill(blue_hist.begin(), blue_hist.end(), 0);
     int cells = 0;
@@ -149,7 +149,7 @@ std::vector<ChannelGains> grey_world_gains(const MosaicSource& src, mrt_bayer ba
   return out;
 }
 
-void apply_white_balance(cv::Mat& raw, int x0, int y0, mrt_bayer bayer, const WhiteBalance& wb) {
+void apply_white_balance(Image& raw, int x0, int y0, mrt_bayer bayer, const WhiteBalance& wb) {
   if (wb.gains.empty() || wb.identity()) return;
   const int* colours = kSiteColours[std::clamp(int(bayer), 0, 3)];
   const RegionGrid& g = wb.grid;

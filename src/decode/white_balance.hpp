@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <opencv2/core.hpp>
+#include "decode/image.hpp"
 
 #include "decode/mosaic_source.hpp"
 #include "mrt/mrt.h"
@@ -61,7 +61,7 @@ struct RegionGrid {
   // nearest region.
   int region_of(int x, int y) const;
   // The pixel span [x0, x1) x [y0, y1) of region i, inside the frame.
-  cv::Rect bounds(int i) const;
+  Rect bounds(int i) const;
 };
 
 // cols x rows regions of about width / cols x height / rows pixels, their
@@ -98,7 +98,7 @@ std::vector<ChannelGains> grey_world_gains(const MosaicSource& src, mrt_bayer ba
 // Balances a raw crop whose top-left pixel is frame pixel (x0, y0), even,
 // with the frame's pattern `bayer`: each site times its colour's gain of the
 // region it lies in (clipped at 255). Does nothing where wb is identity.
-void apply_white_balance(cv::Mat& raw, int x0, int y0, mrt_bayer bayer, const WhiteBalance& wb);
+void apply_white_balance(Image& raw, int x0, int y0, mrt_bayer bayer, const WhiteBalance& wb);
 
 }  // namespace decode
 }  // namespace mrt

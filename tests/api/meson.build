@@ -10,3 +10,16 @@ test_abi_c = executable('test_abi_c', files('test_abi_c.c'),
   c_args : ['-std=c11', '-Werror'],
   dependencies : [mrt_dep])
 test('api-abi-c', test_abi_c, env : test_env, suite : 'api', timeout : 120)
+
+# libmrt links no OpenCV (nor X11, GLX, LAPACK, TBB), and its .pc needs no
+# opencv4.pc: readelf, ldd and pkg-config on the built library.
+test('libmrt-deps', python,
+  args : [files('check_libmrt_deps.py'), libmrt.full_path(),
+          meson.project_build_root() / 'meson-private' / 'mrt.pc'],
+  depends : libmrt, suite : 'api', timeout : 60)
+
+# The marker contract mrt.h cites, installed with it, is the project's.
+test('docs-marker', python,
+  args : [files('check_marker_copy.py'), meson.project_source_root() / 'docs' / 'marker.md',
+          testdata_dir / '..' / 'MARKER.md'],
+  suite : 'api', timeout : 30)

@@ -2,8 +2,8 @@
 # sample frames and, with our renderer, on every ID at many headings.
 decode_test_src = files('test_support.cpp', 'test_clustering.cpp', 'test_mosaic_source.cpp',
                         'test_duplicates.cpp', 'test_id_elimination.cpp', 'test_cluster_split.cpp', 'test_decoder_samples.cpp', 'test_ringness.cpp',
-                        'test_ring_locator.cpp', 'test_white_balance.cpp')
-decode_test_deps = [catch_dep, mrt_decode_dep, json]
+                        'test_ring_locator.cpp', 'test_white_balance.cpp', 'test_image.cpp')
+decode_test_deps = [catch_dep, mrt_decode_opencv_dep, json]
 if is_variable('render_dep')
   decode_test_src += files('test_decoder_rendered.cpp')
   decode_test_deps += render_dep

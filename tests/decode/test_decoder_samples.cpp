@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "decode/decode_all.hpp"
+#include "decode/opencv_reference.hpp"
 #include "decode/pose_decoder.hpp"
 #include "robot_once.hpp"
 #include "test_support.hpp"

@@ -3,9 +3,12 @@
 #include <vector>
 
 #include "decode/mosaic_source.hpp"
+#include "decode/opencv_reference.hpp"
 
 using mrt::decode::bayer_at;
 using mrt::decode::MosaicSource;
+using mrt::decode::cv_view;
+using mrt::decode::Image;
 
 namespace {
 
@@ -43,7 +46,7 @@ TEST_CASE("mosaic source: one buffer and four tiles give the same crops", "[deco
   REQUIRE(four.height() == H);
   for (int y0 : {-10, -1, 0, 13, 20, 40, 60})
     for (int x0 : {-12, -3, 0, 17, 30, 50, 70}) {
-      cv::Mat a, b;
+      Image a, b;
       one.copy_crop(x0, y0, 20, 14, a);
       four.copy_crop(x0, y0, 20, 14, b);
       REQUIRE(a.rows == 14);
@@ -60,7 +63,7 @@ TEST_CASE("mosaic source: one buffer and four tiles give the same crops", "[deco
 TEST_CASE("mosaic source: reflect-101 keeps the Bayer parity", "[decode][mosaic]") {
   const std::vector<uint8_t> frame = numbered(16, 16);
   const MosaicSource src(frame.data(), 16, 16, 16);
-  cv::Mat crop;
+  Image crop;
   src.copy_crop(-6, -6, 40, 40, crop);
   for (int r = 0; r < 40; ++r)
     for (int c = 0; c < 40; ++c) {
@@ -72,12 +75,12 @@ TEST_CASE("mosaic source: reflect-101 keeps the Bayer parity", "[decode][mosaic]
 }
 
 TEST_CASE("mosaic source: bad input never crashes", "[decode][mosaic]") {
-  cv::Mat crop;
+  Image crop;
   const MosaicSource none;
   CHECK(none.empty());
   none.copy_crop(0, 0, 4, 4, crop);
   CHECK(crop.rows == 4);
-  CHECK(cv::countNonZero(crop) == 0);
+  CHECK(cv::countNonZero(cv_view(crop)) == 0);
   const MosaicSource bad(static_cast<const uint8_t*>(nullptr), 10, 10, 10);
   CHECK(bad.empty());
   const uint8_t* null_tiles[4] = {nullptr, nullptr, nullptr, nullptr};
@@ -85,7 +88,7 @@ TEST_CASE("mosaic source: bad input never crashes", "[decode][mosaic]") {
   const std::vector<uint8_t> px(4, 9);
   const MosaicSource tiny(px.data(), 1, 1, 1);
   tiny.copy_crop(-100, -100, 5, 5, crop);
-  CHECK(cv::countNonZero(crop == 9) == 25);
+  CHECK(cv::countNonZero(cv_view(crop) == 9) == 25);
   tiny.copy_crop(0, 0, -3, 2, crop);
   CHECK(crop.empty());
 }

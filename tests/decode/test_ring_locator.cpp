@@ -18,8 +18,8 @@ namespace {
 // start.
 struct Crop {
   int x0 = 0, y0 = 0;
-  cv::Mat raw, ringness;
-  cv::Rect valid;
+  Image raw, ringness;
+  Rect valid;
   double sx = 0, sy = 0;  // the start, crop px
 };
 
@@ -28,7 +28,7 @@ Crop crop_from(const MosaicSource& src, int x0, int y0, int size, double sx, dou
   c.x0 = x0;
   c.y0 = y0;
   src.copy_crop(x0, y0, size, size, c.raw);
-  c.valid = cv::Rect(-x0, -y0, src.width(), src.height()) & cv::Rect(1, 1, size - 2, size - 2);
+  c.valid = Rect(-x0, -y0, src.width(), src.height()) & Rect(1, 1, size - 2, size - 2);
   c.sx = sx;
   c.sy = sy;
   return c;
@@ -76,7 +76,7 @@ TEST_CASE("ring locator: the wide search reuses the first pass only on the pixel
     for (size_t i = 0; i + 1 < f.robots.size(); ++i) {
       const auto& robot = f.robots[i];
       Crop c = crop_at(src, robot.x + k.offset_r * f.radius, robot.y, radii);
-      const cv::Rect near = near_ring_box(c.sx, c.sy, radii);
+      const Rect near = near_ring_box(c.sx, c.sy, radii);
       ringness_from_mosaic(c.raw, f.bayer, 0, c.ringness, &near);
       if (!fit_ring(c.ringness, c.valid & near, radii, c.sx, c.sy, false).needs_wide) continue;
       ++kept;

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "decode/mosaic_source.hpp"
+#include "decode/opencv_reference.hpp"
 #include "decode/ringness_image.hpp"
 
 using namespace mrt::decode;
@@ -16,7 +17,7 @@ namespace {
 
 // Neighbourhood pixels that disagree with the ringness they hold: byte k
 // of (x, y) is the ringness of (x + (k & 1), y + (k >> 1)), 0 beyond the crop.
-int bad_neighbourhoods(const cv::Mat& quads, const cv::Rect& where) {
+int bad_neighbourhoods(const Image& quads, const Rect& where) {
   int bad = 0;
   for (int y = where.y; y < where.y + where.height; ++y)
     for (int x = where.x; x < where.x + where.width; ++x) {
@@ -45,12 +46,14 @@ TEST_CASE("ringness from the mosaic equals the demosaiced ringness", "[decode][r
           for (int x = 0; x < size.width; ++x)
             raw.at<uint8_t>(y, x) = static_cast<uint8_t>(
                 (y + x) % 7 == 0 ? byte(rng) : ((x & 1) ? 200 : 40) + ((y & 1) ? -30 : 20) + byte(rng) % 9);
-        cv::Mat bgr, want, got;
+        cv::Mat bgr, want;
         cv::cvtColor(raw, bgr, opencv_bayer_to_bgr(static_cast<mrt_bayer>(pattern)));
-        ringness_image(bgr, color, want);
-        ringness_from_mosaic(raw, static_cast<mrt_bayer>(pattern), color, got);
-        REQUIRE(got.size() == raw.size());
-        REQUIRE(got.type() == CV_8UC4);
+        opencv_ringness_image(bgr, color, want);
+        Image got;
+        ringness_from_mosaic(image_from(raw), static_cast<mrt_bayer>(pattern), color, got);
+        REQUIRE(got.rows == raw.rows);
+        REQUIRE(got.cols == raw.cols);
+        REQUIRE(got.type() == kQuad8);
         int bad = 0, outer = 0;
         for (int y = 0; y < size.height; ++y)
           for (int x = 0; x < size.width; ++x) {
@@ -63,7 +66,7 @@ TEST_CASE("ringness from the mosaic equals the demosaiced ringness", "[decode][r
         INFO("size " << size.width << "x" << size.height << " pattern " << pattern << " colour " << color);
         CHECK(bad == 0);
         CHECK(outer == 0);
-        CHECK(bad_neighbourhoods(got, cv::Rect(0, 0, size.width, size.height)) == 0);
+        CHECK(bad_neighbourhoods(got, Rect(0, 0, size.width, size.height)) == 0);
       }
     }
   }
@@ -72,28 +75,29 @@ TEST_CASE("ringness from the mosaic equals the demosaiced ringness", "[decode][r
 TEST_CASE("ringness from the mosaic inside a rectangle equals the whole crop's there", "[decode][ringness]") {
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> byte(0, 255);
-  cv::Mat raw(66, 66, CV_8UC1);
+  Image raw(66, 66, kGray8);
   for (int y = 0; y < raw.rows; ++y)
     for (int x = 0; x < raw.cols; ++x) raw.at<uint8_t>(y, x) = static_cast<uint8_t>(byte(rng));
   // Inside, at the crop's edges, wider than the crop, a column, empty.
-  const cv::Rect rois[] = {{11, 9, 44, 44}, {0, 0, 20, 17}, {50, 40, 16, 26},
+  const Rect rois[] = {{11, 9, 44, 44}, {0, 0, 20, 17}, {50, 40, 16, 26},
                            {-5, 3, 80, 7},  {33, 0, 1, 66}, {5, 5, 0, 0}};
   for (int pattern = 0; pattern < 4; ++pattern) {
-    for (const cv::Rect& roi : rois) {
-      cv::Mat whole, part(raw.size(), CV_8UC4, cv::Scalar::all(7));
+    for (const Rect& roi : rois) {
+      Image whole, part(raw.size(), kQuad8);
+      part.setTo(7);
       ringness_from_mosaic(raw, static_cast<mrt_bayer>(pattern), 0, whole);
       ringness_from_mosaic(raw, static_cast<mrt_bayer>(pattern), 0, part, &roi);
-      const cv::Rect in = roi & cv::Rect(0, 0, raw.cols, raw.rows);
-      const uint32_t untouched = 0x07070707u;  // the Scalar::all(7) it was filled with
+      const Rect in = roi & Rect(0, 0, raw.cols, raw.rows);
+      const uint32_t untouched = 0x07070707u;  // the setTo(7) it was filled with
       int bad = 0, outside_rows = 0;
       for (int y = 0; y < raw.rows; ++y)
         for (int x = 0; x < raw.cols; ++x) {
           const uint32_t got = ringness_quad(part, x, y);
-          if (in.contains(cv::Point(x, y)) && got != ringness_quad(whole, x, y)) ++bad;
+          if (in.contains(x, y) && got != ringness_quad(whole, x, y)) ++bad;
           // Rows outside the rectangle are left as they were.
           if ((y < in.y || y >= in.y + in.height) && got != untouched) ++outside_rows;
         }
-      INFO("pattern " << pattern << " roi " << roi);
+      INFO("pattern " << pattern << " roi " << roi.x << "," << roi.y << " " << roi.width << "x" << roi.height);
       CHECK(bad == 0);
       CHECK(outside_rows == 0);
     }

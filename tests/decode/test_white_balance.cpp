@@ -80,7 +80,8 @@ TEST_CASE("balancing a crop scales each site by its own region's gain of its col
   WhiteBalance wb;
   wb.grid = make_region_grid(256, 128, 2, 1);  // regions x < 128 and x >= 128
   wb.gains = {ChannelGains{kGainOne * 2, kGainOne, kGainOne / 2}, ChannelGains{}};
-  cv::Mat crop(6, 8, CV_8UC1, cv::Scalar(100));
+  Image crop(6, 8, kGray8);
+  crop.setTo(100);
   crop.at<uint8_t>(0, 1) = 200;  // a red site (GRBG row 0, odd column) that clips at 255
   apply_white_balance(crop, 124, -2, MRT_BAYER_GRBG, wb);  // columns 124..131, rows -2..3 (mirrored rows)
   for (int r = 0; r < crop.rows; ++r)
@@ -97,7 +98,9 @@ TEST_CASE("balancing a crop scales each site by its own region's gain of its col
   WhiteBalance ones;
   ones.grid = wb.grid;
   ones.gains.resize(2);
-  cv::Mat same(4, 4, CV_8UC1, cv::Scalar(77));
+  Image same(4, 4, kGray8);
+  same.setTo(77);
   apply_white_balance(same, 0, 0, MRT_BAYER_GRBG, ones);
-  CHECK(cv::countNonZero(same != 77) == 0);
+  for (int r = 0; r < same.rows; ++r)
+    for (int c = 0; c < same.cols; ++c) CHECK(int(same.at<uint8_t>(r, c)) == 77);
 }

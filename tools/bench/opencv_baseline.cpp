@@ -8,6 +8,7 @@
 #include "decode/clustering.hpp"
 #include "decode/decode_all.hpp"
 #include "decode/mosaic_source.hpp"
+#include "decode/opencv_reference.hpp"
 
 namespace mrt::bench {
 namespace {
