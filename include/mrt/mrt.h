@@ -412,7 +412,8 @@ MRT_API mrt_status mrt_track_frame(mrt_tracker *tracker, const uint8_t *frame, s
 /* As mrt_track_frame, for four camera tiles laid 2 x 2 (0 top-left,
  * 1 top-right, 2 bottom-left, 3 bottom-right), each width/2 x height/2 of
  * the tracker's parameters, with `tile_stride` bytes per row and `tile_size`
- * readable bytes each. The caller does not merge them: the tiles are copied
+ * readable bytes each: at least tile_stride * (height/2 - 1) + width/2, else
+ * MRT_INVALID_BUFFER_SIZE; more is fine and is not read. The caller does not merge them: the tiles are copied
  * straight into their quadrant of the device frame, so robots on a seam are
  * seen whole, once. width/2 and height/2 must be even. */
 MRT_API mrt_status mrt_track_tiles(mrt_tracker *tracker, const uint8_t *const tiles[4],
