@@ -226,6 +226,43 @@ typedef struct mrt_params {
 MRT_API void mrt_params_default_sized(mrt_params *params, size_t struct_size);
 
 /* ----------------------------------------------------------------------- */
+/* Devices: what mrt_context_create can open.                               */
+
+typedef enum mrt_device_kind {
+  MRT_DEVICE_KIND_OTHER = 0,
+  MRT_DEVICE_KIND_CPU = 1,
+  MRT_DEVICE_KIND_GPU = 2,
+  MRT_DEVICE_KIND_ACCELERATOR = 3 /* FPGAs and other CL_DEVICE_TYPE_ACCELERATOR */
+} mrt_device_kind;
+
+/* One OpenCL device. Names longer than their field are cut to fit
+ * (always NUL-terminated). */
+typedef struct mrt_device_info {
+  char spec[32];          /* "N:M": mrt_context_create(spec) opens this device */
+  char platform[128];     /* platform name, as the driver gives it */
+  char device[128];       /* device name */
+  mrt_device_kind kind;
+  int platform_index;     /* N of spec: platforms in enumeration order */
+  int device_index;       /* M of spec: the platform's devices in order */
+} mrt_device_info;
+
+/* The smallest element size mrt_device_list_sized takes (spec only). */
+#define MRT_DEVICE_INFO_MIN_SIZE 32
+
+/* Every OpenCL device of every platform, in enumeration order, as elements
+ * info_size bytes apart (sizeof(mrt_device_info) as the caller was
+ * compiled; only that much of each is written). Fills out[0 .. min(*count,
+ * capacity)) and sets *count to the number of devices; MRT_CAPACITY_TOO_SMALL
+ * when capacity < *count, so capacity 0 (out may then be NULL) asks how
+ * many. No platform at all is MRT_SUCCESS with *count 0. Call it through
+ * mrt_device_list(). */
+MRT_API mrt_status mrt_device_list_sized(mrt_device_info *out, size_t capacity, size_t *count,
+                                         size_t info_size);
+static inline mrt_status mrt_device_list(mrt_device_info *out, size_t capacity, size_t *count) {
+  return mrt_device_list_sized(out, capacity, count, sizeof(mrt_device_info));
+}
+
+/* ----------------------------------------------------------------------- */
 /* Context: one OpenCL device, its queue and its built kernels.             */
 
 typedef struct mrt_context mrt_context;
