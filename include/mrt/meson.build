@@ -8,4 +8,4 @@ mrt_version_conf.set('MRT_VERSION_PATCH', version_parts[2])
 mrt_version_conf.set('MRT_VERSION_STRING', meson.project_version())
 mrt_version_h = configure_file(input : 'mrt_version.h.in', output : 'mrt_version.h',
   configuration : mrt_version_conf,
-  install : true, install_dir : get_option('includedir') / 'mrt')
+  install : true, install_dir : get_option('includedir') / 'mrt', install_tag : 'devel')
