@@ -1,5 +1,9 @@
+# The one place the version is written: mrt_version.h (MRT_VERSION_*) and
+# the soname (libmrt.so.MAJOR) come from it. Bump the minor for additions,
+# the major for anything that breaks a program built against an older header
+# (README.md, "Versions and ABI").
 project('mrt', ['c', 'cpp'],
-  version : '0.1.0',
+  version : '1.0.0',
   license : 'MIT',
   meson_version : '>= 1.0',
   default_options : ['cpp_std=c++17', 'c_std=c11', 'warning_level=2',
@@ -25,6 +29,7 @@ protobuf_c = dependency('libprotobuf-c', required : get_option('publish').disabl
 python = import('python').find_installation('python3')
 
 public_inc = include_directories('include')
+subdir('include/mrt')
 
 subdir('kernels')
 subdir('src')
@@ -40,6 +45,8 @@ if get_option('python').enabled()
 endif
 
 install_headers('include/mrt/mrt.h', subdir : 'mrt')
+# The marker contract the header cites, installed beside the library's docs.
+install_data('docs/marker.md', install_dir : get_option('datadir') / 'doc' / 'mrt', install_tag : 'doc')
 pkg = import('pkgconfig')
 pkg.generate(libmrt,
   name : 'mrt',

@@ -38,6 +38,7 @@ mrt_core = static_library('mrt_core',
     'detect/stream_detection_pipeline.cpp',
     'api/params.cpp',
     'api/context.cpp',
+    'api/device_list.cpp',
     'api/tracker.cpp',
     'api/filter.cpp',
   ) + [kernel_sources_cpp],
@@ -55,9 +56,11 @@ libmrt = library('mrt',
   link_whole : [mrt_core, mrt_base],
   link_args : ['-Wl,--version-script=' + libmrt_map],
   link_depends : 'libmrt.map',
-  dependencies : [opencl, opencv, threads],
+  # No OpenCV: nothing in the library uses it (decode/image.hpp), and its
+  # libraries would load X11, GLX, LAPACK and TBB into every embedder.
+  dependencies : [opencl, threads],
   version : meson.project_version(),
-  soversion : '0',
+  soversion : meson.project_version().split('.')[0],
   gnu_symbol_visibility : 'hidden',
   install : true)
 mrt_dep = declare_dependency(link_with : libmrt, include_directories : public_inc)

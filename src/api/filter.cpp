@@ -1,7 +1,10 @@
 // mrt_filter_*: the C boundary of the multi-robot filter (src/track/).
 // Everything the caller gives is checked here, before the filter changes,
 // so a bad call leaves the tracks as they were.
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -13,6 +16,8 @@ struct mrt_filter {
   explicit mrt_filter(const mrt::track::FilterConfig &config) : table(config) {}
   mrt::track::TrackTable table;
   std::vector<mrt::track::Measurement> frame;  // reused from call to call
+  std::vector<mrt_pose> poses;                 // the caller's poses in this header's struct
+  size_t pose_size = sizeof(mrt_pose), track_size = sizeof(mrt_track);  // the caller's strides
   bool has_update = false;
 };
 
@@ -65,6 +70,23 @@ FilterConfig config_from(const mrt_filter_params &p) {
   c.id_switch_ratio = p.id_switch_ratio;
   c.id_mismatch_cost = p.id_mismatch_cost;
   return c;
+}
+
+// One size field against its struct: the caller's sizeof of an older or the
+// same header.
+std::string size_problem(const char *field, size_t size, size_t min, size_t own) {
+  if (size >= min && size <= own && size % 4 == 0) return {};
+  return std::string(field) + " is " + std::to_string(size) +
+         ": it must be sizeof of the struct in the mrt.h the program was compiled with, " + std::to_string(min) +
+         ".." + std::to_string(own) + " bytes and a multiple of 4, as mrt_filter_params_default() sets it" +
+         (size > own ? " (was the program compiled against a newer mrt.h than this library?)" : "");
+}
+
+std::string sizes_problem(const mrt_filter_params &p) {
+  std::string m = size_problem("struct_size", p.struct_size, MRT_FILTER_PARAMS_MIN_SIZE, sizeof(mrt_filter_params));
+  if (m.empty()) m = size_problem("pose_size", p.pose_size, MRT_FILTER_POSE_MIN_SIZE, sizeof(mrt_pose));
+  if (m.empty()) m = size_problem("track_size", p.track_size, MRT_FILTER_TRACK_MIN_SIZE, sizeof(mrt_track));
+  return m;
 }
 
 // An empty string, or what is wrong with the first bad field.
@@ -148,8 +170,16 @@ mrt_track track_out(const mrt::track::TrackTable &table, const mrt::track::Track
 
 extern "C" {
 
-void mrt_filter_params_default(mrt_filter_params *params) {
-  if (params) *params = params_from(FilterConfig{});
+void mrt_filter_params_default_sized(mrt_filter_params *params, size_t struct_size) {
+  if (!params || struct_size < MRT_FILTER_PARAMS_MIN_SIZE) return;
+  mrt_filter_params d = params_from(FilterConfig{});
+  d.struct_size = std::min(struct_size, sizeof d);
+  d.pose_size = sizeof(mrt_pose);
+  d.track_size = sizeof(mrt_track);
+  std::memcpy(params, &d, d.struct_size);
+  if (struct_size > sizeof d)
+    std::memset(reinterpret_cast<unsigned char *>(params) + sizeof d, 0, struct_size - sizeof d);
+  params->struct_size = struct_size;
 }
 
 mrt_status mrt_filter_create(const mrt_filter_params *params, mrt_filter **out) {
@@ -157,9 +187,16 @@ mrt_status mrt_filter_create(const mrt_filter_params *params, mrt_filter **out) 
     if (!out) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_create: out is NULL");
     *out = nullptr;
     if (!params) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_create: params is NULL");
-    const std::string problem = params_problem(*params);
+    std::string problem = sizes_problem(*params);
     if (!problem.empty()) return mrt::fail(MRT_INVALID_PARAMETER, "mrt_filter_create: " + problem);
-    *out = new mrt_filter(config_from(*params));
+    // The caller's fields, the defaults past its struct_size.
+    mrt_filter_params own = params_from(FilterConfig{});
+    std::memcpy(&own, params, params->struct_size);
+    problem = params_problem(own);
+    if (!problem.empty()) return mrt::fail(MRT_INVALID_PARAMETER, "mrt_filter_create: " + problem);
+    *out = new mrt_filter(config_from(own));
+    (*out)->pose_size = params->pose_size;
+    (*out)->track_size = params->track_size;
     return MRT_SUCCESS;
   });
 }
@@ -177,13 +214,18 @@ mrt_status mrt_filter_update(mrt_filter *filter, const mrt_pose *poses, size_t c
       return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: timestamp_s " + std::to_string(timestamp_s) +
                                               " is not after the last update's " +
                                               std::to_string(filter->table.time_s()));
+    // The caller's poses, pose_size bytes apart (its header's mrt_pose).
+    const size_t stride = filter->pose_size, taken = std::min(stride, sizeof(mrt_pose));
+    filter->poses.assign(count, mrt_pose{});
+    for (size_t i = 0; i < count; ++i)
+      std::memcpy(&filter->poses[i], reinterpret_cast<const unsigned char *>(poses) + i * stride, taken);
     for (size_t i = 0; i < count; ++i) {
-      const std::string problem = pose_problem(poses[i], i);
+      const std::string problem = pose_problem(filter->poses[i], i);
       if (!problem.empty()) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: " + problem);
     }
     filter->frame.resize(count);
     for (size_t i = 0; i < count; ++i) {
-      const mrt_pose &p = poses[i];
+      const mrt_pose &p = filter->poses[i];
       filter->frame[i] = mrt::track::Measurement{p.x, p.y, p.heading, p.id, enum_value(p.color) == MRT_COLOR_BLUE ? 1 : 0,
                                                   p.confidence};
     }
@@ -202,7 +244,11 @@ mrt_status mrt_filter_tracks(const mrt_filter *filter, mrt_track *out, size_t ca
     const auto &tracks = filter->table.tracks();
     const size_t n = tracks.size();
     *count = n;
-    for (size_t i = 0; i < n && i < capacity; ++i) out[i] = track_out(filter->table, tracks[i]);
+    const size_t stride = filter->track_size, written = std::min(stride, sizeof(mrt_track));
+    for (size_t i = 0; i < n && i < capacity; ++i) {
+      const mrt_track t = track_out(filter->table, tracks[i]);
+      std::memcpy(reinterpret_cast<unsigned char *>(out) + i * stride, &t, written);
+    }
     if (capacity < n)
       return mrt::fail(MRT_CAPACITY_TOO_SMALL, "mrt_filter_tracks: the array holds " + std::to_string(capacity) +
                                                    " but there are " + std::to_string(n) + " tracks");
