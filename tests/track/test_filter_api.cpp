@@ -1,6 +1,7 @@
 // Bad input to every mrt_filter_* call: the right status, a message naming
 // the field, no crash, and a filter left as it was.
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -258,4 +259,82 @@ TEST_CASE("a robot reversed by a wall within one frame keeps its track and ID") 
     CHECK(std::fabs(tr[0].y - y) < 1.0);
     if (k >= bounce_frame + 3) CHECK(std::fabs(tr[0].vy + speed) < 0.1 * speed);
   }
+}
+
+TEST_CASE("filter structs can grow: an older, smaller pose and track still work; bad sizes are refused") {
+  // An "old" program's pose: the fields up to confidence (no radius), and
+  // its tracks up to hits (no confirmed, id_support).
+  struct OldPose {
+    float x, y, heading;
+    int id;
+    mrt_color color;
+    float confidence;
+  };
+  struct OldTrack {
+    uint32_t track;
+    int id;
+    mrt_color color;
+    float x, y, heading, vx, vy, omega, visibility, age_s, since_seen_s;
+    uint32_t hits;
+  };
+  mrt_filter_params p;
+  mrt_filter_params_default(&p);
+  CHECK(p.struct_size == sizeof(mrt_filter_params));
+  CHECK(p.pose_size == sizeof(mrt_pose));
+  CHECK(p.track_size == sizeof(mrt_track));
+  p.pose_size = sizeof(OldPose);
+  p.track_size = sizeof(OldTrack);
+  mrt_filter *f = nullptr;
+  REQUIRE(mrt_filter_create(&p, &f) == MRT_SUCCESS);
+  OldPose poses[2] = {{100, 100, 0, 3, MRT_COLOR_RED, 0.9f}, {200, 100, 0, 4, MRT_COLOR_RED, 0.9f}};
+  for (int k = 0; k < 5; ++k) {
+    poses[0].x = poses[1].x = float(100 + 5 * k);
+    poses[1].x += 100;
+    REQUIRE(mrt_filter_update(f, reinterpret_cast<const mrt_pose *>(poses), 2, k / 30.0) == MRT_SUCCESS);
+  }
+  // One more element than the tracks: the guard must stay untouched.
+  OldTrack out[3];
+  std::memset(out, 0xab, sizeof out);
+  size_t n = 0;
+  REQUIRE(mrt_filter_tracks(f, reinterpret_cast<mrt_track *>(out), 2, &n) == MRT_SUCCESS);
+  REQUIRE(n == 2);
+  CHECK(out[0].id == 3);
+  CHECK(out[1].id == 4);
+  CHECK(std::fabs(out[0].x - 120) < 0.5f);
+  CHECK(std::fabs(out[1].x - 220) < 0.5f);
+  CHECK(out[0].hits == 5);
+  const unsigned char *guard = reinterpret_cast<const unsigned char *>(&out[2]);
+  for (size_t i = 0; i < sizeof(OldTrack); ++i) CHECK(guard[i] == 0xab);
+  mrt_filter_destroy(f);
+
+  const struct {
+    const char *field;
+    void (*spoil)(mrt_filter_params &);
+  } bad[] = {
+      {"struct_size", [](mrt_filter_params &q) { q.struct_size = 0; }},
+      {"struct_size", [](mrt_filter_params &q) { q.struct_size = sizeof(mrt_filter_params) + 8; }},
+      {"pose_size", [](mrt_filter_params &q) { q.pose_size = 4; }},
+      {"pose_size", [](mrt_filter_params &q) { q.pose_size = sizeof(mrt_pose) + 4; }},
+      {"track_size", [](mrt_filter_params &q) { q.track_size = 6; }},
+  };
+  for (const auto &b : bad) {
+    mrt_filter_params q;
+    mrt_filter_params_default(&q);
+    b.spoil(q);
+    INFO(b.field);
+    f = reinterpret_cast<mrt_filter *>(0x1);
+    CHECK(mrt_filter_create(&q, &f) == MRT_INVALID_PARAMETER);
+    CHECK(f == nullptr);
+    CHECK(error_names(b.field));
+  }
+  // A params struct of an older header: the fields past its struct_size
+  // take their defaults.
+  mrt_filter_params older;
+  std::memset(&older, 0, sizeof older);
+  mrt_filter_params_default_sized(&older, offsetof(mrt_filter_params, gate_sigmas));
+  older.pose_size = sizeof(mrt_pose);
+  older.track_size = sizeof(mrt_track);
+  CHECK(older.gate_sigmas == 0);  // not written: past the old struct
+  REQUIRE(mrt_filter_create(&older, &f) == MRT_SUCCESS);
+  mrt_filter_destroy(f);
 }
