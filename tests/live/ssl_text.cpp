@@ -10,22 +10,33 @@
 
 namespace live_test {
 
-SslFrame decode_with_protoc(const std::vector<uint8_t>& packet, const std::string& scratch) {
+namespace {
+
+// protoc --decode=MESSAGE of one packet, with the .proto that $PROTO_ENV
+// names: the independent decoder both packet kinds are checked with.
+std::string protoc_decode(const std::vector<uint8_t>& packet, const std::string& scratch, const char* message,
+                          const char* proto_env) {
   {
     std::ofstream out(scratch, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(packet.data()),
-              static_cast<std::streamsize>(packet.size()));
+    out.write(reinterpret_cast<const char*>(packet.data()), static_cast<std::streamsize>(packet.size()));
   }
-  const std::filesystem::path proto = env_or_die("MRT_SSL_PROTO");
-  const std::string cmd = "'" + env_or_die("MRT_PROTOC") + "' --decode=SSL_WrapperPacket --proto_path='" +
-                          proto.parent_path().string() + "' '" + proto.filename().string() +
-                          "' < '" + scratch + "'";
+  const std::filesystem::path proto = env_or_die(proto_env);
+  const std::string cmd = "'" + env_or_die("MRT_PROTOC") + "' --decode=" + message + " --proto_path='" +
+                          proto.parent_path().string() + "' '" + proto.filename().string() + "' < '" + scratch +
+                          "'";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) throw std::runtime_error("cannot run " + cmd);
   std::string text;
   char buf[4096];
   for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
   if (::pclose(p) != 0) throw std::runtime_error("protoc failed on the packet: " + cmd);
+  return text;
+}
+
+}  // namespace
+
+SslFrame decode_with_protoc(const std::vector<uint8_t>& packet, const std::string& scratch) {
+  const std::string text = protoc_decode(packet, scratch, "SSL_WrapperPacket", "MRT_SSL_PROTO");
 
   SslFrame f;
   std::istringstream in(text);
@@ -70,21 +81,7 @@ SslFrame decode_with_protoc(const std::vector<uint8_t>& packet, const std::strin
 }
 
 std::string decode_tracked_with_protoc(const std::vector<uint8_t>& packet, const std::string& scratch) {
-  {
-    std::ofstream out(scratch, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(packet.data()), static_cast<std::streamsize>(packet.size()));
-  }
-  const std::filesystem::path proto = env_or_die("MRT_SSL_TRACKED_PROTO");
-  const std::string cmd = "'" + env_or_die("MRT_PROTOC") + "' --decode=TrackerWrapperPacket --proto_path='" +
-                          proto.parent_path().string() + "' '" + proto.filename().string() + "' < '" + scratch +
-                          "'";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) throw std::runtime_error("cannot run " + cmd);
-  std::string text;
-  char buf[4096];
-  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
-  if (::pclose(p) != 0) throw std::runtime_error("protoc failed on the packet: " + cmd);
-  return text;
+  return protoc_decode(packet, scratch, "TrackerWrapperPacket", "MRT_SSL_TRACKED_PROTO");
 }
 
 }  // namespace live_test
