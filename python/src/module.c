@@ -38,7 +38,46 @@ static PyObject *py_set_dtypes(PyObject *m, PyObject *args) {
   Py_RETURN_NONE;
 }
 
+static const char *device_kind_name(mrt_device_kind kind) {
+  switch (kind) {
+    case MRT_DEVICE_KIND_CPU: return "cpu";
+    case MRT_DEVICE_KIND_GPU: return "gpu";
+    case MRT_DEVICE_KIND_ACCELERATOR: return "accelerator";
+    default: return "other";
+  }
+}
+
+static PyObject *py_devices(PyObject *m, PyObject *unused) {
+  (void)m, (void)unused;
+  size_t count = 0;
+  mrt_status s = mrt_device_list(NULL, 0, &count);
+  if (s != MRT_SUCCESS && s != MRT_CAPACITY_TOO_SMALL) return mrtpy_raise_status(s);
+  mrt_device_info *info = count ? PyMem_Calloc(count, sizeof *info) : NULL;
+  if (count && !info) return PyErr_NoMemory();
+  size_t filled = count;
+  if (count) {
+    s = mrt_device_list(info, count, &filled);
+    if (s != MRT_SUCCESS) {
+      PyMem_Free(info);
+      return mrtpy_raise_status(s);
+    }
+  }
+  PyObject *out = PyList_New(0);
+  for (size_t i = 0; out && i < filled; ++i) {
+    PyObject *d = Py_BuildValue("{s:s,s:s,s:s,s:s,s:i,s:i}", "spec", info[i].spec, "platform", info[i].platform,
+                                "device", info[i].device, "kind", device_kind_name(info[i].kind),
+                                "platform_index", info[i].platform_index, "device_index", info[i].device_index);
+    if (!d || PyList_Append(out, d) < 0) Py_CLEAR(out);
+    Py_XDECREF(d);
+  }
+  PyMem_Free(info);
+  return out;
+}
+
 static PyMethodDef module_methods[] = {
+    {"devices", py_devices, METH_NOARGS,
+     "devices() -> list of dicts (spec, platform, device, kind, platform_index, device_index): every\n"
+     "OpenCL device (mrt_device_list); Tracker(device=d['spec']) opens one."},
     {"version", py_version, METH_NOARGS, "version() -> the linked libmrt's version string (mrt_version_string)"},
     {"default_params", py_default_params, METH_NOARGS,
      "default_params() -> dict of every mrt_params field as mrt_params_default() sets it"},

@@ -288,7 +288,24 @@ static PyObject *tracker_shape(tracker_object *self, void *closure) {
   return Py_BuildValue("(ii)", self->params.height, self->params.width);
 }
 
+static PyObject *tracker_warm_up(tracker_object *self, PyObject *unused) {
+  (void)unused;
+  if (check_ready(self) < 0) return NULL;
+  lock_tracker(self);
+  mrt_status s;
+  Py_BEGIN_ALLOW_THREADS
+  s = mrt_tracker_warm_up(self->handle);
+  Py_END_ALLOW_THREADS
+  unlock_tracker(self);
+  if (s != MRT_SUCCESS) return mrtpy_raise_status(s);
+  Py_RETURN_NONE;
+}
+
 static PyMethodDef tracker_methods[] = {
+    {"warm_up", (PyCFunction)tracker_warm_up, METH_NOARGS,
+     "warm_up()\n\nRuns every kernel the tracker uses once on a blank frame (mrt_tracker_warm_up), so\n"
+     "that the first real frame does not pay the driver's first-launch compile (PoCL: seconds on a\n"
+     "cold cache). Leaves frame_info, timings and rejections as they were."},
     {"track", (PyCFunction)tracker_track, METH_O,
      "track(frame) -> poses\n\nTracks one arena frame: a 2-D uint8 array of (height, width), any strides, or a\n"
      "buffer of stride * (height - 1) + width bytes. Returns a structured array of mrt.POSE_DTYPE\n"
