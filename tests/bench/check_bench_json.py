@@ -74,7 +74,7 @@ def main():
         fail("set size/robots wrong")
     mrt = s["mrt"]
     st = mrt["stages_ms"]
-    for k in ("upload", "segment", "sobel", "detect", "compact", "readback", "cluster", "decode"):
+    for k in ("upload", "segment", "sobel", "detect", "compact", "readback", "cluster", "decode", "filter"):
         number(st, k, "mrt.stages_ms", 0.0)
     # Profiling events must have measured something on the device.
     if number(mrt, "device_ms", "mrt", 0.0) <= 0:

@@ -68,6 +68,10 @@ mrt_params params_for(const FrameSet& set) {
   p.num_colors = set.spec.two_colors ? 2 : 1;
   // Room for every robot of the largest sets without truncation.
   if (p.max_robots < 2 * set.spec.robots) p.max_robots = 2 * set.spec.robots;
+  // A set with more robots than IDs (64 per colour) wears each ID several
+  // times, as the renderer lays it out: unique_ids would take every
+  // repeated ID for a misread and report it unknown (ID 0 % at 2048x256).
+  if (set.spec.robots > 64 * p.num_colors) p.unique_ids = 0;
   return p;
 }
 

@@ -99,15 +99,17 @@ void print_table(std::ostream& out, const BenchRun& run) {
   out << fmt("run:     %d timed frames per measurement after %d warm-up, %d distinct frames per set, seed %llu\n\n",
              o.reps, o.warmup, o.frames, o.seed);
 
-  out << "mrt: per-stage means (ms; device stages from OpenCL profiling events, host stages from a steady clock)\n";
-  out << fmt("%-11s %6s %7s %6s %6s %7s %8s %7s %7s %6s | %7s %7s %7s\n", "set", "upload", "segment", "sobel",
-             "detect", "compact", "readback", "device", "cluster", "decode", "lat.avg", "lat.med", "lat.max");
+  out << "mrt: per-stage means (ms; device stages from OpenCL profiling events, host stages from a steady clock;\n"
+         "     filter: mrt_filter_update on the set's robots, after the frame and not in its latency)\n";
+  out << fmt("%-11s %6s %7s %6s %6s %7s %8s %7s %7s %6s %6s | %7s %7s %7s\n", "set", "upload", "segment", "sobel",
+             "detect", "compact", "readback", "device", "cluster", "decode", "filter", "lat.avg", "lat.med",
+             "lat.max");
   for (const SetResult& s : run.sets) {
     const MrtResult& r = s.mrt;
-    out << fmt("%-11s %6.2f %7.2f %6.2f %6.2f %7.2f %8.2f %7.2f %7.2f %6.2f | %7.2f %7.2f %7.2f\n",
+    out << fmt("%-11s %6.2f %7.2f %6.2f %6.2f %7.2f %8.2f %7.2f %7.2f %6.2f %6.3f | %7.2f %7.2f %7.2f\n",
                s.spec.name().c_str(), r.upload_ms, r.segment_ms, r.sobel_ms, r.detect_ms, r.compact_ms,
-               r.readback_ms, r.device_ms(), r.cluster_ms, r.decode_ms, r.latency_ms.mean, r.latency_ms.median,
-               r.latency_ms.max);
+               r.readback_ms, r.device_ms(), r.cluster_ms, r.decode_ms, r.filter_ms, r.latency_ms.mean,
+               r.latency_ms.median, r.latency_ms.max);
   }
 
   for (const SetResult& s : run.sets)
@@ -207,6 +209,7 @@ std::string format_json(const BenchRun& run) {
                    {"readback", r.readback_ms},
                    {"cluster", r.cluster_ms},
                    {"decode", r.decode_ms},
+                   {"filter", r.filter_ms},
                    {"total", r.total_ms}}},
                  {"device_ms", r.device_ms()},
                  {"latency_ms", stat_json(r.latency_ms)},

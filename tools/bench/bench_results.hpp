@@ -39,6 +39,9 @@ struct MrtResult {
   // Means over the timed frames of mrt_tracker_timings.
   double upload_ms = 0, segment_ms = 0, sobel_ms = 0, detect_ms = 0, compact_ms = 0, readback_ms = 0;
   double cluster_ms = 0, decode_ms = 0, total_ms = 0;
+  // Host: the track filter's update on the set's robots (MrtSetRunner), not
+  // part of total_ms (mrt_track_frame's own).
+  double filter_ms = 0;
   double device_ms() const {
     return upload_ms + segment_ms + sobel_ms + detect_ms + compact_ms + readback_ms;
   }

@@ -1,5 +1,6 @@
 #include "mrt_runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -55,6 +56,12 @@ MrtSetRunner::MrtSetRunner(mrt_context* ctx, const FrameSet& set, const BenchOpt
     workers_.push_back(std::move(w));
   }
   scored_.assign(set.frames.size(), false);
+  mrt_filter_params fp;
+  mrt_filter_params_default(&fp);
+  mrt_filter* f = nullptr;
+  const mrt_status fs = mrt_filter_create(&fp, &f);
+  if (fs != MRT_SUCCESS) fail("mrt_filter_create", fs);
+  filter_.reset(f);
   // Warm-up: first enqueues, first touch of buffers, decoder thread start-up.
   for (auto& w : workers_)
     for (int i = 0; i < o.warmup; ++i) {
@@ -84,6 +91,12 @@ void MrtSetRunner::latency_rep(int i) {
   clu_.push_back(tm.cluster_ms);
   dec_.push_back(tm.decode_ms);
   tot_.push_back(tm.total_ms);
+  if (filter_poses_.empty()) filter_poses_.assign(w.poses.begin(), w.poses.begin() + std::min(n, w.poses.size()));
+  filter_time_s_ += 1.0 / 30;
+  const Clock::time_point f0 = Clock::now();
+  const mrt_status fs = mrt_filter_update(filter_.get(), filter_poses_.data(), filter_poses_.size(), filter_time_s_);
+  filt_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - f0).count());
+  if (fs != MRT_SUCCESS) fail("mrt_filter_update", fs);
   cand_ += info.candidates;
   clus_ += info.clusters;
   flags_ |= info.flags;
@@ -159,6 +172,7 @@ MrtResult MrtSetRunner::result() const {
   r.cluster_ms = summarize(clu_).mean;
   r.decode_ms = summarize(dec_).mean;
   r.total_ms = summarize(tot_).mean;
+  r.filter_ms = summarize(filt_).mean;
   r.candidates = cand_ / reps;
   r.clusters = clus_ / reps;
   r.flags = flags_;

@@ -36,7 +36,14 @@ class MrtSetRunner {
   const FrameSet& set_;
   BenchOptions options_;
   std::vector<std::unique_ptr<Worker>> workers_;
-  std::vector<double> lat_, up_, seg_, sob_, det_, cmp_, rb_, clu_, dec_, tot_;
+  std::vector<double> lat_, up_, seg_, sob_, det_, cmp_, rb_, clu_, dec_, tot_, filt_;
+  // The track filter (mrt_filter_update) on the first frame's poses every
+  // repetition, at 30 fps: the set's frames are separate scenes, not a
+  // sequence, so the robots stand still, but each update does all of a
+  // moving frame's work (predict, gate, assign, update, ID vote).
+  std::unique_ptr<mrt_filter, void (*)(mrt_filter*)> filter_{nullptr, mrt_filter_destroy};
+  std::vector<mrt_pose> filter_poses_;
+  double filter_time_s_ = 0;
   std::vector<bool> scored_;
   mrt::tools::Scorer scorer_;
   double cand_ = 0, clus_ = 0;
