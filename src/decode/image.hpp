@@ -115,9 +115,15 @@ class Image {
     return ptr<T>(y)[x];
   }
 
-  // Every byte of every pixel set to `value` (0 clears).
+  // Every byte of every pixel set to `value` (0 clears). Row by row, not in
+  // one memset: above a few kB glibc's memset switches to `rep stosb`, which
+  // callgrind counts as one instruction per byte, so one call over a
+  // decoder's ~20 kB crop read as 20 k instructions a robot in the decode
+  // budget (scripts/check-instruction-budget.sh) where row-sized fills are a
+  // few vector stores each, on the CPU as in the count.
   void setTo(uint8_t value) {
-    if (data) std::memset(data, value, step * size_t(rows));
+    if (!data) return;
+    for (int y = 0; y < rows; ++y) std::memset(data + size_t(y) * step, value, step);
   }
   void copyTo(Image& out) const {
     out.create(rows, cols, type_);

@@ -266,7 +266,7 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   // white balance gains gave a pose or none by what malloc left there);
   // until it is found, what it reads is at least always the same.
   s.ringness.create(s.raw.size(), kQuad8);
-  s.ringness.setTo(0);  // one memset (OpenCV's generic setTo cost ~10 k instructions here)
+  s.ringness.setTo(0);  // (OpenCV's generic setTo cost ~10 k instructions here)
   ringness_from_mosaic(*ring_colours, cfg.bayer, cluster.color, s.ringness, &near);
   // Demosaiced values on the crop's outer pixel are extrapolated: keep off it.
   const Rect inner = valid & Rect(1, 1, size - 2, size - 2);
