@@ -5,10 +5,12 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <regex>
@@ -35,6 +37,31 @@ constexpr int kRobots = 16;
 const ArenaScenes& scenes() {
   static const ArenaScenes s = render_scenes(kTile, kRobots, 3, kFps, 4242);
   return s;
+}
+
+// Two JSON values equal but for numbers one or two units apart in their
+// last printed digit (3 decimals): the tracks of mrt-live and of
+// mrt-replay on its recording come from the same filter on the same poses
+// and times, but under ThreadSanitizer mrt-live is another build (no SIMD
+// clones, other float contraction) than mrt-replay, and a velocity or
+// angular rate then rounds the other way now and then.
+bool json_close(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    return std::fabs(x - y) <= 2.5e-3 + 1e-6 * std::max(std::fabs(x), std::fabs(y));
+  }
+  if (a.type() != b.type() || a.size() != b.size()) return false;
+  if (a.is_array()) {
+    for (size_t i = 0; i < a.size(); ++i)
+      if (!json_close(a[i], b[i])) return false;
+    return true;
+  }
+  if (a.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (!b.contains(it.key()) || !json_close(it.value(), b[it.key()])) return false;
+    return true;
+  }
+  return a == b;
 }
 
 std::vector<std::string> live_command(const std::vector<std::string>& extra) {
@@ -418,8 +445,10 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
       INFO("frame " << i);
       CHECK(again[i]["source"] == lines[i]["source"]);
       CHECK(again[i]["robots"] == lines[i]["robots"]);
-      // --track: timed by the recording's capture times, the same tracks.
-      CHECK(again[i]["tracks"] == lines[i]["tracks"]);
+      // --track: timed by the recording's capture times, the same tracks
+      // (track numbers, IDs, flags exactly; numbers to the printed digit).
+      INFO("live tracks " << lines[i]["tracks"].dump() << "\nreplayed " << again[i]["tracks"].dump());
+      CHECK(json_close(again[i]["tracks"], lines[i]["tracks"]));
       CHECK(meta[i]["cameras"] == lines[i]["cameras"]);
     }
     CHECK(read_text(rec + "/session.json").find("--tiles") != std::string::npos);
