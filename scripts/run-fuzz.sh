@@ -19,10 +19,22 @@ CXX="${CXX_FUZZ:-clang++}"
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
        -fno-sanitize-recover=undefined -DCL_TARGET_OPENCL_VERSION=120
        -DMRT_NO_SIMD_CLONES
-       -Iinclude -Isrc -Itools -Itools/common -Itools/replay $(pkg-config --cflags opencv4))
+       -I"$out/gen" -Iinclude -Isrc -Itools -Itools/common -Itools/replay $(pkg-config --cflags opencv4))
 libs=($(pkg-config --libs opencv4) $(pkg-config --libs OpenCL) -pthread)
+# The version header mrt.h includes, generated from its template with the
+# version meson.build holds, as include/mrt/meson.build does.
+mkdir -p "$out/gen/mrt"
+version=$(meson introspect meson.build --projectinfo |
+  python3 -c 'import json, sys; print(json.load(sys.stdin)["version"])')
+IFS=. read -r v_major v_minor v_patch <<<"$version"
+sed -e "s/@MRT_VERSION_MAJOR@/$v_major/" -e "s/@MRT_VERSION_MINOR@/$v_minor/" \
+    -e "s/@MRT_VERSION_PATCH@/$v_patch/" -e "s/@MRT_VERSION_STRING@/$version/" \
+    include/mrt/mrt_version.h.in > "$out/gen/mrt/mrt_version.h.new"
+cmp -s "$out/gen/mrt/mrt_version.h.new" "$out/gen/mrt/mrt_version.h" ||
+  mv "$out/gen/mrt/mrt_version.h.new" "$out/gen/mrt/mrt_version.h"
+rm -f "$out/gen/mrt/mrt_version.h.new"
+grep -q "@" "$out/gen/mrt/mrt_version.h" && { echo "run-fuzz: mrt_version.h left a @VAR@ unset" >&2; exit 1; }
 # The kernels, embedded as the meson build does (src/meson.build).
-mkdir -p "$out/gen"
 kernels=(kernels/prelude.cl kernels/segment.cl kernels/sobel.cl kernels/csw.cl kernels/cht.cl
          kernels/compact.cl kernels/stream_channels.cl kernels/stream_pipeline.cl)
 python3 scripts/embed_kernels.py "$out/gen/kernel_sources.cpp.new" "${kernels[@]}"

@@ -164,6 +164,8 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
     std::stable_sort(found.begin(), found.end(), more_confident);
     found.resize(size_t(t->params.max_robots));
     flags |= MRT_FLAG_ROBOTS_TRUNCATED;
+    // The frame's counts are of the robots reported (info.robots).
+    mrt::decode::count_id_outcomes(r.decoded);
   }
   const size_t n = found.size();
   // The caller's array takes the most confident robots, reported by id then x.

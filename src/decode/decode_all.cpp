@@ -11,6 +11,16 @@
 namespace mrt {
 namespace decode {
 
+void count_id_outcomes(FrameDecode& frame) {
+  frame.unknown_ids = frame.unknown_headings = frame.id_conflicts = frame.ids_by_elimination = 0;
+  for (const DecodedPose& p : frame.poses) {
+    frame.unknown_ids += p.id < 0;
+    frame.unknown_headings += std::isnan(p.heading);
+    frame.id_conflicts += p.id_conflict && p.id < 0;
+    frame.ids_by_elimination += p.id_by_elimination;
+  }
+}
+
 FrameDecode decode_all(const MosaicSource& src, const DecoderConfig& cfg, const std::vector<Cluster>& clusters,
                        WorkerPool& pool) {
   const size_t n = clusters.size();
@@ -44,16 +54,13 @@ FrameDecode decode_all(const MosaicSource& src, const DecoderConfig& cfg, const 
     ++out.rejected[MRT_REJECT_DUPLICATE];
   }
   if (cfg.unique_ids) {
-    out.id_conflicts = static_cast<uint32_t>(resolve_id_conflicts(out.poses));
-    out.ids_by_elimination = static_cast<uint32_t>(assign_ids_by_elimination(out.poses, cfg.thresholds));
+    resolve_id_conflicts(out.poses);
+    assign_ids_by_elimination(out.poses, cfg.thresholds);
   }
   std::sort(out.poses.begin(), out.poses.end(), [](const DecodedPose& a, const DecodedPose& b) {
     return std::tie(a.id, a.x, a.y, a.heading) < std::tie(b.id, b.x, b.y, b.heading);
   });
-  for (const DecodedPose& p : out.poses) {
-    out.unknown_ids += p.id < 0;
-    out.unknown_headings += std::isnan(p.heading);
-  }
+  count_id_outcomes(out);
   return out;
 }
 

@@ -30,6 +30,12 @@ struct FrameDecode {
   uint32_t ids_by_elimination = 0;                 // IDs given because the others the cells allow are held
 };
 
+// Sets unknown_ids, unknown_headings, id_conflicts (poses whose read ID a
+// conflict took and that stayed unknown) and ids_by_elimination from
+// frame.poses: called by decode_all, and again by whoever drops poses after
+// it (max_robots), so the counts are always of the poses that remain.
+void count_id_outcomes(FrameDecode& frame);
+
 // Decodes each cluster (threads: 0 = hardware concurrency), drops clusters
 // that are not markers and duplicates (closer than 0.5 R). The result does
 // not depend on the thread count.

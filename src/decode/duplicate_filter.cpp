@@ -71,6 +71,7 @@ int resolve_id_conflicts(std::vector<DecodedPose>& poses) {
       DecodedPose& p = poses[claim[k]];
       p.id = MRT_ID_UNKNOWN;
       p.id_evidence = 0;
+      p.id_conflict = true;
       ++cleared;
     }
   }

@@ -64,6 +64,7 @@ int assign_ids_by_elimination(std::vector<DecodedPose>& poses, const DecodeThres
       p.id = entry.first;
       p.id_evidence = static_cast<float>(evidence[entry.second[0]]);
       p.alternatives.count = 0;
+      p.id_by_elimination = true;
       taken.insert(entry.first);
       ++given;
       changed = true;

@@ -121,6 +121,11 @@ struct DecodedPose {
   float radius = 0;      // fitted R, px
   float id_evidence = 0; // how much better the ID fits than any other, residual variances (0: unknown)
   IdAlternatives alternatives;  // where id is -1 and the cells still narrow it down
+  // Set by resolve_id_conflicts (its read ID was taken from it) and by
+  // assign_ids_by_elimination (its ID was given so): the frame's counts are
+  // counted from these on the robots reported, whatever was dropped after.
+  bool id_conflict = false;
+  bool id_by_elimination = false;
 };
 
 // What the decoder measured, for reports, tests and tuning; filled as far
