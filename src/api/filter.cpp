@@ -32,43 +32,36 @@ using mrt::track::FilterConfig;
 constexpr double kMaxTimeS = 3600;
 constexpr float kMaxCoordinate = 1e7f;
 
+// The tunable fields, one list for both directions: mrt_filter_params and
+// FilterConfig name them alike.
+template <typename From, typename To>
+void copy_tunables(const From &f, To &t) {
+  t.max_speed = f.max_speed;
+  t.max_acceleration = f.max_acceleration;
+  t.gate_sigmas = f.gate_sigmas;
+  t.position_noise = f.position_noise;
+  t.heading_noise = f.heading_noise;
+  t.acceleration_noise = f.acceleration_noise;
+  t.angular_acceleration_noise = f.angular_acceleration_noise;
+  t.coast_s = f.coast_s;
+  t.tentative_coast_s = f.tentative_coast_s;
+  t.confirm_hits = f.confirm_hits;
+  t.max_tracks = f.max_tracks;
+  t.id_memory_s = f.id_memory_s;
+  t.id_min_support = f.id_min_support;
+  t.id_switch_ratio = f.id_switch_ratio;
+  t.id_mismatch_cost = f.id_mismatch_cost;
+}
+
 mrt_filter_params params_from(const FilterConfig &c) {
   mrt_filter_params p{};
-  p.max_speed = c.max_speed;
-  p.max_acceleration = c.max_acceleration;
-  p.gate_sigmas = c.gate_sigmas;
-  p.position_noise = c.position_noise;
-  p.heading_noise = c.heading_noise;
-  p.acceleration_noise = c.acceleration_noise;
-  p.angular_acceleration_noise = c.angular_acceleration_noise;
-  p.coast_s = c.coast_s;
-  p.tentative_coast_s = c.tentative_coast_s;
-  p.confirm_hits = c.confirm_hits;
-  p.max_tracks = c.max_tracks;
-  p.id_memory_s = c.id_memory_s;
-  p.id_min_support = c.id_min_support;
-  p.id_switch_ratio = c.id_switch_ratio;
-  p.id_mismatch_cost = c.id_mismatch_cost;
+  copy_tunables(c, p);
   return p;
 }
 
 FilterConfig config_from(const mrt_filter_params &p) {
   FilterConfig c;
-  c.max_speed = p.max_speed;
-  c.max_acceleration = p.max_acceleration;
-  c.gate_sigmas = p.gate_sigmas;
-  c.position_noise = p.position_noise;
-  c.heading_noise = p.heading_noise;
-  c.acceleration_noise = p.acceleration_noise;
-  c.angular_acceleration_noise = p.angular_acceleration_noise;
-  c.coast_s = p.coast_s;
-  c.tentative_coast_s = p.tentative_coast_s;
-  c.confirm_hits = p.confirm_hits;
-  c.max_tracks = p.max_tracks;
-  c.id_memory_s = p.id_memory_s;
-  c.id_min_support = p.id_min_support;
-  c.id_switch_ratio = p.id_switch_ratio;
-  c.id_mismatch_cost = p.id_mismatch_cost;
+  copy_tunables(p, c);
   return c;
 }
 
