@@ -10,6 +10,7 @@
 
 #include "api/enum_value.hpp"
 #include "api/guard.hpp"
+#include "api/struct_size.hpp"
 #include "track/track_table.hpp"
 
 struct mrt_filter {
@@ -65,14 +66,8 @@ FilterConfig config_from(const mrt_filter_params &p) {
   return c;
 }
 
-// One size field against its struct: the caller's sizeof of an older or the
-// same header.
 std::string size_problem(const char *field, size_t size, size_t min, size_t own) {
-  if (size >= min && size <= own && size % 4 == 0) return {};
-  return std::string(field) + " is " + std::to_string(size) +
-         ": it must be sizeof of the struct in the mrt.h the program was compiled with, " + std::to_string(min) +
-         ".." + std::to_string(own) + " bytes and a multiple of 4, as mrt_filter_params_default() sets it" +
-         (size > own ? " (was the program compiled against a newer mrt.h than this library?)" : "");
+  return mrt::struct_size_problem(field, size, min, own, "mrt_filter_params_default()");
 }
 
 std::string sizes_problem(const mrt_filter_params &p) {

@@ -1,5 +1,6 @@
 #include "api/params.hpp"
 #include "api/enum_value.hpp"
+#include "api/struct_size.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,16 +13,10 @@ namespace {
 // 16k x 16k frame are already 256 MiB each.
 constexpr int kMaxSide = 16384;
 
-// One struct size field of mrt_params against its struct: the caller's
-// sizeof of an older or the same header, so at least the fields every
-// version has had, at most this library's struct, and whole 4-byte fields.
+// One struct size field of mrt_params against its struct.
 bool struct_size_ok(const char *field, size_t size, size_t min, size_t own, std::string &m) {
-  if (size >= min && size <= own && size % 4 == 0) return true;
-  m = std::string(field) + " is " + std::to_string(size) + ": it must be sizeof of the struct in the mrt.h the " +
-      "program was compiled with, " + std::to_string(min) + ".." + std::to_string(own) +
-      " bytes and a multiple of 4, as mrt_params_default() sets it" +
-      (size > own ? " (was the program compiled against a newer mrt.h than this library?)" : "");
-  return false;
+  m = mrt::struct_size_problem(field, size, min, own, "mrt_params_default()");
+  return m.empty();
 }
 
 bool hsv_ok(const mrt_hsv_range &r) {
