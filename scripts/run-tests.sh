@@ -16,7 +16,10 @@ if [ -d build ]; then
 else
   meson setup build "${features[@]}"
 fi
+build_start=$SECONDS
 ninja -C build -j"$(nproc)"
+echo "run-tests: build took $((SECONDS - build_start)) s"
+tests_start=$SECONDS
 export POCL_CACHE_DIR="$PWD/build/pocl-cache"
 meson test -C build --print-errorlogs --num-processes 1 "$@"
 # A run that ran nothing (a suite list that matched no test, a build that
@@ -26,7 +29,7 @@ if [ "$ran" -eq 0 ]; then
   echo "run-tests: no test ran" >&2
   exit 1
 fi
-echo "run-tests: $ran test(s) ran"
+echo "run-tests: $ran test(s) ran in $((SECONDS - tests_start)) s"
 # The Python package (pip install . into build/py-venv, then pytest), with
 # the whole suite only: a run of chosen meson suites stays that.
 if [ "$#" -eq 0 ]; then
