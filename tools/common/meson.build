@@ -5,3 +5,11 @@ mrt_tools_common = static_library('mrt_tools_common',
 tools_common_dep = declare_dependency(link_with : mrt_tools_common,
   include_directories : include_directories('.', '..'),
   dependencies : [mrt_base_dep, json])
+# The rig calibration file (issue 12), read and written with OpenCV's
+# cv::FileStorage: its own library, so that the tools without cameras to map
+# need no OpenCV through this one.
+mrt_rig_file = static_library('mrt_rig_file', files('rig_file.cpp'),
+  dependencies : [opencv])
+rig_file_dep = declare_dependency(link_with : [mrt_rig_file, mrt_tools_common],
+  include_directories : include_directories('.', '..'),
+  dependencies : [opencv])
