@@ -29,9 +29,10 @@ seed_caches() {
 if [ "$what" = all ] || [ "$what" = asan ]; then
   [ -d build-asan ] || meson setup build-asan "${setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
     -Db_sanitize=address,undefined
-  tests=(hardening hardening-cli decode replay-units api render replay-cli track
+  tests=(hardening hardening-cli tracker-threads decode replay-units api render replay-cli track
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter)
   ninja -C build-asan -j"$jobs" tests/hardening/test_hardening tests/hardening/test_hardening_cli \
+    tests/hardening/test_tracker_threads \
     tools/replay/mrt-replay tools/mrt-render tests/decode/test_decode tests/replay/test_replay_units \
     tests/api/test_api tests/render/test_render tests/replay/test_replay_cli \
     tests/fuzz/fuzz_pgm_corpus tests/fuzz/fuzz_truth_corpus tests/fuzz/fuzz_replay_options_corpus \
@@ -60,11 +61,18 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   if meson introspect build-tsan --targets | grep -q '"name": "mrt-live"'; then
     live_targets=(tools/live/mrt-live)
   fi
-  ninja -C build-tsan -j"$jobs" tests/hardening/test_decode_threads "${live_targets[@]}"
+  ninja -C build-tsan -j"$jobs" tests/hardening/test_decode_threads tests/hardening/test_tracker_threads \
+    "${live_targets[@]}"
   seed_caches build-tsan
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   echo "== ThreadSanitizer"
   meson test -C build-tsan --no-rebuild --print-errorlogs decode-threads
+  # Trackers on separate threads, on one shared context and on one each:
+  # libmrt's host code instrumented, PoCL not (its worker threads hand
+  # results over through pthread locks, which TSan intercepts, so a race
+  # between our threads through a shared context still shows).
+  echo "== ThreadSanitizer: trackers on separate threads"
+  meson test -C build-tsan --no-rebuild --print-errorlogs tracker-threads
 
   # mrt-live's threads under TSan (camera channels, the session loop that
   # matches, tracks and writes, libmrt's decode threads, the publisher):
