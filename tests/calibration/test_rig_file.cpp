@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -134,4 +135,43 @@ TEST_CASE("a malformed rig file is refused with the field named", "[rig]") {
   }
   CHECK_FALSE(mrt::tools::read_rig_file("/nonexistent/rig.yaml", rig, error));
   CHECK(error.find("cannot open") != std::string::npos);
+}
+
+TEST_CASE("rotation_matrix is the rotation by |rvec| about rvec", "[rig]") {
+  // A rotation about axis a by angle t is the orthonormal matrix with
+  // determinant 1 that keeps a fixed and has trace 1 + 2 cos t, and turns a
+  // vector normal to a by t in the right-handed sense.
+  const std::array<double, 3> cases[] = {{0, 0, 0}, {0, 0, 0.5}, {3.0897983783254883, 0.10268094060368956, -0.065651340749426329},
+                                         {-0.3, 1.2, 0.7}, {1e-9, 0, 0}};
+  for (const auto& rv : cases) {
+    const auto r = mrt::tools::rotation_matrix(rv);
+    const double t = std::sqrt(rv[0] * rv[0] + rv[1] * rv[1] + rv[2] * rv[2]);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        double dot = 0;
+        for (int k = 0; k < 3; ++k) dot += r[3 * k + i] * r[3 * k + j];
+        CHECK(dot == Approx(i == j ? 1.0 : 0.0).margin(1e-12));
+      }
+    }
+    const double det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) +
+                       r[2] * (r[3] * r[7] - r[4] * r[6]);
+    CHECK(det == Approx(1.0).margin(1e-12));
+    CHECK(r[0] + r[4] + r[8] == Approx(1 + 2 * std::cos(t)).margin(1e-12));
+    for (int i = 0; i < 3; ++i) {
+      CHECK(r[3 * i] * rv[0] + r[3 * i + 1] * rv[1] + r[3 * i + 2] * rv[2] == Approx(rv[i]).margin(1e-12));
+    }
+  }
+  // About +z by 90 deg: x goes to y.
+  const auto rz = mrt::tools::rotation_matrix({0, 0, M_PI / 2});
+  CHECK(rz[3] == Approx(1.0));
+  CHECK(rz[0] == Approx(0.0).margin(1e-15));
+  // The camera centre: rig4's cameras hang 3.1 .. 3.5 m above the floor.
+  RigCalibration rig;
+  std::string error;
+  REQUIRE(mrt::tools::read_rig_file(testdata() + "/rig4/rig.yaml", rig, error));
+  for (const auto& cam : rig.cameras) {
+    const auto c = mrt::tools::camera_position_mm(cam);
+    CHECK(c[2] > 3000);
+    CHECK(c[2] < 3600);
+  }
 }

@@ -35,8 +35,8 @@ if aravis.found()
     depends : [mrt_live_exe, mrt_replay_exe], is_parallel : false)
 
   if publish_found and protoc.found()
-    test_publish = executable('test_publish', files('test_publish.cpp'),
-      dependencies : [catch_dep, test_support_dep])
+    test_publish = executable('test_publish', files('test_publish.cpp', 'test_geometry_packet.cpp'),
+      dependencies : [catch_dep, test_support_dep, publish_dep])
     test('publish', test_publish, env : live_test_env, timeout : 180,
       depends : [mrt_publish_exe, mrt_replay_exe])
   endif

@@ -80,6 +80,10 @@ SslFrame decode_with_protoc(const std::vector<uint8_t>& packet, const std::strin
   return f;
 }
 
+std::string decode_wrapper_text_with_protoc(const std::vector<uint8_t>& packet, const std::string& scratch) {
+  return protoc_decode(packet, scratch, "SSL_WrapperPacket", "MRT_SSL_PROTO");
+}
+
 std::string decode_tracked_with_protoc(const std::vector<uint8_t>& packet, const std::string& scratch) {
   return protoc_decode(packet, scratch, "TrackerWrapperPacket", "MRT_SSL_TRACKED_PROTO");
 }

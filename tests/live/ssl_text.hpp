@@ -25,6 +25,10 @@ struct SslFrame {
 // scratch_path first) with $MRT_SSL_PROTO; throws on a failure of protoc.
 SslFrame decode_with_protoc(const std::vector<uint8_t>& packet, const std::string& scratch_path);
 
+// Runs $MRT_PROTOC --decode=SSL_WrapperPacket and returns protoc's text form
+// (for the geometry packets); throws on a failure of protoc.
+std::string decode_wrapper_text_with_protoc(const std::vector<uint8_t>& packet, const std::string& scratch_path);
+
 // Runs $MRT_PROTOC --decode=TrackerWrapperPacket with $MRT_SSL_TRACKED_PROTO
 // and returns protoc's text form; throws on a failure of protoc.
 std::string decode_tracked_with_protoc(const std::vector<uint8_t>& packet, const std::string& scratch_path);
