@@ -35,9 +35,12 @@ if aravis.found()
     depends : [mrt_live_exe, mrt_replay_exe], is_parallel : false)
 
   if publish_found and protoc.found()
-    test_publish = executable('test_publish', files('test_publish.cpp', 'test_geometry_packet.cpp'),
-      dependencies : [catch_dep, test_support_dep, publish_dep])
-    test('publish', test_publish, env : live_test_env, timeout : 180,
-      depends : [mrt_publish_exe, mrt_replay_exe])
+    test_publish = executable('test_publish',
+      files('test_publish.cpp', 'test_geometry_packet.cpp', 'test_fuse.cpp'),
+      dependencies : [catch_dep, test_support_dep, publish_dep, fuse_dep])
+    publish_test_env = live_test_env
+    publish_test_env.set('MRT_FUSE_BIN', mrt_fuse_exe.full_path())
+    test('publish', test_publish, env : publish_test_env, timeout : 180,
+      depends : [mrt_publish_exe, mrt_replay_exe, mrt_fuse_exe])
   endif
 endif

@@ -68,9 +68,9 @@ std::vector<uint8_t> encode_wrapper_packet(const DetectionFrame& frame, const Fi
     r.has_robot_id = 1;
     r.robot_id = static_cast<uint32_t>(p.id % 64);
     r.x = static_cast<float>((p.x - map.origin_x) * map.mm_per_px);
-    r.y = static_cast<float>(-(p.y - map.origin_y) * map.mm_per_px);
+    r.y = static_cast<float>(map.y_sign() * (p.y - map.origin_y) * map.mm_per_px);
     r.has_orientation = 1;
-    r.orientation = -p.heading;
+    r.orientation = static_cast<float>(map.y_sign() * p.heading);
     r.pixel_x = p.x;
     r.pixel_y = p.y;
     (p.color == MRT_COLOR_BLUE ? blue : yellow).push_back(&r);

@@ -11,10 +11,17 @@
 namespace mrt::publish {
 
 // Image pixels -> SSL field millimetres. SSL's y axis points up while the
-// image's points down, so y and the heading change sign.
+// image's points down, so y and the heading change sign. Positions that are
+// field millimetres already (y up: a calibrated tracker's, or mrt-fuse's
+// tracks of SSL detections) take field_units(): no scale, no sign change.
 struct FieldMapping {
   double mm_per_px = 1.0;
   double origin_x = 1024, origin_y = 1024;  // the pixel that is field (0, 0)
+  bool y_up = false;  // positions are in the field frame: y is not flipped
+  // -1 for image pixels (y down), +1 for field units: multiplies y, vy,
+  // heading and angular velocity.
+  double y_sign() const { return y_up ? 1.0 : -1.0; }
+  static FieldMapping field_units() { return FieldMapping{1.0, 0.0, 0.0, true}; }
 };
 
 struct PublishTarget {

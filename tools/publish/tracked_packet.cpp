@@ -36,18 +36,18 @@ std::vector<uint8_t> encode_tracker_packet(const TrackedFrameOut &frame, const F
     ids[i].team_color = t.color == MRT_COLOR_BLUE ? TEAM_COLOR__TEAM_COLOR_BLUE : TEAM_COLOR__TEAM_COLOR_YELLOW;
     vector2__init(&pos[i]);
     pos[i].x = static_cast<float>((t.x - map.origin_x) * m_per_px);
-    pos[i].y = static_cast<float>(-(t.y - map.origin_y) * m_per_px);
+    pos[i].y = static_cast<float>(map.y_sign() * (t.y - map.origin_y) * m_per_px);
     vector2__init(&vel[i]);
     vel[i].x = static_cast<float>(t.vx * m_per_px);
-    vel[i].y = static_cast<float>(-t.vy * m_per_px);
+    vel[i].y = static_cast<float>(map.y_sign() * t.vy * m_per_px);
     TrackedRobot &r = robots[i];
     tracked_robot__init(&r);
     r.robot_id = &ids[i];
     r.pos = &pos[i];
-    r.orientation = -t.heading;  // field y up: angles change sign
+    r.orientation = static_cast<float>(map.y_sign() * t.heading);  // image y down: angles change sign
     r.vel = &vel[i];
     r.has_vel_angular = 1;
-    r.vel_angular = -t.omega;
+    r.vel_angular = static_cast<float>(map.y_sign() * t.omega);
     r.has_visibility = 1;
     r.visibility = t.visibility;
     sent.push_back(&r);
