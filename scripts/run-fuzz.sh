@@ -68,32 +68,63 @@ for p in "${pids[@]}"; do wait "$p"; done
 export MRT_PROGRAM_CACHE="$out/program-cache"
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$out/pocl-cache}"
 export LSAN_OPTIONS="suppressions=$PWD/tests/hardening/sanitizer-suppressions/lsan.supp:print_suppressions=0"
-status=0
-for target in pgm truth replay_options decode png video track filter; do
-  exe="$out/fuzz_$target"
-  "$CXX" "${flags[@]/fuzzer-no-link/fuzzer}" "tests/fuzz/fuzz_$target.cpp" "${objs[@]}" "${libs[@]}" -o "$exe"
+targets=(pgm truth replay_options decode png video track filter)
+# Linked two at a time, then fuzzed two at a time: each libFuzzer run is one
+# process on one core for a wall-clock time, so two in parallel on this
+# machine's two cores halve the phase and give each target the same runs.
+jobs=2
+pids=()
+for target in "${targets[@]}"; do
+  "$CXX" "${flags[@]/fuzzer-no-link/fuzzer}" "tests/fuzz/fuzz_$target.cpp" "${objs[@]}" "${libs[@]}" \
+    -o "$out/fuzz_$target" &
+  pids+=($!)
+  if [ "${#pids[@]}" -ge "$jobs" ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
+
+# One target's run; its exit status says whether it found a problem.
+fuzz_one() {
+  local target="$1" exe="$out/fuzz_$1"
   # A scratch copy of the seeds: what libFuzzer adds must not land in git.
-  work="$out/corpus/$target"
+  local work="$out/corpus/$target"
   mkdir -p "$work"
   cp -n tests/fuzz/corpus/"$target"/* "$work"/
   # The PNG and video readers are thin layers of checks over libpng and
-  # FFmpeg: half the time covers them (hundreds of thousands and ~7000 runs)
-  # and keeps the CI run's growth for the three new targets near 2 minutes.
-  t="$seconds"
+  # FFmpeg: half the time covers them (hundreds of thousands and ~7000 runs).
+  local t="$seconds"
   case "$target" in png | video) t=$(( seconds > 1 ? seconds / 2 : 1 )) ;; esac
-  echo "== fuzz_$target: ${t}s"
   # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding;
   # halt_on_error makes UBSan reports fatal like ASan's.
-  if ! UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
-      "$exe" -max_total_time="$t" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-      -print_final_stats=1 -artifact_prefix="$out/findings/${target}-" "$work" \
-      >"$out/fuzz_$target.log" 2>&1; then
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+    "$exe" -max_total_time="$t" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+    -print_final_stats=1 -artifact_prefix="$out/findings/${target}-" "$work" \
+    >"$out/fuzz_$target.log" 2>&1
+}
+
+report() {
+  local target="$1" rc="$2"
+  if [ "$rc" != 0 ]; then
     echo "fuzz_$target FOUND A PROBLEM (log: $out/fuzz_$target.log):"
     grep -E "ERROR|runtime error|Test unit written|SUMMARY" "$out/fuzz_$target.log" | head -20
     status=1
   else
-    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$out/fuzz_$target.log" | tr '\n' ' '
-    echo
+    echo "== fuzz_$target: $(grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$out/fuzz_$target.log" | tr '\n' ' ')"
   fi
+}
+
+status=0
+running=()   # "pid:target"
+for target in "${targets[@]}"; do
+  fuzz_one "$target" &
+  running+=("$!:$target")
+  if [ "${#running[@]}" -ge "$jobs" ]; then
+    first="${running[0]}"; running=("${running[@]:1}")
+    rc=0; wait "${first%%:*}" || rc=$?
+    report "${first#*:}" "$rc"
+  fi
+done
+for entry in "${running[@]}"; do
+  rc=0; wait "${entry%%:*}" || rc=$?
+  report "${entry#*:}" "$rc"
 done
 exit "$status"
