@@ -13,7 +13,7 @@ project('mrt', ['c', 'cpp'],
 add_project_arguments('-DCL_TARGET_OPENCL_VERSION=120', language : ['c', 'cpp'])
 
 opencl = dependency('OpenCL')
-opencv = dependency('opencv4', modules : ['opencv_core', 'opencv_imgproc', 'opencv_imgcodecs', 'opencv_videoio'])
+opencv = dependency('opencv4', modules : ['opencv_core', 'opencv_imgproc', 'opencv_imgcodecs', 'opencv_videoio', 'opencv_calib3d'])
 threads = dependency('threads')
 build_tools = get_option('tools')
 # The tests drive the tools (mrt-render frames, mrt-replay runs): no tests without them.

@@ -6,9 +6,10 @@ tools_common_dep = declare_dependency(link_with : mrt_tools_common,
   include_directories : include_directories('.', '..'),
   dependencies : [mrt_base_dep, json])
 # The rig calibration file (issue 12), read and written with OpenCV's
-# cv::FileStorage: its own library, so that the tools without cameras to map
-# need no OpenCV through this one.
-mrt_rig_file = static_library('mrt_rig_file', files('rig_file.cpp'),
+# cv::FileStorage, and its cameras' geometry (calib3d: projection, undistortion,
+# ray-plane): its own library, so that the tools without cameras to map need no
+# OpenCV through this one.
+mrt_rig_file = static_library('mrt_rig_file', files('rig_file.cpp', 'camera_geometry.cpp'),
   dependencies : [opencv])
 rig_file_dep = declare_dependency(link_with : [mrt_rig_file, mrt_tools_common],
   include_directories : include_directories('.', '..'),
