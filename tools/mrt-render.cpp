@@ -1,6 +1,7 @@
 // mrt-render: writes synthetic Bayer frames and their ground truth in the
 // shared/MARKER.md format (DIR/000000.pgm + DIR/000000.json, ...).
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +13,7 @@
 #include "marker_renderer.hpp"
 #include "optics_spec.hpp"
 #include "pgm_io.hpp"
+#include "rig_set_writer.hpp"
 #include "scene_truth.hpp"
 #include "sequence_scene.hpp"
 #include "truth_json.hpp"
@@ -67,6 +69,27 @@ const char kUsage[] =
     "                       as if occluded, 0..1 (default 0)\n"
     "  --hide-robot ID:FROM:TO  hide the robot of truth ID over frames FROM..TO,\n"
     "                       both included (0.3 s at 30 fps: 10:18); repeatable\n"
+    "\n"
+    "Calibrated rigs (--rig-cameras or --rig): one field scene (robots at field\n"
+    "positions, mm; MARKER.md's field frame) through N calibrated cameras: each\n"
+    "camera pixel is undistorted (OpenCV model) and its ray met with the marker\n"
+    "plane, so rings show as the lens's distorted ellipses. Writes the layout of\n"
+    "shared/testdata/rig4: DIR/rig.yaml (true calibration), DIR/truth/NAME.json\n"
+    "(field truth), DIR/camK/NAME.pgm + .json (raw Bayer frame, pixel truth of the\n"
+    "robots wholly in the image). --width/--height are each camera's (default\n"
+    "1024), --robots up to 128, --noise, --blur, --bayer, --seed, --frames apply.\n"
+    "  --rig-cameras CxR    C x R cameras over the field, camera 0 top-left (-x, +y)\n"
+    "  --rig FILE           render through this rig file's cameras instead\n"
+    "  --field-mm XxY       field size (default 6000x6000)\n"
+    "  --overlap-mm D       neighbours' shared strip on the marker plane (1000)\n"
+    "  --tilt-deg T         each camera tilted 0.5..1 x T, seeded direction (3)\n"
+    "  --k1 K --k2 K        radial distortion of every camera (-0.17, 0.03)\n"
+    "  --camera-height-mm H camera centres above the floor (3300)\n"
+    "  --marker-height-mm H --marker-radius-mm R  (100, 50)\n"
+    "  --chessboard CxR     also DIR/chessboard/camK/NAME.pgm: a board of C x R\n"
+    "                       inner corners at --board-poses seeded poses (12), with\n"
+    "                       DIR/chessboard/camK/poses.json (board -> camera rvec,\n"
+    "                       tvec per image); --square-mm S its squares (40)\n"
     "\n"
     "Optics of a real rig, off by default. Options are taken in order: --optics\n"
     "sets all of them, later ones override it. Cameras are the 2x2 tiles of the\n"
@@ -183,6 +206,10 @@ int main(int argc, char** argv) {
   bool sequence = false, layout_motion_asked = false, distractors_asked = false;
   mrt::render::SequenceSpec seq_spec;
   std::string sequence_option;  // the first sequence-only option seen, for the error without --sequence
+  mrt::render::RigSetSpec rig_set;
+  std::string rig_option;       // the first rig-only option seen, for the error without a rig
+  std::string rig_file;
+  bool rig_cameras_asked = false, size_asked = false;
 
   for (int i = 1; i < argc; ++i) {
     const std::string opt = argv[i];
@@ -203,8 +230,13 @@ int main(int argc, char** argv) {
     const char* val = argv[++i];
     if (opt == "--out") out_dir = val;
     else if (opt == "--frames") frames = parse_int(opt, val, 1, 1000000);
-    else if (opt == "--width") layout.width = static_cast<int>(parse_int(opt, val, 8, 32768));
-    else if (opt == "--height") layout.height = static_cast<int>(parse_int(opt, val, 8, 32768));
+    else if (opt == "--width") {
+      layout.width = static_cast<int>(parse_int(opt, val, 8, 32768));
+      size_asked = true;
+    } else if (opt == "--height") {
+      layout.height = static_cast<int>(parse_int(opt, val, 8, 32768));
+      size_asked = true;
+    }
     else if (opt == "--robots") layout.robots = static_cast<int>(parse_int(opt, val, 0, 100000));
     else if (opt == "--radius") layout.radius_px = parse_double(opt, val, 2, 1000);
     else if (opt == "--bayer") {
@@ -274,11 +306,83 @@ int main(int argc, char** argv) {
         if (!mrt::render::parse_hidden_span(val, span, why)) die("--hide-robot " + why);
         seq_spec.hidden_spans.push_back(span);
       }
+    } else if (opt == "--rig-cameras" || opt == "--rig" || opt == "--field-mm" || opt == "--overlap-mm" ||
+               opt == "--tilt-deg" || opt == "--k1" || opt == "--k2" || opt == "--camera-height-mm" ||
+               opt == "--marker-height-mm" || opt == "--marker-radius-mm" || opt == "--chessboard" ||
+               opt == "--square-mm" || opt == "--board-poses") {
+      if (rig_option.empty() && opt != "--rig-cameras" && opt != "--rig") rig_option = opt;
+      mrt::render::RigSpec& rig = rig_set.rig;
+      // "AxB": two numbers, each in lo..hi.
+      auto pair = [&](double lo, double hi, double& a, double& b) {
+        const std::string v = val;
+        const size_t x = v.find('x');
+        if (x == std::string::npos) die(opt + " wants AxB (e.g. 2x2), got '" + v + "'");
+        a = parse_double(opt, v.substr(0, x).c_str(), lo, hi);
+        b = parse_double(opt, v.substr(x + 1).c_str(), lo, hi);
+      };
+      double a = 0, b = 0;
+      if (opt == "--rig-cameras") {
+        pair(1, 16, a, b);
+        if (a != std::floor(a) || b != std::floor(b) || a * b > 16) die("--rig-cameras wants CxR whole, at most 16 cameras");
+        rig.cols = static_cast<int>(a);
+        rig.rows = static_cast<int>(b);
+        rig_cameras_asked = true;
+      } else if (opt == "--rig") rig_file = val;
+      else if (opt == "--field-mm") pair(100, 1e6, rig.field_x_mm, rig.field_y_mm);
+      else if (opt == "--overlap-mm") rig.overlap_mm = parse_double(opt, val, 0, 1e6);
+      else if (opt == "--tilt-deg") rig.tilt_deg = parse_double(opt, val, 0, 30);
+      else if (opt == "--k1") rig.k1 = parse_double(opt, val, -0.5, 0.5);
+      else if (opt == "--k2") rig.k2 = parse_double(opt, val, -0.5, 0.5);
+      else if (opt == "--camera-height-mm") rig.camera_height_mm = parse_double(opt, val, 100, 1e5);
+      else if (opt == "--marker-height-mm") rig.marker_height_mm = parse_double(opt, val, 0, 1e4);
+      else if (opt == "--marker-radius-mm") rig.marker_radius_mm = parse_double(opt, val, 1, 1000);
+      else if (opt == "--chessboard") {
+        pair(2, 64, a, b);
+        if (a != std::floor(a) || b != std::floor(b)) die("--chessboard wants whole CxR inner corners");
+        rig_set.board.cols = static_cast<int>(a);
+        rig_set.board.rows = static_cast<int>(b);
+        if (rig_set.board_poses == 0) rig_set.board_poses = 12;
+      } else if (opt == "--square-mm") rig_set.board.square_mm = parse_double(opt, val, 1, 1000);
+      else rig_set.board_poses = static_cast<int>(parse_int(opt, val, 1, 1000));
     } else die("unknown option '" + opt + "' (see --help)");
   }
   if (out_dir.empty()) die("--out DIR is required (see --help)");
   if (!sequence && !sequence_option.empty()) die(sequence_option + " needs --sequence (see --help)");
   if (sequence && !from_truth.empty()) die("--from-truth and --sequence do not go together");
+  const bool rig_mode = rig_cameras_asked || !rig_file.empty();
+  if (!rig_mode && !rig_option.empty()) die(rig_option + " needs --rig-cameras or --rig (see --help)");
+  if (rig_mode) {
+    if (rig_cameras_asked && !rig_file.empty()) die("--rig-cameras and --rig do not go together");
+    if (sequence || !from_truth.empty()) die("--rig-cameras/--rig render single field scenes: no --sequence or --from-truth");
+    if ((rig_option == "--square-mm" || rig_option == "--board-poses") && rig_set.board_poses == 0)
+      die(rig_option + " needs --chessboard");
+    std::string err;
+    if (!rig_file.empty()) {
+      mrt::tools::RigCalibration rig;
+      if (!mrt::tools::read_rig_file(rig_file, rig, err)) die(err);
+      rig_set.calibration = rig;
+    }
+    if (size_asked) {
+      rig_set.rig.width = layout.width;
+      rig_set.rig.height = layout.height;
+    }
+    rig_set.robots = layout.robots;
+    rig_set.frames = frames;
+    rig_set.seed = seed;
+    rig_set.rig.seed = seed;
+    rig_set.sensor.bayer = bayer;
+    rig_set.sensor.noise_sigma = optics.noise_sigma;
+    rig_set.sensor.blur_sigma = optics.blur_sigma;
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec) die(out_dir + ": cannot create folder: " + ec.message());
+    try {
+      std::fprintf(stderr, "mrt-render: %s\n", mrt::render::write_rig_set(rig_set, out_dir).c_str());
+    } catch (const std::exception& e) {
+      die(e.what());
+    }
+    return 0;
+  }
   if (sequence && layout_motion_asked)
     die("--sequence blurs markers along their velocity: use --exposure-ms, not --motion-blur or --motion-fraction");
   if (sequence) optics.motion_blur_px = 0;  // a preset's random smear: the velocity's takes its place

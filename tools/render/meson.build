@@ -3,8 +3,11 @@ mrt_render = static_library('mrt_render',
   files('marker_model.cpp', 'distractor_shape.cpp', 'scene_layout.cpp', 'scene_truth.cpp',
         'tile_lens.cpp', 'marker_view.cpp', 'optics_spec.cpp',
         'floor_texture.cpp', 'marker_renderer.cpp',
-        'sequence_spec.cpp', 'sequence_motion.cpp', 'sequence_faults.cpp', 'sequence_scene.cpp'),
-  dependencies : [tools_common_dep, opencv])
+        'sequence_spec.cpp', 'sequence_motion.cpp', 'sequence_faults.cpp', 'sequence_scene.cpp',
+        # Calibrated rigs (issue 12): one field scene through N cameras, chessboards.
+        'rig_layout.cpp', 'pixel_rays.cpp', 'sensor_mosaic.cpp', 'rig_scene.cpp', 'chessboard_scene.cpp',
+        'rig_set_writer.cpp'),
+  dependencies : [tools_common_dep, rig_file_dep, opencv])
 render_dep = declare_dependency(link_with : mrt_render,
   include_directories : include_directories('.'),
-  dependencies : [tools_common_dep, opencv])
+  dependencies : [tools_common_dep, rig_file_dep, opencv])
