@@ -8,6 +8,7 @@ subdir('publish')
 subdir('replay')
 subdir('robustness')
 subdir('live')
+subdir('calibrate')
 # mrt-clc: offline kernel builds, program binaries and their records.
 mrt_clc_exe = executable('mrt-clc', files('mrt-clc.cpp'),
   dependencies : [mrt_core_dep, tools_common_dep, opencv, threads], install : true)
