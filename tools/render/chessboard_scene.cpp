@@ -48,11 +48,19 @@ float board_level(const ChessboardSpec& b, double x, double y) {
   return (static_cast<long>(a + c) & 1) ? kWhite : kBlack;
 }
 
-// Distance (mm) from board point (x, y) to the nearest square edge line.
-double edge_distance(const ChessboardSpec& b, double x, double y) {
+// Distance (mm) from board point (x, y) to the nearest edge where the
+// colour changes: the board's outline and, on the checkered part, the
+// square edges; `margin` and more where none is that near (off the board).
+double edge_distance(const ChessboardSpec& b, double x, double y, double margin) {
   const double s = b.square_mm;
-  const double fx = x / s - std::floor(x / s), fy = y / s - std::floor(y / s);
-  return s * std::min({fx, 1 - fx, fy, 1 - fy});
+  const double x0 = -2 * s, x1 = (b.cols + 1) * s, y0 = -2 * s, y1 = (b.rows + 1) * s;
+  if (x < x0 - margin || x > x1 + margin || y < y0 - margin || y > y1 + margin) return margin;
+  double d = std::min({std::fabs(x - x0), std::fabs(x - x1), std::fabs(y - y0), std::fabs(y - y1)});
+  if (x > -s - margin && x < b.cols * s + margin && y > -s - margin && y < b.rows * s + margin) {
+    const double fx = x / s - std::floor(x / s), fy = y / s - std::floor(y / s);
+    d = std::min(d, s * std::min({fx, 1 - fx, fy, 1 - fy}));
+  }
+  return d;
 }
 
 }  // namespace
@@ -138,7 +146,7 @@ RenderedFrame render_chessboard(const mrt::tools::CameraCalibration& cam, const 
       }
       const double margin = 1.5 * std::hypot(nx - bx, ny - by);  // beyond half a pixel diagonal
       float level;
-      if (edge_distance(b, bx, by) > margin) {
+      if (edge_distance(b, bx, by, margin) >= margin) {
         level = board_level(b, bx, by);
       } else {
         float acc = 0;
