@@ -1,6 +1,7 @@
 // mrt-render: writes synthetic Bayer frames and their ground truth in the
 // shared/MARKER.md format (DIR/000000.pgm + DIR/000000.json, ...).
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -209,7 +210,8 @@ int main(int argc, char** argv) {
   mrt::render::RigSetSpec rig_set;
   std::string rig_option;       // the first rig-only option seen, for the error without a rig
   std::string rig_file;
-  bool rig_cameras_asked = false, size_asked = false;
+  bool rig_cameras_asked = false, size_asked = false, board_asked = false;
+  std::vector<std::string> options_seen;  // for the options a rig run does not take
 
   for (int i = 1; i < argc; ++i) {
     const std::string opt = argv[i];
@@ -218,14 +220,17 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (opt == "--no-seams") {
+      options_seen.push_back(opt);
       layout.across_seams = false;
       continue;
     }
     if (opt == "--sequence") {
+      options_seen.push_back(opt);
       sequence = true;
       continue;
     }
     if (opt.rfind("--", 0) != 0) die("unexpected argument '" + opt + "' (see --help)");
+    options_seen.push_back(opt);
     if (i + 1 >= argc) die(opt + " needs a value (see --help)");
     const char* val = argv[++i];
     if (opt == "--out") out_dir = val;
@@ -341,7 +346,7 @@ int main(int argc, char** argv) {
         if (a != std::floor(a) || b != std::floor(b)) die("--chessboard wants whole CxR inner corners");
         rig_set.board.cols = static_cast<int>(a);
         rig_set.board.rows = static_cast<int>(b);
-        if (rig_set.board_poses == 0) rig_set.board_poses = 12;
+        board_asked = true;
       } else if (opt == "--square-mm") rig_set.board.square_mm = parse_double(opt, val, 1, 1000);
       else rig_set.board_poses = static_cast<int>(parse_int(opt, val, 1, 1000));
     } else die("unknown option '" + opt + "' (see --help)");
@@ -354,8 +359,24 @@ int main(int argc, char** argv) {
   if (rig_mode) {
     if (rig_cameras_asked && !rig_file.empty()) die("--rig-cameras and --rig do not go together");
     if (sequence || !from_truth.empty()) die("--rig-cameras/--rig render single field scenes: no --sequence or --from-truth");
-    if ((rig_option == "--square-mm" || rig_option == "--board-poses") && rig_set.board_poses == 0)
-      die(rig_option + " needs --chessboard");
+    // What a rig run takes besides its own options; anything else would be ignored.
+    const std::vector<std::string> taken = {"--out", "--frames", "--width", "--height", "--robots", "--bayer",
+                                            "--noise", "--blur", "--seed"};
+    for (const std::string& o : options_seen) {
+      const bool rig_own = o == "--rig-cameras" || o == "--rig" || o == "--field-mm" || o == "--overlap-mm" ||
+                           o == "--tilt-deg" || o == "--k1" || o == "--k2" || o == "--camera-height-mm" ||
+                           o == "--marker-height-mm" || o == "--marker-radius-mm" || o == "--chessboard" ||
+                           o == "--square-mm" || o == "--board-poses";
+      if (!rig_own && std::find(taken.begin(), taken.end(), o) == taken.end())
+        die(o + " does not apply to --rig-cameras/--rig (see --help)");
+      if ((o == "--square-mm" || o == "--board-poses") && !board_asked) die(o + " needs --chessboard");
+    }
+    if (!rig_file.empty())
+      for (const std::string& o : options_seen)
+        if (o == "--overlap-mm" || o == "--tilt-deg" || o == "--k1" || o == "--k2" || o == "--camera-height-mm" ||
+            o == "--marker-height-mm" || o == "--marker-radius-mm" || o == "--width" || o == "--height")
+          die(o + " makes a rig: it does not go with --rig FILE, whose cameras are rendered as they are");
+    if (board_asked && rig_set.board_poses == 0) rig_set.board_poses = 12;
     std::string err;
     if (!rig_file.empty()) {
       mrt::tools::RigCalibration rig;

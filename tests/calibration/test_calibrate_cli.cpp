@@ -96,6 +96,7 @@ TEST_CASE("mrt-calibrate: chessboards -> intrinsics, known robots -> extrinsics,
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     CHECK(r.out.find("reprojection RMS") != std::string::npos);
+    std::fputs(r.out.c_str(), stdout);
     CHECK(r.err.find("cover the image poorly") == std::string::npos);  // the poses spread over all 9 parts
     REQUIRE(mrt::tools::read_rig_file(out, rig, err));
     const auto& est = rig.cameras.back();
@@ -125,6 +126,17 @@ TEST_CASE("mrt-calibrate: chessboards -> intrinsics, known robots -> extrinsics,
                 worst);
     CHECK(worst <= 2.0);
   }
+  // The first three views hold the board over the top third of the image
+  // (the poses go round a 3 x 3 grid): the warning names the rest.
+  const RunResult top = calibrate({"intrinsics", "--rig", out, "--camera", "0", "--board", "9x6", "--square-mm", "25",
+                                   "--out", dir / "top.yaml", dir / "chessboard/cam0/000000.pgm",
+                                   dir / "chessboard/cam0/000001.pgm", dir / "chessboard/cam0/000002.pgm"});
+  INFO(top.err);
+  CHECK(top.exit_code == 0);
+  CHECK(top.err.find("cover the image poorly: few or none in the") != std::string::npos);
+  CHECK(top.err.find("bottom-left") != std::string::npos);
+  CHECK(top.err.find("bottom-right") != std::string::npos);
+  CHECK(top.err.find("top-left") == std::string::npos);
   // Merged: camera 1's runs left camera 0's entry as camera 0's own runs wrote it.
   REQUIRE(rig.cameras.size() == 2);
   mrt::tools::RigCalibration again;
@@ -275,4 +287,33 @@ TEST_CASE("mrt-calibrate: bad input is refused with one line naming it") {
   mrt::tools::RigCalibration after;
   REQUIRE(mrt::tools::read_rig_file(rig_path, after, err));
   CHECK(after.cameras[0].camera_matrix == rig.cameras[0].camera_matrix);
+}
+
+TEST_CASE("mrt-render: rig options it cannot honour are refused with one line naming them") {
+  TempDir dir;
+  const std::string rig4 = replay_test::testdata("rig4/rig.yaml");
+  struct Case {
+    std::vector<std::string> args;
+    const char* names;
+  };
+  const std::vector<Case> cases = {
+      {{"--rig-cameras", "2x2", "--optics", "harsh"}, "--optics does not apply to --rig-cameras/--rig"},
+      {{"--rig-cameras", "2x2", "--square-mm", "30"}, "--square-mm needs --chessboard"},
+      {{"--rig-cameras", "2x2", "--rig", rig4}, "do not go together"},
+      {{"--rig", rig4, "--k1", "-0.1"}, "--k1 makes a rig"},
+      {{"--overlap-mm", "100"}, "--overlap-mm needs --rig-cameras or --rig"},
+      {{"--rig-cameras", "5x4"}, "--rig-cameras wants CxR whole, at most 16 cameras"},
+      {{"--rig-cameras", "2x2", "--robots", "129"}, "robots must be 0..128"},
+      {{"--rig-cameras", "2x2", "--k1", "-0.5", "--k2", "0"}, "fold the lens over"},
+      {{"--rig", dir / "none.yaml"}, "none.yaml"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"--out", dir / "out"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const RunResult r = run_tool("MRT_RENDER_BIN", args);
+    INFO(c.names << "\n-> " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(replay_test::lines_of(r.err).size() == 1);
+    CHECK(r.err.find(c.names) != std::string::npos);
+  }
 }

@@ -16,37 +16,13 @@ namespace mrt::render {
 namespace {
 
 constexpr int kSuper = 4;              // samples per pixel side near marker edges
-constexpr double kFloorMmPerTexel = 5;  // floor texture resolution
+constexpr double kFloorMmPerTexel = 5;  // floor texture resolution, coarser where a side would pass:
+constexpr int kFloorMaxTexels = 4096;   // texels per side
 constexpr double kFloorMarginMm = 3000;  // texture beyond the field, for cameras that see past it
 constexpr double kMinCentreGap = 2.2;   // robot centres at least this many R apart
 constexpr int kRingPoints = 32;         // ring outline points for bounding boxes and "wholly inside"
 
 using Image = cv::Mat_<cv::Vec3f>;
-
-// The floor texture over the field and its margin, sampled bilinearly.
-class FloorMap {
- public:
-  explicit FloorMap(const FieldScene& s)
-      : x0_(-s.field_x_mm / 2 - kFloorMarginMm), y0_(-s.field_y_mm / 2 - kFloorMarginMm) {
-    w_ = static_cast<int>(std::ceil((s.field_x_mm + 2 * kFloorMarginMm) / kFloorMmPerTexel)) + 1;
-    h_ = static_cast<int>(std::ceil((s.field_y_mm + 2 * kFloorMarginMm) / kFloorMmPerTexel)) + 1;
-    fill_floor(texels_, w_, h_, s.floor_level, s.floor_texture, s.seed);
-  }
-  float at(double x_mm, double y_mm) const {
-    const double gx = std::clamp((x_mm - x0_) / kFloorMmPerTexel, 0.0, w_ - 1.001);
-    const double gy = std::clamp((y_mm - y0_) / kFloorMmPerTexel, 0.0, h_ - 1.001);
-    const int i = static_cast<int>(gx), j = static_cast<int>(gy);
-    const float fx = static_cast<float>(gx - i), fy = static_cast<float>(gy - j);
-    const float* r0 = &texels_[static_cast<size_t>(j) * w_ + i];
-    const float* r1 = r0 + w_;
-    return (r0[0] * (1 - fx) + r0[1] * fx) * (1 - fy) + (r1[0] * (1 - fx) + r1[1] * fx) * fy;
-  }
-
- private:
-  double x0_, y0_;
-  int w_ = 0, h_ = 0;
-  std::vector<float> texels_;
-};
 
 // Field offset from the marker centre -> marker coordinates (units of R,
 // +u forward, +v to the robot's right: on a floor seen from above with y up,
@@ -130,6 +106,26 @@ void paint_marker(Image& img, const FieldScene& s, const FieldRobot& r, const mr
 
 }  // namespace
 
+FieldFloor::FieldFloor(const FieldScene& s)
+    : x0_(-s.field_x_mm / 2 - kFloorMarginMm),
+      y0_(-s.field_y_mm / 2 - kFloorMarginMm),
+      mm_per_texel_(std::max(kFloorMmPerTexel,
+                             (std::max(s.field_x_mm, s.field_y_mm) + 2 * kFloorMarginMm) / (kFloorMaxTexels - 1))) {
+  w_ = static_cast<int>(std::ceil((s.field_x_mm + 2 * kFloorMarginMm) / mm_per_texel_)) + 1;
+  h_ = static_cast<int>(std::ceil((s.field_y_mm + 2 * kFloorMarginMm) / mm_per_texel_)) + 1;
+  fill_floor(texels_, w_, h_, s.floor_level, s.floor_texture, s.seed);
+}
+
+float FieldFloor::at(double x_mm, double y_mm) const {
+  const double gx = std::clamp((x_mm - x0_) / mm_per_texel_, 0.0, w_ - 1.001);
+  const double gy = std::clamp((y_mm - y0_) / mm_per_texel_, 0.0, h_ - 1.001);
+  const int i = static_cast<int>(gx), j = static_cast<int>(gy);
+  const float fx = static_cast<float>(gx - i), fy = static_cast<float>(gy - j);
+  const float* r0 = &texels_[static_cast<size_t>(j) * w_ + i];
+  const float* r1 = r0 + w_;
+  return (r0[0] * (1 - fx) + r0[1] * fx) * (1 - fy) + (r1[0] * (1 - fx) + r1[1] * fx) * fy;
+}
+
 FieldScene random_field_scene(double field_x_mm, double field_y_mm, double marker_radius_mm,
                               double marker_height_mm, int robots, uint64_t seed) {
   if (robots < 0 || robots > 128) throw std::invalid_argument("rig scene: robots must be 0..128");
@@ -167,9 +163,8 @@ FieldScene random_field_scene(double field_x_mm, double field_y_mm, double marke
   return s;
 }
 
-RenderedFrame render_rig_camera(const FieldScene& s, const mrt::tools::CameraCalibration& cam,
+RenderedFrame render_rig_camera(const FieldScene& s, const FieldFloor& floor, const mrt::tools::CameraCalibration& cam,
                                 const PixelRays& rays, const SensorSpec& sensor) {
-  const FloorMap floor(s);
   const mrt::tools::FieldRay field_ray(cam);
   Image img(cam.image_height, cam.image_width);
   for (int y = 0; y < img.rows; ++y)

@@ -41,9 +41,24 @@ struct FieldScene {
 FieldScene random_field_scene(double field_x_mm, double field_y_mm, double marker_radius_mm,
                               double marker_height_mm, int robots, uint64_t seed);
 
-// The scene through camera `camera` of `rig` (`rays`: that camera's).
-RenderedFrame render_rig_camera(const FieldScene& scene, const mrt::tools::CameraCalibration& cam,
-                                const PixelRays& rays, const SensorSpec& sensor);
+// The scene's floor texture (grey blotches, floor_texture.hpp) over the field
+// and 3 m around it, 5 mm a texel (coarser for fields over 6 m a side:
+// 4096 texels at most), sampled bilinearly; made once for all cameras.
+class FieldFloor {
+ public:
+  explicit FieldFloor(const FieldScene& scene);
+  float at(double x_mm, double y_mm) const;
+
+ private:
+  double x0_, y0_, mm_per_texel_;
+  int w_ = 0, h_ = 0;
+  std::vector<float> texels_;
+};
+
+// The scene through camera `cam` (`rays`: that camera's).
+RenderedFrame render_rig_camera(const FieldScene& scene, const FieldFloor& floor,
+                                const mrt::tools::CameraCalibration& cam, const PixelRays& rays,
+                                const SensorSpec& sensor);
 
 // Pixel truth of one camera: the robots whose whole ring (radius R on the
 // marker plane) projects inside the image; x, y the projected centre,

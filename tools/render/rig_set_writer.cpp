@@ -69,6 +69,7 @@ std::string write_rig_set(const RigSetSpec& spec, const std::string& dir) {
     const FieldScene scene = random_field_scene(spec.rig.field_x_mm, spec.rig.field_y_mm, rig.marker_radius_mm,
                                                 rig.marker_height_mm, spec.robots, frame_seed);
     const std::string name = frame_name(f);
+    const FieldFloor floor(scene);
     write_text(root / "truth" / (name + ".json"), field_truth_json(scene, spec.sensor.bayer));
     std::map<int, int> cameras_of;  // robot (id with colour) -> cameras showing it whole
     for (size_t k = 0; k < rig.cameras.size(); ++k) {
@@ -76,7 +77,7 @@ std::string write_rig_set(const RigSetSpec& spec, const std::string& dir) {
       SensorSpec sensor = spec.sensor;
       sensor.noise_seed = frame_seed * 131 + k;
       const fs::path folder = root / ("cam" + std::to_string(cam.id));
-      write_frame(folder / (name + ".pgm"), render_rig_camera(scene, cam, rays[k], sensor));
+      write_frame(folder / (name + ".pgm"), render_rig_camera(scene, floor, cam, rays[k], sensor));
       const mrt::tools::Truth truth = camera_truth(scene, cam, spec.sensor.bayer);
       if (!mrt::tools::write_truth((folder / (name + ".json")).string(), truth, err)) throw std::runtime_error(err);
       for (const auto& r : truth.robots) ++cameras_of[r.id];
