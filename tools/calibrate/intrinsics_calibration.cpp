@@ -1,5 +1,6 @@
 #include "intrinsics_calibration.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <opencv2/calib3d.hpp>

@@ -136,9 +136,28 @@ RenderedFrame render_chessboard(const mrt::tools::CameraCalibration& cam, const 
     by = p[1];
     return true;
   };
-  cv::Mat_<cv::Vec3f> img(cam.image_height, cam.image_width);
-  for (int y = 0; y < img.rows; ++y)
-    for (int x = 0; x < img.cols; ++x) {
+  // Only pixels within the box of the board's image can show it (the dense
+  // outline follows the lens's bend of its edges; 2 px more for the samples).
+  std::vector<cv::Point2d> outline;
+  cv::projectPoints(board_outline(b), pose.rvec, pose.tvec, mrt::tools::camera_matrix_of(cam),
+                    mrt::tools::distortion_of(cam), outline);
+  double bx0 = 1e18, bx1 = -1e18, by0 = 1e18, by1 = -1e18;
+  for (const cv::Point2d& p : outline) {
+    bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
+  }
+  // A board reaching behind the camera projects nowhere useful: trace every pixel.
+  for (const cv::Point3d& p : board_outline(b))
+    if ((r * cv::Vec3d(p.x, p.y, p.z) + pose.tvec)[2] <= 0) {
+      bx0 = by0 = -1e18;
+      bx1 = by1 = 1e18;
+    }
+  cv::Mat_<cv::Vec3f> img(cam.image_height, cam.image_width, cv::Vec3f(kBackground, kBackground, kBackground));
+  const int y_lo = static_cast<int>(std::clamp(std::floor(by0) - 2, 0.0, img.rows - 1.0));
+  const int y_hi = static_cast<int>(std::clamp(std::ceil(by1) + 2, 0.0, img.rows - 1.0));
+  const int x_lo = static_cast<int>(std::clamp(std::floor(bx0) - 2, 0.0, img.cols - 1.0));
+  const int x_hi = static_cast<int>(std::clamp(std::ceil(bx1) + 2, 0.0, img.cols - 1.0));
+  for (int y = y_lo; y <= y_hi; ++y)
+    for (int x = x_lo; x <= x_hi; ++x) {
       double bx, by, nx, ny;
       if (!board_point(rays.at(x, y), bx, by) || !board_point(rays.at(x + 1, y), nx, ny)) {
         img(y, x) = {kBackground, kBackground, kBackground};

@@ -49,10 +49,16 @@ std::string json_vec(const cv::Vec3d& v) {
 }  // namespace
 
 std::string write_rig_set(const RigSetSpec& spec, const std::string& dir) {
+  // Everything checked before any file is written or any camera traced.
   if (spec.frames < 1 || spec.frames > 100000) throw std::invalid_argument("rig set: frames must be 1..100000");
+  if (spec.robots < 0 || spec.robots > 128) throw std::invalid_argument("rig scene: robots must be 0..128");
+  if (spec.board_poses < 0 || spec.board_poses > 1000) throw std::invalid_argument("chessboard: poses must be 1..1000");
   const mrt::tools::RigCalibration rig = spec.calibration ? *spec.calibration : make_rig(spec.rig);
   const std::string problem = mrt::tools::rig_problem(rig);
   if (!problem.empty()) throw std::invalid_argument("rig: " + problem);
+  // The first scene made up front: robots that do not fit are refused here.
+  (void)random_field_scene(spec.rig.field_x_mm, spec.rig.field_y_mm, rig.marker_radius_mm, rig.marker_height_mm,
+                           spec.robots, spec.seed * 1000003ull);
   const fs::path root(dir);
   std::string err;
   if (!mrt::tools::write_rig_file((root / "rig.yaml").string(), rig, err)) throw std::runtime_error(err);
