@@ -121,6 +121,11 @@ TEST_CASE("mrt-calibrate: chessboards -> intrinsics, known robots -> extrinsics,
     mrt::tools::Truth pixels;
     REQUIRE(mrt::tools::read_truth(dir / ("cam" + id + "/000000.json"), pixels, err));
     REQUIRE(pixels.robots.size() >= 6);
+    // libmrt found every robot wholly in the image (the pixel truth's), by its ID.
+    int found = -1, listed = -1;
+    REQUIRE(std::sscanf(r.out.c_str(), "camera %*d: %d of %d listed robots found", &found, &listed) == 2);
+    CHECK(found == static_cast<int>(pixels.robots.size()));
+    CHECK(listed == 24);
     const double worst = worst_field_error_mm(rig.cameras[cam], pixels, field, 100);
     std::printf("camera %d: marker centres back-projected with mrt-calibrate's calibration: worst %.3f mm\n", cam,
                 worst);

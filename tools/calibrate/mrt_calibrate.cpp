@@ -314,6 +314,16 @@ int run_extrinsics(const Options& o) {
           "the camera height) is outside the tracker's range: check --camera-height-mm and the rig's marker radius");
     std::vector<mrt::calibrate::FoundRobot> found;
     if (!mrt::calibrate::find_robots(frame, spec, found, err)) die(o.image_path + ": " + err);
+    // A ring cut by the image border has its centre pulled inwards: left out.
+    int cut = 0;
+    for (size_t i = found.size(); i-- > 0;) {
+      const auto& f = found[i];
+      if (f.pixel.x - f.radius < 0 || f.pixel.y - f.radius < 0 || f.pixel.x + f.radius > frame.width - 1 ||
+          f.pixel.y + f.radius > frame.height - 1) {
+        found.erase(found.begin() + static_cast<long>(i));
+        ++cut;
+      }
+    }
     std::map<int, int> seen;  // id -> times found
     for (const auto& f : found)
       if (f.id >= 0) ++seen[f.id];
@@ -334,7 +344,8 @@ int run_extrinsics(const Options& o) {
         if (f.id == k.id) points.push_back({f.pixel, {k.x_mm, k.y_mm, rig.marker_height_mm}});
     }
     what = std::to_string(points.size()) + " of " + std::to_string(known.size()) + " listed robots found (" +
-           std::to_string(found.size()) + " rings, " + std::to_string(unlisted) + " IDs not listed" +
+           std::to_string(found.size()) + " whole rings, " + std::to_string(cut) + " cut by the border left out, " +
+           std::to_string(unlisted) + " IDs not listed" +
            (twice ? ", " + std::to_string(twice) + " IDs seen twice left out" : std::string()) + ")";
     if (static_cast<int>(points.size()) < kCalibrateConfig.min_known_points)
       die(o.robots_path + ": too few robots: " + what + ", at least " +
