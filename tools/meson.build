@@ -9,6 +9,7 @@ subdir('replay')
 subdir('robustness')
 subdir('live')
 subdir('fuse')
+subdir('calibrate')
 # mrt-clc: offline kernel builds, program binaries and their records.
 mrt_clc_exe = executable('mrt-clc', files('mrt-clc.cpp'),
   dependencies : [mrt_core_dep, tools_common_dep, opencv, threads], install : true)
