@@ -192,16 +192,21 @@ MRT_SIMD_CLONES void residuals(const float* __restrict X, const float* __restric
 // The Cholesky factor of an N x N symmetric positive definite matrix, for
 // solves and the inverse. N is a compile-time size: the loops' bounds are
 // known, so the compiler unrolls them (the same operations in the same
-// order as loops over a run-time n, a third of the instructions).
+// order as loops over a run-time n, a third of the instructions), and
+// `GCC unroll` makes them straight-line code (at N = 13 GCC kept the loops:
+// their counters and branches cost about as much as the arithmetic).
 template <int N>
 struct Cholesky {
   double L[N * N];
 
   // A row-major (lower part read); false when a pivot vanishes.
   bool factor(const double* A) {
+#pragma GCC unroll 16
     for (int i = 0; i < N; ++i)
+#pragma GCC unroll 16
       for (int j = 0; j <= i; ++j) {
         double sum = A[i * N + j];
+#pragma GCC unroll 16
         for (int k = 0; k < j; ++k) sum -= L[i * N + k] * L[j * N + k];
         if (i == j) {
           if (!(sum > 1e-9)) return false;
@@ -217,13 +222,17 @@ struct Cholesky {
   void solve(const double* b, double* x, int first = 0) const {
     double y[N];
     for (int i = 0; i < first; ++i) y[i] = 0;
+#pragma GCC unroll 16
     for (int i = first; i < N; ++i) {
       double sum = b[i];
+#pragma GCC unroll 16
       for (int k = first; k < i; ++k) sum -= L[i * N + k] * y[k];
       y[i] = sum / L[i * N + i];
     }
+#pragma GCC unroll 16
     for (int i = N - 1; i >= 0; --i) {
       double sum = y[i];
+#pragma GCC unroll 16
       for (int k = i + 1; k < N; ++k) sum -= L[k * N + i] * x[k];
       x[i] = sum / L[i * N + i];
     }
@@ -446,6 +455,21 @@ MRT_SIMD_CLONES int tukey_weights(const float* __restrict e, const float* __rest
   return flipped;
 }
 
+// Pixels at the sensor's top out of the fit: weight 0 (branch-free, so it
+// vectorises).
+MRT_SIMD_CLONES void drop_at_top(const float* __restrict at_top, int count, float* __restrict w) {
+  for (int i = 0; i < count; ++i) w[i] = at_top[i] > 0 ? 0.0f : w[i];
+}
+
+// How many of the weights are not 1 (a count, not a flag and-ed per pixel,
+// so it vectorises).
+MRT_SIMD_CLONES int count_not_one(const float* __restrict w, int count) {
+  int not_one = 0;
+#pragma omp simd reduction(+ : not_one)
+  for (int i = 0; i < count; ++i) not_one += w[i] != 1.0f ? 1 : 0;
+  return not_one;
+}
+
 // The weighted sums the correlation of the pixels v with the model v - e
 // needs.
 struct CorrelationSums {
@@ -528,9 +552,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   const int unclipped = static_cast<int>(count) - px.clipped;
   const bool white_clips = px.white_clips;
   const bool censor = white_clips && unclipped >= 32 && unclipped < static_cast<int>(count);
-  if (censor || !white_clips)
-    for (size_t i = 0; i < count; ++i)
-      if (px.at_top[i] > 0) wbase[i] = 0;
+  if (censor || !white_clips) drop_at_top(px.at_top.data(), static_cast<int>(count), wbase.data());
   w = wbase;
   e.resize(n);
   v.assign(px.value.begin(), px.value.begin() + n);
@@ -548,8 +570,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   for (int round = 0; round < 6; ++round) {
     // All weights 1 (the first round, mostly): X's padding rows are 0, so
     // the columns need no weighted copies.
-    bool unit = true;
-    for (size_t i = 0; i < count; ++i) unit &= w[i] == 1.0f;
+    const bool unit = count_not_one(w.data(), static_cast<int>(count)) == 0;
     normal_equations(X.data(), v.data(), w.data(), n, present, unit, ne);
     if (round == 0) {
       // The cells' pull towards "undecided": 2 % of a cell's own weight.
