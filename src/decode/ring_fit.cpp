@@ -168,31 +168,41 @@ MRT_SIMD_CLONES ResidualSums residual_sums(const double* __restrict xs, const do
   return {ee, n};
 }
 
-// Solves the symmetric positive definite n x n system A x = b (row-major,
-// n <= kParams) by Cholesky; false when a pivot vanishes.
-bool solve_spd(double* A, double* b, int n, double* x) {
-  double L[kParams * kParams] = {};
-  for (int i = 0; i < n; ++i)
+// Solves the symmetric positive definite N x N system A x = b (row-major)
+// by Cholesky; false when a pivot vanishes. N is a compile-time size and
+// `GCC unroll` makes the loops straight-line code (as loops over a run-time
+// n their counters and branches cost about as much as the arithmetic).
+template <int N>
+bool solve_spd(const double* A, const double* b, double* x) {
+  double L[N * N] = {};
+#pragma GCC unroll 16
+  for (int i = 0; i < N; ++i)
+#pragma GCC unroll 16
     for (int j = 0; j <= i; ++j) {
-      double sum = A[i * n + j];
-      for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
+      double sum = A[i * N + j];
+#pragma GCC unroll 16
+      for (int k = 0; k < j; ++k) sum -= L[i * N + k] * L[j * N + k];
       if (i == j) {
         if (!(sum > 1e-12)) return false;
-        L[i * n + i] = std::sqrt(sum);
+        L[i * N + i] = std::sqrt(sum);
       } else {
-        L[i * n + j] = sum / L[j * n + j];
+        L[i * N + j] = sum / L[j * N + j];
       }
     }
-  double y[kParams];
-  for (int i = 0; i < n; ++i) {
+  double y[N];
+#pragma GCC unroll 16
+  for (int i = 0; i < N; ++i) {
     double sum = b[i];
-    for (int k = 0; k < i; ++k) sum -= L[i * n + k] * y[k];
-    y[i] = sum / L[i * n + i];
+#pragma GCC unroll 16
+    for (int k = 0; k < i; ++k) sum -= L[i * N + k] * y[k];
+    y[i] = sum / L[i * N + i];
   }
-  for (int i = n - 1; i >= 0; --i) {
+#pragma GCC unroll 16
+  for (int i = N - 1; i >= 0; --i) {
     double sum = y[i];
-    for (int k = i + 1; k < n; ++k) sum -= L[k * n + i] * x[k];
-    x[i] = sum / L[i * n + i];
+#pragma GCC unroll 16
+    for (int k = i + 1; k < N; ++k) sum -= L[k * N + i] * x[k];
+    x[i] = sum / L[i * N + i];
   }
   return true;
 }
@@ -223,7 +233,7 @@ RingEllipses kasa_start(const KindColumns cols[2]) {
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < i; ++j) A[i * 4 + j] = A[j * 4 + i];
   double sol[4];
-  if (!solve_spd(A, rhs, 4, sol)) return e;
+  if (!solve_spd<4>(A, rhs, sol)) return e;
   e.cx = sol[0];
   e.cy = sol[1];
   for (int k = 0; k < 2; ++k) {
@@ -275,7 +285,7 @@ void gauss_newton(const KindColumns cols[2], RingEllipses& e, int steps) {
     for (int i = 0; i < kParams; ++i)
       for (int j = 0; j < i; ++j) A[i * kParams + j] = A[j * kParams + i];
     double delta[kParams];
-    if (!solve_spd(A, g, kParams, delta)) break;
+    if (!solve_spd<kParams>(A, g, delta)) break;
     e.cx += delta[kA];
     e.cy += delta[kB];
     e.radius[0] += delta[kR0];
