@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 namespace mrt {
@@ -116,7 +117,8 @@ void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame&
   // their means agree once their gains are divided out. Clipped whites make
   // a site's mean say nothing of its gain, so a core with any leaves all
   // gains at 1.
-  double sum[4] = {0, 0, 0, 0};
+  // (Integer sums: exact, so the same in any order.)
+  int64_t sum[4] = {0, 0, 0, 0};
   int num[4] = {0, 0, 0, 0}, core_clipped[4] = {0, 0, 0, 0}, clipped_at[4] = {0, 0, 0, 0}, at[4] = {0, 0, 0, 0};
   size_t n = 0;
   // |M (dx, dy)|^2 < r^2 is a quadratic in dx per row: each row's pixels
@@ -141,6 +143,14 @@ void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame&
     while (xa <= xb && radius2(xa, u, v) >= r2) ++xa;
     while (xb >= xa && radius2(xb, u, v) >= r2) --xb;
     const int row_site = (y & 1) << 1;
+    if (xb >= xa) {
+      // The run's pixels by column parity, counted at once.
+      const int run = xb - xa + 1;
+      at[row_site | (xa & 1)] += (run + 1) / 2;
+      at[row_site | ((xa + 1) & 1)] += run / 2;
+    }
+    const int row_index = y * raw.cols;
+    size_t* const bucket_end = out.bucket_end.data();
     for (int x = xa; x <= xb; ++x) {
       const double rr = radius2(x, u, v);
       const int s = row_site | (x & 1);
@@ -150,18 +160,16 @@ void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame&
       p.v = static_cast<float>(v);
       p.value = value;
       p.site = static_cast<float>(s);
-      p.crop_index = y * raw.cols + x;
+      p.crop_index = row_index + x;
       p.bucket = std::min(buckets - 1, static_cast<int>(std::sqrt(rr) * kBucketsPerPx));
-      ++out.bucket_end[static_cast<size_t>(p.bucket)];
-      ++at[s];
-      clipped_at[s] += value >= 254;
-      if (rr < core2) {
-        if (value >= 254) {
-          ++core_clipped[s];
-        } else {
-          sum[s] += value;
-          ++num[s];
-        }
+      ++bucket_end[p.bucket];
+      if (value >= 254) {
+        // Clipped: rare (glints, overexposure).
+        ++clipped_at[s];
+        core_clipped[s] += rr < core2;
+      } else if (rr < core2) {
+        sum[s] += value;
+        ++num[s];
       }
     }
   }
@@ -197,37 +205,51 @@ void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame&
   for (int s = 0; s < 4; ++s) {
     if (dropped[s]) continue;
     total += num[s];
-    all += sum[s];
+    all += static_cast<double>(sum[s]);
     any_clipped += core_clipped[s];
   }
   // Clipped whites in the core make a site's mean say nothing of its gain.
   if (total >= 24 && all > 8.0 * total && any_clipped == 0) {
     const double mean = all / total;
-    for (int s = 0; s < 4; ++s)
-      if (!dropped[s] && num[s] >= 6 && sum[s] > 8.0 * num[s]) gain[s] = static_cast<float>(mean * num[s] / sum[s]);
+    for (int s = 0; s < 4; ++s) {
+      const double site_sum = static_cast<double>(sum[s]);
+      if (!dropped[s] && num[s] >= 6 && site_sum > 8.0 * num[s]) gain[s] = static_cast<float>(mean * num[s] / site_sum);
+    }
   }
   // Raw values are 8-bit: a histogram of the balanced ones gives the
   // percentiles to a level.
   int hist[256];
   std::memset(hist, 0, sizeof hist);
   size_t kept = 0;
+  size_t* const next_at = next.data();
+  float *const dx = out.dx.data(), *const dy = out.dy.data(), *const value = out.value.data();
+  float *const site = out.site.data(), *const at_top = out.at_top.data(), *const weight = out.weight.data();
+  int* const crop_index = out.crop_index.data();
+  int clipped = 0;
+  const bool any_dropped = dropped[0] || dropped[1] || dropped[2] || dropped[3];
   for (size_t i = 0; i < n; ++i) {
     const Gathered& p = g[i];
-    const size_t at = next[static_cast<size_t>(p.bucket)]++;
+    const size_t at = next_at[p.bucket]++;
     const int s = static_cast<int>(p.site);
     const float balanced = p.value * gain[s];
-    out.dx[at] = p.u;
-    out.dy[at] = p.v;
-    out.value[at] = balanced;
-    out.site[at] = p.site;
-    out.at_top[at] = p.value >= 254 ? 1.0f : 0.0f;
-    out.weight[at] = dropped[s] ? 0.0f : 1.0f;
-    out.crop_index[at] = p.crop_index;
-    if (dropped[s]) continue;
-    out.clipped += p.value >= 254;
-    ++hist[std::clamp(static_cast<int>(balanced + 0.5f), 0, 255)];
+    const bool top = p.value >= 254;
+    dx[at] = p.u;
+    dy[at] = p.v;
+    value[at] = balanced;
+    site[at] = p.site;
+    at_top[at] = top ? 1.0f : 0.0f;
+    crop_index[at] = p.crop_index;
+    if (any_dropped && dropped[s]) {
+      weight[at] = 0.0f;
+      continue;
+    }
+    weight[at] = 1.0f;
+    clipped += top;
+    // (Balanced values are >= 0: only the top needs the clamp.)
+    ++hist[std::min(static_cast<int>(balanced + 0.5f), 255)];
     ++kept;
   }
+  out.clipped = clipped;
   out.count = n;
   if (kept < 8) return;
   out.black = kth_value(hist, static_cast<size_t>(kept * kBlackShare));
