@@ -44,6 +44,10 @@ constexpr double kContaminatedShare = 0.02;
 constexpr double kMisfitFootprint = 2 * M_PI;
 
 
+// How far short of the ring's inner ramp, px, a pixel counts as beyond
+// the ring's reach (far above the float offsets' rounding).
+constexpr double kRingReachMarginPx = 0.01;
+
 // The pentagon's three distance terms (see marker_template.cpp).
 struct PentagonTerms {
   float sx, sy, soff, half_y;
@@ -95,21 +99,22 @@ inline void put(float* __restrict col, int i, float value) {
 }
 
 // One motion position's blurred basis of pixels [0, n), scaled by
-// L.weight, into the design columns X (column-major, stride n): stored, or
+// L.weight, into the design columns X (column-major, column_stride apart): stored, or
 // with `add` added. Without `ring` the ring's and the floor's columns are
 // not computed (a read of the pixels short of the ring leaves them out).
 // `omp simd`: the thirteen columns are disjoint ranges of X, which the
 // compiler could not see from the pointers.
 template <bool ring, bool add>
 MRT_SIMD_CLONES void basis_columns(const float* __restrict dxs, const float* __restrict dys,
-                                   const float* __restrict sites, int n, const BasisLoop& L, float* X) {
+                                   const float* __restrict sites, int n, const BasisLoop& L, float* X,
+                                   int column_stride) {
   const float c = L.c, s = L.s, iw = L.inv_width, R = L.radius, k = L.weight;
   const float sx = L.shift_x, sy = L.shift_y, obtuse = kObtuseCorner;
   const float ue0 = -0.16f * R, ue1 = -0.36f * R, ue2 = -0.56f * R, ue3 = -0.76f * R;
   const float we0 = -0.2f * R, we2 = 0.2f * R;
   const float ring_in = static_cast<float>(marker::kRingInner) * R, ring_out = R;
   const float phy = kPent.half_y * R, psx = kPent.sx, psy = kPent.sy, psoff = kPent.soff * R;
-  const size_t stride = static_cast<size_t>(n);
+  const size_t stride = static_cast<size_t>(column_stride);
   float* const white_col = X + kWhite * stride;
   float* const span_col = X + kSpan * stride;
   float* const cell_col = X + kCell0 * stride;
@@ -160,21 +165,31 @@ MRT_SIMD_CLONES void basis_columns(const float* __restrict dxs, const float* __r
 // One motion position's blurred basis of all n pixels into the design
 // columns X (column-major, stride n): the first position stores, the others
 // add. Without `ring` the ring's and floor's columns are 0 (their
-// parameters solve to 0, and residuals reads them).
-void add_basis(const DiscPixels& px, int n, const BasisLoop& L, bool first, bool ring, float* X) {
+// parameters solve to 0, and residuals reads them). The pixels before
+// `ring_from` (a multiple of kPad) lie short of the blurred ring's reach:
+// their ring and floor columns are exactly 0 and are only filled with 0.
+void add_basis(const DiscPixels& px, int n, int ring_from, const BasisLoop& L, bool first, bool ring, float* X) {
   const float *dx = px.dx.data(), *dy = px.dy.data(), *site = px.site.data();
   if (ring) {
-    if (first)
-      basis_columns<true, false>(dx, dy, site, n, L, X);
-    else
-      basis_columns<true, true>(dx, dy, site, n, L, X);
+    // The prefix as without the ring (the same values, bit for bit), the
+    // rest with it; X's columns are offset to the suffix's rows.
+    const int m = std::min(ring_from, n);
+    if (first) {
+      basis_columns<false, false>(dx, dy, site, m, L, X, n);
+      for (int p = kRing0; p < kColumns; ++p)
+        std::fill(X + static_cast<size_t>(p) * n, X + static_cast<size_t>(p) * n + m, 0.0f);
+      basis_columns<true, false>(dx + m, dy + m, site + m, n - m, L, X + m, n);
+    } else {
+      basis_columns<false, true>(dx, dy, site, m, L, X, n);
+      basis_columns<true, true>(dx + m, dy + m, site + m, n - m, L, X + m, n);
+    }
     return;
   }
   if (first) {
-    basis_columns<false, false>(dx, dy, site, n, L, X);
+    basis_columns<false, false>(dx, dy, site, n, L, X, n);
     std::fill(X + static_cast<size_t>(kRing0) * n, X + static_cast<size_t>(kColumns) * n, 0.0f);
   } else {
-    basis_columns<false, true>(dx, dy, site, n, L, X);
+    basis_columns<false, true>(dx, dy, site, n, L, X, n);
   }
 }
 
@@ -288,9 +303,13 @@ constexpr int kGramColumns = kColumns + 1;
 // Columns left out (the ring's and the floor's where the pixels used lie
 // beyond their reach) get an identity row: their parameters solve to 0.
 // With `unit_weights` (every weight 1, or 0 on rows where X and v are 0)
-// the columns are their own weighted copies.
-void normal_equations(const float* X, const float* v, const float* w, int n, const bool* present, bool unit_weights,
-                      NormalEquations& ne) {
+// the columns are their own weighted copies. The ring's and the floor's
+// columns are 0 on the rows before `ring_from` (a multiple of kPad): a
+// block of products with them sums only the rows from there (the same
+// sums: the rows left out add exact zeros, and kPad keeps each row in its
+// SIMD lane).
+void normal_equations(const float* X, const float* v, const float* w, int n, int ring_from, const bool* present,
+                      bool unit_weights, NormalEquations& ne) {
   static thread_local std::vector<float> weighted;
   weighted.resize(static_cast<size_t>(kGramColumns) * n);
   const float* col[kGramColumns + 3];
@@ -298,10 +317,12 @@ void normal_equations(const float* X, const float* v, const float* w, int n, con
   static thread_local std::vector<float> zeros;
   zeros.assign(static_cast<size_t>(n), 0.0f);
   int used[kGramColumns + 3], m = 0;
+  int zero_rows[kGramColumns + 3];  // the column's leading rows of zeros
   for (int p = 0; p < kGramColumns; ++p) {
     if (p < kColumns && !present[p]) continue;
     const float* x = p < kColumns ? X + static_cast<size_t>(p) * n : v;
     used[m] = p;
+    zero_rows[m] = p >= kRing0 && p < kColumns ? std::min(ring_from, n) : 0;
     col[m] = x;
     if (unit_weights) {
       wcol[m] = x;
@@ -317,13 +338,19 @@ void normal_equations(const float* X, const float* v, const float* w, int n, con
     used[k] = -1;
     col[k] = zeros.data();
     wcol[k] = zeros.data();
+    zero_rows[k] = n;
   }
+  const auto block_zero_rows = [&](int first) {
+    return std::min(std::min(zero_rows[first], zero_rows[first + 1]), std::min(zero_rows[first + 2], zero_rows[first + 3]));
+  };
   double G[kGramColumns + 3][kGramColumns + 3] = {};
   for (int br = 0; br < blocks; ++br)
     for (int bc = br; bc < blocks; ++bc) {
       float out[16];
       const int r = 4 * br, c = 4 * bc;
-      gram_block(wcol[r], wcol[r + 1], wcol[r + 2], wcol[r + 3], col[c], col[c + 1], col[c + 2], col[c + 3], n, out);
+      const int o = std::max(block_zero_rows(r), block_zero_rows(c));
+      gram_block(wcol[r] + o, wcol[r + 1] + o, wcol[r + 2] + o, wcol[r + 3] + o, col[c] + o, col[c + 1] + o,
+                 col[c + 2] + o, col[c + 3] + o, n - o, out);
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) G[r + i][c + j] = G[c + j][r + i] = out[4 * i + j];
     }
@@ -532,11 +559,19 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   L.radius = static_cast<float>(radius);
   const int passes = std::max(1, blur.shifts);
   L.weight = 1.0f / static_cast<float>(passes);
+  // The pixels short of the blurred ring's inner ramp (and of the floor's,
+  // further out) at every motion position, to a whole kPad: their ring and
+  // floor columns are 0. (within() may count a bucket beyond its radius:
+  // asked a bucket short; the margin covers the float offsets' rounding.)
+  const double ring_reach = marker::kRingInner * radius - 0.5 / L.inv_width -
+                            (passes > 1 ? 0.5 * motion : 0.0) - kRingReachMarginPx - 1.0 / kBucketsPerPx;
+  const int ring_from =
+      ring_reach > 0 ? static_cast<int>(std::min(px.within(ring_reach), count) / kPad * kPad) : 0;
   for (int j = 0; j < passes; ++j) {
     const double f = passes == 1 ? 0.0 : static_cast<double>(j) / (passes - 1) - 0.5;
     L.shift_x = static_cast<float>(f * blur.motion_x);
     L.shift_y = static_cast<float>(f * blur.motion_y);
-    add_basis(px, n, L, j == 0, !near_only, X.data());
+    add_basis(px, n, ring_from, L, j == 0, !near_only, X.data());
   }
   // The padding rows' design is 0, as their values and weights are (so
   // unit weights need no weighted copies of the columns).
@@ -571,7 +606,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     // All weights 1 (the first round, mostly): X's padding rows are 0, so
     // the columns need no weighted copies.
     const bool unit = count_not_one(w.data(), static_cast<int>(count)) == 0;
-    normal_equations(X.data(), v.data(), w.data(), n, present, unit, ne);
+    normal_equations(X.data(), v.data(), w.data(), n, ring_from, present, unit, ne);
     if (round == 0) {
       // The cells' pull towards "undecided": 2 % of a cell's own weight.
       double trace = 0;
