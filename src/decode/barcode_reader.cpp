@@ -628,8 +628,12 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     robust |= far > kContaminatedShare * used;
     // The next round's weights: Tukey's once outliers showed; clipped
     // pixels count where the fit puts them below the sensor's top.
-    const int flipped = tukey_weights(e.data(), wbase.data(), px.weight.data(), px.at_top.data(),
-                                      static_cast<int>(count), 4.685 * weigh, robust, censor, w.data());
+    // (Neither robust nor censored, the weights stay wbase's 0 and 1 -- the
+    // pixels' own weights are 0 or 1 -- and none flips: nothing to compute.)
+    const int flipped = robust || censor ? tukey_weights(e.data(), wbase.data(), px.weight.data(), px.at_top.data(),
+                                                         static_cast<int>(count), 4.685 * weigh, robust, censor,
+                                                         w.data())
+                                         : 0;
     if (!robust && flipped == 0) break;
     if (robust && far <= kContaminatedShare * used && flipped == 0) break;
   }
