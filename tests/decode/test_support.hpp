@@ -4,7 +4,9 @@
 #define MRT_TESTS_DECODE_TEST_SUPPORT_HPP
 
 #include <cmath>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "decode/clustering.hpp"
@@ -18,12 +20,35 @@ struct TruthRobot {
   int color;  // 0 red, 1 blue
 };
 
+// An allocator whose value-initialisation leaves bytes as they are: a
+// frame's buffer is read from its file straight after it is sized, and
+// zeroing 4 MB first cost as many instructions as decoding 40 robots (a
+// rep-stosb memset, which callgrind counts per byte, in the budget's count).
+template <typename T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <typename U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 struct Frame {
   std::string name;
   int width = 0, height = 0;
   mrt_bayer bayer = MRT_BAYER_GRBG;
   double radius = 13;
-  std::vector<uint8_t> pixels;  // width * height
+  std::vector<uint8_t, UninitialisedAllocator<uint8_t>> pixels;  // width * height
   std::vector<TruthRobot> robots;
 };
 
