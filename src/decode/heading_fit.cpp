@@ -91,9 +91,10 @@ HeadingFit fit_heading(const DiscPixels& px, double radius, const TemplateBlur& 
   subsample(px, std::clamp(static_cast<int>(px.count / 40), 4, 8), sub);
   double best = -1e9, best_a = 0;
   const CoarseHeadings& coarse = kCoarseHeadings;
+  TemplateSums sums[kCoarse];
+  template_sums(sub, radius, coarse.c, coarse.s, kCoarse, MarkerInk::pentagon_only(), blur, false, sums);
   for (int k = 0; k < kCoarse; ++k) {
-    const double m =
-        match_of(template_sums(sub, radius, coarse.c[k], coarse.s[k], MarkerInk::pentagon_only(), blur, false));
+    const double m = match_of(sums[k]);
     if (m > best) {
       best = m;
       best_a = coarse.a[k];

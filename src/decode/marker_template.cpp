@@ -152,13 +152,22 @@ TemplateSums template_sums(const DiscPixels& px, double radius, double heading, 
 
 TemplateSums template_sums(const DiscPixels& px, double radius, double cos_heading, double sin_heading,
                            const MarkerInk& ink, const TemplateBlur& blur, bool stats) {
+  TemplateSums out;
+  template_sums(px, radius, &cos_heading, &sin_heading, 1, ink, blur, stats, &out);
+  return out;
+}
+
+void template_sums(const DiscPixels& px, double radius, const double* cos_headings, const double* sin_headings,
+                   int headings, const MarkerInk& ink, const TemplateBlur& blur, bool stats, TemplateSums* out) {
   const size_t n = px.value.size();
   const double span = px.white - px.black;
-  if (n == 0 || !(radius > 0) || !(span > 0)) return {};
+  if (n == 0 || !(radius > 0) || !(span > 0)) {
+    std::fill(out, out + std::max(headings, 0), TemplateSums{});
+    return;
+  }
+  // Everything but the rotation once for all headings.
   const float inv2s = static_cast<float>(1.0 / (2 * blur.soft_edge));
   DarknessLoop L;
-  L.fc = static_cast<float>(cos_heading * inv2s);
-  L.fs = static_cast<float>(sin_heading * inv2s);
   L.shift_x = L.shift_y = 0;
   L.psx = static_cast<float>(kPent.sx);
   L.psy = static_cast<float>(kPent.sy);
@@ -175,29 +184,36 @@ TemplateSums template_sums(const DiscPixels& px, double radius, double cos_headi
   const float white = static_cast<float>(px.white), inv_span = static_cast<float>(1.0 / span);
   const int count = static_cast<int>(n);
   const int k = std::max(1, blur.shifts);
-  if (k == 1) {
-    const float *dx = px.dx.data(), *dy = px.dy.data(), *v = px.value.data(), *w = px.weight.data();
-    if (L.full)
-      return stats ? direct_sums<true, true>(dx, dy, v, w, count, L, white, inv_span)
-                   : direct_sums<true, false>(dx, dy, v, w, count, L, white, inv_span);
-    return stats ? direct_sums<false, true>(dx, dy, v, w, count, L, white, inv_span)
-                 : direct_sums<false, false>(dx, dy, v, w, count, L, white, inv_span);
+  const float *dx = px.dx.data(), *dy = px.dy.data(), *v = px.value.data(), *w = px.weight.data();
+  for (int h = 0; h < headings; ++h) {
+    L.fc = static_cast<float>(cos_headings[h] * inv2s);
+    L.fs = static_cast<float>(sin_headings[h] * inv2s);
+    if (k == 1) {
+      if (L.full)
+        out[h] = stats ? direct_sums<true, true>(dx, dy, v, w, count, L, white, inv_span)
+                       : direct_sums<true, false>(dx, dy, v, w, count, L, white, inv_span);
+      else
+        out[h] = stats ? direct_sums<false, true>(dx, dy, v, w, count, L, white, inv_span)
+                       : direct_sums<false, false>(dx, dy, v, w, count, L, white, inv_span);
+      continue;
+    }
+    // The motion smear as the mean over evenly spaced positions of a box.
+    static thread_local std::vector<float> dark, use;
+    dark.assign(n, 0.0f);
+    use.assign(px.weight.begin(), px.weight.end());
+    const float weight = 1.0f / static_cast<float>(k);
+    for (int j = 0; j < k; ++j) {
+      const double f = static_cast<double>(j) / (k - 1) - 0.5;
+      L.shift_x = static_cast<float>(f * blur.motion_x);  // px, as the pixels' offsets
+      L.shift_y = static_cast<float>(f * blur.motion_y);
+      if (L.full)
+        darkness_pass<true>(dx, dy, count, L, weight, dark.data(), use.data());
+      else
+        darkness_pass<false>(dx, dy, count, L, weight, dark.data(), use.data());
+    }
+    L.shift_x = L.shift_y = 0;
+    out[h] = sums_of(dark.data(), use.data(), v, count, white, inv_span);
   }
-  // The motion smear as the mean over evenly spaced positions of a box.
-  static thread_local std::vector<float> dark, use;
-  dark.assign(n, 0.0f);
-  use.assign(px.weight.begin(), px.weight.end());
-  const float weight = 1.0f / static_cast<float>(k);
-  for (int j = 0; j < k; ++j) {
-    const double f = static_cast<double>(j) / (k - 1) - 0.5;
-    L.shift_x = static_cast<float>(f * blur.motion_x);  // px, as the pixels' offsets
-    L.shift_y = static_cast<float>(f * blur.motion_y);
-    if (L.full)
-      darkness_pass<true>(px.dx.data(), px.dy.data(), count, L, weight, dark.data(), use.data());
-    else
-      darkness_pass<false>(px.dx.data(), px.dy.data(), count, L, weight, dark.data(), use.data());
-  }
-  return sums_of(dark.data(), use.data(), px.value.data(), count, white, inv_span);
 }
 
 }  // namespace decode

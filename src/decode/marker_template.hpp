@@ -66,6 +66,12 @@ TemplateSums template_sums(const DiscPixels& px, double radius, double heading, 
 TemplateSums template_sums(const DiscPixels& px, double radius, double cos_heading, double sin_heading,
                            const MarkerInk& ink, const TemplateBlur& blur, bool stats);
 
+// The same at `headings` headings at once, into out[0 .. headings): what
+// does not depend on the heading is set up once (a coarse search over
+// fixed headings on a few dozen pixels spent a third of its time there).
+void template_sums(const DiscPixels& px, double radius, const double* cos_headings, const double* sin_headings,
+                   int headings, const MarkerInk& ink, const TemplateBlur& blur, bool stats, TemplateSums* out);
+
 }  // namespace decode
 }  // namespace mrt
 
