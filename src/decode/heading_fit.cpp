@@ -14,40 +14,53 @@ double wrap_angle(double a) {
   return a <= -M_PI ? a + 2 * M_PI : a;
 }
 
+// (s - 1/2) is +-1/2 on clean black and white: a perfect match scores ~1.
+double match_of(const TemplateSums& m) { return m.w > 0 ? 2.0 * m.match / m.w : 0; }
+
 // Successive parabolic interpolation around `a`: a vertex step when `a` is
 // a local maximum of the three samples, an uphill step otherwise; after a
 // vertex step the spacing h is multiplied by `shrink`.
 HeadingFit parabolic_peak(const DiscPixels& px, double radius, const MarkerInk& ink, const TemplateBlur& blur,
                           double a, double h, int rounds, double shrink) {
   double f0 = marker_match(px, radius, a, ink, blur);
+  TemplateSums last;
+  bool ended_at_vertex = false;  // the last step was an accepted vertex (no step after it)
   for (int r = 0, moves = 0; r < rounds && moves < 3 * rounds; ++moves) {
     const double fm = marker_match(px, radius, a - h, ink, blur), fp = marker_match(px, radius, a + h, ink, blur);
     if (fm > f0 || fp > f0) {
       a += fp > fm ? h : -h;
       f0 = std::max(fm, fp);
+      ended_at_vertex = false;
       continue;
     }
     const double denom = fm - 2 * f0 + fp;
+    bool vertex = false;
     if (denom < 0) {
       const double na = a + 0.5 * h * (fm - fp) / denom;
-      const double fn = marker_match(px, radius, na, ink, blur);
+      // With the statistics: where the fit ends here, its correlation is
+      // then known too.
+      const TemplateSums at_vertex = template_sums(px, radius, na, ink, blur, true);
+      const double fn = match_of(at_vertex);
       if (fn >= f0) {
         a = na;
         f0 = fn;
+        last = at_vertex;
+        vertex = true;
       }
     }
+    ended_at_vertex = vertex;
     h *= shrink;
     ++r;
   }
   HeadingFit fit;
   fit.heading = wrap_angle(a);
+  // (Sums at a heading the wrap moved were summed at another angle's cosine.)
+  fit.has_sums = ended_at_vertex && fit.heading == a;
+  if (fit.has_sums) fit.sums = last;
   fit.score = f0;
   fit.ok = std::isfinite(fit.heading) && std::isfinite(f0);
   return fit;
 }
-
-// (s - 1/2) is +-1/2 on clean black and white: a perfect match scores ~1.
-double match_of(const TemplateSums& m) { return m.w > 0 ? 2.0 * m.match / m.w : 0; }
 
 // The coarse search's headings, 2 pi k / kCoarse, with their cosines and
 // sines (computed once, as template_sums would for each call).
@@ -73,7 +86,10 @@ double marker_match(const DiscPixels& px, double radius, double heading, const M
 
 double marker_correlation(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
                           const TemplateBlur& blur) {
-  const TemplateSums m = template_sums(px, radius, heading, ink, blur, true);
+  return correlation_of(template_sums(px, radius, heading, ink, blur, true));
+}
+
+double correlation_of(const TemplateSums& m) {
   if (!(m.w > 0)) return 0;
   const double cov = m.ts - m.t * m.s / m.w, vt = m.tt - m.t * m.t / m.w, vs = m.ss - m.s * m.s / m.w;
   return vt > 1e-9 && vs > 1e-9 ? cov / std::sqrt(vt * vs) : 0;

@@ -16,6 +16,11 @@ struct HeadingFit {
   double heading = 0;  // radians, (-pi, pi], in the marker's fitted frame
   double score = 0;    // match: ~1 for a clean, sharp marker, lower when blurred, <= 0 without one
   bool ok = false;
+  // The template's sums at `heading` with their statistics, where the fit
+  // ended on a heading it summed them at (its last parabola's vertex): the
+  // correlation there needs no sums of its own (correlation_of).
+  TemplateSums sums;
+  bool has_sums = false;
 };
 
 // Coarse search over the full turn, then parabolic refinement, pentagon only.
@@ -29,6 +34,10 @@ HeadingFit refine_heading(const DiscPixels& px, double radius, double heading, c
 // sharp model, 0 for a blank disc.
 double marker_match(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
                     const TemplateBlur& blur);
+
+// marker_correlation's value from sums with statistics (template_sums with
+// stats = true).
+double correlation_of(const TemplateSums& m);
 
 // Normalised cross-correlation (-1..1) of the model with `ink` at `heading`
 // with the disc pixels: the validity measure, independent of the

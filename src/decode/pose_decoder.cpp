@@ -90,8 +90,11 @@ void read_cells(const DiscPixels& disc, double R, const HeadingFit& head, const 
   // while the ID is not certain yet), and the cells are read again at the
   // better heading, until the ID holds.
   HeadingFit fine = head;
+  // The ID whose cells fine's sums were drawn with (-2: not an ID's).
+  int fine_ink_id = -2;
   for (int round = 0; round < 2 && code.ok; ++round) {
     const MarkerInk ink = code.id >= 0 ? MarkerInk::of_id(code.id) : MarkerInk::of_cells(code.darkness);
+    const int ink_id = code.id >= 0 ? code.id : -2;
     const HeadingFit next = refine_heading(disc, R, fine.heading, ink, tblur);
     if (!next.ok) break;
     // A heading that hardly moved reads the same cells; one that moved a
@@ -100,19 +103,26 @@ void read_cells(const DiscPixels& disc, double R, const HeadingFit& head, const 
     const bool sure = code.id >= 0 && code.evidence >= kSureEvidence * th.cells.min_evidence && moved < kSureHeading;
     if (moved < kSameHeading || sure) {
       fine = next;
+      fine_ink_id = ink_id;
       if (code.id >= 0) break;
       continue;
     }
     const BarcodeRead again = read_barcode(disc, R, next.heading, cblur, th.cells);
     if (!again.ok) break;
     fine = next;
+    fine_ink_id = ink_id;
     const bool held = again.id >= 0 && again.id == code.id;
     code = again;
     if (held) break;
   }
   m.fine = fine;
   m.code = code;
-  m.model_correlation = marker_correlation(disc, R, fine.heading, MarkerInk::of_id(code.ok ? code.id : -1), tblur);
+  // The refinement's own sums where it ended on this ID's model at this
+  // heading (the common case), else the model summed here.
+  const bool refined_with_id = code.ok && code.id >= 0 && fine.has_sums && fine_ink_id == code.id;
+  m.model_correlation =
+      refined_with_id ? correlation_of(fine.sums)
+                      : marker_correlation(disc, R, fine.heading, MarkerInk::of_id(code.ok ? code.id : -1), tblur);
   m.id = code.ok ? code.id : -1;
   m.correlation = m.model_correlation;
   double needed = th.cells.min_evidence;
@@ -167,11 +177,18 @@ MarkerRead read_marker(Scratch& s, const Rect& valid, const RingFit& ring, doubl
                         occluder.half_width + kCableGapSlackPx;
     if (occluder.masked > 0) {
       const HeadingFit again = fit_heading(s.disc, R, tblur);
-      if (again.ok) head = again;
+      if (again.ok)
+        head = again;
+      else
+        head.has_sums = false;  // summed over pixels since masked
     }
   }
   m.head = head;
-  m.pentagon_correlation = head.ok ? marker_correlation(s.disc, R, head.heading, MarkerInk::pentagon_only(), tblur) : 0;
+  // The pentagon fit's own sums where it ended on a vertex (the common
+  // case), else the pentagon summed here.
+  m.pentagon_correlation = !head.ok      ? 0
+                           : head.has_sums ? correlation_of(head.sums)
+                                           : marker_correlation(s.disc, R, head.heading, MarkerInk::pentagon_only(), tblur);
   m.pentagon = head.ok && head.score >= th.min_pentagon_score && m.pentagon_correlation >= th.min_pentagon_correlation;
   if (!m.pentagon) return m;
 
