@@ -14,16 +14,15 @@ constexpr double kPi = 3.14159265358979323846;
 
 namespace {
 
-struct RayDirections {
-  double dx[kRingRays], dy[kRingRays];
-  RayDirections() {
-    for (int k = 0; k < kRingRays; ++k) {
-      dx[k] = std::cos(2 * kPi * k / kRingRays);
-      dy[k] = std::sin(2 * kPi * k / kRingRays);
-    }
+RayDirections make_ray_directions() {
+  RayDirections d;
+  for (int k = 0; k < kRingRays; ++k) {
+    d.dx[k] = std::cos(2 * kPi * k / kRingRays);
+    d.dy[k] = std::sin(2 * kPi * k / kRingRays);
   }
-};
-const RayDirections kRayDir;
+  return d;
+}
+const RayDirections& kRayDir = kRayDirections;
 
 // One ray's samples: x0 + j sx, y0 + j sy, of which the first `used` are
 // the ray's (the others pad it to whole SIMD steps).
@@ -105,8 +104,8 @@ int ring_run_peak(const float* p, int n, float weak, float strong) {
 
 }  // namespace
 
-double ray_dx(int k) { return kRayDir.dx[k]; }
-double ray_dy(int k) { return kRayDir.dy[k]; }
+// Filled at start-up (nothing walks the rays during static initialisation).
+extern const RayDirections kRayDirections = make_ray_directions();
 
 void cast_rays(const Image& img, const Rect& valid, const RaySpan& span, RayScan& out) {
   out.origin_x = span.origin_x;

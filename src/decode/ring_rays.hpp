@@ -55,9 +55,17 @@ struct RayScan {
 // they leave it, so mirrored border pixels never count).
 void cast_rays(const Image& ringness, const Rect& valid, const RaySpan& span, RayScan& out);
 
+// Unit directions of the rays, 2 pi k / kRingRays: one table, read inline
+// by every unit that walks the rays (a call per ray and axis cost more
+// than the load).
+struct RayDirections {
+  double dx[kRingRays], dy[kRingRays];
+};
+extern const RayDirections kRayDirections;
+
 // Unit direction of ray k.
-double ray_dx(int k);
-double ray_dy(int k);
+inline double ray_dx(int k) { return kRayDirections.dx[k]; }
+inline double ray_dy(int k) { return kRayDirections.dy[k]; }
 
 }  // namespace decode
 }  // namespace mrt
