@@ -3,7 +3,7 @@
 # the major for anything that breaks a program built against an older header
 # (README.md, "Versions and ABI").
 project('mrt', ['c', 'cpp'],
-  version : '1.0.0',
+  version : '1.1.0',
   license : 'MIT',
   meson_version : '>= 1.0',
   default_options : ['cpp_std=c++17', 'c_std=c11', 'warning_level=2',
@@ -44,7 +44,7 @@ if get_option('python').enabled()
   subdir('python')
 endif
 
-install_headers('include/mrt/mrt.h', subdir : 'mrt')
+install_headers('include/mrt/mrt.h', 'include/mrt/mrt_cl.h', subdir : 'mrt')
 # The marker contract the header cites, installed beside the library's docs.
 install_data('docs/marker.md', install_dir : get_option('datadir') / 'doc' / 'mrt', install_tag : 'doc')
 pkg = import('pkgconfig')

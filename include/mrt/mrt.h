@@ -78,7 +78,12 @@ typedef enum mrt_status {
   MRT_INVALID_PARAMETER = -2003,    /* a tracker parameter out of range (see mrt_last_error) */
   MRT_CAPACITY_TOO_SMALL = -2004,   /* the pose array is too small; *count says how many are needed */
   MRT_IO_ERROR = -2005,             /* a file could not be read or written */
-  MRT_INTERNAL_ERROR = -2006        /* a bug in mrt: please report it with mrt_last_error() */
+  MRT_INTERNAL_ERROR = -2006,       /* a bug in mrt: please report it with mrt_last_error() */
+  /* Since 1.1: the order of mrt_tracker_submit / mrt_tracker_collect. */
+  MRT_PIPELINE_EMPTY = -2007,       /* mrt_tracker_collect with no frame submitted and not yet collected */
+  MRT_PIPELINE_FULL = -2008,        /* mrt_tracker_submit with MRT_PIPELINE_DEPTH frames in flight */
+  MRT_FRAMES_IN_FLIGHT = -2009      /* a one-frame call (mrt_track_frame, _tiles, _warm_up) on a tracker
+                                       with submitted frames not yet collected: collect them first */
 } mrt_status;
 
 /* The name of a status ("MRT_INVALID_VALUE") followed by a short meaning.
@@ -417,6 +422,8 @@ static inline void mrt_params_default(mrt_params *params) {
  * of one FPGA context share its one pipeline: their frames take turns. */
 MRT_API mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params,
                                       mrt_tracker **out);
+/* Frees the tracker; with frames submitted and not collected it first waits
+ * for their device work (mrt_tracker_submit). */
 MRT_API void mrt_tracker_destroy(mrt_tracker *tracker);
 
 /* Launches every kernel the tracker uses once, on a blank frame of its size,
@@ -457,7 +464,46 @@ MRT_API mrt_status mrt_track_tiles(mrt_tracker *tracker, const uint8_t *const ti
                                    size_t tile_stride, size_t tile_size, mrt_pose *poses,
                                    size_t capacity, size_t *count, mrt_frame_info *info);
 
-/* The clusters rejected by the last call that tracked a frame, up to
+/* Asynchronous tracking (since 1.1): one tracker keeps a frame on the
+ * device while the host decodes the one before it. mrt_tracker_submit
+ * copies the frame (the caller may reuse its buffer as soon as it returns),
+ * measures its white balance and enqueues its detection; it does not wait
+ * for the device. mrt_tracker_collect waits for the oldest submitted
+ * frame's detection, decodes it and reports it exactly as mrt_track_frame
+ * would have (the same poses in the same order, info, and from then on its
+ * rejections and timings; timings.total_ms runs from its submit to its
+ * collect). Frames come back in the order they were submitted. The usual
+ * loop keeps two in flight:
+ *
+ *   mrt_tracker_submit(t, f[0], size);
+ *   for (i = 0; i < n; ++i) {
+ *     if (i + 1 < n) mrt_tracker_submit(t, f[i + 1], size);  // on the device ...
+ *     mrt_tracker_collect(t, poses, cap, &count, &info);     // ... while frame i decodes
+ *   }
+ *
+ * At most MRT_PIPELINE_DEPTH frames are in flight (submitted, not yet
+ * collected): one more is MRT_PIPELINE_FULL, a collect with none is
+ * MRT_PIPELINE_EMPTY, and mrt_track_frame, mrt_track_tiles or
+ * mrt_tracker_warm_up with any in flight is MRT_FRAMES_IN_FLIGHT; none of
+ * them changes the pipeline. A collect that returns MRT_CAPACITY_TOO_SMALL
+ * keeps its frame at the head of the pipeline (the next collect reports it
+ * again), so the caller can grow its array; any other failure of a collect
+ * drops its frame. mrt_tracker_destroy with frames in flight waits for
+ * their device work and frees them. With radius_px = 0, a frame submitted
+ * before the radius is known is tracked in full by its submit (as
+ * mrt_track_frame would) and only reported by its collect. */
+#define MRT_PIPELINE_DEPTH 2
+
+/* `frame` and `size` as for mrt_track_frame. MRT_PIPELINE_FULL when
+ * MRT_PIPELINE_DEPTH frames are in flight. */
+MRT_API mrt_status mrt_tracker_submit(mrt_tracker *tracker, const uint8_t *frame, size_t size);
+/* The oldest submitted frame's poses, count and info, as mrt_track_frame
+ * gives them; MRT_PIPELINE_EMPTY when no frame is in flight. */
+MRT_API mrt_status mrt_tracker_collect(mrt_tracker *tracker, mrt_pose *poses, size_t capacity, size_t *count,
+                                       mrt_frame_info *info);
+
+/* The clusters rejected by the last call that tracked a frame (or the
+ * frame the last mrt_tracker_collect reported), up to
  * capacity of them (elements params.rejection_size bytes apart);
  * *count is set to how many there were. MRT_CAPACITY_TOO_SMALL when
  * capacity < *count (the first capacity are filled). */
@@ -465,7 +511,8 @@ MRT_API mrt_status mrt_tracker_rejections(const mrt_tracker *tracker, mrt_reject
                                           size_t *count);
 
 /* Per-stage times of the tracker's last call that tracked a frame (one
- * that returned MRT_SUCCESS or MRT_CAPACITY_TOO_SMALL); params.timings_size
+ * that returned MRT_SUCCESS or MRT_CAPACITY_TOO_SMALL, mrt_tracker_collect
+ * included); params.timings_size
  * bytes of *out are written. MRT_INVALID_VALUE before the first such call. */
 MRT_API mrt_status mrt_tracker_timings(const mrt_tracker *tracker, mrt_timings *out);
 

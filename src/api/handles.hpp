@@ -1,8 +1,11 @@
 // What the opaque handles of mrt.h hold. Internal: never in a public header.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <vector>
+
+#include "api/submitted_frame.hpp"
 
 #include "cl/runtime.hpp"
 #include "decode/pose_decoder.hpp"
@@ -45,4 +48,23 @@ struct mrt_tracker {
   // mrt_tracker_warm_up's blank frame, which a device that reads host
   // memory in place still points at until the next frame is uploaded.
   std::vector<uint8_t> warm_up_frame;
+  // Submitted frames not yet collected, oldest first (at most
+  // MRT_PIPELINE_DEPTH), and finished ones kept for their buffers.
+  std::deque<std::unique_ptr<mrt::SubmittedFrame>> in_flight;
+  std::vector<std::unique_ptr<mrt::SubmittedFrame>> spare_frames;
+  // The detector of a frame submitted while `pipeline` still runs the one
+  // before it: each has its own buffers (and, unless the context shares the
+  // caller's queue, its own queue). Made at the first such submit.
+  std::unique_ptr<mrt::detect::FrameDetector> second_pipeline;
+  // mrt_track_frame_cl's host copy of the caller's cl_mem frame (the
+  // decoder reads the frame on the host), and the queue that reads it.
+  std::vector<uint8_t> cl_frame_copy;
+  mrt::cl::Queue transfer_queue;
+
+  mrt_tracker() = default;
+  mrt_tracker(const mrt_tracker &) = delete;
+  mrt_tracker &operator=(const mrt_tracker &) = delete;
+  // Waits for the device work of frames still in flight before their
+  // buffers go (tracker.cpp).
+  ~mrt_tracker();
 };

@@ -40,6 +40,10 @@ const char *mrt_status_string(mrt_status status) {
     case MRT_CAPACITY_TOO_SMALL: return "MRT_CAPACITY_TOO_SMALL: the pose array is too small";
     case MRT_IO_ERROR: return "MRT_IO_ERROR: a file could not be read or written";
     case MRT_INTERNAL_ERROR: return "MRT_INTERNAL_ERROR: internal error in mrt";
+    case MRT_PIPELINE_EMPTY: return "MRT_PIPELINE_EMPTY: no submitted frame is waiting to be collected";
+    case MRT_PIPELINE_FULL: return "MRT_PIPELINE_FULL: MRT_PIPELINE_DEPTH frames are in flight: collect one first";
+    case MRT_FRAMES_IN_FLIGHT:
+      return "MRT_FRAMES_IN_FLIGHT: submitted frames are not yet collected: collect them before a one-frame call";
   }
   return "unknown mrt_status";
 }

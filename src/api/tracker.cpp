@@ -12,6 +12,7 @@
 #include "decode/cluster_split.hpp"
 #include "decode/decode_all.hpp"
 #include "decode/mosaic_source.hpp"
+#include "mrt/mrt_cl.h"
 
 namespace {
 
@@ -24,6 +25,7 @@ double ms_since(Clock::time_point t0) {
 // The detector and decoder for the tracker's radius_px.
 void configure_for_radius(mrt_tracker *t) {
   t->pipeline = mrt::detect::make_frame_detector(*t->runtime, mrt::detection_config(t->params));
+  t->second_pipeline.reset();
   t->decoder = mrt::decoder_config(t->params);
   t->decoder.white_balance = &t->white_balance;
   t->link_distance = mrt::effective_cluster_distance(t->params);
@@ -32,13 +34,7 @@ void configure_for_radius(mrt_tracker *t) {
 // Copies the frame (or the tiles) the call was given to a detector.
 using Upload = std::function<void(mrt::detect::FrameDetector &)>;
 
-struct FrameResult {
-  mrt::decode::FrameDecode decoded;
-  uint32_t candidates = 0;
-  size_t clusters = 0;
-  mrt::detect::DeviceTimes device;
-  double cluster_ms = 0, decode_ms = 0;
-};
+using mrt::FrameResult;
 
 // A cluster of candidates wider than this is taken apart: two touching
 // robots lie 2 R apart, and a cloud as wide as the largest ring allowed
@@ -47,28 +43,44 @@ struct FrameResult {
 // remove_duplicates keeps one.
 float split_extent_px(const mrt::decode::DecoderConfig &decoder) { return decoder.radii().nominal; }
 
-// Detection, clustering and decoding of one uploaded frame with `detector`
-// and `decoder`.
-FrameResult detect_and_decode(mrt_tracker *t, mrt::detect::FrameDetector &detector,
-                              const mrt::decode::DecoderConfig &decoder, float link_distance,
-                              const mrt::decode::MosaicSource &source) {
-  FrameResult r;
+// The candidates of the frame uploaded to `detector`: its whole run, or the
+// second half of one that enqueue_run started (mrt_tracker_submit).
+void detect_candidates(mrt_tracker *t, mrt::detect::FrameDetector &detector, bool enqueued, FrameResult &r) {
   try {
-    detector.run(t->raw, r.candidates, r.device);
+    if (enqueued)
+      detector.finish_run(t->raw, r.candidates, r.device);
+    else
+      detector.run(t->raw, r.candidates, r.device);
   } catch (...) {
     // The upload may still read the caller's frame: let it end before the
     // error reaches a caller who will free that frame.
     clFinish(detector.queue());
     throw;
   }
+}
+
+// Clustering and decoding of the candidates in t->raw (found on a grid of
+// `step` px) with `decoder`.
+void decode_candidates(mrt_tracker *t, int step, const mrt::decode::DecoderConfig &decoder, float link_distance,
+                       const mrt::decode::MosaicSource &source, FrameResult &r) {
   const auto t_cluster = Clock::now();
   const std::vector<mrt::decode::Cluster> clusters = mrt::decode::cluster_and_split(
-      t->raw, detector.config().step, link_distance, split_extent_px(decoder), t->decode_pool.get());
+      t->raw, step, link_distance, split_extent_px(decoder), t->decode_pool.get());
   r.cluster_ms = ms_since(t_cluster);
   r.clusters = clusters.size();
   const auto t_decode = Clock::now();
   r.decoded = mrt::decode::decode_all(source, decoder, clusters, *t->decode_pool);
   r.decode_ms = ms_since(t_decode);
+}
+
+// Detection, clustering and decoding of one uploaded frame with `detector`
+// and `decoder`.
+FrameResult detect_and_decode(mrt_tracker *t, mrt::detect::FrameDetector &detector,
+                              const mrt::decode::DecoderConfig &decoder, float link_distance,
+                              const mrt::decode::MosaicSource &source) {
+  FrameResult r;
+  detect_candidates(t, detector, false, r);
+  decode_candidates(t, detector.config().step, decoder, link_distance, source, r);
   return r;
 }
 
@@ -129,47 +141,66 @@ bool estimate_radius(mrt_tracker *t, const Upload &upload, const mrt::decode::Mo
   return true;
 }
 
-// The part of a call shared by the frame and tile forms, once `upload`
-// copies the mosaic to a detector and `source` can read it on the host.
-mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decode::MosaicSource &source,
-                          mrt_pose *poses, size_t capacity, size_t *count, mrt_frame_info *info,
-                          Clock::time_point start) {
+// The flags of a decoded frame, and its poses cut to max_robots (the most
+// confident kept), once, so that a report may be written again.
+void finalize(const mrt_tracker *t, FrameResult &r) {
+  std::vector<mrt::decode::DecodedPose> &found = r.decoded.poses;
+  r.flags = r.candidates > uint32_t(t->params.max_candidates) ? MRT_FLAG_CANDIDATES_SATURATED : 0u;
+  if (found.size() > size_t(t->params.max_robots)) {
+    std::stable_sort(found.begin(), found.end(), [](const auto &a, const auto &b) {
+      return a.confidence > b.confidence;
+    });
+    found.resize(size_t(t->params.max_robots));
+    r.flags |= MRT_FLAG_ROBOTS_TRUNCATED;
+    // The frame's counts are of the robots reported (info.robots).
+    mrt::decode::count_id_outcomes(r.decoded);
+  }
+}
+
+// The frame the call was given, tracked now: white balance, the radius
+// while it is unknown, detection on the tracker's pipeline and decoding.
+FrameResult track_now(mrt_tracker *t, const Upload &upload, const mrt::decode::MosaicSource &source) {
   measure_white_balance(t, source);
+  FrameResult r;
   if (t->radius_unknown && !estimate_radius(t, upload, source)) {
-    *count = 0;
-    if (info) {
-      mrt_frame_info out{};
-      out.flags = MRT_FLAG_RADIUS_UNKNOWN;
-      report_white_balance(t->white_balance, out);
-      mrt::write_prefix(info, out, t->params.frame_info_size);
-    }
-    t->rejections.clear();
-    t->timings = mrt_timings{};
-    t->timings.total_ms = ms_since(start);
-    t->has_timings = true;
-    return MRT_SUCCESS;
+    r.radius_unknown = true;
+    return r;
   }
   upload(*t->pipeline);
   // The pipeline reads this frame now, no longer warm-up's blank one.
   std::vector<uint8_t>().swap(t->warm_up_frame);
   t->pipeline->set_white_balance(t->white_balance);
-  FrameResult r = detect_and_decode(t, *t->pipeline, t->decoder, t->link_distance, source);
-  std::vector<mrt::decode::DecodedPose> &found = r.decoded.poses;
+  r = detect_and_decode(t, *t->pipeline, t->decoder, t->link_distance, source);
+  finalize(t, r);
+  return r;
+}
 
-  uint32_t flags = r.candidates > uint32_t(t->params.max_candidates) ? MRT_FLAG_CANDIDATES_SATURATED : 0u;
-  auto more_confident = [](const mrt::decode::DecodedPose &a, const mrt::decode::DecodedPose &b) {
-    return a.confidence > b.confidence;
-  };
-  if (found.size() > size_t(t->params.max_robots)) {
-    std::stable_sort(found.begin(), found.end(), more_confident);
-    found.resize(size_t(t->params.max_robots));
-    flags |= MRT_FLAG_ROBOTS_TRUNCATED;
-    // The frame's counts are of the robots reported (info.robots).
-    mrt::decode::count_id_outcomes(r.decoded);
+// Writes one frame's outcome to the caller (poses, count, info) and to the
+// tracker (rejections, timings). The frame was tracked with gains `wb`;
+// total_ms is the call's wall time (submit to collect for a submitted one).
+mrt_status report_frame(mrt_tracker *t, FrameResult &r, const mrt::decode::WhiteBalance &wb, mrt_pose *poses,
+                        size_t capacity, size_t *count, mrt_frame_info *info, double total_ms) {
+  if (r.radius_unknown) {
+    *count = 0;
+    if (info) {
+      mrt_frame_info out{};
+      out.flags = MRT_FLAG_RADIUS_UNKNOWN;
+      report_white_balance(wb, out);
+      mrt::write_prefix(info, out, t->params.frame_info_size);
+    }
+    t->rejections.clear();
+    t->timings = mrt_timings{};
+    t->timings.total_ms = total_ms;
+    t->has_timings = true;
+    return MRT_SUCCESS;
   }
+  std::vector<mrt::decode::DecodedPose> &found = r.decoded.poses;
   const size_t n = found.size();
   // The caller's array takes the most confident robots, reported by id then x.
-  if (capacity < n) std::stable_sort(found.begin(), found.end(), more_confident);
+  if (capacity < n)
+    std::stable_sort(found.begin(), found.end(), [](const auto &a, const auto &b) {
+      return a.confidence > b.confidence;
+    });
   const size_t filled = std::min(capacity, n);
   std::sort(found.begin(), found.begin() + filled, [](const auto &a, const auto &b) {
     return a.id != b.id ? a.id < b.id : a.x < b.x;
@@ -184,7 +215,7 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
   *count = n;
   if (info) {
     mrt_frame_info out{};
-    out.flags = flags;
+    out.flags = r.flags;
     out.candidates = r.candidates;
     out.clusters = uint32_t(r.clusters);
     out.robots = uint32_t(n);
@@ -194,7 +225,7 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
     out.id_conflicts = r.decoded.id_conflicts;
     out.ids_by_elimination = r.decoded.ids_by_elimination;
     out.radius_px = t->params.radius_px;
-    report_white_balance(t->white_balance, out);
+    report_white_balance(wb, out);
     std::vector<float> radii;
     for (const auto &f : found) radii.push_back(f.radius);
     if (!radii.empty()) {
@@ -211,7 +242,7 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
 
   const mrt::detect::DeviceTimes &dt = r.device;
   t->timings = mrt_timings{dt.upload_ms, dt.segment_ms, dt.sobel_ms, dt.detect_ms, dt.compact_ms,
-                           dt.readback_ms, r.cluster_ms, r.decode_ms, ms_since(start)};
+                           dt.readback_ms, r.cluster_ms, r.decode_ms, total_ms};
   // MRT_CAPACITY_TOO_SMALL below still tracked this frame: its timings,
   // rejections and info stand, as the header says.
   t->has_timings = true;
@@ -219,6 +250,52 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
     return mrt::fail(MRT_CAPACITY_TOO_SMALL, "pose array holds " + std::to_string(capacity) + " but " +
                                                  std::to_string(n) + " robots were found");
   return MRT_SUCCESS;
+}
+
+// The part of a call shared by the frame and tile forms, once `upload`
+// copies the mosaic to a detector and `source` can read it on the host.
+mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decode::MosaicSource &source,
+                          mrt_pose *poses, size_t capacity, size_t *count, mrt_frame_info *info,
+                          Clock::time_point start) {
+  FrameResult r = track_now(t, upload, source);
+  return report_frame(t, r, t->white_balance, poses, capacity, count, info, ms_since(start));
+}
+
+// A one-frame call on a tracker with submitted frames not yet collected.
+mrt_status refuse_if_in_flight(const mrt_tracker *t, const char *fn) {
+  if (t->in_flight.empty()) return MRT_SUCCESS;
+  return mrt::fail(MRT_FRAMES_IN_FLIGHT, std::string(fn) + ": " + std::to_string(t->in_flight.size()) +
+                                             " submitted frame(s) not yet collected: mrt_tracker_collect them first");
+}
+
+// Bytes a frame of the tracker's size occupies: stride * (height - 1) + width.
+size_t frame_extent(const mrt_params &p) { return size_t(p.stride) * size_t(p.height - 1) + size_t(p.width); }
+
+mrt_status check_frame_size(const char *fn, const mrt_params &p, size_t size) {
+  const size_t need = frame_extent(p);
+  if (size >= need) return MRT_SUCCESS;
+  return mrt::fail(MRT_INVALID_BUFFER_SIZE, std::string(fn) + ": frame has " + std::to_string(size) + " bytes, a " +
+                                                std::to_string(p.width) + " x " + std::to_string(p.height) +
+                                                " frame with stride " + std::to_string(p.stride) + " needs " +
+                                                std::to_string(need));
+}
+
+// The detector for a frame submitted now: the tracker's pipeline unless a
+// frame in flight still runs on it.
+mrt::detect::FrameDetector &free_detector(mrt_tracker *t) {
+  bool pipeline_busy = false;
+  for (const auto &f : t->in_flight) pipeline_busy = pipeline_busy || f->detector == t->pipeline.get();
+  if (!pipeline_busy) return *t->pipeline;
+  if (!t->second_pipeline)
+    t->second_pipeline = mrt::detect::make_frame_detector(*t->runtime, mrt::detection_config(t->params));
+  return *t->second_pipeline;
+}
+
+// Moves the oldest frame in flight to the spares.
+void retire_oldest(mrt_tracker *t) {
+  t->in_flight.front()->detector = nullptr;
+  t->spare_frames.push_back(std::move(t->in_flight.front()));
+  t->in_flight.pop_front();
 }
 
 mrt_status check_outputs(const char *fn, mrt_pose *poses, size_t capacity, size_t *count) {
@@ -230,7 +307,54 @@ mrt_status check_outputs(const char *fn, mrt_pose *poses, size_t capacity, size_
 
 }  // namespace
 
+mrt_tracker::~mrt_tracker() {
+  for (const auto &f : in_flight)
+    if (f->detector) clFinish(f->detector->queue());
+}
+
 extern "C" {
+
+mrt_status mrt_track_frame_cl(mrt_tracker *t, cl_mem buffer, size_t offset, mrt_pose *poses, size_t capacity,
+                              size_t *count, mrt_frame_info *info) {
+  static const char *const kFn = "mrt_track_frame_cl";
+  return mrt::guard(kFn, [&] {
+    const auto start = Clock::now();
+    mrt_status s = check_outputs(kFn, poses, capacity, count);
+    if (s != MRT_SUCCESS) return s;
+    if (!t) return mrt::fail(MRT_INVALID_VALUE, std::string(kFn) + ": tracker is NULL");
+    if (!buffer) return mrt::fail(MRT_INVALID_VALUE, std::string(kFn) + ": buffer is NULL");
+    s = refuse_if_in_flight(t, kFn);
+    if (s != MRT_SUCCESS) return s;
+    cl_context buffer_context = nullptr;
+    const cl_int err = clGetMemObjectInfo(buffer, CL_MEM_CONTEXT, sizeof(buffer_context), &buffer_context, nullptr);
+    if (err != CL_SUCCESS)
+      return mrt::fail(MRT_INVALID_VALUE,
+                       std::string(kFn) + ": buffer is not a valid cl_mem (" + mrt::cl::cl_error_name(err) + ")");
+    if (buffer_context != t->runtime->context())
+      return mrt::fail(MRT_INVALID_VALUE, std::string(kFn) + ": buffer belongs to another cl_context than the tracker's");
+    size_t buffer_size = 0;
+    mrt::cl::cl_check(clGetMemObjectInfo(buffer, CL_MEM_SIZE, sizeof(buffer_size), &buffer_size, nullptr),
+                      "clGetMemObjectInfo(CL_MEM_SIZE)");
+    const mrt_params &p = t->params;
+    const size_t need = frame_extent(p);
+    if (offset > buffer_size || buffer_size - offset < need)
+      return mrt::fail(MRT_INVALID_BUFFER_SIZE,
+                       std::string(kFn) + ": offset " + std::to_string(offset) + " + stride " +
+                           std::to_string(p.stride) + " * (height " + std::to_string(p.height) + " - 1) + width " +
+                           std::to_string(p.width) + " passes the buffer's CL_MEM_SIZE " + std::to_string(buffer_size));
+    if (!t->transfer_queue) t->transfer_queue = t->runtime->make_queue();
+    t->cl_frame_copy.resize(need);
+    // Blocking: on the caller's queue this comes after the caller's writes.
+    mrt::cl::cl_check(clEnqueueReadBuffer(t->transfer_queue.get(), buffer, CL_TRUE, offset, need,
+                                          t->cl_frame_copy.data(), 0, nullptr, nullptr),
+                      "read the frame from buffer");
+    const uint8_t *frame = t->cl_frame_copy.data();
+    const Upload upload = [&](mrt::detect::FrameDetector &d) { d.upload_frame(frame, size_t(p.stride), need); };
+    mrt::decode::MosaicSource source(frame, p.width, p.height, size_t(p.stride));
+    return track_uploaded(t, upload, source, poses, capacity, count, info, start);
+  });
+}
+
 
 mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params, mrt_tracker **out) {
   return mrt::guard("mrt_tracker_create", [&] {
@@ -264,9 +388,98 @@ mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params, mrt_tr
 
 void mrt_tracker_destroy(mrt_tracker *tracker) { delete tracker; }
 
+mrt_status mrt_tracker_submit(mrt_tracker *t, const uint8_t *frame, size_t size) {
+  return mrt::guard("mrt_tracker_submit", [&] {
+    const auto start = Clock::now();
+    if (!t) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_submit: tracker is NULL");
+    if (!frame) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_submit: frame is NULL");
+    const mrt_params &p = t->params;
+    mrt_status s = check_frame_size("mrt_tracker_submit", p, size);
+    if (s != MRT_SUCCESS) return s;
+    if (t->in_flight.size() >= MRT_PIPELINE_DEPTH)
+      return mrt::fail(MRT_PIPELINE_FULL, "mrt_tracker_submit: " + std::to_string(t->in_flight.size()) +
+                                              " frames in flight (MRT_PIPELINE_DEPTH): mrt_tracker_collect one first");
+    std::unique_ptr<mrt::SubmittedFrame> f;
+    if (t->spare_frames.empty()) {
+      f = std::make_unique<mrt::SubmittedFrame>();
+    } else {
+      f = std::move(t->spare_frames.back());
+      t->spare_frames.pop_back();
+    }
+    const size_t need = frame_extent(p);
+    f->frame.assign(frame, frame + need);
+    f->submitted = start;
+    f->result = FrameResult{};
+    f->detector = nullptr;
+    const mrt::decode::MosaicSource source(f->frame.data(), p.width, p.height, size_t(p.stride));
+    const uint8_t *copy = f->frame.data();
+    const Upload upload = [&](mrt::detect::FrameDetector &d) { d.upload_frame(copy, size_t(p.stride), need); };
+    if (t->radius_unknown) {
+      // Nothing to overlap with until the radius is known: tracked now,
+      // reported by its collect.
+      f->result = track_now(t, upload, source);
+      f->white_balance = t->white_balance;
+    } else {
+      f->white_balance.grid = t->white_balance.grid;
+      f->white_balance.gains = t->white_balance.gains;
+      if (p.white_balance) f->white_balance.gains = mrt::decode::grey_world_gains(source, p.bayer, f->white_balance.grid);
+      mrt::detect::FrameDetector &d = free_detector(t);
+      try {
+        upload(d);
+        d.set_white_balance(f->white_balance);
+        d.enqueue_run();
+      } catch (...) {
+        // Nothing may still read the copy when it goes.
+        clFinish(d.queue());
+        throw;
+      }
+      if (&d == t->pipeline.get()) std::vector<uint8_t>().swap(t->warm_up_frame);
+      f->detector = &d;
+    }
+    t->in_flight.push_back(std::move(f));
+    return MRT_SUCCESS;
+  });
+}
+
+mrt_status mrt_tracker_collect(mrt_tracker *t, mrt_pose *poses, size_t capacity, size_t *count,
+                               mrt_frame_info *info) {
+  return mrt::guard("mrt_tracker_collect", [&] {
+    mrt_status s = check_outputs("mrt_tracker_collect", poses, capacity, count);
+    if (s != MRT_SUCCESS) return s;
+    if (!t) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_collect: tracker is NULL");
+    if (t->in_flight.empty())
+      return mrt::fail(MRT_PIPELINE_EMPTY, "mrt_tracker_collect: no frame submitted and not yet collected");
+    mrt::SubmittedFrame &f = *t->in_flight.front();
+    if (f.detector) {
+      try {
+        FrameResult r;
+        detect_candidates(t, *f.detector, true, r);
+        mrt::decode::DecoderConfig decoder = t->decoder;
+        decoder.white_balance = &f.white_balance;
+        const mrt_params &p = t->params;
+        const mrt::decode::MosaicSource source(f.frame.data(), p.width, p.height, size_t(p.stride));
+        decode_candidates(t, f.detector->config().step, decoder, t->link_distance, source, r);
+        finalize(t, r);
+        f.result = std::move(r);
+        f.detector = nullptr;
+      } catch (...) {
+        // A frame that failed is dropped: the next collect reports the next.
+        retire_oldest(t);
+        throw;
+      }
+    }
+    s = report_frame(t, f.result, f.white_balance, poses, capacity, count, info, ms_since(f.submitted));
+    // Too small an array keeps the frame at the head, to be collected again.
+    if (s != MRT_CAPACITY_TOO_SMALL) retire_oldest(t);
+    return s;
+  });
+}
+
 mrt_status mrt_tracker_warm_up(mrt_tracker *t) {
   return mrt::guard("mrt_tracker_warm_up", [&] {
     if (!t) return mrt::fail(MRT_INVALID_VALUE, "mrt_tracker_warm_up: tracker is NULL");
+    mrt_status busy = refuse_if_in_flight(t, "mrt_tracker_warm_up");
+    if (busy != MRT_SUCCESS) return busy;
     // A tracker still measuring its radius has no pipeline yet: the
     // detector of its first guess launches the same kernels.
     std::unique_ptr<mrt::detect::FrameDetector> first_guess;
@@ -305,13 +518,12 @@ mrt_status mrt_track_frame(mrt_tracker *t, const uint8_t *frame, size_t size, mr
     if (s != MRT_SUCCESS) return s;
     if (!t) return mrt::fail(MRT_INVALID_VALUE, "mrt_track_frame: tracker is NULL");
     if (!frame) return mrt::fail(MRT_INVALID_VALUE, "mrt_track_frame: frame is NULL");
+    s = refuse_if_in_flight(t, "mrt_track_frame");
+    if (s != MRT_SUCCESS) return s;
     const mrt_params &p = t->params;
-    const size_t need = size_t(p.stride) * size_t(p.height - 1) + size_t(p.width);
-    if (size < need)
-      return mrt::fail(MRT_INVALID_BUFFER_SIZE, "mrt_track_frame: frame has " + std::to_string(size) +
-                                                    " bytes, a " + std::to_string(p.width) + " x " +
-                                                    std::to_string(p.height) + " frame with stride " +
-                                                    std::to_string(p.stride) + " needs " + std::to_string(need));
+    s = check_frame_size("mrt_track_frame", p, size);
+    if (s != MRT_SUCCESS) return s;
+    const size_t need = frame_extent(p);
     // The frame's own extent, not the caller's size: a larger buffer is
     // fine, and nothing past the frame is read (nor handed to OpenCL).
     const Upload upload = [&](mrt::detect::FrameDetector &d) { d.upload_frame(frame, size_t(p.stride), need); };
@@ -330,6 +542,8 @@ mrt_status mrt_track_tiles(mrt_tracker *t, const uint8_t *const tiles[4], size_t
     if (!tiles) return mrt::fail(MRT_INVALID_VALUE, "mrt_track_tiles: tiles is NULL");
     for (int i = 0; i < 4; ++i)
       if (!tiles[i]) return mrt::fail(MRT_INVALID_VALUE, "mrt_track_tiles: tiles[" + std::to_string(i) + "] is NULL");
+    s = refuse_if_in_flight(t, "mrt_track_tiles");
+    if (s != MRT_SUCCESS) return s;
     const mrt_params &p = t->params;
     const int tw = p.width / 2, th = p.height / 2;
     if (tw % 2 || th % 2)

@@ -89,6 +89,10 @@ std::string Runtime::program_options(const DeviceTuning &tuning, const std::stri
 }
 
 Queue Runtime::make_queue() const {
+  if (callers_queue_) {
+    cl_check(clRetainCommandQueue(queue_.get()), "clRetainCommandQueue");
+    return Queue(queue_.get());
+  }
   cl_int err = CL_SUCCESS;
   Queue q(clCreateCommandQueue(context_.get(), device_, CL_QUEUE_PROFILING_ENABLE, &err));
   cl_check(err, "clCreateCommandQueue");
@@ -116,13 +120,8 @@ std::unique_ptr<Runtime> Runtime::create(const char *spec_in, const std::string 
 
   std::unique_ptr<Runtime> rt(new Runtime());
   rt->device_ = entry.device;
-  rt->device_name_ = entry.platform_name + " / " + entry.device_name;
-  cl_bool unified = CL_FALSE;
-  clGetDeviceInfo(entry.device, CL_DEVICE_HOST_UNIFIED_MEMORY, sizeof(unified), &unified, nullptr);
-  rt->unified_memory_ = unified == CL_TRUE;
-  rt->tuning_ = tuning_for_device(entry.device);
+  rt->describe_device(entry.platform_name, entry.device_name, extra_options);
   const DeviceIdentity identity = identity_of(entry.device);
-  rt->options_ = program_options(rt->tuning_, extra_options);
 
   if (binary) {
     const std::string why = record_mismatch(bin.record, identity, fnv1a64(bin.bytes.data(), bin.bytes.size()));
@@ -153,15 +152,50 @@ std::unique_ptr<Runtime> Runtime::create(const char *spec_in, const std::string 
     rt->binary_path_ = spec;
     return rt;
   }
+  rt->build_program();
+  return rt;
+}
+
+void Runtime::describe_device(const std::string &platform_name, const std::string &device_name,
+                              const std::string &extra_options) {
+  device_name_ = platform_name + " / " + device_name;
+  cl_bool unified = CL_FALSE;
+  clGetDeviceInfo(device_, CL_DEVICE_HOST_UNIFIED_MEMORY, sizeof(unified), &unified, nullptr);
+  unified_memory_ = unified == CL_TRUE;
+  tuning_ = tuning_for_device(device_);
+  options_ = program_options(tuning_, extra_options);
+}
+
+void Runtime::build_program() {
+  const DeviceIdentity identity = identity_of(device_);
   const ProgramCache cache = ProgramCache::from_environment();
-  rt->program_ = cache.load(rt->context(), rt->device_, identity, rt->options_);
-  if (rt->program_) {
-    rt->origin_ = Origin::Cache;
+  program_ = cache.load(context(), device_, identity, options_);
+  if (program_) {
+    origin_ = Origin::Cache;
   } else {
-    rt->program_ = program_from_source(rt->context(), rt->device_, rt->options_);
-    rt->origin_ = Origin::Source;
-    cache.store(rt->program_.get(), identity, rt->options_);
+    program_ = program_from_source(context(), device_, options_);
+    origin_ = Origin::Source;
+    cache.store(program_.get(), identity, options_);
   }
+}
+
+std::unique_ptr<Runtime> Runtime::adopt(cl_context context, cl_device_id device, cl_command_queue queue) {
+  std::unique_ptr<Runtime> rt(new Runtime());
+  cl_check(clRetainContext(context), "clRetainContext");
+  rt->context_ = Context(context);
+  if (queue) {
+    cl_check(clRetainCommandQueue(queue), "clRetainCommandQueue");
+    rt->queue_ = Queue(queue);
+    rt->callers_queue_ = true;
+  }
+  rt->device_ = device;
+  cl_platform_id platform = nullptr;
+  cl_check(clGetDeviceInfo(device, CL_DEVICE_PLATFORM, sizeof(platform), &platform, nullptr),
+           "clGetDeviceInfo(CL_DEVICE_PLATFORM)");
+  rt->describe_device(platform_info_string(platform, CL_PLATFORM_NAME), device_info_string(device, CL_DEVICE_NAME),
+                      "");
+  if (!queue) rt->queue_ = rt->make_queue();
+  rt->build_program();
   return rt;
 }
 

@@ -26,6 +26,14 @@ class Runtime {
   // any extra ones it names in its record (or exactly extra_options, if
   // given).
   static std::unique_ptr<Runtime> create(const char *spec, const std::string &extra_options = "");
+  // A runtime on the caller's OpenCL objects (mrt_context_create_from_cl):
+  // `context` and `device` retained (released with the runtime), the
+  // program built for `device` in `context` as create() builds it (program
+  // cache included). With a `queue` (retained too), every queue make_queue
+  // hands out is that one, so trackers enqueue their work on the caller's
+  // queue; without, they make their own. The caller has checked that the
+  // device is one of the context's and the queue is the pair's and in order.
+  static std::unique_ptr<Runtime> adopt(cl_context context, cl_device_id device, cl_command_queue queue);
 
   // The options the library builds with for a device of this tuning:
   // "-cl-std=CL1.2 <tuning -D values>[ extra]".
@@ -49,8 +57,11 @@ class Runtime {
   const std::string &device_name() const { return device_name_; }
   // True where the device shares host memory (CPU, integrated GPU).
   bool unified_memory() const { return unified_memory_; }
-  // New in-order profiling queue on this device (one per tracker).
+  // New in-order profiling queue on this device (one per tracker), or,
+  // on a runtime adopted with the caller's queue, that queue (retained).
   Queue make_queue() const;
+  // True when trackers enqueue on the caller's queue (adopt with a queue).
+  bool uses_callers_queue() const { return callers_queue_; }
   // Held by a tracker while it runs a frame through the device's one
   // streaming pipeline (the autorun kernels and channels of an FPGA
   // program), which trackers of this context share.
@@ -69,6 +80,12 @@ class Runtime {
   std::string options_;
   std::string binary_path_;
   mutable std::mutex stream_pipeline_mutex_;
+  bool callers_queue_ = false;
+  // Fills device_name_, unified_memory_, tuning_ and options_ for device_.
+  void describe_device(const std::string &platform_name, const std::string &device_name,
+                       const std::string &extra_options);
+  // The program from the program cache, else built from source (and cached).
+  void build_program();
 };
 
 class DeviceNotFound : public std::runtime_error {

@@ -98,9 +98,16 @@ void DetectionPipeline::set_white_balance(const decode::WhiteBalance &wb) {
     wb_regions_ = table.size();
     segment_.set(A::wb_gains, wb_gains_);
   }
-  // Blocking: the table is the caller's, and a few bytes.
-  cl::cl_check(clEnqueueWriteBuffer(queue_.get(), wb_gains_.get(), CL_TRUE, 0, sizeof(cl_uint) * table.size(),
-                                    table.data(), 0, nullptr, nullptr),
+  // Not blocking (a blocking write waits for every command before it on
+  // the queue, a frame in flight included): the table stays in wb_table_
+  // until the write is done, which the next upload waits for.
+  if (wb_write_ev_) {
+    const cl_event last = wb_write_ev_.get();
+    cl::cl_check(clWaitForEvents(1, &last), "wait for the last white balance upload");
+  }
+  wb_table_ = table;
+  cl::cl_check(clEnqueueWriteBuffer(queue_.get(), wb_gains_.get(), CL_FALSE, 0, sizeof(cl_uint) * wb_table_.size(),
+                                    wb_table_.data(), 0, nullptr, wb_write_ev_.out()),
                "upload white balance gains");
   segment_.set(A::wb_cols, cl_int(wb.grid.cols));
   segment_.set(A::wb_rows, cl_int(wb.grid.rows));
@@ -212,41 +219,73 @@ void DetectionPipeline::enqueue_2d(cl_kernel k, size_t w, size_t h, cl::Event &e
 }
 
 void DetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times) {
+  enqueue_run();
+  finish_run(out, total, times);
+}
+
+void DetectionPipeline::enqueue_run() {
+  if (pending_.active) throw std::logic_error("DetectionPipeline::enqueue_run: the last run was not finished");
   const auto &t = rt_.tuning();
   const size_t gw = size_t(cfg_.grid_width()), gh = size_t(cfg_.grid_height());
-  cl::Event seg_ev, sob_ev, vote_ev, zero_ev, comp_ev, count_ev, list_ev;
-  enqueue_2d(segment_.get(), gw, gh, seg_ev);
-  enqueue_2d(sobel_.get(), gw, gh, sob_ev);
-  const cl_uint zero = 0;
+  PendingRun &p = pending_;
+  enqueue_2d(segment_.get(), gw, gh, p.segment);
+  enqueue_2d(sobel_.get(), gw, gh, p.sobel);
+  static const cl_uint zero = 0;
   cl::cl_check(clEnqueueWriteBuffer(queue_.get(), counter_.get(), CL_FALSE, 0, sizeof(zero), &zero, 0, nullptr,
-                                    zero_ev.out()),
+                                    p.zero.out()),
                "reset candidate counter");
   if (cfg_.detector == MRT_DETECTOR_CHT) {
     const size_t tiles = ((gw + t.cht_tile_x - 1) / t.cht_tile_x) * ((gh + t.cht_tile_y - 1) / t.cht_tile_y);
     const size_t cht_global = tiles * t.cht_local, cht_local = t.cht_local;
     cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), cht_.get(), 1, nullptr, &cht_global, &cht_local, 0,
-                                        nullptr, vote_ev.out()),
+                                        nullptr, p.vote.out()),
                  "enqueue cht_votes");
     // Each work-item of compaction scans compact_item_pixels pixels of its
     // group's chunk (cl::compact_groups).
     const size_t groups = cl::compact_groups(t, gw * gh * size_t(cfg_.num_colors));
     const size_t global = groups * t.compact_local, local = t.compact_local;
     cl::cl_check(clEnqueueNDRangeKernel(queue_.get(), compact_.get(), 1, nullptr, &global, &local, 0, nullptr,
-                                        comp_ev.out()),
+                                        p.compact.out()),
                  "enqueue compact_candidates");
   } else {
-    enqueue_2d(csw_.get(), gw, gh, vote_ev);  // compacts as it goes
+    enqueue_2d(csw_.get(), gw, gh, p.vote);  // compacts as it goes
   }
-  cl_uint found = 0;
-  cl::cl_check(clEnqueueReadBuffer(queue_.get(), counter_.get(), CL_TRUE, 0, sizeof(found), &found, 0, nullptr,
-                                   count_ev.out()),
+  p.found = 0;
+  cl::cl_check(clEnqueueReadBuffer(queue_.get(), counter_.get(), CL_FALSE, 0, sizeof(p.found), &p.found, 0, nullptr,
+                                   p.count.out()),
                "read candidate count");
-  const uint32_t n = std::min<uint32_t>(found, cfg_.max_candidates);
-  staging_.resize(n);
-  if (n)
-    cl::cl_check(clEnqueueReadBuffer(queue_.get(), list_.get(), CL_TRUE, 0, sizeof(cl_uint2) * n, staging_.data(),
-                                     0, nullptr, list_ev.out()),
+  const uint32_t guess = list_guess_ ? list_guess_ : readback_.first_guess;
+  p.list_read = std::min<uint32_t>(guess, cfg_.max_candidates);
+  staging_.resize(p.list_read);
+  p.list.reset();
+  if (p.list_read)
+    cl::cl_check(clEnqueueReadBuffer(queue_.get(), list_.get(), CL_FALSE, 0, sizeof(cl_uint2) * p.list_read,
+                                     staging_.data(), 0, nullptr, p.list.out()),
                  "read candidates");
+  // Started now, not at the first wait.
+  cl::cl_check(clFlush(queue_.get()), "clFlush");
+  p.active = true;
+}
+
+void DetectionPipeline::finish_run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times) {
+  if (!pending_.active) throw std::logic_error("DetectionPipeline::finish_run: no run was enqueued");
+  PendingRun &p = pending_;
+  p.active = false;
+  cl_event waits[2] = {p.count.get(), p.list.get()};
+  cl::cl_check(clWaitForEvents(p.list ? 2 : 1, waits), "wait for the candidates");
+  const uint32_t found = p.found;
+  const uint32_t n = std::min<uint32_t>(found, cfg_.max_candidates);
+  cl::Event rest;
+  if (n > p.list_read) {
+    // The guess fell short: the rest of the list, now that its length is known.
+    staging_.resize(n);
+    cl::cl_check(clEnqueueReadBuffer(queue_.get(), list_.get(), CL_TRUE, sizeof(cl_uint2) * p.list_read,
+                                     sizeof(cl_uint2) * (n - p.list_read), staging_.data() + p.list_read, 0,
+                                     nullptr, rest.out()),
+                 "read candidates");
+  }
+  const uint64_t next = uint64_t(n) * readback_.margin_factor + readback_.margin_entries;
+  list_guess_ = uint32_t(std::min<uint64_t>(next, cfg_.max_candidates));
   out.resize(n);
   for (uint32_t i = 0; i < n; ++i) {
     const cl_uint2 e = staging_[i];
@@ -256,11 +295,11 @@ void DetectionPipeline::run(std::vector<RawCandidate> &out, uint32_t &total, Dev
   total = found;
   times.upload_ms = 0;
   for (int i = 0; i < upload_events_; ++i) times.upload_ms += cl::event_ms(upload_ev_[i]);
-  times.segment_ms = cl::event_ms(seg_ev);
-  times.sobel_ms = cl::event_ms(sob_ev);
-  times.detect_ms = cl::event_ms(vote_ev);
-  times.compact_ms = cl::event_ms(comp_ev) + cl::event_ms(zero_ev);
-  times.readback_ms = cl::event_ms(count_ev) + cl::event_ms(list_ev);
+  times.segment_ms = cl::event_ms(p.segment);
+  times.sobel_ms = cl::event_ms(p.sobel);
+  times.detect_ms = cl::event_ms(p.vote);
+  times.compact_ms = cl::event_ms(p.compact) + cl::event_ms(p.zero);
+  times.readback_ms = cl::event_ms(p.count) + cl::event_ms(p.list) + cl::event_ms(rest);
 }
 
 }  // namespace mrt::detect

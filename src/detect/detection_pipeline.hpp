@@ -14,6 +14,16 @@
 
 namespace mrt::detect {
 
+// How many candidate-list entries enqueue_run reads back before it knows
+// how many there are: the frame's count comes back in the same batch, so a
+// guess that covers it saves a second wait on the queue (and, on a queue
+// the caller shares, a wait behind whatever was enqueued after the frame).
+struct ReadbackPolicy {
+  uint32_t first_guess = 4096;  // entries read on a tracker's first frame
+  uint32_t margin_factor = 2;   // later: this many times the last frame's count,
+  uint32_t margin_entries = 1024;  // plus this many
+};
+
 class DetectionPipeline : public FrameDetector {
  public:
   DetectionPipeline(const cl::Runtime &rt, const DetectionConfig &cfg);
@@ -29,6 +39,12 @@ class DetectionPipeline : public FrameDetector {
   // Runs the kernels on the uploaded mosaic. `total` is the number of
   // candidates found, which exceeds out.size() when the list saturated.
   void run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times) override;
+  // The kernels, the count's readback and a readback of as many list
+  // entries as the last frames found (ReadbackPolicy), without waiting:
+  // one sync at finish_run, and none of it behind a later frame's kernels
+  // on a queue the caller shares.
+  void enqueue_run() override;
+  void finish_run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times) override;
 
   const DetectionConfig &config() const override { return cfg_; }
   cl_command_queue queue() const override { return queue_.get(); }
@@ -70,6 +86,21 @@ class DetectionPipeline : public FrameDetector {
   int upload_events_ = 0;
   double host_upload_ms_ = 0;
   std::vector<cl_uint2> staging_;
+  // The gains table as last uploaded: its write does not block, so the
+  // table lives here until the next upload waits for that write.
+  std::vector<uint32_t> wb_table_;
+  cl::Event wb_write_ev_;
+  // Between enqueue_run and finish_run: the commands' events, the count
+  // the device writes and how many list entries are being read.
+  struct PendingRun {
+    cl::Event segment, sobel, vote, zero, compact, count, list;
+    cl_uint found = 0;
+    uint32_t list_read = 0;
+    bool active = false;
+  };
+  PendingRun pending_;
+  ReadbackPolicy readback_;
+  uint32_t list_guess_ = 0;
 };
 
 }  // namespace mrt::detect

@@ -49,6 +49,16 @@ class FrameDetector {
   // candidates found, which exceeds out.size() (at most
   // config().max_candidates) when the list saturated.
   virtual void run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times) = 0;
+  // run() in two halves, for mrt_tracker_submit / mrt_tracker_collect:
+  // enqueue_run() starts the kernels and the candidates' readback and
+  // returns without waiting; finish_run() waits for them and hands the
+  // candidates back. A form that cannot split its run starts nothing in
+  // enqueue_run() and runs it whole in finish_run() (the streaming form,
+  // whose one pipeline trackers take turns on under a lock held by run()).
+  virtual void enqueue_run() {}
+  virtual void finish_run(std::vector<RawCandidate> &out, uint32_t &total, DeviceTimes &times) {
+    run(out, total, times);
+  }
 
   virtual const DetectionConfig &config() const = 0;
   // The queue that reads the caller's frame: clFinish on it ends every use

@@ -1,0 +1,41 @@
+// One tracked frame's outcome, and a frame between mrt_tracker_submit and
+// mrt_tracker_collect: what a tracker holds for each frame in flight.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "decode/decode_all.hpp"
+#include "decode/white_balance.hpp"
+#include "detect/frame_detector.hpp"
+
+namespace mrt {
+
+// Everything a tracking call reports from one frame (poses, info,
+// rejections, timings), before it is written to the caller's structs.
+struct FrameResult {
+  decode::FrameDecode decoded;  // poses already cut to max_robots (flags says so)
+  uint32_t candidates = 0;
+  size_t clusters = 0;
+  detect::DeviceTimes device;
+  double cluster_ms = 0, decode_ms = 0;
+  uint32_t flags = 0;           // MRT_FLAG_*
+  bool radius_unknown = false;  // radius_px = 0 and the frame showed no ring: nothing tracked
+};
+
+// A submitted frame. Its pixels are the tracker's copy, so the caller may
+// reuse its buffer at once; the device and the decoder both read this copy.
+struct SubmittedFrame {
+  std::vector<uint8_t> frame;
+  // Its own gains, measured at submit: the next frame's submit measures
+  // that frame's before this one is decoded.
+  decode::WhiteBalance white_balance;
+  // The detector whose run is enqueued for it; nullptr once `result` holds
+  // its outcome (decoded at collect, or tracked in full at submit).
+  detect::FrameDetector *detector = nullptr;
+  std::chrono::steady_clock::time_point submitted;
+  FrameResult result;
+};
+
+}  // namespace mrt
