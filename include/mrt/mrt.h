@@ -466,9 +466,11 @@ MRT_API mrt_status mrt_track_tiles(mrt_tracker *tracker, const uint8_t *const ti
 
 /* Asynchronous tracking (since 1.1): one tracker keeps a frame on the
  * device while the host decodes the one before it. mrt_tracker_submit
- * copies the frame (the caller may reuse its buffer as soon as it returns),
- * measures its white balance and enqueues its detection; it does not wait
- * for the device. mrt_tracker_collect waits for the oldest submitted
+ * measures the frame's white balance and enqueues its detection; it does
+ * not wait for the device, and it does not copy the frame: the device and
+ * the decoder read it where it lies, so it must stay valid and unchanged
+ * until the mrt_tracker_collect that reports it returns (or the tracker is
+ * destroyed), as a camera's grab buffer does until it is given back. mrt_tracker_collect waits for the oldest submitted
  * frame's detection, decodes it and reports it exactly as mrt_track_frame
  * would have (the same poses in the same order, info, and from then on its
  * rejections and timings; timings.total_ms runs from its submit to its

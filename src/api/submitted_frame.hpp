@@ -24,10 +24,12 @@ struct FrameResult {
   bool radius_unknown = false;  // radius_px = 0 and the frame showed no ring: nothing tracked
 };
 
-// A submitted frame. Its pixels are the tracker's copy, so the caller may
-// reuse its buffer at once; the device and the decoder both read this copy.
+// A submitted frame. Its pixels stay the caller's until its collect
+// returns (the device and the decoder read them in place): a copy would
+// cost a 2048² frame 0.4-1.4 ms of this machine's two cores' memory
+// bandwidth, about what overlapping gains (README, "Submit and collect").
 struct SubmittedFrame {
-  std::vector<uint8_t> frame;
+  const uint8_t *frame = nullptr;
   // Its own gains, measured at submit: the next frame's submit measures
   // that frame's before this one is decoded.
   decode::WhiteBalance white_balance;

@@ -407,13 +407,12 @@ mrt_status mrt_tracker_submit(mrt_tracker *t, const uint8_t *frame, size_t size)
       t->spare_frames.pop_back();
     }
     const size_t need = frame_extent(p);
-    f->frame.assign(frame, frame + need);
+    f->frame = frame;
     f->submitted = start;
     f->result = FrameResult{};
     f->detector = nullptr;
-    const mrt::decode::MosaicSource source(f->frame.data(), p.width, p.height, size_t(p.stride));
-    const uint8_t *copy = f->frame.data();
-    const Upload upload = [&](mrt::detect::FrameDetector &d) { d.upload_frame(copy, size_t(p.stride), need); };
+    const mrt::decode::MosaicSource source(frame, p.width, p.height, size_t(p.stride));
+    const Upload upload = [&](mrt::detect::FrameDetector &d) { d.upload_frame(frame, size_t(p.stride), need); };
     if (t->radius_unknown) {
       // Nothing to overlap with until the radius is known: tracked now,
       // reported by its collect.
@@ -429,7 +428,7 @@ mrt_status mrt_tracker_submit(mrt_tracker *t, const uint8_t *frame, size_t size)
         d.set_white_balance(f->white_balance);
         d.enqueue_run();
       } catch (...) {
-        // Nothing may still read the copy when it goes.
+        // Nothing may still read the caller's frame when the error reaches it.
         clFinish(d.queue());
         throw;
       }
@@ -457,7 +456,7 @@ mrt_status mrt_tracker_collect(mrt_tracker *t, mrt_pose *poses, size_t capacity,
         mrt::decode::DecoderConfig decoder = t->decoder;
         decoder.white_balance = &f.white_balance;
         const mrt_params &p = t->params;
-        const mrt::decode::MosaicSource source(f.frame.data(), p.width, p.height, size_t(p.stride));
+        const mrt::decode::MosaicSource source(f.frame, p.width, p.height, size_t(p.stride));
         decode_candidates(t, f.detector->config().step, decoder, t->link_distance, source, r);
         finalize(t, r);
         f.result = std::move(r);

@@ -69,21 +69,22 @@ void require_same(const Collected &a, const Collected &b) {
 }
 
 // small16's frames (three times over, 12 frames) with two in flight, against
-// the same frames one at a time on a second tracker. `frame_seen` checks the
-// copy promise: the caller's buffer is overwritten right after each submit.
+// the same frames one at a time on a second tracker. Each frame lies in one
+// of two grab buffers, refilled only once the frame it held was collected
+// (the frame is read in place until then).
 void check_two_in_flight(mrt_tracker *t, mrt_tracker *reference) {
   const auto &frames = small16_frames();
   const size_t n = 3 * frames.size();
-  std::vector<uint8_t> buffer;
-  auto submit_scratch = [&](size_t i) {
+  std::vector<uint8_t> grab[MRT_PIPELINE_DEPTH];
+  auto submit_grabbed = [&](size_t i) {
+    std::vector<uint8_t> &buffer = grab[i % MRT_PIPELINE_DEPTH];
     buffer = frames[i % frames.size()].pixels;
     submit(t, buffer);
-    std::fill(buffer.begin(), buffer.end(), uint8_t(0));  // the tracker holds its own copy
   };
-  submit_scratch(0);
+  submit_grabbed(0);
   for (size_t i = 0; i < n; ++i) {
     INFO("frame " << i);
-    if (i + 1 < n) submit_scratch(i + 1);
+    if (i + 1 < n) submit_grabbed(i + 1);
     const Collected got = collect(t);
     mrt_timings tm{};
     REQUIRE(mrt_tracker_timings(t, &tm) == MRT_SUCCESS);

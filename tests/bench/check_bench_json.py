@@ -92,6 +92,17 @@ def main():
             fail("throughput fps must be > 0")
         if t["frames"] != 2 * t["inflight"]:
             fail("throughput frames != reps * K")
+    pl = mrt.get("pipelined")
+    if not isinstance(pl, dict):
+        fail("mrt.pipelined (one at a time vs submit/collect) missing")
+    if number(pl, "frames", "mrt.pipelined", 1) != 2 * 3:
+        fail("mrt.pipelined.frames != reps * 3 blocks")
+    one = number(pl, "one_at_a_time_fps", "mrt.pipelined", 0.0)
+    sc = number(pl, "submit_collect_fps", "mrt.pipelined", 0.0)
+    if one <= 0 or sc <= 0:
+        fail("mrt.pipelined: both rates must be > 0")
+    if abs(number(pl, "ratio", "mrt.pipelined", 0.0) - sc / one) > 1e-6 * max(1.0, sc / one):
+        fail("mrt.pipelined.ratio is not submit_collect_fps / one_at_a_time_fps")
     check_accuracy(mrt["accuracy"], "mrt.accuracy", 90.0, 16)
 
     cv = s["opencv"]

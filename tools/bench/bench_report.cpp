@@ -131,6 +131,15 @@ void print_table(std::ostream& out, const BenchRun& run) {
     out << line;
   }
 
+  out << "\nmrt: one tracker, one frame at a time (mrt_track_frame) vs submit/collect (two frames in flight:\n"
+         "     the next frame on the device while the host decodes this one), alternating blocks (frames/s)\n";
+  out << fmt("%-11s %7s %10s %14s %6s\n", "set", "frames", "one-at-a-time", "submit/collect", "ratio");
+  for (const SetResult& s : run.sets) {
+    const PipelinedThroughput& p = s.mrt.pipelined;
+    out << fmt("%-11s %7d %10.1f %14.1f %6.2f\n", s.spec.name().c_str(), p.frames, p.serial_fps,
+               p.submit_collect_fps, p.ratio());
+  }
+
   bool any_cv = false;
   for (const SetResult& s : run.sets) any_cv |= s.has_opencv;
   if (any_cv) {
@@ -214,6 +223,11 @@ std::string format_json(const BenchRun& run) {
                  {"device_ms", r.device_ms()},
                  {"latency_ms", stat_json(r.latency_ms)},
                  {"throughput", tp},
+                 {"pipelined",
+                  {{"frames", r.pipelined.frames},
+                   {"one_at_a_time_fps", r.pipelined.serial_fps},
+                   {"submit_collect_fps", r.pipelined.submit_collect_fps},
+                   {"ratio", r.pipelined.ratio()}}},
                  {"candidates", r.candidates},
                  {"clusters", r.clusters},
                  {"flags", r.flags},

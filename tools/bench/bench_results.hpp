@@ -35,6 +35,16 @@ struct Throughput {
   double fps = 0;
 };
 
+// One tracker's throughput one frame at a time (mrt_track_frame) and with
+// submit / collect (two frames in flight), measured in alternating blocks
+// of the same frames so that other load on the machine hits both alike.
+struct PipelinedThroughput {
+  int frames = 0;                 // frames per mode, over all blocks
+  double serial_fps = 0;          // mrt_track_frame, one after the other
+  double submit_collect_fps = 0;  // mrt_tracker_submit / mrt_tracker_collect
+  double ratio() const { return serial_fps > 0 ? submit_collect_fps / serial_fps : 0; }
+};
+
 struct MrtResult {
   // Means over the timed frames of mrt_tracker_timings.
   double upload_ms = 0, segment_ms = 0, sobel_ms = 0, detect_ms = 0, compact_ms = 0, readback_ms = 0;
@@ -47,6 +57,7 @@ struct MrtResult {
   }
   Stat latency_ms;  // wall time of mrt_track_frame, one tracker, one frame at a time
   std::vector<Throughput> throughput;
+  PipelinedThroughput pipelined;
   double candidates = 0, clusters = 0;  // means per frame
   unsigned flags = 0;                   // MRT_FLAG_* seen on any timed frame
   mrt::tools::Summary accuracy;

@@ -25,6 +25,11 @@ using namespace mrt::bench;
 
 namespace {
 
+// Alternating blocks of the one-frame-at-a-time and the submit/collect runs
+// (each options.reps frames): three, so that a burst of other load lands
+// on both modes rather than on one.
+constexpr int kPipelinedBlocks = 3;
+
 std::string env_or_empty(const char* name) {
   const char* v = std::getenv(name);
   return v ? v : "";
@@ -98,6 +103,9 @@ int run(const BenchOptions& o) {
     std::fprintf(stderr, "mrt-bench: %s: throughput, K = 1..%d in flight\n", sets[k]->spec.name().c_str(),
                  o.inflight);
     mrt_runs[k]->measure_throughput();
+    std::fprintf(stderr, "mrt-bench: %s: one tracker, one frame at a time vs submit/collect, %d blocks each\n",
+                 sets[k]->spec.name().c_str(), kPipelinedBlocks);
+    mrt_runs[k]->measure_pipelined(kPipelinedBlocks);
     SetResult r;
     r.spec = sets[k]->spec;
     r.frames = static_cast<int>(sets[k]->frames.size());

@@ -28,6 +28,16 @@ struct MrtSetRunner::Worker {
   std::vector<size_t> truth_index;  // which set frame each copy is
   std::vector<mrt_pose> poses;
 
+  void submit(size_t i) {
+    const std::vector<uint8_t>& f = frames[i % frames.size()];
+    const mrt_status s = mrt_tracker_submit(tracker.get(), f.data(), f.size());
+    if (s != MRT_SUCCESS) fail("mrt_tracker_submit", s);
+  }
+  void collect(size_t& count) {
+    const mrt_status s = mrt_tracker_collect(tracker.get(), poses.data(), poses.size(), &count, nullptr);
+    if (s != MRT_SUCCESS) fail("mrt_tracker_collect", s);
+  }
+
   void track(size_t i, size_t& count, mrt_frame_info* info) {
     const std::vector<uint8_t>& f = frames[i % frames.size()];
     const mrt_status s =
@@ -159,6 +169,33 @@ void MrtSetRunner::measure_throughput() {
   }
 }
 
+void MrtSetRunner::measure_pipelined(int blocks) {
+  Worker& w = *workers_[0];
+  const size_t reps = static_cast<size_t>(std::max(options_.reps, 1));
+  double serial_s = 0, pipelined_s = 0;
+  for (int b = 0; b < blocks; ++b) {
+    Clock::time_point t0 = Clock::now();
+    for (size_t i = 0; i < reps; ++i) {
+      size_t n = 0;
+      w.track(i, n, nullptr);
+    }
+    serial_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    // The embedder's loop: frame i + 1 goes to the device before frame i
+    // is collected (decoded on the host).
+    t0 = Clock::now();
+    w.submit(0);
+    for (size_t i = 0; i < reps; ++i) {
+      if (i + 1 < reps) w.submit(i + 1);
+      size_t n = 0;
+      w.collect(n);
+    }
+    pipelined_s += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  pipelined_.frames = static_cast<int>(reps) * blocks;
+  pipelined_.serial_fps = serial_s > 0 ? pipelined_.frames / serial_s : 0;
+  pipelined_.submit_collect_fps = pipelined_s > 0 ? pipelined_.frames / pipelined_s : 0;
+}
+
 MrtResult MrtSetRunner::result() const {
   MrtResult r;
   const double reps = std::max<size_t>(lat_.size(), 1);
@@ -178,6 +215,7 @@ MrtResult MrtSetRunner::result() const {
   r.flags = flags_;
   r.accuracy = scorer_.summary();
   r.throughput = throughput_;
+  r.pipelined = pipelined_;
   return r;
 }
 

@@ -29,6 +29,9 @@ class MrtSetRunner {
   void latency_rep(int i);
   // K = 1 .. inflight trackers in their own threads, options.reps frames each.
   void measure_throughput();
+  // The first tracker one frame at a time and with submit / collect, side
+  // by side: `blocks` alternating blocks of options.reps frames each.
+  void measure_pipelined(int blocks);
   MrtResult result() const;
 
  private:
@@ -49,6 +52,7 @@ class MrtSetRunner {
   double cand_ = 0, clus_ = 0;
   unsigned flags_ = 0;
   std::vector<Throughput> throughput_;
+  PipelinedThroughput pipelined_;
 };
 
 }  // namespace mrt::bench
