@@ -212,3 +212,20 @@ TEST_CASE("submit/collect: destroy with frames in flight, radius estimated at su
   require_same(collect(t.get()), one_at_a_time(reference.get(), frames[1].pixels));
   require_same(collect(t.get()), one_at_a_time(reference.get(), frames[2].pixels));
 }
+
+TEST_CASE("candidate lists longer than the readback's first guess come back whole", "[async][readback]") {
+  // A low vote threshold: far more candidates than ReadbackPolicy's first
+  // guess (4096 entries), so the first frame reads the rest of its list
+  // after the count, and the next ones read it in one go.
+  const auto &frames = small16_frames();
+  mrt_params p = small16_params();
+  p.vote_threshold = 4;
+  Tracker t = make_tracker(p);
+  const Collected first = one_at_a_time(t.get(), frames[0].pixels);
+  INFO("candidates " << first.info.candidates);
+  REQUIRE(first.info.candidates > 4096);
+  REQUIRE(first.info.candidates <= uint32_t(p.max_candidates));
+  require_same(one_at_a_time(t.get(), frames[0].pixels), first);
+  submit(t.get(), frames[0].pixels);
+  require_same(collect(t.get()), first);
+}
