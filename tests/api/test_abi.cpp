@@ -126,6 +126,20 @@ TEST_CASE("structs of an older header track a real frame as today's do", "[abi]"
   CHECK(got_info.candidates == want_info.candidates);
   CHECK(got_info.radius_median_px == want_info.radius_median_px);
 
+  // 1.1's mrt_tracker_collect writes the old structs' sizes as well.
+  std::memset(poses.data(), 0x5A, poses.size() * sizeof(OldPose));
+  std::fill(info.begin(), info.end(), 0x5A);
+  REQUIRE(mrt_tracker_submit(old.get(), img.pixels.data(), img.pixels.size()) == MRT_SUCCESS);
+  REQUIRE(mrt_tracker_collect(old.get(), reinterpret_cast<mrt_pose *>(poses.data()), want.size(), &n,
+                              reinterpret_cast<mrt_frame_info *>(info.data())) == MRT_SUCCESS);
+  REQUIRE(n == want.size());
+  for (size_t i = 0; i < n; ++i) {
+    CHECK(poses[i].id == want[i].id);
+    CHECK(poses[i].x == want[i].x);
+  }
+  for (size_t b = 0; b < sizeof(OldPose); ++b) REQUIRE(past[b] == 0x5A);
+  for (size_t b = kOldFrameInfoSize; b < info.size(); ++b) REQUIRE(info[b] == 0x5A);
+
   // Timings and rejections of an old struct size: only that much is written.
   mrt_params q = p;
   q.timings_size = offsetof(mrt_timings, total_ms);
