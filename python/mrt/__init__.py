@@ -11,7 +11,7 @@ with .status (e.g. "MRT_INVALID_DIMENSIONS") and .message (mrt_last_error()).
 import numpy as _np
 
 from . import _mrt
-from ._mrt import Context, Error, Tracker, default_params, devices, version, ID_UNKNOWN, COLOR_RED, COLOR_BLUE
+from ._mrt import Context, Error, Tracker, default_params, devices, version, ID_UNKNOWN, COLOR_RED, COLOR_BLUE, PIPELINE_DEPTH
 
 # mrt_pose and mrt_rejection, field by field as mrt.h declares them, laid
 # out as a C compiler does (align=True: natural alignment). The extension
@@ -41,4 +41,4 @@ REJECT_REASONS = tuple(_mrt.reject_reasons())
 
 __version__ = version()
 __all__ = ["Tracker", "Context", "Error", "version", "default_params", "devices", "POSE_DTYPE", "REJECTION_DTYPE",
-           "REJECT_REASONS", "ID_UNKNOWN", "COLOR_RED", "COLOR_BLUE"]
+           "REJECT_REASONS", "ID_UNKNOWN", "COLOR_RED", "COLOR_BLUE", "PIPELINE_DEPTH"]

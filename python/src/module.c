@@ -116,6 +116,7 @@ PyMODINIT_FUNC PyInit__mrt(void) {
   if (PyModule_AddIntConstant(m, "ID_UNKNOWN", MRT_ID_UNKNOWN) < 0 ||
       PyModule_AddIntConstant(m, "COLOR_RED", MRT_COLOR_RED) < 0 ||
       PyModule_AddIntConstant(m, "COLOR_BLUE", MRT_COLOR_BLUE) < 0 ||
+      PyModule_AddIntConstant(m, "PIPELINE_DEPTH", MRT_PIPELINE_DEPTH) < 0 ||
       PyModule_AddStringConstant(m, "HEADER_VERSION", MRT_VERSION_STRING) < 0)
     goto fail;
   return m;

@@ -16,6 +16,13 @@ typedef struct tracker_object {
   mrtpy_staging staging;  /* frames whose layout must be copied */
   mrt_frame_info info;    /* of the last successful call */
   int tracked;            /* a call has succeeded: info and timings are set */
+  /* Frames submitted and not yet collected, oldest at pending_head: the C
+   * tracker reads each in place until its collect, so its view (a
+   * reference to the array, or its copy in that slot's staging) is held
+   * until then. */
+  mrtpy_frame_view pending[MRT_PIPELINE_DEPTH];
+  mrtpy_staging pending_staging[MRT_PIPELINE_DEPTH];
+  int pending_head, pending_count;
 } tracker_object;
 
 /* Takes the tracker's lock; waits with the GIL released when another
@@ -93,7 +100,12 @@ static int tracker_init(tracker_object *self, PyObject *args, PyObject *kwargs) 
 }
 
 static void tracker_dealloc(tracker_object *self) {
+  /* Waits for the device work of frames in flight, which read the views below. */
   if (self->handle) mrt_tracker_destroy(self->handle);
+  for (int i = 0; i < MRT_PIPELINE_DEPTH; ++i) {
+    mrtpy_frame_view_release(&self->pending[i]);
+    mrtpy_staging_free(&self->pending_staging[i]);
+  }
   Py_XDECREF(self->context); /* after the tracker: a context outlives its trackers */
   if (self->lock) PyThread_free_lock(self->lock);
   PyMem_RawFree(self->poses);
@@ -148,6 +160,60 @@ static PyObject *tracker_track(tracker_object *self, PyObject *frame) {
   Py_END_ALLOW_THREADS
   PyObject *out = finish_call(self, s, count, &info);
   mrtpy_frame_view_release(&view);
+  unlock_tracker(self);
+  return out;
+}
+
+static PyObject *tracker_submit(tracker_object *self, PyObject *frame) {
+  if (check_ready(self) < 0) return NULL;
+  lock_tracker(self);
+  const mrt_params *p = &self->params;
+  /* A full pipeline still goes to the C call, through a view that is not
+   * kept, so the error is the library's own (MRT_PIPELINE_FULL). */
+  const int full = self->pending_count >= MRT_PIPELINE_DEPTH;
+  const int slot = (self->pending_head + self->pending_count) % MRT_PIPELINE_DEPTH;
+  mrtpy_frame_view scratch;
+  mrtpy_frame_view *view = full ? &scratch : &self->pending[slot];
+  mrtpy_staging *staging = full ? &self->staging : &self->pending_staging[slot];
+  if (mrtpy_frame_view_acquire(frame, p->height, p->width, (size_t)p->stride, "frame", staging, 0, view) < 0) {
+    unlock_tracker(self);
+    return NULL;
+  }
+  mrt_status s;
+  Py_BEGIN_ALLOW_THREADS
+  mrtpy_frame_view_fill(view);
+  s = mrt_tracker_submit(self->handle, view->bytes, view->size);
+  Py_END_ALLOW_THREADS
+  if (s == MRT_SUCCESS)
+    ++self->pending_count;
+  else
+    mrtpy_frame_view_release(view);
+  unlock_tracker(self);
+  if (s != MRT_SUCCESS) return mrtpy_raise_status(s);
+  Py_RETURN_NONE;
+}
+
+static PyObject *tracker_collect(tracker_object *self, PyObject *unused) {
+  (void)unused;
+  if (check_ready(self) < 0) return NULL;
+  lock_tracker(self);
+  mrt_frame_info info;
+  memset(&info, 0, sizeof info);
+  size_t count = 0;
+  mrt_status s;
+  Py_BEGIN_ALLOW_THREADS
+  s = mrt_tracker_collect(self->handle, self->poses, self->pose_capacity, &count, &info);
+  Py_END_ALLOW_THREADS
+  /* The C tracker is done with the oldest frame unless the call returned
+   * before taking it (nothing in flight) or kept it (an array too small,
+   * which the max_robots-sized array here never is). */
+  const int kept = s == MRT_PIPELINE_EMPTY || s == MRT_CAPACITY_TOO_SMALL || self->pending_count == 0;
+  if (!kept) {
+    mrtpy_frame_view_release(&self->pending[self->pending_head]);
+    self->pending_head = (self->pending_head + 1) % MRT_PIPELINE_DEPTH;
+    --self->pending_count;
+  }
+  PyObject *out = finish_call(self, s, count, &info);
   unlock_tracker(self);
   return out;
 }
@@ -313,6 +379,15 @@ static PyMethodDef tracker_methods[] = {
     {"track_tiles", (PyCFunction)tracker_track_tiles, METH_O,
      "track_tiles([t0, t1, t2, t3]) -> poses\n\nTracks four camera tiles laid 2 x 2 (top-left, top-right,\n"
      "bottom-left, bottom-right), each a (height/2, width/2) uint8 array; poses in arena pixels."},
+    {"submit", (PyCFunction)tracker_submit, METH_O,
+     "submit(frame)\n\nStarts tracking a frame (mrt_tracker_submit): its detection is enqueued on the device\n"
+     "and the call returns without waiting; collect() gives its poses. At most mrt.PIPELINE_DEPTH\n"
+     "frames are in flight (one more raises MRT_PIPELINE_FULL). The tracker holds the frame (no copy\n"
+     "of a 2-D uint8 array with the tracker's stride) until its collect: do not write to it before."},
+    {"collect", (PyCFunction)tracker_collect, METH_NOARGS,
+     "collect() -> poses\n\nThe oldest submitted frame's poses, as track() gives them (frame_info,\n"
+     "timings and rejections() are then that frame's); MRT_PIPELINE_EMPTY with nothing in flight.\n"
+     "Keep the next frame submitted while collecting this one: the device works on it meanwhile."},
     {"rejections", (PyCFunction)tracker_rejections, METH_NOARGS,
      "rejections() -> array of mrt.REJECTION_DTYPE: the clusters the last call rejected, with\n"
      "their reason (an index into mrt.REJECT_REASONS)."},
