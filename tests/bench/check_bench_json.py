@@ -103,6 +103,9 @@ def main():
         fail("mrt.pipelined: both rates must be > 0")
     if abs(number(pl, "ratio", "mrt.pipelined", 0.0) - sc / one) > 1e-6 * max(1.0, sc / one):
         fail("mrt.pipelined.ratio is not submit_collect_fps / one_at_a_time_fps")
+    for k in ("one_at_a_time_cpu_ms", "submit_collect_cpu_ms"):
+        if number(pl, k, "mrt.pipelined", 0.0) <= 0:
+            fail(f"mrt.pipelined.{k} must be > 0")
     check_accuracy(mrt["accuracy"], "mrt.accuracy", 90.0, 16)
 
     cv = s["opencv"]

@@ -133,11 +133,13 @@ void print_table(std::ostream& out, const BenchRun& run) {
 
   out << "\nmrt: one tracker, one frame at a time (mrt_track_frame) vs submit/collect (two frames in flight:\n"
          "     the next frame on the device while the host decodes this one), alternating blocks (frames/s)\n";
-  out << fmt("%-11s %7s %10s %14s %6s\n", "set", "frames", "one-at-a-time", "submit/collect", "ratio");
+  out << "     and the process's CPU time per frame in each (ms, all threads: what no overlap can hide)\n";
+  out << fmt("%-11s %7s %13s %14s %6s | %9s %9s\n", "set", "frames", "one-at-a-time", "submit/collect", "ratio",
+             "cpu.one", "cpu.s/c");
   for (const SetResult& s : run.sets) {
     const PipelinedThroughput& p = s.mrt.pipelined;
-    out << fmt("%-11s %7d %10.1f %14.1f %6.2f\n", s.spec.name().c_str(), p.frames, p.serial_fps,
-               p.submit_collect_fps, p.ratio());
+    out << fmt("%-11s %7d %13.1f %14.1f %6.2f | %9.2f %9.2f\n", s.spec.name().c_str(), p.frames, p.serial_fps,
+               p.submit_collect_fps, p.ratio(), p.serial_cpu_ms, p.submit_collect_cpu_ms);
   }
 
   bool any_cv = false;
@@ -227,7 +229,9 @@ std::string format_json(const BenchRun& run) {
                   {{"frames", r.pipelined.frames},
                    {"one_at_a_time_fps", r.pipelined.serial_fps},
                    {"submit_collect_fps", r.pipelined.submit_collect_fps},
-                   {"ratio", r.pipelined.ratio()}}},
+                   {"ratio", r.pipelined.ratio()},
+                   {"one_at_a_time_cpu_ms", r.pipelined.serial_cpu_ms},
+                   {"submit_collect_cpu_ms", r.pipelined.submit_collect_cpu_ms}}},
                  {"candidates", r.candidates},
                  {"clusters", r.clusters},
                  {"flags", r.flags},

@@ -42,6 +42,11 @@ struct PipelinedThroughput {
   int frames = 0;                 // frames per mode, over all blocks
   double serial_fps = 0;          // mrt_track_frame, one after the other
   double submit_collect_fps = 0;  // mrt_tracker_submit / mrt_tracker_collect
+  // The process's CPU time (user + system, every thread: PoCL's and the
+  // decoder's) per frame in each mode. Overlap only fills idle cores: with
+  // the same CPU time per frame, 2 cores / this is the rate no overlap
+  // passes on a machine that is otherwise idle.
+  double serial_cpu_ms = 0, submit_collect_cpu_ms = 0;
   double ratio() const { return serial_fps > 0 ? submit_collect_fps / serial_fps : 0; }
 };
 

@@ -9,10 +9,19 @@
 #include <string>
 #include <thread>
 
+#include <sys/resource.h>
+
 namespace mrt::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// CPU time of the whole process so far (every thread), ms.
+double process_cpu_ms() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
 
 [[noreturn]] void fail(const std::string& what, mrt_status s) {
   throw std::runtime_error(what + ": " + mrt_status_string(s) + " (" + mrt_last_error() + ")");
@@ -172,14 +181,17 @@ void MrtSetRunner::measure_throughput() {
 void MrtSetRunner::measure_pipelined(int blocks) {
   Worker& w = *workers_[0];
   const size_t reps = static_cast<size_t>(std::max(options_.reps, 1));
-  double serial_s = 0, pipelined_s = 0;
+  double serial_s = 0, pipelined_s = 0, serial_cpu = 0, pipelined_cpu = 0;
   for (int b = 0; b < blocks; ++b) {
+    double c0 = process_cpu_ms();
     Clock::time_point t0 = Clock::now();
     for (size_t i = 0; i < reps; ++i) {
       size_t n = 0;
       w.track(i, n, nullptr);
     }
     serial_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    serial_cpu += process_cpu_ms() - c0;
+    c0 = process_cpu_ms();
     // The embedder's loop: frame i + 1 goes to the device before frame i
     // is collected (decoded on the host).
     t0 = Clock::now();
@@ -190,8 +202,11 @@ void MrtSetRunner::measure_pipelined(int blocks) {
       w.collect(n);
     }
     pipelined_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    pipelined_cpu += process_cpu_ms() - c0;
   }
   pipelined_.frames = static_cast<int>(reps) * blocks;
+  pipelined_.serial_cpu_ms = serial_cpu / pipelined_.frames;
+  pipelined_.submit_collect_cpu_ms = pipelined_cpu / pipelined_.frames;
   pipelined_.serial_fps = serial_s > 0 ? pipelined_.frames / serial_s : 0;
   pipelined_.submit_collect_fps = pipelined_s > 0 ? pipelined_.frames / pipelined_s : 0;
 }
