@@ -202,14 +202,15 @@ TEST_CASE("pure calls on hostile values", "[hardening][api]") {
                             MRT_INVALID_VALUE, MRT_INVALID_BINARY, MRT_INVALID_BUFFER_SIZE,
                             MRT_OPENCL_ERROR, MRT_INVALID_DIMENSIONS, MRT_INVALID_BAYER_PATTERN,
                             MRT_INVALID_PARAMETER, MRT_CAPACITY_TOO_SMALL, MRT_IO_ERROR,
-                            MRT_INTERNAL_ERROR};
+                            MRT_INTERNAL_ERROR, MRT_PIPELINE_EMPTY, MRT_PIPELINE_FULL, MRT_FRAMES_IN_FLIGHT};
   for (mrt_status s : all) {
     const std::string text = mrt_status_string(s);
     INFO(text);
     CHECK(text.rfind("MRT_", 0) == 0);
     CHECK(text.size() > 12);
   }
-  for (int v : {INT_MIN, -2007, -3, 1, INT_MAX})
+  // -2010: just past the last status (MRT_FRAMES_IN_FLIGHT, 1.1).
+  for (int v : {INT_MIN, -2010, -3, 1, INT_MAX})
     CHECK(std::string(mrt_status_string(static_cast<mrt_status>(v))) == "unknown mrt_status");
   const struct {
     const char* text;
