@@ -9,10 +9,19 @@
 #include <string>
 #include <thread>
 
+#include <sys/resource.h>
+
 namespace mrt::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// CPU time of the whole process so far (every thread), ms.
+double process_cpu_ms() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
 
 [[noreturn]] void fail(const std::string& what, mrt_status s) {
   throw std::runtime_error(what + ": " + mrt_status_string(s) + " (" + mrt_last_error() + ")");
@@ -27,6 +36,16 @@ struct MrtSetRunner::Worker {
   std::vector<std::vector<uint8_t>> frames;
   std::vector<size_t> truth_index;  // which set frame each copy is
   std::vector<mrt_pose> poses;
+
+  void submit(size_t i) {
+    const std::vector<uint8_t>& f = frames[i % frames.size()];
+    const mrt_status s = mrt_tracker_submit(tracker.get(), f.data(), f.size());
+    if (s != MRT_SUCCESS) fail("mrt_tracker_submit", s);
+  }
+  void collect(size_t& count) {
+    const mrt_status s = mrt_tracker_collect(tracker.get(), poses.data(), poses.size(), &count, nullptr);
+    if (s != MRT_SUCCESS) fail("mrt_tracker_collect", s);
+  }
 
   void track(size_t i, size_t& count, mrt_frame_info* info) {
     const std::vector<uint8_t>& f = frames[i % frames.size()];
@@ -159,6 +178,39 @@ void MrtSetRunner::measure_throughput() {
   }
 }
 
+void MrtSetRunner::measure_pipelined(int blocks) {
+  Worker& w = *workers_[0];
+  const size_t reps = static_cast<size_t>(std::max(options_.reps, 1));
+  double serial_s = 0, pipelined_s = 0, serial_cpu = 0, pipelined_cpu = 0;
+  for (int b = 0; b < blocks; ++b) {
+    double c0 = process_cpu_ms();
+    Clock::time_point t0 = Clock::now();
+    for (size_t i = 0; i < reps; ++i) {
+      size_t n = 0;
+      w.track(i, n, nullptr);
+    }
+    serial_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    serial_cpu += process_cpu_ms() - c0;
+    c0 = process_cpu_ms();
+    // The embedder's loop: frame i + 1 goes to the device before frame i
+    // is collected (decoded on the host).
+    t0 = Clock::now();
+    w.submit(0);
+    for (size_t i = 0; i < reps; ++i) {
+      if (i + 1 < reps) w.submit(i + 1);
+      size_t n = 0;
+      w.collect(n);
+    }
+    pipelined_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    pipelined_cpu += process_cpu_ms() - c0;
+  }
+  pipelined_.frames = static_cast<int>(reps) * blocks;
+  pipelined_.serial_cpu_ms = serial_cpu / pipelined_.frames;
+  pipelined_.submit_collect_cpu_ms = pipelined_cpu / pipelined_.frames;
+  pipelined_.serial_fps = serial_s > 0 ? pipelined_.frames / serial_s : 0;
+  pipelined_.submit_collect_fps = pipelined_s > 0 ? pipelined_.frames / pipelined_s : 0;
+}
+
 MrtResult MrtSetRunner::result() const {
   MrtResult r;
   const double reps = std::max<size_t>(lat_.size(), 1);
@@ -178,6 +230,7 @@ MrtResult MrtSetRunner::result() const {
   r.flags = flags_;
   r.accuracy = scorer_.summary();
   r.throughput = throughput_;
+  r.pipelined = pipelined_;
   return r;
 }
 
