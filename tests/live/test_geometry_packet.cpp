@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "camera_geometry.hpp"
 #include "geometry_packet.hpp"
 #include "live_test_util.hpp"
 #include "rig_file.hpp"
@@ -90,10 +91,11 @@ TEST_CASE("a rig's geometry packet holds each camera as SSL-Vision's OpenCV mode
     CHECK(b.at("tz") == Approx(cam.tvec[2]).epsilon(1e-6));
 
     // The quaternion (q0..q2 the vector part, q3 the scalar) rotates field
-    // vectors as R(rvec) does: q v q* against Rodrigues' matrix.
+    // vectors as R(rvec) does: q v q* against cv::Rodrigues' matrix.
     const double qx = b.at("q0"), qy = b.at("q1"), qz = b.at("q2"), qw = b.at("q3");
     CHECK(qx * qx + qy * qy + qz * qz + qw * qw == Approx(1.0).epsilon(1e-6));
-    const auto r = mrt::tools::rotation_matrix(cam.rvec);
+    const cv::Matx33d rm = mrt::tools::rotation_of(cam);
+    const double r[9] = {rm(0, 0), rm(0, 1), rm(0, 2), rm(1, 0), rm(1, 1), rm(1, 2), rm(2, 0), rm(2, 1), rm(2, 2)};
     const double v[3][3] = {{1, 0, 0}, {0, 1, 0}, {0.3, -0.5, 0.8}};
     for (const auto& p : v) {
       // t = 2 q_vec x p; p' = p + w t + q_vec x t

@@ -204,23 +204,6 @@ void write_matrix(cv::FileStorage& fs, const char* key, const double* v, int row
 
 }  // namespace
 
-std::array<double, 9> rotation_matrix(const std::array<double, 3>& rvec) {
-  const double theta = std::sqrt(rvec[0] * rvec[0] + rvec[1] * rvec[1] + rvec[2] * rvec[2]);
-  if (theta < 1e-300) return {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  const double x = rvec[0] / theta, y = rvec[1] / theta, z = rvec[2] / theta;
-  const double c = std::cos(theta), s = std::sin(theta), t = 1 - c;
-  return {t * x * x + c,     t * x * y - s * z, t * x * z + s * y,
-          t * x * y + s * z, t * y * y + c,     t * y * z - s * x,
-          t * x * z - s * y, t * y * z + s * x, t * z * z + c};
-}
-
-std::array<double, 3> camera_position_mm(const CameraCalibration& cam) {
-  const auto r = rotation_matrix(cam.rvec);
-  const auto& t = cam.tvec;
-  return {-(r[0] * t[0] + r[3] * t[1] + r[6] * t[2]), -(r[1] * t[0] + r[4] * t[1] + r[7] * t[2]),
-          -(r[2] * t[0] + r[5] * t[1] + r[8] * t[2])};
-}
-
 std::string rig_problem(const RigCalibration& rig) {
   if (!std::isfinite(rig.marker_height_mm) || std::fabs(rig.marker_height_mm) > 1e5) {
     return "marker_height_mm: must be a finite height in mm";

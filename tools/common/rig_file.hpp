@@ -34,11 +34,6 @@ struct RigCalibration {
 
 inline constexpr int kMaxRigCameras = 16;
 
-// R(rvec), row-major: Rodrigues' formula, as cv::Rodrigues computes it.
-std::array<double, 9> rotation_matrix(const std::array<double, 3>& rvec);
-// The camera's centre in the field frame, mm: -R(rvec)^T tvec.
-std::array<double, 3> camera_position_mm(const CameraCalibration& cam);
-
 // Reads and checks a rig file. False with `error` naming the file and the
 // field (e.g. "rig.yaml: cameras[2].camera_matrix: fx must be > 0") for a
 // missing or unreadable file, a missing or malformed field, or values no

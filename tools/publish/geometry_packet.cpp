@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "camera_geometry.hpp"
 #include "ssl_vision.pb-c.h"
 #include "strict_number.hpp"
 
@@ -12,8 +13,8 @@ namespace {
 // The unit quaternion (x, y, z, w) of a rotation matrix, by the branch that
 // keeps the division well away from zero (as SSL-Vision's
 // quaternionFromOpenCVCalibration does).
-std::array<double, 4> quaternion_of(const std::array<double, 9>& r) {
-  auto at = [&](int i, int j) { return r[3 * i + j]; };
+std::array<double, 4> quaternion_of(const cv::Matx33d& r) {
+  auto at = [&](int i, int j) { return r(i, j); };
   std::array<double, 4> q{};
   const double trace = at(0, 0) + at(1, 1) + at(2, 2);
   if (trace > 0) {
@@ -34,34 +35,6 @@ std::array<double, 4> quaternion_of(const std::array<double, 9>& r) {
     q[k] = (at(k, i) + at(i, k)) * s;
   }
   return q;
-}
-
-// Where the ray through pixel (u, v) meets the floor z = 0, undistorted by
-// k1 and k2 by fixed-point iteration. False when the ray misses the floor.
-bool floor_point(const tools::CameraCalibration& cam, double u, double v, double& x, double& y) {
-  const auto& k = cam.camera_matrix;
-  const double yd = (v - k[5]) / k[4];
-  const double xd = (u - k[2] - k[1] * yd) / k[0];
-  const double k1 = cam.distortion[0], k2 = cam.distortion[1];
-  double xu = xd, yu = yd;
-  for (int it = 0; it < 20; ++it) {
-    const double r2 = xu * xu + yu * yu;
-    const double f = 1 + k1 * r2 + k2 * r2 * r2;
-    if (!(f > 0.2)) break;
-    xu = xd / f;
-    yu = yd / f;
-  }
-  // Ray in field coordinates: from the camera centre along R^T (xu, yu, 1).
-  const auto r = tools::rotation_matrix(cam.rvec);
-  const double dx = r[0] * xu + r[3] * yu + r[6], dy = r[1] * xu + r[4] * yu + r[7],
-               dz = r[2] * xu + r[5] * yu + r[8];
-  const auto c = tools::camera_position_mm(cam);
-  if (!(std::fabs(dz) > 1e-9)) return false;
-  const double s = -c[2] / dz;
-  if (!(s > 0)) return false;
-  x = c[0] + s * dx;
-  y = c[1] + s * dy;
-  return std::isfinite(x) && std::isfinite(y);
 }
 
 }  // namespace
@@ -85,12 +58,11 @@ FieldSize field_size_seen(const tools::RigCalibration& rig) {
     const double w = cam.image_width, h = cam.image_height;
     // The middles of the image's edges: its corners, stretched most by the
     // lens, would claim floor that only a sliver of the image sees.
-    const double edges[4][2] = {{w / 2, 0}, {w / 2, h}, {0, h / 2}, {w, h / 2}};
-    for (const auto& p : edges) {
-      double x, y;
-      if (!floor_point(cam, p[0], p[1], x, y)) continue;
-      half_x = std::max(half_x, std::fabs(x));
-      half_y = std::max(half_y, std::fabs(y));
+    const std::vector<cv::Point2d> edges = {{w / 2, 0}, {w / 2, h}, {0, h / 2}, {w, h / 2}};
+    for (const auto& p : tools::pixels_to_plane(cam, edges, 0.0)) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+      half_x = std::max(half_x, std::fabs(p.x));
+      half_y = std::max(half_y, std::fabs(p.y));
     }
   }
   auto round_up = [](double half) { return static_cast<int>(std::ceil(2 * half / 100.0) * 100); };
@@ -107,9 +79,9 @@ SslCamera ssl_camera(const tools::CameraCalibration& cam) {
   s.principal_point_x = static_cast<float>(cam.camera_matrix[2]);
   s.principal_point_y = static_cast<float>(cam.camera_matrix[5]);
   s.distortion = static_cast<float>(cam.distortion[0]);
-  const auto q = quaternion_of(tools::rotation_matrix(cam.rvec));
+  const auto q = quaternion_of(tools::rotation_of(cam));
   for (int i = 0; i < 4; ++i) s.q[i] = static_cast<float>(q[i]);
-  const auto c = tools::camera_position_mm(cam);
+  const cv::Vec3d c = tools::camera_centre(cam);
   for (int i = 0; i < 3; ++i) {
     s.t[i] = static_cast<float>(cam.tvec[i]);
     s.world[i] = static_cast<float>(c[i]);

@@ -27,9 +27,8 @@ struct FieldSize {
 bool parse_field_size(const std::string& text, FieldSize& out, std::string& error);
 
 // The field the rig's cameras see: the box, centred on the field origin, of
-// the points where the middles of each camera's image edges (undistorted by
-// the camera's k1 and k2 only, enough for a drawing's extent) meet the
-// floor, rounded up to 100 mm.
+// the points where the middles of each camera's image edges meet the floor,
+// rounded up to 100 mm.
 FieldSize field_size_seen(const tools::RigCalibration& rig);
 
 // One camera as SSL-Vision's OpenCV path writes it
