@@ -3,7 +3,7 @@
 # the major for anything that breaks a program built against an older header
 # (README.md, "Versions and ABI").
 project('mrt', ['c', 'cpp'],
-  version : '1.0.0',
+  version : '1.1.0',
   license : 'MIT',
   meson_version : '>= 1.0',
   default_options : ['cpp_std=c++17', 'c_std=c11', 'warning_level=2',

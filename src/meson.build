@@ -13,6 +13,8 @@ mrt_base_dep = declare_dependency(link_with : mrt_base,
 subdir('decode')
 # The multi-robot filter (tracks over time).
 subdir('track')
+# Calibrated cameras: pixels -> field millimetres (issue 12).
+subdir('field')
 
 # The kernels, embedded into the library at build time.
 kernel_sources_cpp = custom_target('kernel_sources',
@@ -41,15 +43,17 @@ mrt_core = static_library('mrt_core',
     'api/device_list.cpp',
     'api/tracker.cpp',
     'api/filter.cpp',
+    'api/rig_calibration.cpp',
+    'api/camera_tracking.cpp',
   ) + [kernel_sources_cpp],
   include_directories : [public_inc, src_inc],
-  dependencies : [opencl, mrt_decode_dep, mrt_track_dep],
+  dependencies : [opencl, mrt_decode_dep, mrt_track_dep, mrt_field_dep],
   link_with : [mrt_base],
   gnu_symbol_visibility : 'hidden',
   pic : true)
 mrt_core_dep = declare_dependency(link_with : mrt_core,
   include_directories : [public_inc, src_inc],
-  dependencies : [opencl, mrt_decode_dep, mrt_track_dep])
+  dependencies : [opencl, mrt_decode_dep, mrt_track_dep, mrt_field_dep])
 
 libmrt_map = meson.current_source_dir() / 'libmrt.map'
 libmrt = library('mrt',

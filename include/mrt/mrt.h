@@ -316,6 +316,17 @@ typedef struct mrt_pose {
   mrt_color color;   /* ring colour */
   float confidence;  /* 0..1: how well the marker model fits (1 = perfect); lower without id or heading */
   float radius;      /* fitted outer ring radius, px (lens and camera height show here) */
+  /* Since 1.1: the field pose, from a tracker given a rig calibration
+   * (mrt_tracker_set_calibration, mrt_track_cameras); NaN, NaN, NaN, -1, 0
+   * from mrt_track_frame and mrt_track_tiles. x, y above are then pixels
+   * of camera `camera`'s own image. */
+  float field_x, field_y; /* mm on the markers' plane, field frame of marker.md (origin at the
+                             arena centre, z up) */
+  float field_heading;    /* rad in (-pi, pi], counter-clockwise from field +x; NaN when unreadable */
+  int camera;             /* the id (mrt_camera_calibration.id) of the camera whose pixels x, y are */
+  uint32_t camera_mask;   /* bit k set for each camera k of the rig (its index in the calibration's
+                             array) that saw the robot: two or more bits for a robot in an overlap,
+                             reported once, its field pose fused from each */
 } mrt_pose;
 
 /* Flags of the last tracking call (mrt_frame_info.flags). */
@@ -360,6 +371,8 @@ typedef struct mrt_frame_info {
   uint32_t white_balanced_regions; /* white balance regions whose gains were not 1 (0 when off) */
   float white_balance_gains[3];    /* the largest correction of the frame: R, G, B gains of the region
                                       whose gains are furthest from 1 (1, 1, 1 when none) */
+  uint32_t overlap_merged;         /* since 1.1, mrt_track_cameras: sightings merged into another
+                                      camera's (a robot seen by n cameras counts n - 1); 0 otherwise */
 } mrt_frame_info;
 
 /* One rejected cluster of the last tracking call, for drawing and
@@ -456,6 +469,89 @@ MRT_API mrt_status mrt_track_frame(mrt_tracker *tracker, const uint8_t *frame, s
 MRT_API mrt_status mrt_track_tiles(mrt_tracker *tracker, const uint8_t *const tiles[4],
                                    size_t tile_stride, size_t tile_size, mrt_pose *poses,
                                    size_t capacity, size_t *count, mrt_frame_info *info);
+
+/* ----------------------------------------------------------------------- */
+/* Calibrated cameras: poses in field millimetres (since 1.1)              */
+/*
+ * A rig of 1..MRT_MAX_CAMERAS calibrated cameras looking at the field, in
+ * OpenCV's conventions: a field point X (mm; marker.md's field frame,
+ * origin at the arena centre, z up) is x_cam = R(rvec) X + tvec in a
+ * camera's frame, then goes through OpenCV's distortion model and the
+ * camera matrix to pixels. The rig file (docs/calibration.md) holds the
+ * same numbers; the tools read it (libmrt reads no files and has no OpenCV).
+ */
+#define MRT_MAX_CAMERAS 16
+
+typedef struct mrt_camera_calibration {
+  int id;                  /* the camera's number, >= 0, unique in the rig (mrt_pose.camera) */
+  int image_width;         /* px: the size of the frames mrt_track_cameras gets from this camera; */
+  int image_height;        /* even, as any mrt frame */
+  double camera_matrix[9]; /* row-major: fx skew cx / 0 fy cy / 0 0 1; fx, fy > 0 */
+  int distortion_count;    /* 4, 5 or 8 terms of distortion[] */
+  double distortion[8];    /* OpenCV's order k1 k2 p1 p2 [k3 [k4 k5 k6]]; the rest is not read */
+  double rvec[3];          /* Rodrigues vector, field -> camera */
+  double tvec[3];          /* mm, field -> camera */
+} mrt_camera_calibration;
+
+typedef struct mrt_rig_calibration {
+  size_t struct_size;      /* sizeof(mrt_rig_calibration): mrt_rig_calibration_init sets it */
+  size_t camera_size;      /* sizeof(mrt_camera_calibration): the stride of cameras[] */
+  double marker_height_mm; /* the markers' plane above the floor, finite, >= 0 */
+  double marker_radius_mm; /* the ring's outer radius, > 0 */
+  size_t camera_count;     /* 1..MRT_MAX_CAMERAS */
+  const mrt_camera_calibration *cameras; /* camera_count elements camera_size bytes apart */
+} mrt_rig_calibration;
+
+/* The smallest struct sizes taken: the fields of 1.1, the first version. */
+#define MRT_RIG_CALIBRATION_MIN_SIZE sizeof(mrt_rig_calibration)
+#define MRT_CAMERA_CALIBRATION_MIN_SIZE sizeof(mrt_camera_calibration)
+
+/* Zeroes *rig and sets its struct sizes as the program was compiled. */
+static inline void mrt_rig_calibration_init(mrt_rig_calibration *rig) {
+  if (!rig) return;
+  const mrt_rig_calibration zero = {0, 0, 0.0, 0.0, 0, NULL};
+  *rig = zero;
+  rig->struct_size = sizeof(mrt_rig_calibration);
+  rig->camera_size = sizeof(mrt_camera_calibration);
+}
+
+/* Gives the tracker a rig (copied: the caller's structs may go after the
+ * call). Each camera gets its own detector for its image size, looking for
+ * rings of the radius the calibration predicts for it (marker_radius_mm at
+ * its focal length and distance from the markers' plane, where its optical
+ * axis meets the plane; the tracker's radius_px is not used, its
+ * radius_min_px/radius_max_px are, where set), with the tracker's other
+ * params. A later call replaces the rig. MRT_INVALID_VALUE for a NULL
+ * tracker, rig or cameras; MRT_INVALID_PARAMETER, with a message naming the
+ * field (e.g. "cameras[2].camera_matrix: fx is 0, must be > 0"), for bad
+ * struct sizes, a camera count outside 1..MRT_MAX_CAMERAS, repeated ids, an
+ * odd or zero image size, a non-finite number, a distortion_count other
+ * than 4, 5 or 8, a camera not above the markers' plane, or a ring radius
+ * that comes out outside the range the decoder handles. A failed call
+ * leaves the tracker's rig as it was. */
+MRT_API mrt_status mrt_tracker_set_calibration(mrt_tracker *tracker, const mrt_rig_calibration *rig);
+
+/* Tracks one frame per camera of the tracker's rig, frame_count of them
+ * (the rig's camera_count), frames[i] from cameras[i]: strides[i] bytes
+ * per row (strides may be NULL: each its camera's image_width), sizes[i]
+ * readable bytes (at least stride * (image_height - 1) + image_width, else
+ * MRT_INVALID_BUFFER_SIZE naming the frame). Each camera's frame is its own
+ * view (clusters never link across two cameras' pixels); every ring is
+ * mapped to the markers' plane (undistorted centre and heading point, the
+ * camera ray intersected with z = marker_height_mm); a robot seen by two or
+ * more cameras is reported once, its field pose the mean of theirs weighted
+ * by each ring's margin from its image border and its confidence, and its
+ * x, y, radius and camera those of the camera where it sits furthest inside.
+ * Poses are sorted by id then field x; capacity, count, info and
+ * MRT_CAPACITY_TOO_SMALL as for mrt_track_frame (info's counts summed over
+ * the cameras, robots after the merge, overlap_merged set, radius_px the
+ * cameras' mean; id_conflicts and ids_by_elimination
+ * count the cameras' sightings before the merge). Rejections are every camera's, in camera order, in its
+ * pixels; timings the sums over the cameras. MRT_INVALID_VALUE for a
+ * tracker without a rig or a frame_count that is not the rig's. */
+MRT_API mrt_status mrt_track_cameras(mrt_tracker *tracker, const uint8_t *const frames[], const size_t strides[],
+                                     const size_t sizes[], size_t frame_count, mrt_pose *poses, size_t capacity,
+                                     size_t *count, mrt_frame_info *info);
 
 /* The clusters rejected by the last call that tracked a frame, up to
  * capacity of them (elements params.rejection_size bytes apart);

@@ -11,6 +11,10 @@
 #include "detect/frame_detector.hpp"
 #include "mrt/mrt.h"
 
+namespace mrt {
+struct CalibratedRig;  // api/calibrated_rig.hpp
+}
+
 // The handle only: the runtime is shared with every tracker made from it,
 // so mrt_context_destroy before mrt_tracker_destroy leaves the trackers a
 // live device, queue and program.
@@ -45,4 +49,7 @@ struct mrt_tracker {
   // mrt_tracker_warm_up's blank frame, which a device that reads host
   // memory in place still points at until the next frame is uploaded.
   std::vector<uint8_t> warm_up_frame;
+  // The rig of mrt_tracker_set_calibration (null without one): each camera's
+  // field model and tracker, for mrt_track_cameras.
+  std::shared_ptr<mrt::CalibratedRig> rig;
 };

@@ -17,6 +17,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// An uncalibrated pose's field coordinates (mrt.h: NaN, camera -1).
+const float kNoField = std::nanf("");
+
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
@@ -179,7 +182,9 @@ mrt_status track_uploaded(mrt_tracker *t, const Upload &upload, const mrt::decod
   for (size_t i = 0; i < filled; ++i) {
     const auto &f = found[i];
     mrt::write_prefix(reinterpret_cast<char *>(poses) + i * pose_size,
-                      mrt_pose{f.x, f.y, f.heading, f.id, f.color, f.confidence, f.radius}, pose_size);
+                      mrt_pose{f.x, f.y, f.heading, f.id, f.color, f.confidence, f.radius, kNoField, kNoField,
+                               kNoField, -1, 0u},
+                      pose_size);
   }
   *count = n;
   if (info) {
