@@ -8,8 +8,9 @@ tools_common_dep = declare_dependency(link_with : mrt_tools_common,
 # The rig calibration file (issue 12), read and written with OpenCV's
 # cv::FileStorage: its own library, so that the tools without cameras to map
 # need no OpenCV through this one.
-mrt_rig_file = static_library('mrt_rig_file', files('rig_file.cpp'),
-  dependencies : [opencv])
+# rig_api: the file's numbers as mrt_tracker_set_calibration takes them.
+mrt_rig_file = static_library('mrt_rig_file', files('rig_file.cpp', 'rig_api.cpp'),
+  dependencies : [opencv, mrt_base_dep])
 rig_file_dep = declare_dependency(link_with : [mrt_rig_file, mrt_tools_common],
   include_directories : include_directories('.', '..'),
   dependencies : [opencv])

@@ -22,8 +22,9 @@ struct Frame {
   size_t index = 0;
   std::string source;  // "000000.pgm", or "VIDEO.mkv/000012" for video frames
   std::vector<Mosaic> parts;
+  bool per_camera = false;  // --calibration: parts are the rig's cameras, each its own view
 
-  bool tiled() const { return parts.size() == 4; }
+  bool tiled() const { return !per_camera && parts.size() == 4; }
   int arena_width() const;
   int arena_height() const;
 };

@@ -67,6 +67,18 @@ std::string tracks_member(const FrameResult& r) {
   return s + "]";
 }
 
+// ', "field": {"x": mm, "y": mm, "heading": rad}, "camera": k, "cameras": [..]'
+// (MARKER.md, Field coordinates) for a pose from calibrated cameras; "" else.
+std::string field_members(const mrt_pose& p) {
+  if (p.camera < 0 || !std::isfinite(p.field_x)) return "";
+  std::string seen;
+  for (int k = 0; k < 32; ++k)
+    if ((p.camera_mask >> k) & 1u) seen += (seen.empty() ? "" : ", ") + std::to_string(k);
+  return ", \"field\": {\"x\": " + fixed(p.field_x, kFieldDecimals) + ", \"y\": " + fixed(p.field_y, kFieldDecimals) +
+         ", \"heading\": " + fixed(p.field_heading, kHeadingDecimals) + "}, \"camera\": " + std::to_string(p.camera) +
+         ", \"seen_by\": [" + seen + "]";
+}
+
 }  // namespace
 
 double as_written(double value, int decimals) {
@@ -86,7 +98,7 @@ std::string format_json_line(const FrameResult& r) {
          ", \"y\": " + fixed(p.y, kPositionDecimals) +
          ", \"heading\": " + fixed(p.heading, kHeadingDecimals) +
          ", \"confidence\": " + fixed(p.confidence, 3) + ", \"radius\": " + fixed(p.radius, 2) +
-         ", \"color\": \"" + color_name(p.color) + "\"}";
+         ", \"color\": \"" + color_name(p.color) + "\"" + field_members(p) + "}";
   }
   s += "]" + tracks_member(r) + ", \"radius_px\": " + radius_text(r.info.radius_px) + rejected_member(r.info) +
        (r.info.id_conflicts ? ", \"id_conflicts\": " + std::to_string(r.info.id_conflicts) : std::string()) +

@@ -16,6 +16,8 @@ namespace mrt::replay {
 // as written (as_written) so --truth agrees with score.py run on the output.
 constexpr int kPositionDecimals = 3;
 constexpr int kHeadingDecimals = 4;
+// Field mm: 1/100 mm, far below a calibrated rig's accuracy.
+constexpr int kFieldDecimals = 2;
 double as_written(double value, int decimals);
 
 // {"frame": 0, "source": "000000.pgm", "robots": [...], "radius_px": 13.00,

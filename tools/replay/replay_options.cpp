@@ -157,6 +157,7 @@ std::map<std::string, OptionSpec> option_table() {
                        return "";
                      }};
   t["--tiles"] = flag_option(&ReplayOptions::tiles);
+  t["--calibration"] = text_option(&ReplayOptions::calibration, "a rig file (docs/calibration.md)");
   t["--output"] = text_option(&ReplayOptions::output, "a file name");
   t["--csv"] = flag_option(&ReplayOptions::csv);
   t["--overlay"] = text_option(&ReplayOptions::overlay, "a folder or a .mkv/.avi file");
@@ -245,7 +246,16 @@ ParseResult parse_replay_options(const std::vector<std::string>& args) {
   }
   const ReplayOptions& o = r.options;
   if (o.inputs.empty()) return fail("no INPUT given");
-  if (o.tiles && o.inputs.size() != 4)
+  if (!o.calibration.empty() && !o.tiles)
+    return fail("--calibration needs --tiles: one INPUT per camera of the rig, in its order");
+  if (!o.calibration.empty() && o.inputs.size() > MRT_MAX_CAMERAS)
+    return fail("--calibration --tiles takes 1.." + std::to_string(MRT_MAX_CAMERAS) + " inputs, got " +
+                std::to_string(o.inputs.size()));
+  if (!o.calibration.empty() && !o.overlay.empty())
+    return fail("--overlay draws the 2 x 2 arena mosaic: not yet with --calibration");
+  if (!o.calibration.empty() && !o.truth_dir.empty())
+    return fail("--truth scores arena pixels: score --calibration's field poses with shared/tools/score.py");
+  if (o.tiles && o.calibration.empty() && o.inputs.size() != 4)
     return fail("--tiles needs exactly four inputs (cameras 0..3), got " +
                 std::to_string(o.inputs.size()));
   if (o.overlay_crop && o.overlay.empty()) return fail("--overlay-crop needs --overlay");
@@ -333,6 +343,12 @@ std::string replay_help_text() {
        "Input:\n"
        "  --tiles               the four INPUTs are cameras 0..3 tiled 2 x 2 (0 top-left,\n"
        "                        1 top-right, 2 bottom-left, 3 bottom-right)\n"
+       "  --calibration RIG     with --tiles: the INPUTs are the rig file's cameras, in\n"
+       "                        its order (1..16, sizes as the rig says), each tracked\n"
+       "                        as its own view; poses gain \"field\" {x, y mm,\n"
+       "                        heading CCW from +x} and \"camera\" (MARKER.md), robots\n"
+       "                        seen by two cameras reported once; the ring radius\n"
+       "                        comes from the calibration (--radius is not used)\n"
        "\n"
        "Output:\n"
        "  --output FILE         poses to FILE instead of stdout (complete only on success)\n"

@@ -18,7 +18,8 @@ struct CropRect {
 
 struct ReplayOptions {
   std::vector<std::string> inputs;
-  bool tiles = false;   // four per-camera inputs, tiled 2 x 2
+  bool tiles = false;   // four per-camera inputs, tiled 2 x 2 (one per rig camera with calibration)
+  std::string calibration;  // --calibration: the rig file; poses mapped to the field
   mrt_params params{};  // mrt_params_default() plus the tracker options given
   std::string device;   // "" = MRT_DEVICE or the library's choice
   int inflight = 2;     // frames tracked at once, one tracker each

@@ -18,6 +18,8 @@
 #include "capture_times.hpp"
 #include "track_stage.hpp"
 #include "progress.hpp"
+#include "rig_api.hpp"
+#include "rig_file.hpp"
 #include "tracking_tally.hpp"
 #include "truth_scoring.hpp"
 #if MRT_REPLAY_PUBLISH
@@ -179,7 +181,18 @@ bool track(mrt_tracker* tracker, const Frame& frame, std::vector<mrt_pose>& pose
   for (int attempt = 0; attempt < 2; ++attempt) {
     size_t count = 0;
     mrt_status s;
-    if (frame.tiled()) {
+    if (frame.per_camera) {
+      // One frame per rig camera, each its own view (--calibration).
+      std::vector<const uint8_t*> frames;
+      std::vector<size_t> strides, sizes;
+      for (const Mosaic& m : frame.parts) {
+        frames.push_back(m.pixels.data());
+        strides.push_back(size_t(m.width));
+        sizes.push_back(m.pixels.size());
+      }
+      s = mrt_track_cameras(tracker, frames.data(), strides.data(), sizes.data(), frames.size(), poses.data(),
+                            poses.size(), &count, &info);
+    } else if (frame.tiled()) {
       const uint8_t* tiles[4];
       for (int c = 0; c < 4; ++c) tiles[c] = frame.parts[c].pixels.data();
       s = mrt_track_tiles(tracker, tiles, frame.parts[0].width, frame.parts[0].pixels.size(),
@@ -270,7 +283,7 @@ int run_replay(const ReplayOptions& options, FILE* err) {
     return 1;
   };
   std::string error;
-  auto stream = FrameStream::open(options.inputs, options.tiles, error);
+  auto stream = FrameStream::open(options.inputs, options.tiles, !options.calibration.empty(), error);
   if (!stream) return fail(error);
 
   OutputStage out;
@@ -321,8 +334,22 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   if (!first->error.empty()) return fail(first->error);
 
   mrt_params params = options.params;
-  params.width = first->frame.arena_width();
-  params.height = first->frame.arena_height();
+  // --calibration: each tracker tracks every camera's frame through the rig
+  // (the frame size below only makes the tracker; the cameras' come from the rig).
+  tools::RigCalibration rig_file;
+  tools::RigForApi rig;
+  if (!options.calibration.empty()) {
+    if (!tools::read_rig_file(options.calibration, rig_file, error)) return fail(error);
+    if (rig_file.cameras.size() != options.inputs.size())
+      return fail(options.calibration + " has " + std::to_string(rig_file.cameras.size()) + " cameras but " +
+                  std::to_string(options.inputs.size()) + " inputs were given (one per camera, in its order)");
+    tools::rig_for_api(rig_file, rig);
+    params.width = first->frame.parts[0].width;
+    params.height = first->frame.parts[0].height;
+  } else {
+    params.width = first->frame.arena_width();
+    params.height = first->frame.arena_height();
+  }
   params.stride = params.width;
   for (int i = 0; i < std::max(1, options.inflight); ++i) {
     mrt_tracker* t = nullptr;
@@ -332,6 +359,8 @@ int run_replay(const ReplayOptions& options, FILE* err) {
                                 std::to_string(params.height) + " frames",
                             s));
     h.trackers.push_back(t);
+    if (!options.calibration.empty() && (s = mrt_tracker_set_calibration(t, &rig.rig)) != MRT_SUCCESS)
+      return fail(mrt_error(options.calibration + ": the library refused the rig", s));
   }
 
 #if MRT_REPLAY_PUBLISH

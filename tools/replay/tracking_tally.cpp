@@ -41,7 +41,10 @@ void TrackingTally::add(const FrameResult& r) {
   for (const mrt_pose& p : r.poses) {
     unknown_ids += p.id == MRT_ID_UNKNOWN;
     unknown_headings += std::isnan(p.heading);
+    if (p.camera >= 0) ++robots_per_camera[p.camera];
+    robots_in_overlaps += (p.camera_mask & (p.camera_mask - 1)) != 0;  // two or more bits
   }
+  overlap_merged += r.info.overlap_merged;
   id_conflicts += r.info.id_conflicts;
   ids_by_elimination += r.info.ids_by_elimination;
   candidates += r.info.candidates;
@@ -69,6 +72,13 @@ std::string format_tally(const TrackingTally& t) {
                                         : std::string()) +
                   ", " +
                   std::to_string(t.unknown_headings) + " with unknown heading\n";
+  if (!t.robots_per_camera.empty()) {
+    s += "cameras (robots reported in its pixels):";
+    for (const auto& [camera, n] : t.robots_per_camera)
+      s += " " + std::to_string(camera) + ": " + std::to_string(n) + ",";
+    s += " " + std::to_string(t.robots_in_overlaps) + " robots seen by two or more cameras, " +
+         std::to_string(t.overlap_merged) + " duplicate sightings merged into them\n";
+  }
   std::vector<int> order;
   for (int i = 0; i < MRT_REJECT_REASONS; ++i)
     if (t.rejected[i]) order.push_back(i);

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,11 @@ struct TrackingTally {
   uint64_t rejected[MRT_REJECT_REASONS] = {};
   RadiusHistogram rejected_radii[MRT_REJECT_REASONS];  // fitted radii of the rejected clusters
   float tracked_radius_px = 0;  // the first known radius the frames were tracked with
+  // --calibration: robots reported in each camera's pixels (by camera id),
+  // robots seen by two or more cameras, and the sightings merged into them.
+  std::map<int, uint64_t> robots_per_camera;
+  uint64_t robots_in_overlaps = 0;
+  uint64_t overlap_merged = 0;
 
   void add(const FrameResult& r);
   uint64_t rejected_total() const;
