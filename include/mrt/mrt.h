@@ -486,7 +486,8 @@ typedef struct mrt_camera_calibration {
   int id;                  /* the camera's number, >= 0, unique in the rig (mrt_pose.camera) */
   int image_width;         /* px: the size of the frames mrt_track_cameras gets from this camera; */
   int image_height;        /* even, as any mrt frame */
-  double camera_matrix[9]; /* row-major: fx skew cx / 0 fy cy / 0 0 1; fx, fy > 0 */
+  double camera_matrix[9]; /* row-major: fx skew cx / 0 fy cy / 0 0 1; fx, fy > 0; skew is not
+                              used, as OpenCV's projectPoints and undistortPoints do not use it */
   int distortion_count;    /* 4, 5 or 8 terms of distortion[] */
   double distortion[8];    /* OpenCV's order k1 k2 p1 p2 [k3 [k4 k5 k6]]; the rest is not read */
   double rvec[3];          /* Rodrigues vector, field -> camera */

@@ -52,7 +52,6 @@ field::FieldCamera field_camera(const mrt_camera_calibration &c, double marker_h
   f.height = c.image_height;
   const double *k = c.camera_matrix;
   f.lens.fx = k[0];
-  f.lens.skew = k[1];
   f.lens.cx = k[2];
   f.lens.fy = k[4];
   f.lens.cy = k[5];

@@ -11,12 +11,9 @@ Point2 LensModel::distort(Point2 u) const {
           u.y * radial + p1 * (r2 + 2 * u.y * u.y) + 2 * p2 * u.x * u.y};
 }
 
-Point2 LensModel::to_pixel(Point2 d) const { return {fx * d.x + skew * d.y + cx, fy * d.y + cy}; }
+Point2 LensModel::to_pixel(Point2 d) const { return {fx * d.x + cx, fy * d.y + cy}; }
 
-Point2 LensModel::from_pixel(Point2 p) const {
-  const double y = (p.y - cy) / fy;
-  return {(p.x - cx - skew * y) / fx, y};
-}
+Point2 LensModel::from_pixel(Point2 p) const { return {(p.x - cx) / fx, (p.y - cy) / fy}; }
 
 // As cv::undistortPoints: x = (x_d - tangential(x)) / radial(x), repeated.
 // It converges for every lens whose distortion keeps the image one-to-one

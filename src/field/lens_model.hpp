@@ -13,7 +13,10 @@ struct Point2 {
 };
 
 struct LensModel {
-  double fx = 1, fy = 1, cx = 0, cy = 0, skew = 0;
+  // The camera matrix's fx, fy, cx, cy; its skew term is not used, as
+  // cv::projectPoints and cv::undistortPoints do not use it (a rig file
+  // means what OpenCV makes of it).
+  double fx = 1, fy = 1, cx = 0, cy = 0;
   // OpenCV's order; terms a 4- or 5-term model lacks are 0.
   double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0, k4 = 0, k5 = 0, k6 = 0;
 
