@@ -1,7 +1,7 @@
 test_api = executable('test_api',
   files('test_api_errors.cpp', 'test_api_promises.cpp', 'test_abi.cpp', 'test_device_list.cpp', 'test_golden_shared.cpp',
-        'test_rendered_sets.cpp'),
-  dependencies : [catch_dep, mrt_dep, tools_common_dep, render_dep])
+        'test_rendered_sets.cpp', 'test_api_calibration.cpp'),
+  dependencies : [catch_dep, mrt_dep, tools_common_dep, render_dep, rig_file_dep])
 test('api', test_api, env : test_env, suite : 'api', timeout : 1200)
 
 # The public header from plain C11, linked to libmrt only (no C++ runtime of
