@@ -16,3 +16,9 @@ replay_cli_env = environment({
 })
 test('replay-cli', test_replay_cli, env : replay_cli_env, depends : [mrt_replay_exe, mrt_render_exe],
   timeout : 900)
+# Calibrated cameras (issue 12): rig4 replayed with its true calibration,
+# scored by shared/tools/score.py on the field (a second or two).
+test('replay-rig4-field', python,
+  args : [files('check_rig4_field.py'), mrt_replay_exe, testdata_dir / 'rig4',
+          meson.project_source_root() / '..' / 'shared' / 'tools' / 'score.py'],
+  env : test_env, depends : [mrt_replay_exe], timeout : 300, suite : 'field')
