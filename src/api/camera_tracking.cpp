@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include "api/calibrated_rig.hpp"
 #include "api/guard.hpp"
@@ -45,6 +46,32 @@ mrt_status make_camera_tracker(const std::shared_ptr<mrt::cl::Runtime> &runtime,
 struct CameraPoses {
   std::vector<mrt_pose> poses;
   mrt_frame_info info{};
+  size_t count = 0;
+  mrt_status status = MRT_SUCCESS;
+  std::string error;  // the camera thread's mrt_last_error() when status failed
+};
+
+// Tracks one camera's frame into `c` (on whichever thread: trackers are
+// separate, so the cameras run at once, one's kernels beside another's
+// decoding). Nothing here may throw: it may run on its own thread.
+void track_camera(mrt_tracker *tracker, const uint8_t *frame, size_t size, CameraPoses &c) noexcept {
+  c.status = mrt_track_frame(tracker, frame, size, c.poses.data(), c.poses.size(), &c.count, &c.info);
+  if (c.status != MRT_SUCCESS && c.status != MRT_CAPACITY_TOO_SMALL) {
+    try {
+      c.error = mrt_last_error();
+    } catch (...) {
+      // Out of memory for the message: the status still says what failed.
+    }
+  }
+}
+
+// Joins the camera threads on every way out of the call.
+struct JoinAll {
+  std::vector<std::thread> threads;
+  ~JoinAll() {
+    for (auto &t : threads)
+      if (t.joinable()) t.join();
+  }
 };
 
 // The field pose of every ring of every camera, as sightings; `sources`
@@ -121,10 +148,8 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
                              " (its calibration's image size) with stride " + std::to_string(stride) + ": needs " +
                              std::to_string(need));
     }
-    // Each camera's own view, through its own tracker.
+    // Each camera's own view, through its own tracker, all cameras at once.
     std::vector<CameraPoses> seen(n_cameras);
-    mrt_timings sum{};
-    t->rejections.clear();
     for (size_t i = 0; i < n_cameras; ++i) {
       const int stride = strides ? int(strides[i]) : rig.cameras[i].width;
       mrt_params &p = rig.camera_params[i];
@@ -133,14 +158,21 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
         mrt_status s = make_camera_tracker(t->runtime, p, rig.trackers[i]);
         if (s != MRT_SUCCESS) return mrt::fail(s, fn + "camera " + std::to_string(i) + ": " + mrt_last_error());
       }
+      seen[i].poses.resize(size_t(p.max_robots));
+    }
+    {
+      JoinAll workers;
+      for (size_t i = 1; i < n_cameras; ++i)
+        workers.threads.emplace_back(track_camera, rig.trackers[i].get(), frames[i], sizes[i], std::ref(seen[i]));
+      track_camera(rig.trackers[0].get(), frames[0], sizes[0], seen[0]);
+    }
+    mrt_timings sum{};
+    t->rejections.clear();
+    for (size_t i = 0; i < n_cameras; ++i) {
       CameraPoses &c = seen[i];
-      c.poses.resize(size_t(p.max_robots));
-      size_t n = 0;
-      mrt_status s = mrt_track_frame(rig.trackers[i].get(), frames[i], sizes[i], c.poses.data(), c.poses.size(), &n,
-                                     &c.info);
-      if (s != MRT_SUCCESS && s != MRT_CAPACITY_TOO_SMALL)
-        return mrt::fail(s, fn + "camera " + std::to_string(i) + ": " + mrt_last_error());
-      c.poses.resize(std::min(n, c.poses.size()));
+      if (c.status != MRT_SUCCESS && c.status != MRT_CAPACITY_TOO_SMALL)
+        return mrt::fail(c.status, fn + "camera " + std::to_string(i) + ": " + c.error);
+      c.poses.resize(std::min(c.count, c.poses.size()));
       mrt_timings ct{};
       if (mrt_tracker_timings(rig.trackers[i].get(), &ct) == MRT_SUCCESS) {
         double *dst = &sum.upload_ms;

@@ -6,10 +6,10 @@
 namespace mrt::field {
 
 struct FieldConfig {
-  // The lens inverse (undistort) stops after this many fixed-point steps or
-  // once a step moves the normalised point less than this (1e-12 of the
-  // focal length is far below a pixel's 1e-3 at any lens mrt handles).
-  int undistort_max_iterations = 30;
+  // The lens inverse (undistort, Newton's method) stops after this many
+  // steps or once a step moves the normalised point less than this (1e-12
+  // of the focal length is far below a pixel's 1e-3 at any lens mrt handles).
+  int undistort_max_iterations = 20;
   double undistort_tolerance = 1e-12;
   // Two sightings from different cameras closer than this many marker radii
   // on the marker plane are one robot: two robots' centres are at least two

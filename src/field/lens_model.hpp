@@ -26,10 +26,13 @@ struct LensModel {
   Point2 to_pixel(Point2 distorted) const;
   // Pixel -> distorted normalised point (the camera matrix inverted).
   Point2 from_pixel(Point2 pixel) const;
-  // Pixel -> undistorted normalised point: OpenCV's fixed-point inverse
-  // (undistortPoints), run until it converges (`tolerance`) or for
-  // `max_iterations` steps.
+  // Pixel -> undistorted normalised point: the point cv::undistortPoints'
+  // fixed-point iteration converges to, by Newton's method, until a step is
+  // below `tolerance` or after `max_iterations` steps.
   Point2 undistort_pixel(Point2 pixel, int max_iterations, double tolerance) const;
+  // OpenCV's own fixed-point iteration from a distorted normalised point
+  // (the fallback where Newton's step is not finite).
+  Point2 undistort_fixed_point(Point2 distorted, int max_iterations, double tolerance) const;
   // Undistorted normalised point -> pixel (cv::projectPoints' last steps).
   Point2 project(Point2 undistorted) const { return to_pixel(distort(undistorted)); }
 };

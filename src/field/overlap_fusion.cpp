@@ -18,32 +18,43 @@ std::vector<FusedRobot> fuse_sightings(const std::vector<Sighting> &s, double ma
   std::vector<size_t> order(s.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return s[a].weight > s[b].weight; });
+  // By field x, so a seed looks only at the sightings within reach in x.
+  std::vector<size_t> by_x(s.size());
+  std::iota(by_x.begin(), by_x.end(), size_t(0));
+  std::sort(by_x.begin(), by_x.end(), [&](size_t a, size_t b) { return s[a].x < s[b].x; });
+  std::vector<double> xs(s.size());
+  for (size_t k = 0; k < by_x.size(); ++k) xs[k] = s[by_x[k]].x;
   const double reach = config.merge_distance_radii * marker_radius_mm;
   std::vector<bool> claimed(s.size(), false);
   std::vector<FusedRobot> robots;
   std::vector<size_t> group;
+  constexpr size_t kNone = ~size_t(0);
+  size_t nearest[32];
+  double nearest_d2[32];
   for (size_t seed : order) {
     if (claimed[seed]) continue;
     claimed[seed] = true;
-    group.assign(1, seed);
-    uint32_t mask = 1u << s[seed].camera_index;
+    const Sighting &a = s[seed];
     // One sighting per other camera: its nearest within reach.
-    for (;;) {
-      size_t nearest = s.size();
-      double nearest_d = reach;
-      for (size_t j = 0; j < s.size(); ++j) {
-        if (claimed[j] || (mask >> s[j].camera_index) & 1u) continue;
-        const double d = std::hypot(s[j].x - s[seed].x, s[j].y - s[seed].y);
-        if (d <= nearest_d) {
-          nearest_d = d;
-          nearest = j;
-        }
-      }
-      if (nearest == s.size()) break;
-      claimed[nearest] = true;
-      mask |= 1u << s[nearest].camera_index;
-      group.push_back(nearest);
+    std::fill(nearest, nearest + 32, kNone);
+    const auto from = std::lower_bound(xs.begin(), xs.end(), a.x - reach) - xs.begin();
+    for (size_t k = size_t(from); k < xs.size() && xs[k] <= a.x + reach; ++k) {
+      const size_t j = by_x[k];
+      const int c = s[j].camera_index;
+      if (claimed[j] || c == a.camera_index) continue;
+      const double d2 = (s[j].x - a.x) * (s[j].x - a.x) + (s[j].y - a.y) * (s[j].y - a.y);
+      if (d2 > reach * reach || (nearest[c] != kNone && d2 >= nearest_d2[c])) continue;
+      nearest[c] = j;
+      nearest_d2[c] = d2;
     }
+    group.assign(1, seed);
+    uint32_t mask = 1u << a.camera_index;
+    for (int c = 0; c < 32; ++c)
+      if (nearest[c] != kNone) {
+        claimed[nearest[c]] = true;
+        mask |= 1u << c;
+        group.push_back(nearest[c]);
+      }
     FusedRobot r;
     r.best = seed;
     r.id_source = seed;

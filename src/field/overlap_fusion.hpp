@@ -14,7 +14,7 @@
 namespace mrt::field {
 
 struct Sighting {
-  int camera_index = 0;  // 0..31: the camera's bit in FusedRobot::camera_mask
+  int camera_index = 0;  // 0..31 (MRT_MAX_CAMERAS is 16): the camera's bit in FusedRobot::camera_mask
   double x = 0, y = 0;   // field mm
   double heading = 0;    // field rad, NaN if unknown
   int id = -1;           // -1 unknown

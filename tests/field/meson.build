@@ -3,3 +3,7 @@
 test_field_mapping = executable('test_field_mapping', files('test_field_mapping.cpp'),
   dependencies : [catch_dep, mrt_field_dep, opencv])
 test('field-mapping', test_field_mapping, env : test_env, timeout : 60, suite : 'field')
+# Not a test: the mapping's cost per robot (issue 12: <= 2 us) and the frame
+# rate calibrated against uncalibrated on rig4 (within 5 %).
+bench_field = executable('bench_field', files('bench_field.cpp'),
+  dependencies : [mrt_field_dep, mrt_dep, rig_file_dep, json])
