@@ -27,6 +27,11 @@ POSE_DTYPE = _np.dtype(
         ("color", "<i4"),       # COLOR_RED or COLOR_BLUE
         ("confidence", "<f4"),  # 0..1, how well the marker model fits
         ("radius", "<f4"),      # fitted outer ring radius, px
+        ("field_x", "<f4"),     # since 1.1: field mm from calibrated cameras; NaN without
+        ("field_y", "<f4"),
+        ("field_heading", "<f4"),  # rad CCW from field +x; NaN without
+        ("camera", "<i4"),      # the camera id whose pixels x, y are; -1 without calibration
+        ("camera_mask", "<u4"), # bit k: rig camera k saw the robot; 0 without calibration
     ],
     align=True,
 )

@@ -18,7 +18,8 @@ typedef struct struct_field {
 static const struct_field pose_fields[] = {
     MEMBER(mrt_pose, x),          MEMBER(mrt_pose, y),          MEMBER(mrt_pose, heading),
     MEMBER(mrt_pose, id),         MEMBER(mrt_pose, color),      MEMBER(mrt_pose, confidence),
-    MEMBER(mrt_pose, radius),
+    MEMBER(mrt_pose, radius),     MEMBER(mrt_pose, field_x),    MEMBER(mrt_pose, field_y),
+    MEMBER(mrt_pose, field_heading), MEMBER(mrt_pose, camera),  MEMBER(mrt_pose, camera_mask),
 };
 static const struct_field rejection_fields[] = {
     MEMBER(mrt_rejection, x),      MEMBER(mrt_rejection, y),     MEMBER(mrt_rejection, radius),

@@ -14,7 +14,8 @@ def check_layout(dtype, layout):
 
 def test_pose_dtype_is_mrt_pose():
     check_layout(mrt.POSE_DTYPE, mrt._mrt.pose_layout())
-    assert mrt.POSE_DTYPE.names == ("x", "y", "heading", "id", "color", "confidence", "radius")
+    assert mrt.POSE_DTYPE.names == ("x", "y", "heading", "id", "color", "confidence", "radius",
+                                    "field_x", "field_y", "field_heading", "camera", "camera_mask")
 
 
 def test_rejection_dtype_is_mrt_rejection():

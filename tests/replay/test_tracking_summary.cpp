@@ -17,7 +17,7 @@ mrt_params requested(float radius_px) {
   return p;
 }
 
-mrt_pose robot(int id, float heading = 0) { return {100, 100, heading, id, MRT_COLOR_RED, 0.9f, 13}; }
+mrt_pose robot(int id, float heading = 0) { return {100, 100, heading, id, MRT_COLOR_RED, 0.9f, 13, NAN, NAN, NAN, -1, 0}; }
 
 // A frame with `robots` found and `n` clusters rejected for `reason`, each
 // fitted at radius_of(i).

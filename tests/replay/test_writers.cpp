@@ -20,8 +20,8 @@ FrameResult sample_result() {
   FrameResult r;
   r.frame = 7;
   r.source = "000007.pgm";
-  r.poses.push_back({812.25f, 100.5f, 1.5708f, 5, MRT_COLOR_RED, 0.93f, 13.25f});
-  r.poses.push_back({10.0f, 20.0f, -3.0f, 70, MRT_COLOR_BLUE, 0.25f, 12.5f});
+  r.poses.push_back({812.25f, 100.5f, 1.5708f, 5, MRT_COLOR_RED, 0.93f, 13.25f, NAN, NAN, NAN, -1, 0});
+  r.poses.push_back({10.0f, 20.0f, -3.0f, 70, MRT_COLOR_BLUE, 0.25f, 12.5f, NAN, NAN, NAN, -1, 0});
   r.flags = MRT_FLAG_ROBOTS_TRUNCATED;
   r.total_ms = 4.5;
   r.info.radius_px = 13.0f;
@@ -30,7 +30,7 @@ FrameResult sample_result() {
 
 // A pose as the decoder reports an unreadable marker: no ID, no heading.
 mrt_pose unreadable_pose(float x, float y) {
-  return {x, y, std::nanf(""), MRT_ID_UNKNOWN, MRT_COLOR_RED, 0.2f, 13.0f};
+  return {x, y, std::nanf(""), MRT_ID_UNKNOWN, MRT_COLOR_RED, 0.2f, 13.0f, NAN, NAN, NAN, -1, 0};
 }
 
 }  // namespace
@@ -133,7 +133,7 @@ TEST_CASE("CSV gives one row per robot", "[replay][writers]") {
   CHECK(rows[1] == "7,000007.pgm,70,10.000,20.000,-3.0000,0.250,12.50");
   FrameResult comma;
   comma.source = "a,b.pgm";
-  comma.poses.push_back({1, 2, 0, 3, MRT_COLOR_RED, 1, 13});
+  comma.poses.push_back({1, 2, 0, 3, MRT_COLOR_RED, 1, 13, NAN, NAN, NAN, -1, 0});
   CHECK(format_csv_rows(comma).rfind("0,\"a,b.pgm\",3,", 0) == 0);
   FrameResult empty;
   CHECK(format_csv_rows(empty).empty());
@@ -183,9 +183,9 @@ TEST_CASE("truth scoring matches score.py's rules", "[replay][truth]") {
   REQUIRE(s.open(d.str(), err));
   // Frame 0: robot 1 found with the right ID 2 px off, robot 2 with a wrong ID
   // and 0.1 rad off, and one report far from any truth.
-  std::vector<mrt_pose> poses = {{22, 20, 0, 1, MRT_COLOR_RED, 1, 10},
-                                 {60, 60, 1.1f, 9, MRT_COLOR_RED, 1, 10},
-                                 {90, 10, 0, 3, MRT_COLOR_RED, 1, 10}};
+  std::vector<mrt_pose> poses = {{22, 20, 0, 1, MRT_COLOR_RED, 1, 10, NAN, NAN, NAN, -1, 0},
+                                 {60, 60, 1.1f, 9, MRT_COLOR_RED, 1, 10, NAN, NAN, NAN, -1, 0},
+                                 {90, 10, 0, 3, MRT_COLOR_RED, 1, 10, NAN, NAN, NAN, -1, 0}};
   REQUIRE(s.add("000000.pgm", poses, err));
   REQUIRE(s.add("elsewhere.pgm", poses, err));  // no truth: skipped like score.py
   mrt::tools::Summary sum;
@@ -251,8 +251,8 @@ TEST_CASE("OpenCV demosaic codes put red where MARKER.md says", "[replay][overla
 
 TEST_CASE("the overlay draws each robot, low confidence in its own colour", "[replay][overlay]") {
   cv::Mat gray(200, 200, CV_8UC3, cv::Scalar(128, 128, 128));
-  std::vector<mrt_pose> poses = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13},
-                                 {150, 150, 0, 13, MRT_COLOR_RED, 0.2f, 13}};
+  std::vector<mrt_pose> poses = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13, NAN, NAN, NAN, -1, 0},
+                                 {150, 150, 0, 13, MRT_COLOR_RED, 0.2f, 13, NAN, NAN, NAN, -1, 0}};
   cv::Mat out = draw_overlay(gray, poses, 13, std::nullopt);
   REQUIRE(out.size() == cv::Size(400, 400));  // 200 px blown up 2x
   auto changed_near = [&](int cx, int cy, const cv::Vec3b& colour) {
@@ -302,7 +302,7 @@ const cv::Vec3b kArrow(0, 230, 255), kWhite(255, 255, 255);
 
 TEST_CASE("the overlay draws no arrow without a heading", "[replay][overlay]") {
   cv::Mat gray(100, 100, CV_8UC3, cv::Scalar(128, 128, 128));
-  mrt_pose known = {50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13};
+  mrt_pose known = {50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13, NAN, NAN, NAN, -1, 0};
   mrt_pose no_heading = known;
   no_heading.heading = std::nanf("");
   cv::Mat with_arrow = draw_overlay(gray, {known}, 13, std::nullopt);
@@ -315,7 +315,7 @@ TEST_CASE("the overlay draws no arrow without a heading", "[replay][overlay]") {
 
 TEST_CASE("the overlay labels an unknown ID '?'", "[replay][overlay]") {
   cv::Mat gray(100, 100, CV_8UC3, cv::Scalar(128, 128, 128));
-  mrt_pose known = {50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13};
+  mrt_pose known = {50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13, NAN, NAN, NAN, -1, 0};
   mrt_pose unknown = known;
   unknown.id = MRT_ID_UNKNOWN;
   cv::Mat a = draw_overlay(gray, {known}, 13, std::nullopt);
@@ -329,7 +329,7 @@ TEST_CASE("the overlay labels an unknown ID '?'", "[replay][overlay]") {
 
 TEST_CASE("the overlay draws rejected clusters in their own colour", "[replay][overlay]") {
   cv::Mat gray(200, 200, CV_8UC3, cv::Scalar(128, 128, 128));
-  const std::vector<mrt_pose> robots = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13}};
+  const std::vector<mrt_pose> robots = {{50, 50, 0, 12, MRT_COLOR_RED, 0.9f, 13, NAN, NAN, NAN, -1, 0}};
   const std::vector<mrt_rejection> rejected = {
       {150, 50, 16.0f, MRT_REJECT_RADIUS, MRT_COLOR_RED},  // a ring fitted, too big
       {50, 150, 0.0f, MRT_REJECT_NO_RING, MRT_COLOR_RED},  // no ring fitted: a cross
@@ -407,7 +407,7 @@ TEST_CASE("an overlay video gets every frame", "[replay][overlay][video]") {
   f.parts[0].height = 64;
   f.parts[0].pixels.assign(64 * 64, 90);
   FrameResult r;
-  r.poses = {{32, 32, 0, 1, MRT_COLOR_RED, 1, 13}};
+  r.poses = {{32, 32, 0, 1, MRT_COLOR_RED, 1, 13, NAN, NAN, NAN, -1, 0}};
   for (int i = 0; i < 3; ++i) {
     INFO("frame " << i << ": " << err);
     REQUIRE(w.write(f, r, err));

@@ -15,7 +15,7 @@ namespace {
 
 bool error_names(const char *what) { return std::string(mrt_last_error()).find(what) != std::string::npos; }
 
-mrt_pose pose_at(float x, float y, int id) { return mrt_pose{x, y, 0.0f, id, MRT_COLOR_RED, 0.9f, 13.0f}; }
+mrt_pose pose_at(float x, float y, int id) { return mrt_pose{x, y, 0.0f, id, MRT_COLOR_RED, 0.9f, 13.0f, NAN, NAN, NAN, -1, 0}; }
 
 struct Filter {
   Filter() {

@@ -70,7 +70,7 @@ std::string tracks_member(const FrameResult& r) {
 // ', "field": {"x": mm, "y": mm, "heading": rad}, "camera": k, "cameras": [..]'
 // (MARKER.md, Field coordinates) for a pose from calibrated cameras; "" else.
 std::string field_members(const mrt_pose& p) {
-  if (p.camera < 0 || !std::isfinite(p.field_x)) return "";
+  if (p.camera_mask == 0 || !std::isfinite(p.field_x)) return "";  // not from calibrated cameras
   std::string seen;
   for (int k = 0; k < 32; ++k)
     if ((p.camera_mask >> k) & 1u) seen += (seen.empty() ? "" : ", ") + std::to_string(k);
