@@ -14,15 +14,18 @@ hides, is checked here against the truth (score.py gives only the RMS).
 import json
 import math
 import os
+import struct
 import subprocess
 import sys
+import tempfile
 
 
 def main():
     replay, rig4, score_py = sys.argv[1:4]
     cams = [os.path.join(rig4, "cam%d" % c) for c in range(4)]
-    run = subprocess.run([replay, "--device", "pocl", "--calibration", os.path.join(rig4, "rig.yaml"), "--tiles"] + cams,
-                         capture_output=True, text=True, timeout=240)
+    overlay = tempfile.mkdtemp(prefix="rig4-overlay-")
+    run = subprocess.run([replay, "--device", "pocl", "--calibration", os.path.join(rig4, "rig.yaml"),
+                          "--overlay", overlay, "--tiles"] + cams, capture_output=True, text=True, timeout=240)
     sys.stderr.write(run.stderr)
     if run.returncode != 0:
         print("mrt-replay failed:", run.returncode)
@@ -60,6 +63,15 @@ def main():
     def need(ok, what):
         if not ok:
             failures.append(what)
+    # The overlay: each of the four 1024² views in a 2 x 2 grid.
+    pngs = sorted(os.listdir(overlay))
+    need(pngs == ["000000.png", "000001.png"], "an overlay PNG per frame")
+    for name in pngs:
+        with open(os.path.join(overlay, name), "rb") as f:
+            head = f.read(24)
+        os.remove(os.path.join(overlay, name))
+        need(struct.unpack(">II", head[16:24]) == (2048, 2048), name + " holds the four views, 2 x 2")
+    os.rmdir(overlay)
     need(s["precision"] == 100.0 and s["pooled_precision"] == 100.0, "precision 100 %")
     need(s["recall"] == 100.0 and s["pooled_recall"] == 100.0, "recall 100 %")
     need(s["fp"] == 0 and s["fn"] == 0 and s["tp"] == 128, "128 robots found, none extra")

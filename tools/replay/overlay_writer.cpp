@@ -173,6 +173,30 @@ cv::Mat demosaic_frame(const Frame& frame, mrt_bayer bayer) {
   return bgr;
 }
 
+CameraGrid camera_grid(const Frame& frame) {
+  CameraGrid g;
+  g.columns = std::max(1, int(std::ceil(std::sqrt(double(frame.parts.size())))));
+  for (const Mosaic& m : frame.parts) {
+    g.cell_width = std::max(g.cell_width, m.width);
+    g.cell_height = std::max(g.cell_height, m.height);
+  }
+  return g;
+}
+
+cv::Mat demosaic_cameras(const Frame& frame, const CameraGrid& grid, mrt_bayer bayer) {
+  const int rows = int((frame.parts.size() + size_t(grid.columns) - 1) / size_t(grid.columns));
+  cv::Mat canvas(rows * grid.cell_height, grid.columns * grid.cell_width, CV_8UC3, cv::Scalar(0, 0, 0));
+  for (size_t i = 0; i < frame.parts.size(); ++i) {
+    const Mosaic& m = frame.parts[i];
+    cv::Mat raw(m.height, m.width, CV_8UC1, const_cast<uint8_t*>(m.pixels.data())), bgr;
+    // Each camera on its own: its Bayer phase starts at its own pixel (0, 0).
+    cv::cvtColor(raw, bgr, opencv_bayer_code(bayer));
+    const cv::Point o = grid.camera_origin(i);
+    bgr.copyTo(canvas(cv::Rect(o.x, o.y, m.width, m.height)));
+  }
+  return canvas;
+}
+
 cv::Mat draw_overlay(const cv::Mat& bgr, const std::vector<mrt_pose>& poses, float radius_px,
                      const std::optional<CropRect>& crop, const std::vector<mrt_rejection>& rejections) {
   cv::Rect roi(0, 0, bgr.cols, bgr.rows);
@@ -230,8 +254,24 @@ bool OverlayWriter::write(const Frame& frame, const FrameResult& result, std::st
   // the option's where that was 0 (estimated).
   const float radius = result.info.radius_px > 0 ? result.info.radius_px : radius_px_;
   static const std::vector<mrt_rejection> kNone;
-  cv::Mat img = draw_overlay(demosaic_frame(frame, bayer_), result.poses, radius, crop_,
-                             explain_ ? result.rejections : kNone);
+  cv::Mat img;
+  if (frame.per_camera) {
+    // Each camera's view in its grid cell, each pose in its camera's.
+    const CameraGrid grid = camera_grid(frame);
+    std::vector<mrt_pose> placed;
+    for (mrt_pose p : result.poses) {
+      const auto it = std::find(camera_ids_.begin(), camera_ids_.end(), p.camera);
+      if (it == camera_ids_.end()) continue;
+      const cv::Point o = grid.camera_origin(size_t(it - camera_ids_.begin()));
+      p.x += float(o.x);
+      p.y += float(o.y);
+      placed.push_back(p);
+    }
+    img = draw_overlay(demosaic_cameras(frame, grid, bayer_), placed, radius, crop_, kNone);
+  } else {
+    img = draw_overlay(demosaic_frame(frame, bayer_), result.poses, radius, crop_,
+                       explain_ ? result.rejections : kNone);
+  }
   if (!video_) {
     const std::string name = fs::path(frame.source).stem().string() + ".png";
     const fs::path target = fs::path(path_) / name;

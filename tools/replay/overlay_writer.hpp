@@ -25,6 +25,18 @@ int opencv_bayer_code(mrt_bayer bayer);
 // The arena mosaic (tiles put back in their quadrants) demosaiced to BGR.
 cv::Mat demosaic_frame(const Frame& frame, mrt_bayer bayer);
 
+// --calibration: each camera's view demosaiced on its own and laid in a
+// grid of ceil(sqrt(n)) columns, cells as large as the largest camera;
+// camera_origin(i) is where camera i's pixel (0, 0) lands.
+struct CameraGrid {
+  int columns = 1, cell_width = 0, cell_height = 0;
+  cv::Point camera_origin(size_t i) const {
+    return {int(i % size_t(columns)) * cell_width, int(i / size_t(columns)) * cell_height};
+  }
+};
+CameraGrid camera_grid(const Frame& frame);
+cv::Mat demosaic_cameras(const Frame& frame, const CameraGrid& grid, mrt_bayer bayer);
+
 // Crops `bgr` (clipped to the frame) and scales small crops up so markers
 // stay legible, then draws ring, heading arrow and ID of each pose ("?" for
 // an unknown ID, no arrow for an unknown heading), and each of
@@ -42,6 +54,9 @@ class OverlayWriter {
   // explain: draw the frame's rejected clusters too.
   bool open(const std::string& path, mrt_bayer bayer, float radius_px, std::optional<CropRect> crop,
             bool explain, std::string& error);
+  // --calibration: the rig's camera ids in its order, so each pose is drawn
+  // in the view of the camera whose pixels it is in.
+  void set_camera_ids(std::vector<int> ids) { camera_ids_ = std::move(ids); }
   bool write(const Frame& frame, const FrameResult& result, std::string& error);
   bool finish(std::string& error);
 
@@ -55,6 +70,7 @@ class OverlayWriter {
   float radius_px_ = 13.0f;  // until a frame says what it was tracked with
   std::optional<CropRect> crop_;
   bool explain_ = false;
+  std::vector<int> camera_ids_;
 };
 
 }  // namespace mrt::replay

@@ -251,8 +251,8 @@ ParseResult parse_replay_options(const std::vector<std::string>& args) {
   if (!o.calibration.empty() && o.inputs.size() > MRT_MAX_CAMERAS)
     return fail("--calibration --tiles takes 1.." + std::to_string(MRT_MAX_CAMERAS) + " inputs, got " +
                 std::to_string(o.inputs.size()));
-  if (!o.calibration.empty() && !o.overlay.empty())
-    return fail("--overlay draws the 2 x 2 arena mosaic: not yet with --calibration");
+  if (!o.calibration.empty() && o.explain)
+    return fail("--explain draws rejections in arena pixels: not with --calibration");
   if (!o.calibration.empty() && !o.truth_dir.empty())
     return fail("--truth scores arena pixels: score --calibration's field poses with shared/tools/score.py");
   if (o.tiles && o.calibration.empty() && o.inputs.size() != 4)
@@ -348,7 +348,8 @@ std::string replay_help_text() {
        "                        as its own view; poses gain \"field\" {x, y mm,\n"
        "                        heading CCW from +x} and \"camera\" (MARKER.md), robots\n"
        "                        seen by two cameras reported once; the ring radius\n"
-       "                        comes from the calibration (--radius is not used)\n"
+       "                        comes from the calibration (--radius is not used);\n"
+       "                        --overlay draws each camera's view in a grid\n"
        "\n"
        "Output:\n"
        "  --output FILE         poses to FILE instead of stdout (complete only on success)\n"
