@@ -3,6 +3,7 @@
 // ring mapped to the field (src/field/), robots in overlaps merged.
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <string>
 #include <thread>
@@ -140,6 +141,10 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
                                                      std::to_string(stride) + ", below camera " +
                                                      std::to_string(cam.id) + "'s image_width " +
                                                      std::to_string(cam.width));
+      // Past an int the trackers' stride cannot hold it (and the size below could wrap).
+      if (stride > size_t(INT_MAX))
+        return mrt::fail(MRT_INVALID_DIMENSIONS,
+                         fn + "strides[" + std::to_string(i) + "] is " + std::to_string(stride) + ", too large");
       const size_t need = stride * size_t(cam.height - 1) + size_t(cam.width);
       if (sizes[i] < need)
         return mrt::fail(MRT_INVALID_BUFFER_SIZE,

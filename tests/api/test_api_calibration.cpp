@@ -163,6 +163,10 @@ TEST_CASE("mrt_track_cameras refuses a wrong camera count and frames that do not
   strides[2] = 1000;
   CHECK(call(4, strides.data()) == MRT_INVALID_DIMENSIONS);
   CHECK(std::string(mrt_last_error()).find("strides[2] is 1000") != std::string::npos);
+  strides[2] = size_t(1) << 62;  // stride x height would wrap around
+  CHECK(call(4, strides.data()) == MRT_INVALID_DIMENSIONS);
+  CHECK(std::string(mrt_last_error()).find("too large") != std::string::npos);
+  strides[2] = 1000;
   frames[3] = nullptr;
   CHECK(call(4, nullptr) == MRT_INVALID_VALUE);
   CHECK(std::string(mrt_last_error()).find("frames[3] (camera 3) is NULL") != std::string::npos);
