@@ -14,6 +14,10 @@
 #include "detect/frame_detector.hpp"
 #include "mrt/mrt.h"
 
+namespace mrt {
+struct CalibratedRig;  // api/calibrated_rig.hpp
+}
+
 // The handle only: the runtime is shared with every tracker made from it,
 // so mrt_context_destroy before mrt_tracker_destroy leaves the trackers a
 // live device, queue and program.
@@ -67,4 +71,8 @@ struct mrt_tracker {
   // Waits for the device work of frames still in flight before their
   // buffers go (tracker.cpp).
   ~mrt_tracker();
+
+  // The rig of mrt_tracker_set_calibration (null without one): each camera's
+  // field model and tracker, for mrt_track_cameras.
+  std::shared_ptr<mrt::CalibratedRig> rig;
 };
