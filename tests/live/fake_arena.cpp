@@ -95,7 +95,7 @@ bool FakeArena::start(int camera) {
   }
   {
     std::lock_guard<std::mutex> f(s.m);
-    s.frames.clear();
+    ++s.runs;
     s.loss = lost_ratio_;
     s.rng = 0x5eed0000ULL + static_cast<uint64_t>(camera);
   }
@@ -103,6 +103,7 @@ bool FakeArena::start(int camera) {
   // says 0 for, none while the ratio here is 0; set once, before it streams.
   g_object_set(s.gv, "gvsp-lost-ratio", 0.5, nullptr);
   arv_fake_camera_set_fill_pattern(arv_gv_fake_camera_get_fake_camera(s.gv), &FakeArena::fill, &s);
+  arv_fake_camera_set_trigger_frequency(arv_gv_fake_camera_get_fake_camera(s.gv), 500);
   return true;
 }
 
@@ -127,6 +128,11 @@ void FakeArena::set_lost_packet_ratio(double ratio) {
   }
 }
 
+ArvFakeCamera* FakeArena::fake(int camera) {
+  std::lock_guard<std::mutex> l(m_);
+  return slots_[camera].gv ? arv_gv_fake_camera_get_fake_camera(slots_[camera].gv) : nullptr;
+}
+
 std::vector<EmittedFrame> FakeArena::emitted(int camera) {
   Slot& s = slots_[camera];
   std::lock_guard<std::mutex> l(s.m);
@@ -141,7 +147,8 @@ void FakeArena::fill(ArvBuffer* buffer, void* data, guint32, guint32, ArvPixelFo
   {
     // The simulator sends this frame's packets next, on this thread.
     std::lock_guard<std::mutex> l(s.m);
-    s.frames.push_back({arv_buffer_get_frame_id(buffer), scene, false});
+    s.frames.push_back({arv_buffer_get_frame_id(buffer), scene, false, s.runs - 1,
+                        arv_buffer_get_timestamp(buffer)});
   }
   t_sending = &s;
   const int w = std::min(arv_buffer_get_image_width(buffer), sc.tile);

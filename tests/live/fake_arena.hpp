@@ -47,6 +47,8 @@ struct EmittedFrame {
   uint64_t frame_id = 0;
   size_t scene = 0;
   bool torn = false;
+  int run = 0;  // which start() of the simulator sent it: 0, then 1 after a restart, ...
+  uint64_t timestamp_ns = 0;  // the frame's timestamp (the simulator's real-time clock)
 };
 
 class FakeArena {
@@ -57,6 +59,8 @@ class FakeArena {
   FakeArena& operator=(const FakeArena&) = delete;
 
   // Starts camera c's simulator; false if it could not bind its address.
+  // A software trigger is taken within 2 ms (the simulator looks for one
+  // 500 times a second; aravis' default is 25, slower than the triggers).
   bool start(int camera);
   // Destroys it: its sockets close, as if the camera lost power.
   void stop(int camera);
@@ -65,8 +69,10 @@ class FakeArena {
   // g_random_double, which this library provides for the simulator
   // threads), so every frame it sends is known whole or torn.
   void set_lost_packet_ratio(double ratio);
-  // Every frame camera c's simulator sent since it was (re)started.
+  // Every frame camera c's simulators sent, over all their runs.
   std::vector<EmittedFrame> emitted(int camera);
+  // The simulator of camera c (nullptr while stopped), to read its registers.
+  ArvFakeCamera* fake(int camera);
 
   struct Slot {
     FakeArena* arena = nullptr;
@@ -76,6 +82,7 @@ class FakeArena {
     double loss = 0;
     uint64_t rng = 0;
     std::vector<EmittedFrame> frames;
+    int runs = 0;  // start() calls so far
   };
 
  private:

@@ -90,23 +90,38 @@ long udp_receive_buffer_errors() {
 }
 
 // "camera N: C frames completed (...), D dropped, M packets missing, ...,
-// frame IDs F..L (O of the drops outside them)" of the summary.
+// frame IDs F..L, F2..L2 (O of the drops outside them); U in no arena
+// frame: B superseded while the tracker was busy, P with no frame ..." of
+// the summary: one span of frame IDs per open of the camera.
 struct CameraSummary {
   long completed = -1, dropped = -1, missing = -1;
-  long first_id = -1, last_id = -1, outside = -1;
+  std::vector<std::pair<long, long>> spans;
+  long outside = -1;
+  long unmatched = -1, busy = -1, unpaired = -1;
 };
 std::map<int, CameraSummary> summary_of(const std::string& err) {
   std::map<int, CameraSummary> out;
   std::regex re(R"(camera (\d): (\d+) frames completed \([^)]*\), (\d+) dropped, (\d+) packets missing([^\n]*))");
-  std::regex ids(R"(frame IDs (\d+)\.\.(\d+) \((\d+) of the drops outside them\))");
+  std::regex ids(R"(frame IDs ([0-9., ]+) \((\d+) of the drops outside them\))");
+  std::regex span(R"((\d+)\.\.(\d+))");
+  std::regex unmatched(R"((\d+) in no arena frame: (\d+) superseded while the tracker was busy, (\d+) with no frame)");
   for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator(); ++it) {
-    CameraSummary c{std::stol((*it)[2]), std::stol((*it)[3]), std::stol((*it)[4])};
+    CameraSummary c;
+    c.completed = std::stol((*it)[2]);
+    c.dropped = std::stol((*it)[3]);
+    c.missing = std::stol((*it)[4]);
     std::smatch m;
     const std::string rest = (*it)[5];
     if (std::regex_search(rest, m, ids)) {
-      c.first_id = std::stol(m[1]);
-      c.last_id = std::stol(m[2]);
-      c.outside = std::stol(m[3]);
+      const std::string list = m[1];
+      for (auto k = std::sregex_iterator(list.begin(), list.end(), span); k != std::sregex_iterator(); ++k)
+        c.spans.emplace_back(std::stol((*k)[1]), std::stol((*k)[2]));
+      c.outside = std::stol(m[2]);
+    }
+    if (std::regex_search(rest, m, unmatched)) {
+      c.unmatched = std::stol(m[1]);
+      c.busy = std::stol(m[2]);
+      c.unpaired = std::stol(m[3]);
     }
     out[std::stoi((*it)[1])] = c;
   }
@@ -116,7 +131,9 @@ std::map<int, CameraSummary> summary_of(const std::string& err) {
 // The drop counts against what the simulators really sent (they say which
 // frames they left a packet out of), per camera: exact within the frame IDs
 // mrt-live reports, bounded outside them; and every tile of every pose line
-// is a frame the simulator sent whole.
+// is a frame the simulator sent whole. Each span of frame IDs is one open
+// of the camera, and here one run of its simulator (a reopen follows a
+// restart), so the counts add up across reopens.
 struct DropCheck {
   std::string text;  // per camera, for the run's figures
 };
@@ -126,26 +143,36 @@ DropCheck check_drops(FakeArena& arena, const std::map<int, CameraSummary>& cams
   for (const auto& [c, s] : cams) {
     INFO("camera " << c);
     const auto sent = arena.emitted(c);
-    REQUIRE(s.first_id >= 0);
-    // The simulator counts frame IDs 65401, ..., 65535, 1, 2, ... (16 bit,
-    // 0 skipped: aravis starts near the wrap on purpose), so the span
-    // first..last is found by position in what it sent; these runs stay
-    // below 65535 frames, so each ID names one frame.
-    REQUIRE(sent.size() < 65535);
-    long first_pos = -1, last_pos = -1;
-    for (size_t i = 0; i < sent.size(); ++i) {
-      if (first_pos < 0 && static_cast<long>(sent[i].frame_id) == s.first_id) first_pos = static_cast<long>(i);
-      if (first_pos >= 0 && static_cast<long>(sent[i].frame_id) == s.last_id) last_pos = static_cast<long>(i);
-    }
-    REQUIRE(first_pos >= 0);
-    REQUIRE(last_pos >= first_pos);
+    REQUIRE_FALSE(s.spans.empty());
+    std::vector<bool> in_a_span(sent.size(), false);
     long in_span = 0, torn_in_span = 0, outside_sent = 0, torn_total = 0;
-    std::map<uint64_t, const EmittedFrame*> by_id;
+    std::string spans_text;
+    for (size_t k = 0; k < s.spans.size(); ++k) {
+      const auto [first_id, last_id] = s.spans[k];
+      spans_text += (k ? ", " : "") + std::to_string(first_id) + ".." + std::to_string(last_id);
+      // The simulator counts frame IDs 65401, ..., 65535, 1, 2, ... (16
+      // bit, 0 skipped: aravis starts near the wrap on purpose), so a span
+      // is found by position in what that run sent; these runs stay below
+      // 65535 frames, so each ID names one frame of a run.
+      long first_pos = -1, last_pos = -1, run_frames = 0;
+      for (size_t i = 0; i < sent.size(); ++i) {
+        if (sent[i].run != static_cast<int>(k)) continue;
+        ++run_frames;
+        if (first_pos < 0 && static_cast<long>(sent[i].frame_id) == first_id) first_pos = static_cast<long>(i);
+        if (first_pos >= 0 && static_cast<long>(sent[i].frame_id) == last_id) last_pos = static_cast<long>(i);
+      }
+      INFO("span " << k << ": " << first_id << ".." << last_id);
+      REQUIRE(run_frames < 65535);
+      REQUIRE(first_pos >= 0);
+      REQUIRE(last_pos >= first_pos);
+      for (long i = first_pos; i <= last_pos; ++i) in_a_span[static_cast<size_t>(i)] = true;
+    }
+    std::map<std::pair<int, uint64_t>, const EmittedFrame*> by_id;
     for (size_t i = 0; i < sent.size(); ++i) {
       const EmittedFrame& f = sent[i];
-      by_id[f.frame_id] = &f;
+      by_id[{f.run, f.frame_id}] = &f;
       torn_total += f.torn;
-      if (static_cast<long>(i) >= first_pos && static_cast<long>(i) <= last_pos) {
+      if (in_a_span[i]) {
         ++in_span;
         torn_in_span += f.torn;
       } else {
@@ -153,31 +180,38 @@ DropCheck check_drops(FakeArena& arena, const std::map<int, CameraSummary>& cams
       }
     }
     const long counted = s.completed + s.dropped - s.outside;
-    char b[400];
+    char b[500];
     std::snprintf(b, sizeof b,
-                  "camera %d: sent %zu frames (%ld torn); frame IDs %ld..%ld: sent %ld (%ld torn, "
-                  "%ld whole), mrt-live %ld completed + %ld dropped = %ld; outside them: sent %ld, "
-                  "%ld counted as dropped\n",
-                  c, sent.size(), torn_total, s.first_id, s.last_id, in_span, torn_in_span,
-                  in_span - torn_in_span, s.completed, s.dropped - s.outside, counted,
-                  outside_sent, s.outside);
+                  "camera %d: sent %zu frames (%ld torn) in %zu open(s); frame IDs %s: sent %ld "
+                  "(%ld torn, %ld whole), mrt-live %ld completed + %ld dropped = %ld; outside "
+                  "them: sent %ld, %ld counted as dropped\n",
+                  c, sent.size(), torn_total, s.spans.size(), spans_text.c_str(), in_span,
+                  torn_in_span, in_span - torn_in_span, s.completed, s.dropped - s.outside,
+                  counted, outside_sent, s.outside);
     out.text += b;
     INFO(b);
-    // Exact: every frame sent in the span is either completed or dropped, once.
+    // Exact: every frame sent in the spans is either completed or dropped, once.
     CHECK(counted == in_span);
     // A torn frame is never completed; a whole one may still be lost on the
     // way (the kernel's socket buffer), so only bounded.
     CHECK(s.completed <= in_span - torn_in_span);
     CHECK(s.dropped - s.outside >= torn_in_span);
     CHECK(s.outside <= outside_sent);
-    // No pose from a torn frame: every tile tracked was sent whole.
+    // No pose from a torn frame: every tile tracked was sent whole. A line's
+    // frame is looked up in the run of its span (the latest run whose
+    // frames carry that ID before it).
     long used = 0, bad = 0;
     for (const auto& l : lines) {
       const auto& cam = l["cameras"][c];
       if (cam.is_null()) continue;
       ++used;
-      const auto it = by_id.find(cam["frame_id"].get<uint64_t>());
-      if (it == by_id.end() || it->second->torn) ++bad;
+      const uint64_t id = cam["frame_id"].get<uint64_t>();
+      bool whole = false;
+      for (int run = 0; run < static_cast<int>(s.spans.size()); ++run) {
+        const auto it = by_id.find({run, id});
+        if (it != by_id.end() && !it->second->torn) whole = true;
+      }
+      if (!whole) ++bad;
     }
     CHECK(bad == 0);
     CHECK(used <= s.completed);
@@ -204,8 +238,10 @@ struct Score {
   std::string bad_lines;  // the cameras of both kinds, to show when a check fails
 };
 
-// The tolerance mrt-live uses at 10 fps: half a frame period.
-constexpr uint64_t kToleranceNs = 50000000;
+// The tolerance mrt-live uses at 10 fps: 0.6 of the measured frame period
+// (MatchConfig in tools/live/frame_matcher.hpp), with 1 ms for the
+// measurement's own jitter.
+constexpr uint64_t kToleranceNs = 61000000;
 
 // What mrt-live's matcher promises (tools/live/frame_matcher.hpp): the
 // lagging camera's newest frame is the reference, and every other camera's
@@ -564,6 +600,11 @@ TEST_CASE("live: a stopped camera is reported and reopened while the others keep
   const auto cams = summary_of(err);
   REQUIRE(cams.size() == kCameras);
   for (int c = 0; c < 3; ++c) CHECK(cams.at(c).completed >= 100);  // kept their rate throughout
+  // Camera 3's counts add up over both opens: one span of frame IDs each,
+  // completed + dropped = the frames its two simulators sent in them.
+  CHECK(cams.at(3).spans.size() == 2);
+  const DropCheck drops = check_drops(arena, cams, lines);
+  INFO(drops.text);
   // Frames with all four tiles still give the true poses.
   std::vector<nlohmann::json> whole;
   for (const auto& l : lines)
@@ -596,6 +637,191 @@ TEST_CASE("live: Ctrl-C stops cleanly with the counters and a missing camera is 
   CHECK(none.wait(60) == 1);
   CHECK_THAT(read_text(tmp / "err2.txt"),
              Catch::StartsWith("mrt-live: error: camera '127.0.0.9': cannot open"));
+}
+
+TEST_CASE("live: values outside a camera's ranges are refused before it streams", "[live]") {
+  FakeArena arena(scenes());
+  REQUIRE(arena.start(0));
+  TempDir tmp;
+  // The fake camera's ranges (aravis' arv-fake-camera.xml): a 2048 x 2048
+  // sensor, 0.1..1000 frames/s, exposure 10..1e7 us, gain 0..10, packets of
+  // 220..16404 bytes, trigger sources Line0 and Software.
+  struct Refusal {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const std::vector<Refusal> table = {
+      {{"--width", "4096"}, "--width 4096 is outside the camera's 1..2048"},
+      {{"--height", "4096"}, "--height 4096 is outside the camera's 1..2048"},
+      {{"--width", "1024", "--x-offset", "1500"},
+       "--x-offset 1500 + --width 1024 reach past the sensor's 2048 columns"},
+      {{"--y-offset", "2100"}, "--y-offset 2100 is outside the camera's 0..2048"},
+      {{"--gv-packet-size", "20000"}, "--gv-packet-size 20000 is outside the camera's 220..16404"},
+      {{"--frequency", "5000"}, "--frequency 5000 is outside the camera's 0.1..1000"},
+      {{"--exposure", "5"}, "--exposure 5 is outside the camera's 10..1e+07"},
+      {{"--gain", "20"}, "--gain 20 is outside the camera's 0..10"},
+      {{"--trigger", "line1"}, "--trigger line1: the camera's trigger sources are Line0, Software"},
+  };
+  for (const Refusal& r : table) {
+    std::vector<std::string> cmd = {env_or_die("MRT_LIVE_BIN"), "--quiet"};
+    cmd.insert(cmd.end(), r.args.begin(), r.args.end());
+    cmd.push_back(camera_address(0));
+    Child live(cmd, tmp / "out.txt", tmp / "err.txt");
+    const int rc = live.wait(30);
+    const std::string err = read_text(tmp / "err.txt");
+    INFO(r.args[0] << " " << r.args[1] << ": " << err);
+    CHECK(rc == 1);
+    // One line, naming the camera, the value and the range.
+    CHECK(err == "mrt-live: error: camera '127.0.0.2': " + r.says + "\n");
+  }
+  // Refused before the camera streamed a single frame.
+  CHECK(arena.emitted(0).empty());
+}
+
+TEST_CASE("live: a camera another program controls is said so at once", "[live]") {
+  FakeArena arena(scenes());
+  REQUIRE(arena.start(0));
+  TempDir tmp;
+  GError* e = nullptr;
+  // This process takes the camera's control channel, as arv-viewer would.
+  ArvCamera* holder = arv_camera_new(camera_address(0).c_str(), &e);
+  REQUIRE(holder);
+  const auto t0 = std::chrono::steady_clock::now();
+  Child live({env_or_die("MRT_LIVE_BIN"), "--quiet", camera_address(0)}, tmp / "out.txt",
+             tmp / "err.txt");
+  const int rc = live.wait(30);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  g_object_unref(holder);
+  const std::string err = read_text(tmp / "err.txt");
+  INFO(err);
+  CHECK(rc == 1);
+  CHECK_THAT(err, Catch::StartsWith("mrt-live: error: camera '127.0.0.2': another application "
+                                    "controls it"));
+  CHECK(seconds < 5);  // not aravis' register timeouts (6.5 s before)
+}
+
+TEST_CASE("live: --trigger software takes every camera's frame at once, by serial number",
+          "[live]") {
+  FakeArena arena(scenes());
+  for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
+  TempDir tmp;
+  // Plain serial numbers (MRT0..MRT3), as a user reads them off the camera.
+  std::vector<std::string> cmd = {env_or_die("MRT_LIVE_BIN"), "--trigger", "software",
+                                  "--frequency", "15", "--width", std::to_string(kTile),
+                                  "--height", std::to_string(kTile), "--quiet", "--duration", "3.5",
+                                  "--output", tmp / "poses.jsonl"};
+  for (int c = 0; c < kCameras; ++c) cmd.push_back("MRT" + std::to_string(c));
+  Child live(cmd, tmp / "out.txt", tmp / "err.txt");
+  const int rc = live.wait(60);
+  const std::string err = read_text(tmp / "err.txt");
+  INFO(err);
+  REQUIRE(rc == 0);
+  // "trigger: R software triggers to every camera at 10 Hz (L rounds late), A arena frames of them (P %)"
+  std::smatch m;
+  REQUIRE(std::regex_search(err, m, std::regex(R"(trigger: (\d+) software triggers to every camera at 15 Hz \((\d+) rounds late\), (\d+) arena frames of them)")));
+  const long rounds = std::stol(m[1]), arena_frames = std::stol(m[3]);
+  CHECK(rounds >= 45);
+  const auto lines = json_lines(tmp / "poses.jsonl");
+  REQUIRE(static_cast<long>(lines.size()) == arena_frames);
+  // The triggers every camera took: aravis' simulator lets one pass now and
+  // then (a round with a frame from only some cameras), which no matcher
+  // can make whole. A round is whole when every camera took a frame within
+  // 15 ms of camera 0's (under a third of the period).
+  std::vector<std::vector<EmittedFrame>> sent;
+  for (int c = 0; c < kCameras; ++c) sent.push_back(arena.emitted(c));
+  long whole_rounds = 0;
+  for (const EmittedFrame& f : sent[0]) {
+    bool whole = true;
+    for (int c = 1; c < kCameras && whole; ++c) {
+      whole = false;
+      for (const EmittedFrame& g : sent[c])
+        whole = whole || (g.timestamp_ns > f.timestamp_ns ? g.timestamp_ns - f.timestamp_ns
+                                                          : f.timestamp_ns - g.timestamp_ns) < 15000000;
+    }
+    whole_rounds += whole;
+  }
+  std::string taken;
+  for (int c = 0; c < kCameras; ++c) taken += " " + std::to_string(sent[c].size());
+  std::printf("software trigger: %ld rounds sent, frames taken per camera%s, %ld rounds whole, "
+              "%ld arena frames (%.1f %% of the whole rounds)\n",
+              rounds, taken.c_str(), whole_rounds, arena_frames,
+              whole_rounds ? 100.0 * arena_frames / whole_rounds : 0.0);
+  for (int c = 0; c < kCameras; ++c) {
+    INFO("camera " << c << " took " << sent[c].size() << " of " << rounds << " triggers");
+    CHECK(static_cast<long>(sent[c].size()) <= rounds);  // no frame of its own
+    CHECK(static_cast<double>(sent[c].size()) >= 0.9 * static_cast<double>(rounds));
+  }
+  // >= 99 % of the whole rounds become arena frames (mrt-live waits for the
+  // last rounds' frames before it ends).
+  CHECK(static_cast<double>(arena_frames) >= 0.99 * static_cast<double>(whole_rounds));
+  // Every arena frame holds four frames taken together: the simulators
+  // answer a trigger within 2 ms and the four triggers go out back to back,
+  // so the tiles' timestamps mostly lie within a few ms (free running they
+  // spread over the whole tolerance, 40 ms here); a busy host delays one
+  // trigger's GVCP write now and then, by up to ~30 ms seen here.
+  std::vector<double> spread_ms;
+  for (const auto& l : lines) {
+    uint64_t lo = UINT64_MAX, hi = 0;
+    for (const auto& cam : l["cameras"]) {
+      REQUIRE_FALSE(cam.is_null());
+      lo = std::min(lo, cam["timestamp_ns"].get<uint64_t>());
+      hi = std::max(hi, cam["timestamp_ns"].get<uint64_t>());
+    }
+    spread_ms.push_back(static_cast<double>(hi - lo) * 1e-6);
+  }
+  std::sort(spread_ms.begin(), spread_ms.end());
+  REQUIRE_FALSE(spread_ms.empty());
+  const double median = spread_ms[spread_ms.size() / 2],
+               p90 = spread_ms[spread_ms.size() * 9 / 10], widest = spread_ms.back();
+  std::printf("software trigger: spread of one arena frame's timestamps: median %.2f ms, 90 %% "
+              "within %.2f ms, widest %.2f ms\n",
+              median, p90, widest);
+  CHECK(median < 5);
+  CHECK(p90 < 10);
+  const Score sc = score_lines(lines);
+  INFO(sc.bad_lines);
+  CHECK(sc.mixed <= static_cast<int>(lines.size() / 10));
+  CHECK(sc.summary.precision >= 99.0);
+  CHECK(sc.summary.recall >= 99.0);
+}
+
+TEST_CASE("live: a single lost camera still gives lines (a black arena) and its span", "[live]") {
+  FakeArena arena(scenes());
+  REQUIRE(arena.start(0));
+  TempDir tmp;
+  Child live({env_or_die("MRT_LIVE_BIN"), "--frequency", "10", "--width", std::to_string(kTile),
+              "--height", std::to_string(kTile), "--quiet", "--duration", "3.5", "--lost-after",
+              "0.5", "--output", tmp / "poses.jsonl", camera_address(0)},
+             tmp / "out.txt", tmp / "err.txt");
+  // Stopped once mrt-live tracks (its first line), and left stopped.
+  for (int i = 0; i < 200 && json_lines(tmp / "poses.jsonl").size() < 5; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  arena.stop(0);
+  const int rc = live.wait(60);
+  const std::string err = read_text(tmp / "err.txt");
+  INFO(err);
+  REQUIRE(rc == 0);
+  const auto lines = json_lines(tmp / "poses.jsonl");
+  size_t black = 0, after_black = 0;
+  for (const auto& l : lines) {
+    if (l["cameras"][0].is_null()) {
+      ++black;
+      CHECK(l["robots"].empty());
+    } else if (black > 0) {
+      ++after_black;
+    }
+  }
+  // About 2 s lost at the 10 fps measured before: lines go on, black.
+  CHECK(black >= 10);
+  CHECK(after_black == 0);
+  CHECK(err.find("all black (every camera lost)") != std::string::npos);
+  // The lost camera's frame IDs are still reported, and add up.
+  const auto cams = summary_of(err);
+  REQUIRE(cams.size() == 1);
+  REQUIRE(cams.at(0).spans.size() == 1);
+  const DropCheck drops = check_drops(arena, cams, lines);
+  INFO(drops.text);
 }
 
 // The issue's acceptance run, too long for every CI run: tests/live/soak.sh

@@ -1,6 +1,7 @@
 // mrt-live's parts that need no camera: the command line and frame matching.
 #include <catch2/catch.hpp>
 
+#include "camera_limits.hpp"
 #include "frame_matcher.hpp"
 #include "live_options.hpp"
 
@@ -138,4 +139,92 @@ TEST_CASE("frame matcher: out of tolerance waits, a stale camera is left out", "
   CHECK(m->picks[1].slot == -1);
   CHECK(m->picks[2].slot == -1);
   CHECK_FALSE(match_frames({{}, {}}, 10 * 1000000, {}, kNow, kStale));
+}
+
+TEST_CASE("live options: arv-camera-test's names, -h, triggers and an empty --publish", "[live]") {
+  CHECK(parse_live_options({"-h"}).outcome == ParseOutcome::kHelp);
+  ParseResult r = parse_live_options({"--gv-packet-size", "9000", "--no-packet-resend", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.camera.packet_size == 9000);
+  CHECK_FALSE(r.options.camera.packet_resend);
+  // The old names stay as aliases.
+  r = parse_live_options({"--packet-size", "8192", "--gv-packet-resend", "never", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.camera.packet_size == 8192);
+  CHECK_FALSE(r.options.camera.packet_resend);
+
+  r = parse_live_options({"--trigger", "Software", "--frequency", "30", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.camera.trigger == CameraSettings::Trigger::kSoftware);
+  CHECK(r.options.camera.frequency == 30.0);
+  r = parse_live_options({"--trigger", "line1", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.camera.trigger == CameraSettings::Trigger::kHardware);
+  CHECK(r.options.camera.trigger_source == "line1");
+  CHECK(r.options.match_clock == LiveOptions::MatchClock::kAuto);
+
+  auto error_of = [](const std::vector<std::string>& a) {
+    ParseResult e = parse_live_options(a);
+    REQUIRE(e.outcome == ParseOutcome::kError);
+    return e.error;
+  };
+  CHECK_THAT(error_of({"--trigger", "software", "cam"}), Catch::Contains("needs --frequency"));
+  CHECK_THAT(error_of({"--trigger", "line1", "--frequency", "30", "cam"}),
+             Catch::Contains("exclude each other"));
+  CHECK_THAT(error_of({"--match-clock", "ptp", "cam"}), Catch::Contains("'auto', 'host' or 'camera'"));
+#if MRT_LIVE_PUBLISH
+  CHECK_THAT(error_of({"--publish", "", "cam"}), Catch::Contains("--publish '': expects"));
+  CHECK_THAT(error_of({"--publish=", "cam"}), Catch::Contains("not an empty text"));
+#endif
+  const std::string h = live_help_text();
+  for (const char* o : {"--gv-packet-size", "--no-packet-resend", "--trigger software", "-h,"})
+    CHECK_THAT(h, Catch::Contains(o));
+}
+
+TEST_CASE("camera limits: each value out of range names itself and the range", "[live]") {
+  CameraLimits l;
+  l.sensor_width = l.sensor_height = 2048;
+  l.width = l.height = {true, 1, 2048};
+  l.x_offset = l.y_offset = {true, 0, 2048};
+  l.frame_rate = {true, 0.1, 1000};
+  l.exposure_us = {true, 10, 1e7};
+  l.gain = {true, 0, 10};
+  l.packet_size = {true, 220, 16404};
+  CameraSettings s;
+  CHECK(check_settings(s, l).empty());  // nothing given: nothing to refuse
+  s.width = 2048;
+  s.frequency = 1000;
+  s.packet_size = 16404;
+  CHECK(check_settings(s, l).empty());  // the ends of the ranges are in them
+  s = CameraSettings{};
+  s.width = 1024;
+  s.x_offset = 1024;
+  CHECK(check_settings(s, l).empty());
+  s.x_offset = 1026;
+  CHECK(check_settings(s, l) == "--x-offset 1026 + --width 1024 reach past the sensor's 2048 columns");
+  s = CameraSettings{};
+  s.frequency = 5000;
+  CHECK(check_settings(s, l) == "--frequency 5000 is outside the camera's 0.1..1000");
+  s = CameraSettings{};
+  s.gain = 2;
+  l.gain.known = false;
+  CHECK(check_settings(s, l) == "--gain 2: the camera has no gain");
+}
+
+TEST_CASE("frame matcher: the tolerance follows the period the cameras reach", "[live]") {
+  // Asked for 1000 frames/s (1 ms) but measured at 9 ms: the measured one
+  // counts, or unsynchronised cameras never agree within 0.5 ms.
+  MatchTiming t = match_timing({0.009, 0.0091}, {0.001, 0.001}, -1);
+  CHECK(t.period_s == Approx(0.0091));
+  CHECK(t.tolerance_ns == static_cast<uint64_t>(0.6 * 0.0091 * 1e9));
+  CHECK(t.stale_ns == 250000000);  // never sooner than 0.25 s
+  // Not measured yet: the rate the camera was set to; nothing known: 15 ms.
+  t = match_timing({0, 0}, {0.1, 0}, -1);
+  CHECK(t.tolerance_ns == 60000000);
+  CHECK(t.stale_ns == 1000000000);
+  CHECK(match_timing({0}, {0}, -1).tolerance_ns == 15000000);
+  CHECK(match_timing({0.009}, {0}, 2.5).tolerance_ns == 2500000);  // --tolerance wins
+  // Every camera lost: no fresh frame, the arena goes black.
+  CHECK_FALSE(any_fresh_camera({{}, {at(0, 200, 500)}}, kNow, kStale));
+  CHECK(any_fresh_camera({{}, {at(0, 200, 900)}}, kNow, kStale));
 }

@@ -1,5 +1,6 @@
 #include "camera_channel.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -34,6 +35,24 @@ bool continues_run(uint64_t last, uint64_t id, uint64_t& gap) {
 
 }  // namespace
 
+void CameraChannel::Intervals::add(uint64_t ns, bool consecutive) {
+  if (consecutive && last_ns > 0 && ns > last_ns) {
+    if (recent.size() < kIntervals)
+      recent.push_back(ns - last_ns);
+    else
+      recent[next] = ns - last_ns;
+    next = (next + 1) % kIntervals;
+  }
+  last_ns = ns;
+}
+
+double CameraChannel::Intervals::median_s() const {
+  if (recent.empty()) return 0;
+  std::vector<uint64_t> v = recent;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return static_cast<double>(v[v.size() / 2]) * 1e-9;
+}
+
 CameraChannel::CameraChannel(int index, std::string id, CameraSettings settings,
                              double lost_after_s, FrameSignal& signal, Report report)
     : index_(index),
@@ -41,7 +60,9 @@ CameraChannel::CameraChannel(int index, std::string id, CameraSettings settings,
       settings_(std::move(settings)),
       lost_after_s_(lost_after_s),
       signal_(signal),
-      report_(std::move(report)) {}
+      report_(std::move(report)) {
+  if (settings_.trigger == CameraSettings::Trigger::kSoftware) silence_floor_ns_ = INT64_MAX;
+}
 
 CameraChannel::~CameraChannel() { stop(); }
 
@@ -50,6 +71,8 @@ bool CameraChannel::start(std::string& error) {
   width_ = cam_.width;
   height_ = cam_.height;
   frequency_ = cam_.frequency;
+  ptp_ = cam_.ptp;
+  address_ = cam_.address;
   description_ = cam_.description;
   for (auto& s : slots_) s.pixels.assign(static_cast<size_t>(width_) * height_, 0);
   {
@@ -63,10 +86,25 @@ bool CameraChannel::start(std::string& error) {
 void CameraChannel::stop() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
+  // A camera still lost at the end is released only if it answers again;
+  // otherwise its objects are left to the process's exit (their release
+  // could only time out, for seconds).
+  if (dead_.camera && camera_answers(dead_.address)) close_camera(dead_);
   // Only once: the packet counts live in the stream that close_camera frees.
   if (!cam_.camera) return;
   fold_packet_counts();
+  std::lock_guard<std::mutex> l(camera_m_);
   close_camera(cam_);
+}
+
+bool CameraChannel::software_trigger(std::string& error) {
+  std::lock_guard<std::mutex> l(camera_m_);
+  return fire_software_trigger(cam_, error);
+}
+
+void CameraChannel::end_span() {
+  if (counters_.have_ids) counters_.spans.push_back({counters_.first_id, counters_.last_id});
+  counters_.have_ids = false;
 }
 
 void CameraChannel::fold_packet_counts() {
@@ -101,8 +139,9 @@ void CameraChannel::run() {
       fold_packet_counts();
       last_counts = now;
     }
-    if (now - last_frame > static_cast<int64_t>(lost_after_s_ * 1e9))
-      go_lost(static_cast<double>(now - last_frame) * 1e-9);
+    const int64_t silent_from = std::max(last_frame, silence_floor_ns_.load());
+    if (now - silent_from > static_cast<int64_t>(lost_after_s_ * 1e9))
+      go_lost(static_cast<double>(now - silent_from) * 1e-9);
   }
 }
 
@@ -136,13 +175,18 @@ void CameraChannel::receive(ArvBuffer* buffer) {
     } else {
       // The first complete frame of this open, or the IDs restarted: what
       // was pending lies outside any run of known IDs.
+      end_span();
       counters_.dropped_outside += pending_incomplete_;
       counters_.have_ids = true;
       counters_.first_id = id;
     }
+    const bool consecutive = counters_.have_ids && counters_.last_id != id && gap == 0 &&
+                             counters_.first_id != id;
     pending_incomplete_ = 0;
     counters_.last_id = id;
     ++counters_.completed;
+    host_intervals_.add(arv_buffer_get_system_timestamp(buffer), consecutive);
+    camera_intervals_.add(arv_buffer_get_timestamp(buffer), consecutive);
     // Overwrite the oldest slot the tracker has not pinned.
     uint64_t oldest = UINT64_MAX;
     for (int s = 0; s < kSlots; ++s) {
@@ -186,17 +230,28 @@ void CameraChannel::go_lost(double silent_s) {
     // open starts a new span of frame IDs.
     counters_.dropped_outside += pending_incomplete_;
     pending_incomplete_ = 0;
-    counters_.have_ids = false;
+    end_span();  // still reported while the camera stays lost
+    host_intervals_.last_ns = camera_intervals_.last_ns = 0;
   }
   char b[64];
   std::snprintf(b, sizeof b, "%.1f", silent_s);
   report_("camera " + std::to_string(index_) + " (" + id_ + "): no frame for " + b +
-          " s, lost; its tile is black until it is back");
-  close_camera(cam_);
+          " s, lost; its tile is black until it is back" +
+          (settings_.trigger == CameraSettings::Trigger::kHardware
+               ? " (or its trigger line had no pulse)" : ""));
+  {
+    std::lock_guard<std::mutex> l(camera_m_);
+    dead_ = cam_;
+    cam_ = OpenCamera{};
+  }
   signal_.notify();
 }
 
 bool CameraChannel::reopen() {
+  // A camera that does not answer GVCP is not back: asked in 0.3 s rather
+  // than in aravis' seconds of opening attempts.
+  if (!address_.empty() && !camera_answers(address_)) return false;
+  close_camera(dead_);  // it answers: released at once
   std::string error;
   OpenCamera c;
   if (!open_camera(id_, settings_, c, error)) return false;
@@ -207,7 +262,10 @@ bool CameraChannel::reopen() {
     close_camera(c);
     return false;
   }
-  cam_ = c;
+  {
+    std::lock_guard<std::mutex> l(camera_m_);
+    cam_ = c;
+  }
   {
     std::lock_guard<std::mutex> l(m_);
     ++counters_.reopened;
@@ -240,9 +298,20 @@ void CameraChannel::unpin(int slot) {
   if (pinned_ == slot) pinned_ = -1;
 }
 
+double CameraChannel::measured_period_s(bool camera_clock) const {
+  std::lock_guard<std::mutex> l(m_);
+  return (camera_clock ? camera_intervals_ : host_intervals_).median_s();
+}
+
+uint64_t CameraChannel::latest_seq() const {
+  std::lock_guard<std::mutex> l(m_);
+  return next_seq_ - 1;
+}
+
 ChannelCounters CameraChannel::counters() const {
   std::lock_guard<std::mutex> l(m_);
   ChannelCounters c = counters_;
+  if (c.have_ids) c.spans.push_back({c.first_id, c.last_id});
   // Incomplete buffers since the last complete frame lie after last_id.
   c.dropped_outside += pending_incomplete_;
   return c;

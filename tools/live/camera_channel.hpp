@@ -25,6 +25,12 @@ struct TileFrame {
   int64_t arrival_steady_ns = 0;
 };
 
+// A run of frame IDs: from the first complete frame of an open (or after
+// the IDs restarted) to the last complete frame before it ended.
+struct IdSpan {
+  uint64_t first = 0, last = 0;
+};
+
 struct ChannelCounters {
   uint64_t completed = 0;
   // Frames the camera sent that did not arrive complete: the frame IDs
@@ -38,6 +44,10 @@ struct ChannelCounters {
   uint64_t dropped_outside = 0;  // of dropped: incomplete buffers outside first_id..last_id
   bool have_ids = false;         // first_id..last_id: the complete frames since the camera
   uint64_t first_id = 0, last_id = 0;  // was last (re)opened, or since its frame IDs restarted
+  // Every span of this session, the current one last (counters() adds it):
+  // a reopen or lost camera ends one, so completed + dropped - dropped_outside
+  // = the frames in all of them, across reopens.
+  std::vector<IdSpan> spans;
   uint64_t missing_packets = 0;  // over all opens of the camera
   uint64_t resent_packets = 0;
   uint64_t lost = 0;             // times the camera was reported lost
@@ -78,6 +88,20 @@ class CameraChannel {
 
   // Frames ready to be matched. Empty while the camera is lost.
   std::vector<Candidate> candidates(bool camera_clock) const;
+  // The camera's frame period as it is: the median of the last intervals
+  // between consecutive complete frames on that clock; 0 until measured.
+  double measured_period_s(bool camera_clock) const;
+  // The sequence number the newest complete frame got (0: none yet).
+  uint64_t latest_seq() const;
+  // One software trigger; false (with the reason) while the camera is lost
+  // or when it refused. Safe from any thread: the camera is not closed or
+  // reopened meanwhile.
+  bool software_trigger(std::string& error);
+  bool ptp() const { return ptp_; }
+  // Silence counts towards --lost-after from this steady-clock time on. A
+  // software-triggered camera sends nothing until the triggers start, so
+  // its silence counts only from then (run_live says when).
+  void watch_silence_from(int64_t steady_ns) { silence_floor_ns_ = steady_ns; }
   // A pinned slot is not overwritten until unpin(); at most one at a time.
   // nullptr when the slot no longer holds the candidate's frame.
   const TileFrame* pin(const Candidate& c);
@@ -99,11 +123,20 @@ class CameraChannel {
   FrameSignal& signal_;
   Report report_;
   OpenCamera cam_;
+  // A lost camera's objects, kept until it answers again: releasing them
+  // while it is silent costs aravis' GVCP retries (about 7.5 s in 0.8.26:
+  // the stream's and the control channel's writes), which would stall the
+  // reopen attempts and the exit.
+  OpenCamera dead_;
   int width_ = 0, height_ = 0;
   double frequency_ = 0;
+  bool ptp_ = false;
+  std::string address_;  // where the camera answered at start (IPv4), for quick probes
   std::string description_;
+  std::mutex camera_m_;  // cam_.camera against close/reopen while a trigger is sent
   std::thread thread_;
   std::atomic<bool> stop_{false};
+  std::atomic<int64_t> silence_floor_ns_{0};
 
   mutable std::mutex m_;
   TileFrame slots_[kSlots];
@@ -114,6 +147,16 @@ class CameraChannel {
   ChannelCounters counters_;
   uint64_t base_missing_ = 0, base_resent_ = 0;  // packet counts of earlier opens
   uint64_t pending_incomplete_ = 0;  // incomplete buffers since the last complete frame
+  static constexpr size_t kIntervals = 15;
+  struct Intervals {
+    uint64_t last_ns = 0;            // the previous complete frame's timestamp
+    std::vector<uint64_t> recent;    // ring of the last kIntervals
+    size_t next = 0;
+    void add(uint64_t ns, bool consecutive);
+    double median_s() const;
+  };
+  Intervals host_intervals_, camera_intervals_;
+  void end_span();  // with m_ held
 };
 
 }  // namespace mrt::live

@@ -17,16 +17,30 @@ struct OpenCamera {
   int width = 0, height = 0;
   size_t payload = 0;
   double frequency = 0;  // what the camera accepted, 0 if unknown / triggered
+  bool ptp = false;      // IEEE 1588 offered and enabled: its timestamps are on a shared clock
+  unsigned packet_size = 0;  // GVSP bytes in use (GigE Vision)
+  std::string address;       // IPv4 address where known ("" otherwise)
 };
 
-// Opens and sets up the camera and starts acquisition. On failure returns
+// Opens and sets up the camera and starts acquisition. `id` is an IP
+// address, an aravis device ID or a plain serial number (GV02), looked up in
+// aravis' device list (aravis itself opens only IDs such as Aravis-GV02). On failure returns
 // false with `error` naming the camera and the setting that failed, and
 // leaves `out` empty.
 bool open_camera(const std::string& id, const CameraSettings& settings, OpenCamera& out,
                  std::string& error);
 
-// Stops acquisition (if the camera still answers) and releases everything.
+// Fires one software trigger (TriggerSoftware); false with the reason when
+// the camera refused it or did not answer.
+bool fire_software_trigger(const OpenCamera& cam, std::string& error);
+
+// Stops acquisition (if the camera still answers: a camera that does not
+// would cost aravis' command retries, seconds) and releases everything.
 void close_camera(OpenCamera& cam);
+
+// Whether the camera answers a GVCP read now (true where that cannot be
+// asked: no address known).
+bool camera_answers(const std::string& address);
 
 // Missing and resent packets of a GigE Vision stream (0 for other kinds).
 void stream_packet_counts(ArvStream* stream, uint64_t& missing, uint64_t& resent);

@@ -4,6 +4,31 @@
 
 namespace mrt::live {
 
+bool any_fresh_camera(const std::vector<std::vector<Candidate>>& per_camera,
+                      int64_t now_steady_ns, int64_t stale_ns) {
+  for (const auto& list : per_camera)
+    for (const Candidate& k : list)
+      if (now_steady_ns - k.arrival_steady_ns <= stale_ns) return true;
+  return false;
+}
+
+MatchTiming match_timing(const std::vector<double>& measured, const std::vector<double>& nominal,
+                         double user_tolerance_ms, const MatchConfig& config) {
+  MatchTiming t;
+  for (size_t c = 0; c < measured.size() || c < nominal.size(); ++c) {
+    double p = c < measured.size() ? measured[c] : 0;
+    if (p <= 0 && c < nominal.size()) p = nominal[c];
+    t.period_s = std::max(t.period_s, p);
+  }
+  const double tolerance_s = user_tolerance_ms >= 0 ? user_tolerance_ms * 1e-3
+                             : t.period_s > 0       ? config.tolerance_periods * t.period_s
+                                                    : config.unmeasured_tolerance_ms * 1e-3;
+  t.tolerance_ns = static_cast<uint64_t>(tolerance_s * 1e9);
+  t.stale_ns = static_cast<int64_t>(
+      std::max(config.stale_periods * t.period_s, config.min_stale_s) * 1e9);
+  return t;
+}
+
 std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per_camera,
                                   uint64_t tolerance_ns, const std::vector<uint64_t>& last_used_ns,
                                   int64_t now_steady_ns, int64_t stale_ns) {

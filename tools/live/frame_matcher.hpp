@@ -28,6 +28,36 @@ struct Match {
 // its way), or its nearest one is not newer than the frame it gave last
 // (last_used_ns, per camera, 0 for none): every arena frame is made of
 // frames no earlier arena frame used.
+// True when some camera has a frame that arrived after now - stale_ns:
+// without one, the arena frame is all black tiles (every camera lost).
+bool any_fresh_camera(const std::vector<std::vector<Candidate>>& per_camera,
+                      int64_t now_steady_ns, int64_t stale_ns);
+
+// The matcher's thresholds, named once. Free-running cameras tick out of
+// phase: of two cameras with period P, each frame of one has a frame of the
+// other within P / 2, so the tolerance must exceed half the period the
+// cameras really reach (not the one asked for: --frequency 5000 on cameras
+// that reach 110 fps), with room for jitter; triggered cameras agree to far
+// less.
+struct MatchConfig {
+  double tolerance_periods = 0.6;     // tolerance = this x the longest measured period
+  double unmeasured_tolerance_ms = 15;  // before any period is measured, and no rate known
+  double stale_periods = 10;          // a camera is left out after this many periods...
+  double min_stale_s = 0.25;          // ...and never sooner than this
+};
+
+struct MatchTiming {
+  double period_s = 0;  // the longest camera period in use (0: unknown)
+  uint64_t tolerance_ns = 0;
+  int64_t stale_ns = 0;
+};
+
+// From each camera's measured period (0: not yet measured), else the rate
+// it was set to (0: unknown); user_tolerance_ms >= 0 overrides the tolerance.
+MatchTiming match_timing(const std::vector<double>& measured_period_s,
+                         const std::vector<double>& nominal_period_s, double user_tolerance_ms,
+                         const MatchConfig& config = MatchConfig{});
+
 std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per_camera,
                                   uint64_t tolerance_ns, const std::vector<uint64_t>& last_used_ns,
                                   int64_t now_steady_ns, int64_t stale_ns);

@@ -1,5 +1,6 @@
 #include "live_options.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -72,10 +73,15 @@ std::map<std::string, OptionSpec> option_table() {
                         return "";
                       }};
   t["--trigger"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
-                      if (v.empty()) return "expects a trigger source (Line1, Line2, ...)";
-                      // Nothing here would fire software triggers.
-                      if (v == "Software") return "software triggers are not sent; use --frequency";
-                      o.camera.trigger = v;
+                      if (v.empty()) return "expects software, or a hardware line (line1, ...)";
+                      std::string lower;
+                      for (char ch : v) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+                      if (lower == "software") {
+                        o.camera.trigger = CameraSettings::Trigger::kSoftware;
+                      } else {
+                        o.camera.trigger = CameraSettings::Trigger::kHardware;
+                        o.camera.trigger_source = v;  // checked against the camera's sources at open
+                      }
                       return "";
                     }};
   t["--exposure"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
@@ -90,13 +96,19 @@ std::map<std::string, OptionSpec> option_table() {
                    o.camera.gain = g;
                    return "";
                  }};
-  t["--packet-size"] = {true, int_option(576, 65535, &CameraSettings::packet_size,
-                                         "bytes per GVSP packet (576..65535)")};
+  // arv-camera-test's name, and the old one kept as an alias.
+  t["--gv-packet-size"] = {true, int_option(576, 65535, &CameraSettings::packet_size,
+                                            "bytes per GVSP packet (576..65535)")};
+  t["--packet-size"] = t["--gv-packet-size"];
   t["--gv-packet-delay"] = {true, int_option(0, 1000000000, &CameraSettings::packet_delay_ns,
                                              "nanoseconds between packets")};
   t["--gv-socket-buffer-size"] = {
       true, int_option(65536, 1 << 30, &CameraSettings::socket_buffer_bytes,
                        "bytes (65536..1073741824)")};
+  t["--no-packet-resend"] = {false, [](const std::string&, LiveOptions& o) -> std::string {
+                               o.camera.packet_resend = false;  // arv-camera-test's name
+                               return "";
+                             }};
   t["--gv-packet-resend"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
                                if (v == "always")
                                  o.camera.packet_resend = true;
@@ -114,12 +126,14 @@ std::map<std::string, OptionSpec> option_table() {
                         return "";
                       }};
   t["--match-clock"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
-                          if (v == "host")
-                            o.match_camera_clock = false;
+                          if (v == "auto")
+                            o.match_clock = LiveOptions::MatchClock::kAuto;
+                          else if (v == "host")
+                            o.match_clock = LiveOptions::MatchClock::kHost;
                           else if (v == "camera")
-                            o.match_camera_clock = true;
+                            o.match_clock = LiveOptions::MatchClock::kCamera;
                           else
-                            return "expects 'host' or 'camera'";
+                            return "expects 'auto', 'host' or 'camera'";
                           return "";
                         }};
   t["--lost-after"] = {true, [](const std::string& v, LiveOptions& o) -> std::string {
@@ -175,7 +189,7 @@ ParseResult parse_live_options(const std::vector<std::string>& args) {
       options_done = true;
       continue;
     }
-    if (arg == "--help") {  // -h is not help: arv-camera-test uses it for the height
+    if (arg == "--help" || arg == "-h") {  // as the other mrt tools take it
       r.outcome = ParseOutcome::kHelp;
       return r;
     }
@@ -221,7 +235,12 @@ ParseResult parse_live_options(const std::vector<std::string>& args) {
       tracker_args.push_back(name);
       if (takes_value) tracker_args.push_back(value);
       bayer_given = bayer_given || name == "--bayer";
-    } else {
+    }
+#if MRT_LIVE_PUBLISH
+    // An empty target would otherwise quietly mean the multicast default.
+    if (publish && value.empty()) why = "expects ADDRESS[:PORT] or :PORT, not an empty text";
+#endif
+    if (why.empty() && own == table.end() && tracker == tracker_options().end()) {
 #if MRT_LIVE_PUBLISH
       why = mrt::publish::apply_publish_option(name, value, r.options.publish);
 #endif
@@ -251,8 +270,11 @@ ParseResult parse_live_options(const std::vector<std::string>& args) {
     return fail("--width and --height must be even (whole Bayer cells)");
   if ((o.camera.x_offset % 2) || (o.camera.y_offset % 2))
     return fail("--x-offset and --y-offset must be even, or the Bayer pattern shifts");
-  if (!o.camera.trigger.empty() && o.camera.frequency > 0)
-    return fail("--frequency and --trigger exclude each other");
+  if (o.camera.trigger == CameraSettings::Trigger::kHardware && o.camera.frequency > 0)
+    return fail("--frequency and --trigger " + o.camera.trigger_source +
+                " exclude each other (the line's pulses set the rate)");
+  if (o.camera.trigger == CameraSettings::Trigger::kSoftware && o.camera.frequency <= 0)
+    return fail("--trigger software needs --frequency (how many triggers a second mrt-live sends)");
 #if MRT_LIVE_PUBLISH
   if (o.publish.tracked_target && !o.track) return fail("--publish-tracked needs --track (it sends the tracks)");
 #endif
@@ -273,35 +295,43 @@ std::string live_help_text() {
        "CAMERA is an IP address (192.168.10.11), a serial number or an aravis device\n"
        "ID (as arv-tool-0.8 lists them). Four cameras tile the arena 2 x 2: camera 0\n"
        "top-left, 1 top-right, 2 bottom-left, 3 bottom-right. Example:\n"
-       "  mrt-live --frequency 30 --packet-size 8192 --record /data/run1 \\\n"
+       "  mrt-live --trigger software --frequency 30 --record /data/run1 \\\n"
        "           192.168.10.11 192.168.10.12 192.168.10.13 192.168.10.14\n"
        "\n"
-       "Cameras (names as in arv-camera-test; defaults leave the camera's setting):\n"
+       "Cameras (names as in arv-camera-test; defaults leave the camera's setting).\n"
+       "Every value is checked against the range the camera reports before it streams:\n"
        "  --layout CxR          C columns by R rows of cameras, row by row [2x2; 1x1\n"
        "                        for one camera]\n"
        "  --pixel-format F      BayerGR8, BayerRG8, BayerBG8 or BayerGB8 [BayerGR8]\n"
        "  --width W, --height H region size in px, even [the sensor's maximum]\n"
        "  --x-offset X, --y-offset Y  region offset in px, even [0]\n"
-       "  --frequency F         free-running frame rate in frames/s [camera's]\n"
-       "  --trigger SOURCE      one frame per hardware trigger on Line1, Line2, ...\n"
+       "  --frequency F         frame rate in frames/s, free running or of the software\n"
+       "                        trigger [camera's]\n"
+       "  --trigger software    mrt-live fires every camera's software trigger at once,\n"
+       "                        --frequency times a second: frames taken together\n"
+       "  --trigger LINE        one frame per pulse on a hardware line (line1, ...; the\n"
+       "                        camera's names, any case) [free running]\n"
        "  --exposure US         exposure time in microseconds [camera's]\n"
        "  --gain G              gain [camera's]\n"
-       "  --packet-size B       GVSP packet size in bytes; 8192 or more needs jumbo\n"
-       "                        frames on the NIC [the largest that gets through]\n"
+       "  --gv-packet-size B    GVSP packet size in bytes; 8192 or more needs jumbo\n"
+       "                        frames on the NIC [the largest that gets through: found\n"
+       "                        with test packets, or the camera's largest within the\n"
+       "                        link's MTU] (--packet-size: the same)\n"
        "  --gv-packet-delay NS  inter-packet delay in ns, to spread four cameras'\n"
        "                        bursts on one link [camera's]\n"
        "  --gv-socket-buffer-size B  receive socket buffer per camera; capped by\n"
        "                        net.core.rmem_max [aravis' automatic size]\n"
-       "  --gv-packet-resend always|never  ask for lost packets again [always]\n"
+       "  --no-packet-resend    do not ask for lost packets again [they are asked for]\n"
+       "                        (--gv-packet-resend always|never: the same)\n"
        "  --buffers N           aravis buffers per camera stream [16]\n"
        "\n"
        "Frames and cameras:\n"
        "  --tolerance MS        the newest frame of every camera joins one arena frame\n"
-       "                        when their timestamps are within MS [half a frame\n"
-       "                        period with --frequency, else 15]\n"
-       "  --match-clock host|camera  timestamps to match: host arrival time, or the\n"
-       "                        cameras' own clocks (only when they are PTP-synchronised)\n"
-       "                        [host]\n"
+       "                        when their timestamps are within MS [0.6 x the frame\n"
+       "                        period the cameras are measured to reach; 15 before]\n"
+       "  --match-clock auto|host|camera  timestamps to match: host arrival time, or\n"
+       "                        the cameras' own clocks; auto: the cameras' when every\n"
+       "                        one offers IEEE 1588 (PTP, then enabled) [auto]\n"
        "  --lost-after S        a camera silent for S seconds is reported lost, its\n"
        "                        tile goes black and it is reopened until it answers [2];\n"
        "                        one whose newest frame is 10 frame periods (0.25 s) old\n"
@@ -333,12 +363,14 @@ std::string live_help_text() {
        "  --track               also filter the poses over time (the library's\n"
        "                        mrt_filter, at each frame's capture time): a \"tracks\"\n"
        "                        array per line, as mrt-replay --track gives\n"
-       "  --help, --version\n"
+       "  -h, --help, --version\n"
        "\n"
        "A status line goes to stderr each second: per camera frames/s, completed and\n"
-       "dropped frames, missing and resent packets; tracker frames/s and latency\n"
-       "(camera frame arrival to poses written). Ctrl-C or --duration ends with a\n"
-       "summary of the counters.\n"
+       "dropped frames, missing and resent packets, frames in no arena frame (busy:\n"
+       "the tracker was still on the last one; unpaired: no frame of every other\n"
+       "camera within the tolerance); tracker frames/s, latency (camera frame arrival\n"
+       "to poses written) and the tolerance. Ctrl-C or --duration ends with a summary\n"
+       "of the counters (rates over the session clock).\n"
        "\n"
        "Exit status: 0 after a clean stop, 1 when a camera cannot be opened or set up\n"
        "at start or tracking fails, 2 on a bad command line.\n";

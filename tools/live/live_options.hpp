@@ -16,8 +16,13 @@ struct CameraSettings {
   std::string pixel_format = "BayerGR8";  // BayerGR8, BayerRG8, BayerBG8 or BayerGB8
   int width = 0, height = 0;              // region; 0 = the camera's maximum
   int x_offset = 0, y_offset = 0;
-  double frequency = 0;       // frames/s; 0 = leave the camera's rate
-  std::string trigger;        // "" = free running; else a hardware source (Line1, ...)
+  // Free running at `frequency` (0: the camera's rate), one frame per
+  // software trigger that mrt-live sends every camera at once `frequency`
+  // times a second, or one per pulse on a hardware line (trigger_source).
+  enum class Trigger { kFreeRunning, kSoftware, kHardware };
+  Trigger trigger = Trigger::kFreeRunning;
+  std::string trigger_source;  // kHardware: as the user wrote it (line1); matched to the camera's names
+  double frequency = 0;       // frames/s: the camera's rate, or the software trigger's
   double exposure_us = -1;    // < 0: leave
   double gain = -1;           // < 0: leave
   int packet_size = 0;        // bytes; 0 = negotiate the largest that gets through
@@ -32,8 +37,11 @@ struct LiveOptions {
   int columns = 2, rows = 2;         // --layout CxR
   bool layout_given = false;
   CameraSettings camera;
-  double tolerance_ms = -1;          // < 0: half a frame period (or 15 ms without --frequency)
-  bool match_camera_clock = false;   // match on camera timestamps (PTP) instead of host arrival
+  double tolerance_ms = -1;          // < 0: from the measured frame period (MatchTiming)
+  // Timestamps to match: the cameras' own clocks when every camera offers
+  // IEEE 1588 (PTP, enabled at open) under kAuto, else host arrival.
+  enum class MatchClock { kAuto, kHost, kCamera };
+  MatchClock match_clock = MatchClock::kAuto;
   double lost_after_s = 2.0;         // a camera silent this long is reported and reopened
   double duration_s = 0;             // 0 = until Ctrl-C
   std::string record_dir;

@@ -15,6 +15,7 @@
 #include "frame_matcher.hpp"
 #include "live_record.hpp"
 #include "live_status.hpp"
+#include "software_trigger.hpp"
 #include "pose_writer.hpp"
 #include "track_stage.hpp"
 #if MRT_LIVE_PUBLISH
@@ -156,32 +157,68 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     }
   } close_out{out};
 
-  double period_s = 0;
-  for (auto& c : cams) period_s = std::max(period_s, c->frequency() > 0 ? 1.0 / c->frequency() : 0);
-  const double tolerance_ms =
-      o.tolerance_ms >= 0 ? o.tolerance_ms : (period_s > 0 ? period_s * 500 : 15.0);
-  const auto tolerance_ns = static_cast<uint64_t>(tolerance_ms * 1e6);
-  // A camera is left out (black tile) only once it is clearly behind: a
-  // busy host or a resent packet delays a frame by a period or two, and a
-  // black tile loses every robot on it.
-  const int64_t stale_ns = static_cast<int64_t>(std::max(10 * period_s, 0.25) * 1e9);
+  // Timestamps to match: the cameras' clocks when all of them run IEEE
+  // 1588 (or the user says so), else the host's arrival times.
+  bool all_ptp = true;
+  for (auto& c : cams) all_ptp = all_ptp && c->ptp();
+  const bool camera_clock = o.match_clock == LiveOptions::MatchClock::kCamera ||
+                            (o.match_clock == LiveOptions::MatchClock::kAuto && all_ptp);
+  std::vector<double> nominal_period;
+  for (auto& c : cams) nominal_period.push_back(c->frequency() > 0 ? 1.0 / c->frequency() : 0);
   const std::vector<uint8_t> black(static_cast<size_t>(tw) * th, 0);
 
+  auto counters = [&] {
+    std::vector<ChannelCounters> v;
+    for (auto& c : cams) v.push_back(c->counters());
+    return v;
+  };
+  std::unique_ptr<SoftwareTrigger> trigger;
+  if (o.camera.trigger == CameraSettings::Trigger::kSoftware) {
+    std::vector<CameraChannel*> raw;
+    for (auto& c : cams) raw.push_back(c.get());
+    trigger = std::make_unique<SoftwareTrigger>(raw, o.camera.frequency,
+                                                [](const std::string& m) { say("mrt-live: " + m); });
+  }
   const int64_t t0 = steady_ns();
   const int64_t end = o.duration_s > 0 ? t0 + static_cast<int64_t>(o.duration_s * 1e9) : INT64_MAX;
   int64_t next_status = t0 + 1000000000;
   int64_t last_status = t0;
-  StatusReporter status(cams.size());
+  StatusReporter status(counters());
   TrackerStats stats;
   stats.used.assign(cams.size(), 0);
+  stats.unmatched.assign(cams.size(), UnmatchedFrames{});
+  stats.clock = camera_clock ? "camera (IEEE 1588)" : "host";
+  stats.trigger.on = trigger != nullptr;
+  stats.trigger.frequency = o.camera.frequency;
+  if (trigger) {
+    trigger->start();
+    for (auto& c : cams) c->watch_silence_from(steady_ns());
+  }
   uint64_t seen_generation = 0;
   std::vector<uint64_t> last_used(cams.size(), 0);
+  // Per camera, for the frames that go into no arena frame: the sequence
+  // number of its last frame used (0: none yet), and the span of sequence
+  // numbers that arrived while the tracker worked on the last arena frame.
+  std::vector<uint64_t> last_used_seq(cams.size(), 0), busy_from(cams.size(), 0),
+      busy_to(cams.size(), 0);
+  int64_t last_arena_ns = t0;
   // Wait for every camera's first frame (at most --lost-after) so the first
   // arena frames are whole.
   bool started = false;
   int rc = 0;
   std::vector<mrt_pose> poses;
-  while (!stop && steady_ns() < end) {
+  // With --trigger software the triggers stop at the end, and the frames
+  // of the last rounds (still on their way) are waited for, at most two
+  // periods: every trigger sent then had its chance to become an arena frame.
+  int64_t session_end = 0, loop_end = end;
+  while (!stop) {
+    if (steady_ns() >= loop_end) {
+      if (session_end) break;
+      session_end = steady_ns();
+      if (!trigger) break;
+      trigger->stop();
+      loop_end = session_end + static_cast<int64_t>(std::max(0.2, 2.0 / o.camera.frequency) * 1e9);
+    }
     {
       std::unique_lock<std::mutex> l(signal.m);
       signal.cv.wait_for(l, std::chrono::milliseconds(20),
@@ -189,11 +226,10 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       seen_generation = signal.generation;
     }
     const int64_t now = steady_ns();
-    auto counters = [&] {
-      std::vector<ChannelCounters> v;
-      for (auto& c : cams) v.push_back(c->counters());
-      return v;
-    };
+    if (trigger) {
+      stats.trigger.rounds = trigger->rounds();
+      stats.trigger.late = trigger->late_rounds();
+    }
     if (now >= next_status) {
       auto line = status.line(static_cast<double>(now - t0) * 1e-9,
                               static_cast<double>(now - last_status) * 1e-9, counters(), stats);
@@ -205,15 +241,31 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     std::vector<std::vector<Candidate>> lists;
     bool all_have = true;
     for (auto& c : cams) {
-      lists.push_back(c->candidates(o.match_camera_clock));
+      lists.push_back(c->candidates(camera_clock));
       all_have = all_have && !lists.back().empty();
     }
     if (!started) {
       if (!all_have && now - t0 < static_cast<int64_t>(o.lost_after_s * 1e9)) continue;
       started = true;
     }
-    auto match = match_frames(lists, tolerance_ns, last_used, now, stale_ns);
-    if (!match) continue;
+    std::vector<double> measured;
+    for (auto& c : cams) measured.push_back(c->measured_period_s(camera_clock));
+    const MatchTiming timing = match_timing(measured, nominal_period, o.tolerance_ms);
+    stats.tolerance_ms = static_cast<double>(timing.tolerance_ns) * 1e-6;
+    stats.period_ms = timing.period_s * 1e3;
+    auto match = match_frames(lists, timing.tolerance_ns, last_used, now, timing.stale_ns);
+    if (!match) {
+      // Every camera lost: all-black arena frames at the cameras' rate (10
+      // a second when unknown), so the poses' consumers still get lines, as
+      // they do with black tiles while some cameras are lost.
+      const double black_period_s = timing.period_s > 0 ? timing.period_s : 0.1;
+      if (any_fresh_camera(lists, now, timing.stale_ns) ||
+          now - last_arena_ns < static_cast<int64_t>(black_period_s * 1e9))
+        continue;
+      match = Match{};
+      match->picks.assign(cams.size(), Candidate{-1, 0, 0, 0});
+      ++stats.black_frames;
+    }
     std::vector<const TileFrame*> used(cams.size(), nullptr);
     bool pinned_all = true;
     for (size_t c = 0; c < cams.size(); ++c) {
@@ -229,11 +281,31 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       unpin_all();
       continue;
     }
-    for (size_t c = 0; c < cams.size(); ++c)
-      if (used[c]) {
-        last_used[c] = match->picks[c].timestamp_ns;
-        ++stats.used[c];
+    for (size_t c = 0; c < cams.size(); ++c) {
+      if (!used[c]) {
+        ++stats.unmatched[c].left_out;
+        continue;
       }
+      last_used[c] = match->picks[c].timestamp_ns;
+      ++stats.used[c];
+      // The frames of this camera between its last one used and this one
+      // went into no arena frame: those that came while the tracker was
+      // busy, and those that found no partners in time.
+      const uint64_t seq = match->picks[c].seq;
+      UnmatchedFrames& u = stats.unmatched[c];
+      if (last_used_seq[c] == 0) {
+        u.edges += seq - 1;
+      } else if (seq > last_used_seq[c] + 1) {
+        const uint64_t skipped = seq - last_used_seq[c] - 1;
+        const uint64_t lo = std::max(last_used_seq[c], busy_from[c]);
+        const uint64_t hi = std::min(seq - 1, busy_to[c]);
+        const uint64_t busy = std::min(skipped, hi > lo ? hi - lo : 0);
+        u.busy += busy;
+        u.unpaired += skipped - busy;
+      }
+      last_used_seq[c] = seq;
+    }
+    for (size_t c = 0; c < cams.size(); ++c) busy_from[c] = cams[c]->latest_seq();
     std::vector<const uint8_t*> tiles(cams.size());
     int64_t newest_arrival = 0;
     // The newest capture times, on the host's and on the cameras' clocks,
@@ -254,6 +326,8 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       rc = fail(error);
       break;
     }
+    for (size_t c = 0; c < cams.size(); ++c) busy_to[c] = cams[c]->latest_seq();
+    last_arena_ns = steady_ns();
     const uint64_t index = stats.frames;
     mrt::replay::FrameResult result;
     result.frame = index;
@@ -283,7 +357,9 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       }
     }
     std::string text = mrt::replay::format_json_line(result);
-    const double latency_ms = static_cast<double>(steady_ns() - newest_arrival) * 1e-6;
+    // All-black frames came from no camera: they have no latency.
+    const double latency_ms =
+        newest_arrival ? static_cast<double>(steady_ns() - newest_arrival) * 1e-6 : 0;
     // Same line as mrt-replay's, plus where the frame came from.
     text.resize(text.size() - 2);  // "}\n"
     char lat[32];
@@ -326,13 +402,27 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
 #endif
     ++stats.frames;
     stats.track_ms_sum += timings.total_ms;
-    stats.latency_ms.push_back(latency_ms);
-    stats.all_latency_ms.push_back(latency_ms);
+    if (newest_arrival) {
+      stats.latency_ms.push_back(latency_ms);
+      stats.all_latency_ms.push_back(latency_ms);
+    }
   }
-  const double elapsed = static_cast<double>(steady_ns() - t0) * 1e-9;
+  // The session ends here: rates count to now, the frames that come while
+  // the cameras stop are counted but are no part of them.
+  if (!session_end) session_end = steady_ns();  // stopped by a signal or an error
+  const double elapsed = static_cast<double>(session_end - t0) * 1e-9;
+  if (trigger) {
+    trigger->stop();
+    stats.trigger.rounds = trigger->rounds();
+    stats.trigger.late = trigger->late_rounds();
+  }
   for (auto& c : cams) c->stop();
-  std::vector<ChannelCounters> final_counts;
-  for (auto& c : cams) final_counts.push_back(c->counters());
+  std::vector<ChannelCounters> final_counts = counters();
+  for (size_t c = 0; c < cams.size(); ++c) {
+    // Frames after the last one used (or all, if none was) are edges.
+    const uint64_t latest = cams[c]->latest_seq();
+    stats.unmatched[c].edges += latest > last_used_seq[c] ? latest - last_used_seq[c] : 0;
+  }
   std::string summary = status.summary(elapsed, final_counts, stats);
 #if MRT_LIVE_PUBLISH
   if (publisher)
