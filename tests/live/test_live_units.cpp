@@ -228,3 +228,15 @@ TEST_CASE("frame matcher: the tolerance follows the period the cameras reach", "
   CHECK_FALSE(any_fresh_camera({{}, {at(0, 200, 500)}}, kNow, kStale));
   CHECK(any_fresh_camera({{}, {at(0, 200, 900)}}, kNow, kStale));
 }
+
+TEST_CASE("frame matcher: a camera's used frame is never the partner, its next one is", "[live]") {
+  // Camera 0 ticks half a period out of phase with camera 1: its frame
+  // nearest camera 1's 128 ms is the 100 ms one the last arena frame took;
+  // the next, 160 ms, is within the tolerance and makes the arena frame
+  // (before, the matcher gave up and both cameras lost a frame).
+  auto m = match_frames({{at(0, 100), at(1, 160)}, {at(0, 128)}}, 40 * 1000000,
+                        {100 * 1000000ULL, 95 * 1000000ULL}, kNow, kStale);
+  REQUIRE(m);
+  CHECK(m->picks[0].slot == 1);
+  CHECK(m->reference_ns == 128 * 1000000ULL);
+}

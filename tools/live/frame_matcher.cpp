@@ -51,8 +51,14 @@ std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per
   if (!any) return std::nullopt;
   for (size_t c = 0; c < per_camera.size(); ++c) {
     if (!fresh[c]) continue;
+    // Only frames no earlier arena frame used: of two cameras half a period
+    // out of phase, the frame nearest the reference is now and then the one
+    // the last arena frame took, and waiting for a better one then lost a
+    // frame of every camera (the free-running "unpaired" count).
+    const uint64_t used = c < last_used_ns.size() ? last_used_ns[c] : 0;
     uint64_t best = UINT64_MAX;
     for (const Candidate& k : per_camera[c]) {
+      if (k.timestamp_ns <= used) continue;
       const uint64_t d =
           k.timestamp_ns > reference ? k.timestamp_ns - reference : reference - k.timestamp_ns;
       if (d < best) {
@@ -60,8 +66,7 @@ std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per
         m.picks[c] = k;
       }
     }
-    if (best > tolerance_ns) return std::nullopt;
-    if (c < last_used_ns.size() && m.picks[c].timestamp_ns <= last_used_ns[c]) return std::nullopt;
+    if (best > tolerance_ns) return std::nullopt;  // none new, or none near enough yet
   }
   m.reference_ns = reference;
   return m;

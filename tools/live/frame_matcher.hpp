@@ -24,10 +24,10 @@ struct Match {
 // other camera contributes its frame nearest to it. Cameras without frames,
 // or whose newest frame arrived before now - stale_ns, are left out so one
 // slow camera cannot stall the others. No match (nullopt) when some fresh
-// camera has no frame within tolerance_ns of the reference (it is still on
-// its way), or its nearest one is not newer than the frame it gave last
-// (last_used_ns, per camera, 0 for none): every arena frame is made of
-// frames no earlier arena frame used.
+// camera has no frame newer than the frame it gave last (last_used_ns, per
+// camera, 0 for none) within tolerance_ns of the reference (it is still on
+// its way): every arena frame is made of frames no earlier arena frame used,
+// each camera's nearest to the reference among those.
 // True when some camera has a frame that arrived after now - stale_ns:
 // without one, the arena frame is all black tiles (every camera lost).
 bool any_fresh_camera(const std::vector<std::vector<Candidate>>& per_camera,

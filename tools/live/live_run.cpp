@@ -326,7 +326,6 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       rc = fail(error);
       break;
     }
-    for (size_t c = 0; c < cams.size(); ++c) busy_to[c] = cams[c]->latest_seq();
     last_arena_ns = steady_ns();
     const uint64_t index = stats.frames;
     mrt::replay::FrameResult result;
@@ -406,6 +405,8 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       stats.latency_ms.push_back(latency_ms);
       stats.all_latency_ms.push_back(latency_ms);
     }
+    // Busy until here: tracking, recording, writing and sending the line.
+    for (size_t c = 0; c < cams.size(); ++c) busy_to[c] = cams[c]->latest_seq();
   }
   // The session ends here: rates count to now, the frames that come while
   // the cameras stop are counted but are no part of them.
