@@ -678,6 +678,30 @@ TEST_CASE("live: values outside a camera's ranges are refused before it streams"
   CHECK(arena.emitted(0).empty());
 }
 
+TEST_CASE("live: --trigger line0 sets the camera up for its hardware line", "[live]") {
+  // The fake camera has a Line0 input but no pulses on it: what can be
+  // checked is the configuration it was given (TriggerMode On, TriggerSource
+  // Line0 in its registers, aravis' arv-fake-camera.xml: 0x300, 0x304), that
+  // mrt-live runs and ends cleanly, and that no frame came.
+  FakeArena arena(scenes());
+  REQUIRE(arena.start(0));
+  TempDir tmp;
+  Child live({env_or_die("MRT_LIVE_BIN"), "--quiet", "--trigger", "line0", "--duration", "0.5",
+              "--output", tmp / "poses.jsonl", camera_address(0)},
+             tmp / "out.txt", tmp / "err.txt");
+  const int rc = live.wait(60);
+  const std::string err = read_text(tmp / "err.txt");
+  INFO(err);
+  CHECK(rc == 0);
+  CHECK(err.find("triggered by Line0") != std::string::npos);
+  guint32 mode = 99, source = 99;
+  REQUIRE(arv_fake_camera_read_register(arena.fake(0), 0x300, &mode));
+  REQUIRE(arv_fake_camera_read_register(arena.fake(0), 0x304, &source));
+  CHECK(mode == 1);    // On
+  CHECK(source == 0);  // Line0
+  CHECK(arena.emitted(0).empty());
+}
+
 TEST_CASE("live: a camera another program controls is said so at once", "[live]") {
   FakeArena arena(scenes());
   REQUIRE(arena.start(0));

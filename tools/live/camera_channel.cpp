@@ -250,7 +250,9 @@ void CameraChannel::go_lost(double silent_s) {
 bool CameraChannel::reopen() {
   // A camera that does not answer GVCP is not back: asked in 0.3 s rather
   // than in aravis' seconds of opening attempts.
-  if (!address_.empty() && !camera_answers(address_)) return false;
+  // Only where the user named the address: a serial number's address may
+  // have changed while the camera was away (aravis finds it again).
+  if (address_ == id_ && !camera_answers(address_)) return false;
   close_camera(dead_);  // it answers: released at once
   std::string error;
   OpenCamera c;

@@ -131,8 +131,10 @@ const char* const kInUse =
 struct ListedDevice {
   std::string id, address;  // "" when not listed
 };
-ListedDevice listed_device(const std::string& name) {
-  arv_update_device_list();
+// refresh: ask the network again (a discovery, about 1 s); else the list
+// of the last discovery, so four cameras named by serial cost one.
+ListedDevice listed_device(const std::string& name, bool refresh) {
+  if (refresh) arv_update_device_list();
   for (unsigned i = 0; i < arv_get_n_devices(); ++i) {
     const char* id = arv_get_device_id(i);
     const char* serial = arv_get_device_serial_nbr(i);
@@ -164,7 +166,8 @@ bool open_camera(const std::string& id, const CameraSettings& s, OpenCamera& out
   if (::inet_pton(AF_INET, id.c_str(), &ip) == 1) {
     address = id;
   } else {
-    const ListedDevice d = listed_device(id);
+    ListedDevice d = listed_device(id, false);
+    if (d.id.empty()) d = listed_device(id, true);
     if (!d.id.empty()) open_as = d.id;
     address = d.address;
   }
