@@ -2,6 +2,7 @@
 // bound, pose lines, scoring against a scene's truth.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,18 @@ class Child {
   int pid_ = -1;
   bool done_ = false;
   int status_ = -1;
+};
+
+// A UDP socket on 127.0.0.1 with a port of the kernel's choosing (recv
+// bounded by timeout_s): the only place the tests send packets to.
+struct LoopbackReceiver {
+  int fd = -1;
+  uint16_t port = 0;
+  explicit LoopbackReceiver(int timeout_s);
+  ~LoopbackReceiver();
+  LoopbackReceiver(const LoopbackReceiver&) = delete;
+  LoopbackReceiver& operator=(const LoopbackReceiver&) = delete;
+  std::string target() const { return "127.0.0.1:" + std::to_string(port); }
 };
 
 std::string read_text(const std::string& path);

@@ -45,18 +45,7 @@ CameraFrame camera_frame(uint32_t camera, uint32_t frame, double t, std::vector<
 }
 
 // A port on 127.0.0.1 free a moment ago (bound and released).
-uint16_t free_udp_port() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  REQUIRE(fd >= 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
-  socklen_t n = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
+uint16_t free_udp_port() { return LoopbackReceiver(1).port; }
 
 // The scene: robots driving circles on the field, in mm (y up), per frame.
 struct TruthRobot {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -13,32 +14,6 @@
 #include "ssl_text.hpp"
 
 using namespace live_test;
-
-namespace {
-
-// A UDP socket on 127.0.0.1 with a port of the kernel's choosing: the only
-// place the tests send packets to.
-struct LoopbackReceiver {
-  int fd = -1;
-  uint16_t port = 0;
-  explicit LoopbackReceiver(int timeout_s) {
-    fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-    REQUIRE(fd >= 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
-    socklen_t n = sizeof a;
-    ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-    port = ntohs(a.sin_port);
-    timeval tv{timeout_s, 0};
-    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  }
-  ~LoopbackReceiver() { ::close(fd); }
-  std::string target() const { return "127.0.0.1:" + std::to_string(port); }
-};
-
-}  // namespace
 
 TEST_CASE("mrt-publish: pose lines become SSL-Vision packets that protoc decodes", "[publish]") {
   LoopbackReceiver rx(5);
@@ -203,4 +178,62 @@ TEST_CASE("mrt-replay --publish-tracked needs --track", "[publish][replay]") {
                tmp / "err.txt");
   CHECK(replay.wait(30) == 2);
   CHECK(read_text(tmp / "err.txt").find("--publish-tracked needs --track") != std::string::npos);
+}
+
+TEST_CASE("mrt-replay --calibration --publish: one packet per camera at field poses, and the rig's geometry",
+          "[publish][replay][field]") {
+  LoopbackReceiver rx(30);
+  TempDir tmp;
+  const std::string rig4 = std::string(env_or_die("MRT_TESTDATA")) + "/rig4";
+  Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--publish", rx.target(), "--calibration",
+                rig4 + "/rig.yaml", "--tiles", rig4 + "/cam0", rig4 + "/cam1", rig4 + "/cam2", rig4 + "/cam3"},
+               tmp / "out.jsonl", tmp / "err.txt");
+  REQUIRE(replay.wait(120) == 0);
+  const std::vector<nlohmann::json> lines = json_lines(tmp / "out.jsonl");
+  REQUIRE(lines.size() == 2);
+  // Each frame: its four cameras' packets, each robot in the one of the
+  // camera it is reported from; the geometry packet before the first.
+  std::vector<uint8_t> buf(65536);
+  int geometry = 0;
+  std::vector<std::vector<SslFrame>> per_frame(2);
+  for (int got_packets = 0; got_packets < 8;) {
+    const ssize_t got = ::recv(rx.fd, buf.data(), buf.size(), 0);
+    REQUIRE(got > 0);
+    const std::vector<uint8_t> packet(buf.begin(), buf.begin() + got);
+    const std::string text = decode_wrapper_text_with_protoc(packet, tmp / "pkt.bin");
+    if (text.find("geometry {") != std::string::npos) {
+      CHECK(got_packets == 0);  // before the first detection
+      CHECK(text.find("calib {") != std::string::npos);
+      ++geometry;
+      continue;
+    }
+    const SslFrame f = decode_with_protoc(packet, tmp / "pkt.bin");
+    REQUIRE(f.frame_number < 2);
+    per_frame[f.frame_number].push_back(f);
+    ++got_packets;
+  }
+  CHECK(geometry >= 1);
+  for (size_t i = 0; i < 2; ++i) {
+    REQUIRE(per_frame[i].size() == 4);
+    const auto& robots = lines[i]["robots"];
+    size_t sent = 0;
+    for (const SslFrame& f : per_frame[i]) {
+      for (const SslRobot& r : f.robots) {
+        ++sent;
+        // The line's robot at that field position, reported from this camera.
+        bool found = false;
+        for (const auto& l : robots) {
+          if (l["id"].get<int>() % 64 != r.robot_id) continue;
+          if (std::fabs(l["field"]["x"].get<double>() - r.x) > 0.01 || std::fabs(l["field"]["y"].get<double>() - r.y) > 0.01)
+            continue;
+          found = true;
+          CHECK(l["camera"].get<int>() == f.camera_id);
+          CHECK(r.pixel_x == Approx(l["x"].get<double>()).margin(1e-3));
+          CHECK(r.orientation == Approx(l["field"]["heading"].get<double>()).margin(1e-3));
+        }
+        CHECK(found);
+      }
+    }
+    CHECK(sent == robots.size());  // each robot once over the four packets
+  }
 }

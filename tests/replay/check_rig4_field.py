@@ -82,6 +82,26 @@ def main():
     need(duplicates == 0, "no robot reported twice")
     need(overlaps > 0, "robots in overlaps reported (seen_by)")
     need("duplicate sightings merged" in run.stderr, "the summary counts the merged sightings")
+    # --track on a calibrated rig tracks on the field: each frame's tracks
+    # carry "field" {x, y, heading, vx, vy, omega} in mm (no pixel x, y: a
+    # track's pixels would belong to several cameras), and every robot has
+    # a track at its field pose (rig4's two frames are two scenes: the
+    # second frame's robots start new tracks beside the first's coasting).
+    tracked = subprocess.run([replay, "--device", "pocl", "--quiet", "--track", "--fps", "30", "--calibration",
+                              os.path.join(rig4, "rig.yaml"), "--tiles"] + cams,
+                             capture_output=True, text=True, timeout=240)
+    need(tracked.returncode == 0, "--calibration --track runs")
+    tlines = [json.loads(l) for l in tracked.stdout.splitlines() if l.strip()]
+    need(len(tlines) == 2, "--track: two lines")
+    for n, line in enumerate(tlines):
+        tracks = line.get("tracks", [])
+        need(all("field" in t and "x" not in t for t in tracks), "--track: tracks in field units only")
+        if n == 0:
+            need(len(tracks) == len(line["robots"]), "--track: one track per robot of the first frame")
+        for r in line["robots"]:
+            near = [t for t in tracks if math.hypot(t["field"]["x"] - r["field"]["x"],
+                                                    t["field"]["y"] - r["field"]["y"]) < 1.0]
+            need(len(near) == 1, "--track: frame %d robot %d has one track at its field pose" % (n, r["id"]))
     for f in failures:
         print("FAILED:", f)
     return 1 if failures else 0

@@ -1,12 +1,11 @@
 #include "fuse_options.hpp"
 
+#include "field_filter.hpp"
+
 namespace mrt::fuse {
 namespace {
 
 using Spec = tools::OptionSpec<FuseOptions>;
-
-// The library's defaults assume 260 px per metre (R = 13 px for a 100 mm marker).
-constexpr double kMmPerDefaultPx = 1000.0 / 260.0;
 
 Spec target_option(publish::PublishTarget FuseOptions::*field, uint16_t default_port) {
   return {true, [=](const std::string& v, FuseOptions& o) -> std::string {
@@ -46,18 +45,9 @@ std::map<std::string, Spec> option_table() {
 
 }  // namespace
 
-mrt_filter_params field_filter_defaults() {
-  mrt_filter_params p;
-  mrt_filter_params_default(&p);
-  p.max_speed *= kMmPerDefaultPx;
-  p.max_acceleration *= kMmPerDefaultPx;
-  p.position_noise *= kMmPerDefaultPx;
-  p.acceleration_noise *= kMmPerDefaultPx;
-  return p;
-}
 
 tools::ParseOutcome parse_fuse_options(const std::vector<std::string>& args, FuseOptions& out, std::string& error) {
-  out.filter = field_filter_defaults();
+  out.filter = tools::field_filter_defaults();
   std::vector<std::string> inputs;
   const auto outcome = tools::parse_with_table(args, option_table(), out, inputs, error);
   if (outcome == tools::ParseOutcome::kRun && !inputs.empty()) {

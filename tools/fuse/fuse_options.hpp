@@ -25,10 +25,6 @@ struct FuseOptions {
   mrt_filter_params filter{};
 };
 
-// Filter defaults in mm for the field frame: the library's pixel defaults
-// (260 px per metre) scaled by 1000 / 260 mm per px.
-mrt_filter_params field_filter_defaults();
-
 tools::ParseOutcome parse_fuse_options(const std::vector<std::string>& args, FuseOptions& out, std::string& error);
 std::string fuse_help_text();
 

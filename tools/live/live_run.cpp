@@ -123,7 +123,7 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
   std::unique_ptr<mrt::replay::TrackStage> tracks;  // --track
   if (o.track) {
     tracks = std::make_unique<mrt::replay::TrackStage>();
-    if (!tracks->open(o.filter, error)) return fail(error);
+    if (!tracks->open(o.filter, /*field_units=*/false, error)) return fail(error);
   }
 #if MRT_LIVE_PUBLISH
   std::unique_ptr<mrt::publish::SslPublisher> publisher;

@@ -67,10 +67,19 @@ std::vector<uint8_t> encode_wrapper_packet(const DetectionFrame& frame, const Fi
     r.confidence = p.confidence;
     r.has_robot_id = 1;
     r.robot_id = static_cast<uint32_t>(p.id % 64);
-    r.x = static_cast<float>((p.x - map.origin_x) * map.mm_per_px);
-    r.y = static_cast<float>(map.y_sign() * (p.y - map.origin_y) * map.mm_per_px);
-    r.has_orientation = 1;
-    r.orientation = static_cast<float>(map.y_sign() * p.heading);
+    // A calibrated rig's pose carries its field pose (mm, y up): that is what
+    // SSL wants, whatever the mapping; pixel_x/pixel_y stay its camera's.
+    const bool calibrated = p.camera_mask != 0 && std::isfinite(p.field_x) && std::isfinite(p.field_y);
+    if (calibrated) {
+      r.x = p.field_x;
+      r.y = p.field_y;
+    } else {
+      r.x = static_cast<float>((p.x - map.origin_x) * map.mm_per_px);
+      r.y = static_cast<float>(map.y_sign() * (p.y - map.origin_y) * map.mm_per_px);
+    }
+    const float heading = calibrated ? p.field_heading : static_cast<float>(map.y_sign() * p.heading);
+    r.has_orientation = std::isfinite(heading) ? 1 : 0;
+    r.orientation = std::isfinite(heading) ? heading : 0;
     r.pixel_x = p.x;
     r.pixel_y = p.y;
     (p.color == MRT_COLOR_BLUE ? blue : yellow).push_back(&r);

@@ -46,7 +46,10 @@ struct DetectionFrame {
 };
 
 // The serialised SSL_WrapperPacket. Red rings go to robots_yellow and blue
-// rings to robots_blue, robot_id = id mod 64 (the marker's barcode).
+// rings to robots_blue, robot_id = id mod 64 (the marker's barcode). A pose
+// from a calibrated rig (camera_mask set, field pose set) is sent at its field
+// pose, not through `map`; others through `map`. A NaN heading is sent
+// without orientation (the field is optional).
 std::vector<uint8_t> encode_wrapper_packet(const DetectionFrame& frame, const FieldMapping& map,
                                            double t_sent);
 

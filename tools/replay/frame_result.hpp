@@ -20,6 +20,7 @@ struct FrameResult {
   mrt_frame_info info{};                  // counts per reject reason, radius tracked with
   std::vector<mrt_rejection> rejections;  // each rejected cluster (--explain, the summary)
   bool has_tracks = false;                // --track: the filter's tracks after this frame
+  bool tracks_in_field = false;           // --calibration: tracks of the field poses, mm and mm/s
   std::vector<mrt_track> tracks;
 };
 

@@ -82,6 +82,16 @@ ReadStatus FrameStream::next_tiles(Frame& frame, std::string& error) {
   for (size_t c = 0; c < n; ++c)
     if (!check_size(frame, c, "camera " + std::to_string(c) + " " + names[c], frame.parts[c], error))
       return ReadStatus::kError;
+  // Tiles of one 2 x 2 mosaic are one size; a calibrated rig's cameras may differ.
+  if (!per_camera_) {
+    for (size_t c = 1; c < n; ++c) {
+      if (frame.parts[c].width == frame.parts[0].width && frame.parts[c].height == frame.parts[0].height) continue;
+      error = "camera " + std::to_string(c) + " " + names[c] + " (frame " + std::to_string(frame.index) + ") is " +
+              size_text(frame.parts[c].width, frame.parts[c].height) + " but camera 0's tile is " +
+              size_text(frame.parts[0].width, frame.parts[0].height) + ": --tiles needs four tiles of one size";
+      return ReadStatus::kError;
+    }
+  }
   // Tiles are named after camera 0, whose names match the arena truth files.
   frame.source = names[0];
   ++index_;

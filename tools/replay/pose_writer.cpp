@@ -56,11 +56,15 @@ std::string tracks_member(const FrameResult& r) {
   for (size_t i = 0; i < r.tracks.size(); ++i) {
     const mrt_track& t = r.tracks[i];
     if (i) s += ", ";
-    s += "{\"track\": " + std::to_string(t.track) + ", \"id\": " + std::to_string(t.id) +
-         ", \"x\": " + fixed(t.x, kPositionDecimals) + ", \"y\": " + fixed(t.y, kPositionDecimals) +
-         ", \"heading\": " + fixed(t.heading, kHeadingDecimals) + ", \"vx\": " + fixed(t.vx, 2) +
-         ", \"vy\": " + fixed(t.vy, 2) + ", \"omega\": " + fixed(t.omega, 3) +
-         ", \"visibility\": " + fixed(t.visibility, 3) + ", \"age_s\": " + fixed(t.age_s, 3) +
+    s += "{\"track\": " + std::to_string(t.track) + ", \"id\": " + std::to_string(t.id);
+    // A calibrated rig's tracks are on the field (its pixels belong to
+    // several cameras): mm, mm/s, under "field" as MARKER.md has it.
+    const std::string motion = "\"x\": " + fixed(t.x, r.tracks_in_field ? kFieldDecimals : kPositionDecimals) +
+                               ", \"y\": " + fixed(t.y, r.tracks_in_field ? kFieldDecimals : kPositionDecimals) +
+                               ", \"heading\": " + fixed(t.heading, kHeadingDecimals) + ", \"vx\": " +
+                               fixed(t.vx, 2) + ", \"vy\": " + fixed(t.vy, 2) + ", \"omega\": " + fixed(t.omega, 3);
+    s += r.tracks_in_field ? ", \"field\": {" + motion + "}" : ", " + motion;
+    s += ", \"visibility\": " + fixed(t.visibility, 3) + ", \"age_s\": " + fixed(t.age_s, 3) +
          ", \"since_seen_s\": " + fixed(t.since_seen_s, 3) + ", \"confirmed\": " +
          (t.confirmed ? "true" : "false") + ", \"color\": \"" + color_name(t.color) + "\"}";
   }

@@ -19,6 +19,7 @@
 #include "track_stage.hpp"
 #include "progress.hpp"
 #include "rig_api.hpp"
+#include "field_filter.hpp"
 #include "rig_file.hpp"
 #include "tracking_tally.hpp"
 #include "truth_scoring.hpp"
@@ -26,6 +27,7 @@
 #include <chrono>
 
 #include "ssl_publisher.hpp"
+#include "geometry_packet.hpp"
 #include "tracked_packet.hpp"
 #endif
 
@@ -117,27 +119,54 @@ struct OutputStage {
 
   // One packet per frame, stamped as it leaves: a replay has no capture
   // clock, and clients compare t_capture with t_sent.
+  // With --calibration, one packet per rig camera as SSL-Vision sends them:
+  // each robot in the packet of the camera it is reported from (so a
+  // client that does not fuse sees each robot once), at its field pose;
+  // and the rig's geometry packet first and then once a second.
+  const tools::RigCalibration* rig = nullptr;
+  std::chrono::steady_clock::time_point geometry_sent{};
+  bool geometry_ever_sent = false;
   void send(const FrameResult& r) {
     publish::DetectionFrame f;
     f.frame_number = static_cast<uint32_t>(r.frame);
     f.t_capture = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    f.camera_id = camera_id;
-    f.robots = r.poses;
     std::string e;
-    if (!publisher->send(f, mapping, e)) ++publish_failures;  // the network must not stop a replay
+    if (!rig) {
+      f.camera_id = camera_id;
+      f.robots = r.poses;
+      if (!publisher->send(f, mapping, e)) ++publish_failures;  // the network must not stop a replay
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (!geometry_ever_sent || now - geometry_sent >= std::chrono::seconds(1)) {
+      if (!publisher->send_bytes(publish::encode_geometry_packet(*rig, publish::field_size_seen(*rig)), "geometry", e))
+        ++publish_failures;
+      geometry_sent = now;
+      geometry_ever_sent = true;
+    }
+    for (const auto& cam : rig->cameras) {
+      f.camera_id = static_cast<uint32_t>(cam.id);
+      f.robots.clear();
+      for (const mrt_pose& p : r.poses)
+        if (p.camera == cam.id) f.robots.push_back(p);
+      if (!publisher->send(f, mapping, e)) ++publish_failures;
+    }
   }
 
   // --publish-tracked: the frame's tracks as a TrackerWrapperPacket, stamped
   // with the send time as the detection packets are.
   std::unique_ptr<publish::SslPublisher> tracked_publisher;
   std::string tracked_uuid;
+  const publish::FieldMapping field_mapping = publish::FieldMapping::field_units();
   void send_tracked(const FrameResult& r) {
     publish::TrackedFrameOut f;
     f.frame_number = static_cast<uint32_t>(r.frame);
     f.timestamp = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     f.tracks = r.tracks;
     std::string e;
-    if (!tracked_publisher->send_bytes(publish::encode_tracker_packet(f, mapping, tracked_uuid),
+    // Tracks of a calibrated rig are field mm already.
+    const publish::FieldMapping& map = r.tracks_in_field ? field_mapping : mapping;
+    if (!tracked_publisher->send_bytes(publish::encode_tracker_packet(f, map, tracked_uuid),
                                        "frame " + std::to_string(r.frame), e))
       ++publish_failures;
   }
@@ -299,7 +328,10 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   }
   if (options.track) {
     out.tracks = std::make_unique<TrackStage>();
-    if (!out.tracks->open(options.filter, error)) return fail(error);
+    // A calibrated rig's poses are tracked on the field, in mm: their pixels
+    // belong to several cameras.
+    const bool field = !options.calibration.empty();
+    if (!out.tracks->open(field ? tools::field_filter_defaults() : options.filter, field, error)) return fail(error);
     out.fps = options.fps;
     out.capture = CaptureTimes::of_inputs(options.inputs, error);
     if (!error.empty()) return fail(error);
@@ -378,6 +410,7 @@ int run_replay(const ReplayOptions& options, FILE* err) {
     out.publisher = std::make_unique<publish::SslPublisher>();
     if (!out.publisher->open(*options.publish.target, error)) return fail(error);
     out.camera_id = options.publish.camera_id;
+    if (!options.calibration.empty()) out.rig = &rig_file;
   }
   if (options.publish.tracked_target) {
     out.tracked_publisher = std::make_unique<publish::SslPublisher>();

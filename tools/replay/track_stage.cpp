@@ -10,7 +10,8 @@ std::string library_error(const std::string &what, mrt_status s) {
 
 TrackStage::~TrackStage() { mrt_filter_destroy(filter_); }
 
-bool TrackStage::open(const mrt_filter_params &params, std::string &error) {
+bool TrackStage::open(const mrt_filter_params &params, bool field_units, std::string &error) {
+  field_units_ = field_units;
   const mrt_status s = mrt_filter_create(&params, &filter_);
   if (s != MRT_SUCCESS) error = library_error("--track: cannot create the filter", s);
   return s == MRT_SUCCESS;
@@ -20,7 +21,17 @@ bool TrackStage::add(FrameResult &r, double timestamp_s, std::string &error) {
   if (started_ && timestamp_s <= last_s_) timestamp_s = last_s_ + kTimeStepS;
   started_ = true;
   last_s_ = timestamp_s;
-  mrt_status s = mrt_filter_update(filter_, r.poses.data(), r.poses.size(), timestamp_s);
+  const std::vector<mrt_pose> *poses = &r.poses;
+  if (field_units_) {
+    field_poses_ = r.poses;
+    for (mrt_pose &p : field_poses_) {
+      p.x = p.field_x;
+      p.y = p.field_y;
+      p.heading = p.field_heading;
+    }
+    poses = &field_poses_;
+  }
+  mrt_status s = mrt_filter_update(filter_, poses->data(), poses->size(), timestamp_s);
   if (s != MRT_SUCCESS) {
     error = library_error("--track: frame " + std::to_string(r.frame), s);
     return false;
@@ -37,6 +48,7 @@ bool TrackStage::add(FrameResult &r, double timestamp_s, std::string &error) {
   }
   r.tracks.resize(n);
   r.has_tracks = true;
+  r.tracks_in_field = field_units_;
   return true;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "frame_result.hpp"
 #include "mrt/mrt.h"
@@ -18,7 +19,10 @@ class TrackStage {
   TrackStage &operator=(const TrackStage &) = delete;
   ~TrackStage();
 
-  bool open(const mrt_filter_params &params, std::string &error);
+  // field_units: filter the poses' field pose (field_x, field_y,
+  // field_heading: a calibrated rig's, whose pixels belong to several
+  // cameras) instead of their pixels; params are then in mm.
+  bool open(const mrt_filter_params &params, bool field_units, std::string &error);
   // Filters r.poses at timestamp_s and fills r.tracks. A time not after
   // the last frame's (two arena frames whose newest tiles were captured at
   // the same instant) is taken 1 us after it: the filter needs increasing
@@ -28,6 +32,8 @@ class TrackStage {
  private:
   static constexpr double kTimeStepS = 1e-6;
   mrt_filter *filter_ = nullptr;
+  bool field_units_ = false;
+  std::vector<mrt_pose> field_poses_;  // the frame's poses moved to the field frame
   bool started_ = false;
   double last_s_ = 0;
 };
