@@ -852,6 +852,81 @@ TEST_CASE("live: a single lost camera still gives lines (a black arena) and its 
 // runs it (hidden tag [.soak]). Four 1024 x 1024 cameras at 30 fps for
 // MRT_LIVE_SOAK_S seconds (60 by default); MRT_LIVE_SOAK_LOSS=0.01 makes the
 // simulators lose that share of packets, with resends off (the hardening run).
+TEST_CASE("live: --calibration tracks each camera as its rig camera, in field millimetres", "[live][field]") {
+  // The four fake cameras stream shared/testdata/rig4's four 1024² camera
+  // images (each its quadrant of one 2048² scene), mrt-live tracks them
+  // through rig4's true calibration: every robot once, on the field within
+  // a millimetre of the truth.
+  const std::string rig4 = env_or_die("MRT_TESTDATA") + "/rig4";
+  ArenaScenes rig_scene;
+  rig_scene.tile = 1024;
+  rig_scene.scene_ns = 1e9;
+  mrt::render::RenderedFrame frame;
+  frame.width = frame.height = 2048;
+  frame.mosaic.assign(2048u * 2048u, 0);
+  for (int c = 0; c < kCameras; ++c) {
+    mrt::tools::GrayImage img;
+    std::string error;
+    REQUIRE(mrt::tools::read_pgm(rig4 + "/cam" + std::to_string(c) + "/000000.pgm", img, error));
+    REQUIRE(img.width == 1024);
+    for (int y = 0; y < 1024; ++y)
+      std::copy_n(&img.pixels[static_cast<size_t>(y) * 1024], 1024,
+                  &frame.mosaic[(static_cast<size_t>(c / 2) * 1024 + y) * 2048 + (c % 2) * 1024]);
+  }
+  rig_scene.frames.push_back(std::move(frame));
+  rig_scene.truths.emplace_back();
+  FakeArena arena(rig_scene);
+  for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
+  TempDir tmp;
+  std::vector<std::string> cmd = {env_or_die("MRT_LIVE_BIN"), "--frequency", "10", "--width", "1024", "--height",
+                                  "1024", "--pixel-format", "BayerGR8", "--quiet", "--duration", "3",
+                                  "--calibration", rig4 + "/rig.yaml", "--output", tmp / "poses.jsonl"};
+  for (int c = 0; c < kCameras; ++c) cmd.push_back(camera_address(c));
+  Child live(cmd, tmp / "out.txt", tmp / "err.txt");
+  const int rc = live.wait(90);
+  INFO(read_text(tmp / "err.txt"));
+  REQUIRE(rc == 0);
+  const auto lines = json_lines(tmp / "poses.jsonl");
+  REQUIRE(!lines.empty());
+  const auto truth = nlohmann::json::parse(read_text(rig4 + "/truth/000000.json"));
+  const auto& truth_robots = truth["robots"];
+  int scored = 0;
+  for (const auto& line : lines) {
+    // A line whose four tiles were all on time (an arena frame taken while
+    // one camera was late holds a black tile).
+    bool all = true;
+    for (const auto& c : line["cameras"]) all = all && c.contains("frame_id");
+    if (!all) continue;
+    ++scored;
+    const auto& robots = line["robots"];
+    CHECK(robots.size() == truth_robots.size());
+    double sum_sq = 0;
+    size_t matched = 0;
+    std::set<size_t> taken;
+    for (const auto& r : robots) {
+      REQUIRE(r.contains("field"));
+      REQUIRE(r.contains("camera"));
+      size_t best = truth_robots.size();
+      double best_d = 25.0;  // 0.5 marker radius
+      for (size_t t = 0; t < truth_robots.size(); ++t) {
+        const double d = std::hypot(r["field"]["x"].get<double>() - truth_robots[t]["field"]["x"].get<double>(),
+                                    r["field"]["y"].get<double>() - truth_robots[t]["field"]["y"].get<double>());
+        if (d < best_d) {
+          best_d = d;
+          best = t;
+        }
+      }
+      REQUIRE(best < truth_robots.size());
+      CHECK(taken.insert(best).second);  // no robot twice
+      CHECK(r["id"].get<int>() == truth_robots[best]["id"].get<int>());
+      sum_sq += best_d * best_d;
+      ++matched;
+    }
+    CHECK(std::sqrt(sum_sq / std::max<size_t>(1, matched)) <= 1.0);
+  }
+  CHECK(scored >= 1);
+}
+
 TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   const double seconds = std::getenv("MRT_LIVE_SOAK_S") ? std::atof(std::getenv("MRT_LIVE_SOAK_S")) : 60;
   const double loss = std::getenv("MRT_LIVE_SOAK_LOSS") ? std::atof(std::getenv("MRT_LIVE_SOAK_LOSS")) : 0;

@@ -24,7 +24,8 @@ const char* ArenaTracker::device_name() const {
 }
 
 bool ArenaTracker::open(const std::string& device, mrt_params params, int columns, int rows,
-                        int tile_width, int tile_height, std::string& error) {
+                        int tile_width, int tile_height, const mrt_rig_calibration* rig,
+                        std::string& error) {
   columns_ = columns;
   rows_ = rows;
   tile_w_ = tile_width;
@@ -45,6 +46,11 @@ bool ArenaTracker::open(const std::string& device, mrt_params params, int column
                                  " x " + std::to_string(params_.height) + " arena frames",
                              s),
            false;
+  if (rig) {
+    s = mrt_tracker_set_calibration(tracker_, rig);
+    if (s != MRT_SUCCESS) return error = mrt_error("the library refused the rig calibration", s), false;
+    calibrated_ = true;
+  }
   if (merges()) merged_.assign(static_cast<size_t>(params_.width) * params_.height, 0);
   return true;
 }
@@ -64,7 +70,11 @@ bool ArenaTracker::track(const std::vector<const uint8_t*>& tiles, std::vector<m
   for (int attempt = 0; attempt < 2; ++attempt) {
     size_t count = 0;
     mrt_status s;
-    if (columns_ == 2 && rows_ == 2) {
+    if (calibrated_) {
+      const std::vector<size_t> sizes(tiles.size(), tile_bytes);
+      s = mrt_track_cameras(tracker_, tiles.data(), nullptr, sizes.data(), tiles.size(), poses.data(), poses.size(),
+                            &count, &info);
+    } else if (columns_ == 2 && rows_ == 2) {
       const uint8_t* four[4] = {tiles[0], tiles[1], tiles[2], tiles[3]};
       s = mrt_track_tiles(tracker_, four, tile_w_, tile_bytes, poses.data(), poses.size(), &count,
                           &info);

@@ -149,6 +149,7 @@ std::map<std::string, OptionSpec> option_table() {
                        return "";
                      }};
   t["--record"] = text_option(&LiveOptions::record_dir, "a folder");
+  t["--calibration"] = text_option(&LiveOptions::calibration, "a rig file (docs/calibration.md)");
   t["--output"] = text_option(&LiveOptions::output, "a file name");
   t["--quiet"] = flag_option(&LiveOptions::quiet);
   t["--track"] = flag_option(&LiveOptions::track);
@@ -355,6 +356,11 @@ std::string live_help_text() {
        "  --record DIR          write the tracked frames: DIR/camN/NNNNNN.pgm raw tiles and\n"
        "                        DIR/frames.jsonl (camera frame IDs, timestamps); replay\n"
        "                        with mrt-replay --tiles DIR/cam0 ... DIR/cam3\n"
+       "  --calibration RIG     the CAMERAs are the rig file's cameras, in its order, each\n"
+       "                        tracked as its own view (their image sizes as the rig\n"
+       "                        says): poses gain \"field\" and \"camera\" (MARKER.md),\n"
+       "                        --track tracks on the field in mm, --publish sends one\n"
+       "                        packet per camera at field poses and the rig's geometry\n"
 #if MRT_LIVE_PUBLISH
     << mrt::publish::publish_help_text()
 #endif

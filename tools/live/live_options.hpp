@@ -45,6 +45,7 @@ struct LiveOptions {
   double lost_after_s = 2.0;         // a camera silent this long is reported and reopened
   double duration_s = 0;             // 0 = until Ctrl-C
   std::string record_dir;
+  std::string calibration;           // --calibration RIG: cameras in the rig's order, field poses
   std::string output;                // "" = stdout
   mrt_params params{};               // tracker options, parsed by mrt-replay's parser
   std::string device;

@@ -17,8 +17,12 @@
 #include "live_status.hpp"
 #include "software_trigger.hpp"
 #include "pose_writer.hpp"
+#include "field_filter.hpp"
+#include "rig_api.hpp"
+#include "rig_file.hpp"
 #include "track_stage.hpp"
 #if MRT_LIVE_PUBLISH
+#include "detection_sender.hpp"
 #include "ssl_publisher.hpp"
 #include "tracked_packet.hpp"
 #endif
@@ -99,8 +103,27 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
                   "; every camera needs the same region (--width, --height)");
   }
   const int tw = cams[0]->width(), th = cams[0]->height();
+  // --calibration: the cameras are the rig's, in its order, each its own view.
+  mrt::tools::RigCalibration rig_file;
+  mrt::tools::RigForApi rig;
+  if (!o.calibration.empty()) {
+    if (!mrt::tools::read_rig_file(o.calibration, rig_file, error)) return fail(error);
+    if (rig_file.cameras.size() != cams.size())
+      return fail(o.calibration + " has " + std::to_string(rig_file.cameras.size()) + " cameras but " +
+                  std::to_string(cams.size()) + " were given (one per rig camera, in its order)");
+    for (size_t c = 0; c < cams.size(); ++c) {
+      const auto& rc = rig_file.cameras[c];
+      if (rc.image_width != cams[c]->width() || rc.image_height != cams[c]->height())
+        return fail("camera " + std::to_string(c) + " gives " + std::to_string(cams[c]->width()) + "x" +
+                    std::to_string(cams[c]->height()) + " frames but " + o.calibration + " calibrated it at " +
+                    std::to_string(rc.image_width) + "x" + std::to_string(rc.image_height));
+    }
+    mrt::tools::rig_for_api(rig_file, rig);
+  }
   ArenaTracker tracker;
-  if (!tracker.open(o.device, o.params, o.columns, o.rows, tw, th, error)) return fail(error);
+  if (!tracker.open(o.device, o.params, o.columns, o.rows, tw, th, o.calibration.empty() ? nullptr : &rig.rig,
+                    error))
+    return fail(error);
   say(std::string("mrt-live: tracking ") + std::to_string(tracker.arena_width()) + "x" +
       std::to_string(tracker.arena_height()) + " arena frames on " + tracker.device_name());
   {
@@ -123,10 +146,13 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
   std::unique_ptr<mrt::replay::TrackStage> tracks;  // --track
   if (o.track) {
     tracks = std::make_unique<mrt::replay::TrackStage>();
-    if (!tracks->open(o.filter, /*field_units=*/false, error)) return fail(error);
+    // A calibrated rig's poses are tracked on the field, in mm.
+    const bool field = tracker.calibrated();
+    if (!tracks->open(field ? mrt::tools::field_filter_defaults() : o.filter, field, error)) return fail(error);
   }
 #if MRT_LIVE_PUBLISH
   std::unique_ptr<mrt::publish::SslPublisher> publisher;
+  std::unique_ptr<mrt::publish::DetectionSender> sender;  // after publisher: it holds a reference
   mrt::publish::FieldMapping mapping = o.publish.mapping;
   if (!o.publish.origin_given) {
     mapping.origin_x = tracker.arena_width() / 2.0;
@@ -135,6 +161,7 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
   if (o.publish.target) {
     publisher = std::make_unique<mrt::publish::SslPublisher>();
     if (!publisher->open(*o.publish.target, error)) return fail(error);
+    sender = std::make_unique<mrt::publish::DetectionSender>(*publisher, tracker.calibrated() ? &rig_file : nullptr);
   }
   // --publish-tracked: the tracks as TrackerWrapperPackets, one UUID per run.
   std::unique_ptr<mrt::publish::SslPublisher> tracked_publisher;
@@ -381,7 +408,7 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       df.t_capture = static_cast<double>(capture_host_ns) * 1e-9;
       df.t_capture_camera = static_cast<double>(capture_camera_ns) * 1e-9;
       // A send failure is reported once per kind, not once per frame.
-      if (!publisher->send(df, mapping, error) && error != last_publish_error) {
+      if (!sender->send(df, mapping, error) && error != last_publish_error) {
         say("mrt-live: " + error);
         last_publish_error = error;
       }
@@ -391,7 +418,10 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       tf.frame_number = static_cast<uint32_t>(index);
       tf.timestamp = static_cast<double>(capture_host_ns) * 1e-9;  // the capture time the filter used
       tf.tracks = result.tracks;
-      if (!tracked_publisher->send_bytes(mrt::publish::encode_tracker_packet(tf, mapping, tracked_uuid),
+      // Tracks of a calibrated rig are field mm already.
+      const mrt::publish::FieldMapping track_map =
+          result.tracks_in_field ? mrt::publish::FieldMapping::field_units() : mapping;
+      if (!tracked_publisher->send_bytes(mrt::publish::encode_tracker_packet(tf, track_map, tracked_uuid),
                                          "frame " + std::to_string(index), error) &&
           error != last_publish_error) {
         say("mrt-live: " + error);

@@ -27,7 +27,7 @@
 #include <chrono>
 
 #include "ssl_publisher.hpp"
-#include "geometry_packet.hpp"
+#include "detection_sender.hpp"
 #include "tracked_packet.hpp"
 #endif
 
@@ -119,38 +119,17 @@ struct OutputStage {
 
   // One packet per frame, stamped as it leaves: a replay has no capture
   // clock, and clients compare t_capture with t_sent.
-  // With --calibration, one packet per rig camera as SSL-Vision sends them:
-  // each robot in the packet of the camera it is reported from (so a
-  // client that does not fuse sees each robot once), at its field pose;
-  // and the rig's geometry packet first and then once a second.
-  const tools::RigCalibration* rig = nullptr;
-  std::chrono::steady_clock::time_point geometry_sent{};
-  bool geometry_ever_sent = false;
+  // With --calibration, one packet per rig camera and the rig's geometry
+  // (detection_sender.hpp).
+  std::unique_ptr<publish::DetectionSender> sender;
   void send(const FrameResult& r) {
     publish::DetectionFrame f;
     f.frame_number = static_cast<uint32_t>(r.frame);
     f.t_capture = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    f.camera_id = camera_id;
+    f.robots = r.poses;
     std::string e;
-    if (!rig) {
-      f.camera_id = camera_id;
-      f.robots = r.poses;
-      if (!publisher->send(f, mapping, e)) ++publish_failures;  // the network must not stop a replay
-      return;
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (!geometry_ever_sent || now - geometry_sent >= std::chrono::seconds(1)) {
-      if (!publisher->send_bytes(publish::encode_geometry_packet(*rig, publish::field_size_seen(*rig)), "geometry", e))
-        ++publish_failures;
-      geometry_sent = now;
-      geometry_ever_sent = true;
-    }
-    for (const auto& cam : rig->cameras) {
-      f.camera_id = static_cast<uint32_t>(cam.id);
-      f.robots.clear();
-      for (const mrt_pose& p : r.poses)
-        if (p.camera == cam.id) f.robots.push_back(p);
-      if (!publisher->send(f, mapping, e)) ++publish_failures;
-    }
+    if (!sender->send(f, mapping, e)) ++publish_failures;  // the network must not stop a replay
   }
 
   // --publish-tracked: the frame's tracks as a TrackerWrapperPacket, stamped
@@ -410,7 +389,8 @@ int run_replay(const ReplayOptions& options, FILE* err) {
     out.publisher = std::make_unique<publish::SslPublisher>();
     if (!out.publisher->open(*options.publish.target, error)) return fail(error);
     out.camera_id = options.publish.camera_id;
-    if (!options.calibration.empty()) out.rig = &rig_file;
+    out.sender = std::make_unique<publish::DetectionSender>(*out.publisher,
+                                                             options.calibration.empty() ? nullptr : &rig_file);
   }
   if (options.publish.tracked_target) {
     out.tracked_publisher = std::make_unique<publish::SslPublisher>();
