@@ -46,7 +46,7 @@ endif
 
 install_headers('include/mrt/mrt.h', 'include/mrt/mrt_cl.h', subdir : 'mrt')
 # The marker contract the header cites, installed beside the library's docs.
-install_data('docs/marker.md', install_dir : get_option('datadir') / 'doc' / 'mrt', install_tag : 'doc')
+install_data('docs/marker.md', 'docs/calibration.md', install_dir : get_option('datadir') / 'doc' / 'mrt', install_tag : 'doc')
 pkg = import('pkgconfig')
 pkg.generate(libmrt,
   name : 'mrt',
