@@ -48,19 +48,8 @@ constexpr double kMisfitFootprint = 2 * M_PI;
 // the ring's reach (far above the float offsets' rounding).
 constexpr double kRingReachMarginPx = 0.01;
 
-// The pentagon's three distance terms (see marker_template.cpp).
-struct PentagonTerms {
-  float sx, sy, soff, half_y;
-  PentagonTerms() {
-    double nx, ny, off;
-    marker::pentagon_edge(0, nx, ny, off);
-    sx = static_cast<float>(nx);
-    sy = static_cast<float>(std::abs(ny));
-    soff = static_cast<float>(off);
-    half_y = static_cast<float>(marker::kPentagon[1][1]);
-  }
-};
-const PentagonTerms kPent;
+// The pentagon's three distance terms (marker_geometry.hpp), in the basis' floats.
+const marker::PentagonTerms<float> kPent;
 
 struct BasisLoop {
   float c, s;                 // heading

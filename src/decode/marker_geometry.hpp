@@ -35,6 +35,25 @@ inline void pentagon_edge(int i, double& nx, double& ny, double& offset) {
   }
 }
 
+// The pentagon is symmetric about the marker's x axis, so in the marker
+// frame (u, w) its signed distance is the max of three terms: the back edge
+// -u, the top/bottom edges |w| - half_y and the two slanted edges
+// (sx, sy) . (u, |w|) - soff. In the precision of the loop that uses it
+// (the template's double sums, the barcode reader's float basis).
+template <class T>
+struct PentagonTerms {
+  T sx, sy, soff;  // slanted edge, sy >= 0
+  T half_y;        // top/bottom edge offset (0.46)
+  PentagonTerms() {
+    double nx, ny, off;
+    pentagon_edge(0, nx, ny, off);
+    sx = static_cast<T>(nx);
+    sy = static_cast<T>(std::abs(ny));
+    soff = static_cast<T>(off);
+    half_y = static_cast<T>(kPentagon[1][1]);
+  }
+};
+
 constexpr double kCellSide = 0.20;
 constexpr int kCells = 6;
 // Centre of barcode cell b = 3 * row + column.

@@ -11,23 +11,7 @@ namespace decode {
 
 namespace {
 
-// The pentagon is symmetric about the marker's x axis, so in the marker
-// frame (u, w) its signed distance is the max of three terms: the back edge
-// -u, the top/bottom edges |w| - 0.46 R and the two slanted edges
-// n . (u, |w|) - off.
-struct PentagonTerms {
-  double sx, sy, soff;  // slanted edge, ny >= 0
-  double half_y;        // top/bottom edge offset (0.46)
-  PentagonTerms() {
-    double nx, ny, off;
-    marker::pentagon_edge(0, nx, ny, off);
-    sx = nx;
-    sy = std::abs(ny);
-    soff = off;
-    half_y = marker::kPentagon[1][1];
-  }
-};
-const PentagonTerms kPent;
+const marker::PentagonTerms<double> kPent;
 
 // Everything one pass of the darkness loop needs, pre-scaled so that each
 // ramp is a plain clamp: distances are in units of twice the soft edge.
