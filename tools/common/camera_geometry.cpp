@@ -1,5 +1,6 @@
 #include "camera_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -58,6 +59,20 @@ std::vector<cv::Point2d> pixels_to_plane(const CameraCalibration& cam,
   for (size_t i = 0; i < normalised.size(); ++i)
     if (!ray.meet_plane(normalised[i].x, normalised[i].y, plane_z_mm, field[i])) field[i] = {nan, nan};
   return field;
+}
+
+cv::Vec2d field_half_extent_seen(const RigCalibration& rig) {
+  double half_x = 0, half_y = 0;
+  for (const auto& cam : rig.cameras) {
+    const double w = cam.image_width, h = cam.image_height;
+    const std::vector<cv::Point2d> edges = {{w / 2, 0}, {w / 2, h}, {0, h / 2}, {w, h / 2}};
+    for (const auto& p : pixels_to_plane(cam, edges, 0.0)) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+      half_x = std::max(half_x, std::fabs(p.x));
+      half_y = std::max(half_y, std::fabs(p.y));
+    }
+  }
+  return {half_x, half_y};
 }
 
 }  // namespace mrt::tools

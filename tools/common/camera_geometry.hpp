@@ -49,4 +49,10 @@ struct FieldRay {
 std::vector<cv::Point2d> pixels_to_plane(const CameraCalibration& cam,
                                          const std::vector<cv::Point2d>& pixels, double plane_z_mm);
 
+// Half the extent, mm, of the floor the rig's cameras see: the largest |x|
+// and |y| of the floor points under the middles of each camera's image edges
+// (its corners, stretched most by the lens, would claim floor only a sliver
+// of the image sees). For the SSL geometry's field size and overlay grids.
+cv::Vec2d field_half_extent_seen(const RigCalibration& rig);
+
 }  // namespace mrt::tools

@@ -53,18 +53,8 @@ bool parse_field_size(const std::string& text, FieldSize& out, std::string& erro
 }
 
 FieldSize field_size_seen(const tools::RigCalibration& rig) {
-  double half_x = 0, half_y = 0;
-  for (const auto& cam : rig.cameras) {
-    const double w = cam.image_width, h = cam.image_height;
-    // The middles of the image's edges: its corners, stretched most by the
-    // lens, would claim floor that only a sliver of the image sees.
-    const std::vector<cv::Point2d> edges = {{w / 2, 0}, {w / 2, h}, {0, h / 2}, {w, h / 2}};
-    for (const auto& p : tools::pixels_to_plane(cam, edges, 0.0)) {
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-      half_x = std::max(half_x, std::fabs(p.x));
-      half_y = std::max(half_y, std::fabs(p.y));
-    }
-  }
+  const cv::Vec2d half = tools::field_half_extent_seen(rig);
+  const double half_x = half[0], half_y = half[1];
   auto round_up = [](double half) { return static_cast<int>(std::ceil(2 * half / 100.0) * 100); };
   FieldSize f;
   f.length_mm = std::clamp(round_up(half_x), 100, 100000);

@@ -8,6 +8,8 @@
 #include <opencv2/imgproc.hpp>
 #include <system_error>
 
+#include "camera_geometry.hpp"
+
 namespace fs = std::filesystem;
 
 namespace mrt::replay {
@@ -249,6 +251,36 @@ bool OverlayWriter::open(const std::string& path, mrt_bayer bayer, float radius_
   return true;
 }
 
+void OverlayWriter::set_rig(const tools::RigCalibration& rig) {
+  constexpr double kGridMm = 500, kStepMm = 25;
+  const cv::Vec2d half = tools::field_half_extent_seen(rig);
+  const double hx = std::ceil(half[0] / kGridMm) * kGridMm, hy = std::ceil(half[1] / kGridMm) * kGridMm;
+  camera_ids_.clear();
+  grids_.clear();
+  for (const auto& cam : rig.cameras) {
+    camera_ids_.push_back(cam.id);
+    GridLines g;
+    const cv::Rect2f image(0, 0, float(cam.image_width), float(cam.image_height));
+    // Each grid line as short floor segments through the lens; a segment is
+    // drawn when both ends land in the image.
+    auto add_line = [&](cv::Point3d from, cv::Point3d to, bool axis) {
+      const double length = cv::norm(to - from);
+      const int n = std::max(1, int(std::ceil(length / kStepMm)));
+      std::vector<cv::Point3d> pts;
+      for (int i = 0; i <= n; ++i) pts.push_back(from + (to - from) * (double(i) / n));
+      const std::vector<cv::Point2d> px = tools::project_field_points(cam, pts);
+      for (size_t i = 1; i < px.size(); ++i) {
+        const cv::Point2f a(px[i - 1]), b(px[i]);
+        if (!image.contains(a) || !image.contains(b)) continue;
+        (axis ? g.axes : g.lines).emplace_back(a, b);
+      }
+    };
+    for (double x = -hx; x <= hx + 1e-9; x += kGridMm) add_line({x, -hy, 0}, {x, hy, 0}, std::fabs(x) < 1e-9);
+    for (double y = -hy; y <= hy + 1e-9; y += kGridMm) add_line({-hx, y, 0}, {hx, y, 0}, std::fabs(y) < 1e-9);
+    grids_.push_back(std::move(g));
+  }
+}
+
 bool OverlayWriter::write(const Frame& frame, const FrameResult& result, std::string& error) {
   // The radius the frame was tracked with sizes the marks; it differs from
   // the option's where that was 0 (estimated).
@@ -267,7 +299,14 @@ bool OverlayWriter::write(const Frame& frame, const FrameResult& result, std::st
       p.y += float(o.y);
       placed.push_back(p);
     }
-    img = draw_overlay(demosaic_cameras(frame, grid, bayer_), placed, radius, crop_, kNone);
+    cv::Mat views = demosaic_cameras(frame, grid, bayer_);
+    // The field's 500 mm floor grid under the poses, the axes brighter.
+    for (size_t i = 0; i < grids_.size(); ++i) {
+      const cv::Point2f o(grid.camera_origin(i));
+      for (const auto& [a, b] : grids_[i].lines) cv::line(views, a + o, b + o, cv::Scalar(0, 140, 200), 1, cv::LINE_AA);
+      for (const auto& [a, b] : grids_[i].axes) cv::line(views, a + o, b + o, cv::Scalar(0, 220, 255), 2, cv::LINE_AA);
+    }
+    img = draw_overlay(views, placed, radius, crop_, kNone);
   } else {
     img = draw_overlay(demosaic_frame(frame, bayer_), result.poses, radius, crop_,
                        explain_ ? result.rejections : kNone);

@@ -12,6 +12,7 @@
 #include "frame_source.hpp"
 #include "mrt/mrt.h"
 #include "replay_options.hpp"
+#include "rig_file.hpp"
 
 namespace mrt::replay {
 
@@ -54,9 +55,9 @@ class OverlayWriter {
   // explain: draw the frame's rejected clusters too.
   bool open(const std::string& path, mrt_bayer bayer, float radius_px, std::optional<CropRect> crop,
             bool explain, std::string& error);
-  // --calibration: the rig's camera ids in its order, so each pose is drawn
-  // in the view of the camera whose pixels it is in.
-  void set_camera_ids(std::vector<int> ids) { camera_ids_ = std::move(ids); }
+  // --calibration: the rig, so each pose is drawn in the view of the camera
+  // whose pixels it is in, over the field's grid as each camera sees it.
+  void set_rig(const tools::RigCalibration& rig);
   bool write(const Frame& frame, const FrameResult& result, std::string& error);
   bool finish(std::string& error);
 
@@ -71,6 +72,12 @@ class OverlayWriter {
   std::optional<CropRect> crop_;
   bool explain_ = false;
   std::vector<int> camera_ids_;
+  // Per camera: the field grid's segments in its pixels (a 500 mm grid on
+  // the floor, the field axes apart), projected once.
+  struct GridLines {
+    std::vector<std::pair<cv::Point2f, cv::Point2f>> lines, axes;
+  };
+  std::vector<GridLines> grids_;
 };
 
 }  // namespace mrt::replay

@@ -355,11 +355,7 @@ int run_replay(const ReplayOptions& options, FILE* err) {
       return fail(options.calibration + " has " + std::to_string(rig_file.cameras.size()) + " cameras but " +
                   std::to_string(options.inputs.size()) + " inputs were given (one per camera, in its order)");
     tools::rig_for_api(rig_file, rig);
-    if (out.overlay) {
-      std::vector<int> ids;
-      for (const auto& c : rig_file.cameras) ids.push_back(c.id);
-      out.overlay->set_camera_ids(std::move(ids));
-    }
+    if (out.overlay) out.overlay->set_rig(rig_file);
     params.width = first->frame.parts[0].width;
     params.height = first->frame.parts[0].height;
   } else {
