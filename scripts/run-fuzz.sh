@@ -16,7 +16,7 @@ CXX="${CXX_FUZZ:-clang++}"
 # Host code only: OpenCV is linked as Debian ships it (not instrumented).
 # No target_clones (src/decode/simd_loops.hpp): clang 14 refuses them on the
 # decoder's function templates, and one clone is what fuzzing needs.
-flags=(-std=c++17 -O1 -g1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
+flags=(-std=c++17 -O0 -g1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
        -fno-sanitize-recover=undefined -DCL_TARGET_OPENCL_VERSION=120
        -DMRT_NO_SIMD_CLONES
        -I"$out/gen" -Iinclude -Isrc -Itools -Itools/common -Itools/replay $(pkg-config --cflags opencv4))

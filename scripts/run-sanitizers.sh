@@ -45,7 +45,8 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # No UBSan suppressions: it reports only in instrumented code, which is ours.
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
-  meson test -C build-asan --no-rebuild --print-errorlogs --num-processes 1 "${tests[@]}"
+  # Two at a time, as scripts/run-tests.sh runs them.
+  meson test -C build-asan --no-rebuild --print-errorlogs --num-processes 2 "${tests[@]}"
 fi
 
 if [ "$what" = all ] || [ "$what" = tsan ]; then

@@ -21,7 +21,11 @@ ninja -C build -j"$(nproc)"
 echo "run-tests: build took $((SECONDS - build_start)) s"
 tests_start=$SECONDS
 export POCL_CACHE_DIR="$PWD/build/pocl-cache"
-meson test -C build --print-errorlogs --num-processes 1 "$@"
+# Two tests at a time: most are one thread of host code or of PoCL's kernel
+# compiler (the FPGA form's programs, the program cache), so two share this
+# machine's two cores; those that stream or pace frames in real time (the
+# live cameras, publishing) are marked is_parallel : false and run alone.
+meson test -C build --print-errorlogs --num-processes 2 "$@"
 # A run that ran nothing (a suite list that matched no test, a build that
 # left the tests out) is not a pass.
 ran=$(python3 -c 'import json,sys; print(sum(1 for _ in open(sys.argv[1])))' build/meson-logs/testlog.json)

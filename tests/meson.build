@@ -1,5 +1,13 @@
+# The tests' own code at -O1: it compiles in a fraction of -O3's time (Catch2's
+# expansions above all) and runs about as fast, while the code under test, in
+# the libraries, keeps the build's optimisation. The benchmarks (bench_*) keep
+# it too: their counts and times are the library's. (The sanitizer builds are
+# -O1 throughout.)
+test_build_options = get_option('optimization') in ['2', '3', 's'] ? ['optimization=1'] : []
+
 # Catch2 v2 (Debian 12): one shared main, one executable per area.
-catch_main = static_library('catch_main', files('catch_main.cpp'), dependencies : catch2)
+catch_main = static_library('catch_main', files('catch_main.cpp'), dependencies : catch2,
+  override_options : test_build_options)
 catch_dep = declare_dependency(link_with : catch_main, dependencies : catch2)
 testdata_dir = meson.project_source_root() / '..' / 'shared' / 'testdata'
 test_env = environment()

@@ -3,7 +3,9 @@
 // already uses OpenCL would, tracks small16 exactly as mrt_context_create's
 // does; frames in a cl_mem give the poses of the same frames from host
 // memory; every bad handle, offset and size is refused naming it.
+#include <chrono>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "async_fixture.hpp"
@@ -63,6 +65,16 @@ struct CallerCl {
     cl_uint n = 0;
     clGetCommandQueueInfo(queue, CL_QUEUE_REFERENCE_COUNT, sizeof(n), &n, nullptr);
     return n;
+  }
+  // The context's count once PoCL is done with it: a finished command's
+  // event drops its references to the context in PoCL's own worker thread,
+  // which may run a moment after the host-side release returned (seen with
+  // another test process loading the cores). Waits for `expected` up to
+  // 5 s; a reference still held after that is a leak.
+  cl_uint context_refs_settled(cl_uint expected) const {
+    for (int i = 0; i < 500 && context_refs() != expected; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return context_refs();
   }
 };
 
@@ -124,7 +136,7 @@ TEST_CASE("mrt_context_create_from_cl: the caller's context and queue track as m
     CHECK(tm.segment_ms > 0);  // the caller's queue profiles: device stages are timed
     t.reset();
     // Released with the last tracker: the caller's counts are back.
-    CHECK(cl.context_refs() == context_refs);
+    CHECK(cl.context_refs_settled(context_refs) == context_refs);
     CHECK(cl.queue_refs() == queue_refs);
   }
 }

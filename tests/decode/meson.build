@@ -9,7 +9,8 @@ if is_variable('render_dep')
   decode_test_deps += render_dep
 endif
 test_decode = executable('test_decode', decode_test_src,
-  dependencies : decode_test_deps)
+  dependencies : decode_test_deps,
+  override_options : test_build_options)
 test('decode', test_decode, env : test_env, timeout : 600)
 # Not a test: per-robot decode cost and accuracy (timing, callgrind).
 bench_decode = executable('bench_decode', files('bench_decode.cpp', 'test_support.cpp'),

@@ -6,12 +6,14 @@ test_hardening = executable('test_hardening',
         'test_leak_cycles.cpp'),
   include_directories : include_directories('..'),
   dependencies : [catch_dep, replay_dep, mrt_dep, tools_common_dep, render_dep, opencv, json,
-                  threads])
+                  threads],
+  override_options : test_build_options)
 test('hardening', test_hardening, env : test_env, timeout : 900)
 
 test_hardening_cli = executable('test_hardening_cli', files('test_replay_table.cpp'),
   include_directories : include_directories('..'),
-  dependencies : [catch_dep, tools_common_dep, opencv, json])
+  dependencies : [catch_dep, tools_common_dep, opencv, json],
+  override_options : test_build_options)
 hardening_cli_env = environment({
   'MRT_TESTDATA' : testdata_dir,
   'POCL_CACHE_DIR' : meson.project_build_root() / 'pocl-cache',
@@ -25,10 +27,12 @@ test('hardening-cli', test_hardening_cli, env : hardening_cli_env, depends : [mr
 # without building the whole hardening suite a third time.
 test_tracker_threads = executable('test_tracker_threads', files('test_tracker_threads.cpp'),
   include_directories : include_directories('..'),
-  dependencies : [catch_dep, mrt_dep, tools_common_dep, render_dep, threads])
+  dependencies : [catch_dep, mrt_dep, tools_common_dep, render_dep, threads],
+  override_options : test_build_options)
 test('tracker-threads', test_tracker_threads, env : test_env, timeout : 300)
 
 # No OpenCL in it, so ThreadSanitizer sees only our threads and OpenCV's.
 test_decode_threads = executable('test_decode_threads', files('test_decode_threads.cpp'),
-  dependencies : [catch_dep, mrt_decode_dep, render_dep, threads])
+  dependencies : [catch_dep, mrt_decode_dep, render_dep, threads],
+  override_options : test_build_options)
 test('decode-threads', test_decode_threads, env : test_env, timeout : 300)

@@ -2,7 +2,8 @@
 kernel_reference = static_library('kernel_reference',
   files('../reference/reference_kernels.cpp'),
   include_directories : [public_inc],
-  dependencies : [mrt_base_dep])
+  dependencies : [mrt_base_dep],
+  override_options : test_build_options)
 kernel_reference_dep = declare_dependency(link_with : kernel_reference,
   include_directories : include_directories('../reference'))
 
@@ -20,7 +21,8 @@ test_kernels = executable('test_kernels',
   # The kernel files themselves, for the forms the library does not embed
   # (test_kernel_args.cpp: the FPGA form through its check shim).
   cpp_args : ['-DMRT_KERNEL_DIR="@0@"'.format(meson.project_source_root() / 'kernels')],
-  dependencies : [catch_dep, mrt_core_dep, kernel_reference_dep, opencv, opencl])
+  dependencies : [catch_dep, mrt_core_dep, kernel_reference_dep, opencv, opencl],
+  override_options : test_build_options)
 test('kernels', test_kernels, env : test_env, timeout : 600)
 # Not a test: one arena64 frame's kernels, for their instruction budget
 # (scripts/check-instruction-budget.sh counts inside PoCL's kernel functions).

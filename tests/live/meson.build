@@ -19,28 +19,33 @@ if aravis.found()
   endif
 
   test_live_units = executable('test_live_units', files('test_live_units.cpp'),
-    dependencies : [catch_dep, live_dep])
+    dependencies : [catch_dep, live_dep],
+  override_options : test_build_options)
   test('live-units', test_live_units, env : live_test_env, timeout : 60)
 
   test_support = static_library('live_test_support',
     files('fake_arena.cpp', 'live_test_util.cpp', 'ssl_text.cpp'),
-    dependencies : [render_dep, tools_common_dep, aravis, json, catch2])
+    dependencies : [render_dep, tools_common_dep, aravis, json, catch2],
+  override_options : test_build_options)
   test_support_dep = declare_dependency(link_with : test_support,
     dependencies : [render_dep, tools_common_dep, aravis, json, catch2])
 
   test_live_cameras = executable('test_live_cameras',
     files('test_live_main.cpp', 'test_live_cameras.cpp'),
-    dependencies : [test_support_dep, threads])
+    dependencies : [test_support_dep, threads],
+  override_options : test_build_options)
   test('live-cameras', test_live_cameras, env : live_test_env, timeout : 300,
     depends : [mrt_live_exe, mrt_replay_exe], is_parallel : false)
 
   if publish_found and protoc.found()
     test_publish = executable('test_publish',
       files('test_publish.cpp', 'test_geometry_packet.cpp', 'test_fuse.cpp'),
-      dependencies : [catch_dep, test_support_dep, publish_dep, fuse_dep])
+      dependencies : [catch_dep, test_support_dep, publish_dep, fuse_dep],
+  override_options : test_build_options)
     publish_test_env = live_test_env
     publish_test_env.set('MRT_FUSE_BIN', mrt_fuse_exe.full_path())
+    # Alone, as the camera tests: its publishers pace frames in real time.
     test('publish', test_publish, env : publish_test_env, timeout : 180,
-      depends : [mrt_publish_exe, mrt_replay_exe, mrt_fuse_exe])
+      depends : [mrt_publish_exe, mrt_replay_exe, mrt_fuse_exe], is_parallel : false)
   endif
 endif

@@ -777,8 +777,16 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
     CHECK(static_cast<double>(sent[c].size()) >= 0.9 * static_cast<double>(rounds));
   }
   // >= 99 % of the whole rounds become arena frames (mrt-live waits for the
-  // last rounds' frames before it ends).
-  CHECK(static_cast<double>(arena_frames) >= 0.99 * static_cast<double>(whole_rounds));
+  // last rounds' frames before it ends), but for the rounds that came while
+  // the tracker was still busy with the one before: a tracker slower than
+  // the trigger rate (the ThreadSanitizer build's, or a loaded host's) takes
+  // the newest round, which is the promise; the summary counts the others
+  // (camera 0's "superseded while the tracker was busy").
+  std::smatch busy_m;
+  REQUIRE(std::regex_search(err, busy_m, std::regex(R"(camera 0: [^\n]*?(\d+) superseded while the tracker was busy)")));
+  const long busy = std::stol(busy_m[1]);
+  INFO(busy << " rounds superseded while the tracker was busy");
+  CHECK(static_cast<double>(arena_frames + busy) >= 0.99 * static_cast<double>(whole_rounds));
   // Every arena frame holds four frames taken together: the simulators
   // answer a trigger within 2 ms and the four triggers go out back to back,
   // so the tiles' timestamps mostly lie within a few ms (free running they

@@ -10,6 +10,7 @@ test_programs = executable('test_programs',
   files('programs_fixture.cpp', 'test_program_binary.cpp', 'test_program_cache.cpp',
         'test_stream_tracker.cpp'),
   include_directories : include_directories('../replay'),
-  dependencies : [catch_dep, mrt_core_dep, render_dep, tools_common_dep, opencv, opencl])
+  dependencies : [catch_dep, mrt_core_dep, render_dep, tools_common_dep, opencv, opencl],
+  override_options : test_build_options)
 test('programs', test_programs, env : programs_env, depends : [mrt_clc_exe, mrt_replay_exe],
   timeout : 900)

@@ -4,9 +4,11 @@ test_render_exe = executable('test_render',
         'test_layout.cpp', 'test_agreement.cpp',
         'test_default_frames.cpp', 'test_optics_geometry.cpp',
         'test_optics_imaging.cpp', 'test_optics_presets.cpp', 'test_sequence.cpp'),
-  dependencies : [catch_dep, render_dep, tools_common_dep, json])
+  dependencies : [catch_dep, render_dep, tools_common_dep, json],
+  override_options : test_build_options)
 test('render', test_render_exe, env : test_env, suite : 'render', timeout : 300)
 # The library's decoder on rendered sequences: misprints, hidden markers.
 test_render_decode_exe = executable('test_render_decode', files('test_sequence_decode.cpp'),
-  dependencies : [catch_dep, render_dep, tools_common_dep, mrt_dep])
+  dependencies : [catch_dep, render_dep, tools_common_dep, mrt_dep],
+  override_options : test_build_options)
 test('render-sequence-decode', test_render_decode_exe, env : test_env, suite : 'render', timeout : 300)

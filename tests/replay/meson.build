@@ -2,11 +2,13 @@
 test_replay_units = executable('test_replay_units',
   files('test_replay_options.cpp', 'test_frame_sources.cpp', 'test_writers.cpp',
         'test_progress.cpp', 'test_tracking_summary.cpp', 'test_capture_times.cpp'),
-  dependencies : [catch_dep, replay_dep, tools_common_dep, opencv, json, threads])
+  dependencies : [catch_dep, replay_dep, tools_common_dep, opencv, json, threads],
+  override_options : test_build_options)
 test('replay-units', test_replay_units, env : test_env, timeout : 120)
 
 test_replay_cli = executable('test_replay_cli', files('test_replay_cli.cpp'),
-  dependencies : [catch_dep, tools_common_dep, opencv, json])
+  dependencies : [catch_dep, tools_common_dep, opencv, json],
+  override_options : test_build_options)
 # Its own environment rather than a modified test_env, which other areas share.
 replay_cli_env = environment({
   'MRT_TESTDATA' : testdata_dir,

@@ -7,5 +7,6 @@ stream_env.set('POCL_CACHE_DIR', meson.project_build_root() / 'pocl-cache')
 stream_env.set('MRT_PROGRAM_CACHE', meson.current_build_dir() / 'program-cache')
 test_stream = executable('test_stream',
   files('stream_runner.cpp', 'test_stream_pipeline.cpp'),
-  dependencies : [catch_dep, mrt_core_dep, render_dep, opencv, opencl])
+  dependencies : [catch_dep, mrt_core_dep, render_dep, opencv, opencl],
+  override_options : test_build_options)
 test('stream', test_stream, env : stream_env, timeout : 900)

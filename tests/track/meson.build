@@ -2,11 +2,13 @@
 # the issue-13 targets on synthetic detection streams from known trajectories.
 track_support = static_library('track_support',
   files('synthetic_world.cpp', 'detection_stream.cpp', 'track_scoring.cpp'),
-  dependencies : [mrt_dep])
+  dependencies : [mrt_dep],
+  override_options : test_build_options)
 track_support_dep = declare_dependency(link_with : track_support, dependencies : [mrt_dep])
 test_track = executable('test_track',
   files('test_filter_synthetic.cpp', 'test_filter_api.cpp'),
-  dependencies : [catch_dep, track_support_dep, mrt_track_dep])
+  dependencies : [catch_dep, track_support_dep, mrt_track_dep],
+  override_options : test_build_options)
 test('track', test_track, env : test_env, timeout : 120, suite : 'track')
 # mrt-replay --track on seq16, scored by shared/tools/score_tracks.py.
 score_tracks_py = meson.project_source_root() / '..' / 'shared' / 'tools' / 'score_tracks.py'
