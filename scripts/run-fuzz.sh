@@ -93,10 +93,12 @@ fuzz_one() {
   # FFmpeg: half the time covers them (hundreds of thousands and ~7000 runs).
   local t="$seconds"
   case "$target" in png | video) t=$(( seconds > 1 ? seconds / 2 : 1 )) ;; esac
-  # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding;
+  # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding
+  # (fuzz_track's tracker for each new frame size reached 1.5 GB in 15 s at
+  # -O0 here, so 4 GB: two runs at once stay far inside this machine's 24);
   # halt_on_error makes UBSan reports fatal like ASan's.
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
-    "$exe" -max_total_time="$t" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+    "$exe" -max_total_time="$t" -timeout=10 -rss_limit_mb=4096 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$out/findings/${target}-" "$work" \
     >"$out/fuzz_$target.log" 2>&1
 }
