@@ -518,7 +518,7 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
   }
 }
 
-TEST_CASE("live: lost packets give dropped frames and never wrong poses", "[live]") {
+TEST_CASE("live: lost packets give dropped frames and never wrong poses", "[live][lossy]") {
   FakeArena arena(scenes());
   // 8192-byte packets: 15 per 320 x 320 tile (leader, 13 payload, trailer),
   // so about a quarter of the frames lose at least one, and 2 % their
