@@ -751,11 +751,16 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   // The triggers every camera took: aravis' simulator lets one pass now and
   // then (a round with a frame from only some cameras), which no matcher
   // can make whole. A round is whole when every camera took a frame within
-  // 15 ms of camera 0's (under a third of the period).
+  // 15 ms of camera 0's (under a quarter of the period).
   std::vector<std::vector<EmittedFrame>> sent;
   for (int c = 0; c < kCameras; ++c) sent.push_back(arena.emitted(c));
+  // Two frames of camera 0 within 15 ms are one round: the simulators
+  // now and then send an extra frame right at the start (4 ms apart seen).
   long whole_rounds = 0;
+  uint64_t last_round_ns = 0;
   for (const EmittedFrame& f : sent[0]) {
+    if (last_round_ns && f.timestamp_ns - last_round_ns < 15000000) continue;
+    last_round_ns = f.timestamp_ns;
     bool whole = true;
     for (int c = 1; c < kCameras && whole; ++c) {
       whole = false;
@@ -781,10 +786,19 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   // the tracker was still busy with the one before: a tracker slower than
   // the trigger rate (the ThreadSanitizer build's, or a loaded host's) takes
   // the newest round, which is the promise; the summary counts the others
-  // (camera 0's "superseded while the tracker was busy").
-  std::smatch busy_m;
-  REQUIRE(std::regex_search(err, busy_m, std::regex(R"(camera 0: [^\n]*?(\d+) superseded while the tracker was busy)")));
-  const long busy = std::stol(busy_m[1]);
+  // per camera ("superseded while the tracker was busy"). A round is lost to
+  // the busy tracker when any camera's frame of it was superseded: the other
+  // cameras' frames of it then count as "with no frame of every other
+  // camera" (seen under TSan: camera 0 5 + 1, the others 6 superseded), so
+  // the most-superseded camera's count is the rounds lost that way.
+  long busy = 0;
+  const auto summaries = summary_of(err);
+  CHECK(summaries.size() == static_cast<size_t>(kCameras));
+  for (const auto& [camera, summary] : summaries) {
+    INFO("camera " << camera);
+    REQUIRE(summary.busy >= 0);
+    busy = std::max(busy, summary.busy);
+  }
   INFO(busy << " rounds superseded while the tracker was busy");
   CHECK(static_cast<double>(arena_frames + busy) >= 0.99 * static_cast<double>(whole_rounds));
   // Every arena frame holds four frames taken together: the simulators

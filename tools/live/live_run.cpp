@@ -316,16 +316,21 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       last_used[c] = match->picks[c].timestamp_ns;
       ++stats.used[c];
       // The frames of this camera between its last one used and this one
-      // went into no arena frame: those that came while the tracker was
-      // busy, and those that found no partners in time.
+      // went into no arena frame: those superseded while the tracker was
+      // busy, and those that found no partners in time. Frame s is
+      // superseded when s + 1 arrives: busy when that was in the tracker's
+      // last busy span (s itself may have come before it, while its round
+      // was still incomplete), unpaired when it was before, while the
+      // matcher waited for the other cameras.
       const uint64_t seq = match->picks[c].seq;
       UnmatchedFrames& u = stats.unmatched[c];
       if (last_used_seq[c] == 0) {
         u.edges += seq - 1;
       } else if (seq > last_used_seq[c] + 1) {
         const uint64_t skipped = seq - last_used_seq[c] - 1;
-        const uint64_t lo = std::max(last_used_seq[c], busy_from[c]);
-        const uint64_t hi = std::min(seq - 1, busy_to[c]);
+        // Successors s + 1 of the skipped s run over last_used + 2 .. seq.
+        const uint64_t lo = std::max(last_used_seq[c] + 1, busy_from[c]);
+        const uint64_t hi = std::min(seq, busy_to[c]);
         const uint64_t busy = std::min(skipped, hi > lo ? hi - lo : 0);
         u.busy += busy;
         u.unpaired += skipped - busy;

@@ -12,7 +12,7 @@ namespace mrt::live {
 // Per camera: its complete frames that went into no arena frame, by why.
 struct UnmatchedFrames {
   uint64_t busy = 0;      // superseded while the tracker was busy with the previous arena frame
-  uint64_t unpaired = 0;  // superseded while waiting for the other cameras' frames within tolerance
+  uint64_t unpaired = 0;  // superseded while the matcher waited for the other cameras' frames
   uint64_t edges = 0;     // before this camera's first or after its last arena frame
   uint64_t left_out = 0;  // arena frames with this camera's tile black (lost or behind)
   uint64_t total() const { return busy + unpaired + edges; }
