@@ -593,8 +593,10 @@ MRT_API mrt_status mrt_tracker_set_calibration(mrt_tracker *tracker, const mrt_r
  * Poses are sorted by id then field x; capacity, count, info and
  * MRT_CAPACITY_TOO_SMALL as for mrt_track_frame (info's counts summed over
  * the cameras, robots after the merge, overlap_merged set, radius_px the
- * cameras' mean; id_conflicts and ids_by_elimination
- * count the cameras' sightings before the merge). Rejections are every camera's, in camera order, in its
+ * cameras' mean; ids_by_elimination counts the cameras' sightings before
+ * the merge, id_conflicts those and, with unique_ids, the robots after it
+ * that two cameras read as one ID at two places of the field: neither keeps
+ * it, the cameras' evidence being their own). Rejections are every camera's, in camera order, in its
  * pixels; timings the sums over the cameras. MRT_INVALID_VALUE for a
  * tracker without a rig or a frame_count that is not the rig's. */
 MRT_API mrt_status mrt_track_cameras(mrt_tracker *tracker, const uint8_t *const frames[], const size_t strides[],

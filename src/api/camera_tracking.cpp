@@ -5,6 +5,7 @@
 #include <chrono>
 #include <climits>
 #include <cmath>
+#include <map>
 #include <string>
 #include <thread>
 
@@ -83,6 +84,27 @@ struct SightingSource {
 };
 
 float wrapped(double heading) { return float(heading <= -M_PI ? heading + 2 * M_PI : heading); }
+
+// unique_ids across cameras. Each camera's tracker keeps an ID on one robot
+// of its own view, and the overlap fusion merges one robot's sightings; two
+// robots at two places of the field that still share an ID were read so by
+// two cameras, one of them wrongly. The cameras' ID evidence is not
+// comparable here (each decoder's own), so neither keeps it: a wrong ID is
+// worse than an unknown one, and a track's ID votes recover it next frames.
+// Returns how many poses lost their ID.
+uint32_t clear_ids_held_twice(std::vector<mrt_pose> &poses) {
+  std::map<int, std::vector<size_t>> holders;
+  for (size_t i = 0; i < poses.size(); ++i)
+    if (poses[i].id != MRT_ID_UNKNOWN) holders[poses[i].id].push_back(i);
+  uint32_t cleared = 0;
+  for (const auto &held : holders) {
+    const std::vector<size_t> &claim = held.second;
+    if (claim.size() < 2) continue;
+    for (size_t i : claim) poses[i].id = MRT_ID_UNKNOWN;
+    cleared += uint32_t(claim.size());
+  }
+  return cleared;
+}
 
 }  // namespace
 
@@ -227,6 +249,7 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
       found.push_back(pose);
     }
     const size_t merged = sightings.size() - robots.size();
+    const uint32_t cross_camera_conflicts = t->params.unique_ids ? clear_ids_held_twice(found) : 0;
 
     uint32_t flags = 0;
     for (const auto &c : seen) flags |= c.info.flags;
@@ -269,6 +292,7 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
           }
         }
       }
+      out.id_conflicts += cross_camera_conflicts;
       std::vector<float> radii;
       for (const auto &f : found) {
         out.unknown_ids += f.id == MRT_ID_UNKNOWN;

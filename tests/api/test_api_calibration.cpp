@@ -281,6 +281,113 @@ TEST_CASE("rig4 through mrt_track_cameras: field mm, every robot once, border ro
   CHECK(heading_rms_deg <= 0.5);
 }
 
+// unique_ids across cameras: one robot's ring copied from camera 0's image
+// into an empty spot of camera 3's (a view camera 0 does not share), so two
+// cameras read one ID at two places of the field. With unique_ids neither
+// keeps it (id_conflicts counts both); with repeating IDs both do; every
+// other robot keeps its ID either way.
+TEST_CASE("mrt_track_cameras: an ID two cameras read at two places is kept by neither with unique_ids",
+          "[api][calibration]") {
+  mrt::tools::RigForApi api;
+  mrt::tools::rig_for_api(rig4_file(), api);
+  auto track = [&](Rig4Frames &f, int unique_ids, mrt_frame_info &info) {
+    mrt_params p;
+    mrt_params_default(&p);
+    p.width = 1024;
+    p.height = 1024;
+    p.unique_ids = unique_ids;
+    Tracker t = make_tracker(p);
+    REQUIRE(mrt_tracker_set_calibration(t.get(), &api.rig) == MRT_SUCCESS);
+    std::vector<mrt_pose> poses(512);
+    size_t n = 0;
+    info = mrt_frame_info{};
+    const mrt_status s = mrt_track_cameras(t.get(), f.frames.data(), nullptr, f.sizes.data(), 4, poses.data(),
+                                           poses.size(), &n, &info);
+    INFO(mrt_last_error());
+    REQUIRE(s == MRT_SUCCESS);
+    poses.resize(n);
+    return poses;
+  };
+  Rig4Frames f = rig4_frames("000000");
+  mrt_frame_info base_info{};
+  const std::vector<mrt_pose> base = track(f, 1, base_info);
+  REQUIRE(base.size() == 64);
+  // Camera 0's robot: seen by camera 0 alone, well inside its image, with an ID.
+  const float margin = 80;
+  const mrt_pose *source = nullptr;
+  for (const mrt_pose &p : base)
+    if (p.camera_mask == 1u && p.id >= 0 && p.x > margin && p.y > margin && p.x < 1024 - margin &&
+        p.y < 1024 - margin) {
+      source = &p;
+      break;
+    }
+  REQUIRE(source != nullptr);
+  const int copied_id = source->id;
+  // Where camera 3 sees no ring: every robot it sees (camera_mask bit 3, at
+  // the pixel the fusion kept only when camera 3 reports it, so its own
+  // rings come from its image alone, tracked as one camera).
+  mrt_params single;
+  mrt_params_default(&single);
+  single.width = 1024;
+  single.height = 1024;
+  Tracker cam3 = make_tracker(single);
+  std::vector<mrt_pose> own(512);
+  size_t own_n = 0;
+  REQUIRE(mrt_track_frame(cam3.get(), f.frames[3], f.sizes[3], own.data(), own.size(), &own_n, nullptr) ==
+          MRT_SUCCESS);
+  own.resize(own_n);
+  int spot_x = -1, spot_y = -1;
+  for (int y = 200; y <= 824 && spot_x < 0; y += 16)
+    for (int x = 200; x <= 824 && spot_x < 0; x += 16) {
+      bool clear = true;
+      for (const mrt_pose &p : own) clear = clear && std::hypot(p.x - x, p.y - y) > 8 * p.radius;
+      if (clear) spot_x = x, spot_y = y;
+    }
+  REQUIRE(spot_x >= 0);
+  // The patch: the ring and its surroundings, moved by an even offset so
+  // the Bayer mosaic lines up.
+  const int half = int(std::ceil(2.2 * source->radius));
+  const int sx = int(std::lround(source->x)) & ~1, sy = int(std::lround(source->y)) & ~1;
+  const int dx = (spot_x & ~1) - sx, dy = (spot_y & ~1) - sy;
+  for (int y = sy - half; y <= sy + half; ++y)
+    for (int x = sx - half; x <= sx + half; ++x)
+      f.images[3].pixels[size_t(y + dy) * 1024 + size_t(x + dx)] = f.images[0].pixels[size_t(y) * 1024 + size_t(x)];
+  const float copy_x = source->x + float(dx), copy_y = source->y + float(dy);
+  INFO("robot " << copied_id << " at " << source->x << ", " << source->y << " in camera 0, copied to " << copy_x
+                << ", " << copy_y << " in camera 3");
+
+  for (int unique_ids : {1, 0}) {
+    INFO("unique_ids " << unique_ids);
+    Rig4Frames unchanged = rig4_frames("000000");
+    mrt_frame_info info{}, before_info{};
+    const std::vector<mrt_pose> before = track(unchanged, unique_ids, before_info);
+    const std::vector<mrt_pose> poses = track(f, unique_ids, info);
+    REQUIRE(poses.size() == 65);
+    int original = 0, copy = 0;
+    for (const mrt_pose &p : poses) {
+      if (p.camera_mask == 1u && std::hypot(p.x - source->x, p.y - source->y) < 1) {
+        ++original;
+        CHECK(p.id == (unique_ids ? MRT_ID_UNKNOWN : copied_id));
+        continue;
+      }
+      if (p.camera_mask == 8u && std::hypot(p.x - copy_x, p.y - copy_y) < 1) {
+        ++copy;
+        CHECK(p.id == (unique_ids ? MRT_ID_UNKNOWN : copied_id));
+        continue;
+      }
+      // Every other robot as before the copy.
+      bool same = false;
+      for (const mrt_pose &b : before)
+        same = same || (std::hypot(b.field_x - p.field_x, b.field_y - p.field_y) < 0.01f && b.id == p.id);
+      INFO("pose id " << p.id << " at " << p.field_x << ", " << p.field_y);
+      CHECK(same);
+    }
+    CHECK(original == 1);
+    CHECK(copy == 1);
+    CHECK(info.id_conflicts == before_info.id_conflicts + (unique_ids ? 2u : 0u));
+  }
+}
+
 TEST_CASE("uncalibrated poses carry no field pose and camera -1", "[api][calibration]") {
   mrt::tools::GrayImage img;
   std::string err;
