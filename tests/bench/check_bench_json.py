@@ -46,7 +46,7 @@ def check_accuracy(acc, where, min_pct, robots):
 
 def main():
     exe = sys.argv[1]
-    run = subprocess.run([exe, "--quick", "--sets", "1024x16", "--reps", "2", "--json", "-"],
+    run = subprocess.run([exe, "--quick", "--sets", "1024x16", "--reps", "2", "--calibrated", "--json", "-"],
                          capture_output=True, text=True, timeout=580)
     if run.returncode != 0:
         fail(f"exit {run.returncode}\n{run.stderr}")
@@ -107,6 +107,28 @@ def main():
         if number(pl, k, "mrt.pipelined", 0.0) <= 0:
             fail(f"mrt.pipelined.{k} must be > 0")
     check_accuracy(mrt["accuracy"], "mrt.accuracy", 90.0, 16)
+    # --calibrated: the same frames through a 2 x 2 calibrated rig.
+    cal = mrt.get("calibrated")
+    if not isinstance(cal, dict):
+        fail("mrt.calibrated (--calibrated) missing")
+    if number(cal, "frames", "mrt.calibrated", 1) != 2 * 3:
+        fail("mrt.calibrated.frames != reps * 3 blocks")
+    unc = number(cal, "uncalibrated_fps", "mrt.calibrated", 0.0)
+    calf = number(cal, "calibrated_fps", "mrt.calibrated", 0.0)
+    if unc <= 0 or calf <= 0:
+        fail("mrt.calibrated: both rates must be > 0")
+    if abs(number(cal, "ratio", "mrt.calibrated", 0.0) - calf / unc) > 1e-6 * max(1.0, calf / unc):
+        fail("mrt.calibrated.ratio is not calibrated_fps / uncalibrated_fps")
+    for k in ("uncalibrated_cpu_ms", "calibrated_cpu_ms"):
+        if number(cal, k, "mrt.calibrated", 0.0) <= 0:
+            fail(f"mrt.calibrated.{k} must be > 0")
+    # The quadrants' seams cut the robots standing on them (the layout puts
+    # some there), so recall is not checked; precision and IDs are.
+    number(cal, "uncalibrated_robots", "mrt.calibrated", 1, 32)
+    number(cal, "calibrated_robots", "mrt.calibrated", 1, 32)
+    check_accuracy(cal["calibrated_accuracy"], "mrt.calibrated.calibrated_accuracy", 90.0, 16)
+    if cal["calibrated_accuracy"]["recall"] < 50:
+        fail(f"mrt.calibrated: recall {cal['calibrated_accuracy']['recall']} %: the quadrants lost more than the seams")
 
     cv = s["opencv"]
     if cv is None:

@@ -121,6 +121,9 @@ ParseResult parse_bench_options(const std::vector<std::string>& args) {
     } else if (opt == "--no-white-balance") {
       if (!no_value()) return fail("--no-white-balance takes no value");
       o.white_balance = false;
+    } else if (opt == "--calibrated") {
+      if (!no_value()) return fail("--calibrated takes no value");
+      o.calibrated = true;
     } else if (opt == "--quick") {
       if (!no_value()) return fail("--quick takes no value");
       o.quick = true;
@@ -163,6 +166,10 @@ Options:
   --seed N          scene seed (default 1)
   --no-opencv       skip the OpenCV CPU baseline
   --no-white-balance  mrt without its automatic white balance
+  --calibrated      also each set's frames through a calibrated rig, side by
+                    side with the uncalibrated frame: its 2 x 2 grid of
+                    ideal pinhole cameras, one per quadrant, through
+                    mrt_track_cameras (field mapping and overlap fusion)
   --quick           CI smoke run: sets 1024x16,2048x64, 3 reps, 1 warm-up,
                     2 frames (explicit options still win)
   --json FILE       also write the results as one JSON object; '-' writes it

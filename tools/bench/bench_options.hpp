@@ -27,6 +27,7 @@ struct BenchOptions {
   bool opencv = true;
   bool white_balance = true;  // mrt_params.white_balance
   bool quick = false;
+  bool calibrated = false;   // also time each set through a 2 x 2 calibrated rig (bench_rig.hpp)
   std::string json;          // "" = none, "-" = stdout
   unsigned long long seed = 1;
 };

@@ -142,6 +142,23 @@ void print_table(std::ostream& out, const BenchRun& run) {
                p.submit_collect_fps, p.ratio(), p.serial_cpu_ms, p.submit_collect_cpu_ms);
   }
 
+  bool any_calibrated = false;
+  for (const SetResult& s : run.sets) any_calibrated |= s.mrt.has_calibrated;
+  if (any_calibrated) {
+    out << "\nmrt: the same frames uncalibrated (mrt_track_frame) vs through a calibrated 2 x 2 rig of pinhole\n"
+           "     cameras, one per quadrant (mrt_track_cameras: field mapping and fusion), alternating blocks\n"
+           "     (frames/s), CPU time per frame (ms), robots per frame, and the calibrated poses' accuracy (%)\n";
+    out << fmt("%-11s %7s %8s %8s %6s | %9s %9s | %6s %6s | %6s %6s %6s\n", "set", "frames", "uncal", "calib",
+               "ratio", "cpu.uncal", "cpu.calib", "n.unc", "n.cal", "P", "R", "ID");
+    for (const SetResult& s : run.sets) {
+      if (!s.mrt.has_calibrated) continue;
+      const CalibratedThroughput& c = s.mrt.calibrated;
+      out << fmt("%-11s %7d %8.1f %8.1f %6.2f | %9.2f %9.2f | %6.1f %6.1f | %s\n", s.spec.name().c_str(), c.frames,
+                 c.uncalibrated_fps, c.calibrated_fps, c.ratio(), c.uncalibrated_cpu_ms, c.calibrated_cpu_ms,
+                 c.uncalibrated_robots, c.calibrated_robots, accuracy_text(c.calibrated_accuracy).c_str());
+    }
+  }
+
   bool any_cv = false;
   for (const SetResult& s : run.sets) any_cv |= s.has_opencv;
   if (any_cv) {
@@ -197,7 +214,7 @@ std::string format_json(const BenchRun& run) {
                   {"load_after", m.load_after}};
   j["options"] = {{"reps", o.reps},         {"warmup", o.warmup}, {"frames", o.frames},
                   {"inflight", o.inflight}, {"seed", o.seed},     {"opencv", o.opencv},
-                  {"quick", o.quick},       {"device", o.device}};
+                  {"quick", o.quick},       {"device", o.device}, {"calibrated", o.calibrated}};
   json sets = json::array();
   for (const SetResult& s : run.sets) {
     const MrtResult& r = s.mrt;
@@ -236,6 +253,18 @@ std::string format_json(const BenchRun& run) {
                  {"clusters", r.clusters},
                  {"flags", r.flags},
                  {"accuracy", accuracy_json(r.accuracy)}};
+    if (r.has_calibrated) {
+      const CalibratedThroughput& c = r.calibrated;
+      js["mrt"]["calibrated"] = {{"frames", c.frames},
+                                 {"uncalibrated_fps", c.uncalibrated_fps},
+                                 {"calibrated_fps", c.calibrated_fps},
+                                 {"ratio", c.ratio()},
+                                 {"uncalibrated_cpu_ms", c.uncalibrated_cpu_ms},
+                                 {"calibrated_cpu_ms", c.calibrated_cpu_ms},
+                                 {"uncalibrated_robots", c.uncalibrated_robots},
+                                 {"calibrated_robots", c.calibrated_robots},
+                                 {"calibrated_accuracy", accuracy_json(c.calibrated_accuracy)}};
+    }
     if (s.has_opencv) {
       const OpenCvResult& c = s.opencv;
       js["opencv"] = {{"stages_ms",

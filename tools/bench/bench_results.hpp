@@ -50,6 +50,21 @@ struct PipelinedThroughput {
   double ratio() const { return serial_fps > 0 ? submit_collect_fps / serial_fps : 0; }
 };
 
+// The same frames one at a time through mrt_track_frame (uncalibrated,
+// one frame) and through mrt_track_cameras (bench_rig.hpp's 2 x 2 rig:
+// four views mapped to the field and fused), in alternating blocks.
+struct CalibratedThroughput {
+  int frames = 0;  // per mode, over all blocks
+  double uncalibrated_fps = 0, calibrated_fps = 0;
+  double uncalibrated_cpu_ms = 0, calibrated_cpu_ms = 0;  // process CPU per frame
+  double uncalibrated_robots = 0, calibrated_robots = 0;  // mean poses per frame
+  // The calibrated poses scored in the frame's pixels (each pose's camera
+  // offset added): the quadrants' seams cut robots no uncalibrated frame
+  // loses, as cameras that abut without overlap would.
+  mrt::tools::Summary calibrated_accuracy;
+  double ratio() const { return uncalibrated_fps > 0 ? calibrated_fps / uncalibrated_fps : 0; }
+};
+
 struct MrtResult {
   // Means over the timed frames of mrt_tracker_timings.
   double upload_ms = 0, segment_ms = 0, sobel_ms = 0, detect_ms = 0, compact_ms = 0, readback_ms = 0;
@@ -63,6 +78,8 @@ struct MrtResult {
   Stat latency_ms;  // wall time of mrt_track_frame, one tracker, one frame at a time
   std::vector<Throughput> throughput;
   PipelinedThroughput pipelined;
+  bool has_calibrated = false;  // --calibrated
+  CalibratedThroughput calibrated;
   double candidates = 0, clusters = 0;  // means per frame
   unsigned flags = 0;                   // MRT_FLAG_* seen on any timed frame
   mrt::tools::Summary accuracy;

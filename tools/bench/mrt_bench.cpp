@@ -106,6 +106,11 @@ int run(const BenchOptions& o) {
     std::fprintf(stderr, "mrt-bench: %s: one tracker, one frame at a time vs submit/collect, %d blocks each\n",
                  sets[k]->spec.name().c_str(), kPipelinedBlocks);
     mrt_runs[k]->measure_pipelined(kPipelinedBlocks);
+    if (o.calibrated) {
+      std::fprintf(stderr, "mrt-bench: %s: uncalibrated vs a calibrated 2 x 2 rig, %d blocks each\n",
+                   sets[k]->spec.name().c_str(), kPipelinedBlocks);
+      mrt_runs[k]->measure_calibrated(kPipelinedBlocks);
+    }
     SetResult r;
     r.spec = sets[k]->spec;
     r.frames = static_cast<int>(sets[k]->frames.size());

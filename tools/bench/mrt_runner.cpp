@@ -1,5 +1,7 @@
 #include "mrt_runner.hpp"
 
+#include "bench_rig.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -56,7 +58,7 @@ struct MrtSetRunner::Worker {
 };
 
 MrtSetRunner::MrtSetRunner(mrt_context* ctx, const FrameSet& set, const BenchOptions& o)
-    : set_(set), options_(o) {
+    : ctx_(ctx), set_(set), options_(o) {
   mrt_params params = params_for(set);
   params.white_balance = o.white_balance ? 1 : 0;
   const int k_max = std::max(1, o.inflight);
@@ -211,6 +213,89 @@ void MrtSetRunner::measure_pipelined(int blocks) {
   pipelined_.submit_collect_fps = pipelined_s > 0 ? pipelined_.frames / pipelined_s : 0;
 }
 
+void MrtSetRunner::measure_calibrated(int blocks) {
+  Worker& w = *workers_[0];
+  const QuadrantRig q = quadrant_rig(set_.width, set_.height, set_.radius_px);
+  mrt_params params = params_for(set_);
+  params.white_balance = options_.white_balance ? 1 : 0;
+  params.width = q.tile_width;
+  params.height = q.tile_height;
+  mrt_tracker* raw = nullptr;
+  mrt_status s = mrt_tracker_create(ctx_, &params, &raw);
+  if (s != MRT_SUCCESS) fail("mrt_tracker_create (calibrated " + set_.spec.name() + ")", s);
+  std::unique_ptr<mrt_tracker, void (*)(mrt_tracker*)> calibrated(raw, mrt_tracker_destroy);
+  s = mrt_tracker_set_calibration(calibrated.get(), &q.rig);
+  if (s != MRT_SUCCESS) fail("mrt_tracker_set_calibration", s);
+  // Each camera's image is its quadrant of the frame, read in place (the
+  // frame's stride): no copy the uncalibrated run does not make either.
+  const size_t stride = static_cast<size_t>(set_.width);
+  const size_t view_bytes = stride * static_cast<size_t>(q.tile_height - 1) + static_cast<size_t>(q.tile_width);
+  const size_t strides[4] = {stride, stride, stride, stride}, sizes[4] = {view_bytes, view_bytes, view_bytes, view_bytes};
+  auto track_calibrated = [&](size_t i, size_t& n) {
+    const std::vector<uint8_t>& f = w.frames[i % w.frames.size()];
+    const uint8_t* views[4];
+    for (int c = 0; c < 4; ++c)
+      views[c] = f.data() + static_cast<size_t>((c / 2) * q.tile_height) * stride +
+                 static_cast<size_t>((c % 2) * q.tile_width);
+    const mrt_status st =
+        mrt_track_cameras(calibrated.get(), views, strides, sizes, 4, w.poses.data(), w.poses.size(), &n, nullptr);
+    if (st != MRT_SUCCESS) fail("mrt_track_cameras", st);
+  };
+  for (int i = 0; i < options_.warmup; ++i) {
+    size_t n = 0;
+    track_calibrated(static_cast<size_t>(i), n);
+  }
+  const size_t reps = static_cast<size_t>(std::max(options_.reps, 1));
+  double plain_s = 0, calibrated_s = 0, plain_cpu = 0, calibrated_cpu = 0, plain_robots = 0, calibrated_robots = 0;
+  mrt::tools::Scorer scorer;
+  std::vector<bool> scored(w.frames.size(), false);
+  for (int b = 0; b < blocks; ++b) {
+    double c0 = process_cpu_ms();
+    Clock::time_point t0 = Clock::now();
+    for (size_t i = 0; i < reps; ++i) {
+      size_t n = 0;
+      w.track(i, n, nullptr);
+      plain_robots += static_cast<double>(n);
+    }
+    plain_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    plain_cpu += process_cpu_ms() - c0;
+    // Each distinct frame's poses kept (a copy) and scored after the block.
+    std::vector<std::pair<size_t, std::vector<mrt_pose>>> to_score;
+    c0 = process_cpu_ms();
+    t0 = Clock::now();
+    for (size_t i = 0; i < reps; ++i) {
+      size_t n = 0;
+      track_calibrated(i, n);
+      calibrated_robots += static_cast<double>(n);
+      const size_t fi = i % w.frames.size();
+      if (scored[fi]) continue;
+      scored[fi] = true;
+      to_score.emplace_back(fi, std::vector<mrt_pose>(w.poses.begin(), w.poses.begin() + std::min(n, w.poses.size())));
+    }
+    calibrated_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    calibrated_cpu += process_cpu_ms() - c0;
+    for (const auto& [fi, poses] : to_score) {
+      std::vector<mrt::tools::ScoredPose> sp;
+      for (const mrt_pose& p : poses) {
+        if (p.camera < 0 || p.camera > 3) continue;  // the rig's camera ids are 0..3
+        sp.push_back({p.id, p.x + static_cast<float>((p.camera % 2) * q.tile_width),
+                      p.y + static_cast<float>((p.camera / 2) * q.tile_height), p.heading, true});
+      }
+      scorer.add_frame(set_.frames[w.truth_index[fi]].truth, sp);
+    }
+  }
+  CalibratedThroughput& r = calibrated_;
+  r.frames = static_cast<int>(reps) * blocks;
+  r.uncalibrated_fps = plain_s > 0 ? r.frames / plain_s : 0;
+  r.calibrated_fps = calibrated_s > 0 ? r.frames / calibrated_s : 0;
+  r.uncalibrated_cpu_ms = plain_cpu / r.frames;
+  r.calibrated_cpu_ms = calibrated_cpu / r.frames;
+  r.uncalibrated_robots = plain_robots / r.frames;
+  r.calibrated_robots = calibrated_robots / r.frames;
+  r.calibrated_accuracy = scorer.summary();
+  has_calibrated_ = true;
+}
+
 MrtResult MrtSetRunner::result() const {
   MrtResult r;
   const double reps = std::max<size_t>(lat_.size(), 1);
@@ -231,6 +316,8 @@ MrtResult MrtSetRunner::result() const {
   r.accuracy = scorer_.summary();
   r.throughput = throughput_;
   r.pipelined = pipelined_;
+  r.has_calibrated = has_calibrated_;
+  r.calibrated = calibrated_;
   return r;
 }
 

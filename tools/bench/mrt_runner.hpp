@@ -32,10 +32,15 @@ class MrtSetRunner {
   // The first tracker one frame at a time and with submit / collect, side
   // by side: `blocks` alternating blocks of options.reps frames each.
   void measure_pipelined(int blocks);
+  // The first tracker's frames one at a time, uncalibrated and through a
+  // calibrated tracker of bench_rig.hpp's 2 x 2 rig, side by side:
+  // `blocks` alternating blocks of options.reps frames each.
+  void measure_calibrated(int blocks);
   MrtResult result() const;
 
  private:
   struct Worker;
+  mrt_context* ctx_;
   const FrameSet& set_;
   BenchOptions options_;
   std::vector<std::unique_ptr<Worker>> workers_;
@@ -53,6 +58,8 @@ class MrtSetRunner {
   unsigned flags_ = 0;
   std::vector<Throughput> throughput_;
   PipelinedThroughput pipelined_;
+  bool has_calibrated_ = false;
+  CalibratedThroughput calibrated_;
 };
 
 }  // namespace mrt::bench
