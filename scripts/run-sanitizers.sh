@@ -30,9 +30,12 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   [ -d build-asan ] || meson setup build-asan "${setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
     -Db_sanitize=address,undefined
   tests=(hardening hardening-cli tracker-threads decode replay-units api render replay-cli track rig-file
+         field-mapping rig-scene calibrate-cli render-sequence-decode replay-rig4-field
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter)
   ninja -C build-asan -j"$jobs" tests/hardening/test_hardening tests/hardening/test_hardening_cli \
     tests/hardening/test_tracker_threads tests/calibration/test_rig_file \
+    tests/field/test_field_mapping tests/calibration/test_rig_scene tests/calibration/test_calibrate_cli \
+    tools/calibrate/mrt-calibrate tests/render/test_render_decode \
     tools/replay/mrt-replay tools/mrt-render tests/decode/test_decode tests/replay/test_replay_units \
     tests/api/test_api tests/render/test_render tests/replay/test_replay_cli \
     tests/fuzz/fuzz_pgm_corpus tests/fuzz/fuzz_truth_corpus tests/fuzz/fuzz_replay_options_corpus \
