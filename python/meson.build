@@ -20,7 +20,7 @@ numpy_dep = declare_dependency(compile_args : ['-I' + numpy_include])
 extension_map = meson.current_source_dir() / 'src' / 'extension.map'
 py.extension_module('_mrt',
   files('src/module.c', 'src/error.c', 'src/params.c', 'src/records.c', 'src/frame_view.c',
-        'src/context.c', 'src/tracker.c'),
+        'src/context.c', 'src/tracker.c', 'src/rig.c'),
   # mrt_core_dep: mrt_core (with mrt_base), the public headers, OpenCL and
   # the decoder: whatever libmrt.so is linked from.
   dependencies : [py.dependency(), numpy_dep, mrt_core_dep, threads],
@@ -32,4 +32,4 @@ py.extension_module('_mrt',
   # pyproject installs this tag only (libmrt.so, mrt.h and mrt.pc stay out of the wheel).
   install_tag : 'python-runtime',
   subdir : 'mrt')
-py.install_sources(files('mrt/__init__.py'), subdir : 'mrt')
+py.install_sources(files('mrt/__init__.py', 'mrt/rig_file.py'), subdir : 'mrt')

@@ -44,6 +44,8 @@ _mrt._set_dtypes(POSE_DTYPE, REJECTION_DTYPE)
 #: mrt_reject_reason names by value: REJECT_REASONS[rejection["reason"]].
 REJECT_REASONS = tuple(_mrt.reject_reasons())
 
+from .rig_file import read_rig
+
 __version__ = version()
 __all__ = ["Tracker", "Context", "Error", "version", "default_params", "devices", "POSE_DTYPE", "REJECTION_DTYPE",
-           "REJECT_REASONS", "ID_UNKNOWN", "COLOR_RED", "COLOR_BLUE", "PIPELINE_DEPTH"]
+           "REJECT_REASONS", "read_rig", "ID_UNKNOWN", "COLOR_RED", "COLOR_BLUE", "PIPELINE_DEPTH"]

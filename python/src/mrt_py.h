@@ -81,6 +81,14 @@ void mrtpy_frame_view_release(mrtpy_frame_view *view);
 int mrtpy_staging_reserve(mrtpy_staging *staging, size_t size);
 void mrtpy_staging_free(mrtpy_staging *staging);
 
+/* rig.c: a rig calibration from a Python dict (the rig file's keys). */
+typedef struct mrtpy_rig {
+  mrt_rig_calibration rig; /* cameras points into cameras[] below */
+  mrt_camera_calibration cameras[MRT_MAX_CAMERAS];
+} mrtpy_rig;
+/* 0, or -1 with KeyError / TypeError / ValueError naming the member. */
+int mrtpy_rig_from_object(PyObject *obj, mrtpy_rig *out);
+
 /* context.c and tracker.c: the two handle types. */
 typedef struct mrtpy_context {
   PyObject_HEAD

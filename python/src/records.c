@@ -136,7 +136,8 @@ PyObject *mrtpy_frame_info_to_dict(const mrt_frame_info *info) {
       set_u32(d, "id_conflicts", info->id_conflicts) < 0 || set_double(d, "radius_px", info->radius_px) < 0 ||
       set_double(d, "radius_median_px", info->radius_median_px) < 0 ||
       set_u32(d, "ids_by_elimination", info->ids_by_elimination) < 0 ||
-      set_u32(d, "white_balanced_regions", info->white_balanced_regions) < 0)
+      set_u32(d, "white_balanced_regions", info->white_balanced_regions) < 0 ||
+      set_u32(d, "overlap_merged", info->overlap_merged) < 0)
     goto fail;
   PyObject *gains = Py_BuildValue("(ddd)", (double)info->white_balance_gains[0], (double)info->white_balance_gains[1],
                                   (double)info->white_balance_gains[2]);

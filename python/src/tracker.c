@@ -23,6 +23,10 @@ typedef struct tracker_object {
   mrtpy_frame_view pending[MRT_PIPELINE_DEPTH];
   mrtpy_staging pending_staging[MRT_PIPELINE_DEPTH];
   int pending_head, pending_count;
+  /* The rig of set_calibration (0 cameras: none): each camera's image size,
+   * which track_cameras views its frames by. */
+  int camera_count;
+  int camera_width[MRT_MAX_CAMERAS], camera_height[MRT_MAX_CAMERAS];
 } tracker_object;
 
 /* Takes the tracker's lock; waits with the GIL released when another
@@ -285,6 +289,101 @@ done:
   return out;
 }
 
+static PyObject *tracker_set_calibration(tracker_object *self, PyObject *rig_object) {
+  if (check_ready(self) < 0) return NULL;
+  mrtpy_rig *rig = PyMem_RawMalloc(sizeof *rig);
+  if (!rig) return PyErr_NoMemory();
+  if (mrtpy_rig_from_object(rig_object, rig) < 0) {
+    PyMem_RawFree(rig);
+    return NULL;
+  }
+  lock_tracker(self);
+  mrt_status s;
+  Py_BEGIN_ALLOW_THREADS
+  s = mrt_tracker_set_calibration(self->handle, &rig->rig);
+  Py_END_ALLOW_THREADS
+  if (s == MRT_SUCCESS) {
+    self->camera_count = (int)rig->rig.camera_count;
+    for (int i = 0; i < self->camera_count; ++i) {
+      self->camera_width[i] = rig->cameras[i].image_width;
+      self->camera_height[i] = rig->cameras[i].image_height;
+    }
+  }
+  unlock_tracker(self);
+  PyMem_RawFree(rig);
+  if (s != MRT_SUCCESS) return mrtpy_raise_status(s);
+  Py_RETURN_NONE;
+}
+
+/* The row stride a camera's frame is read with in place: a 2-D array's own
+ * when its rows are contiguous (a view into a larger buffer goes without a
+ * copy), else the image width (other layouts are copied). */
+static size_t own_stride(PyObject *frame, int width) {
+  if (!PyArray_Check(frame) || PyArray_NDIM((PyArrayObject *)frame) != 2 ||
+      PyArray_STRIDE((PyArrayObject *)frame, 1) != 1)
+    return (size_t)width;
+  const npy_intp row = PyArray_STRIDE((PyArrayObject *)frame, 0);
+  return row >= width ? (size_t)row : (size_t)width;
+}
+
+static PyObject *tracker_track_cameras(tracker_object *self, PyObject *frames) {
+  if (check_ready(self) < 0) return NULL;
+  if (self->camera_count == 0)
+    return mrtpy_raise_message(MRT_INVALID_VALUE, "track_cameras: the tracker has no rig (call set_calibration first)");
+  PyObject *seq = PySequence_Fast(frames, "frames must be a sequence of arrays, one per camera of the rig");
+  if (!seq) return NULL;
+  const int n = self->camera_count;
+  if (PySequence_Fast_GET_SIZE(seq) != n) {
+    PyErr_Format(PyExc_TypeError, "frames holds %zd frames, the rig has %d cameras", PySequence_Fast_GET_SIZE(seq), n);
+    Py_DECREF(seq);
+    return NULL;
+  }
+  lock_tracker(self);
+  mrtpy_frame_view views[MRT_MAX_CAMERAS];
+  memset(views, 0, sizeof views);
+  size_t strides[MRT_MAX_CAMERAS], offsets[MRT_MAX_CAMERAS], total = 0;
+  for (int i = 0; i < n; ++i) {
+    strides[i] = own_stride(PySequence_Fast_GET_ITEM(seq, i), self->camera_width[i]);
+    offsets[i] = total;
+    /* Room for a copy at that stride: staging must not grow (and move) once
+     * an earlier frame's view points into it. */
+    total += strides[i] * (size_t)self->camera_height[i];
+  }
+  PyObject *out = NULL;
+  if (mrtpy_staging_reserve(&self->staging, total) < 0) goto done;
+  for (int i = 0; i < n; ++i) {
+    char what[24];
+    PyOS_snprintf(what, sizeof what, "frames[%d]", i);
+    if (mrtpy_frame_view_acquire(PySequence_Fast_GET_ITEM(seq, i), self->camera_height[i], self->camera_width[i],
+                                 strides[i], what, &self->staging, offsets[i], &views[i]) < 0)
+      goto done;
+  }
+  {
+    const uint8_t *ptrs[MRT_MAX_CAMERAS];
+    size_t sizes[MRT_MAX_CAMERAS], view_strides[MRT_MAX_CAMERAS];
+    for (int i = 0; i < n; ++i) {
+      ptrs[i] = views[i].bytes;
+      sizes[i] = views[i].size;
+      view_strides[i] = views[i].stride;
+    }
+    mrt_frame_info info;
+    memset(&info, 0, sizeof info);
+    size_t count = 0;
+    mrt_status s;
+    Py_BEGIN_ALLOW_THREADS
+    for (int i = 0; i < n; ++i) mrtpy_frame_view_fill(&views[i]);
+    s = mrt_track_cameras(self->handle, ptrs, view_strides, sizes, (size_t)n, self->poses, self->pose_capacity, &count,
+                          &info);
+    Py_END_ALLOW_THREADS
+    out = finish_call(self, s, count, &info);
+  }
+done:
+  for (int i = 0; i < n; ++i) mrtpy_frame_view_release(&views[i]);
+  unlock_tracker(self);
+  Py_DECREF(seq);
+  return out;
+}
+
 static PyObject *tracker_rejections(tracker_object *self, PyObject *unused) {
   (void)unused;
   if (check_ready(self) < 0) return NULL;
@@ -388,6 +487,15 @@ static PyMethodDef tracker_methods[] = {
      "collect() -> poses\n\nThe oldest submitted frame's poses, as track() gives them (frame_info,\n"
      "timings and rejections() are then that frame's); MRT_PIPELINE_EMPTY with nothing in flight.\n"
      "Keep the next frame submitted while collecting this one: the device works on it meanwhile."},
+    {"set_calibration", (PyCFunction)tracker_set_calibration, METH_O,
+     "set_calibration(rig)\n\nGives the tracker a calibrated rig (mrt_tracker_set_calibration): a dict with the\n"
+     "rig file's keys (marker_height_mm, marker_radius_mm, cameras: a list of dicts with id,\n"
+     "image_width, image_height, camera_matrix (3 x 3), distortion_coefficients (4, 5 or 8), rvec,\n"
+     "tvec), as mrt.read_rig(path) reads docs/calibration.md's file. Replaces an earlier rig."},
+    {"track_cameras", (PyCFunction)tracker_track_cameras, METH_O,
+     "track_cameras([frame0, frame1, ...]) -> poses\n\nTracks one frame per camera of the rig (mrt_track_cameras),\n"
+     "each a 2-D uint8 array of its calibration's (image_height, image_width): poses with field_x,\n"
+     "field_y (mm), field_heading, camera and camera_mask, a robot in an overlap once."},
     {"rejections", (PyCFunction)tracker_rejections, METH_NOARGS,
      "rejections() -> array of mrt.REJECTION_DTYPE: the clusters the last call rejected, with\n"
      "their reason (an index into mrt.REJECT_REASONS)."},
