@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       break;
     case mrt::replay::ParseOutcome::kRun: {
       if (r.options.inputs.empty()) std::abort();
-      mrt_params p = r.options.params;
+      mrt_params p = r.options.tracker.params;
       p.width = 1024;
       p.height = 1024;
       std::string why;

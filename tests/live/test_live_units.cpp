@@ -1,6 +1,8 @@
 // mrt-live's parts that need no camera: the command line and frame matching.
 #include <catch2/catch.hpp>
 
+#include <sstream>
+
 #include "camera_limits.hpp"
 #include "frame_matcher.hpp"
 #include "live_options.hpp"
@@ -12,15 +14,15 @@ TEST_CASE("live options: defaults, layouts and camera settings", "[live]") {
   REQUIRE(r.outcome == ParseOutcome::kRun);
   CHECK(r.options.columns == 2);
   CHECK(r.options.rows == 2);
-  CHECK(r.options.params.bayer == MRT_BAYER_GRBG);
+  CHECK(r.options.tracker.params.bayer == MRT_BAYER_GRBG);
   CHECK(r.options.camera.packet_resend);
 
   r = parse_live_options({"--pixel-format", "BayerRG8", "--frequency=30", "--packet-size", "8192",
                           "--gv-packet-resend", "never", "--radius", "9", "cam"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
   CHECK(r.options.columns == 1);  // one camera is the whole arena
-  CHECK(r.options.params.bayer == MRT_BAYER_RGGB);
-  CHECK(r.options.params.radius_px == 9.0f);
+  CHECK(r.options.tracker.params.bayer == MRT_BAYER_RGGB);
+  CHECK(r.options.tracker.params.radius_px == 9.0f);
   CHECK(r.options.camera.frequency == 30.0);
   CHECK(r.options.camera.packet_size == 8192);
   CHECK_FALSE(r.options.camera.packet_resend);
@@ -28,13 +30,13 @@ TEST_CASE("live options: defaults, layouts and camera settings", "[live]") {
   // The radius range, and 0 = estimate, as in mrt-replay.
   r = parse_live_options({"--radius", "0", "--radius-min", "10", "--radius-max=20", "cam"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
-  CHECK(r.options.params.radius_px == 0.0f);
-  CHECK(r.options.params.radius_min_px == 10.0f);
-  CHECK(r.options.params.radius_max_px == 20.0f);
+  CHECK(r.options.tracker.params.radius_px == 0.0f);
+  CHECK(r.options.tracker.params.radius_min_px == 10.0f);
+  CHECK(r.options.tracker.params.radius_max_px == 20.0f);
 
   r = parse_live_options({"--pixel-format", "BayerRG8", "--bayer", "BGGR", "cam"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
-  CHECK(r.options.params.bayer == MRT_BAYER_BGGR);  // an explicit --bayer wins
+  CHECK(r.options.tracker.params.bayer == MRT_BAYER_BGGR);  // an explicit --bayer wins
 
   CHECK_FALSE(r.options.track);
   r = parse_live_options({"--track", "cam"});
@@ -239,4 +241,77 @@ TEST_CASE("frame matcher: a camera's used frame is never the partner, its next o
   REQUIRE(m);
   CHECK(m->picks[0].slot == 1);
   CHECK(m->reference_ns == 128 * 1000000ULL);
+}
+
+TEST_CASE("live options: every number's range is checked, printed in the error and in --help", "[live]") {
+  struct Case {
+    const char* option;
+    const char* lowest;
+    const char* below;
+    const char* highest;
+    const char* above;
+    const char* range;
+  } cases[] = {
+      {"--width", "2", "1", "65536", "65537", "2..65536"},
+      {"--height", "2", "0", "65536", "65538", "2..65536"},
+      {"--x-offset", "0", "-2", "65536", "65538", "0..65536"},
+      {"--y-offset", "0", "-2", "65536", "65538", "0..65536"},
+      {"--frequency", "0.1", "0.09", "10000", "10000.5", "0.1..10000"},
+      {"--exposure", "1", "0.5", "100000000", "1e9", "1..100000000"},
+      {"--gain", "0", "-1", "1000", "1001", "0..1000"},
+      {"--gv-packet-size", "576", "575", "65535", "65536", "576..65535"},
+      {"--packet-size", "576", "575", "65535", "65536", "576..65535"},
+      {"--gv-packet-delay", "0", "-1", "1000000000", "1000000001", "0..1000000000"},
+      {"--gv-socket-buffer-size", "65536", "65535", "1073741824", "1073741825", "65536..1073741824"},
+      {"--buffers", "4", "3", "1024", "1025", "4..1024"},
+      {"--tolerance", "0", "-0.1", "10000", "10001", "0..10000"},
+      {"--lost-after", "0.1", "0.05", "3600", "3601", "0.1..3600"},
+      {"--duration", "0.1", "0", "10000000", "1e8", "0.1..10000000"},
+      {"--sobel-threshold", "1", "0", "255", "256", "1..255"},
+      {"--threads", "0", "-1", "256", "257", "0..256"},
+  };
+  const std::string h = live_help_text();
+  for (const Case& c : cases) {
+    INFO(c.option);
+    for (const char* fine : {c.lowest, c.highest}) {
+      // --frequency needs no trigger; the ends of each range are in it.
+      ParseResult r = parse_live_options({c.option, fine, "cam"});
+      CHECK(r.outcome == ParseOutcome::kRun);
+    }
+    for (const char* bad : {c.below, c.above}) {
+      ParseResult r = parse_live_options({c.option, bad, "cam"});
+      REQUIRE(r.outcome == ParseOutcome::kError);
+      CHECK_THAT(r.error, Catch::StartsWith(std::string(c.option) + " '" + bad + "': expects") &&
+                              Catch::Contains(c.range));
+    }
+    CHECK_THAT(h, Catch::Contains(c.range));
+  }
+  // One line per option and none wider than a terminal.
+  std::istringstream lines(h);
+  for (std::string line; std::getline(lines, line);) {
+    INFO(line);
+    CHECK(line.size() <= 80);
+  }
+}
+
+TEST_CASE("live options: the tracker options are mrt-replay's, white balance included", "[live]") {
+  ParseResult r = parse_live_options({"--no-white-balance", "--white-balance-grid", "3x1", "--colors", "red,blue",
+                                      "--detector", "cht", "--votes", "32", "--no-downscale", "--repeated-ids",
+                                      "--device", "pocl", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kRun);
+  const mrt_params& p = r.options.tracker.params;
+  CHECK(p.white_balance == 0);
+  CHECK(p.white_balance_cols == 3);
+  CHECK(p.num_colors == 2);
+  CHECK(p.detector == MRT_DETECTOR_CHT);
+  CHECK(p.votes == 32);
+  CHECK(p.downscale == 0);
+  CHECK(p.unique_ids == 0);
+  CHECK(r.options.tracker.device == "pocl");
+  CHECK_FALSE(r.options.tracker.bayer_given);
+  r = parse_live_options({"--votes", "24", "cam"});
+  REQUIRE(r.outcome == ParseOutcome::kError);
+  CHECK(r.error == "--votes '24': expects 16 or 32");
+  CHECK(parse_live_options({"--version", "cam"}).outcome == ParseOutcome::kVersion);
+  CHECK(parse_live_options({"--", "-odd-name"}).options.cameras == std::vector<std::string>{"-odd-name"});
 }

@@ -1,6 +1,6 @@
 # mrt-replay: unit tests of its parts, and end-to-end runs of the binary.
 test_replay_units = executable('test_replay_units',
-  files('test_replay_options.cpp', 'test_frame_sources.cpp', 'test_writers.cpp',
+  files('test_replay_options.cpp', 'test_option_table.cpp', 'test_frame_sources.cpp', 'test_writers.cpp',
         'test_progress.cpp', 'test_tracking_summary.cpp', 'test_capture_times.cpp'),
   dependencies : [catch_dep, replay_dep, tools_common_dep, opencv, json, threads],
   override_options : test_build_options)

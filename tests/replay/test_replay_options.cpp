@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <sstream>
+
 #include "replay_options.hpp"
 
 using namespace mrt::replay;
@@ -14,17 +16,17 @@ TEST_CASE("no options keeps the library defaults", "[replay][options]") {
   mrt_params d;
   mrt_params_default(&d);
   CHECK(r.options.inputs == std::vector<std::string>{"frames/"});
-  CHECK(r.options.params.radius_px == d.radius_px);
-  CHECK(r.options.params.bayer == d.bayer);
-  CHECK(r.options.params.num_colors == d.num_colors);
-  CHECK(r.options.params.detector == d.detector);
-  CHECK(r.options.params.votes == d.votes);
-  CHECK(r.options.params.downscale == d.downscale);
-  CHECK(r.options.params.sobel_threshold == d.sobel_threshold);
-  CHECK(r.options.params.decode_threads == d.decode_threads);
-  CHECK(r.options.params.radius_min_px == d.radius_min_px);
-  CHECK(r.options.params.radius_max_px == d.radius_max_px);
-  CHECK(r.options.device.empty());
+  CHECK(r.options.tracker.params.radius_px == d.radius_px);
+  CHECK(r.options.tracker.params.bayer == d.bayer);
+  CHECK(r.options.tracker.params.num_colors == d.num_colors);
+  CHECK(r.options.tracker.params.detector == d.detector);
+  CHECK(r.options.tracker.params.votes == d.votes);
+  CHECK(r.options.tracker.params.downscale == d.downscale);
+  CHECK(r.options.tracker.params.sobel_threshold == d.sobel_threshold);
+  CHECK(r.options.tracker.params.decode_threads == d.decode_threads);
+  CHECK(r.options.tracker.params.radius_min_px == d.radius_min_px);
+  CHECK(r.options.tracker.params.radius_max_px == d.radius_max_px);
+  CHECK(r.options.tracker.device.empty());
   CHECK(r.options.output.empty());
   CHECK_FALSE(r.options.explain);
   CHECK_FALSE(r.options.csv);
@@ -38,7 +40,7 @@ TEST_CASE("every tracker option reaches mrt_params", "[replay][options]") {
                          "--sobel-threshold", "40", "--threads", "3", "--repeated-ids", "--no-white-balance",
                          "--white-balance-grid", "3x1", "in"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
-  const mrt_params& p = r.options.params;
+  const mrt_params& p = r.options.tracker.params;
   CHECK(p.radius_px == 17.0f);
   CHECK(p.bayer == MRT_BAYER_RGGB);
   CHECK(p.num_colors == 2);
@@ -51,35 +53,35 @@ TEST_CASE("every tracker option reaches mrt_params", "[replay][options]") {
   CHECK(p.white_balance == 0);
   CHECK(p.white_balance_cols == 3);
   CHECK(p.white_balance_rows == 1);
-  CHECK(r.options.device == "pocl");
-  CHECK(parse({"in"}).options.params.white_balance == 1);
+  CHECK(r.options.tracker.device == "pocl");
+  CHECK(parse({"in"}).options.tracker.params.white_balance == 1);
   for (const char* bad : {"2", "0x2", "2x17", "axb", "2x"}) {
     INFO(bad);
     const ParseResult e = parse({"--white-balance-grid", bad, "in"});
     CHECK(e.outcome == ParseOutcome::kError);
     CHECK_THAT(e.error, Catch::Contains("--white-balance-grid") && Catch::Contains("COLSxROWS"));
   }
-  CHECK(parse({"in"}).options.params.unique_ids == 1);
+  CHECK(parse({"in"}).options.tracker.params.unique_ids == 1);
 }
 
 TEST_CASE("the radius options: a range, and 0 for the library's choice", "[replay][options]") {
   ParseResult r = parse({"--radius", "15", "--radius-min", "11.5", "--radius-max=19", "in"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
-  CHECK(r.options.params.radius_px == 15.0f);
-  CHECK(r.options.params.radius_min_px == 11.5f);
-  CHECK(r.options.params.radius_max_px == 19.0f);
+  CHECK(r.options.tracker.params.radius_px == 15.0f);
+  CHECK(r.options.tracker.params.radius_min_px == 11.5f);
+  CHECK(r.options.tracker.params.radius_max_px == 19.0f);
 
   // 0 = estimate the radius from the frames; 0 = the default range around it.
   r = parse({"--radius", "0", "--radius-min", "0", "--radius-max", "0", "in"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
-  CHECK(r.options.params.radius_px == 0.0f);
-  CHECK(r.options.params.radius_min_px == 0.0f);
-  CHECK(r.options.params.radius_max_px == 0.0f);
+  CHECK(r.options.tracker.params.radius_px == 0.0f);
+  CHECK(r.options.tracker.params.radius_min_px == 0.0f);
+  CHECK(r.options.tracker.params.radius_max_px == 0.0f);
 
   // An estimated radius may be bounded from one side only.
   r = parse({"--radius", "0", "--radius-max", "30", "in"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
-  CHECK(r.options.params.radius_max_px == 30.0f);
+  CHECK(r.options.tracker.params.radius_max_px == 30.0f);
 }
 
 TEST_CASE("--explain draws on the overlay", "[replay][options]") {
@@ -211,4 +213,18 @@ TEST_CASE("help lists the library defaults", "[replay][options]") {
                           "--no-downscale", "--repeated-ids", "--no-white-balance", "--white-balance-grid", "--device", "--sobel-threshold", "--threads", "--inflight", "--tiles",
                           "--output", "--csv", "--overlay", "--truth", "--truth-json", "--quiet"})
     CHECK_THAT(h, Catch::Contains(opt));
+}
+
+TEST_CASE("help prints each number's range from its check, within 80 columns", "[replay][options]") {
+  const std::string h = replay_help_text();
+  CHECK_THAT(h, Catch::Contains("--inflight K          frames tracked at once (1..8)"));
+  CHECK_THAT(h, Catch::Contains("--fps F               the frames' rate, > 0 and <= 100000"));
+  CHECK_THAT(h, Catch::Contains("--sobel-threshold N   edge threshold 1..255"));
+  CHECK_THAT(h, Catch::Contains("--white-balance-grid CxR") && Catch::Contains("1..16 each"));
+  CHECK_THAT(h, Catch::Contains("-h, --help, --version"));
+  std::istringstream lines(h);
+  for (std::string line; std::getline(lines, line);) {
+    INFO(line);
+    CHECK(line.size() <= 80);
+  }
 }

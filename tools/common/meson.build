@@ -15,3 +15,9 @@ mrt_rig_file = static_library('mrt_rig_file', files('rig_file.cpp', 'camera_geom
 rig_file_dep = declare_dependency(link_with : [mrt_rig_file, mrt_tools_common],
   include_directories : include_directories('.', '..'),
   dependencies : [opencv])
+# The tracker options every tool that runs libmrt takes (mrt-replay,
+# mrt-live): their own library, as they call libmrt for its defaults.
+mrt_tracker_options = static_library('mrt_tracker_options', files('tracker_options.cpp'),
+  dependencies : [mrt_dep, tools_common_dep])
+tracker_options_dep = declare_dependency(link_with : mrt_tracker_options,
+  dependencies : [mrt_dep, tools_common_dep])

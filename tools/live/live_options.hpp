@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "mrt/mrt.h"
+#include "option_table.hpp"
+#include "tracker_options.hpp"
 #if MRT_LIVE_PUBLISH
 #include "publish_options.hpp"
 #endif
@@ -47,8 +49,7 @@ struct LiveOptions {
   std::string record_dir;
   std::string calibration;           // --calibration RIG: cameras in the rig's order, field poses
   std::string output;                // "" = stdout
-  mrt_params params{};               // tracker options, parsed by mrt-replay's parser
-  std::string device;
+  tools::TrackerOptions tracker;     // mrt_params and --device, as mrt-replay takes them
   bool quiet = false;                // no status lines
   bool track = false;                // --track: the filter's tracks on every line, timed by capture
   mrt_filter_params filter{};        // mrt_filter_params_default() (--track)
@@ -57,7 +58,7 @@ struct LiveOptions {
 #endif
 };
 
-enum class ParseOutcome { kRun, kHelp, kVersion, kError };
+using ParseOutcome = tools::ParseOutcome;
 
 struct ParseResult {
   ParseOutcome outcome = ParseOutcome::kError;

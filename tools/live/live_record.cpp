@@ -41,7 +41,7 @@ bool SessionRecorder::open(const LiveOptions& o, int tile_width, int tile_height
       return false;
     }
   }
-  const char* bayer = mrt_bayer_name(o.params.bayer);
+  const char* bayer = mrt_bayer_name(o.tracker.params.bayer);
   replay_command_ = "mrt-replay --bayer " + std::string(bayer ? bayer : "GRBG");
   // The radius options as given, so the replay looks for the same rings.
   auto radius_option = [&](const char* name, float value) {
@@ -49,10 +49,10 @@ bool SessionRecorder::open(const LiveOptions& o, int tile_width, int tile_height
     std::snprintf(b, sizeof b, "%g", static_cast<double>(value));
     replay_command_ += std::string(" ") + name + " " + b;
   };
-  radius_option("--radius", o.params.radius_px);
-  if (o.params.radius_min_px > 0) radius_option("--radius-min", o.params.radius_min_px);
-  if (o.params.radius_max_px > 0) radius_option("--radius-max", o.params.radius_max_px);
-  if (!o.params.unique_ids) replay_command_ += " --repeated-ids";
+  radius_option("--radius", o.tracker.params.radius_px);
+  if (o.tracker.params.radius_min_px > 0) radius_option("--radius-min", o.tracker.params.radius_min_px);
+  if (o.tracker.params.radius_max_px > 0) radius_option("--radius-max", o.tracker.params.radius_max_px);
+  if (!o.tracker.params.unique_ids) replay_command_ += " --repeated-ids";
   if (tiles) replay_command_ += " --tiles";
   for (const auto& f : folders_) replay_command_ += " " + (fs::path(dir_) / f).string();
 
@@ -60,7 +60,7 @@ bool SessionRecorder::open(const LiveOptions& o, int tile_width, int tile_height
                             {"layout", std::to_string(o.columns) + "x" + std::to_string(o.rows)},
                             {"pixel_format", o.camera.pixel_format},
                             {"bayer", bayer ? bayer : "GRBG"},
-                            {"radius_px", o.params.radius_px},
+                            {"radius_px", o.tracker.params.radius_px},
                             {"tile_width", tile_width},
                             {"tile_height", tile_height},
                             {"replay", replay_command_}};

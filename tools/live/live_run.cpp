@@ -121,7 +121,7 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     mrt::tools::rig_for_api(rig_file, rig);
   }
   ArenaTracker tracker;
-  if (!tracker.open(o.device, o.params, o.columns, o.rows, tw, th, o.calibration.empty() ? nullptr : &rig.rig,
+  if (!tracker.open(o.tracker.device, o.tracker.params, o.columns, o.rows, tw, th, o.calibration.empty() ? nullptr : &rig.rig,
                     error))
     return fail(error);
   say(std::string("mrt-live: tracking ") + std::to_string(tracker.arena_width()) + "x" +

@@ -65,4 +65,10 @@ std::string publish_help_text() {
          "                        robots_blue, robot_id = marker ID mod 64.\n";
 }
 
+const std::vector<std::string>& publish_option_names() {
+  static const std::vector<std::string> names = {"--publish", "--publish-scale", "--publish-origin",
+                                                 "--publish-camera-id", "--publish-tracked"};
+  return names;
+}
+
 }  // namespace mrt::publish

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ssl_publisher.hpp"
 
@@ -25,5 +26,8 @@ std::string apply_publish_option(const std::string& name, const std::string& val
 
 // Help lines for the options, indented like the tools' other options.
 std::string publish_help_text();
+
+// Every --publish* name that is_publish_option takes, for a tool's option table.
+const std::vector<std::string>& publish_option_names();
 
 }  // namespace mrt::publish

@@ -8,12 +8,12 @@ mrt_replay_lib = static_library('mrt_replay',
         'overlay_writer.cpp', 'progress.cpp', 'truth_scoring.cpp', 'tracking_tally.cpp',
         'likely_cause.cpp', 'track_stage.cpp', 'capture_times.cpp', 'replay_run.cpp'),
   cpp_args : replay_publish_args,
-  dependencies : [mrt_dep, tools_common_dep, rig_file_dep, opencv, threads] + replay_publish_deps)
+  dependencies : [mrt_dep, tools_common_dep, tracker_options_dep, rig_file_dep, opencv, threads] + replay_publish_deps)
 # The define travels with the dependency: ReplayOptions' layout depends on it.
 replay_dep = declare_dependency(link_with : mrt_replay_lib,
   compile_args : replay_publish_args,
   include_directories : include_directories('.'),
-  dependencies : [mrt_dep, tools_common_dep, rig_file_dep, opencv, threads] + replay_publish_deps)
+  dependencies : [mrt_dep, tools_common_dep, tracker_options_dep, rig_file_dep, opencv, threads] + replay_publish_deps)
 
 mrt_replay_exe = executable('mrt-replay', files('mrt_replay.cpp'),
   dependencies : [replay_dep, mrt_dep, tools_common_dep, opencv, threads],

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "mrt/mrt.h"
+#include "option_table.hpp"
+#include "tracker_options.hpp"
 #if MRT_REPLAY_PUBLISH
 #include "publish_options.hpp"
 #endif
@@ -20,8 +22,7 @@ struct ReplayOptions {
   std::vector<std::string> inputs;
   bool tiles = false;   // four per-camera inputs, tiled 2 x 2 (one per rig camera with calibration)
   std::string calibration;  // --calibration: the rig file; poses mapped to the field
-  mrt_params params{};  // mrt_params_default() plus the tracker options given
-  std::string device;   // "" = MRT_DEVICE or the library's choice
+  tools::TrackerOptions tracker;  // mrt_params and --device, as mrt-live takes them
   int inflight = 2;     // frames tracked at once, one tracker each
   std::string output;   // "" = stdout
   bool csv = false;
@@ -39,7 +40,7 @@ struct ReplayOptions {
 #endif
 };
 
-enum class ParseOutcome { kRun, kHelp, kVersion, kError };
+using ParseOutcome = tools::ParseOutcome;
 
 struct ParseResult {
   ParseOutcome outcome = ParseOutcome::kError;

@@ -301,7 +301,7 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   }
   if (!options.overlay.empty()) {
     out.overlay = std::make_unique<OverlayWriter>();
-    if (!out.overlay->open(options.overlay, options.params.bayer, options.params.radius_px,
+    if (!out.overlay->open(options.overlay, options.tracker.params.bayer, options.tracker.params.radius_px,
                            options.overlay_crop, options.explain, error))
       return fail(error);
   }
@@ -332,11 +332,11 @@ int run_replay(const ReplayOptions& options, FILE* err) {
 
   // The context (kernel build) is made while the reader fetches frame 0.
   TrackerHandles h;
-  const char* spec = options.device.empty() ? nullptr : options.device.c_str();
+  const char* spec = options.tracker.device.empty() ? nullptr : options.tracker.device.c_str();
   mrt_status s = mrt_context_create(spec, &h.context);
   if (s != MRT_SUCCESS)
     return fail(mrt_error("cannot open OpenCL device '" +
-                              (options.device.empty() ? std::string("default") : options.device) +
+                              (options.tracker.device.empty() ? std::string("default") : options.tracker.device) +
                               "'",
                           s));
 
@@ -344,7 +344,7 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   if (!first) return fail("the input holds no frames");
   if (!first->error.empty()) return fail(first->error);
 
-  mrt_params params = options.params;
+  mrt_params params = options.tracker.params;
   // --calibration: each tracker tracks every camera's frame through the rig
   // (the frame size below only makes the tracker; the cameras' come from the rig).
   tools::RigCalibration rig_file;
@@ -437,7 +437,7 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   out.progress->finish();
   if (!options.quiet) {
     std::string summary = format_tally(out.tally);
-    if (const std::string cause = likely_cause(out.tally, options.params); !cause.empty())
+    if (const std::string cause = likely_cause(out.tally, options.tracker.params); !cause.empty())
       summary += cause + "\n";
     std::fputs(summary.c_str(), err);
   }
