@@ -73,6 +73,232 @@ nlohmann::json camera_meta(const std::vector<const TileFrame*>& used) {
   return cams;
 }
 
+using Cameras = std::vector<std::unique_ptr<CameraChannel>>;
+
+// Set-up: every camera streaming, all with one region size.
+bool start_cameras(const LiveOptions& o, Cameras& cams, std::string& error) {
+  for (size_t c = 0; c < cams.size(); ++c) {
+    if (!cams[c]->start(error)) return false;
+    say("mrt-live: camera " + std::to_string(c) + ": " + cams[c]->description() + " (" + o.cameras[c] + "), " +
+        std::to_string(cams[c]->width()) + "x" + std::to_string(cams[c]->height()) + " " + o.camera.pixel_format);
+    if (cams[c]->width() != cams[0]->width() || cams[c]->height() != cams[0]->height()) {
+      error = "camera " + std::to_string(c) + " gives " + std::to_string(cams[c]->width()) + "x" +
+              std::to_string(cams[c]->height()) + " frames, camera 0 " + std::to_string(cams[0]->width()) + "x" +
+              std::to_string(cams[0]->height()) + "; every camera needs the same region (--width, --height)";
+      return false;
+    }
+  }
+  return true;
+}
+
+// Set-up, --calibration: the cameras are the rig's, in its order, each its
+// own view at the size it was calibrated at.
+bool read_rig(const LiveOptions& o, const Cameras& cams, mrt::tools::RigCalibration& rig_file,
+              mrt::tools::RigForApi& rig, std::string& error) {
+  if (!mrt::tools::read_rig_file(o.calibration, rig_file, error)) return false;
+  if (rig_file.cameras.size() != cams.size()) {
+    error = o.calibration + " has " + std::to_string(rig_file.cameras.size()) + " cameras but " +
+            std::to_string(cams.size()) + " were given (one per rig camera, in its order)";
+    return false;
+  }
+  for (size_t c = 0; c < cams.size(); ++c) {
+    const auto& rc = rig_file.cameras[c];
+    if (rc.image_width != cams[c]->width() || rc.image_height != cams[c]->height()) {
+      error = "camera " + std::to_string(c) + " gives " + std::to_string(cams[c]->width()) + "x" +
+              std::to_string(cams[c]->height()) + " frames but " + o.calibration + " calibrated it at " +
+              std::to_string(rc.image_width) + "x" + std::to_string(rc.image_height);
+      return false;
+    }
+  }
+  mrt::tools::rig_for_api(rig_file, rig);
+  return true;
+}
+
+// Set-up: the tracker for tw x th tiles, its kernels built on a black frame.
+bool open_tracker(const LiveOptions& o, int tw, int th, const mrt::tools::RigForApi* rig, ArenaTracker& tracker,
+                  std::string& error) {
+  if (!tracker.open(o.tracker.device, o.tracker.params, o.columns, o.rows, tw, th, rig ? &rig->rig : nullptr, error))
+    return false;
+  say(std::string("mrt-live: tracking ") + std::to_string(tracker.arena_width()) + "x" +
+      std::to_string(tracker.arena_height()) + " arena frames on " + tracker.device_name());
+  // OpenCL runtimes (PoCL) may compile kernels at their first launch: a
+  // black frame takes that hit now, not the first camera frames.
+  const std::vector<uint8_t> zeros(static_cast<size_t>(tw) * th, 0);
+  std::vector<const uint8_t*> tiles(o.cameras.size(), zeros.data());
+  std::vector<mrt_pose> none;
+  mrt_frame_info info{};
+  mrt_timings timings{};
+  return tracker.track(tiles, none, info, timings, error);
+}
+
+// Set-up: the pose lines' file (--output), or stdout.
+bool open_output(const LiveOptions& o, FILE*& out, std::string& error) {
+  out = stdout;
+  if (o.output.empty()) return true;
+  out = std::fopen(o.output.c_str(), "wb");
+  if (out) return true;
+  error = o.output + ": cannot write: " + std::strerror(errno);
+  return false;
+}
+
+#if MRT_LIVE_PUBLISH
+// --publish and --publish-tracked: each arena frame's robots and tracks as
+// SSL packets, a send failure reported once per kind, not once per frame.
+struct LivePublishers {
+  std::unique_ptr<mrt::publish::SslPublisher> publisher;
+  std::unique_ptr<mrt::publish::DetectionSender> sender;  // after publisher: it holds a reference
+  mrt::publish::FieldMapping mapping;
+  // --publish-tracked: the tracks as TrackerWrapperPackets, one UUID per run.
+  std::unique_ptr<mrt::publish::SslPublisher> tracked_publisher;
+  const std::string tracked_uuid = mrt::publish::random_uuid();
+  std::string last_error;
+
+  bool open(const LiveOptions& o, const ArenaTracker& tracker, const mrt::tools::RigCalibration& rig_file,
+            std::string& error) {
+    mapping = o.publish.mapping;
+    if (!o.publish.origin_given) {
+      mapping.origin_x = tracker.arena_width() / 2.0;
+      mapping.origin_y = tracker.arena_height() / 2.0;
+    }
+    if (o.publish.target) {
+      publisher = std::make_unique<mrt::publish::SslPublisher>();
+      if (!publisher->open(*o.publish.target, error)) return false;
+      sender = std::make_unique<mrt::publish::DetectionSender>(*publisher, tracker.calibrated() ? &rig_file : nullptr);
+    }
+    if (o.publish.tracked_target) {
+      tracked_publisher = std::make_unique<mrt::publish::SslPublisher>();
+      if (!tracked_publisher->open(*o.publish.tracked_target, error)) return false;
+    }
+    return true;
+  }
+
+  // The frame's robots stamped with its newest tile's capture times (host
+  // clock for t_capture, which clients compare with t_sent), its tracks
+  // with the host capture time the filter used.
+  void send(const mrt::replay::FrameResult& result, unsigned camera_id, uint64_t capture_host_ns,
+            uint64_t capture_camera_ns) {
+    std::string error;
+    if (publisher) {
+      mrt::publish::DetectionFrame df;
+      df.frame_number = static_cast<uint32_t>(result.frame);
+      df.camera_id = camera_id;
+      df.robots = result.poses;
+      df.t_capture = static_cast<double>(capture_host_ns) * 1e-9;
+      df.t_capture_camera = static_cast<double>(capture_camera_ns) * 1e-9;
+      if (!sender->send(df, mapping, error)) report_once(error);
+    }
+    if (tracked_publisher) {
+      mrt::publish::TrackedFrameOut tf;
+      tf.frame_number = static_cast<uint32_t>(result.frame);
+      tf.timestamp = static_cast<double>(capture_host_ns) * 1e-9;
+      tf.tracks = result.tracks;
+      // Tracks of a calibrated rig are field mm already.
+      const mrt::publish::FieldMapping track_map =
+          result.tracks_in_field ? mrt::publish::FieldMapping::field_units() : mapping;
+      if (!tracked_publisher->send_bytes(mrt::publish::encode_tracker_packet(tf, track_map, tracked_uuid),
+                                         "frame " + std::to_string(result.frame), error))
+        report_once(error);
+    }
+  }
+
+ private:
+  void report_once(const std::string& error) {
+    if (error == last_error) return;
+    say("mrt-live: " + error);
+    last_error = error;
+  }
+};
+#endif
+
+// Per camera, which frames went into arena frames and which into none:
+// the timestamp and sequence number of its last frame used (0: none yet),
+// and the span of sequence numbers that arrived while the tracker worked
+// on the last arena frame.
+struct FrameAccounting {
+  std::vector<uint64_t> last_used, last_used_seq, busy_from, busy_to;
+
+  explicit FrameAccounting(size_t cameras)
+      : last_used(cameras, 0), last_used_seq(cameras, 0), busy_from(cameras, 0), busy_to(cameras, 0) {}
+
+  // The arena frame made of `used` (null: a black tile).
+  void count_match(const Match& match, const std::vector<const TileFrame*>& used, TrackerStats& stats) {
+    for (size_t c = 0; c < used.size(); ++c) {
+      if (!used[c]) {
+        ++stats.unmatched[c].left_out;
+        continue;
+      }
+      last_used[c] = match.picks[c].timestamp_ns;
+      ++stats.used[c];
+      // The frames of this camera between its last one used and this one
+      // went into no arena frame: those superseded while the tracker was
+      // busy, and those that found no partners in time. Frame s is
+      // superseded when s + 1 arrives: busy when that was in the tracker's
+      // last busy span (s itself may have come before it, while its round
+      // was still incomplete), unpaired when it was before, while the
+      // matcher waited for the other cameras.
+      const uint64_t seq = match.picks[c].seq;
+      UnmatchedFrames& u = stats.unmatched[c];
+      if (last_used_seq[c] == 0) {
+        u.edges += seq - 1;
+      } else if (seq > last_used_seq[c] + 1) {
+        const uint64_t skipped = seq - last_used_seq[c] - 1;
+        // Successors s + 1 of the skipped s run over last_used + 2 .. seq.
+        const uint64_t lo = std::max(last_used_seq[c] + 1, busy_from[c]);
+        const uint64_t hi = std::min(seq, busy_to[c]);
+        const uint64_t busy = std::min(skipped, hi > lo ? hi - lo : 0);
+        u.busy += busy;
+        u.unpaired += skipped - busy;
+      }
+      last_used_seq[c] = seq;
+    }
+  }
+  void tracking_starts(const Cameras& cams) {
+    for (size_t c = 0; c < cams.size(); ++c) busy_from[c] = cams[c]->latest_seq();
+  }
+  // Busy until here: tracking, recording, writing and sending the line.
+  void tracking_done(const Cameras& cams) {
+    for (size_t c = 0; c < cams.size(); ++c) busy_to[c] = cams[c]->latest_seq();
+  }
+  // At the end: frames after the last one used (or all, if none was) are edges.
+  void count_edges(const Cameras& cams, TrackerStats& stats) const {
+    for (size_t c = 0; c < cams.size(); ++c) {
+      const uint64_t latest = cams[c]->latest_seq();
+      stats.unmatched[c].edges += latest > last_used_seq[c] ? latest - last_used_seq[c] : 0;
+    }
+  }
+};
+
+// Reporting: the JSON line of an arena frame, mrt-replay's plus its
+// latency and where the frame came from.
+std::string pose_line(const mrt::replay::FrameResult& result, double latency_ms, uint64_t reference_ns,
+                      const nlohmann::json& cams_json) {
+  std::string text = mrt::replay::format_json_line(result);
+  text.resize(text.size() - 2);  // "}\n"
+  char lat[32];
+  std::snprintf(lat, sizeof lat, "%.3f", latency_ms);
+  text += ", \"latency_ms\": " + std::string(lat) + ", \"reference_ns\": " + std::to_string(reference_ns) +
+          ", \"cameras\": " + cams_json.dump() + "}\n";
+  return text;
+}
+
+// Teardown: the triggers and the cameras stopped, the frames they sent
+// after their last arena frame counted.
+void stop_session(SoftwareTrigger* trigger, Cameras& cams, const FrameAccounting& accounting, TrackerStats& stats) {
+  if (trigger) {
+    trigger->stop();
+    stats.trigger.rounds = trigger->rounds();
+    stats.trigger.late = trigger->late_rounds();
+  }
+  for (auto& c : cams) c->stop();
+  accounting.count_edges(cams, stats);
+}
+
+// Reporting: the session's summary on stderr, which the camera threads share.
+void print_summary(const std::string& summary) {
+  std::lock_guard<std::mutex> l(g_err_mutex);
+  std::fputs(summary.c_str(), stderr);
+}
+
 }  // namespace
 
 int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
@@ -91,51 +317,14 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
   } stop_all{cams};
 
   std::string error;
-  for (size_t c = 0; c < cams.size(); ++c) {
-    if (!cams[c]->start(error)) return fail(error);
-    say("mrt-live: camera " + std::to_string(c) + ": " + cams[c]->description() + " (" +
-        o.cameras[c] + "), " + std::to_string(cams[c]->width()) + "x" +
-        std::to_string(cams[c]->height()) + " " + o.camera.pixel_format);
-    if (cams[c]->width() != cams[0]->width() || cams[c]->height() != cams[0]->height())
-      return fail("camera " + std::to_string(c) + " gives " + std::to_string(cams[c]->width()) +
-                  "x" + std::to_string(cams[c]->height()) + " frames, camera 0 " +
-                  std::to_string(cams[0]->width()) + "x" + std::to_string(cams[0]->height()) +
-                  "; every camera needs the same region (--width, --height)");
-  }
+  if (!start_cameras(o, cams, error)) return fail(error);
   const int tw = cams[0]->width(), th = cams[0]->height();
-  // --calibration: the cameras are the rig's, in its order, each its own view.
+  // The rig outlives the tracker and the publisher that were given it.
   mrt::tools::RigCalibration rig_file;
   mrt::tools::RigForApi rig;
-  if (!o.calibration.empty()) {
-    if (!mrt::tools::read_rig_file(o.calibration, rig_file, error)) return fail(error);
-    if (rig_file.cameras.size() != cams.size())
-      return fail(o.calibration + " has " + std::to_string(rig_file.cameras.size()) + " cameras but " +
-                  std::to_string(cams.size()) + " were given (one per rig camera, in its order)");
-    for (size_t c = 0; c < cams.size(); ++c) {
-      const auto& rc = rig_file.cameras[c];
-      if (rc.image_width != cams[c]->width() || rc.image_height != cams[c]->height())
-        return fail("camera " + std::to_string(c) + " gives " + std::to_string(cams[c]->width()) + "x" +
-                    std::to_string(cams[c]->height()) + " frames but " + o.calibration + " calibrated it at " +
-                    std::to_string(rc.image_width) + "x" + std::to_string(rc.image_height));
-    }
-    mrt::tools::rig_for_api(rig_file, rig);
-  }
+  if (!o.calibration.empty() && !read_rig(o, cams, rig_file, rig, error)) return fail(error);
   ArenaTracker tracker;
-  if (!tracker.open(o.tracker.device, o.tracker.params, o.columns, o.rows, tw, th, o.calibration.empty() ? nullptr : &rig.rig,
-                    error))
-    return fail(error);
-  say(std::string("mrt-live: tracking ") + std::to_string(tracker.arena_width()) + "x" +
-      std::to_string(tracker.arena_height()) + " arena frames on " + tracker.device_name());
-  {
-    // OpenCL runtimes (PoCL) may compile kernels at their first launch: a
-    // black frame takes that hit now, not the first camera frames.
-    const std::vector<uint8_t> zeros(static_cast<size_t>(tw) * th, 0);
-    std::vector<const uint8_t*> tiles(cams.size(), zeros.data());
-    std::vector<mrt_pose> none;
-    mrt_frame_info info{};
-    mrt_timings timings{};
-    if (!tracker.track(tiles, none, info, timings, error)) return fail(error);
-  }
+  if (!open_tracker(o, tw, th, o.calibration.empty() ? nullptr : &rig, tracker, error)) return fail(error);
 
   std::unique_ptr<SessionRecorder> recorder;
   if (!o.record_dir.empty()) {
@@ -151,32 +340,11 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     if (!tracks->open(field ? mrt::tools::field_filter_defaults() : o.filter, field, error)) return fail(error);
   }
 #if MRT_LIVE_PUBLISH
-  std::unique_ptr<mrt::publish::SslPublisher> publisher;
-  std::unique_ptr<mrt::publish::DetectionSender> sender;  // after publisher: it holds a reference
-  mrt::publish::FieldMapping mapping = o.publish.mapping;
-  if (!o.publish.origin_given) {
-    mapping.origin_x = tracker.arena_width() / 2.0;
-    mapping.origin_y = tracker.arena_height() / 2.0;
-  }
-  if (o.publish.target) {
-    publisher = std::make_unique<mrt::publish::SslPublisher>();
-    if (!publisher->open(*o.publish.target, error)) return fail(error);
-    sender = std::make_unique<mrt::publish::DetectionSender>(*publisher, tracker.calibrated() ? &rig_file : nullptr);
-  }
-  // --publish-tracked: the tracks as TrackerWrapperPackets, one UUID per run.
-  std::unique_ptr<mrt::publish::SslPublisher> tracked_publisher;
-  const std::string tracked_uuid = mrt::publish::random_uuid();
-  if (o.publish.tracked_target) {
-    tracked_publisher = std::make_unique<mrt::publish::SslPublisher>();
-    if (!tracked_publisher->open(*o.publish.tracked_target, error)) return fail(error);
-  }
-  std::string last_publish_error;
+  LivePublishers publishers;
+  if (!publishers.open(o, tracker, rig_file, error)) return fail(error);
 #endif
-  FILE* out = stdout;
-  if (!o.output.empty()) {
-    out = std::fopen(o.output.c_str(), "wb");
-    if (!out) return fail(o.output + ": cannot write: " + std::strerror(errno));
-  }
+  FILE* out = nullptr;
+  if (!open_output(o, out, error)) return fail(error);
   struct CloseOut {
     FILE* f;
     ~CloseOut() {
@@ -222,12 +390,7 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     for (auto& c : cams) c->watch_silence_from(steady_ns());
   }
   uint64_t seen_generation = 0;
-  std::vector<uint64_t> last_used(cams.size(), 0);
-  // Per camera, for the frames that go into no arena frame: the sequence
-  // number of its last frame used (0: none yet), and the span of sequence
-  // numbers that arrived while the tracker worked on the last arena frame.
-  std::vector<uint64_t> last_used_seq(cams.size(), 0), busy_from(cams.size(), 0),
-      busy_to(cams.size(), 0);
+  FrameAccounting accounting(cams.size());
   int64_t last_arena_ns = t0;
   // Wait for every camera's first frame (at most --lost-after) so the first
   // arena frames are whole.
@@ -280,7 +443,7 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     const MatchTiming timing = match_timing(measured, nominal_period, o.tolerance_ms);
     stats.tolerance_ms = static_cast<double>(timing.tolerance_ns) * 1e-6;
     stats.period_ms = timing.period_s * 1e3;
-    auto match = match_frames(lists, timing.tolerance_ns, last_used, now, timing.stale_ns);
+    auto match = match_frames(lists, timing.tolerance_ns, accounting.last_used, now, timing.stale_ns);
     if (!match) {
       // Every camera lost: all-black arena frames at the cameras' rate (10
       // a second when unknown), so the poses' consumers still get lines, as
@@ -308,36 +471,8 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       unpin_all();
       continue;
     }
-    for (size_t c = 0; c < cams.size(); ++c) {
-      if (!used[c]) {
-        ++stats.unmatched[c].left_out;
-        continue;
-      }
-      last_used[c] = match->picks[c].timestamp_ns;
-      ++stats.used[c];
-      // The frames of this camera between its last one used and this one
-      // went into no arena frame: those superseded while the tracker was
-      // busy, and those that found no partners in time. Frame s is
-      // superseded when s + 1 arrives: busy when that was in the tracker's
-      // last busy span (s itself may have come before it, while its round
-      // was still incomplete), unpaired when it was before, while the
-      // matcher waited for the other cameras.
-      const uint64_t seq = match->picks[c].seq;
-      UnmatchedFrames& u = stats.unmatched[c];
-      if (last_used_seq[c] == 0) {
-        u.edges += seq - 1;
-      } else if (seq > last_used_seq[c] + 1) {
-        const uint64_t skipped = seq - last_used_seq[c] - 1;
-        // Successors s + 1 of the skipped s run over last_used + 2 .. seq.
-        const uint64_t lo = std::max(last_used_seq[c] + 1, busy_from[c]);
-        const uint64_t hi = std::min(seq, busy_to[c]);
-        const uint64_t busy = std::min(skipped, hi > lo ? hi - lo : 0);
-        u.busy += busy;
-        u.unpaired += skipped - busy;
-      }
-      last_used_seq[c] = seq;
-    }
-    for (size_t c = 0; c < cams.size(); ++c) busy_from[c] = cams[c]->latest_seq();
+    accounting.count_match(*match, used, stats);
+    accounting.tracking_starts(cams);
     std::vector<const uint8_t*> tiles(cams.size());
     int64_t newest_arrival = 0;
     // The newest capture times, on the host's and on the cameras' clocks,
@@ -387,52 +522,17 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
         break;
       }
     }
-    std::string text = mrt::replay::format_json_line(result);
     // All-black frames came from no camera: they have no latency.
     const double latency_ms =
         newest_arrival ? static_cast<double>(steady_ns() - newest_arrival) * 1e-6 : 0;
-    // Same line as mrt-replay's, plus where the frame came from.
-    text.resize(text.size() - 2);  // "}\n"
-    char lat[32];
-    std::snprintf(lat, sizeof lat, "%.3f", latency_ms);
-    text += ", \"latency_ms\": " + std::string(lat) +
-            ", \"reference_ns\": " + std::to_string(match->reference_ns) +
-            ", \"cameras\": " + cams_json.dump() + "}\n";
+    const std::string text = pose_line(result, latency_ms, match->reference_ns, cams_json);
     if (std::fputs(text.c_str(), out) < 0 || std::fflush(out) != 0) {
       rc = fail((o.output.empty() ? std::string("stdout") : o.output) +
                 ": write failed: " + std::strerror(errno));
       break;
     }
 #if MRT_LIVE_PUBLISH
-    if (publisher) {
-      mrt::publish::DetectionFrame df;
-      df.frame_number = static_cast<uint32_t>(index);
-      df.camera_id = o.publish.camera_id;
-      df.robots = poses;
-      // t_capture on the host clock, which clients compare with t_sent.
-      df.t_capture = static_cast<double>(capture_host_ns) * 1e-9;
-      df.t_capture_camera = static_cast<double>(capture_camera_ns) * 1e-9;
-      // A send failure is reported once per kind, not once per frame.
-      if (!sender->send(df, mapping, error) && error != last_publish_error) {
-        say("mrt-live: " + error);
-        last_publish_error = error;
-      }
-    }
-    if (tracked_publisher) {
-      mrt::publish::TrackedFrameOut tf;
-      tf.frame_number = static_cast<uint32_t>(index);
-      tf.timestamp = static_cast<double>(capture_host_ns) * 1e-9;  // the capture time the filter used
-      tf.tracks = result.tracks;
-      // Tracks of a calibrated rig are field mm already.
-      const mrt::publish::FieldMapping track_map =
-          result.tracks_in_field ? mrt::publish::FieldMapping::field_units() : mapping;
-      if (!tracked_publisher->send_bytes(mrt::publish::encode_tracker_packet(tf, track_map, tracked_uuid),
-                                         "frame " + std::to_string(index), error) &&
-          error != last_publish_error) {
-        say("mrt-live: " + error);
-        last_publish_error = error;
-      }
-    }
+    publishers.send(result, o.publish.camera_id, capture_host_ns, capture_camera_ns);
 #endif
     ++stats.frames;
     stats.track_ms_sum += timings.total_ms;
@@ -441,33 +541,19 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       stats.all_latency_ms.push_back(latency_ms);
     }
     // Busy until here: tracking, recording, writing and sending the line.
-    for (size_t c = 0; c < cams.size(); ++c) busy_to[c] = cams[c]->latest_seq();
+    accounting.tracking_done(cams);
   }
   // The session ends here: rates count to now, the frames that come while
   // the cameras stop are counted but are no part of them.
   if (!session_end) session_end = steady_ns();  // stopped by a signal or an error
   const double elapsed = static_cast<double>(session_end - t0) * 1e-9;
-  if (trigger) {
-    trigger->stop();
-    stats.trigger.rounds = trigger->rounds();
-    stats.trigger.late = trigger->late_rounds();
-  }
-  for (auto& c : cams) c->stop();
-  std::vector<ChannelCounters> final_counts = counters();
-  for (size_t c = 0; c < cams.size(); ++c) {
-    // Frames after the last one used (or all, if none was) are edges.
-    const uint64_t latest = cams[c]->latest_seq();
-    stats.unmatched[c].edges += latest > last_used_seq[c] ? latest - last_used_seq[c] : 0;
-  }
-  std::string summary = status.summary(elapsed, final_counts, stats);
+  stop_session(trigger.get(), cams, accounting, stats);
+  std::string summary = status.summary(elapsed, counters(), stats);
 #if MRT_LIVE_PUBLISH
-  if (publisher)
-    summary += "  publish: " + std::to_string(publisher->packets_sent()) + " SSL-Vision packets sent\n";
+  if (publishers.publisher)
+    summary += "  publish: " + std::to_string(publishers.publisher->packets_sent()) + " SSL-Vision packets sent\n";
 #endif
-  {
-    std::lock_guard<std::mutex> l(g_err_mutex);
-    std::fputs(summary.c_str(), stderr);
-  }
+  print_summary(summary);
   return rc;
 }
 

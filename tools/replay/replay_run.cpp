@@ -283,99 +283,90 @@ struct Lane {
   }
 };
 
-}  // namespace
-
-int run_replay(const ReplayOptions& options, FILE* err) {
-  auto fail = [&](const std::string& e) {
-    std::fprintf(err, "mrt-replay: error: %s\n", e.c_str());
-    return 1;
-  };
-  std::string error;
-  auto stream = FrameStream::open(options.inputs, options.tiles, !options.calibration.empty(), error);
-  if (!stream) return fail(error);
-
-  OutputStage out;
+// Set-up: the truth, overlay, track and pose writers the options ask for.
+bool open_outputs(const ReplayOptions& options, OutputStage& out, std::string& error) {
   if (!options.truth_dir.empty()) {
     out.truth = std::make_unique<TruthScoring>();
-    if (!out.truth->open(options.truth_dir, error)) return fail(error);
+    if (!out.truth->open(options.truth_dir, error)) return false;
   }
   if (!options.overlay.empty()) {
     out.overlay = std::make_unique<OverlayWriter>();
     if (!out.overlay->open(options.overlay, options.tracker.params.bayer, options.tracker.params.radius_px,
                            options.overlay_crop, options.explain, error))
-      return fail(error);
+      return false;
   }
   if (options.track) {
     out.tracks = std::make_unique<TrackStage>();
     // A calibrated rig's poses are tracked on the field, in mm: their pixels
     // belong to several cameras.
     const bool field = !options.calibration.empty();
-    if (!out.tracks->open(field ? tools::field_filter_defaults() : options.filter, field, error)) return fail(error);
+    if (!out.tracks->open(field ? tools::field_filter_defaults() : options.filter, field, error)) return false;
     out.fps = options.fps;
     out.capture = CaptureTimes::of_inputs(options.inputs, error);
-    if (!error.empty()) return fail(error);
+    if (!error.empty()) return false;
   }
-  if (!out.poses.open(options.output, options.csv, error)) return fail(error);
+  return out.poses.open(options.output, options.csv, error);
+}
 
-  const std::optional<size_t> total = stream->frame_count();
-  BoundedQueue<ReadItem> read_queue(kReadAhead);
-  std::thread reader([&] { read_frames(*stream, read_queue); });
-  // Joins the reader on every way out, after telling it to stop.
-  struct ReaderJoin {
-    BoundedQueue<ReadItem>& q;
-    std::thread& t;
-    ~ReaderJoin() {
-      q.cancel();
-      if (t.joinable()) t.join();
-    }
-  } reader_join{read_queue, reader};
-
-  // The context (kernel build) is made while the reader fetches frame 0.
-  TrackerHandles h;
+// Set-up: the OpenCL context (its kernel build runs while the reader
+// fetches frame 0).
+bool open_context(const ReplayOptions& options, TrackerHandles& h, std::string& error) {
   const char* spec = options.tracker.device.empty() ? nullptr : options.tracker.device.c_str();
-  mrt_status s = mrt_context_create(spec, &h.context);
-  if (s != MRT_SUCCESS)
-    return fail(mrt_error("cannot open OpenCL device '" +
-                              (options.tracker.device.empty() ? std::string("default") : options.tracker.device) +
-                              "'",
-                          s));
+  const mrt_status s = mrt_context_create(spec, &h.context);
+  if (s == MRT_SUCCESS) return true;
+  error = mrt_error("cannot open OpenCL device '" +
+                        (options.tracker.device.empty() ? std::string("default") : options.tracker.device) + "'",
+                    s);
+  return false;
+}
 
-  std::optional<ReadItem> first = read_queue.pop();
-  if (!first) return fail("the input holds no frames");
-  if (!first->error.empty()) return fail(first->error);
-
-  mrt_params params = options.tracker.params;
+// Set-up: one tracker per --inflight lane, sized by the first frame (or,
+// with --calibration, by the rig read into rig_file / rig, which the caller
+// keeps for the trackers and the publisher). `params` is what they got.
+bool make_trackers(const ReplayOptions& options, const Frame& first, OutputStage& out, TrackerHandles& h,
+                   tools::RigCalibration& rig_file, tools::RigForApi& rig, mrt_params& params, std::string& error) {
+  params = options.tracker.params;
   // --calibration: each tracker tracks every camera's frame through the rig
   // (the frame size below only makes the tracker; the cameras' come from the rig).
-  tools::RigCalibration rig_file;
-  tools::RigForApi rig;
   if (!options.calibration.empty()) {
-    if (!tools::read_rig_file(options.calibration, rig_file, error)) return fail(error);
-    if (rig_file.cameras.size() != options.inputs.size())
-      return fail(options.calibration + " has " + std::to_string(rig_file.cameras.size()) + " cameras but " +
-                  std::to_string(options.inputs.size()) + " inputs were given (one per camera, in its order)");
+    if (!tools::read_rig_file(options.calibration, rig_file, error)) return false;
+    if (rig_file.cameras.size() != options.inputs.size()) {
+      error = options.calibration + " has " + std::to_string(rig_file.cameras.size()) + " cameras but " +
+              std::to_string(options.inputs.size()) + " inputs were given (one per camera, in its order)";
+      return false;
+    }
     tools::rig_for_api(rig_file, rig);
     if (out.overlay) out.overlay->set_rig(rig_file);
-    params.width = first->frame.parts[0].width;
-    params.height = first->frame.parts[0].height;
+    params.width = first.parts[0].width;
+    params.height = first.parts[0].height;
   } else {
-    params.width = first->frame.arena_width();
-    params.height = first->frame.arena_height();
+    params.width = first.arena_width();
+    params.height = first.arena_height();
   }
   params.stride = params.width;
   for (int i = 0; i < std::max(1, options.inflight); ++i) {
     mrt_tracker* t = nullptr;
-    s = mrt_tracker_create(h.context, &params, &t);
-    if (s != MRT_SUCCESS)
-      return fail(mrt_error("cannot create a tracker for " + std::to_string(params.width) + " x " +
-                                std::to_string(params.height) + " frames",
-                            s));
+    mrt_status s = mrt_tracker_create(h.context, &params, &t);
+    if (s != MRT_SUCCESS) {
+      error = mrt_error("cannot create a tracker for " + std::to_string(params.width) + " x " +
+                            std::to_string(params.height) + " frames",
+                        s);
+      return false;
+    }
     h.trackers.push_back(t);
-    if (!options.calibration.empty() && (s = mrt_tracker_set_calibration(t, &rig.rig)) != MRT_SUCCESS)
-      return fail(mrt_error(options.calibration + ": the library refused the rig", s));
+    if (!options.calibration.empty() && (s = mrt_tracker_set_calibration(t, &rig.rig)) != MRT_SUCCESS) {
+      error = mrt_error(options.calibration + ": the library refused the rig", s);
+      return false;
+    }
   }
+  return true;
+}
 
 #if MRT_REPLAY_PUBLISH
+// Set-up: the --publish and --publish-tracked senders; uncalibrated poses
+// are mapped about the arena centre unless --publish-origin says otherwise.
+bool open_publishers(const ReplayOptions& options, const mrt_params& params, const tools::RigCalibration& rig_file,
+                     OutputStage& out, std::string& error) {
   out.mapping = options.publish.mapping;
   if (!options.publish.origin_given) {
     out.mapping.origin_x = params.width / 2.0;
@@ -383,20 +374,26 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   }
   if (options.publish.target) {
     out.publisher = std::make_unique<publish::SslPublisher>();
-    if (!out.publisher->open(*options.publish.target, error)) return fail(error);
+    if (!out.publisher->open(*options.publish.target, error)) return false;
     out.camera_id = options.publish.camera_id;
     out.sender = std::make_unique<publish::DetectionSender>(*out.publisher,
                                                              options.calibration.empty() ? nullptr : &rig_file);
   }
   if (options.publish.tracked_target) {
     out.tracked_publisher = std::make_unique<publish::SslPublisher>();
-    if (!out.tracked_publisher->open(*options.publish.tracked_target, error)) return fail(error);
+    if (!out.tracked_publisher->open(*options.publish.tracked_target, error)) return false;
     out.tracked_uuid = publish::random_uuid();
   }
+  return true;
+}
 #endif
-  out.progress =
-      std::make_unique<Progress>(err, ::isatty(::fileno(err)) == 1, options.quiet, total);
-  FirstError failure;
+
+// The threads: one lane per tracker, a collector putting their results
+// back in frame order and the output stage's writer, fed by dealing the
+// reader's frames (from `first` on) to the lanes round-robin. Returns when
+// all have finished; the first failure is in `failure`.
+void track_all(const TrackerHandles& h, const mrt_params& params, std::optional<ReadItem> first,
+               BoundedQueue<ReadItem>& read_queue, OutputStage& out, FirstError& failure) {
   BoundedQueue<TrackedItem> out_queue(kOutputQueue);
   std::thread writer([&] { out.run(out_queue, failure); });
 
@@ -429,12 +426,20 @@ int run_replay(const ReplayOptions& options, FILE* err) {
   for (auto& lane : lanes) lane->thread.join();
   collector.join();
   writer.join();
+}
 
-  error = failure.get();
-  if (!error.empty()) return fail(error);
-  if (out.overlay && !out.overlay->finish(error)) return fail(error);
-  if (!out.poses.commit(error)) return fail(error);
+// Teardown: the overlay finished and the poses committed, only after every
+// frame went well.
+bool finish_outputs(OutputStage& out, std::string& error) {
+  if (out.overlay && !out.overlay->finish(error)) return false;
+  if (!out.poses.commit(error)) return false;
   out.progress->finish();
+  return true;
+}
+
+// Reporting: the summary, the packets sent and the score on `err`, the
+// score also to --truth-json.
+bool report(const ReplayOptions& options, OutputStage& out, FILE* err, std::string& error) {
   if (!options.quiet) {
     std::string summary = format_tally(out.tally);
     if (const std::string cause = likely_cause(out.tally, options.tracker.params); !cause.empty())
@@ -452,11 +457,61 @@ int run_replay(const ReplayOptions& options, FILE* err) {
 #endif
   if (out.truth) {
     tools::Summary summary;
-    if (!out.truth->finish(summary, error)) return fail(error);
+    if (!out.truth->finish(summary, error)) return false;
     if (!options.quiet) std::fprintf(err, "%s", format_score_text(summary).c_str());
-    if (!options.truth_json.empty() && !write_score_json(options.truth_json, summary, error))
-      return fail(error);
+    if (!options.truth_json.empty() && !write_score_json(options.truth_json, summary, error)) return false;
   }
+  return true;
+}
+
+}  // namespace
+
+int run_replay(const ReplayOptions& options, FILE* err) {
+  auto fail = [&](const std::string& e) {
+    std::fprintf(err, "mrt-replay: error: %s\n", e.c_str());
+    return 1;
+  };
+  std::string error;
+  auto stream = FrameStream::open(options.inputs, options.tiles, !options.calibration.empty(), error);
+  if (!stream) return fail(error);
+
+  OutputStage out;
+  if (!open_outputs(options, out, error)) return fail(error);
+
+  const std::optional<size_t> total = stream->frame_count();
+  BoundedQueue<ReadItem> read_queue(kReadAhead);
+  std::thread reader([&] { read_frames(*stream, read_queue); });
+  // Joins the reader on every way out, after telling it to stop.
+  struct ReaderJoin {
+    BoundedQueue<ReadItem>& q;
+    std::thread& t;
+    ~ReaderJoin() {
+      q.cancel();
+      if (t.joinable()) t.join();
+    }
+  } reader_join{read_queue, reader};
+
+  TrackerHandles h;
+  if (!open_context(options, h, error)) return fail(error);
+  std::optional<ReadItem> first = read_queue.pop();
+  if (!first) return fail("the input holds no frames");
+  if (!first->error.empty()) return fail(first->error);
+
+  // The rig outlives the trackers and the publisher that were given it.
+  tools::RigCalibration rig_file;
+  tools::RigForApi rig;
+  mrt_params params;
+  if (!make_trackers(options, first->frame, out, h, rig_file, rig, params, error)) return fail(error);
+#if MRT_REPLAY_PUBLISH
+  if (!open_publishers(options, params, rig_file, out, error)) return fail(error);
+#endif
+  out.progress = std::make_unique<Progress>(err, ::isatty(::fileno(err)) == 1, options.quiet, total);
+
+  FirstError failure;
+  track_all(h, params, std::move(first), read_queue, out, failure);
+  error = failure.get();
+  if (!error.empty()) return fail(error);
+  if (!finish_outputs(out, error) || !report(options, out, err, error)) return fail(error);
   return 0;
 }
 
