@@ -181,3 +181,18 @@ TEST_CASE("the shared tracker options: every range in its help line, checks as m
   CHECK(tracker_options_error(t) == "--radius-min 20 is above --radius-max 15");
   CHECK_FALSE(default_tracker_options().bayer_given);
 }
+
+TEST_CASE("explain_missing_family: an option family this build leaves out, named with why", "[options][table]") {
+  Opts o;
+  std::vector<std::string> in;
+  std::string error;
+  REQUIRE(parse({"--publish-scale=2"}, o, in, error) == ParseOutcome::kError);
+  explain_missing_family(error, "--publish", "built without protobuf-c");
+  CHECK(error == "--publish-scale: built without protobuf-c");
+  REQUIRE(parse({"--bogus"}, o, in, error) == ParseOutcome::kError);
+  explain_missing_family(error, "--publish", "built without protobuf-c");
+  CHECK(error == "unknown option '--bogus'");  // not of the family: as it was
+  REQUIRE(parse({"--count", "0"}, o, in, error) == ParseOutcome::kError);
+  explain_missing_family(error, "--count", "built without it");
+  CHECK(error == "--count '0': expects a count in 1..8");  // a known option's error stays
+}

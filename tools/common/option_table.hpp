@@ -231,6 +231,15 @@ RangedSpec<Outer> nested_spec(Inner Outer::*member, RangedSpec<Inner> ranged) {
   return {nested_spec(member, std::move(ranged.spec)), std::move(ranged.range)};
 }
 
+// An error of parse_with_table that calls an option starting with
+// `family` unknown (one this build leaves out, as --publish* without
+// protobuf-c) reworded to "NAME: why"; other errors stay as they are.
+inline void explain_missing_family(std::string &error, const std::string &family, const std::string &why) {
+  const std::string unknown = "unknown option '";
+  if (error.rfind(unknown + family, 0) != 0 || error.back() != '\'') return;
+  error = error.substr(unknown.size(), error.size() - unknown.size() - 1) + ": " + why;
+}
+
 // One option as the help lists it.
 template <class Options>
 struct HelpedOption {

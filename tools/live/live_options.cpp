@@ -212,17 +212,6 @@ std::string combination_error(const LiveOptions& o) {
   return "";
 }
 
-#if !MRT_LIVE_PUBLISH
-// Without protobuf-c the --publish* options are not in the table: say why
-// rather than calling them unknown.
-void explain_missing_publish(std::string& error) {
-  const std::string unknown = "unknown option '";
-  if (error.rfind(unknown + "--publish", 0) != 0) return;
-  const std::string name = error.substr(unknown.size(), error.size() - unknown.size() - 1);
-  error = name + ": this mrt-live was built without protobuf-c (no publishing)";
-}
-#endif
-
 }  // namespace
 
 bool bayer_of_pixel_format(const std::string& f, mrt_bayer& out) {
@@ -243,7 +232,9 @@ ParseResult parse_live_options(const std::vector<std::string>& args) {
   mrt_filter_params_default(&o.filter);
   r.outcome = mrt::tools::parse_with_table(args, live_option_list().table(), o, o.cameras, r.error);
 #if !MRT_LIVE_PUBLISH
-  if (r.outcome == ParseOutcome::kError) explain_missing_publish(r.error);
+  // Without protobuf-c the --publish* options are not in the table: say why.
+  if (r.outcome == ParseOutcome::kError)
+    mrt::tools::explain_missing_family(r.error, "--publish", "this mrt-live was built without protobuf-c (no publishing)");
 #endif
   if (r.outcome != ParseOutcome::kRun) return r;
   if (!o.tracker.bayer_given) bayer_of_pixel_format(o.camera.pixel_format, o.tracker.params.bayer);

@@ -126,17 +126,6 @@ std::string combination_error(const ReplayOptions& o) {
   return "";
 }
 
-#if !MRT_REPLAY_PUBLISH
-// Without protobuf-c the --publish* options are not in the table: say why
-// rather than calling them unknown.
-void explain_missing_publish(std::string& error) {
-  const std::string unknown = "unknown option '";
-  if (error.rfind(unknown + "--publish", 0) != 0) return;
-  const std::string name = error.substr(unknown.size(), error.size() - unknown.size() - 1);
-  error = name + ": this mrt-replay was built without protobuf-c (no publishing)";
-}
-#endif
-
 }  // namespace
 
 ParseResult parse_replay_options(const std::vector<std::string>& args) {
@@ -145,7 +134,9 @@ ParseResult parse_replay_options(const std::vector<std::string>& args) {
   mrt_filter_params_default(&r.options.filter);
   r.outcome = mrt::tools::parse_with_table(args, replay_option_list().table(), r.options, r.options.inputs, r.error);
 #if !MRT_REPLAY_PUBLISH
-  if (r.outcome == ParseOutcome::kError) explain_missing_publish(r.error);
+  // Without protobuf-c the --publish* options are not in the table: say why.
+  if (r.outcome == ParseOutcome::kError)
+    mrt::tools::explain_missing_family(r.error, "--publish", "this mrt-replay was built without protobuf-c (no publishing)");
 #endif
   if (r.outcome != ParseOutcome::kRun) return r;
   if (std::string why = combination_error(r.options); !why.empty()) {
