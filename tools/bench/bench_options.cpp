@@ -1,10 +1,8 @@
 #include "bench_options.hpp"
 
+#include "option_help.hpp"
 #include "strict_number.hpp"
 
-#include <cerrno>
-#include <cstdlib>
-#include <sstream>
 
 namespace mrt::bench {
 using mrt::tools::parse_int;
@@ -29,9 +27,10 @@ bool parse_set(const std::string& text, SetSpec& out, std::string& error) {
   }
   const size_t x = t.find_first_of("xX");
   long size = 0, robots = 0;
-  if (x == std::string::npos || !parse_int(t.substr(0, x), 64, 16384, size) ||
-      !parse_int(t.substr(x + 1), 1, 4096, robots)) {
-    error = "set '" + text + "' is not SIZExROBOTS[b] (e.g. 2048x64, 2048x256b; size 64..16384, 1..4096 robots)";
+  if (x == std::string::npos || !parse_int(t.substr(0, x), kSetSizeMin, kSetSizeMax, size) ||
+      !parse_int(t.substr(x + 1), 1, kSetRobotsMax, robots)) {
+    error = "set '" + text + "' is not SIZExROBOTS[b] (e.g. 2048x64, 2048x256b; size " +
+            tools::range_text(kSetSizeMin, kSetSizeMax) + ", " + tools::range_text(1, kSetRobotsMax) + " robots)";
     return false;
   }
   if (size % 4 != 0) {
@@ -45,132 +44,149 @@ bool parse_set(const std::string& text, SetSpec& out, std::string& error) {
   return true;
 }
 
+namespace {
+
+// What the parse fills: the options, and which of them the user gave (--quick
+// changes only the defaults).
+struct BenchCommandLine {
+  BenchOptions options;
+  bool reps_given = false, warmup_given = false, frames_given = false;
+};
+
+using Row = tools::OptionRow<BenchCommandLine>;
+
+template <class T>
+tools::RangedOptionSpec<BenchCommandLine> count(T BenchOptions::*field, long long lo, long long hi,
+                                                const char* what) {
+  return tools::part_option(&BenchCommandLine::options, tools::integer_option(field, lo, hi, what));
+}
+
+tools::OptionSpec<BenchCommandLine> switch_off(bool BenchOptions::*field) {
+  return {false, [field](const std::string&, BenchCommandLine& c) -> std::string {
+            c.options.*field = false;
+            return "";
+          }};
+}
+
+std::string set_list(const std::vector<SetSpec>& sets) {
+  std::string text;
+  for (const SetSpec& s : sets) text += (text.empty() ? "" : ",") + s.name();
+  return text;
+}
+
+std::vector<Row> option_rows() {
+  using C = BenchCommandLine;
+  tools::OptionSpec<C> device = {true, [](const std::string& v, C& c) -> std::string {
+                                   if (v.empty()) return "expects a device spec";
+                                   c.options.device = v;
+                                   return "";
+                                 }};
+  tools::OptionSpec<C> sets = {true, [](const std::string& v, C& c) -> std::string {
+                                 return tools::list_option<BenchOptions, SetSpec>(
+                                            &BenchOptions::sets,
+                                            [](const std::string& part, SetSpec& s) {
+                                              std::string err;
+                                              return parse_set(part, s, err) ? std::string() : err;
+                                            },
+                                            "a list such as 2048x64,4096x64")
+                                     .handle(v, c.options);
+                               }};
+  tools::OptionSpec<C> json = {true, [](const std::string& v, C& c) -> std::string {
+                                 if (v.empty()) return "expects a file name or '-' for stdout";
+                                 c.options.json = v;
+                                 return "";
+                               }};
+  return {
+      tools::help_paragraph<C>("Options:\n"),
+      tools::option_row<C>({"--device"}, "SPEC",
+                           "OpenCL device for mrt (see mrt_context_create: cpu, gpu, pocl, N:M, a name "
+                           "substring, or a program binary named by a path with a '/' or binary:FILE); "
+                           "default MRT_DEVICE or the library's choice",
+                           device),
+      tools::option_row<C>({"--sets"}, "LIST",
+                           "comma-separated SIZExROBOTS[b] sets, b = half the rings blue (two colours), "
+                           "size " + tools::range_text(kSetSizeMin, kSetSizeMax) + " (a multiple of 4), " +
+                               tools::range_text(1, kSetRobotsMax) + " robots; default " + set_list(default_sets()) +
+                               " (beyond 64 robots of a colour ids repeat)",
+                           sets),
+      tools::option_row<C>({"--reps"}, "N",
+                           "timed frames per measurement, {range} (default 10; warm-up frames are not counted)",
+                           tools::noting_given(&C::reps_given, count(&BenchOptions::reps, 1, 100000, "a count"))),
+      tools::option_row<C>({"--warmup"}, "N", "untimed frames per tracker first, {range} (default 2)",
+                           tools::noting_given(&C::warmup_given, count(&BenchOptions::warmup, 0, 1000, "a count"))),
+      tools::option_row<C>({"--frames"}, "N", "distinct rendered frames per set and thread, {range} (default 4)",
+                           tools::noting_given(&C::frames_given, count(&BenchOptions::frames, 1, 64, "a count"))),
+      tools::option_row<C>({"--inflight"}, "K",
+                           "throughput with 1..K trackers on one context, each in its own thread with its "
+                           "own frames, K in {range} (default 2)",
+                           count(&BenchOptions::inflight, 1, 64, "a count")),
+      tools::option_row<C>({"--seed"}, "N", "scene seed, {range} (default 1)",
+                           count(&BenchOptions::seed, 0, 1LL << 40, "a number")),
+      tools::option_row<C>({"--no-opencv"}, "", "skip the OpenCV CPU baseline", switch_off(&BenchOptions::opencv)),
+      tools::option_row<C>({"--no-white-balance"}, "", "mrt without its automatic white balance",
+                           switch_off(&BenchOptions::white_balance)),
+      tools::option_row<C>({"--quick"}, "",
+                           "CI smoke run: sets " + set_list(quick_sets()) + ", 3 reps, 1 warm-up, 2 frames (explicit "
+                           "options still win)",
+                           tools::OptionSpec<C>{false, [](const std::string&, C& c) -> std::string {
+                                                  c.options.quick = true;
+                                                  return "";
+                                                }}),
+      tools::option_row<C>({"--json"}, "FILE",
+                           "also write the results as one JSON object; '-' writes it to stdout and moves "
+                           "the table to stderr",
+                           json),
+  };
+}
+
+}  // namespace
+
 ParseResult parse_bench_options(const std::vector<std::string>& args) {
   ParseResult r;
-  BenchOptions& o = r.options;
-  bool reps_given = false, sets_given = false, frames_given = false, warmup_given = false;
-  auto fail = [&](const std::string& msg) {
-    r.outcome = ParseOutcome::kError;
-    r.error = msg;
-    return r;
-  };
-  for (size_t i = 0; i < args.size(); ++i) {
-    std::string opt = args[i], value;
-    bool has_value = false;
-    const size_t eq = opt.find('=');
-    if (opt.rfind("--", 0) == 0 && eq != std::string::npos) {
-      value = opt.substr(eq + 1);
-      opt = opt.substr(0, eq);
-      has_value = true;
-    }
-    auto need_value = [&](std::string& v) {
-      if (has_value) {
-        v = value;
-        return true;
-      }
-      if (i + 1 >= args.size()) return false;
-      v = args[++i];
-      return true;
-    };
-    auto no_value = [&]() { return !has_value; };
-    long n = 0;
-    std::string v;
-    if (opt == "--help" || opt == "-h") {
+  BenchCommandLine c;
+  std::vector<std::string> inputs;
+  switch (tools::parse_with_table(args, tools::table_of(option_rows()), c, inputs, r.error)) {
+    case tools::ParseOutcome::kHelp:
       r.outcome = ParseOutcome::kHelp;
       return r;
-    } else if (opt == "--device") {
-      if (!need_value(v)) return fail("--device expects a device spec");
-      o.device = v;
-    } else if (opt == "--reps") {
-      if (!need_value(v) || !parse_int(v, 1, 100000, n)) return fail("--reps expects a count (1..100000)");
-      o.reps = static_cast<int>(n);
-      reps_given = true;
-    } else if (opt == "--warmup") {
-      if (!need_value(v) || !parse_int(v, 0, 1000, n)) return fail("--warmup expects a count (0..1000)");
-      o.warmup = static_cast<int>(n);
-      warmup_given = true;
-    } else if (opt == "--frames") {
-      if (!need_value(v) || !parse_int(v, 1, 64, n)) return fail("--frames expects a count (1..64)");
-      o.frames = static_cast<int>(n);
-      frames_given = true;
-    } else if (opt == "--inflight") {
-      if (!need_value(v) || !parse_int(v, 1, 64, n)) return fail("--inflight expects a count (1..64)");
-      o.inflight = static_cast<int>(n);
-    } else if (opt == "--seed") {
-      if (!need_value(v) || !parse_int(v, 0, 1L << 40, n)) return fail("--seed expects a number");
-      o.seed = static_cast<unsigned long long>(n);
-    } else if (opt == "--sets") {
-      if (!need_value(v) || v.empty()) return fail("--sets expects a list such as 2048x64,4096x64");
-      o.sets.clear();
-      std::stringstream in(v);
-      std::string part;
-      while (std::getline(in, part, ',')) {
-        SetSpec s;
-        std::string err;
-        if (!parse_set(part, s, err)) return fail("--sets: " + err);
-        o.sets.push_back(s);
-      }
-      if (o.sets.empty()) return fail("--sets expects at least one set");
-      sets_given = true;
-    } else if (opt == "--json") {
-      if (!need_value(v) || v.empty()) return fail("--json expects a file name or '-' for stdout");
-      o.json = v;
-    } else if (opt == "--no-opencv") {
-      if (!no_value()) return fail("--no-opencv takes no value");
-      o.opencv = false;
-    } else if (opt == "--no-white-balance") {
-      if (!no_value()) return fail("--no-white-balance takes no value");
-      o.white_balance = false;
-    } else if (opt == "--quick") {
-      if (!no_value()) return fail("--quick takes no value");
-      o.quick = true;
-    } else {
-      return fail("unknown option '" + args[i] + "' (see --help)");
-    }
+    case tools::ParseOutcome::kVersion:
+      r.outcome = ParseOutcome::kVersion;
+      return r;
+    case tools::ParseOutcome::kError:
+      r.outcome = ParseOutcome::kError;
+      return r;
+    case tools::ParseOutcome::kRun:
+      break;
   }
+  if (!inputs.empty()) {
+    r.outcome = ParseOutcome::kError;
+    r.error = "unexpected argument '" + inputs.front() + "' (mrt-bench takes options only)";
+    return r;
+  }
+  BenchOptions& o = c.options;
   if (o.quick) {
-    if (!reps_given) o.reps = 3;
-    if (!warmup_given) o.warmup = 1;
-    if (!frames_given) o.frames = 2;
+    if (!c.reps_given) o.reps = 3;
+    if (!c.warmup_given) o.warmup = 1;
+    if (!c.frames_given) o.frames = 2;
   }
-  if (!sets_given) o.sets = o.quick ? quick_sets() : default_sets();
+  if (o.sets.empty()) o.sets = o.quick ? quick_sets() : default_sets();
+  r.options = o;
   r.outcome = ParseOutcome::kRun;
   return r;
 }
 
 std::string bench_help_text() {
-  return R"(Usage: mrt-bench [OPTIONS]
-
-Renders synthetic arena frames (tools/render), tracks them with mrt and, in
-the same run, with the same pipeline built from OpenCV on the CPU, and reports
-per-stage times, latency, throughput, accuracy and mrt's speed-up.
-
-Options:
-  --device SPEC     OpenCL device for mrt (see mrt_context_create: cpu, gpu,
-                    pocl, N:M, a name substring, or a program binary named
-                    by a path with a '/' or binary:FILE); default MRT_DEVICE
-                    or the library's choice
-  --sets LIST       comma-separated SIZExROBOTS[b] sets, b = half the rings
-                    blue (two colours); default
-                    2048x4,2048x16,2048x64,2048x128,2048x256,1024x64,4096x64
-                    (beyond 64 robots of a colour ids repeat)
-  --reps N          timed frames per measurement (default 10; warm-up
-                    frames are not counted)
-  --warmup N        untimed frames per tracker first (default 2)
-  --frames N        distinct rendered frames per set and thread (default 4)
-  --inflight K      throughput with 1..K trackers on one context, each in
-                    its own thread with its own frames (default 2)
-  --seed N          scene seed (default 1)
-  --no-opencv       skip the OpenCV CPU baseline
-  --no-white-balance  mrt without its automatic white balance
-  --quick           CI smoke run: sets 1024x16,2048x64, 3 reps, 1 warm-up,
-                    2 frames (explicit options still win)
-  --json FILE       also write the results as one JSON object; '-' writes it
-                    to stdout and moves the table to stderr
-  -h, --help        this text
-
-Exit status: 0 on success, 1 when a run failed, 2 on bad options.
-)";
+  std::vector<Row> rows = option_rows();
+  for (Row& row : tools::help_and_version_rows<BenchCommandLine>()) rows.push_back(row);
+  return "Usage: mrt-bench [OPTIONS]\n"
+         "\n"
+         "Renders synthetic arena frames (tools/render), tracks them with mrt and, in\n"
+         "the same run, with the same pipeline built from OpenCV on the CPU, and reports\n"
+         "per-stage times, latency, throughput, accuracy and mrt's speed-up.\n"
+         "\n" +
+         tools::help_of(rows) +
+         "\n"
+         "Exit status: 0 on success, 1 when a run failed, 2 on bad options.\n";
 }
 
 }  // namespace mrt::bench

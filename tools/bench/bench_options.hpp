@@ -31,7 +31,7 @@ struct BenchOptions {
   unsigned long long seed = 1;
 };
 
-enum class ParseOutcome { kRun, kHelp, kError };
+enum class ParseOutcome { kRun, kHelp, kVersion, kError };
 
 struct ParseResult {
   ParseOutcome outcome = ParseOutcome::kError;
@@ -44,10 +44,14 @@ std::vector<SetSpec> default_sets();
 // The smaller list --quick uses when --sets is not given.
 std::vector<SetSpec> quick_sets();
 
+// A set's bounds, for parse_set and --help alike.
+constexpr long kSetSizeMin = 64, kSetSizeMax = 16384, kSetRobotsMax = 4096;
+
 // "SIZExROBOTS[b]" (b: two ring colours), e.g. "2048x64" or "2048x256b".
 bool parse_set(const std::string& text, SetSpec& out, std::string& error);
 
-// args excludes the program name. Accepts "--opt VALUE" and "--opt=VALUE".
+// args excludes the program name. Accepts "--opt VALUE" and "--opt=VALUE"
+// (tools::parse_with_table); --sets replaces the default sets.
 ParseResult parse_bench_options(const std::vector<std::string>& args);
 
 std::string bench_help_text();

@@ -15,6 +15,7 @@
 
 #include "bench_frames.hpp"
 #include "bench_options.hpp"
+#include "tool_version.hpp"
 #include "bench_report.hpp"
 #include "bench_results.hpp"
 #include "mrt/mrt.h"
@@ -148,8 +149,12 @@ int main(int argc, char** argv) {
     std::cout << bench_help_text();
     return 0;
   }
+  if (p.outcome == ParseOutcome::kVersion) {
+    std::cout << mrt::tools::version_line("mrt-bench");
+    return 0;
+  }
   if (p.outcome == ParseOutcome::kError) {
-    std::fprintf(stderr, "mrt-bench: %s\n", p.error.c_str());
+    std::fprintf(stderr, "mrt-bench: error: %s (see mrt-bench --help)\n", p.error.c_str());
     return 2;
   }
   try {
