@@ -15,7 +15,7 @@ if publish_found
     command : [protoc_c, '--proto_path=@CURRENT_SOURCE_DIR@', '--c_out=@OUTDIR@', '@INPUT@'])
   mrt_publish_lib = static_library('mrt_publish',
     files('ssl_publisher.cpp', 'publish_options.cpp', 'tracked_packet.cpp', 'geometry_packet.cpp',
-          'detection_sender.cpp'),
+          'detection_sender.cpp', 'mrt_publish_options.cpp'),
     ssl_vision_pb_c, ssl_tracked_pb_c,
     dependencies : [mrt_base_dep, tools_common_dep, rig_file_dep, protobuf_c])
   publish_dep = declare_dependency(link_with : mrt_publish_lib,

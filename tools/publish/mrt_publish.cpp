@@ -11,16 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "publish_options.hpp"
+#include "mrt_publish_options.hpp"
+#include "tool_version.hpp"
 
 namespace {
-
-const char* kUsage =
-    "Usage: mrt-replay [options] INPUT | mrt-publish [options]\n"
-    "Reads pose JSON lines (shared/MARKER.md, as mrt-replay and mrt-live print\n"
-    "them) on stdin and sends each line's robots as one SSL-Vision packet.\n"
-    "t_capture is the time the line was read; frame_number is the line's \"frame\".\n"
-    "\n";
 
 double now_s() {
   timeval tv{};
@@ -68,76 +62,33 @@ void sleep_until(double t) {
   }
 }
 
-// --pace FPS: one line every 1/FPS s, as a recording's frames came from
-// the cameras (another host's mrt-fuse then sees a live rate), each with the
-// capture time it is due at (not the time the send got the CPU: a capture
-// timestamp is the camera's, not the sender's). --start-at T: the first
-// line's capture time, so that several hosts' replays keep one clock.
-constexpr const char* kPaceOption = "--pace";
-constexpr const char* kStartAtOption = "--start-at";
-
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace mrt::publish;
-  PublishOptions opt;
-  double pace_fps = 0, start_at = 0;
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i], value;
-    if (arg == kPaceOption || arg == kStartAtOption) {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "mrt-publish: error: %s needs a value\n", arg.c_str());
-        return 2;
-      }
-      value = argv[++i];
-      char* end = nullptr;
-      const double v = std::strtod(value.c_str(), &end);
-      const bool pace = arg == kPaceOption;
-      const bool ok = !value.empty() && *end == '\0' && (pace ? v >= 0.01 && v <= 10000 : v > 0 && v < 1e11);
-      if (!ok) {
-        std::fprintf(stderr, "mrt-publish: error: %s '%s': expects %s\n", arg.c_str(), value.c_str(),
-                     pace ? "frames per second in 0.01..10000" : "a unix time in seconds");
-        return 2;
-      }
-      (pace ? pace_fps : start_at) = v;
-      continue;
-    }
-    if (arg == "-h" || arg == "--help") {
-      std::printf("%sOptions:\n%s  --pace FPS            send one line every 1/FPS s (a recording at its camera\n"
-                  "                        rate), t_capture the time each is due, instead of as\n"
-                  "                        fast as they come with t_capture the time read\n"
-                  "  --start-at T          with --pace: the first line's time, unix seconds [now]\n"
-                  "  --help\n",
-                  kUsage, publish_help_text().c_str());
-      std::printf("\nWithout --publish-origin, field (0, 0) is pixel 1024,1024 (the centre of\n"
-                  "the 2048 x 2048 arena of shared/MARKER.md). Exit status: 0 at the end of\n"
-                  "the input, 1 on a bad line or a send failure, 2 on a bad command line.\n");
-      return 0;
-    }
-    if (size_t eq = arg.find('='); eq != std::string::npos) {
-      value = arg.substr(eq + 1);
-      arg = arg.substr(0, eq);
-    } else if (is_publish_option(arg)) {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "mrt-publish: error: %s needs a value\n", arg.c_str());
-        return 2;
-      }
-      value = argv[++i];
-    }
-    if (!is_publish_option(arg)) {
-      std::fprintf(stderr, "mrt-publish: error: unknown option '%s' (see mrt-publish --help)\n",
-                   arg.c_str());
-      return 2;
-    }
-    std::string why = apply_publish_option(arg, value, opt);
-    if (!why.empty()) {
-      std::fprintf(stderr, "mrt-publish: error: %s '%s': %s\n", arg.c_str(), value.c_str(),
-                   why.c_str());
-      return 2;
-    }
-  }
-  SslPublisher pub;
+  MrtPublishOptions options;
   std::string error;
+  switch (parse_mrt_publish_options(std::vector<std::string>(argv + 1, argv + argc), options, error)) {
+    case mrt::tools::ParseOutcome::kHelp:
+      std::printf("%s", mrt_publish_help_text().c_str());
+      return 0;
+    case mrt::tools::ParseOutcome::kVersion:
+      std::printf("%s", mrt::tools::version_line("mrt-publish").c_str());
+      return 0;
+    case mrt::tools::ParseOutcome::kError:
+      std::fprintf(stderr, "mrt-publish: error: %s (see mrt-publish --help)\n", error.c_str());
+      return 2;
+    case mrt::tools::ParseOutcome::kRun:
+      break;
+  }
+  // --pace FPS: one line every 1/FPS s, as a recording's frames came from
+  // the cameras (another host's mrt-fuse then sees a live rate), each with the
+  // capture time it is due at (not the time the send got the CPU: a capture
+  // timestamp is the camera's, not the sender's). --start-at T: the first
+  // line's capture time, so that several hosts' replays keep one clock.
+  const PublishOptions& opt = options.publish;
+  const double pace_fps = options.pace_fps, start_at = options.start_at;
+  SslPublisher pub;
   if (!pub.open(opt.target.value_or(PublishTarget{}), error)) {
     std::fprintf(stderr, "mrt-publish: error: %s\n", error.c_str());
     return 1;
@@ -145,10 +96,6 @@ int main(int argc, char** argv) {
   DetectionFrame frame;
   frame.camera_id = opt.camera_id;
   size_t line_no = 0, sent_lines = 0;
-  if (start_at > 0 && pace_fps == 0) {
-    std::fprintf(stderr, "mrt-publish: error: --start-at needs --pace\n");
-    return 2;
-  }
   const double start = start_at > 0 ? start_at : now_s();
   for (std::string line; std::getline(std::cin, line);) {
     ++line_no;
