@@ -10,6 +10,7 @@ subdir('robustness')
 subdir('live')
 subdir('fuse')
 subdir('calibrate')
+subdir('clc')
 # mrt-clc: offline kernel builds, program binaries and their records.
 mrt_clc_exe = executable('mrt-clc', files('mrt-clc.cpp'),
-  dependencies : [mrt_core_dep, tools_common_dep, opencv, threads], install : true)
+  dependencies : [clc_options_dep, opencv, threads], install : true)

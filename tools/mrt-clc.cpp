@@ -18,47 +18,14 @@
 #include "cl/program_binary.hpp"
 #include "cl/runtime.hpp"
 #include "cl/stream_defines.hpp"
-#include "common/strict_number.hpp"
+#include "clc/clc_options.hpp"
+#include "common/tool_version.hpp"
 
 namespace {
 
-const char kUsage[] =
-    "usage: mrt-clc [--device SPEC] [--define NAME=VALUE]... -o FILE\n"
-    "         build the kernels for SPEC (as mrt_context_create picks it) and write\n"
-    "         the program binary FILE and its record FILE.mrtmeta\n"
-    "       mrt-clc --record FILE [--device SPEC] [--define NAME=VALUE]...\n"
-    "         write FILE.mrtmeta for a binary built elsewhere (an .aocx from aoc),\n"
-    "         naming SPEC's device and driver and these sources\n"
-    "       mrt-clc --stream-defines SIZES\n"
-    "         print the -D values of the streaming (FPGA) form for aoc\n"
-    "       mrt-clc --stream SIZES [--device SPEC] -o FILE\n"
-    "         build the streaming form emulated over buffers (-DMRT_STREAM_EMULATE=1,\n"
-    "         for PoCL): a tracker on this binary runs the streaming pipeline\n"
-    "       mrt-clc --stream SIZES --record FILE.aocx [--device SPEC]\n"
-    "         write the record of an .aocx that aoc built with --stream-defines SIZES\n"
-    "       SIZES: --width W --height H [--radius R] [--votes 16|32] [--downscale 0|1]\n"
-    "              [--streams 1|2|4] (defaults as mrt_params_default; trackers on the\n"
-    "              binary must use the same width, radius, votes and downscale)\n"
-    "       mrt-clc --list\n"
-    "         list the OpenCL devices\n";
-
 int usage_error(const std::string &why) {
-  std::fprintf(stderr, "mrt-clc: %s\n%s", why.c_str(), kUsage);
+  std::fprintf(stderr, "mrt-clc: error: %s (see mrt-clc --help)\n", why.c_str());
   return 2;
-}
-
-long int_arg(const std::string &name, const std::string &text, long lo, long hi) {
-  long v = 0;
-  if (!mrt::tools::parse_int(text, lo, hi, v))
-    throw std::invalid_argument(name + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return v;
-}
-
-double float_arg(const std::string &name, const std::string &text, double lo, double hi) {
-  double v = 0;
-  if (!mrt::tools::parse_float(text, lo, hi, v))
-    throw std::invalid_argument(name + " must be a number in " + std::to_string(int(lo)) + ".." + std::to_string(int(hi)));
-  return v;
 }
 
 mrt::cl::BinaryRecord record_for(cl_device_id device, const std::vector<unsigned char> &binary,
@@ -74,38 +41,26 @@ mrt::cl::BinaryRecord record_for(cl_device_id device, const std::vector<unsigned
 }  // namespace
 
 int main(int argc, char **argv) {
-  std::string device, out, record, extra;
-  bool list = false, stream = false, stream_build = false;
-  mrt_params p;
-  mrt_params_default(&p);
-  int streams = 1;
+  mrt::clc::ClcOptions o;
+  std::string error;
+  switch (mrt::clc::parse_clc_options(std::vector<std::string>(argv + 1, argv + argc), o, error)) {
+    case mrt::tools::ParseOutcome::kHelp:
+      std::printf("%s", mrt::clc::clc_help_text().c_str());
+      return 0;
+    case mrt::tools::ParseOutcome::kVersion:
+      std::printf("%s", mrt::tools::version_line("mrt-clc").c_str());
+      return 0;
+    case mrt::tools::ParseOutcome::kError:
+      return usage_error(error);
+    case mrt::tools::ParseOutcome::kRun:
+      break;
+  }
+  const std::string &device = o.device, &out = o.out, &record = o.record;
+  const bool list = o.list, stream = o.stream_defines, stream_build = o.stream_build;
+  const mrt_params &p = o.params;
+  const int streams = o.streams;
+  std::string extra = o.define_options();
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--device") device = value();
-      else if (a == "-o") out = value();
-      else if (a == "--record") record = value();
-      else if (a == "--define") extra += (extra.empty() ? "-D" : " -D") + value();
-      else if (a == "--list") list = true;
-      else if (a == "--stream-defines") stream = true;
-      else if (a == "--stream") stream_build = true;
-      else if (a == "--width") p.width = int(int_arg(a, value(), 2, 65534));
-      else if (a == "--height") p.height = int(int_arg(a, value(), 2, 65534));
-      else if (a == "--radius") p.radius_px = float(float_arg(a, value(), 2, 200));
-      else if (a == "--votes") p.votes = int(int_arg(a, value(), 4, 64));
-      else if (a == "--downscale") p.downscale = int(int_arg(a, value(), 0, 1));
-      else if (a == "--streams") streams = int(int_arg(a, value(), 1, 4));
-      else if (a == "-h" || a == "--help") return std::printf("%s", kUsage), 0;
-      else return usage_error("unknown argument '" + a + "'");
-    }
-    if (int(list) + int(stream) + int(!record.empty()) + int(!out.empty()) != 1)
-      return usage_error("give exactly one of -o, --record, --stream-defines, --list");
-    if (stream_build && out.empty() && record.empty())
-      return usage_error("--stream goes with -o FILE (emulated form) or --record FILE (an .aocx)");
     if (stream_build) {
       std::string why;
       if (mrt::validate_params(p, why) != MRT_SUCCESS) return usage_error(why);
