@@ -6,7 +6,9 @@ mrt_render = static_library('mrt_render',
         'sequence_spec.cpp', 'sequence_motion.cpp', 'sequence_faults.cpp', 'sequence_scene.cpp',
         # Calibrated rigs (issue 12): one field scene through N cameras, chessboards.
         'rig_layout.cpp', 'pixel_rays.cpp', 'sensor_mosaic.cpp', 'rig_scene.cpp', 'chessboard_scene.cpp',
-        'rig_set_writer.cpp'),
+        'rig_set_writer.cpp',
+        # mrt-render's command line (tests/render/test_render_options.cpp).
+        'render_options.cpp'),
   dependencies : [tools_common_dep, rig_file_dep, opencv])
 render_dep = declare_dependency(link_with : mrt_render,
   include_directories : include_directories('.'),
