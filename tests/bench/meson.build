@@ -6,3 +6,8 @@ test('bench-smoke', mrt_bench_exe,
 test('bench-json', python,
   args : [files('check_bench_json.py'), mrt_bench_exe],
   env : test_env, timeout : 600)
+# Its command line, table-tested (fast: no frames, no device).
+test_bench_options = executable('test_bench_options', files('test_bench_options.cpp'),
+  dependencies : [catch_dep, bench_options_dep],
+  override_options : test_build_options)
+test('bench-options', test_bench_options, env : test_env, timeout : 30)

@@ -1,6 +1,13 @@
 # mrt-live and SSL-Vision publishing. The camera tests run four aravis GigE
 # Vision simulators in-process on 127.0.0.2..5 (in a namespace of their own
 # when the host lacks those addresses) and mrt-live as a child process.
+# mrt-publish's command line, table-tested (fast: no socket, no camera).
+if publish_found
+  test_mrt_publish_options = executable('test_mrt_publish_options', files('test_mrt_publish_options.cpp'),
+    dependencies : [catch_dep, publish_dep],
+    override_options : test_build_options)
+  test('publish-options', test_mrt_publish_options, env : test_env, timeout : 30)
+endif
 if aravis.found()
   protoc = find_program('protoc', required : false)
   live_test_env = environment({

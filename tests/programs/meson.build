@@ -14,3 +14,8 @@ test_programs = executable('test_programs',
   override_options : test_build_options)
 test('programs', test_programs, env : programs_env, depends : [mrt_clc_exe, mrt_replay_exe],
   timeout : 900)
+# mrt-clc's command line, table-tested (fast: no device opened).
+test_clc_options = executable('test_clc_options', files('test_clc_options.cpp'),
+  dependencies : [catch_dep, clc_options_dep],
+  override_options : test_build_options)
+test('clc-options', test_clc_options, env : test_env, timeout : 30)

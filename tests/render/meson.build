@@ -3,7 +3,9 @@ test_render_exe = executable('test_render',
   files('test_pgm.cpp', 'test_truth.cpp', 'test_score.cpp', 'test_marker_geometry.cpp',
         'test_layout.cpp', 'test_agreement.cpp',
         'test_default_frames.cpp', 'test_optics_geometry.cpp',
-        'test_optics_imaging.cpp', 'test_optics_presets.cpp', 'test_sequence.cpp'),
+        'test_optics_imaging.cpp', 'test_optics_presets.cpp', 'test_sequence.cpp',
+        # The shared option layer, and mrt-render's options on it.
+        'test_option_table.cpp', 'test_render_options.cpp'),
   dependencies : [catch_dep, render_dep, tools_common_dep, json],
   override_options : test_build_options)
 test('render', test_render_exe, env : test_env, suite : 'render', timeout : 300)
