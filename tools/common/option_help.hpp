@@ -105,11 +105,11 @@ inline void wrap_into(std::string &out, size_t column, const std::string &text, 
 }  // namespace detail
 
 // The rows as help lines: "  --name, --alias VALUE  help", the help from
-// column 24 wrapped at 80, each range where its help says "{range}" (or
+// column 24 (below a lead longer than 40) wrapped at 80, each range where its help says "{range}" (or
 // appended in parentheses); paragraphs as they are.
 template <class Options>
 std::string help_of(const std::vector<OptionRow<Options>> &rows) {
-  constexpr size_t kHelpColumn = 24, kWidth = 80;
+  constexpr size_t kHelpColumn = 24, kWidth = 80, kLongLead = 40;
   std::string out;
   for (const OptionRow<Options> &row : rows) {
     if (row.names.empty()) {
@@ -131,6 +131,9 @@ std::string help_of(const std::vector<OptionRow<Options>> &rows) {
     size_t column = lead.size();
     if (column + 2 <= kHelpColumn) {
       out += std::string(kHelpColumn - column, ' ');
+      column = kHelpColumn;
+    } else if (column > kLongLead) {  // the help would start too far right: below it
+      out += '\n' + std::string(kHelpColumn, ' ');
       column = kHelpColumn;
     } else {
       out += "  ";
