@@ -55,7 +55,9 @@ std::vector<tools::OptionRow<Options>> publish_option_rows(PublishOptions Option
                           "uncalibrated: field millimetres per arena pixel, " + scale_range + " [1]",
                           spec("--publish-scale")),
       option_row<Options>({"--publish-origin"}, "X,Y",
-                          "uncalibrated: arena pixel at field (0, 0); field y points up the image, "
+                          "uncalibrated: arena pixel at field (0, 0), each in " +
+                              tools::range_text(-kPublishOriginLimitPx, kPublishOriginLimitPx) +
+                              "; field y points up the image, "
                           "orientation = -heading [the arena centre]. A calibrated rig's poses "
                           "(--calibration) are sent at their field poses, per camera, and these two are "
                           "not used",

@@ -46,8 +46,8 @@ bool parse_origin(const std::string& text, FieldMapping& out, std::string& error
   const size_t comma = text.find(',');
   double x, y;
   if (comma == std::string::npos ||
-      !mrt::tools::parse_float(text.substr(0, comma), -1e6, 1e6, x) ||
-      !mrt::tools::parse_float(text.substr(comma + 1), -1e6, 1e6, y)) {
+      !mrt::tools::parse_float(text.substr(0, comma), -kPublishOriginLimitPx, kPublishOriginLimitPx, x) ||
+      !mrt::tools::parse_float(text.substr(comma + 1), -kPublishOriginLimitPx, kPublishOriginLimitPx, y)) {
     error = "expects X,Y in pixels";
     return false;
   }

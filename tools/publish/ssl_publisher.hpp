@@ -35,6 +35,8 @@ bool parse_publish_target(const std::string& text, PublishTarget& out, std::stri
 // The SSL tracked format's port (TrackerWrapperPacket, 224.5.23.2:10010).
 constexpr uint16_t kTrackedPort = 10010;
 // "X,Y" in pixels.
+// Each coordinate of --publish-origin within +-kPublishOriginLimitPx (the check and the help's range).
+constexpr double kPublishOriginLimitPx = 1e6;
 bool parse_origin(const std::string& text, FieldMapping& out, std::string& error);
 
 struct DetectionFrame {
