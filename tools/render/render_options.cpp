@@ -50,11 +50,6 @@ Spec number(Part O::*part, T Part::*field, double lo, double hi, const char* wha
   return tools::part_option(part, tools::ranged_number_option(field, lo, hi, what));
 }
 
-template <class T>
-Spec own_number(T O::*field, double lo, double hi, const char* what) {
-  return tools::ranged_number_option(field, lo, hi, what);
-}
-
 template <class Part, class T>
 Spec count(Part O::*part, T Part::*field, long long lo, long long hi, const char* what) {
   return tools::part_option(part, tools::integer_option(field, lo, hi, what));
