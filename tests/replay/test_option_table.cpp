@@ -3,7 +3,7 @@
 // listing) and the shared tracker options of tools/common/tracker_options.
 #include <catch2/catch.hpp>
 
-#include "option_table.hpp"
+#include "option_help.hpp"
 #include "tracker_options.hpp"
 
 using namespace mrt::tools;
@@ -66,24 +66,24 @@ TEST_CASE("integer_in, real_in: strict numbers in the range, the range in the me
   Inner in;
   const auto count = integer_in(&Inner::count, {1, 8}, "expects a count in {range}");
   CHECK(count.range == "1..8");
-  CHECK(count.spec.takes_value);
-  CHECK(count.spec.handle("1", in).empty());
+  CHECK(count.takes_value);
+  CHECK(count.handle("1", in).empty());
   CHECK(in.count == 1);
-  CHECK(count.spec.handle("8", in).empty());
+  CHECK(count.handle("8", in).empty());
   CHECK(in.count == 8);
   for (const char* bad : {"0", "9", "", "3x", "3.5", "1e1", "-1", "99999999999999999999"}) {
     INFO(bad);
-    CHECK(count.spec.handle(bad, in) == "expects a count in 1..8");
+    CHECK(count.handle(bad, in) == "expects a count in 1..8");
   }
   CHECK(in.count == 8);  // a refused value leaves the field alone
 
   const auto rate = real_in(&Inner::rate, NumberRange{0, 1e8, true}, "expects a rate, {range}");
-  CHECK(rate.spec.handle("0.5", in).empty());
+  CHECK(rate.handle("0.5", in).empty());
   CHECK(in.rate == 0.5);
-  CHECK(rate.spec.handle("1e8", in).empty());
+  CHECK(rate.handle("1e8", in).empty());
   for (const char* bad : {"0", "-1", "nan", "inf", "1e9", "fast", ""}) {
     INFO(bad);
-    CHECK(rate.spec.handle(bad, in) == "expects a rate, > 0 and <= 100000000");
+    CHECK(rate.handle(bad, in) == "expects a rate, > 0 and <= 100000000");
   }
   CHECK(in.rate == 1e8);
 }
@@ -133,15 +133,14 @@ TEST_CASE("an option list gives the parse table: nested parts, aliases, hidden e
   CHECK(parse({"--version"}, o, in, error) == ParseOutcome::kVersion);
 }
 
-TEST_CASE("an option list's help: column 24, ranges filled in, aliases, texts in order", "[options][table]") {
+TEST_CASE("an option list's help: column 24, ranges filled in, aliases with the name, texts in order", "[options][table]") {
   const std::string h = sample_list().help_text();
   CHECK(h ==
         "Section:\n"
-        "  --count N             how many, 1..8 [1]\n"
-        "                        (also --n)\n"
+        "  --count, --n N        how many, 1..8 [1]\n"
         "  --rate HZ             a rate in Hz\n"
         "                        of > 0 and <= 100000000\n"
-        "  --mode M              slow, fast or off\n"
+        "  --mode M              slow, fast or off (slow|fast|off)\n"
         "  --off                 switch it off\n"
         "  --a-very-long-option-name VALUE  long\n"
         "  --hidden X            described here\n");
@@ -151,18 +150,21 @@ TEST_CASE("the shared tracker options: every range in its help line, checks as m
   const OptionList<TrackerOptions> list = tracker_option_list();
   const std::string h = list.help_text();
   int ranged = 0;
-  for (const auto& item : list.items()) {
-    if (!item.option) continue;
-    INFO(item.option->name);
-    CHECK_THAT(h, Catch::Contains("  " + item.option->name));
-    if (item.option->range.empty()) continue;
+  for (const auto& row : list.rows()) {
+    if (row.names.empty()) continue;
+    const std::string& name = row.names.front();
+    INFO(name);
+    CHECK_THAT(h, Catch::Contains("  " + name));
+    if (row.range.empty()) continue;
     ++ranged;
     // The range stands in the option's own entry, before the next option's.
-    const size_t at = h.find("  " + item.option->name + " ");
+    const size_t at = h.find("  " + name + " ");
     const size_t next = h.find("\n  --", at + 1);
-    CHECK(h.substr(at, next - at).find(item.option->range) != std::string::npos);
+    CHECK(h.substr(at, next - at).find(row.range) != std::string::npos);
   }
-  CHECK(ranged == 6);  // --radius, --radius-min, --radius-max, --white-balance-grid, --sobel-threshold, --threads
+  // --radius, --radius-min, --radius-max, --white-balance-grid, --sobel-threshold, --threads, and the
+  // words of --colors and --detector.
+  CHECK(ranged == 8);
   CHECK_THAT(h, Catch::Contains("--sobel-threshold N   edge threshold 1..255"));
   CHECK_THAT(h, Catch::Contains("--threads N           pose decoding threads, 0..256"));
 

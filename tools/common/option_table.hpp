@@ -3,7 +3,9 @@
 // expects. The common kinds of option are made here, once for every tool.
 #pragma once
 
+#include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -60,6 +62,191 @@ OptionSpec<Options> number_option(T Options::*field, double lo, double hi, const
           }};
 }
 
+// The values an option accepts, as its help line prints them: the same
+// numbers its check uses ("1..100000", "0.5..100", "a|b|c").
+template <class Options>
+struct RangedOptionSpec : OptionSpec<Options> {
+  std::string range;
+};
+
+// "%.15g": 100000000 rather than 1e+08, 0.1 rather than 0.100000, a seed's
+// 2^40 as 1099511627776.
+inline std::string option_number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.15g", v);
+  return b;
+}
+
+// The numbers an option accepts. The check and the text the help and the
+// error show are made from this one value.
+struct NumberRange {
+  double lo = 0, hi = 0;
+  bool lo_excluded = false;  // (lo, hi]: a rate or a scale that must not be 0
+
+  bool contains(double x) const { return (lo_excluded ? x > lo : x >= lo) && x <= hi; }
+  std::string text() const {
+    if (lo_excluded) return "> " + option_number_text(lo) + " and <= " + option_number_text(hi);
+    return option_number_text(lo) + ".." + option_number_text(hi);
+  }
+};
+
+// "LO..HI" as NumberRange writes it.
+inline std::string range_text(double lo, double hi) { return NumberRange{lo, hi}.text(); }
+
+// `text` with every "{range}" replaced by `range`.
+inline std::string with_range(std::string text, const std::string &range) {
+  static const std::string kPlaceholder = "{range}";
+  for (size_t at = text.find(kPlaceholder); at != std::string::npos;
+       at = text.find(kPlaceholder, at + range.size()))
+    text.replace(at, kPlaceholder.size(), range);
+  return text;
+}
+
+template <class Options>
+RangedOptionSpec<Options> ranged(OptionSpec<Options> spec, std::string range) {
+  RangedOptionSpec<Options> r;
+  r.takes_value = spec.takes_value;
+  r.handle = std::move(spec.handle);
+  r.range = std::move(range);
+  return r;
+}
+
+// A whole number in `range` (strict, as parse_int: "16x", "2.5", "1e3" and
+// "" are refused, not truncated) stored in `field`; else `expects`, its
+// "{range}" filled in.
+template <class Options, class T>
+RangedOptionSpec<Options> integer_in(T Options::*field, NumberRange range, const std::string &expects) {
+  const std::string why = with_range(expects, range.text());
+  return ranged<Options>({true,
+                          [=](const std::string &v, Options &o) -> std::string {
+                            long n;
+                            if (!parse_int(v, LONG_MIN, LONG_MAX, n) || !range.contains(static_cast<double>(n)))
+                              return why;
+                            o.*field = static_cast<T>(n);
+                            return "";
+                          }},
+                         range.text());
+}
+
+// A finite real number in `range` (strict, as parse_float) stored in `field`.
+template <class Options, class T>
+RangedOptionSpec<Options> real_in(T Options::*field, NumberRange range, const std::string &expects) {
+  const std::string why = with_range(expects, range.text());
+  return ranged<Options>({true,
+                          [=](const std::string &v, Options &o) -> std::string {
+                            double x;
+                            if (!parse_float(v, range.lo, range.hi, x) || !range.contains(x)) return why;
+                            o.*field = static_cast<T>(x);
+                            return "";
+                          }},
+                         range.text());
+}
+
+// The same two with the error "expects <what> in LO..HI".
+template <class Options, class T>
+RangedOptionSpec<Options> integer_option(T Options::*field, long long lo, long long hi, const char *what) {
+  return integer_in(field, NumberRange{static_cast<double>(lo), static_cast<double>(hi)},
+                    std::string("expects ") + what + " in {range}");
+}
+template <class Options, class T>
+RangedOptionSpec<Options> ranged_number_option(T Options::*field, double lo, double hi, const char *what) {
+  return real_in(field, NumberRange{lo, hi}, std::string("expects ") + what + " in {range}");
+}
+
+// One of a few words, each storing its value in `field`; else "expects 'a',
+// 'b' or 'c'", made from the same words (the help's range: "a|b|c").
+template <class Options, class T>
+RangedOptionSpec<Options> choice_option(T Options::*field, std::vector<std::pair<std::string, T>> choices) {
+  std::string expects = "expects ", range;
+  for (size_t i = 0; i < choices.size(); ++i) {
+    expects += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + ("'" + choices[i].first + "'");
+    range += (i == 0 ? "" : "|") + choices[i].first;
+  }
+  return ranged<Options>({true,
+                          [field, choices, expects](const std::string &v, Options &o) -> std::string {
+                            for (const auto &[word, value] : choices)
+                              if (v == word) {
+                                o.*field = value;
+                                return "";
+                              }
+                            return expects;
+                          }},
+                         range);
+}
+
+// A switch that stores `value` in `field` (--no-downscale: 0).
+template <class Options, class T>
+OptionSpec<Options> set_option(T Options::*field, typename std::common_type<T>::type value) {
+  return {false, [field, value](const std::string &, Options &o) -> std::string {
+            o.*field = value;
+            return "";
+          }};
+}
+
+// A text option that may be given again: each value is appended to `field`.
+template <class Options>
+OptionSpec<Options> repeated_text_option(std::vector<std::string> Options::*field, const char *what) {
+  return {true, [field, what](const std::string &v, Options &o) -> std::string {
+            if (v.empty()) return std::string("expects ") + what;
+            (o.*field).push_back(v);
+            return "";
+          }};
+}
+
+// A comma-separated list, each item read by `parse_item` (which returns ""
+// or what is wrong with that item); the list replaces `field`'s contents.
+template <class Options, class Item>
+OptionSpec<Options> list_option(std::vector<Item> Options::*field,
+                                std::function<std::string(const std::string &, Item &)> parse_item,
+                                const char *what) {
+  return {true, [=](const std::string &v, Options &o) -> std::string {
+            std::vector<Item> items;
+            size_t start = 0;
+            while (!v.empty()) {
+              const size_t comma = v.find(',', start);
+              const std::string part = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+              Item item{};
+              const std::string why = parse_item(part, item);
+              if (!why.empty()) return why;
+              items.push_back(item);
+              if (comma == std::string::npos) break;
+              start = comma + 1;
+            }
+            if (items.empty()) return std::string("expects ") + what;
+            o.*field = std::move(items);
+            return "";
+          }};
+}
+
+// An option of one part of the options (the filter's parameters inside a
+// tool's, say): `spec` is made for the part, `part` says where it lives.
+template <class Options, class Part>
+OptionSpec<Options> part_option(Part Options::*part, const OptionSpec<Part> &spec) {
+  return {spec.takes_value, [part, inner = spec.handle](const std::string &v, Options &o) { return inner(v, o.*part); }};
+}
+template <class Options, class Part>
+RangedOptionSpec<Options> part_option(Part Options::*part, const RangedOptionSpec<Part> &spec) {
+  RangedOptionSpec<Options> s;
+  s.takes_value = spec.takes_value;
+  s.range = spec.range;
+  s.handle = [part, inner = spec.handle](const std::string &v, Options &o) { return inner(v, o.*part); };
+  return s;
+}
+
+// `spec`, and also sets `given` when the option is on the command line (a
+// default that depends on whether the user chose a value, as mrt-bench's
+// --quick keeps an explicit --reps).
+template <class Options>
+RangedOptionSpec<Options> noting_given(bool Options::*given, const RangedOptionSpec<Options> &spec) {
+  RangedOptionSpec<Options> s = spec;
+  s.handle = [given, inner = spec.handle](const std::string &v, Options &o) {
+    std::string why = inner(v, o);
+    if (why.empty()) o.*given = true;
+    return why;
+  };
+  return s;
+}
+
 enum class ParseOutcome { kRun, kHelp, kVersion, kError };
 
 // The command-line loop every table-driven tool shares: `--name value`,
@@ -114,123 +301,6 @@ ParseOutcome parse_with_table(const std::vector<std::string> &args,
   return ParseOutcome::kRun;
 }
 
-}  // namespace mrt::tools
-
-// ---------------------------------------------------------------------------
-// Documented options: one list per tool gives both the table that
-// parse_with_table reads and the --help text, so a spelling, its check and
-// its help line cannot drift apart.
-// ---------------------------------------------------------------------------
-
-namespace mrt::tools {
-
-// "%.15g": 100000000 rather than 1e+08, 0.1 rather than 0.100000.
-inline std::string option_number_text(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.15g", v);
-  return b;
-}
-
-// The numbers an option accepts. The check and the text the help and the
-// error show are made from this one value.
-struct NumberRange {
-  double lo = 0, hi = 0;
-  bool lo_excluded = false;  // (lo, hi]: a rate or a scale that must not be 0
-
-  bool contains(double x) const { return (lo_excluded ? x > lo : x >= lo) && x <= hi; }
-  std::string text() const {
-    if (lo_excluded) return "> " + option_number_text(lo) + " and <= " + option_number_text(hi);
-    return option_number_text(lo) + ".." + option_number_text(hi);
-  }
-};
-
-// `text` with every "{range}" replaced by `range`.
-inline std::string with_range(std::string text, const std::string &range) {
-  static const std::string kPlaceholder = "{range}";
-  for (size_t at = text.find(kPlaceholder); at != std::string::npos;
-       at = text.find(kPlaceholder, at + range.size()))
-    text.replace(at, kPlaceholder.size(), range);
-  return text;
-}
-
-// A spec together with the range it checks, for the help line.
-template <class Options>
-struct RangedSpec {
-  OptionSpec<Options> spec;
-  std::string range;  // "" when the option takes no number
-};
-
-// A whole number in `range` (strict, as parse_int: "16x", "1e3" and "" are
-// refused) stored in `field`; else `expects`, its "{range}" filled in.
-template <class Options, class T>
-RangedSpec<Options> integer_in(T Options::*field, NumberRange range, const std::string &expects) {
-  const std::string why = with_range(expects, range.text());
-  return {{true,
-           [=](const std::string &v, Options &o) -> std::string {
-             long n;
-             if (!parse_int(v, LONG_MIN, LONG_MAX, n) || !range.contains(static_cast<double>(n)))
-               return why;
-             o.*field = static_cast<T>(n);
-             return "";
-           }},
-          range.text()};
-}
-
-// A finite real number in `range` (strict, as parse_float) stored in `field`.
-template <class Options, class T>
-RangedSpec<Options> real_in(T Options::*field, NumberRange range, const std::string &expects) {
-  const std::string why = with_range(expects, range.text());
-  return {{true,
-           [=](const std::string &v, Options &o) -> std::string {
-             double x;
-             if (!parse_float(v, range.lo, range.hi, x) || !range.contains(x)) return why;
-             o.*field = static_cast<T>(x);
-             return "";
-           }},
-          range.text()};
-}
-
-// One of a few words, each storing its value in `field`; else "expects 'a',
-// 'b' or 'c'", made from the same words.
-template <class Options, class T>
-OptionSpec<Options> choice_option(T Options::*field, std::vector<std::pair<std::string, T>> choices) {
-  std::string expects = "expects ";
-  for (size_t i = 0; i < choices.size(); ++i)
-    expects += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + ("'" + choices[i].first + "'");
-  return {true, [field, choices, expects](const std::string &v, Options &o) -> std::string {
-            for (const auto &[word, value] : choices)
-              if (v == word) {
-                o.*field = value;
-                return "";
-              }
-            return expects;
-          }};
-}
-
-// A switch that stores `value` in `field` (--no-downscale: 0).
-template <class Options, class T>
-OptionSpec<Options> set_option(T Options::*field, typename std::common_type<T>::type value) {
-  return {false, [field, value](const std::string &, Options &o) -> std::string {
-            o.*field = value;
-            return "";
-          }};
-}
-
-// `spec`, written for a part of the options (an Inner held in `member`),
-// made to work on the whole Outer.
-template <class Outer, class Inner>
-OptionSpec<Outer> nested_spec(Inner Outer::*member, OptionSpec<Inner> spec) {
-  return {spec.takes_value, [member, handle = std::move(spec.handle)](const std::string &v, Outer &o) {
-            return handle(v, o.*member);
-          }};
-}
-
-// The same for a spec that checks a range.
-template <class Outer, class Inner>
-RangedSpec<Outer> nested_spec(Inner Outer::*member, RangedSpec<Inner> ranged) {
-  return {nested_spec(member, std::move(ranged.spec)), std::move(ranged.range)};
-}
-
 // An error of parse_with_table that calls an option starting with
 // `family` unknown (one this build leaves out, as --publish* without
 // protobuf-c) reworded to "NAME: why"; other errors stay as they are.
@@ -239,114 +309,5 @@ inline void explain_missing_family(std::string &error, const std::string &family
   if (error.rfind(unknown + family, 0) != 0 || error.back() != '\'') return;
   error = error.substr(unknown.size(), error.size() - unknown.size() - 1) + ": " + why;
 }
-
-// One option as the help lists it.
-template <class Options>
-struct HelpedOption {
-  std::string name;        // "--radius"
-  std::string value_name;  // "R"; "" for a switch
-  // Lines separated by '\n'; "{range}" stands for `range`. "" keeps the
-  // option out of the listing (a text block describes it, as --publish*).
-  std::string help;
-  OptionSpec<Options> spec;
-  std::string range;                 // what the spec accepts, from the numbers it checks
-  std::vector<std::string> aliases;  // other spellings, the same handler (listed as "also")
-};
-
-// The options of a tool, in the order --help lists them, with section
-// headings and free text between them.
-template <class Options>
-class OptionList {
- public:
-  // Help text printed as it is (a section heading, a note, another unit's
-  // help block).
-  void text(std::string block) { items_.push_back({std::move(block), {}}); }
-
-  void add(HelpedOption<Options> option) {
-    Item item;
-    item.option = std::move(option);
-    items_.push_back(std::move(item));
-  }
-  void add(std::string name, std::string value_name, OptionSpec<Options> spec, std::string help,
-           std::vector<std::string> aliases = {}) {
-    add({std::move(name), std::move(value_name), std::move(help), std::move(spec), "", std::move(aliases)});
-  }
-  void add(std::string name, std::string value_name, RangedSpec<Options> ranged, std::string help,
-           std::vector<std::string> aliases = {}) {
-    add({std::move(name), std::move(value_name), std::move(help), std::move(ranged.spec),
-         std::move(ranged.range), std::move(aliases)});
-  }
-  // A switch.
-  void add_switch(std::string name, OptionSpec<Options> spec, std::string help) {
-    add({std::move(name), "", std::move(help), std::move(spec), "", {}});
-  }
-
-  // Every option of `part` (a list written for the Inner held in `member`),
-  // in its order, texts included.
-  template <class Inner>
-  void add_nested(Inner Options::*member, const OptionList<Inner> &part) {
-    for (const auto &item : part.items()) {
-      if (!item.option) {
-        text(item.block);
-        continue;
-      }
-      const HelpedOption<Inner> &o = *item.option;
-      add({o.name, o.value_name, o.help, nested_spec(member, o.spec), o.range, o.aliases});
-    }
-  }
-
-  // The table for parse_with_table: every name and alias.
-  std::map<std::string, OptionSpec<Options>> table() const {
-    std::map<std::string, OptionSpec<Options>> t;
-    for (const auto &item : items_)
-      if (item.option) {
-        t[item.option->name] = item.option->spec;
-        for (const auto &alias : item.option->aliases) t[alias] = item.option->spec;
-      }
-    return t;
-  }
-
-  // The listing: "  --name VALUE" then its help from column 24 (or two
-  // spaces on when the name is longer), later lines indented to 24, the
-  // range where the help says "{range}".
-  std::string help_text() const {
-    constexpr size_t kHelpColumn = 24;
-    std::string out;
-    for (const auto &item : items_) {
-      if (!item.option) {
-        out += item.block;
-        continue;
-      }
-      const HelpedOption<Options> &o = *item.option;
-      if (o.help.empty()) continue;
-      std::string help = with_range(o.help, o.range);
-      if (!o.aliases.empty()) {
-        help += "\n(also";
-        for (const auto &alias : o.aliases) help += " " + alias;
-        help += ")";
-      }
-      std::string head = "  " + o.name + (o.value_name.empty() ? "" : " " + o.value_name);
-      head += head.size() + 1 < kHelpColumn ? std::string(kHelpColumn - head.size(), ' ') : "  ";
-      out += head;
-      size_t start = 0;
-      for (size_t nl = help.find('\n'); ; nl = help.find('\n', start)) {
-        out += help.substr(start, nl == std::string::npos ? std::string::npos : nl - start) + "\n";
-        if (nl == std::string::npos) break;
-        start = nl + 1;
-        out += std::string(kHelpColumn, ' ');
-      }
-    }
-    return out;
-  }
-
-  struct Item {
-    std::string block;                            // when !option
-    std::optional<HelpedOption<Options>> option;
-  };
-  const std::vector<Item> &items() const { return items_; }
-
- private:
-  std::vector<Item> items_;
-};
 
 }  // namespace mrt::tools

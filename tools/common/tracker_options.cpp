@@ -10,7 +10,7 @@ using ParamsSpec = OptionSpec<mrt_params>;
 const NumberRange kRadiusRange{MRT_RADIUS_MIN_PX, MRT_RADIUS_MAX_PX};
 
 // A radius in px within the library's range, or 0, which means `zero_means`.
-RangedSpec<TrackerOptions> radius_spec(float mrt_params::*field, const std::string& zero_means) {
+RangedOptionSpec<TrackerOptions> radius_spec(float mrt_params::*field, const std::string& zero_means) {
   const std::string expects = "expects a radius in px (" + kRadiusRange.text() + "), " + zero_means;
   return {{true,
            [field, expects](const std::string& v, TrackerOptions& o) -> std::string {
@@ -40,7 +40,7 @@ ParamsSpec votes_spec() {
           }};
 }
 
-RangedSpec<mrt_params> white_balance_grid_spec() {
+RangedOptionSpec<mrt_params> white_balance_grid_spec() {
   const NumberRange regions{1, MRT_WHITE_BALANCE_MAX_REGIONS};
   const std::string expects = "expects COLSxROWS, each " + regions.text() + " (e.g. 2x2)";
   return {{true,
@@ -96,34 +96,34 @@ OptionList<TrackerOptions> tracker_option_list() {
             number(d.radius_max_px) + "]");
   l.add("--bayer", "PATTERN", bayer_spec(),
         std::string("GRBG, RGGB, BGGR or GBRG [") + (bayer ? bayer : "?") + "]");
-  l.add("--colors", "LIST", nested_spec(params, choice_option(&mrt_params::num_colors, {{"red", 1}, {"red,blue", 2}})),
-        std::string("ring colours: red, or red,blue [") + (d.num_colors == 2 ? "red,blue" : "red") + "]");
+  l.add("--colors", "LIST", part_option(params, choice_option(&mrt_params::num_colors, {{"red", 1}, {"red,blue", 2}})),
+        std::string("ring colours, {range} [") + (d.num_colors == 2 ? "red,blue" : "red") + "]");
   l.add("--detector", "NAME",
-        nested_spec(params, choice_option(&mrt_params::detector, {{"csw", MRT_DETECTOR_CSW}, {"cht", MRT_DETECTOR_CHT}})),
-        std::string("csw (circle scanning window) or cht (Hough) [") + detector_name(d.detector) + "]");
-  l.add("--votes", "N", nested_spec(params, votes_spec()),
+        part_option(params, choice_option(&mrt_params::detector, {{"csw", MRT_DETECTOR_CSW}, {"cht", MRT_DETECTOR_CHT}})),
+        std::string("{range}: csw, circle scanning window; cht, Hough [") + detector_name(d.detector) + "]");
+  l.add("--votes", "N", part_option(params, votes_spec()),
         "points on the detection circle, 16 or 32 [" + std::to_string(d.votes) + "]");
-  l.add_switch("--no-downscale", nested_spec(params, set_option(&mrt_params::downscale, 0)),
+  l.add_switch("--no-downscale", part_option(params, set_option(&mrt_params::downscale, 0)),
                std::string("detect at full resolution [") + (d.downscale ? "downscale 2x" : "full resolution") + "]");
-  l.add_switch("--repeated-ids", nested_spec(params, set_option(&mrt_params::unique_ids, 0)),
+  l.add_switch("--repeated-ids", part_option(params, set_option(&mrt_params::unique_ids, 0)),
                "several robots may carry one ID [each ID is on one\n"
                "robot at most: two robots read as one ID lose it,\n"
                "but for a far better read, and a robot whose cells\n"
                "leave a few IDs, all but one held by others, gets\n"
                "that one]");
-  l.add_switch("--no-white-balance", nested_spec(params, set_option(&mrt_params::white_balance, 0)),
+  l.add_switch("--no-white-balance", part_option(params, set_option(&mrt_params::white_balance, 0)),
                "read the colours as they are [automatic white balance\n"
                "per region: gains measured on each frame's floor]");
-  l.add("--white-balance-grid", "CxR", nested_spec(params, white_balance_grid_spec()),
+  l.add("--white-balance-grid", "CxR", part_option(params, white_balance_grid_spec()),
         "white balance regions across and down the frame,\n"
         "{range} each [" +
             std::to_string(d.white_balance_cols) + "x" + std::to_string(d.white_balance_rows) +
             ": the 2 x 2 camera tiles]");
   l.add("--sobel-threshold", "N",
-        nested_spec(params, integer_in(&mrt_params::sobel_threshold, {1, 255}, "expects a number in {range}")),
+        part_option(params, integer_in(&mrt_params::sobel_threshold, {1, 255}, "expects a number in {range}")),
         "edge threshold {range} [" + std::to_string(d.sobel_threshold) + "]");
   l.add("--threads", "N",
-        nested_spec(params,
+        part_option(params,
                     integer_in(&mrt_params::decode_threads, {0, 256}, "expects a number in {range} (0 = all cores)")),
         "pose decoding threads, {range}, 0 = all cores [" + std::to_string(d.decode_threads) + "]");
   l.add("--device", "SPEC", device_spec(),

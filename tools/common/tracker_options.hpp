@@ -6,7 +6,7 @@
 #include <string>
 
 #include "mrt/mrt.h"
-#include "option_table.hpp"
+#include "option_help.hpp"
 
 namespace mrt::tools {
 

@@ -4,7 +4,7 @@
 #include <map>
 #include <set>
 
-#include "option_table.hpp"
+#include "option_help.hpp"
 #include "strict_number.hpp"
 #include "tracker_options.hpp"
 #if MRT_LIVE_PUBLISH
@@ -15,7 +15,7 @@ namespace mrt::live {
 namespace {
 
 using mrt::tools::integer_in;
-using mrt::tools::nested_spec;
+using mrt::tools::part_option;
 using mrt::tools::NumberRange;
 using mrt::tools::OptionList;
 using mrt::tools::parse_int;
@@ -24,7 +24,7 @@ using Spec = mrt::tools::OptionSpec<LiveOptions>;
 
 constexpr auto kCamera = &LiveOptions::camera;
 
-mrt::tools::RangedSpec<LiveOptions> layout_spec() {
+mrt::tools::RangedOptionSpec<LiveOptions> layout_spec() {
   const NumberRange cameras_per_side{1, 8};
   const std::string expects = "expects COLUMNSxROWS, " + cameras_per_side.text() + " each (2x2 for four cameras)";
   return {{true,
@@ -74,53 +74,53 @@ void add_camera_options(OptionList<LiveOptions>& l) {
   l.add("--layout", "CxR", layout_spec(),
         "C columns by R rows of cameras ({range} each), row by\n"
         "row [2x2; 1x1 for one camera]");
-  l.add("--pixel-format", "F", nested_spec(kCamera, pixel_format_spec()),
+  l.add("--pixel-format", "F", part_option(kCamera, pixel_format_spec()),
         "BayerGR8, BayerRG8, BayerBG8 or BayerGB8 [BayerGR8]");
-  l.add("--width", "W", nested_spec(kCamera, integer_in(&C::width, {2, 65536}, "expects a width in px (even), {range}")),
+  l.add("--width", "W", part_option(kCamera, integer_in(&C::width, {2, 65536}, "expects a width in px (even), {range}")),
         "region width in px, even, {range} [the sensor's\n"
         "maximum]");
-  l.add("--height", "H", nested_spec(kCamera, integer_in(&C::height, {2, 65536}, "expects a height in px (even), {range}")),
+  l.add("--height", "H", part_option(kCamera, integer_in(&C::height, {2, 65536}, "expects a height in px (even), {range}")),
         "region height in px, even, {range} [the sensor's\n"
         "maximum]");
-  l.add("--x-offset", "X", nested_spec(kCamera, integer_in(&C::x_offset, {0, 65536}, "expects an offset in px, {range}")),
+  l.add("--x-offset", "X", part_option(kCamera, integer_in(&C::x_offset, {0, 65536}, "expects an offset in px, {range}")),
         "region offset in px, even, {range} [0]");
-  l.add("--y-offset", "Y", nested_spec(kCamera, integer_in(&C::y_offset, {0, 65536}, "expects an offset in px, {range}")),
+  l.add("--y-offset", "Y", part_option(kCamera, integer_in(&C::y_offset, {0, 65536}, "expects an offset in px, {range}")),
         "region offset in px, even, {range} [0]");
-  l.add("--frequency", "F", nested_spec(kCamera, real_in(&C::frequency, {0.1, 10000}, "expects frames/s ({range})")),
+  l.add("--frequency", "F", part_option(kCamera, real_in(&C::frequency, {0.1, 10000}, "expects frames/s ({range})")),
         "frame rate in frames/s ({range}), free running or of\n"
         "the software trigger [camera's]");
-  l.add("--trigger", "software|LINE", nested_spec(kCamera, trigger_spec()),
+  l.add("--trigger", "software|LINE", part_option(kCamera, trigger_spec()),
         "software: mrt-live fires every camera's software\n"
         "trigger at once, --frequency times a second: frames\n"
         "taken together; LINE: one frame per pulse on a hardware\n"
         "line (line1, ...; the camera's names, any case) [free\n"
         "running]");
-  l.add("--exposure", "US", nested_spec(kCamera, real_in(&C::exposure_us, {1, 1e8}, "expects microseconds ({range})")),
+  l.add("--exposure", "US", part_option(kCamera, real_in(&C::exposure_us, {1, 1e8}, "expects microseconds ({range})")),
         "exposure time in microseconds, {range} [camera's]");
-  l.add("--gain", "G", nested_spec(kCamera, real_in(&C::gain, {0, 1000}, "expects a gain ({range})")),
+  l.add("--gain", "G", part_option(kCamera, real_in(&C::gain, {0, 1000}, "expects a gain ({range})")),
         "gain, {range} [camera's]");
   l.add("--gv-packet-size", "B",
-        nested_spec(kCamera, integer_in(&C::packet_size, {576, 65535}, "expects bytes per GVSP packet ({range})")),
+        part_option(kCamera, integer_in(&C::packet_size, {576, 65535}, "expects bytes per GVSP packet ({range})")),
         "GVSP packet size in bytes, {range}; 8192 or more\n"
         "needs jumbo frames on the NIC [the largest that gets\n"
         "through: found with test packets, or the camera's\n"
         "largest within the link's MTU]",
         {"--packet-size"});
   l.add("--gv-packet-delay", "NS",
-        nested_spec(kCamera, integer_in(&C::packet_delay_ns, {0, 1e9}, "expects nanoseconds between packets ({range})")),
+        part_option(kCamera, integer_in(&C::packet_delay_ns, {0, 1e9}, "expects nanoseconds between packets ({range})")),
         "inter-packet delay in ns ({range}), to spread four\n"
         "cameras' bursts on one link [camera's]");
   l.add("--gv-socket-buffer-size", "B",
-        nested_spec(kCamera, integer_in(&C::socket_buffer_bytes, {65536, 1 << 30}, "expects bytes ({range})")),
+        part_option(kCamera, integer_in(&C::socket_buffer_bytes, {65536, 1 << 30}, "expects bytes ({range})")),
         "receive socket buffer per camera,\n"
         "{range}; capped by net.core.rmem_max [aravis'\n"
         "automatic size]");
-  l.add_switch("--no-packet-resend", nested_spec(kCamera, mrt::tools::set_option(&C::packet_resend, false)),
+  l.add_switch("--no-packet-resend", part_option(kCamera, mrt::tools::set_option(&C::packet_resend, false)),
                "do not ask for lost packets again [they are asked for]");
-  l.add("--gv-packet-resend", "always|never",
-        nested_spec(kCamera, mrt::tools::choice_option(&C::packet_resend, {{"always", true}, {"never", false}})),
-        "never: as --no-packet-resend [always]");
-  l.add("--buffers", "N", nested_spec(kCamera, integer_in(&C::buffers, {4, 1024}, "expects a count in {range}")),
+  l.add("--gv-packet-resend", "MODE",
+        part_option(kCamera, mrt::tools::choice_option(&C::packet_resend, {{"always", true}, {"never", false}})),
+        "{range}; never: as --no-packet-resend [always]");
+  l.add("--buffers", "N", part_option(kCamera, integer_in(&C::buffers, {4, 1024}, "expects a count in {range}")),
         "aravis buffers per camera stream, {range} [16]");
 }
 
@@ -131,13 +131,12 @@ void add_matching_options(OptionList<LiveOptions>& l) {
         "when their timestamps are within MS ({range})\n"
         "[0.6 x the frame period the cameras are measured to\n"
         "reach; 15 before]");
-  l.add("--match-clock", "auto|host|camera",
+  l.add("--match-clock", "CLOCK",
         mrt::tools::choice_option(&LiveOptions::match_clock, {{"auto", LiveOptions::MatchClock::kAuto},
                                                               {"host", LiveOptions::MatchClock::kHost},
                                                               {"camera", LiveOptions::MatchClock::kCamera}}),
-        "timestamps to match: host arrival time, or\n"
-        "the cameras' own clocks; auto: the cameras' when every\n"
-        "one offers IEEE 1588 (PTP, then enabled) [auto]");
+        "{range}: timestamps to match: host arrival time, or the cameras' own clocks; auto: the "
+        "cameras' when every one offers IEEE 1588 (PTP, then enabled) [auto]");
   l.add("--lost-after", "S", real_in(&LiveOptions::lost_after_s, {0.1, 3600}, "expects seconds ({range})"),
         "a camera silent for S seconds ({range}) is reported\n"
         "lost, its tile goes black and it is reopened until it\n"

@@ -1,9 +1,9 @@
-// The --publish* options as entries of a tool's OptionList (mrt-replay,
-// mrt-live): parsed by apply_publish_option into the PublishOptions held in
-// `member`, described by publish_help_text()'s block.
+// The --publish* options as rows of a tool's OptionList (mrt-replay,
+// mrt-live): publish_option_rows, parsed by apply_publish_option into the
+// PublishOptions held in `member`.
 #pragma once
 
-#include "option_table.hpp"
+#include "option_help.hpp"
 #include "publish_options.hpp"
 
 namespace mrt::publish {
@@ -12,16 +12,17 @@ namespace mrt::publish {
 // quietly mean the multicast default).
 template <class Options>
 void add_publish_options(tools::OptionList<Options>& list, PublishOptions Options::*member, bool refuse_empty) {
-  for (const std::string& name : publish_option_names()) {
-    tools::OptionSpec<Options> spec{
-        true, [member, name, refuse_empty](const std::string& v, Options& o) -> std::string {
-          if (refuse_empty && v.empty() && (name == "--publish" || name == "--publish-tracked"))
-            return "expects ADDRESS[:PORT] or :PORT, not an empty text";
-          return apply_publish_option(name, v, o.*member);
-        }};
-    list.add(name, "", std::move(spec), "");  // listed by the block below
-  }
-  list.text(publish_help_text());
+  std::vector<tools::OptionRow<Options>> rows = publish_option_rows(member);
+  if (refuse_empty)
+    for (auto& row : rows) {
+      if (row.names.empty() || (row.names.front() != "--publish" && row.names.front() != "--publish-tracked"))
+        continue;
+      row.spec.handle = [inner = row.spec.handle](const std::string& v, Options& o) -> std::string {
+        if (v.empty()) return "expects ADDRESS[:PORT] or :PORT, not an empty text";
+        return inner(v, o);
+      };
+    }
+  list.add_rows(std::move(rows));
 }
 
 }  // namespace mrt::publish

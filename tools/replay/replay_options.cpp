@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "option_table.hpp"
+#include "option_help.hpp"
 #include "strict_number.hpp"
 #include "tracker_options.hpp"
 #if MRT_REPLAY_PUBLISH
