@@ -231,6 +231,27 @@ TEST_CASE("frame matcher: the tolerance follows the period the cameras reach", "
   CHECK(any_fresh_camera({{}, {at(0, 200, 900)}}, kNow, kStale));
 }
 
+TEST_CASE("frame period: a lost frame the IDs do not show cannot double it", "[live]") {
+  const uint64_t p = 100000000;  // 10 fps
+  // Too few intervals: not measured (the nominal rate or 15 ms stands in).
+  CHECK(period_from_intervals({p, p, p}, 4) == 0);
+  // The start-up case seen with 2 % of packets lost: one of the first four
+  // intervals spans two frames. Its median was 2p, so the matcher's
+  // tolerance (0.6 of it) joined tiles a whole period apart.
+  const double start_up = period_from_intervals({p + 1000000, 2 * p, p - 2000000, 2 * p}, 4);
+  CHECK(start_up >= 0.098);  // one of the single-period intervals
+  CHECK(start_up <= 0.101);
+  // Host jitter of a few ms: the low quartile stays within it of the period.
+  std::vector<uint64_t> jittered;
+  for (int i = 0; i < 15; ++i) jittered.push_back(p + static_cast<uint64_t>((i * 7919) % 5) * 1000000);
+  CHECK(period_from_intervals(jittered, 4) >= 0.1);
+  CHECK(period_from_intervals(jittered, 4) <= 0.102);
+  // Up to 11 of 15 doubled intervals leave it at the period.
+  std::vector<uint64_t> mostly_doubled(11, 2 * p);
+  mostly_doubled.insert(mostly_doubled.end(), 4, p);
+  CHECK(period_from_intervals(mostly_doubled, 4) == Approx(0.1));
+}
+
 TEST_CASE("frame matcher: a camera's used frame is never the partner, its next one is", "[live]") {
   // Camera 0 ticks half a period out of phase with camera 1: its frame
   // nearest camera 1's 128 ms is the 100 ms one the last arena frame took;

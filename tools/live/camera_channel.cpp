@@ -46,12 +46,7 @@ void CameraChannel::Intervals::add(uint64_t ns, bool consecutive) {
   last_ns = ns;
 }
 
-double CameraChannel::Intervals::median_s() const {
-  if (recent.empty()) return 0;
-  std::vector<uint64_t> v = recent;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return static_cast<double>(v[v.size() / 2]) * 1e-9;
-}
+double CameraChannel::Intervals::period_s() const { return period_from_intervals(recent, kMinIntervals); }
 
 CameraChannel::CameraChannel(int index, std::string id, CameraSettings settings,
                              double lost_after_s, FrameSignal& signal, Report report)
@@ -302,7 +297,7 @@ void CameraChannel::unpin(int slot) {
 
 double CameraChannel::measured_period_s(bool camera_clock) const {
   std::lock_guard<std::mutex> l(m_);
-  return (camera_clock ? camera_intervals_ : host_intervals_).median_s();
+  return (camera_clock ? camera_intervals_ : host_intervals_).period_s();
 }
 
 uint64_t CameraChannel::latest_seq() const {

@@ -88,8 +88,14 @@ class CameraChannel {
 
   // Frames ready to be matched. Empty while the camera is lost.
   std::vector<Candidate> candidates(bool camera_clock) const;
-  // The camera's frame period as it is: the median of the last intervals
-  // between consecutive complete frames on that clock; 0 until measured.
+  // The camera's frame period as it is: the lower quartile of the last
+  // intervals between consecutive complete frames on that clock; 0 until
+  // kMinIntervals are measured. A lost frame whose loss the IDs do not
+  // show (a buffer handed over with the ID it held before) makes one
+  // interval twice the period, never one shorter: with the median of the
+  // first two or three, one such interval doubled the period, and the
+  // matcher's tolerance (0.6 of it) let an arena frame join tiles a whole
+  // period apart (seen with 2 % of packets lost).
   double measured_period_s(bool camera_clock) const;
   // The sequence number the newest complete frame got (0: none yet).
   uint64_t latest_seq() const;
@@ -148,12 +154,13 @@ class CameraChannel {
   uint64_t base_missing_ = 0, base_resent_ = 0;  // packet counts of earlier opens
   uint64_t pending_incomplete_ = 0;  // incomplete buffers since the last complete frame
   static constexpr size_t kIntervals = 15;
+  static constexpr size_t kMinIntervals = 4;
   struct Intervals {
     uint64_t last_ns = 0;            // the previous complete frame's timestamp
     std::vector<uint64_t> recent;    // ring of the last kIntervals
     size_t next = 0;
     void add(uint64_t ns, bool consecutive);
-    double median_s() const;
+    double period_s() const;  // see measured_period_s
   };
   Intervals host_intervals_, camera_intervals_;
   void end_span();  // with m_ held

@@ -12,6 +12,12 @@ bool any_fresh_camera(const std::vector<std::vector<Candidate>>& per_camera,
   return false;
 }
 
+double period_from_intervals(std::vector<uint64_t> v, size_t min_count) {
+  if (v.empty() || v.size() < min_count) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 4, v.end());
+  return static_cast<double>(v[v.size() / 4]) * 1e-9;
+}
+
 MatchTiming match_timing(const std::vector<double>& measured, const std::vector<double>& nominal,
                          double user_tolerance_ms, const MatchConfig& config) {
   MatchTiming t;

@@ -52,6 +52,13 @@ struct MatchTiming {
   int64_t stale_ns = 0;
 };
 
+// A camera's frame period from the intervals between its consecutive
+// complete frames (ns): their lower quartile, 0 with fewer than
+// `min_count`. A frame lost without the IDs showing it makes an interval of
+// two periods, never a shorter one, so the low quartile holds where the
+// median of the first few intervals doubled (CameraChannel).
+double period_from_intervals(std::vector<uint64_t> intervals_ns, size_t min_count);
+
 // From each camera's measured period (0: not yet measured), else the rate
 // it was set to (0: unknown); user_tolerance_ms >= 0 overrides the tolerance.
 MatchTiming match_timing(const std::vector<double>& measured_period_s,
