@@ -100,11 +100,10 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
               MRT_SSL_PROTO="$PWD/tools/publish/ssl_vision.proto")
     if command -v protoc >/dev/null; then live_env+=(MRT_PROTOC="$(command -v protoc)"); fi
     rc=0
-    # Without the lossy-network case ([lossy]): it checks the matcher's
-    # arena frames against the scenes shown, which TSan's slow tracker made
-    # fail once here (one arena frame out of step, no race reported); the
-    # normal build's run checks it, and the threads it uses run in the others.
-    env "${live_env[@]}" build/tests/live/test_live_cameras "[live]~[lossy]" || rc=$?
+    # Every live case, the lossy network's included: its one failure under
+    # TSan (an arena frame out of step) was the frame period doubled at
+    # start-up by a lost frame (camera_channel.hpp, measured_period_s).
+    env "${live_env[@]}" build/tests/live/test_live_cameras "[live]" || rc=$?
     if ls build-tsan/live-reports/tsan* >/dev/null 2>&1; then
       cat build-tsan/live-reports/tsan*
       echo "ThreadSanitizer reported in mrt-live (above)" >&2
