@@ -184,15 +184,13 @@ ParseResult parse_bench_options(const std::vector<std::string>& args) {
 }
 
 std::string bench_help_text() {
-  std::vector<Row> rows = option_rows();
-  for (Row& row : tools::help_and_version_rows<BenchCommandLine>()) rows.push_back(row);
   return "Usage: mrt-bench [OPTIONS]\n"
          "\n"
          "Renders synthetic arena frames (tools/render), tracks them with mrt and, in\n"
          "the same run, with the same pipeline built from OpenCV on the CPU, and reports\n"
          "per-stage times, latency, throughput, accuracy and mrt's speed-up.\n"
          "\n" +
-         tools::help_of(rows) +
+         tools::help_with_version_of(option_rows()) +
          "\n"
          "Exit status: 0 on success, 1 when a run failed, 2 on bad options.\n";
 }

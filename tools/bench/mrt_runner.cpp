@@ -25,6 +25,20 @@ double process_cpu_ms() {
   return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
 }
 
+// The wall and process CPU time one block of frames took, added up over
+// the blocks of one mode of a side-by-side measurement.
+struct BlockTimes {
+  double wall_s = 0, cpu_ms = 0;
+  template <class Block>
+  void time(Block&& block) {
+    const double c0 = process_cpu_ms();
+    const Clock::time_point t0 = Clock::now();
+    block();
+    wall_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    cpu_ms += process_cpu_ms() - c0;
+  }
+};
+
 [[noreturn]] void fail(const std::string& what, mrt_status s) {
   throw std::runtime_error(what + ": " + mrt_status_string(s) + " (" + mrt_last_error() + ")");
 }
@@ -183,34 +197,30 @@ void MrtSetRunner::measure_throughput() {
 void MrtSetRunner::measure_pipelined(int blocks) {
   Worker& w = *workers_[0];
   const size_t reps = static_cast<size_t>(std::max(options_.reps, 1));
-  double serial_s = 0, pipelined_s = 0, serial_cpu = 0, pipelined_cpu = 0;
+  BlockTimes serial, pipelined;
   for (int b = 0; b < blocks; ++b) {
-    double c0 = process_cpu_ms();
-    Clock::time_point t0 = Clock::now();
-    for (size_t i = 0; i < reps; ++i) {
-      size_t n = 0;
-      w.track(i, n, nullptr);
-    }
-    serial_s += std::chrono::duration<double>(Clock::now() - t0).count();
-    serial_cpu += process_cpu_ms() - c0;
-    c0 = process_cpu_ms();
+    serial.time([&] {
+      for (size_t i = 0; i < reps; ++i) {
+        size_t n = 0;
+        w.track(i, n, nullptr);
+      }
+    });
     // The embedder's loop: frame i + 1 goes to the device before frame i
     // is collected (decoded on the host).
-    t0 = Clock::now();
-    w.submit(0);
-    for (size_t i = 0; i < reps; ++i) {
-      if (i + 1 < reps) w.submit(i + 1);
-      size_t n = 0;
-      w.collect(n);
-    }
-    pipelined_s += std::chrono::duration<double>(Clock::now() - t0).count();
-    pipelined_cpu += process_cpu_ms() - c0;
+    pipelined.time([&] {
+      w.submit(0);
+      for (size_t i = 0; i < reps; ++i) {
+        if (i + 1 < reps) w.submit(i + 1);
+        size_t n = 0;
+        w.collect(n);
+      }
+    });
   }
   pipelined_.frames = static_cast<int>(reps) * blocks;
-  pipelined_.serial_cpu_ms = serial_cpu / pipelined_.frames;
-  pipelined_.submit_collect_cpu_ms = pipelined_cpu / pipelined_.frames;
-  pipelined_.serial_fps = serial_s > 0 ? pipelined_.frames / serial_s : 0;
-  pipelined_.submit_collect_fps = pipelined_s > 0 ? pipelined_.frames / pipelined_s : 0;
+  pipelined_.serial_cpu_ms = serial.cpu_ms / pipelined_.frames;
+  pipelined_.submit_collect_cpu_ms = pipelined.cpu_ms / pipelined_.frames;
+  pipelined_.serial_fps = serial.wall_s > 0 ? pipelined_.frames / serial.wall_s : 0;
+  pipelined_.submit_collect_fps = pipelined.wall_s > 0 ? pipelined_.frames / pipelined.wall_s : 0;
 }
 
 void MrtSetRunner::measure_calibrated(int blocks) {
@@ -246,34 +256,31 @@ void MrtSetRunner::measure_calibrated(int blocks) {
     track_calibrated(static_cast<size_t>(i), n);
   }
   const size_t reps = static_cast<size_t>(std::max(options_.reps, 1));
-  double plain_s = 0, calibrated_s = 0, plain_cpu = 0, calibrated_cpu = 0, plain_robots = 0, calibrated_robots = 0;
+  BlockTimes plain, calibrated_times;
+  double plain_robots = 0, calibrated_robots = 0;
   mrt::tools::Scorer scorer;
   std::vector<bool> scored(w.frames.size(), false);
   for (int b = 0; b < blocks; ++b) {
-    double c0 = process_cpu_ms();
-    Clock::time_point t0 = Clock::now();
-    for (size_t i = 0; i < reps; ++i) {
-      size_t n = 0;
-      w.track(i, n, nullptr);
-      plain_robots += static_cast<double>(n);
-    }
-    plain_s += std::chrono::duration<double>(Clock::now() - t0).count();
-    plain_cpu += process_cpu_ms() - c0;
+    plain.time([&] {
+      for (size_t i = 0; i < reps; ++i) {
+        size_t n = 0;
+        w.track(i, n, nullptr);
+        plain_robots += static_cast<double>(n);
+      }
+    });
     // Each distinct frame's poses kept (a copy) and scored after the block.
     std::vector<std::pair<size_t, std::vector<mrt_pose>>> to_score;
-    c0 = process_cpu_ms();
-    t0 = Clock::now();
-    for (size_t i = 0; i < reps; ++i) {
-      size_t n = 0;
-      track_calibrated(i, n);
-      calibrated_robots += static_cast<double>(n);
-      const size_t fi = i % w.frames.size();
-      if (scored[fi]) continue;
-      scored[fi] = true;
-      to_score.emplace_back(fi, std::vector<mrt_pose>(w.poses.begin(), w.poses.begin() + std::min(n, w.poses.size())));
-    }
-    calibrated_s += std::chrono::duration<double>(Clock::now() - t0).count();
-    calibrated_cpu += process_cpu_ms() - c0;
+    calibrated_times.time([&] {
+      for (size_t i = 0; i < reps; ++i) {
+        size_t n = 0;
+        track_calibrated(i, n);
+        calibrated_robots += static_cast<double>(n);
+        const size_t fi = i % w.frames.size();
+        if (scored[fi]) continue;
+        scored[fi] = true;
+        to_score.emplace_back(fi, std::vector<mrt_pose>(w.poses.begin(), w.poses.begin() + std::min(n, w.poses.size())));
+      }
+    });
     for (const auto& [fi, poses] : to_score) {
       std::vector<mrt::tools::ScoredPose> sp;
       for (const mrt_pose& p : poses) {
@@ -286,10 +293,10 @@ void MrtSetRunner::measure_calibrated(int blocks) {
   }
   CalibratedThroughput& r = calibrated_;
   r.frames = static_cast<int>(reps) * blocks;
-  r.uncalibrated_fps = plain_s > 0 ? r.frames / plain_s : 0;
-  r.calibrated_fps = calibrated_s > 0 ? r.frames / calibrated_s : 0;
-  r.uncalibrated_cpu_ms = plain_cpu / r.frames;
-  r.calibrated_cpu_ms = calibrated_cpu / r.frames;
+  r.uncalibrated_fps = plain.wall_s > 0 ? r.frames / plain.wall_s : 0;
+  r.calibrated_fps = calibrated_times.wall_s > 0 ? r.frames / calibrated_times.wall_s : 0;
+  r.uncalibrated_cpu_ms = plain.cpu_ms / r.frames;
+  r.calibrated_cpu_ms = calibrated_times.cpu_ms / r.frames;
   r.uncalibrated_robots = plain_robots / r.frames;
   r.calibrated_robots = calibrated_robots / r.frames;
   r.calibrated_accuracy = scorer.summary();

@@ -78,8 +78,6 @@ tools::ParseOutcome parse_clc_options(const std::vector<std::string>& args, ClcO
 }
 
 std::string clc_help_text() {
-  std::vector<Row> rows = option_rows();
-  for (Row& r : tools::help_and_version_rows<ClcOptions>()) rows.push_back(r);
   return "usage: mrt-clc [--device SPEC] [--define NAME=VALUE]... -o FILE\n"
          "         build the kernels for SPEC (as mrt_context_create picks it) and write\n"
          "         the program binary FILE and its record FILE.mrtmeta\n"
@@ -99,7 +97,7 @@ std::string clc_help_text() {
          "       mrt-clc --list\n"
          "         list the OpenCL devices\n"
          "\n" +
-         tools::help_of(rows) +
+         tools::help_with_version_of(option_rows()) +
          "\n"
          "Exit status: 0 on success, 1 when a build or a file failed, 2 on a bad command line.\n";
 }

@@ -194,4 +194,12 @@ std::vector<OptionRow<Options>> help_and_version_rows() {
                                   "  --version             the version\n")};
 }
 
+// help_of the rows with help_and_version_rows after them: a tool's whole
+// option listing.
+template <class Options>
+std::string help_with_version_of(std::vector<OptionRow<Options>> rows) {
+  for (OptionRow<Options> &row : help_and_version_rows<Options>()) rows.push_back(std::move(row));
+  return help_of(rows);
+}
+
 }  // namespace mrt::tools

@@ -60,14 +60,12 @@ tools::ParseOutcome parse_mrt_publish_options(const std::vector<std::string>& ar
 }
 
 std::string mrt_publish_help_text() {
-  std::vector<Row> rows = option_rows();
-  for (Row& r : tools::help_and_version_rows<MrtPublishOptions>()) rows.push_back(r);
   return "Usage: mrt-replay [options] INPUT | mrt-publish [options]\n"
          "Reads pose JSON lines (shared/MARKER.md, as mrt-replay and mrt-live print\n"
          "them) on stdin and sends each line's robots as one SSL-Vision packet.\n"
          "t_capture is the time the line was read; frame_number is the line's \"frame\".\n"
          "\n" +
-         tools::help_of(rows) +
+         tools::help_with_version_of(option_rows()) +
          "\n"
          "Without --publish-origin, field (0, 0) is pixel 1024,1024 (the centre of\n"
          "the 2048 x 2048 arena of shared/MARKER.md). Exit status: 0 at the end of\n"

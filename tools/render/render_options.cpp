@@ -404,12 +404,10 @@ tools::ParseOutcome parse_render_options(const std::vector<std::string>& args, R
 }
 
 std::string render_help_text() {
-  std::vector<Row> rows = option_rows();
-  for (Row& r : tools::help_and_version_rows<RenderOptions>()) rows.push_back(r);
   return "usage: mrt-render --out DIR [options]\n"
          "Renders synthetic raw Bayer frames of marked robots (shared/MARKER.md)\n"
          "and writes DIR/NNNNNN.pgm with its ground truth DIR/NNNNNN.json.\n" +
-         tools::help_of(rows) +
+         tools::help_with_version_of(option_rows()) +
          "Presets:\n"
          "  ideal     the defaults above\n"
          "  moderate  --distortion 0.06 --radius-scale 0.95..1.05 --tilt 10 --blur 1.0\n"
