@@ -47,7 +47,7 @@ rm -f "$out/gen/kernel_sources.cpp.new"
 # change as they grow), the parsers and mrt-replay's frame readers.
 common_src=(src/api/*.cpp src/cl/*.cpp src/detect/*.cpp src/decode/*.cpp src/track/*.cpp src/field/*.cpp "$out/gen/kernel_sources.cpp"
             tools/common/pgm_io.cpp tools/common/atomic_file.cpp tools/common/truth_json.cpp
-            tools/common/strict_number.cpp tools/replay/replay_options.cpp
+            tools/common/strict_number.cpp tools/common/tracker_options.cpp tools/replay/replay_options.cpp
             tools/replay/frame_source.cpp tools/replay/frame_stream.cpp)
 objs=()
 pids=()
