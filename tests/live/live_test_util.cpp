@@ -134,9 +134,12 @@ std::string env_or_die(const char* name) {
 
 std::vector<mrt::tools::ScoredPose> scored_poses(const nlohmann::json& line) {
   std::vector<mrt::tools::ScoredPose> out;
-  for (const auto& r : line["robots"])
+  // heading is null where the pentagon was unreadable (shared/MARKER.md).
+  for (const auto& r : line["robots"]) {
+    const bool has_heading = !r["heading"].is_null();
     out.push_back({r["id"].get<int>(), r["x"].get<double>(), r["y"].get<double>(),
-                   r["heading"].get<double>(), true});
+                   has_heading ? r["heading"].get<double>() : 0.0, has_heading});
+  }
   return out;
 }
 
