@@ -14,6 +14,7 @@
 
 #include "../replay/replay_test_util.hpp"
 #include "common/rig_file.hpp"
+#include "mrt/mrt.h"
 #include "common/truth_json.hpp"
 
 namespace {
@@ -199,6 +200,16 @@ TEST_CASE("mrt-calibrate: floor points give the pose") {
     CHECK(got.cameras[0].rvec[i] == Approx(c.rvec[i]).margin(1e-6));
     CHECK(got.cameras[0].tvec[i] == Approx(c.tvec[i]).margin(1e-3));
   }
+}
+
+TEST_CASE("mrt-calibrate: --help and --version, as every tool") {
+  const RunResult help = calibrate({"--help"});
+  CHECK(help.exit_code == 0);
+  CHECK(help.out.find("usage: mrt-calibrate intrinsics") != std::string::npos);
+  const RunResult version = calibrate({"--version"});
+  CHECK(version.exit_code == 0);
+  // Its own version and the library's it runs with, as the other tools print them.
+  CHECK(version.out.rfind(std::string("mrt-calibrate ") + MRT_VERSION_STRING + " (libmrt ", 0) == 0);
 }
 
 TEST_CASE("mrt-calibrate: bad input is refused with one line naming it") {

@@ -47,6 +47,8 @@ TEST_CASE("mrt-publish: bad values name the option, the value and what it expect
       {{"--publish-origin", "1"}, "--publish-origin '1'"},
       {{"--publish"}, "--publish needs a value"},
       {{"--nope"}, "unknown option '--nope'"},
+      // Taken and ignored before: mrt-publish sends detections only.
+      {{"--publish-tracked", "127.0.0.1:10010"}, "--publish-tracked '127.0.0.1:10010': not in mrt-publish"},
       {{"poses.jsonl"}, "unexpected argument 'poses.jsonl'"},
   };
   for (const Case& c : cases) {
@@ -68,6 +70,7 @@ TEST_CASE("mrt-publish: --help and --version, and the ranges in the help", "[pub
   for (const char* line : {"--pace, --frequency FPS", "0.01..10000", "1e-06..1000000", "0..1000000",
                            "-h, --help", "--version"})
     CHECK_THAT(h, Catch::Contains(line));
+  CHECK_THAT(h, !Catch::Contains("--publish-tracked"));  // refused, so not offered
   // The shared lines mrt-replay and mrt-live print come from the same rows.
   CHECK_THAT(mrt::publish::publish_help_text(), Catch::Contains("--publish-camera-id N") &&
                                                     Catch::Contains("0..1000000"));

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "calibration_image.hpp"
+#include "tool_version.hpp"
 #include "common/camera_geometry.hpp"
 #include "common/pgm_io.hpp"
 #include "common/rig_file.hpp"
@@ -91,6 +92,10 @@ Options parse(int argc, char** argv) {
   o.command = argv[1];
   if (o.command == "--help" || o.command == "-h") {
     std::fputs(kUsage, stdout);
+    std::exit(0);
+  }
+  if (o.command == "--version") {
+    std::fputs(mrt::tools::version_line("mrt-calibrate").c_str(), stdout);
     std::exit(0);
   }
   if (o.command != "intrinsics" && o.command != "extrinsics")
