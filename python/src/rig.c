@@ -33,15 +33,14 @@ static int read_doubles(PyObject *obj, const char *what, int camera, double *out
   return 0;
 }
 
-/* dict[key] (borrowed), or NULL with KeyError naming it. */
+/* dict[key] (a new reference: a mapping other than a dict may make the
+ * value on the fly), or NULL with KeyError naming it. */
 static PyObject *member(PyObject *dict, const char *key, const char *where) {
   PyObject *v = PyMapping_Check(dict) ? PyMapping_GetItemString(dict, key) : NULL;
   if (!v) {
     PyErr_Clear();
     PyErr_Format(PyExc_KeyError, "rig: %s has no '%s'", where, key);
-    return NULL;
   }
-  Py_DECREF(v); /* the dict holds it */
   return v;
 }
 
@@ -49,6 +48,7 @@ static int read_int(PyObject *dict, const char *key, const char *where, int *out
   PyObject *v = member(dict, key, where);
   if (!v) return -1;
   const long x = PyLong_AsLong(v);
+  Py_DECREF(v);
   if (x == -1 && PyErr_Occurred()) {
     PyErr_Clear();
     PyErr_Format(PyExc_TypeError, "rig: %s.%s must be an integer", where, key);
@@ -66,6 +66,7 @@ static int read_double(PyObject *dict, const char *key, const char *where, doubl
   PyObject *v = member(dict, key, where);
   if (!v) return -1;
   const double x = PyFloat_AsDouble(v);
+  Py_DECREF(v);
   if (x == -1.0 && PyErr_Occurred()) {
     PyErr_Clear();
     PyErr_Format(PyExc_TypeError, "rig: %s.%s must be a number", where, key);
@@ -73,6 +74,16 @@ static int read_double(PyObject *dict, const char *key, const char *where, doubl
   }
   *out = x;
   return 0;
+}
+
+/* read_doubles of camera `camera`'s member `key`. */
+static int read_camera_doubles(PyObject *cam, const char *key, const char *where, int camera, double *out, int n,
+                               int *count) {
+  PyObject *v = member(cam, key, where);
+  if (!v) return -1;
+  const int rc = read_doubles(v, key, camera, out, n, count);
+  Py_DECREF(v);
+  return rc;
 }
 
 int mrtpy_rig_from_object(PyObject *obj, mrtpy_rig *out) {
@@ -84,6 +95,7 @@ int mrtpy_rig_from_object(PyObject *obj, mrtpy_rig *out) {
   PyObject *cameras = member(obj, "cameras", "the rig");
   if (!cameras) return -1;
   PyObject *seq = PySequence_Fast(cameras, "rig: cameras must be a list of camera dicts");
+  Py_DECREF(cameras);
   if (!seq) return -1;
   const Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
   if (n < 1 || n > MRT_MAX_CAMERAS) {
@@ -96,14 +108,12 @@ int mrtpy_rig_from_object(PyObject *obj, mrtpy_rig *out) {
     mrt_camera_calibration *c = &out->cameras[i];
     char where[32];
     PyOS_snprintf(where, sizeof where, "cameras[%d]", (int)i);
-    PyObject *k, *d, *r, *t;
     if (read_int(cam, "id", where, &c->id) < 0 || read_int(cam, "image_width", where, &c->image_width) < 0 ||
         read_int(cam, "image_height", where, &c->image_height) < 0 ||
-        !(k = member(cam, "camera_matrix", where)) || read_doubles(k, "camera_matrix", (int)i, c->camera_matrix, 9, NULL) < 0 ||
-        !(d = member(cam, "distortion_coefficients", where)) ||
-        read_doubles(d, "distortion_coefficients", (int)i, c->distortion, 0, &c->distortion_count) < 0 ||
-        !(r = member(cam, "rvec", where)) || read_doubles(r, "rvec", (int)i, c->rvec, 3, NULL) < 0 ||
-        !(t = member(cam, "tvec", where)) || read_doubles(t, "tvec", (int)i, c->tvec, 3, NULL) < 0) {
+        read_camera_doubles(cam, "camera_matrix", where, (int)i, c->camera_matrix, 9, NULL) < 0 ||
+        read_camera_doubles(cam, "distortion_coefficients", where, (int)i, c->distortion, 0, &c->distortion_count) < 0 ||
+        read_camera_doubles(cam, "rvec", where, (int)i, c->rvec, 3, NULL) < 0 ||
+        read_camera_doubles(cam, "tvec", where, (int)i, c->tvec, 3, NULL) < 0) {
       Py_DECREF(seq);
       return -1;
     }

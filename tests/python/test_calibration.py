@@ -124,3 +124,31 @@ def test_read_rig_names_the_line_it_cannot_read(tmp_path):
     wrong.write_text("%YAML:1.0\n---\nmarker_height_mm: 1.\nmarker_radius_mm 50\n")
     with pytest.raises(ValueError, match=r"wrong.yaml:4: expected 'key: value'"):
         mrt.read_rig(wrong)
+
+
+def test_set_calibration_takes_any_mapping(context):
+    """A mapping that makes each value when asked (not a dict holding it):
+    the values must live while they are read."""
+    from collections.abc import Mapping
+
+    rig = mrt.read_rig(RIG4 / "rig.yaml")
+
+    class Fresh(Mapping):
+        def __init__(self, d):
+            self.d = d
+
+        def __getitem__(self, key):
+            v = self.d[key]
+            if key == "cameras":
+                return [Fresh(c) for c in v]
+            return np.array(v, dtype=float).tolist() if isinstance(v, np.ndarray) else v
+
+        def __iter__(self):
+            return iter(self.d)
+
+        def __len__(self):
+            return len(self.d)
+
+    tracker = mrt.Tracker(width=1024, height=1024, device=context)
+    tracker.set_calibration(Fresh(rig))
+    assert len(tracker.track_cameras(rig4_frames("000000"))) == 64
