@@ -11,6 +11,27 @@ project('mrt', ['c', 'cpp'],
 
 # OpenCL 1.2 everywhere: the kernels are OpenCL C 1.2 and FPGA runtimes stop there.
 add_project_arguments('-DCL_TARGET_OPENCL_VERSION=120', language : ['c', 'cpp'])
+# The libFuzzer targets (tests/fuzz) fuzz the library and the tools' readers,
+# so the libraries they reach carry libFuzzer's coverage hooks
+# (fuzz_coverage_args, in src/ and tools/common, tools/replay); the sanitizer
+# runtimes of the fuzzing build (scripts/sanitizer-builds.sh) answer them
+# outside libFuzzer. Not the tests' own code, the renderer or the other
+# tools: coverage there guides nothing and slows the sanitized tests.
+fuzz_coverage_args = []
+# The sanitizer builds (scripts/sanitizer-builds.sh) are -O1, but the code that
+# does little per pixel there is -O0 (sanitized_cold_options): the tests' own
+# code and the tools' parsers, writers and scoring. Instrumented at -O1 it
+# compiled in 2.5 times the time (test_replay_cli.cpp: 64 s against 26 s
+# under ASan + UBSan here), most of the sanitized build, and the sanitizers
+# check it no less at -O0. The library and the renderer stay -O1.
+sanitized_build = get_option('b_sanitize') != 'none'
+sanitized_cold_options = sanitized_build ? ['optimization=0'] : []
+if get_option('fuzzing')
+  if meson.get_compiler('cpp').get_id() != 'clang'
+    error('-Dfuzzing=true needs clang (libFuzzer): CC=clang CXX=clang++ meson setup ...')
+  endif
+  fuzz_coverage_args = ['-fsanitize=fuzzer-no-link']
+endif
 
 opencl = dependency('OpenCL')
 opencv = dependency('opencv4', modules : ['opencv_core', 'opencv_imgproc', 'opencv_imgcodecs', 'opencv_videoio', 'opencv_calib3d'])

@@ -3,32 +3,18 @@
 # API error tests and the fuzz corpora built with -Db_sanitize=address,undefined,
 # then the multi-threaded decode and mrt-live's threads (in the live tests)
 # under ThreadSanitizer. Only the executables these runs need are built, in
-# build-asan/ and build-tsan/.
+# build-asan/ and build-tsan/, set up as scripts/sanitizer-builds.sh says.
 #   scripts/run-sanitizers.sh [asan|tsan|all]   (default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what="${1:-all}"
 supp="$PWD/tests/hardening/sanitizer-suppressions"
 jobs="$(nproc)"
-# -O1 -g, the sanitizers' usual setting: -O2 doubles the build (Catch2's
-# main alone takes ~3 minutes under ASan at -O2 here) for no extra findings.
-# The features the sanitized tests do not use are left out as well.
-# Line tables only (-g1) for the reports' stack traces: full debug info
-# makes the instrumented build a good part slower for nothing they print.
-setup_opts=(-Dbuildtype=custom -Doptimization=1 -Ddebug=false -Dc_args=-g1 -Dcpp_args=-g1 -Db_lundef=false)
-# The kernel caches (PoCL's and mrt's program cache) seeded from the normal
-# build's, warm from scripts/run-tests.sh where it ran first: the kernels
-# are the same whatever the host code is built with, and both caches check
-# their keys. It saves the sanitized runs their kernel builds.
-seed_caches() {
-  for cache in pocl-cache program-cache; do
-    if [ -d "build/$cache" ] && [ ! -e "$1/$cache" ]; then cp -r "build/$cache" "$1/$cache"; fi
-  done
-}
+# shellcheck source=sanitizer-builds.sh
+source scripts/sanitizer-builds.sh
 
 if [ "$what" = all ] || [ "$what" = asan ]; then
-  [ -d build-asan ] || meson setup build-asan "${setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
-    -Db_sanitize=address,undefined
+  setup_asan_build
   tests=(hardening hardening-cli tracker-threads decode replay-units api render replay-cli track rig-file
          field-mapping rig-scene calibrate-cli render-sequence-decode replay-rig4-field
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter)
@@ -40,7 +26,7 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
     tests/api/test_api tests/render/test_render tests/replay/test_replay_cli \
     tests/fuzz/fuzz_pgm_corpus tests/fuzz/fuzz_truth_corpus tests/fuzz/fuzz_replay_options_corpus \
     tests/fuzz/fuzz_decode_corpus tests/fuzz/fuzz_filter_corpus tests/track/test_track
-  seed_caches build-asan
+  seed_kernel_caches build-asan
   export POCL_CACHE_DIR="$PWD/build-asan/pocl-cache"
   # Leaks and UB are failures; the suppressions name only the OpenCL stack.
   export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1"
@@ -59,7 +45,7 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   # below.
   live_features=(-Daravis=auto -Dpublish=auto)
   [ "${MRT_REQUIRE_ALL:-0}" = 1 ] && live_features=(-Daravis=enabled -Dpublish=enabled)
-  [ -d build-tsan ] || meson setup build-tsan "${setup_opts[@]}" "${live_features[@]}" \
+  [ -d build-tsan ] || meson setup build-tsan "${sanitizer_setup_opts[@]}" "${live_features[@]}" \
     -Db_sanitize=thread
   live_targets=()
   if meson introspect build-tsan --targets | grep -q '"name": "mrt-live"'; then
@@ -67,7 +53,7 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   fi
   ninja -C build-tsan -j"$jobs" tests/hardening/test_decode_threads tests/hardening/test_tracker_threads \
     "${live_targets[@]}"
-  seed_caches build-tsan
+  seed_kernel_caches build-tsan
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   echo "== ThreadSanitizer"
   meson test -C build-tsan --no-rebuild --print-errorlogs decode-threads

@@ -1,12 +1,20 @@
 # The tests' own code at -O1: it compiles in a fraction of -O3's time (Catch2's
 # expansions above all) and runs about as fast, while the code under test, in
 # the libraries, keeps the build's optimisation. The benchmarks (bench_*) keep
-# it too: their counts and times are the library's. (The sanitizer builds are
-# -O1 throughout.)
-test_build_options = get_option('optimization') in ['2', '3', 's'] ? ['optimization=1'] : []
+# it too: their counts and times are the library's.
+# In the sanitizer builds it is -O0 (sanitized_cold_options, meson.build).
+if sanitized_build
+  test_build_options = sanitized_cold_options
+else
+  test_build_options = get_option('optimization') in ['2', '3', 's'] ? ['optimization=1'] : []
+endif
 
 # Catch2 v2 (Debian 12): one shared main, one executable per area.
+# Catch2's main is not ours: not instrumented in the sanitizer builds, where it
+# compiled for 88 s (15 s without); the tests' executables still run under the
+# sanitizers' runtimes, which see every allocation.
 catch_main = static_library('catch_main', files('catch_main.cpp'), dependencies : catch2,
+  cpp_args : sanitized_build ? ['-fno-sanitize=all'] : [],
   override_options : test_build_options)
 catch_dep = declare_dependency(link_with : catch_main, dependencies : catch2)
 testdata_dir = meson.project_source_root() / '..' / 'shared' / 'testdata'

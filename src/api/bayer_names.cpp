@@ -2,6 +2,7 @@
 #include <cctype>
 #include <cstring>
 
+#include "api/enum_value.hpp"
 #include "api/error_state.hpp"
 #include "mrt/mrt.h"
 
@@ -28,7 +29,7 @@ mrt_status mrt_bayer_parse(const char *name, mrt_bayer *out) {
 }
 
 const char *mrt_bayer_name(mrt_bayer bayer) {
-  int i = static_cast<int>(bayer);
+  const int i = mrt::enum_value(bayer);  // any int a C caller passed
   return (i >= 0 && i < 4) ? kNames[i] : nullptr;
 }
 

@@ -1,7 +1,7 @@
 // Status strings, the thread-local last-error message and version calls.
-#include <cstring>
 #include <string>
 
+#include "api/enum_value.hpp"
 #include "api/error_state.hpp"
 #include "mrt/mrt.h"
 
@@ -22,7 +22,8 @@ void clear_error() { last_error_message.clear(); }
 extern "C" {
 
 const char *mrt_status_string(mrt_status status) {
-  switch (status) {
+  // Read as an int (api/enum_value.hpp): a C caller may pass any int.
+  switch (mrt::enum_value(status)) {
     case MRT_SUCCESS: return "MRT_SUCCESS: success";
     case MRT_DEVICE_NOT_FOUND: return "MRT_DEVICE_NOT_FOUND: no OpenCL device matched the spec";
     case MRT_DEVICE_NOT_AVAILABLE: return "MRT_DEVICE_NOT_AVAILABLE: the OpenCL device is not available";
@@ -51,12 +52,8 @@ const char *mrt_status_string(mrt_status status) {
 const char *mrt_last_error(void) { return mrt::last_error_message.c_str(); }
 
 const char *mrt_reject_reason_name(mrt_reject_reason reason) {
-  // Read as an int: a C caller may pass any int, and loading an
-  // out-of-range value as the C++ enum is undefined.
-  int v;
-  static_assert(sizeof v == sizeof reason, "mrt_reject_reason is int-sized");
-  std::memcpy(&v, &reason, sizeof v);
-  switch (v) {
+  // Read as an int (api/enum_value.hpp): a C caller may pass any int.
+  switch (mrt::enum_value(reason)) {
     case MRT_REJECT_NO_RING: return "no ring";
     case MRT_REJECT_RING_FAINT: return "ring too faint";
     case MRT_REJECT_RING_OUTSIDE: return "ring outside the frame";

@@ -13,7 +13,7 @@ mrt_decode = static_library('mrt_decode',
   # -fno-math-errno their square roots (nothing here reads errno) and
   # -fno-trapping-math their float selects (nothing here traps on FP
   # exceptions).
-  cpp_args : ['-fopenmp-simd', '-fno-math-errno', '-fno-trapping-math'],
+  cpp_args : ['-fopenmp-simd', '-fno-math-errno', '-fno-trapping-math'] + fuzz_coverage_args,
   gnu_symbol_visibility : 'hidden',
   pic : true)
 mrt_decode_dep = declare_dependency(link_with : mrt_decode,

@@ -11,8 +11,10 @@
 // Not under ThreadSanitizer: a clone's resolver runs while the loader binds
 // symbols, before TSan's runtime is up, and TSan instruments the resolvers of
 // template clones (direct_sums<...>), which then crash at start-up.
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__) && !defined(MRT_NO_SIMD_CLONES) && \
-    !defined(__SANITIZE_THREAD__)
+// Not with Clang either: Clang 14 refuses target_clones on the function
+// templates (direct_sums<...>); Clang builds get the one portable body.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(MRT_NO_SIMD_CLONES) && !defined(__SANITIZE_THREAD__)
 #define MRT_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define MRT_SIMD_CLONES

@@ -115,6 +115,10 @@ void DetectionPipeline::set_white_balance(const decode::WhiteBalance &wb) {
   segment_.set(A::wb_region_height, cl_int(wb.grid.region_height));
 }
 
+DetectionPipeline::~DetectionPipeline() {
+  if (queue_) clFinish(queue_.get());  // nothing to report from a destructor
+}
+
 void DetectionPipeline::bind_sobel() {
   using A = cl::SobelEdgesArg;
   sobel_.set(A::mask, mask_);

@@ -27,6 +27,10 @@ struct ReadbackPolicy {
 class DetectionPipeline : public FrameDetector {
  public:
   DetectionPipeline(const cl::Runtime &rt, const DetectionConfig &cfg);
+  // Waits for what it enqueued: the gains upload and a run's readbacks use
+  // host memory it owns (found by fuzz_track: a tracker made and destroyed
+  // at once freed the gains table under PoCL's copy of it).
+  ~DetectionPipeline() override;
 
   // Hands one frame (height rows of `stride` bytes, `size` readable bytes)
   // to the device: copied into the device mosaic, or read in place where the
@@ -84,7 +88,6 @@ class DetectionPipeline : public FrameDetector {
   int max_offset_ = 0;
   cl::Event upload_ev_[4];
   int upload_events_ = 0;
-  double host_upload_ms_ = 0;
   std::vector<cl_uint2> staging_;
   // The gains table as last uploaded: its write does not block, so the
   // table lives here until the next upload waits for that write.

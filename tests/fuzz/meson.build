@@ -1,6 +1,7 @@
 # The libFuzzer targets, built here with corpus_main.cpp instead of libFuzzer
-# so every build (gcc, ASan) replays the seed corpus. The fuzzing itself is
-# scripts/run-fuzz.sh (clang -fsanitize=fuzzer).
+# so every build (gcc, ASan) replays the seed corpus; with -Dfuzzing=true
+# (clang: the ASan build of scripts/sanitizer-builds.sh) each is also built
+# with libFuzzer as fuzz_NAME, which scripts/run-fuzz.sh runs.
 fuzz_corpus = meson.current_source_dir() / 'corpus'
 fuzz_targets = {
   'pgm' : [files('fuzz_pgm.cpp'), [tools_common_dep]],
@@ -17,4 +18,8 @@ fuzz_targets = {
 foreach name, t : fuzz_targets
   exe = executable('fuzz_' + name + '_corpus', t[0] + files('corpus_main.cpp'), dependencies : t[1])
   test('fuzz-corpus-' + name, exe, args : [fuzz_corpus / name], env : test_env, timeout : 120)
+  if get_option('fuzzing')
+    executable('fuzz_' + name, t[0], dependencies : t[1], cpp_args : fuzz_coverage_args,
+      link_args : ['-fsanitize=fuzzer'])
+  endif
 endforeach

@@ -333,8 +333,8 @@ int run_extrinsics(const Options& o) {
     for (const auto& f : found)
       if (f.id >= 0) ++seen[f.id];
     int unlisted = 0;
-    for (const auto& [id, n] : seen) {
-      (void)n;
+    for (const auto& id_count : seen) {
+      const int id = id_count.first;
       unlisted += std::none_of(known.begin(), known.end(), [&](const auto& k) { return k.id == id; });
     }
     int twice = 0;

@@ -1,0 +1,29 @@
+# The sanitizer builds' settings, sourced by scripts/run-sanitizers.sh
+# (build-asan/ and build-tsan/, GCC) and scripts/run-fuzz.sh (build-fuzz/,
+# clang with libFuzzer). Each builds only the executables its runs need.
+
+# -O1 -g, the sanitizers' usual setting: -O2 doubles the build for no extra
+# findings. The tests' own code is -O0 there (tests/meson.build).
+# Line tables only (-g1) for the reports' stack traces: full debug info
+# makes the instrumented build a good part slower for nothing they print.
+sanitizer_setup_opts=(-Dbuildtype=custom -Doptimization=1 -Ddebug=false -Dc_args=-g1 -Dcpp_args=-g1
+                      -Db_lundef=false)
+
+# ASan + UBSan (GCC), without the features the sanitized tests do not use.
+# GCC, not clang: measured here, a clang build of the same (with the fuzz
+# targets' coverage) compiled about as long and ran the sanitized tests at
+# half the speed (decode 61 s against 29 s).
+setup_asan_build() {
+  [ -d build-asan ] || meson setup build-asan "${sanitizer_setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
+    -Db_sanitize=address,undefined
+}
+
+# The kernel caches (PoCL's and mrt's program cache) seeded from the normal
+# build's, warm from scripts/run-tests.sh where it ran first: the kernels
+# are the same whatever the host code is built with, and both caches check
+# their keys. It saves the sanitized runs their kernel builds.
+seed_kernel_caches() {
+  for cache in pocl-cache program-cache; do
+    if [ -d "build/$cache" ] && [ ! -e "$1/$cache" ]; then cp -r "build/$cache" "$1/$cache"; fi
+  done
+}
