@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The host code under sanitizers (issue 6): the hardening, decode, replay and
-# API error tests and the fuzz corpora built with -Db_sanitize=address,undefined,
-# then the multi-threaded decode and mrt-live's threads (in the live tests)
-# under ThreadSanitizer. Only the executables these runs need are built, in
+# The host code under sanitizers (issues 6, 16): the host-side suites and the
+# fuzz corpora built with -Db_sanitize=address,undefined, then the threaded
+# tests (decode, trackers on threads) and mrt-live's threads (in the live
+# tests) under ThreadSanitizer. Only the executables these runs need are built, in
 # build-asan/ and build-tsan/, set up as scripts/sanitizer-builds.sh says.
 #   scripts/run-sanitizers.sh [asan|tsan|all]   (default all)
 set -euo pipefail
@@ -15,17 +15,17 @@ source scripts/sanitizer-builds.sh
 
 if [ "$what" = all ] || [ "$what" = asan ]; then
   setup_asan_build
-  tests=(hardening hardening-cli tracker-threads decode replay-units api render replay-cli track rig-file
-         field-mapping rig-scene calibrate-cli render-sequence-decode replay-rig4-field
-         fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter)
-  ninja -C build-asan -j"$jobs" tests/hardening/test_hardening tests/hardening/test_hardening_cli \
-    tests/hardening/test_tracker_threads tests/calibration/test_rig_file \
-    tests/field/test_field_mapping tests/calibration/test_rig_scene tests/calibration/test_calibrate_cli \
-    tools/calibrate/mrt-calibrate tests/render/test_render_decode \
-    tools/replay/mrt-replay tools/mrt-render tests/decode/test_decode tests/replay/test_replay_units \
-    tests/api/test_api tests/render/test_render tests/replay/test_replay_cli \
-    tests/fuzz/fuzz_pgm_corpus tests/fuzz/fuzz_truth_corpus tests/fuzz/fuzz_replay_options_corpus \
-    tests/fuzz/fuzz_decode_corpus tests/fuzz/fuzz_filter_corpus tests/track/test_track
+  # Every host-side suite but the live cameras' (real time, and aravis's
+  # simulators in the test program itself; TSan runs mrt-live in them below)
+  # and the checks of installed files (libmrt-deps, docs-marker).
+  tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
+         render-sequence-decode render-seq-small replay-cli replay-rig4-field track track-seq16 track-rendered
+         rig-file field-mapping rig-scene calibrate-cli kernels stream programs clc-options bench-options
+         robustness-tool robustness-sweep
+         fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter
+         fuzz-corpus-png fuzz-corpus-video fuzz-corpus-track)
+  mapfile -t targets < <(targets_of_tests build-asan "${tests[@]}")
+  ninja -C build-asan -j"$jobs" "${targets[@]}"
   seed_kernel_caches build-asan
   export POCL_CACHE_DIR="$PWD/build-asan/pocl-cache"
   # Leaks and UB are failures; the suppressions name only the OpenCL stack.
@@ -51,8 +51,8 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   if meson introspect build-tsan --targets | grep -q '"name": "mrt-live"'; then
     live_targets=(tools/live/mrt-live)
   fi
-  ninja -C build-tsan -j"$jobs" tests/hardening/test_decode_threads tests/hardening/test_tracker_threads \
-    "${live_targets[@]}"
+  mapfile -t targets < <(targets_of_tests build-tsan decode-threads tracker-threads)
+  ninja -C build-tsan -j"$jobs" "${targets[@]}" "${live_targets[@]}"
   seed_kernel_caches build-tsan
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   echo "== ThreadSanitizer"

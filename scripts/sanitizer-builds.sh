@@ -27,3 +27,28 @@ seed_kernel_caches() {
     if [ -d "build/$cache" ] && [ ! -e "$1/$cache" ]; then cp -r "build/$cache" "$1/$cache"; fi
   done
 }
+
+# The ninja targets that the named meson tests run (their executables and
+# the tools they declare they depend on), from meson's own description of
+# the build: one list of suites to keep, not a second one of targets.
+#   targets_of_tests BUILD_DIR SUITE...
+targets_of_tests() {
+  local dir="$1"; shift
+  python3 - "$dir" "$@" <<'PY'
+import json, os, subprocess, sys
+build, names = os.path.abspath(sys.argv[1]), set(sys.argv[2:])
+def introspect(what):
+    return json.loads(subprocess.run(["meson", "introspect", build, what], check=True,
+                                     capture_output=True, text=True).stdout)
+files = {t["id"]: t["filename"] for t in introspect("--targets")}
+tests = {t["name"]: t for t in introspect("--tests")}
+missing = sorted(names - tests.keys())
+if missing:
+    sys.exit("targets_of_tests: no test named " + ", ".join(missing) + " in " + build)
+wanted = set()
+for name in names:
+    for dep in tests[name]["depends"]:
+        wanted.update(os.path.relpath(f, build) for f in files[dep])
+print("\n".join(sorted(wanted)))
+PY
+}
