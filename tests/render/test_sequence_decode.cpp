@@ -60,8 +60,7 @@ TEST_CASE("rendered sequence: misprints decode to another ID or unknown, the res
   REQUIRE(mrt_tracker_create(ctx.get(), &p, &raw_tracker) == MRT_SUCCESS);
   Tracker tracker(raw_tracker, mrt_tracker_destroy);
 
-  long misprints = 0, misprints_other = 0, misprints_unknown = 0, shown = 0, shown_right = 0, hidden = 0,
-       hidden_unseen = 0;
+  long misprints = 0, misprints_other = 0, misprints_unknown = 0, shown = 0, shown_right = 0, hidden = 0;
   for (long f = 0; f < spec.frames; ++f) {
     const RenderedFrame frame = render_scene(sequence_frame_scene(seq, f));
     const mrt::tools::Truth truth = sequence_frame_truth(seq, f);
@@ -77,7 +76,6 @@ TEST_CASE("rendered sequence: misprints decode to another ID or unknown, the res
       INFO("frame " << f << " robot " << r.id << " read " << (found ? found->id : -2));
       if (!*r.visible) {
         ++hidden;
-        hidden_unseen += found == nullptr;
         CHECK(found == nullptr);
         continue;
       }
