@@ -14,7 +14,7 @@ add_project_arguments('-DCL_TARGET_OPENCL_VERSION=120', language : ['c', 'cpp'])
 # The libFuzzer targets (tests/fuzz) fuzz the library and the tools' readers,
 # so the libraries they reach carry libFuzzer's coverage hooks
 # (fuzz_coverage_args, in src/ and tools/common, tools/replay); the sanitizer
-# runtimes of the fuzzing build (scripts/sanitizer-builds.sh) answer them
+# runtimes of the fuzzing build (build-fuzz/, scripts/sanitizer-builds.sh) answer them
 # outside libFuzzer. Not the tests' own code, the renderer or the other
 # tools: coverage there guides nothing and slows the sanitized tests.
 fuzz_coverage_args = []

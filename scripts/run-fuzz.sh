@@ -16,13 +16,7 @@ seconds="${1:-30}"
 out="$PWD/build-fuzz"
 # shellcheck source=sanitizer-builds.sh
 source scripts/sanitizer-builds.sh
-# -O0: the build is most of this script's time, and fuzzing at -O0 finds
-# what -O1 would (UBSan's reports made fatal at the check).
-if [ ! -d "$out" ] || [ ! -f "$out/build.ninja" ]; then
-  CC=clang CXX=clang++ meson setup "$out" "${sanitizer_setup_opts[@]}" -Doptimization=0 \
-    -Dc_args="-g1 -fno-sanitize-recover=undefined" -Dcpp_args="-g1 -fno-sanitize-recover=undefined" \
-    -Daravis=disabled -Dpublish=disabled -Db_sanitize=address,undefined -Dfuzzing=true
-fi
+setup_fuzz_build
 mkdir -p "$out/findings"
 targets=(pgm truth replay_options decode png video track filter)
 ninja -C "$out" -j"$(nproc)" "${targets[@]/#/tests/fuzz/fuzz_}"

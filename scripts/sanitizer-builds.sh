@@ -18,6 +18,17 @@ setup_asan_build() {
     -Db_sanitize=address,undefined
 }
 
+# The libFuzzer targets (tests/fuzz) in build-fuzz/: clang, ASan + UBSan
+# with UBSan's reports fatal at the check, -Dfuzzing=true (libFuzzer's
+# coverage on the libraries they reach). -O0: the build is most of
+# scripts/run-fuzz.sh's time, and fuzzing at -O0 finds what -O1 would.
+setup_fuzz_build() {
+  [ -f build-fuzz/build.ninja ] || CC=clang CXX=clang++ meson setup build-fuzz "${sanitizer_setup_opts[@]}" \
+    -Doptimization=0 -Dc_args="-g1 -fno-sanitize-recover=undefined" \
+    -Dcpp_args="-g1 -fno-sanitize-recover=undefined" -Daravis=disabled -Dpublish=disabled \
+    -Db_sanitize=address,undefined -Dfuzzing=true
+}
+
 # The kernel caches (PoCL's and mrt's program cache) seeded from the normal
 # build's, warm from scripts/run-tests.sh where it ran first: the kernels
 # are the same whatever the host code is built with, and both caches check

@@ -1,7 +1,7 @@
 # The libFuzzer targets, built here with corpus_main.cpp instead of libFuzzer
 # so every build (gcc, ASan) replays the seed corpus; with -Dfuzzing=true
-# (clang: the ASan build of scripts/sanitizer-builds.sh) each is also built
-# with libFuzzer as fuzz_NAME, which scripts/run-fuzz.sh runs.
+# (clang: build-fuzz/, set up by scripts/sanitizer-builds.sh) each is also
+# built with libFuzzer as fuzz_NAME, which scripts/run-fuzz.sh runs.
 fuzz_corpus = meson.current_source_dir() / 'corpus'
 fuzz_targets = {
   'pgm' : [files('fuzz_pgm.cpp'), [tools_common_dep]],
