@@ -16,12 +16,15 @@ source scripts/sanitizer-builds.sh
 if [ "$what" = all ] || [ "$what" = asan ]; then
   setup_asan_build
   # Every host-side suite but the live cameras' (real time, and aravis's
-  # simulators in the test program itself; TSan runs mrt-live in them below)
-  # and the checks of installed files (libmrt-deps, docs-marker).
+  # simulators in the test program itself; TSan runs mrt-live in them below),
+  # the checks of installed files (libmrt-deps, docs-marker) and the
+  # robustness sweep: it runs mrt-render and mrt-replay, which replay-cli,
+  # render and hardening-cli run here, over many imperfections (33 s under
+  # ASan, which CI's 30 minutes could not spare; the normal run sweeps them).
   tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
          render-sequence-decode render-seq-small replay-cli replay-rig4-field track track-seq16 track-rendered
          rig-file field-mapping rig-scene calibrate-cli kernels stream programs clc-options bench-options
-         robustness-tool robustness-sweep
+         robustness-tool
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter
          fuzz-corpus-png fuzz-corpus-video fuzz-corpus-track)
   mapfile -t targets < <(targets_of_tests build-asan "${tests[@]}")
