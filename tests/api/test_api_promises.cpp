@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "api_fixture.hpp"
+#include "async_fixture.hpp"
 #include "pgm_io.hpp"
 
 using namespace mrt_test;
@@ -33,29 +34,6 @@ const Frame &small16() {
     return r;
   }();
   return f;
-}
-
-mrt_params small16_params() {
-  const Frame &f = small16();
-  mrt_params p;
-  mrt_params_default(&p);
-  p.width = f.img.width;
-  p.height = f.img.height;
-  p.bayer = f.truth.bayer;
-  p.radius_px = float(f.truth.radius_px);
-  return p;
-}
-
-void require_same_poses(const std::vector<mrt_pose> &a, const std::vector<mrt_pose> &b) {
-  REQUIRE(a.size() == b.size());
-  for (size_t i = 0; i < a.size(); ++i) {
-    CHECK(a[i].id == b[i].id);
-    CHECK(a[i].x == b[i].x);
-    CHECK(a[i].y == b[i].y);
-    CHECK(std::memcmp(&a[i].heading, &b[i].heading, sizeof(float)) == 0);  // NaN == NaN here
-    CHECK(a[i].confidence == b[i].confidence);
-    CHECK(a[i].radius == b[i].radius);
-  }
 }
 
 void require_same_info(const mrt_frame_info &a, const mrt_frame_info &b) {

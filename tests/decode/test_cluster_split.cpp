@@ -4,16 +4,14 @@
 #include <cmath>
 
 #include "decode/cluster_split.hpp"
+#include "test_support.hpp"
 
 using mrt::decode::Candidate;
 using mrt::decode::Cluster;
 using mrt::decode::cluster_and_split;
+using mrt_test::candidate_at;
 
 namespace {
-
-Candidate cand(int x, int y, int score) {
-  return Candidate{static_cast<uint16_t>(x), static_cast<uint16_t>(y), static_cast<uint8_t>(score), 0};
-}
 
 // A robot's cloud of centre candidates: best at its centre, one vote less
 // per grid pixel out, none below the detector's threshold of 10.
@@ -21,7 +19,7 @@ void add_robot(std::vector<Candidate>& v, int cx, int cy, int peak) {
   for (int dy = -4; dy <= 4; ++dy)
     for (int dx = -4; dx <= 4; ++dx) {
       const int score = peak - std::max(std::abs(dx), std::abs(dy));
-      if (score >= 10) v.push_back(cand(cx + dx, cy + dy, score));
+      if (score >= 10) v.push_back(candidate_at(cx + dx, cy + dy, score));
     }
 }
 
@@ -40,7 +38,7 @@ TEST_CASE("cluster split: a chain of touching robots comes apart into one cluste
   add_robot(v, 100, 100, 16);
   add_robot(v, 126, 100, 16);
   add_robot(v, 152, 100, 16);
-  for (int x = 100; x <= 152; ++x) v.push_back(cand(x, 100, 10));  // the trail between the rings
+  for (int x = 100; x <= 152; ++x) v.push_back(candidate_at(x, 100, 10));  // the trail between the rings
   const std::vector<Cluster> cs = cluster_and_split(v, 1, 10.4f, 13.0f);
   REQUIRE(cs.size() == 3);
   for (int x : {100, 126, 152}) CHECK(clusters_near(cs, x, 100, 2) == 1);
@@ -56,7 +54,7 @@ TEST_CASE("cluster split: a weaker robot between two stronger ones is not lost",
     add_robot(v, 100 / scale, 100 / scale, 16);
     add_robot(v, 126 / scale, 100 / scale, 12);
     add_robot(v, 152 / scale, 100 / scale, 15);
-    for (int x = 100 / scale; x <= 152 / scale; ++x) v.push_back(cand(x, 100 / scale, 12));
+    for (int x = 100 / scale; x <= 152 / scale; ++x) v.push_back(candidate_at(x, 100 / scale, 12));
     const std::vector<Cluster> cs = cluster_and_split(v, scale, 10.4f, 13.0f);
     CHECK(clusters_near(cs, 100, 100, 3) == 1);
     CHECK(clusters_near(cs, 126, 100, 4) == 1);
@@ -72,8 +70,8 @@ TEST_CASE("cluster split: the trail between two touching robots is no robot of i
     add_robot(v, 100 / scale, 100 / scale, 16);
     add_robot(v, 126 / scale, 100 / scale, 15);
     for (int x = 100 / scale; x <= 126 / scale; ++x) {
-      v.push_back(cand(x, 100 / scale, 10));
-      v.push_back(cand(x, 101 / scale, 10));
+      v.push_back(candidate_at(x, 100 / scale, 10));
+      v.push_back(candidate_at(x, 101 / scale, 10));
     }
     const std::vector<Cluster> cs = cluster_and_split(v, scale, 10.4f, 13.0f);
     CHECK(cs.size() == 2);

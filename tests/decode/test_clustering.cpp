@@ -5,22 +5,19 @@
 #include <random>
 
 #include "decode/clustering.hpp"
+#include "test_support.hpp"
 
 using mrt::decode::Candidate;
 using mrt::decode::Cluster;
 using mrt::decode::cluster_candidates;
+using mrt_test::candidate_at;
 
 namespace {
-
-Candidate cand(int x, int y, int score = 10, int color = 0) {
-  return Candidate{static_cast<uint16_t>(x), static_cast<uint16_t>(y), static_cast<uint8_t>(score),
-                   static_cast<uint8_t>(color)};
-}
 
 // A blob of candidates like the detector's around one centre.
 void add_blob(std::vector<Candidate>& v, int cx, int cy, int half, int color = 0) {
   for (int dy = -half; dy <= half; ++dy)
-    for (int dx = -half; dx <= half; ++dx) v.push_back(cand(cx + dx, cy + dy, 20 - std::abs(dx) - std::abs(dy), color));
+    for (int dx = -half; dx <= half; ++dx) v.push_back(candidate_at(cx + dx, cy + dy, 20 - std::abs(dx) - std::abs(dy), color));
 }
 
 bool same(const std::vector<Cluster>& a, const std::vector<Cluster>& b) {
@@ -37,11 +34,11 @@ bool same(const std::vector<Cluster>& a, const std::vector<Cluster>& b) {
 TEST_CASE("clustering: empty and degenerate inputs", "[decode][cluster]") {
   CHECK(cluster_candidates(nullptr, 0, 1, 10).empty());
   CHECK(cluster_candidates({}, 1, 10).empty());
-  const std::vector<Candidate> two = {cand(5, 5), cand(5, 5)};
+  const std::vector<Candidate> two = {candidate_at(5, 5), candidate_at(5, 5)};
   CHECK(cluster_candidates(two, 1, 0.0f).size() == 2);       // nothing links at distance 0
   CHECK(cluster_candidates(two, 1, std::nanf("")).size() == 2);
   CHECK(cluster_candidates(two, 0, 1.0f).size() == 1);       // scale < 1 is taken as 1
-  const std::vector<Candidate> edge = {cand(0, 0), cand(65535, 65535), cand(65534, 65535)};
+  const std::vector<Candidate> edge = {candidate_at(0, 0), candidate_at(65535, 65535), candidate_at(65534, 65535)};
   const auto c = cluster_candidates(edge, 1, 2.0f);
   REQUIRE(c.size() == 2);
   CHECK(c[1].support == 2);
@@ -49,24 +46,24 @@ TEST_CASE("clustering: empty and degenerate inputs", "[decode][cluster]") {
 
 TEST_CASE("clustering: Chebyshev distance strictly below d links", "[decode][cluster]") {
   // Full-res distance 10 with d = 10 does not link, 9 does.
-  CHECK(cluster_candidates({cand(0, 0), cand(10, 3)}, 1, 10.0f).size() == 2);
-  CHECK(cluster_candidates({cand(0, 0), cand(9, 9)}, 1, 10.0f).size() == 1);
+  CHECK(cluster_candidates({candidate_at(0, 0), candidate_at(10, 3)}, 1, 10.0f).size() == 2);
+  CHECK(cluster_candidates({candidate_at(0, 0), candidate_at(9, 9)}, 1, 10.0f).size() == 1);
   // Scale 2: grid distance 5 is 10 full-res px.
-  CHECK(cluster_candidates({cand(0, 0), cand(5, 0)}, 2, 10.0f).size() == 2);
-  CHECK(cluster_candidates({cand(0, 0), cand(4, 4)}, 2, 10.0f).size() == 1);
-  CHECK(cluster_candidates({cand(0, 0), cand(4, 4)}, 2, 10.5f).size() == 1);
-  CHECK(cluster_candidates({cand(0, 0), cand(5, 0)}, 2, 10.5f).size() == 1);
+  CHECK(cluster_candidates({candidate_at(0, 0), candidate_at(5, 0)}, 2, 10.0f).size() == 2);
+  CHECK(cluster_candidates({candidate_at(0, 0), candidate_at(4, 4)}, 2, 10.0f).size() == 1);
+  CHECK(cluster_candidates({candidate_at(0, 0), candidate_at(4, 4)}, 2, 10.5f).size() == 1);
+  CHECK(cluster_candidates({candidate_at(0, 0), candidate_at(5, 0)}, 2, 10.5f).size() == 1);
 }
 
 TEST_CASE("clustering: weighted mean in full-resolution pixels", "[decode][cluster]") {
-  const auto c = cluster_candidates({cand(10, 20, 1), cand(12, 20, 3)}, 2, 10.0f);
+  const auto c = cluster_candidates({candidate_at(10, 20, 1), candidate_at(12, 20, 3)}, 2, 10.0f);
   REQUIRE(c.size() == 1);
   CHECK(c[0].x == Approx(2 * 11.5));
   CHECK(c[0].y == Approx(40));
   CHECK(c[0].support == 2);
   CHECK(c[0].score_sum == 4);
   // All scores 0: plain mean.
-  const auto z = cluster_candidates({cand(10, 20, 0), cand(12, 20, 0)}, 1, 10.0f);
+  const auto z = cluster_candidates({candidate_at(10, 20, 0), candidate_at(12, 20, 0)}, 1, 10.0f);
   REQUIRE(z.size() == 1);
   CHECK(z[0].x == Approx(11));
 }
@@ -83,7 +80,7 @@ TEST_CASE("clustering: touching markers stay apart, chains merge", "[decode][clu
 
   // A chain of candidates 8 px apart links end to end, far beyond d.
   std::vector<Candidate> chain;
-  for (int i = 0; i < 20; ++i) chain.push_back(cand(300 + 8 * i, 50 + (i % 2) * 8));
+  for (int i = 0; i < 20; ++i) chain.push_back(candidate_at(300 + 8 * i, 50 + (i % 2) * 8));
   c = cluster_candidates(chain, 1, d);
   REQUIRE(c.size() == 1);
   CHECK(c[0].support == 20);
@@ -96,7 +93,7 @@ TEST_CASE("clustering: several clusters merge through one candidate", "[decode][
   for (int sx : {-1, 1})
     for (int sy : {-1, 1}) add_blob(v, 500 + 10 * sx, 500 + 10 * sy, 1);
   CHECK(cluster_candidates(v, 1, 10.0f).size() == 4);
-  v.push_back(cand(500, 500));  // the hub
+  v.push_back(candidate_at(500, 500));  // the hub
   const auto c = cluster_candidates(v, 1, 10.0f);
   REQUIRE(c.size() == 1);
   CHECK(c[0].support == 4 * 9 + 1);
@@ -119,7 +116,7 @@ TEST_CASE("clustering: result does not depend on candidate order", "[decode][clu
   std::vector<Candidate> v;
   for (int i = 0; i < 400; ++i) {
     const int cx = pos(rng), cy = pos(rng), color = col(rng);
-    for (int k = 0; k < 12; ++k) v.push_back(cand(cx + off(rng), cy + off(rng), 1 + k, color));
+    for (int k = 0; k < 12; ++k) v.push_back(candidate_at(cx + off(rng), cy + off(rng), 1 + k, color));
   }
   const auto ref = cluster_candidates(v, 1, 10.0f);
   for (int rep = 0; rep < 3; ++rep) {
@@ -142,10 +139,10 @@ TEST_CASE("clustering: 1M candidates in linear work", "[decode][cluster]") {
   std::vector<Candidate> v;
   v.reserve(1100000);
   for (int y = 0; y < 1000; ++y)
-    for (int x = 0; x < 1000; ++x) v.push_back(cand(x, y, (x + y) % 7));
+    for (int x = 0; x < 1000; ++x) v.push_back(candidate_at(x, y, (x + y) % 7));
   std::mt19937 rng(9);
   std::uniform_int_distribution<int> pos(2000, 65535);
-  for (int i = 0; i < 100000; ++i) v.push_back(cand(pos(rng), pos(rng), 5));
+  for (int i = 0; i < 100000; ++i) v.push_back(candidate_at(pos(rng), pos(rng), 5));
   mrt::decode::ClusterWork work;
   const auto t0 = std::chrono::steady_clock::now();
   const auto c = cluster_candidates(v, 1, 10.0f, &work);

@@ -14,6 +14,12 @@
 
 namespace mrt_test {
 
+// One centre candidate as the detector leaves it (votes as score, 0 red).
+inline mrt::decode::Candidate candidate_at(int x, int y, int score = 10, int color = 0) {
+  return mrt::decode::Candidate{static_cast<uint16_t>(x), static_cast<uint16_t>(y), static_cast<uint8_t>(score),
+                                static_cast<uint8_t>(color)};
+}
+
 struct TruthRobot {
   int id;
   double x, y, heading;

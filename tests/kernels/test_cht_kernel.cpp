@@ -2,6 +2,7 @@
 // (same offset table), and the voting reference.
 #include <catch2/catch.hpp>
 
+#include "csw_launch.hpp"
 #include "detect/circle_offsets.hpp"
 #include "kernel_fixture.hpp"
 #include "test_images.hpp"
@@ -32,36 +33,6 @@ std::vector<uint8_t> run_cht(const Build &b, const std::vector<uint8_t> &edges, 
       ((w + t.cht_tile_x - 1) / t.cht_tile_x) * ((h + t.cht_tile_y - 1) / t.cht_tile_y);
   size_t global = tiles * t.cht_local, local = t.cht_local;
   launch(k.get(), 1, &global, &local);
-  return download<uint8_t>(out, n);
-}
-
-// CSW with the edges' block map: it skips blocks, CHT never does.
-std::vector<uint8_t> run_csw(const Build &b, const std::vector<uint8_t> &edges, int w, int h,
-                             const std::vector<cl_short2> &offsets, int num_colors) {
-  using A = cl::CswVotesArg;
-  const size_t n = static_cast<size_t>(w) * h * num_colors;
-  cl::TypedKernel<A> k(b.program);
-  cl::Buffer in = upload(edges);
-  cl::Buffer table = upload(offsets);
-  cl::Buffer out = filled_buffer<cl_uchar>(n);
-  cl::Buffer blocks =
-      upload(reference::block_map(edges, w, h, int(b.tuning.pixel_vec), int(b.tuning.pixel_rows)));
-  k.set(A::edges, in);
-  k.set(A::width, cl_int(w));
-  k.set(A::height, cl_int(h));
-  k.set(A::offsets, table);
-  k.set(A::n_points, cl_int(offsets.size()));
-  k.set(A::num_colors, cl_int(num_colors));
-  k.set(A::scores, out);
-  k.set(A::edge_flags, blocks);
-  k.set(A::score_flags, nullptr);
-  k.set(A::reach, cl_int(detect::max_offset(offsets)));
-  // No list: the scores only.
-  k.set(A::threshold, cl_int(1));
-  k.set(A::capacity, cl_uint(0));
-  k.set(A::counter, nullptr);
-  k.set(A::list, nullptr);
-  launch_pixels(b.tuning, k.get(), w, h);
   return download<uint8_t>(out, n);
 }
 

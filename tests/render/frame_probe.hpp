@@ -12,6 +12,23 @@
 
 namespace mrt_test {
 
+// The optics tests' blur: 2 px band-limits edges below the mosaic's
+// sampling, so the moments measured here do not alias.
+inline constexpr double kBandLimitingBlurPx = 2.0;
+
+// A w x h scene with no noise, floor texture or light gradient, blurred by
+// blur_sigma px (kBandLimitingBlurPx for the optics tests, 0 for geometry).
+inline mrt::render::SceneSpec clean_scene(int w, int h, double blur_sigma) {
+  mrt::render::SceneSpec s;
+  s.width = w;
+  s.height = h;
+  s.noise_sigma = 0;
+  s.blur_sigma = blur_sigma;
+  s.floor_texture = 0;
+  s.light_gradient = 0;
+  return s;
+}
+
 // Each channel at each pixel: the mean of that channel's sites in the 3x3
 // neighbourhood. Symmetric about the pixel, so it moves nothing.
 class Demosaic {

@@ -5,22 +5,13 @@
 #include <cmath>
 #include <cstring>
 
+#include "frame_probe.hpp"
 #include "marker_renderer.hpp"
 
 using namespace mrt::render;
+using mrt_test::clean_scene;
 
 namespace {
-
-SceneSpec clean_scene(int w, int h) {
-  SceneSpec s;
-  s.width = w;
-  s.height = h;
-  s.noise_sigma = 0;
-  s.blur_sigma = 0;
-  s.floor_texture = 0;
-  s.light_gradient = 0;
-  return s;
-}
 
 // Image point of marker point (u, v), written out from MARKER.md instead of
 // using the library's transform: forward f = (cos h, sin h) and the robot's
@@ -80,7 +71,7 @@ TEST_CASE("a rendered marker shows heading, handedness and bits as MARKER.md say
     for (double heading : {0.0, 0.7, M_PI / 2, -2.4, M_PI})
       for (int id : {0, 1, 37, 42, 63}) {
         INFO("bayer " << mrt_bayer_name(bayer) << " heading " << heading << " id " << id);
-        SceneSpec s = clean_scene(200, 200);
+        SceneSpec s = clean_scene(200, 200, 0);
         s.bayer = bayer;
         s.radius_px = R;
         RobotSpec rb{id, 100.3, 99.6, heading, MRT_COLOR_RED};
@@ -119,7 +110,7 @@ TEST_CASE("a rendered marker shows heading, handedness and bits as MARKER.md say
 }
 
 TEST_CASE("blue rings use the blue colour", "[render][geometry]") {
-  SceneSpec s = clean_scene(120, 120);
+  SceneSpec s = clean_scene(120, 120, 0);
   s.radius_px = 40;
   s.robots = {{5, 60, 60, 0, MRT_COLOR_BLUE}};
   RenderedFrame f = render_scene(s);
@@ -139,7 +130,7 @@ TEST_CASE("Bayer sampling and per-camera gain", "[render][bayer]") {
   for (Case c : {Case{MRT_BAYER_GRBG, "GRBG"}, Case{MRT_BAYER_RGGB, "RGGB"}, Case{MRT_BAYER_BGGR, "BGGR"},
                  Case{MRT_BAYER_GBRG, "GBRG"}}) {
     INFO(c.layout);
-    SceneSpec s = clean_scene(16, 16);
+    SceneSpec s = clean_scene(16, 16, 0);
     s.bayer = c.bayer;
     s.camera_gain[1] = 2.0;
     s.camera_gain[2] = 0.5;
@@ -163,17 +154,17 @@ TEST_CASE("Bayer sampling and per-camera gain", "[render][bayer]") {
 }
 
 TEST_CASE("bad scenes are refused with a message", "[render]") {
-  SceneSpec s = clean_scene(0, 16);
+  SceneSpec s = clean_scene(0, 16, 0);
   CHECK_THROWS_WITH(render_scene(s), Catch::Contains("width"));
-  s = clean_scene(16, 16);
+  s = clean_scene(16, 16, 0);
   // Stored as a C caller would: casting 9 to the enum is itself undefined.
   const int not_a_pattern = 9;
   std::memcpy(&s.bayer, &not_a_pattern, sizeof not_a_pattern);
   CHECK_THROWS_WITH(render_scene(s), Catch::Contains("Bayer"));
-  s = clean_scene(16, 16);
+  s = clean_scene(16, 16, 0);
   s.robots = {{64, 8, 8, 0, MRT_COLOR_RED}};
   CHECK_THROWS_WITH(render_scene(s), Catch::Contains("id"));
-  s = clean_scene(16, 16);
+  s = clean_scene(16, 16, 0);
   s.noise_sigma = -1;
   CHECK_THROWS_WITH(render_scene(s), Catch::Contains("noise"));
 }

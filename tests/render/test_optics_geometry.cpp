@@ -12,20 +12,11 @@
 #include "tile_lens.hpp"
 
 using namespace mrt::render;
+using mrt_test::clean_scene;
+using mrt_test::kBandLimitingBlurPx;
 using mrt_test::angle_diff;
 
 namespace {
-
-SceneSpec clean_scene(int w, int h) {
-  SceneSpec s;
-  s.width = w;
-  s.height = h;
-  s.noise_sigma = 0;
-  s.blur_sigma = 2.0;  // band-limits edges below the mosaic's sampling, so moments do not alias
-  s.floor_texture = 0;
-  s.light_gradient = 0;
-  return s;
-}
 
 // The issue's model for a tile of centre (cx, cy) and half-width h, inside
 // the tile (rho <= sqrt 2).
@@ -148,7 +139,7 @@ TEST_CASE("distortion: truth centre where the formula puts it, ring there at the
   // The full-size arena frame: tiles of 1024, half-width h = 512, R = 13.
   const int W = 2048;
   const double R = 13, h = 512;
-  SceneSpec s = clean_scene(W, W);
+  SceneSpec s = clean_scene(W, W, kBandLimitingBlurPx);
   s.blur_sigma = 1.0;  // less spill of the ring into the pentagon's window on these small markers
   s.radius_px = R;
   const double d[4] = {0.10, 0.06, 0.0, 0.08};
@@ -200,7 +191,7 @@ TEST_CASE("distortion: truth centre where the formula puts it, ring there at the
 TEST_CASE("distortion: each tile shows a little more than its quadrant", "[render][optics]") {
   // A red disc just right of camera 0's quadrant: camera 0's strong barrel
   // lens reaches past the seam and shows it too, at its right edge.
-  SceneSpec s = clean_scene(512, 512);
+  SceneSpec s = clean_scene(512, 512, kBandLimitingBlurPx);
   s.blur_sigma = 0;
   s.distortion[0] = 0.1;
   Distractor disc;
@@ -224,7 +215,7 @@ TEST_CASE("distortion: each tile shows a little more than its quadrant", "[rende
 TEST_CASE("radius scale: camera k draws markers at R s_k; truth keeps R and gives R s_k per robot",
           "[render][optics]") {
   const double R = 16, scale[4] = {0.8, 1.0, 1.25, 1.1};
-  SceneSpec s = clean_scene(512, 512);
+  SceneSpec s = clean_scene(512, 512, kBandLimitingBlurPx);
   s.radius_px = R;
   for (int k = 0; k < 4; ++k) s.radius_scale[k] = scale[k];
   s.robots = {{0, 128, 128, 1.0, MRT_COLOR_RED},
@@ -253,7 +244,7 @@ TEST_CASE("radius scale: camera k draws markers at R s_k; truth keeps R and give
 TEST_CASE("tilt: rings become ellipses of axis ratio cos(tilt) along each camera's direction",
           "[render][optics]") {
   const double R = 20, tilt = 30, dir[4] = {0.0, 0.7, -1.2, 2.0};
-  SceneSpec s = clean_scene(512, 512);
+  SceneSpec s = clean_scene(512, 512, kBandLimitingBlurPx);
   s.radius_px = R;
   s.tilt_deg = tilt;
   for (int k = 0; k < 4; ++k) s.tilt_direction[k] = dir[k];

@@ -11,19 +11,10 @@
 #include "scene_truth.hpp"
 
 using namespace mrt::render;
+using mrt_test::clean_scene;
+using mrt_test::kBandLimitingBlurPx;
 
 namespace {
-
-SceneSpec clean_scene(int w, int h) {
-  SceneSpec s;
-  s.width = w;
-  s.height = h;
-  s.noise_sigma = 0;
-  s.blur_sigma = 2.0;  // band-limits edges below the mosaic's sampling, so moments do not alias
-  s.floor_texture = 0;
-  s.light_gradient = 0;
-  return s;
-}
 
 // A flat colour over the whole frame.
 Distractor flat(uint8_t r, uint8_t g, uint8_t b) {
@@ -51,7 +42,7 @@ TEST_CASE("motion blur: truth at mid-exposure, the frame the mean of the marker 
   for (double dir : {0.0, 0.9, -2.2})
     for (double travel : {6.0, 10.5}) {
       INFO("travel " << travel << " along " << dir);
-      SceneSpec s = clean_scene(160, 160);
+      SceneSpec s = clean_scene(160, 160, kBandLimitingBlurPx);
       s.radius_px = R;
       RobotSpec rb{0, 80.3, 79.6, 1.0, MRT_COLOR_RED};
       const double mx = travel * std::cos(dir), my = travel * std::sin(dir);
@@ -118,7 +109,7 @@ TEST_CASE("motion blur in the layout: an exact share moves, up to L, the same ro
 TEST_CASE("cables: dark along their line over the marker, nothing changed beyond the soft edge",
           "[render][optics]") {
   const double R = 16;
-  SceneSpec s = clean_scene(128, 128);
+  SceneSpec s = clean_scene(128, 128, kBandLimitingBlurPx);
   s.blur_sigma = 0;
   s.radius_px = R;
   s.robots = {{0, 64, 64, 0.4, MRT_COLOR_RED}};
@@ -166,7 +157,7 @@ TEST_CASE("cables: dark along their line over the marker, nothing changed beyond
 TEST_CASE("glints: a bright spot that saturates all three channels, even defocused", "[render][optics]") {
   const double R = 16;
   for (double blur : {0.7, 1.6}) {
-    SceneSpec s = clean_scene(128, 128);
+    SceneSpec s = clean_scene(128, 128, kBandLimitingBlurPx);
     s.blur_sigma = blur;
     s.radius_px = R;
     s.robots = {{0, 64, 64, 0.0, MRT_COLOR_RED}};
@@ -214,7 +205,7 @@ TEST_CASE("glints: a bright spot that saturates all three channels, even defocus
 
 TEST_CASE("exposure and white balance: gains per camera and channel, before the clip",
           "[render][optics]") {
-  SceneSpec s = clean_scene(16, 16);
+  SceneSpec s = clean_scene(16, 16, kBandLimitingBlurPx);
   s.blur_sigma = 0;
   s.distractors = {flat(100, 60, 30)};
   const double exposure[4] = {1.5, 0.4, 1.0, 2.0};
@@ -237,7 +228,7 @@ TEST_CASE("exposure and white balance: gains per camera and channel, before the 
 
 TEST_CASE("exposure 2 clips the white disc to 255, 0.4 dims it", "[render][optics]") {
   const double R = 16;
-  SceneSpec s = clean_scene(256, 256);
+  SceneSpec s = clean_scene(256, 256, kBandLimitingBlurPx);
   s.blur_sigma = 0.7;
   s.radius_px = R;
   s.light_gradient = 0.15;  // the default lighting does not save the disc from clipping
@@ -265,7 +256,7 @@ TEST_CASE("defocus up to 2.5 px and read noise up to 10 levels work as specified
   // four samples across pixel 64) and 1 of the way from floor to rect, and
   // each row must be that blurred by a Gaussian of sigma, to the rounding.
   for (double sigma : {1.0, 1.6, 2.5}) {
-    SceneSpec s = clean_scene(128, 8);
+    SceneSpec s = clean_scene(128, 8, kBandLimitingBlurPx);
     s.blur_sigma = sigma;
     s.floor_level = 50;
     Distractor d = flat(200, 200, 200);
@@ -284,7 +275,7 @@ TEST_CASE("defocus up to 2.5 px and read noise up to 10 levels work as specified
       for (int y = 0; y < 8; ++y) CHECK(std::fabs(level(f, x, y) - want) <= 0.6);
     }
   }
-  SceneSpec s = clean_scene(256, 256);
+  SceneSpec s = clean_scene(256, 256, kBandLimitingBlurPx);
   s.blur_sigma = 0;
   s.noise_sigma = 10;
   s.distractors = {flat(128, 128, 128)};

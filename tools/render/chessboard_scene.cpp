@@ -8,11 +8,11 @@
 
 #include "common/camera_geometry.hpp"
 #include "rng.hpp"
+#include "supersampling.hpp"
 
 namespace mrt::render {
 namespace {
 
-constexpr int kSuper = 4;
 constexpr float kBlack = 25, kWhite = 235, kBackground = 90;
 constexpr double kMinTiltDeg = 10, kMaxTiltDeg = 40, kMaxRollDeg = 30;
 constexpr double kMinSpan = 0.4, kMaxSpan = 0.7;  // board width over image width
@@ -169,14 +169,14 @@ RenderedFrame render_chessboard(const mrt::tools::CameraCalibration& cam, const 
         level = board_level(b, bx, by);
       } else {
         float acc = 0;
-        for (int j = 0; j < kSuper; ++j)
-          for (int i = 0; i < kSuper; ++i) {
+        for (int j = 0; j < kSamplesPerPixelSide; ++j)
+          for (int i = 0; i < kSamplesPerPixelSide; ++i) {
             double sx, sy;
-            acc += board_point(rays.at(x + (i + 0.5) / kSuper - 0.5, y + (j + 0.5) / kSuper - 0.5), sx, sy)
+            acc += board_point(rays.at(x + sample_offset(i), y + sample_offset(j)), sx, sy)
                        ? board_level(b, sx, sy)
                        : kBackground;
           }
-        level = acc / (kSuper * kSuper);
+        level = acc * kSampleWeight;
       }
       img(y, x) = {level, level, level};
     }

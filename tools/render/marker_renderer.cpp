@@ -13,13 +13,11 @@
 #include "floor_texture.hpp"
 #include "marker_view.hpp"
 #include "rng.hpp"
+#include "supersampling.hpp"
 #include "tile_lens.hpp"
 
 namespace mrt::render {
 namespace {
-
-// 4x4 samples per pixel: edge levels in 1/16 steps, finer than the noise.
-constexpr int kSuper = 4;
 
 void validate(const SceneSpec& s) {
   auto bad = [](const std::string& why) { throw std::invalid_argument("render: " + why); };
@@ -77,7 +75,7 @@ Lenses lenses_of(const SceneSpec& s) {
 // Blends `sample(x, y, under)`, the scene's colour at undistorted point
 // (x, y) over the colour `under`, into the pixels of camera `tile` that show
 // an object lying within `half` px of undistorted point (cx, cy), averaging
-// kSuper^2 samples per pixel, each taken through the tile's lens.
+// kSamplesPerPixelSide^2 samples per pixel, each taken through the tile's lens.
 // `sure(x, y, margin)` says whether everything within `margin` scene px of a
 // pixel centre's pre-image is certainly inside (+1: one sample at the
 // centre), all outside (-1) or unsure (0), which keeps supersampling to the
@@ -105,12 +103,12 @@ void paint_box(Image& img, const CameraTile& tile, const TileLens& lens, double 
         continue;
       }
       cv::Vec3f acc(0, 0, 0);
-      for (int j = 0; j < kSuper; ++j)
-        for (int i = 0; i < kSuper; ++i) {
-          lens.undistort(x + (i + 0.5) / kSuper - 0.5, y + (j + 0.5) / kSuper - 0.5, ux, uy);
+      for (int j = 0; j < kSamplesPerPixelSide; ++j)
+        for (int i = 0; i < kSamplesPerPixelSide; ++i) {
+          lens.undistort(x + sample_offset(i), y + sample_offset(j), ux, uy);
           acc += sample(ux, uy, px);
         }
-      px = acc * (1.0f / (kSuper * kSuper));
+      px = acc * kSampleWeight;
     }
 }
 

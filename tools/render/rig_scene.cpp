@@ -11,11 +11,11 @@
 #include "floor_texture.hpp"
 #include "marker_model.hpp"
 #include "rng.hpp"
+#include "supersampling.hpp"
 
 namespace mrt::render {
 namespace {
 
-constexpr int kSuper = 4;              // samples per pixel side near marker edges
 constexpr double kFloorMmPerTexel = 5;  // floor texture resolution, coarser where a side would pass:
 constexpr int kFloorMaxTexels = 4096;   // texels per side
 constexpr double kFloorMarginMm = 3000;  // texture beyond the field, for cameras that see past it
@@ -97,10 +97,10 @@ void paint_marker(Image& img, const FieldScene& s, const FieldRobot& r, const mr
         continue;
       }
       cv::Vec3f acc(0, 0, 0);
-      for (int j = 0; j < kSuper; ++j)
-        for (int i = 0; i < kSuper; ++i)
-          acc += sample(x + (i + 0.5) / kSuper - 0.5, y + (j + 0.5) / kSuper - 0.5, out);
-      out = acc * (1.0f / (kSuper * kSuper));
+      for (int j = 0; j < kSamplesPerPixelSide; ++j)
+        for (int i = 0; i < kSamplesPerPixelSide; ++i)
+          acc += sample(x + sample_offset(i), y + sample_offset(j), out);
+      out = acc * kSampleWeight;
     }
 }
 

@@ -9,6 +9,7 @@
 #include "distractor_shape.hpp"
 #include "marker_view.hpp"
 #include "rng.hpp"
+#include "scene_truth.hpp"
 #include "tile_lens.hpp"
 
 namespace mrt::render {
@@ -16,33 +17,29 @@ namespace {
 
 constexpr int kAttempts = 20000;
 
-// Dividing by the integer scale (not multiplying by 1e-4) gives the double
-// nearest k / scale, which prints with exactly the intended decimals.
-double quantise(double v, double scale) { return std::round(v * scale) / scale; }
-
-void bad(const std::string& why) { throw std::invalid_argument("layout: " + why); }
+void bad_layout(const std::string& why) { throw std::invalid_argument("layout: " + why); }
 
 void validate_imperfections(const LayoutSpec& s) {
-  if (!(s.motion_blur_px >= 0 && s.motion_blur_px <= 200)) bad("motion blur must be 0..200 px");
+  if (!(s.motion_blur_px >= 0 && s.motion_blur_px <= 200)) bad_layout("motion blur must be 0..200 px");
   for (double f : {s.motion_fraction, s.cable_fraction, s.glint_fraction})
-    if (!(f >= 0 && f <= 1)) bad("motion, cable and glint fractions must be 0..1");
-  if (!(s.cable_width_px > 0 && s.cable_width_px <= 100)) bad("cable width must be in (0, 100] px");
+    if (!(f >= 0 && f <= 1)) bad_layout("motion, cable and glint fractions must be 0..1");
+  if (!(s.cable_width_px > 0 && s.cable_width_px <= 100)) bad_layout("cable width must be in (0, 100] px");
 }
 
 void validate(const LayoutSpec& s) {
   if (s.width < 8 || s.height < 8 || s.width > 32768 || s.height > 32768)
-    bad("width and height must be 8..32768");
-  if (!(s.radius_px >= 2.0 && s.radius_px <= 1000.0)) bad("radius must be 2..1000 px");
-  if (s.robots < 0 || s.robots > 100000) bad("robot count must be 0..100000");
-  if (!(s.touching_fraction >= 0 && s.touching_fraction <= 1)) bad("touching fraction must be 0..1");
-  if (!(s.blue_fraction >= 0 && s.blue_fraction <= 1)) bad("blue fraction must be 0..1");
-  if (s.distractors < 0 || s.distractors > 10000) bad("distractor count must be 0..10000");
-  if (!(s.margin_r >= 1.0)) bad("margin must be at least 1 R (markers must lie inside the frame)");
+    bad_layout("width and height must be 8..32768");
+  if (!(s.radius_px >= 2.0 && s.radius_px <= 1000.0)) bad_layout("radius must be 2..1000 px");
+  if (s.robots < 0 || s.robots > 100000) bad_layout("robot count must be 0..100000");
+  if (!(s.touching_fraction >= 0 && s.touching_fraction <= 1)) bad_layout("touching fraction must be 0..1");
+  if (!(s.blue_fraction >= 0 && s.blue_fraction <= 1)) bad_layout("blue fraction must be 0..1");
+  if (s.distractors < 0 || s.distractors > 10000) bad_layout("distractor count must be 0..10000");
+  if (!(s.margin_r >= 1.0)) bad_layout("margin must be at least 1 R (markers must lie inside the frame)");
   if (2 * s.margin_r * s.radius_px >= std::min(s.width, s.height))
-    bad("frame too small for one marker with the margin");
+    bad_layout("frame too small for one marker with the margin");
   for (int k = 0; k < 4; ++k) {
-    if (!(s.distortion[k] >= 0 && s.distortion[k] <= 0.15)) bad("distortion must be 0..0.15");
-    if (!(s.radius_scale[k] >= 0.25 && s.radius_scale[k] <= 4)) bad("radius scales must be 0.25..4");
+    if (!(s.distortion[k] >= 0 && s.distortion[k] <= 0.15)) bad_layout("distortion must be 0..0.15");
+    if (!(s.radius_scale[k] >= 0.25 && s.radius_scale[k] <= 4)) bad_layout("radius scales must be 0.25..4");
   }
   validate_imperfections(s);
 }

@@ -9,15 +9,6 @@
 namespace mrt::render {
 namespace {
 
-// The precision of the truth files (as the layout rounds its scenes).
-double quantise(double v, double scale) { return std::round(v * scale) / scale; }
-
-// Rounding may push a heading just past pi; it then wraps to just above -pi.
-double quantise_heading(double h) {
-  h = quantise(h, 1e6);
-  return h > M_PI ? quantise(h - 2 * M_PI, 1e6) : h;
-}
-
 // Apparent radii differ from the nominal one only through the cameras'
 // scales or lenses; then every robot's is written.
 bool radii_vary(const SceneSpec& s) {

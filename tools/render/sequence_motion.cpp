@@ -285,28 +285,26 @@ class Simulator {
   int active_convoys_ = 0, target_convoys_ = 0;
 };
 
-void bad(const std::string& why) { throw std::invalid_argument("sequence: " + why); }
-
 void validate_start(const MotionArena& a, const MotionStart& s) {
   const size_t n = s.x.size();
   if (s.y.size() != n || s.heading.size() != n || s.partner.size() != n)
-    bad("start: x, y, heading and partner must have one entry per robot");
+    bad_sequence("start: x, y, heading and partner must have one entry per robot");
   if (!(a.contact_distance > 0) || !(a.wall_margin >= 0) || !(a.width - 1 - 2 * a.wall_margin > 0) ||
       !(a.height - 1 - 2 * a.wall_margin > 0))
-    bad("arena: contact distance must be positive and the walls leave room");
+    bad_sequence("arena: contact distance must be positive and the walls leave room");
   for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.heading[i]))
-      bad("start: robot " + std::to_string(i) + " has a non-finite pose");
+      bad_sequence("start: robot " + std::to_string(i) + " has a non-finite pose");
     if (s.x[i] < a.wall_margin || s.y[i] < a.wall_margin || s.x[i] > a.width - 1 - a.wall_margin ||
         s.y[i] > a.height - 1 - a.wall_margin)
-      bad("start: robot " + std::to_string(i) + " lies outside the walls");
+      bad_sequence("start: robot " + std::to_string(i) + " lies outside the walls");
     const int p = s.partner[i];
     if (p != -1 && (p < 0 || static_cast<size_t>(p) >= n || p == static_cast<int>(i) ||
                     s.partner[p] != static_cast<int>(i)))
-      bad("start: partner of robot " + std::to_string(i) + " must be -1 or a robot naming it back");
+      bad_sequence("start: partner of robot " + std::to_string(i) + " must be -1 or a robot naming it back");
     for (size_t j = 0; j < i; ++j)
       if (std::hypot(s.x[i] - s.x[j], s.y[i] - s.y[j]) < a.contact_distance * (1 - 1e-9))
-        bad("start: robots " + std::to_string(j) + " and " + std::to_string(i) +
+        bad_sequence("start: robots " + std::to_string(j) + " and " + std::to_string(i) +
             " are closer than the contact distance");
   }
 }

@@ -12,13 +12,6 @@
 namespace mrt::render {
 namespace {
 
-double quantise(double v, double scale) { return std::round(v * scale) / scale; }
-
-double quantise_heading(double h) {
-  h = quantise(h, 1e6);
-  return h > M_PI ? quantise(h - 2 * M_PI, 1e6) : h <= -M_PI ? quantise(h + 2 * M_PI, 1e6) : h;
-}
-
 // Frame seeds as mrt-render spreads them (neighbouring --seed values share none).
 uint64_t frame_seed(uint64_t seed, long frame) { return seed * 1000003ull + static_cast<uint64_t>(frame); }
 

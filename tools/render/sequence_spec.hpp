@@ -68,6 +68,10 @@ struct SequenceSpec {
 // Throws std::invalid_argument naming the bad field.
 void validate_sequence(const SequenceSpec& spec);
 
+// Throws std::invalid_argument("sequence: " + why): the one form of a bad
+// sequence or start, for validate_sequence and the motion's own checks.
+[[noreturn]] void bad_sequence(const std::string& why);
+
 // "ID:FROM:TO" (--hide-robot) -> span; false with `error` set when malformed.
 bool parse_hidden_span(const std::string& text, HiddenSpan& out, std::string& error);
 

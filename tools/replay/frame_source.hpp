@@ -53,4 +53,8 @@ bool read_mosaic_image(const std::string& path, Mosaic& out, std::string& error)
 
 bool is_image_file_name(const std::string& path);
 
+// The file name's extension in lower case (".pgm", ".mkv"; "" without one):
+// how inputs and overlay videos are told apart.
+std::string lower_extension(const std::string& path);
+
 }  // namespace mrt::replay

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "camera_geometry.hpp"
+#include "frame_source.hpp"
 
 namespace fs = std::filesystem;
 
@@ -133,13 +134,6 @@ void draw_rejection(cv::Mat& out, const mrt_rejection& x, cv::Point2d c, double 
     label += b;
   }
   outlined_label(out, label, {c.x, c.y + below}, std::max(0.35, marker_r / 32.0), thin, kRejectColor);
-}
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
 }
 
 }  // namespace
