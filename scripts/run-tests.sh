@@ -25,17 +25,40 @@ export POCL_CACHE_DIR="$PWD/build/pocl-cache"
 # compiler (the FPGA form's programs, the program cache), so two share this
 # machine's two cores; those that stream or pace frames in real time (the
 # live cameras, publishing) are marked is_parallel : false and run alone.
-meson test -C build --print-errorlogs --num-processes 2 "$@"
+ran=0
+count_ran() {
+  ran=$((ran + $(python3 -c 'import json,sys; print(sum(1 for _ in open(sys.argv[1])))' build/meson-logs/testlog.json)))
+}
+if [ "$#" -gt 0 ]; then
+  meson test -C build --print-errorlogs --num-processes 2 "$@"
+  count_ran
+else
+  # The whole suite, and the Python package (pip install . into
+  # build/py-venv, then pytest; scripts/run-python-tests.sh). The real-time
+  # suites (suite 'realtime': the live cameras and publishing, which pace
+  # frames and run alone) come last, with the package built beside them on
+  # one core at the lowest priority: they leave a core idle for a minute
+  # and more, which the package's build of libmrt takes instead of running
+  # after them.
+  meson test -C build --print-errorlogs --num-processes 2 --no-suite realtime
+  count_ran
+  python_log=build/meson-logs/python-tests.txt
+  MRT_PY_BUILD_JOBS=1 nice -n 19 bash scripts/run-python-tests.sh > "$python_log" 2>&1 &
+  python_pid=$!
+  if meson test -C build --list --suite realtime 2>/dev/null | grep -q .; then
+    meson test -C build --print-errorlogs --no-rebuild --suite realtime || {
+      kill "$python_pid" 2>/dev/null || true; exit 1; }
+    count_ran
+  fi
+  python_rc=0
+  wait "$python_pid" || python_rc=$?
+  cat "$python_log"
+  [ "$python_rc" = 0 ] || { echo "run-tests: the Python package's tests failed" >&2; exit 1; }
+fi
 # A run that ran nothing (a suite list that matched no test, a build that
 # left the tests out) is not a pass.
-ran=$(python3 -c 'import json,sys; print(sum(1 for _ in open(sys.argv[1])))' build/meson-logs/testlog.json)
 if [ "$ran" -eq 0 ]; then
   echo "run-tests: no test ran" >&2
   exit 1
 fi
 echo "run-tests: $ran test(s) ran in $((SECONDS - tests_start)) s"
-# The Python package (pip install . into build/py-venv, then pytest), with
-# the whole suite only: a run of chosen meson suites stays that.
-if [ "$#" -eq 0 ]; then
-  bash scripts/run-python-tests.sh
-fi

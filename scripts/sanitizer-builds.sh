@@ -12,7 +12,9 @@ sanitizer_setup_opts=(-Dbuildtype=custom -Doptimization=1 -Ddebug=false -Dc_args
 # ASan + UBSan (GCC), without the features the sanitized tests do not use.
 # GCC, not clang: measured here, a clang build of the same (with the fuzz
 # targets' coverage) compiled about as long and ran the sanitized tests at
-# half the speed (decode 61 s against 29 s).
+# half the speed (decode 61 s against 29 s). Not a unity build either
+# (-Dunity=on, 8 files a unit): 759 s of CPU against 714 s for the same
+# targets, the large units optimising slower than the files apart.
 setup_asan_build() {
   [ -d build-asan ] || meson setup build-asan "${sanitizer_setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
     -Db_sanitize=address,undefined

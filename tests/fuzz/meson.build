@@ -15,8 +15,12 @@ fuzz_targets = {
   # The multi-robot filter through the C API (no OpenCL).
   'filter' : [files('fuzz_filter.cpp'), [mrt_dep]],
 }
+# The corpus replayers' main, compiled once for all of them.
+fuzz_corpus_main = static_library('fuzz_corpus_main', files('corpus_main.cpp'),
+  override_options : test_build_options)
 foreach name, t : fuzz_targets
-  exe = executable('fuzz_' + name + '_corpus', t[0] + files('corpus_main.cpp'), dependencies : t[1])
+  exe = executable('fuzz_' + name + '_corpus', t[0], dependencies : t[1], link_with : fuzz_corpus_main,
+    override_options : test_build_options)
   test('fuzz-corpus-' + name, exe, args : [fuzz_corpus / name], env : test_env, timeout : 120)
   if get_option('fuzzing')
     executable('fuzz_' + name, t[0], dependencies : t[1], cpp_args : fuzz_coverage_args,

@@ -41,8 +41,9 @@ if aravis.found()
     files('test_live_main.cpp', 'test_live_cameras.cpp'),
     dependencies : [test_support_dep, threads],
   override_options : test_build_options)
+  # Suite 'realtime': run alone, last (scripts/run-tests.sh).
   test('live-cameras', test_live_cameras, env : live_test_env, timeout : 300,
-    depends : [mrt_live_exe, mrt_replay_exe], is_parallel : false)
+    depends : [mrt_live_exe, mrt_replay_exe], is_parallel : false, suite : 'realtime')
 
   if publish_found and protoc.found()
     test_publish = executable('test_publish',
@@ -53,6 +54,6 @@ if aravis.found()
     publish_test_env.set('MRT_FUSE_BIN', mrt_fuse_exe.full_path())
     # Alone, as the camera tests: its publishers pace frames in real time.
     test('publish', test_publish, env : publish_test_env, timeout : 180,
-      depends : [mrt_publish_exe, mrt_replay_exe, mrt_fuse_exe], is_parallel : false)
+      depends : [mrt_publish_exe, mrt_replay_exe, mrt_fuse_exe], is_parallel : false, suite : 'realtime')
   endif
 endif
