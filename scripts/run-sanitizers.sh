@@ -23,7 +23,7 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # ASan, which CI's 30 minutes could not spare; the normal run sweeps them).
   tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
          render-sequence-decode render-seq-small replay-cli replay-rig4-field track track-seq16 track-rendered
-         rig-file field-mapping rig-scene calibrate-cli kernels stream programs clc-options bench-options
+         rig-file field-mapping rig-scene calibrate-options calibrate-cli kernels stream programs clc-options bench-options
          robustness-tool
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter
          fuzz-corpus-png fuzz-corpus-video fuzz-corpus-track)

@@ -9,6 +9,11 @@ test_rig_scene = executable('test_rig_scene', files('test_rig_scene.cpp'),
   dependencies : [catch_dep, render_dep, rig_file_dep, json],
   override_options : test_build_options)
 test('rig-scene', test_rig_scene, env : test_env, timeout : 60, suite : 'calibration')
+# mrt-calibrate's command line, table-tested (tools/calibrate/calibrate_options).
+test_calibrate_options = executable('test_calibrate_options', files('test_calibrate_options.cpp'),
+  dependencies : [catch_dep, calibrate_dep],
+  override_options : test_build_options)
+test('calibrate-options', test_calibrate_options, env : test_env, timeout : 30, suite : 'calibration')
 # mrt-calibrate end to end on rendered rigs (chessboards, known robots found by
 # libmrt on PoCL) and its table of bad input.
 test_calibrate_cli = executable('test_calibrate_cli', files('test_calibrate_cli.cpp'),

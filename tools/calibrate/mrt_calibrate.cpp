@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "calibrate_options.hpp"
 #include "calibration_image.hpp"
 #include "tool_version.hpp"
 #include "common/camera_geometry.hpp"
 #include "common/pgm_io.hpp"
 #include "common/rig_file.hpp"
-#include "common/strict_number.hpp"
 #include "extrinsics_solver.hpp"
 #include "intrinsics_calibration.hpp"
 #include "known_points.hpp"
@@ -31,31 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using mrt::calibrate::kCalibrateConfig;
 
-const char kUsage[] =
-    "usage: mrt-calibrate intrinsics --rig RIG.yaml --camera ID --board CxR --square-mm S\n"
-    "                     [--bayer P] [--fit-k3] [--marker-height-mm H --marker-radius-mm R]\n"
-    "                     [--out FILE] IMAGE|FOLDER...\n"
-    "       mrt-calibrate extrinsics --rig RIG.yaml --camera ID\n"
-    "                     (--robots KNOWN.json --image FRAME.pgm [--bayer P] [--device SPEC]\n"
-    "                      [--camera-height-mm H] | --points POINTS.json) [--out FILE]\n"
-    "\n"
-    "intrinsics: the camera's matrix and distortion (k1 k2 p1 p2, k3 with --fit-k3)\n"
-    "  from chessboard images: raw Bayer PGM (demosaiced with --bayer, default GRBG)\n"
-    "  or PNG; a FOLDER gives its .pgm and .png files. --board CxR counts the inner\n"
-    "  corners. Prints the reprojection RMS and warns where the corners cover the\n"
-    "  image poorly. A new rig file needs --marker-height-mm and --marker-radius-mm.\n"
-    "extrinsics: the camera's field pose (rvec, tvec; shared/MARKER.md's field frame)\n"
-    "  from its intrinsics in the rig and either\n"
-    "  --robots: robots standing at known positions, a JSON list [{\"id\": 5, \"x\": mm,\n"
-    "    \"y\": mm}, ...] or a truth file with \"field\" per robot; libmrt finds them in\n"
-    "    --image by their IDs (ring radius from the intrinsics and the camera height:\n"
-    "    --camera-height-mm, else the camera's pose in the rig), their centres on the\n"
-    "    marker plane (the rig's marker_height_mm); or\n"
-    "  --points: floor points [{\"pixel\": [u, v], \"field\": [x, y(, z)]}, ...] (z = 0).\n"
-    "  Prints the residual in px (reprojected) and mm (back-projected onto the plane).\n"
-    "The rig file is read from --rig and written to --out (default: --rig), this\n"
-    "camera's entry replaced and the others kept. Bad input: exit 2, one line.\n";
-
 [[noreturn]] void die(const std::string& msg) {
   std::fprintf(stderr, "mrt-calibrate: %s\n", msg.c_str());
   std::exit(2);
@@ -63,119 +38,12 @@ const char kUsage[] =
 
 void warn(const std::string& msg) { std::fprintf(stderr, "mrt-calibrate: warning: %s\n", msg.c_str()); }
 
-struct Options {
-  std::string command, rig_path, out_path;
-  int camera = -1;
-  mrt::calibrate::BoardGeometry board;
-  bool board_given = false, square_given = false, fit_k3 = false;
-  mrt_bayer bayer = MRT_BAYER_GRBG;
-  double marker_height_mm = NAN, marker_radius_mm = NAN, camera_height_mm = NAN;
-  std::string robots_path, image_path, points_path, device = "pocl";
-  std::vector<std::string> images;
-};
+using Options = mrt::calibrate::CalibrateOptions;
 
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
-}
-
-double number(const std::string& opt, const std::string& s, double lo, double hi) {
-  double v = 0;
-  if (!mrt::tools::parse_float(s, lo, hi, v)) die(opt + ": wants a number in " + num(lo) + ".." + num(hi) + ", got '" + s + "'");
-  return v;
-}
-
-Options parse(int argc, char** argv) {
-  Options o;
-  if (argc < 2) die("no command (intrinsics or extrinsics; see --help)");
-  o.command = argv[1];
-  if (o.command == "--help" || o.command == "-h") {
-    std::fputs(kUsage, stdout);
-    std::exit(0);
-  }
-  if (o.command == "--version") {
-    std::fputs(mrt::tools::version_line("mrt-calibrate").c_str(), stdout);
-    std::exit(0);
-  }
-  if (o.command != "intrinsics" && o.command != "extrinsics")
-    die("unknown command '" + o.command + "' (intrinsics or extrinsics; see --help)");
-  const bool intrinsics = o.command == "intrinsics";
-  for (int i = 2; i < argc; ++i) {
-    const std::string opt = argv[i];
-    if (opt == "--help" || opt == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    }
-    if (opt == "--fit-k3" && intrinsics) {
-      o.fit_k3 = true;
-      continue;
-    }
-    if (opt.rfind("--", 0) != 0) {
-      if (!intrinsics) die("unexpected argument '" + opt + "' (see --help)");
-      o.images.push_back(opt);
-      continue;
-    }
-    if (i + 1 >= argc) die(opt + ": needs a value (see --help)");
-    const std::string val = argv[++i];
-    auto only = [&](bool ok) {
-      if (!ok) die(opt + ": not an option of " + o.command + " (see --help)");
-    };
-    if (opt == "--rig") o.rig_path = val;
-    else if (opt == "--out") o.out_path = val;
-    else if (opt == "--camera") o.camera = static_cast<int>(number(opt, val, 0, 255));
-    else if (opt == "--bayer") {
-      if (mrt_bayer_parse(val.c_str(), &o.bayer) != MRT_SUCCESS)
-        die("--bayer: unknown pattern '" + val + "' (use GRBG, RGGB, BGGR or GBRG)");
-    } else if (opt == "--board") {
-      only(intrinsics);
-      int c = 0, r = 0;
-      char tail = 0;
-      if (std::sscanf(val.c_str(), "%dx%d%c", &c, &r, &tail) != 2 || c < 2 || r < 2 || c > 64 || r > 64)
-        die("--board: wants CxR inner corners, 2..64 each (e.g. 9x6), got '" + val + "'");
-      o.board.cols = c;
-      o.board.rows = r;
-      o.board_given = true;
-    } else if (opt == "--square-mm") {
-      only(intrinsics);
-      o.board.square_mm = number(opt, val, 0.1, 10000);
-      o.square_given = true;
-    } else if (opt == "--marker-height-mm") {
-      only(intrinsics);
-      o.marker_height_mm = number(opt, val, 0, 1e4);
-    } else if (opt == "--marker-radius-mm") {
-      only(intrinsics);
-      o.marker_radius_mm = number(opt, val, 1, 1000);
-    } else if (opt == "--robots") {
-      only(!intrinsics);
-      o.robots_path = val;
-    } else if (opt == "--image") {
-      only(!intrinsics);
-      o.image_path = val;
-    } else if (opt == "--points") {
-      only(!intrinsics);
-      o.points_path = val;
-    } else if (opt == "--device") {
-      only(!intrinsics);
-      o.device = val;
-    } else if (opt == "--camera-height-mm") {
-      only(!intrinsics);
-      o.camera_height_mm = number(opt, val, 1, 1e6);
-    } else die("unknown option '" + opt + "' (see --help)");
-  }
-  if (o.rig_path.empty()) die("--rig FILE is required");
-  if (o.camera < 0) die("--camera ID is required");
-  if (o.out_path.empty()) o.out_path = o.rig_path;
-  if (intrinsics) {
-    if (!o.board_given) die("--board CxR is required");
-    if (!o.square_given) die("--square-mm S is required");
-    if (o.images.empty()) die("no chessboard images given");
-  } else {
-    if (o.robots_path.empty() == o.points_path.empty()) die("extrinsics needs one of --robots or --points");
-    if (!o.robots_path.empty() && o.image_path.empty()) die("--robots needs --image FRAME.pgm");
-    if (!o.points_path.empty() && !o.image_path.empty()) die("--image goes with --robots, not --points");
-  }
-  return o;
 }
 
 mrt::tools::RigCalibration read_rig(const std::string& path) {
@@ -378,7 +246,20 @@ int run_extrinsics(const Options& o) {
 
 int main(int argc, char** argv) {
   try {
-    const Options o = parse(argc, argv);
+    Options o;
+    std::string error;
+    switch (mrt::calibrate::parse_calibrate_options(std::vector<std::string>(argv + 1, argv + argc), o, error)) {
+      case mrt::tools::ParseOutcome::kHelp:
+        std::fputs(mrt::calibrate::calibrate_help_text().c_str(), stdout);
+        return 0;
+      case mrt::tools::ParseOutcome::kVersion:
+        std::fputs(mrt::tools::version_line("mrt-calibrate").c_str(), stdout);
+        return 0;
+      case mrt::tools::ParseOutcome::kError:
+        die(error);
+      case mrt::tools::ParseOutcome::kRun:
+        break;
+    }
     return o.command == "intrinsics" ? run_intrinsics(o) : run_extrinsics(o);
   } catch (const std::exception& e) {
     die(e.what());
