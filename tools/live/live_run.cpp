@@ -1,5 +1,6 @@
 #include "live_run.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -208,6 +210,13 @@ struct LivePublishers {
     last_error = error;
   }
 };
+#else
+// Built without protobuf-c: the option parser refuses --publish and
+// --publish-tracked, so there is nothing to open or send.
+struct LivePublishers {
+  bool open(const LiveOptions&, const ArenaTracker&, const mrt::tools::RigCalibration&, std::string&) { return true; }
+  void send(const mrt::replay::FrameResult&, unsigned, uint64_t, uint64_t) {}
+};
 #endif
 
 // Per camera, which frames went into arena frames and which into none:
@@ -299,6 +308,187 @@ void print_summary(const std::string& summary) {
   std::fputs(summary.c_str(), stderr);
 }
 
+// Matching: which frames make the next arena frame. Every camera's newest
+// frames matched within the tolerance their measured periods give; with
+// every camera lost, an all-black frame at their rate, so the poses'
+// consumers still get lines (as they get black tiles while some are lost).
+// The first arena frame waits for every camera's first frame (at most
+// --lost-after), so that it is whole.
+class ArenaMatcher {
+ public:
+  ArenaMatcher(Cameras& cams, const LiveOptions& o, bool camera_clock, int64_t t0)
+      : cams_(cams), o_(o), camera_clock_(camera_clock), t0_(t0) {
+    for (auto& c : cams) nominal_period_.push_back(c->frequency() > 0 ? 1.0 / c->frequency() : 0);
+  }
+
+  // nullopt: no arena frame now. The tolerance and period in use go to stats.
+  std::optional<Match> next(int64_t now, int64_t last_arena_ns, const FrameAccounting& accounting,
+                            TrackerStats& stats) {
+    std::vector<std::vector<Candidate>> lists;
+    bool all_have = true;
+    for (auto& c : cams_) {
+      lists.push_back(c->candidates(camera_clock_));
+      all_have = all_have && !lists.back().empty();
+    }
+    if (!started_) {
+      if (!all_have && now - t0_ < static_cast<int64_t>(o_.lost_after_s * 1e9)) return std::nullopt;
+      started_ = true;
+    }
+    std::vector<double> measured;
+    for (auto& c : cams_) measured.push_back(c->measured_period_s(camera_clock_));
+    const MatchTiming timing = match_timing(measured, nominal_period_, o_.tolerance_ms);
+    stats.tolerance_ms = static_cast<double>(timing.tolerance_ns) * 1e-6;
+    stats.period_ms = timing.period_s * 1e3;
+    auto match = match_frames(lists, timing.tolerance_ns, accounting.last_used, now, timing.stale_ns);
+    if (match) return match;
+    // Every camera lost: black frames at the cameras' rate, 10 a second
+    // when it is unknown.
+    const double black_period_s = timing.period_s > 0 ? timing.period_s : 0.1;
+    if (any_fresh_camera(lists, now, timing.stale_ns) ||
+        now - last_arena_ns < static_cast<int64_t>(black_period_s * 1e9))
+      return std::nullopt;
+    match = Match{};
+    match->picks.assign(cams_.size(), Candidate{-1, 0, 0, 0});
+    ++stats.black_frames;
+    return match;
+  }
+
+ private:
+  Cameras& cams_;
+  const LiveOptions& o_;
+  const bool camera_clock_;
+  const int64_t t0_;
+  std::vector<double> nominal_period_;
+  bool started_ = false;
+};
+
+// The tiles of a match, pinned in their cameras' slots while the tracker
+// and the recorder read them (a camera thread does not write a pinned
+// slot); unpinned by release() or when this goes, on every way out.
+class PinnedTiles {
+ public:
+  PinnedTiles(Cameras& cams, const Match& match) : cams_(cams), match_(match), used_(cams.size(), nullptr) {
+    for (size_t c = 0; c < cams.size(); ++c) {
+      if (match.picks[c].slot < 0) continue;
+      used_[c] = cams[c]->pin(match.picks[c]);
+      all_ = all_ && used_[c];
+    }
+  }
+  ~PinnedTiles() { release(); }
+  PinnedTiles(const PinnedTiles&) = delete;
+  PinnedTiles& operator=(const PinnedTiles&) = delete;
+
+  // False when a camera overwrote a picked slot before it was pinned: then
+  // the frames are matched again.
+  bool all() const { return all_; }
+  // Per camera its frame, null for a black tile; valid until release().
+  const std::vector<const TileFrame*>& used() const { return used_; }
+  void release() {
+    for (size_t c = 0; c < cams_.size() && !released_; ++c)
+      if (used_[c]) cams_[c]->unpin(match_.picks[c].slot);
+    released_ = true;
+  }
+
+ private:
+  Cameras& cams_;
+  const Match& match_;
+  std::vector<const TileFrame*> used_;
+  bool all_ = true, released_ = false;
+};
+
+// What the arena frame is made of, read while its tiles are pinned: the
+// tiles (black where a camera gave none), the newest arrival (for the
+// latency; 0 for an all-black frame) and the newest capture times on the
+// host's and the cameras' clocks (for the tracks and the SSL packets).
+struct ArenaCapture {
+  std::vector<const uint8_t*> tiles;
+  int64_t newest_arrival_ns = 0;
+  uint64_t host_ns = 0, camera_ns = 0;
+};
+
+ArenaCapture capture_of(const std::vector<const TileFrame*>& used, const std::vector<uint8_t>& black) {
+  ArenaCapture a;
+  a.tiles.resize(used.size());
+  for (size_t c = 0; c < used.size(); ++c) {
+    a.tiles[c] = used[c] ? used[c]->pixels.data() : black.data();
+    if (!used[c]) continue;
+    a.newest_arrival_ns = std::max(a.newest_arrival_ns, used[c]->arrival_steady_ns);
+    a.host_ns = std::max(a.host_ns, used[c]->host_ns);
+    a.camera_ns = std::max(a.camera_ns, used[c]->camera_ns);
+  }
+  return a;
+}
+
+// What becomes of an arena frame: tracked, recorded (--record), filtered
+// into tracks (--track), written as a JSON line and published (--publish,
+// --publish-tracked); the session's figures counted.
+class ArenaFrameSink {
+ public:
+  ArenaFrameSink(const LiveOptions& o, ArenaTracker& tracker, SessionRecorder* recorder,
+                 mrt::replay::TrackStage* tracks, FILE* out, LivePublishers& publishers)
+      : o_(o), tracker_(tracker), recorder_(recorder), tracks_(tracks), out_(out), publishers_(publishers) {}
+
+  // False with `error` set when the tracker, the recording, the filter or
+  // the output failed; the tiles are unpinned either way.
+  bool take(const Match& match, PinnedTiles& pinned, const std::vector<uint8_t>& black, TrackerStats& stats,
+            std::string& error) {
+    const ArenaCapture capture = capture_of(pinned.used(), black);
+    mrt_frame_info info{};
+    mrt_timings timings{};
+    if (!tracker_.track(capture.tiles, poses_, info, timings, error)) return false;
+    last_arena_ns_ = steady_ns();
+    const uint64_t index = stats.frames;
+    mrt::replay::FrameResult result;
+    result.frame = index;
+    result.source = frame_name(index);
+    result.poses = poses_;
+    result.flags = info.flags;
+    result.total_ms = timings.total_ms;
+    const nlohmann::json cams_json = camera_meta(pinned.used());
+    if (recorder_) {
+      nlohmann::json meta = {{"frame", index}, {"source", result.source},
+                             {"reference_ns", match.reference_ns}, {"cameras", cams_json}};
+      if (!recorder_->write(result.source, capture.tiles,
+                            tracker_.merges() ? tracker_.merged() : std::vector<uint8_t>{}, meta.dump(), error))
+        return false;
+    }
+    pinned.release();
+    // At the newest tile's host capture time (a recording's frames.jsonl
+    // keeps it, so mrt-replay --track times the frames alike).
+    if (tracks_ && !tracks_->add(result, static_cast<double>(capture.host_ns) * 1e-9, error)) return false;
+    // All-black frames came from no camera: they have no latency.
+    const double latency_ms =
+        capture.newest_arrival_ns ? static_cast<double>(steady_ns() - capture.newest_arrival_ns) * 1e-6 : 0;
+    const std::string text = pose_line(result, latency_ms, match.reference_ns, cams_json);
+    if (std::fputs(text.c_str(), out_) < 0 || std::fflush(out_) != 0) {
+      error = (o_.output.empty() ? std::string("stdout") : o_.output) + ": write failed: " + std::strerror(errno);
+      return false;
+    }
+    publishers_.send(result, o_.publish.camera_id, capture.host_ns, capture.camera_ns);
+    ++stats.frames;
+    stats.track_ms_sum += timings.total_ms;
+    if (capture.newest_arrival_ns) {
+      stats.latency_ms.push_back(latency_ms);
+      stats.all_latency_ms.push_back(latency_ms);
+    }
+    return true;
+  }
+
+  // When the last arena frame was tracked (the session's start before one).
+  int64_t last_arena_ns() const { return last_arena_ns_; }
+  void set_last_arena_ns(int64_t t) { last_arena_ns_ = t; }
+
+ private:
+  const LiveOptions& o_;
+  ArenaTracker& tracker_;
+  SessionRecorder* recorder_;
+  mrt::replay::TrackStage* tracks_;
+  FILE* out_;
+  LivePublishers& publishers_;
+  std::vector<mrt_pose> poses_;  // reused frame to frame
+  int64_t last_arena_ns_ = 0;
+};
+
 }  // namespace
 
 int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
@@ -339,10 +529,8 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     const bool field = tracker.calibrated();
     if (!tracks->open(field ? mrt::tools::field_filter_defaults() : o.filter, field, error)) return fail(error);
   }
-#if MRT_LIVE_PUBLISH
   LivePublishers publishers;
   if (!publishers.open(o, tracker, rig_file, error)) return fail(error);
-#endif
   FILE* out = nullptr;
   if (!open_output(o, out, error)) return fail(error);
   struct CloseOut {
@@ -358,8 +546,6 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
   for (auto& c : cams) all_ptp = all_ptp && c->ptp();
   const bool camera_clock = o.match_clock == LiveOptions::MatchClock::kCamera ||
                             (o.match_clock == LiveOptions::MatchClock::kAuto && all_ptp);
-  std::vector<double> nominal_period;
-  for (auto& c : cams) nominal_period.push_back(c->frequency() > 0 ? 1.0 / c->frequency() : 0);
   const std::vector<uint8_t> black(static_cast<size_t>(tw) * th, 0);
 
   auto counters = [&] {
@@ -391,12 +577,10 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
   }
   uint64_t seen_generation = 0;
   FrameAccounting accounting(cams.size());
-  int64_t last_arena_ns = t0;
-  // Wait for every camera's first frame (at most --lost-after) so the first
-  // arena frames are whole.
-  bool started = false;
+  ArenaMatcher matcher(cams, o, camera_clock, t0);
+  ArenaFrameSink sink(o, tracker, recorder.get(), tracks.get(), out, publishers);
+  sink.set_last_arena_ns(t0);
   int rc = 0;
-  std::vector<mrt_pose> poses;
   // With --trigger software the triggers stop at the end, and the frames
   // of the last rounds (still on their way) are waited for, at most two
   // periods: every trigger sent then had its chance to become an arena frame.
@@ -428,117 +612,15 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
       next_status += 1000000000;
       if (next_status < now) next_status = now + 1000000000;
     }
-    std::vector<std::vector<Candidate>> lists;
-    bool all_have = true;
-    for (auto& c : cams) {
-      lists.push_back(c->candidates(camera_clock));
-      all_have = all_have && !lists.back().empty();
-    }
-    if (!started) {
-      if (!all_have && now - t0 < static_cast<int64_t>(o.lost_after_s * 1e9)) continue;
-      started = true;
-    }
-    std::vector<double> measured;
-    for (auto& c : cams) measured.push_back(c->measured_period_s(camera_clock));
-    const MatchTiming timing = match_timing(measured, nominal_period, o.tolerance_ms);
-    stats.tolerance_ms = static_cast<double>(timing.tolerance_ns) * 1e-6;
-    stats.period_ms = timing.period_s * 1e3;
-    auto match = match_frames(lists, timing.tolerance_ns, accounting.last_used, now, timing.stale_ns);
-    if (!match) {
-      // Every camera lost: all-black arena frames at the cameras' rate (10
-      // a second when unknown), so the poses' consumers still get lines, as
-      // they do with black tiles while some cameras are lost.
-      const double black_period_s = timing.period_s > 0 ? timing.period_s : 0.1;
-      if (any_fresh_camera(lists, now, timing.stale_ns) ||
-          now - last_arena_ns < static_cast<int64_t>(black_period_s * 1e9))
-        continue;
-      match = Match{};
-      match->picks.assign(cams.size(), Candidate{-1, 0, 0, 0});
-      ++stats.black_frames;
-    }
-    std::vector<const TileFrame*> used(cams.size(), nullptr);
-    bool pinned_all = true;
-    for (size_t c = 0; c < cams.size(); ++c) {
-      if (match->picks[c].slot < 0) continue;
-      used[c] = cams[c]->pin(match->picks[c]);
-      pinned_all = pinned_all && used[c];
-    }
-    auto unpin_all = [&] {
-      for (size_t c = 0; c < cams.size(); ++c)
-        if (used[c]) cams[c]->unpin(match->picks[c].slot);
-    };
-    if (!pinned_all) {  // a camera overwrote the slot meanwhile: match again
-      unpin_all();
-      continue;
-    }
-    accounting.count_match(*match, used, stats);
+    const std::optional<Match> match = matcher.next(now, sink.last_arena_ns(), accounting, stats);
+    if (!match) continue;
+    PinnedTiles pinned(cams, *match);
+    if (!pinned.all()) continue;  // a camera overwrote a slot meanwhile: match again
+    accounting.count_match(*match, pinned.used(), stats);
     accounting.tracking_starts(cams);
-    std::vector<const uint8_t*> tiles(cams.size());
-    int64_t newest_arrival = 0;
-    // The newest capture times, on the host's and on the cameras' clocks,
-    // for the SSL-Vision packet: read now, while the tiles are pinned (once
-    // unpinned a camera thread may write the next frame into the slot).
-    uint64_t capture_host_ns = 0, capture_camera_ns = 0;
-    for (size_t c = 0; c < cams.size(); ++c) {
-      tiles[c] = used[c] ? used[c]->pixels.data() : black.data();
-      if (!used[c]) continue;
-      newest_arrival = std::max(newest_arrival, used[c]->arrival_steady_ns);
-      capture_host_ns = std::max(capture_host_ns, used[c]->host_ns);
-      capture_camera_ns = std::max(capture_camera_ns, used[c]->camera_ns);
-    }
-    mrt_frame_info info{};
-    mrt_timings timings{};
-    if (!tracker.track(tiles, poses, info, timings, error)) {
-      unpin_all();
+    if (!sink.take(*match, pinned, black, stats, error)) {
       rc = fail(error);
       break;
-    }
-    last_arena_ns = steady_ns();
-    const uint64_t index = stats.frames;
-    mrt::replay::FrameResult result;
-    result.frame = index;
-    result.source = frame_name(index);
-    result.poses = poses;
-    result.flags = info.flags;
-    result.total_ms = timings.total_ms;
-    const nlohmann::json cams_json = camera_meta(used);
-    if (recorder) {
-      nlohmann::json meta = {{"frame", index}, {"source", result.source},
-                             {"reference_ns", match->reference_ns}, {"cameras", cams_json}};
-      if (!recorder->write(result.source, tiles,
-                           tracker.merges() ? tracker.merged() : std::vector<uint8_t>{},
-                           meta.dump(), error)) {
-        unpin_all();
-        rc = fail(error);
-        break;
-      }
-    }
-    unpin_all();
-    if (tracks) {
-      // At the newest tile's host capture time (a recording's frames.jsonl
-      // keeps it, so mrt-replay --track times the frames alike).
-      if (!tracks->add(result, static_cast<double>(capture_host_ns) * 1e-9, error)) {
-        rc = fail(error);
-        break;
-      }
-    }
-    // All-black frames came from no camera: they have no latency.
-    const double latency_ms =
-        newest_arrival ? static_cast<double>(steady_ns() - newest_arrival) * 1e-6 : 0;
-    const std::string text = pose_line(result, latency_ms, match->reference_ns, cams_json);
-    if (std::fputs(text.c_str(), out) < 0 || std::fflush(out) != 0) {
-      rc = fail((o.output.empty() ? std::string("stdout") : o.output) +
-                ": write failed: " + std::strerror(errno));
-      break;
-    }
-#if MRT_LIVE_PUBLISH
-    publishers.send(result, o.publish.camera_id, capture_host_ns, capture_camera_ns);
-#endif
-    ++stats.frames;
-    stats.track_ms_sum += timings.total_ms;
-    if (newest_arrival) {
-      stats.latency_ms.push_back(latency_ms);
-      stats.all_latency_ms.push_back(latency_ms);
     }
     // Busy until here: tracking, recording, writing and sending the line.
     accounting.tracking_done(cams);

@@ -16,18 +16,7 @@ constexpr double kStartAtMax = 1e11;
 std::vector<Row> option_rows() {
   using O = MrtPublishOptions;
   std::vector<Row> rows = {tools::help_paragraph<O>("Options:\n")};
-  for (Row& r : publish_option_rows(&O::publish)) {
-    // Tracks are not what mrt-publish reads: refused rather than taken and
-    // ignored, and left out of its help.
-    if (!r.names.empty() && r.names.front() == "--publish-tracked") {
-      r.help.clear();
-      r.spec.handle = [](const std::string&, O&) -> std::string {
-        return "not in mrt-publish, which sends the detections it reads: tracks go out from "
-               "mrt-replay or mrt-live with --track --publish-tracked";
-      };
-    }
-    rows.push_back(r);
-  }
+  for (Row& r : publish_option_rows(&O::publish, PublishedKinds::kDetectionsOnly)) rows.push_back(r);
   // arv-camera-test's --frequency: the rate the frames come at.
   rows.push_back(tools::option_row<O>(
       {"--pace", "--frequency"}, "FPS",

@@ -34,16 +34,36 @@ std::string apply_publish_option(const std::string& name, const std::string& val
 // help of publish_option_rows).
 std::string publish_help_text();
 
+// What a tool publishes: mrt-live and mrt-replay the detections and, with
+// --track, the tracks; mrt-publish re-sends detections it reads and has no
+// tracks, so its --publish-tracked is refused (saying where tracks come
+// from) and left out of its help rather than taken and ignored.
+enum class PublishedKinds { kDetectionsAndTracks, kDetectionsOnly };
+
 // The --publish* options as rows of a table-driven tool whose options hold
 // a PublishOptions at `field`: each row checks through apply_publish_option.
 template <class Options>
-std::vector<tools::OptionRow<Options>> publish_option_rows(PublishOptions Options::*field) {
+std::vector<tools::OptionRow<Options>> publish_option_rows(
+    PublishOptions Options::*field, PublishedKinds kinds = PublishedKinds::kDetectionsAndTracks) {
   auto spec = [field](const char* name) {
     return tools::OptionSpec<Options>{true, [field, name](const std::string& v, Options& o) {
                                         return apply_publish_option(name, v, o.*field);
                                       }};
   };
   using tools::option_row;
+  const auto tracked = [&]() -> tools::OptionRow<Options> {
+    if (kinds == PublishedKinds::kDetectionsOnly)
+      return option_row<Options>(
+          {"--publish-tracked"}, "ADDR:PORT", "",
+          tools::OptionSpec<Options>{true, [](const std::string&, Options&) -> std::string {
+                                       return "not in mrt-publish, which sends the detections it reads: tracks go "
+                                              "out from mrt-replay or mrt-live with --track --publish-tracked";
+                                     }});
+    return option_row<Options>({"--publish-tracked"}, "ADDR:PORT",
+                               "(with --track) send the tracks as SSL tracked packets (TrackerWrapperPacket: "
+                               "metres, m/s) [ADDR alone means port 10010, :PORT the group 224.5.23.2]",
+                               spec("--publish-tracked"));
+  };
   const std::string scale_range = tools::range_text(kPublishScaleMin, kPublishScaleMax);
   const std::string id_range = tools::range_text(0, static_cast<double>(kPublishCameraIdMax));
   return {
@@ -66,10 +86,7 @@ std::vector<tools::OptionRow<Options>> publish_option_rows(PublishOptions Option
       option_row<Options>({"--publish-camera-id"}, "N",
                           "uncalibrated: camera_id of the packets, " + id_range + " [0]",
                           spec("--publish-camera-id")),
-      option_row<Options>({"--publish-tracked"}, "ADDR:PORT",
-                          "(with --track) send the tracks as SSL tracked packets (TrackerWrapperPacket: "
-                          "metres, m/s) [ADDR alone means port 10010, :PORT the group 224.5.23.2]",
-                          spec("--publish-tracked")),
+      tracked(),
       tools::help_paragraph<Options>("                        Red rings are sent as robots_yellow, blue rings as\n"
                                      "                        robots_blue, robot_id = marker ID mod 64.\n"),
   };
