@@ -10,8 +10,12 @@
 # scripts/run-sanitizers.sh runs the hardening tests, with the same LSan
 # suppressions (the OpenCL stack only).
 #   scripts/run-fuzz.sh [SECONDS_PER_TARGET]   (default 30)
+#   scripts/run-fuzz.sh --build-only            (the targets, not run: .ci/run
+#                                                builds them beside TSan's run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+build_only=0
+if [ "${1:-}" = --build-only ]; then build_only=1; shift; fi
 seconds="${1:-30}"
 out="$PWD/build-fuzz"
 # shellcheck source=sanitizer-builds.sh
@@ -20,6 +24,7 @@ setup_fuzz_build
 mkdir -p "$out/findings"
 targets=(pgm truth replay_options decode png video track filter)
 ninja -C "$out" -j"$(nproc)" "${targets[@]/#/tests/fuzz/fuzz_}"
+[ "$build_only" = 1 ] && exit 0
 
 # fuzz_track: the fuzz build's kernel caches (seeded from the normal
 # build's where it ran first: PoCL's kernel build takes seconds), PoCL's own

@@ -23,10 +23,7 @@ pip=("$venv/bin/pip" --quiet --disable-pip-version-check)
 mapfile -t build_requires < <("$venv/bin/python" -c \
   'import tomllib; [print(r) for r in tomllib.load(open("pyproject.toml", "rb"))["build-system"]["requires"]]')
 "${pip[@]}" install "${build_requires[@]}" pytest
-# MRT_PY_BUILD_JOBS: the build's parallel jobs (ninja's default without it).
-jobs_arg=()
-[ -n "${MRT_PY_BUILD_JOBS:-}" ] && jobs_arg=(-Ccompile-args="-j$MRT_PY_BUILD_JOBS")
-"${pip[@]}" install --no-build-isolation -Cbuild-dir="$root/build/py-build" "${jobs_arg[@]}" .
+"${pip[@]}" install --no-build-isolation -Cbuild-dir="$root/build/py-build" .
 installed=$(date +%s)
 echo "run-python-tests: venv + pip install . took $((installed - start)) s"
 (cd "$root/build" && "$venv/bin/python" -m pytest -q -p no:cacheprovider "$root/tests/python")

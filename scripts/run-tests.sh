@@ -36,16 +36,25 @@ else
   # The whole suite, and the Python package (pip install . into
   # build/py-venv, then pytest; scripts/run-python-tests.sh). The real-time
   # suites (suite 'realtime': the live cameras and publishing, which pace
-  # frames and run alone) come last, with the package built beside them on
-  # one core at the lowest priority: they leave a core idle for a minute
-  # and more, which the package's build of libmrt takes instead of running
-  # after them.
+  # frames and run alone) come last, with the package built beside them at
+  # the lowest priority: they use a fifth of a core for a minute and a half
+  # (measured here), and the package's build of libmrt takes the rest
+  # instead of running after them.
   meson test -C build --print-errorlogs --num-processes 2 --no-suite realtime
   count_ran
   python_log=build/meson-logs/python-tests.txt
-  MRT_PY_BUILD_JOBS=1 nice -n 19 bash scripts/run-python-tests.sh > "$python_log" 2>&1 &
+  nice -n 19 bash scripts/run-python-tests.sh > "$python_log" 2>&1 &
   python_pid=$!
-  if meson test -C build --list --suite realtime 2>/dev/null | grep -q .; then
+  # From meson's description of the tests, not a pipe into grep -q (which
+  # ends early, and under pipefail the listing's SIGPIPE read as "none").
+  realtime=$(meson introspect build --tests | python3 -c \
+    'import json,sys; print(sum(1 for t in json.load(sys.stdin) if "mrt:realtime" in t["suite"]))')
+  if [ "${MRT_REQUIRE_ALL:-0}" = 1 ] && [ "$realtime" -eq 0 ]; then
+    kill "$python_pid" 2>/dev/null || true
+    echo "run-tests: no real-time suite (live cameras, publishing) in this build" >&2
+    exit 1
+  fi
+  if [ "$realtime" -gt 0 ]; then
     meson test -C build --print-errorlogs --no-rebuild --suite realtime || {
       kill "$python_pid" 2>/dev/null || true; exit 1; }
     count_ran
@@ -54,6 +63,12 @@ else
   wait "$python_pid" || python_rc=$?
   cat "$python_log"
   [ "$python_rc" = 0 ] || { echo "run-tests: the Python package's tests failed" >&2; exit 1; }
+  # The two runs together are every test the build defines.
+  defined=$(meson introspect build --tests | python3 -c 'import json,sys; print(len(json.load(sys.stdin)))')
+  if [ "$ran" -ne "$defined" ]; then
+    echo "run-tests: $ran of the $defined tests defined ran" >&2
+    exit 1
+  fi
 fi
 # A run that ran nothing (a suite list that matched no test, a build that
 # left the tests out) is not a pass.

@@ -11,7 +11,7 @@ endif
 test_decode = executable('test_decode', decode_test_src,
   dependencies : decode_test_deps,
   override_options : test_build_options)
-test('decode', test_decode, env : test_env, timeout : 600)
+test('decode', test_decode, env : test_env, timeout : 600, priority : 5)  # long: early
 # Not a test: per-robot decode cost and accuracy (timing, callgrind).
 bench_decode = executable('bench_decode', files('bench_decode.cpp', 'test_support.cpp'),
   dependencies : [mrt_decode_dep, json])

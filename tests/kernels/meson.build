@@ -23,7 +23,7 @@ test_kernels = executable('test_kernels',
   cpp_args : ['-DMRT_KERNEL_DIR="@0@"'.format(meson.project_source_root() / 'kernels')],
   dependencies : [catch_dep, mrt_core_dep, kernel_reference_dep, opencv, opencl],
   override_options : test_build_options)
-test('kernels', test_kernels, env : test_env, timeout : 600)
+test('kernels', test_kernels, env : test_env, timeout : 600, priority : 5)  # long: early
 # Not a test: one arena64 frame's kernels, for their instruction budget
 # (scripts/check-instruction-budget.sh counts inside PoCL's kernel functions).
 bench_kernels = executable('bench_kernels', files('bench_kernels.cpp'),

@@ -12,8 +12,9 @@ test_programs = executable('test_programs',
   include_directories : include_directories('../replay'),
   dependencies : [catch_dep, mrt_core_dep, render_dep, tools_common_dep, opencv, opencl],
   override_options : test_build_options)
+# One of the longest suites: started first (priority, tests/stream/meson.build).
 test('programs', test_programs, env : programs_env, depends : [mrt_clc_exe, mrt_replay_exe],
-  timeout : 900)
+  timeout : 900, priority : 10)
 # mrt-clc's command line, table-tested (fast: no device opened).
 test_clc_options = executable('test_clc_options', files('test_clc_options.cpp'),
   dependencies : [catch_dep, clc_options_dep],

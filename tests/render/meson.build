@@ -8,9 +8,10 @@ test_render_exe = executable('test_render',
         'test_option_table.cpp', 'test_render_options.cpp'),
   dependencies : [catch_dep, render_dep, tools_common_dep, json],
   override_options : test_build_options)
-test('render', test_render_exe, env : test_env, suite : 'render', timeout : 300)
+test('render', test_render_exe, env : test_env, suite : 'render', timeout : 300, priority : 5)  # long: early
 # The library's decoder on rendered sequences: misprints, hidden markers.
 test_render_decode_exe = executable('test_render_decode', files('test_sequence_decode.cpp'),
   dependencies : [catch_dep, render_dep, tools_common_dep, mrt_dep],
   override_options : test_build_options)
-test('render-sequence-decode', test_render_decode_exe, env : test_env, suite : 'render', timeout : 300)
+test('render-sequence-decode', test_render_decode_exe, env : test_env, suite : 'render', timeout : 300,
+  priority : 5)  # long: early

@@ -9,4 +9,7 @@ test_stream = executable('test_stream',
   files('stream_runner.cpp', 'test_stream_pipeline.cpp'),
   dependencies : [catch_dep, mrt_core_dep, render_dep, opencv, opencl],
   override_options : test_build_options)
-test('stream', test_stream, env : stream_env, timeout : 900)
+# priority: the longest suites start first (PoCL builds their programs), so
+# that the short ones fill both cores around them instead of one core
+# running a long one alone at the end.
+test('stream', test_stream, env : stream_env, timeout : 900, priority : 10)
