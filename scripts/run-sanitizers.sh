@@ -27,6 +27,15 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
          robustness-tool
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter
          fuzz-corpus-png fuzz-corpus-video fuzz-corpus-track)
+  # The live units and publishing where the build has aravis and protobuf-c
+  # (CI requires them: setup_asan_build, MRT_REQUIRE_ALL=1).
+  feature_tests=(live-units publish-options publish)
+  mapfile -t have < <(tests_defined build-asan "${feature_tests[@]}")
+  if [ "${MRT_REQUIRE_ALL:-0}" = 1 ] && [ "${#have[@]}" -ne "${#feature_tests[@]}" ]; then
+    echo "run-sanitizers: the ASan build lacks some of ${feature_tests[*]} (aravis, protobuf-c)" >&2
+    exit 1
+  fi
+  tests+=("${have[@]}")
   mapfile -t targets < <(targets_of_tests build-asan "${tests[@]}")
   ninja -C build-asan -j"$jobs" "${targets[@]}"
   seed_kernel_caches build-asan

@@ -23,6 +23,19 @@ struct CswOutputs {
                                        ((size_t(h) + b.tuning.pixel_rows - 1) / b.tuning.pixel_rows))) {}
 };
 
+// The arguments every csw_votes launch binds alike: the edge image, its
+// size, the circle table and the number of colours.
+inline void bind_csw_frame(cl::TypedKernel<cl::CswVotesArg> &k, const cl::Buffer &edges, int w, int h,
+                           const cl::Buffer &table, const std::vector<cl_short2> &offsets, int num_colors) {
+  using A = cl::CswVotesArg;
+  k.set(A::edges, edges);
+  k.set(A::width, cl_int(w));
+  k.set(A::height, cl_int(h));
+  k.set(A::offsets, table);
+  k.set(A::n_points, cl_int(offsets.size()));
+  k.set(A::num_colors, cl_int(num_colors));
+}
+
 // With skip = true the kernel gets the edges' block map (as sobel_edges
 // makes it) and must give the same scores, skipping blocks with no edge in
 // reach, and the block map of its scores.
@@ -38,12 +51,7 @@ inline std::vector<uint8_t> run_csw(const Build &b, const std::vector<uint8_t> &
   CswOutputs &o = kept ? *kept : fresh;
   const int bw = int(b.tuning.pixel_vec), bh = int(b.tuning.pixel_rows);
   cl::Buffer blocks = upload(reference::block_map(edges, w, h, bw, bh));
-  k.set(A::edges, in);
-  k.set(A::width, cl_int(w));
-  k.set(A::height, cl_int(h));
-  k.set(A::offsets, table);
-  k.set(A::n_points, cl_int(offsets.size()));
-  k.set(A::num_colors, cl_int(num_colors));
+  bind_csw_frame(k, in, w, h, table, offsets, num_colors);
   k.set(A::scores, o.scores);
   k.set(A::edge_flags, skip ? blocks.get() : cl_mem(nullptr));
   k.set(A::score_flags, skip ? o.blocks.get() : cl_mem(nullptr));

@@ -124,12 +124,7 @@ FusedList run_csw_compact(const Build &b, const std::vector<uint8_t> &edges, int
   CswOutputs kept(b, w, h, num_colors);
   cl::Buffer counter = upload(std::vector<cl_uint>{0});
   cl::Buffer list = filled_buffer<cl_uint2>(capacity + guard, 0xFF);
-  k.set(A::edges, in);
-  k.set(A::width, cl_int(w));
-  k.set(A::height, cl_int(h));
-  k.set(A::offsets, table);
-  k.set(A::n_points, cl_int(offsets.size()));
-  k.set(A::num_colors, cl_int(num_colors));
+  bind_csw_frame(k, in, w, h, table, offsets, num_colors);
   k.set(A::scores, out);
   k.set(A::edge_flags, blocks);
   k.set(A::score_flags, kept.blocks);
