@@ -21,21 +21,16 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # robustness sweep: it runs mrt-render and mrt-replay, which replay-cli,
   # render and hardening-cli run here, over many imperfections (33 s under
   # ASan, which CI's 30 minutes could not spare; the normal run sweeps them).
+  # Also left out: live-units, publish-options and publish. They pass under
+  # ASan + UBSan with leak detection (measured here), but the build with
+  # aravis and protobuf-c they need took CI from 1352 s to 1450 s here, too
+  # close to its 30 minutes; the normal run and TSan's cover them.
   tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
          render-sequence-decode render-seq-small replay-cli replay-rig4-field track track-seq16 track-rendered
          rig-file field-mapping rig-scene calibrate-options calibrate-cli kernels stream programs clc-options bench-options
          robustness-tool
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter
          fuzz-corpus-png fuzz-corpus-video fuzz-corpus-track)
-  # The live units and publishing where the build has aravis and protobuf-c
-  # (CI requires them: setup_asan_build, MRT_REQUIRE_ALL=1).
-  feature_tests=(live-units publish-options publish)
-  mapfile -t have < <(tests_defined build-asan "${feature_tests[@]}")
-  if [ "${MRT_REQUIRE_ALL:-0}" = 1 ] && [ "${#have[@]}" -ne "${#feature_tests[@]}" ]; then
-    echo "run-sanitizers: the ASan build lacks some of ${feature_tests[*]} (aravis, protobuf-c)" >&2
-    exit 1
-  fi
-  tests+=("${have[@]}")
   mapfile -t targets < <(targets_of_tests build-asan "${tests[@]}")
   ninja -C build-asan -j"$jobs" "${targets[@]}"
   seed_kernel_caches build-asan

@@ -9,29 +9,15 @@
 sanitizer_setup_opts=(-Dbuildtype=custom -Doptimization=1 -Ddebug=false -Dc_args=-g1 -Dcpp_args=-g1
                       -Db_lundef=false)
 
-# ASan + UBSan (GCC), with aravis and protobuf-c for the live units and the
-# publishing suites (required, as in the normal build, with MRT_REQUIRE_ALL=1).
+# ASan + UBSan (GCC), without the features the sanitized tests do not use.
 # GCC, not clang: measured here, a clang build of the same (with the fuzz
 # targets' coverage) compiled about as long and ran the sanitized tests at
 # half the speed (decode 61 s against 29 s). Not a unity build either
 # (-Dunity=on, 8 files a unit): 759 s of CPU against 714 s for the same
 # targets, the large units optimising slower than the files apart.
 setup_asan_build() {
-  local features=(-Daravis=auto -Dpublish=auto)
-  [ "${MRT_REQUIRE_ALL:-0}" = 1 ] && features=(-Daravis=enabled -Dpublish=enabled)
-  [ -d build-asan ] || meson setup build-asan "${sanitizer_setup_opts[@]}" "${features[@]}" \
+  [ -d build-asan ] || meson setup build-asan "${sanitizer_setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
     -Db_sanitize=address,undefined
-}
-
-# Of the named tests, those BUILD_DIR defines (one a line): the suites of
-# optional features (aravis, protobuf-c) where the build has them.
-#   tests_defined BUILD_DIR NAME...
-tests_defined() {
-  local dir="$1"; shift
-  meson introspect "$dir" --tests | python3 -c '
-import json, sys
-have = {t["name"] for t in json.load(sys.stdin)}
-print("\n".join(n for n in sys.argv[1:] if n in have))' "$@"
 }
 
 # The libFuzzer targets (tests/fuzz) in build-fuzz/: clang, ASan + UBSan
