@@ -23,8 +23,10 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # ASan, which CI's 30 minutes could not spare; the normal run sweeps them).
   # Also left out: live-units, publish-options and publish. They pass under
   # ASan + UBSan with leak detection (measured here), but the build with
-  # aravis and protobuf-c they need took CI from 1352 s to 1450 s here, too
-  # close to its 30 minutes; the normal run and TSan's cover them.
+  # aravis and protobuf-c they need adds to a CI run that is already near
+  # its 30 minutes on a slow hour here (1352 s and 1506 s for one tree, an
+  # hour apart; 1450 s with them): back once a side-by-side run says what
+  # they cost. The normal run and TSan's cover them.
   tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
          render-sequence-decode render-seq-small replay-cli replay-rig4-field track track-seq16 track-rendered
          rig-file field-mapping rig-scene calibrate-options calibrate-cli kernels stream programs clc-options bench-options
