@@ -19,7 +19,7 @@
 #include "cl/runtime.hpp"
 #include "cl/stream_defines.hpp"
 #include "clc/clc_options.hpp"
-#include "common/tool_version.hpp"
+#include "common/tool_exit.hpp"
 
 namespace {
 
@@ -43,18 +43,9 @@ mrt::cl::BinaryRecord record_for(cl_device_id device, const std::vector<unsigned
 int main(int argc, char **argv) {
   mrt::clc::ClcOptions o;
   std::string error;
-  switch (mrt::clc::parse_clc_options(std::vector<std::string>(argv + 1, argv + argc), o, error)) {
-    case mrt::tools::ParseOutcome::kHelp:
-      std::printf("%s", mrt::clc::clc_help_text().c_str());
-      return 0;
-    case mrt::tools::ParseOutcome::kVersion:
-      std::printf("%s", mrt::tools::version_line("mrt-clc").c_str());
-      return 0;
-    case mrt::tools::ParseOutcome::kError:
-      return usage_error(error);
-    case mrt::tools::ParseOutcome::kRun:
-      break;
-  }
+  const mrt::tools::ParseOutcome outcome =
+      mrt::clc::parse_clc_options(std::vector<std::string>(argv + 1, argv + argc), o, error);
+  if (auto status = mrt::tools::exit_before_run(outcome, "mrt-clc", mrt::clc::clc_help_text, error)) return *status;
   const std::string &device = o.device, &out = o.out, &record = o.record;
   const bool list = o.list, stream = o.stream_defines, stream_build = o.stream_build;
   const mrt_params &p = o.params;

@@ -15,7 +15,7 @@
 #include "rig_set_writer.hpp"
 #include "scene_truth.hpp"
 #include "sequence_scene.hpp"
-#include "tool_version.hpp"
+#include "tool_exit.hpp"
 #include "truth_json.hpp"
 
 namespace {
@@ -30,18 +30,10 @@ namespace {
 int main(int argc, char** argv) {
   mrt::render::RenderOptions o;
   std::string error;
-  switch (mrt::render::parse_render_options(std::vector<std::string>(argv + 1, argv + argc), o, error)) {
-    case mrt::tools::ParseOutcome::kHelp:
-      std::fputs(mrt::render::render_help_text().c_str(), stdout);
-      return 0;
-    case mrt::tools::ParseOutcome::kVersion:
-      std::fputs(mrt::tools::version_line("mrt-render").c_str(), stdout);
-      return 0;
-    case mrt::tools::ParseOutcome::kError:
-      die(error);
-    case mrt::tools::ParseOutcome::kRun:
-      break;
-  }
+  const mrt::tools::ParseOutcome outcome =
+      mrt::render::parse_render_options(std::vector<std::string>(argv + 1, argv + argc), o, error);
+  if (auto status = mrt::tools::exit_before_run(outcome, "mrt-render", mrt::render::render_help_text, error))
+    return *status;
   const std::string &out_dir = o.out_dir, &from_truth = o.from_truth, &rig_file = o.rig_file;
   const long frames = o.frames;
   mrt::render::LayoutSpec& layout = o.layout;

@@ -153,19 +153,8 @@ ParseResult parse_bench_options(const std::vector<std::string>& args) {
   ParseResult r;
   BenchCommandLine c;
   std::vector<std::string> inputs;
-  switch (tools::parse_with_table(args, tools::table_of(option_rows()), c, inputs, r.error)) {
-    case tools::ParseOutcome::kHelp:
-      r.outcome = ParseOutcome::kHelp;
-      return r;
-    case tools::ParseOutcome::kVersion:
-      r.outcome = ParseOutcome::kVersion;
-      return r;
-    case tools::ParseOutcome::kError:
-      r.outcome = ParseOutcome::kError;
-      return r;
-    case tools::ParseOutcome::kRun:
-      break;
-  }
+  r.outcome = tools::parse_with_table(args, tools::table_of(option_rows()), c, inputs, r.error);
+  if (r.outcome != ParseOutcome::kRun) return r;
   if (!inputs.empty()) {
     r.outcome = ParseOutcome::kError;
     r.error = "unexpected argument '" + inputs.front() + "' (mrt-bench takes options only)";

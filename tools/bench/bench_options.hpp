@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "parse_outcome.hpp"
+
 namespace mrt::bench {
 
 // One frame set: `robots` markers on a size x size arena frame. Beyond 64
@@ -32,7 +34,7 @@ struct BenchOptions {
   unsigned long long seed = 1;
 };
 
-enum class ParseOutcome { kRun, kHelp, kVersion, kError };
+using ParseOutcome = tools::ParseOutcome;
 
 struct ParseResult {
   ParseOutcome outcome = ParseOutcome::kError;

@@ -15,7 +15,7 @@
 
 #include "bench_frames.hpp"
 #include "bench_options.hpp"
-#include "tool_version.hpp"
+#include "tool_exit.hpp"
 #include "bench_report.hpp"
 #include "bench_results.hpp"
 #include "mrt/mrt.h"
@@ -150,18 +150,7 @@ int run(const BenchOptions& o) {
 
 int main(int argc, char** argv) {
   const ParseResult p = parse_bench_options(std::vector<std::string>(argv + 1, argv + argc));
-  if (p.outcome == ParseOutcome::kHelp) {
-    std::cout << bench_help_text();
-    return 0;
-  }
-  if (p.outcome == ParseOutcome::kVersion) {
-    std::cout << mrt::tools::version_line("mrt-bench");
-    return 0;
-  }
-  if (p.outcome == ParseOutcome::kError) {
-    std::fprintf(stderr, "mrt-bench: error: %s (see mrt-bench --help)\n", p.error.c_str());
-    return 2;
-  }
+  if (auto status = mrt::tools::exit_before_run(p.outcome, "mrt-bench", bench_help_text, p.error)) return *status;
   try {
     return run(p.options);
   } catch (const std::exception& e) {

@@ -104,12 +104,12 @@ tools::ParseOutcome fail(std::string& error, std::string why) {
 
 tools::ParseOutcome parse_calibrate_options(const std::vector<std::string>& args, CalibrateOptions& out,
                                             std::string& error) {
-  if (args.empty()) return fail(error, "no command (intrinsics or extrinsics; see --help)");
+  if (args.empty()) return fail(error, "no command (intrinsics or extrinsics)");
   const std::string& first = args.front();
   if (first == "-h" || first == "--help") return tools::ParseOutcome::kHelp;
   if (first == "--version") return tools::ParseOutcome::kVersion;
   if (first != kIntrinsics && first != kExtrinsics)
-    return fail(error, "unknown command '" + first + "' (intrinsics or extrinsics; see --help)");
+    return fail(error, "unknown command '" + first + "' (intrinsics or extrinsics)");
   out.command = first;
   const bool intrinsics = out.command == kIntrinsics;
   const std::vector<CommandRow> rows = command_rows();
@@ -117,19 +117,16 @@ tools::ParseOutcome parse_calibrate_options(const std::vector<std::string>& args
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   const tools::ParseOutcome outcome =
       tools::parse_with_table(rest, tools::table_of(rows_of(rows), &O::given), out, inputs, error);
-  if (outcome != tools::ParseOutcome::kRun) {
-    if (outcome == tools::ParseOutcome::kError) error += " (see --help)";
-    return outcome;
-  }
+  if (outcome != tools::ParseOutcome::kRun) return outcome;
   for (const std::string& name : out.given) {
     const std::string command = command_of(rows, name);
     if (command != kCommon && command != out.command)
-      return fail(error, name + ": not an option of " + out.command + " (see --help)");
+      return fail(error, name + ": not an option of " + out.command);
   }
   if (intrinsics) {
     out.images = inputs;
   } else if (!inputs.empty()) {
-    return fail(error, "unexpected argument '" + inputs.front() + "' (see --help)");
+    return fail(error, "unexpected argument '" + inputs.front() + "'");
   }
   if (out.rig_path.empty()) return fail(error, "--rig FILE is required");
   if (out.camera < 0) return fail(error, "--camera ID is required");

@@ -16,7 +16,7 @@
 
 #include "calibrate_options.hpp"
 #include "calibration_image.hpp"
-#include "tool_version.hpp"
+#include "tool_exit.hpp"
 #include "common/camera_geometry.hpp"
 #include "common/pgm_io.hpp"
 #include "common/rig_file.hpp"
@@ -248,18 +248,10 @@ int main(int argc, char** argv) {
   try {
     Options o;
     std::string error;
-    switch (mrt::calibrate::parse_calibrate_options(std::vector<std::string>(argv + 1, argv + argc), o, error)) {
-      case mrt::tools::ParseOutcome::kHelp:
-        std::fputs(mrt::calibrate::calibrate_help_text().c_str(), stdout);
-        return 0;
-      case mrt::tools::ParseOutcome::kVersion:
-        std::fputs(mrt::tools::version_line("mrt-calibrate").c_str(), stdout);
-        return 0;
-      case mrt::tools::ParseOutcome::kError:
-        die(error);
-      case mrt::tools::ParseOutcome::kRun:
-        break;
-    }
+    const mrt::tools::ParseOutcome outcome =
+        mrt::calibrate::parse_calibrate_options(std::vector<std::string>(argv + 1, argv + argc), o, error);
+    if (auto status = mrt::tools::exit_before_run(outcome, "mrt-calibrate", mrt::calibrate::calibrate_help_text, error))
+      return *status;
     return o.command == "intrinsics" ? run_intrinsics(o) : run_extrinsics(o);
   } catch (const std::exception& e) {
     die(e.what());

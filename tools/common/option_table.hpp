@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "parse_outcome.hpp"
 #include "strict_number.hpp"
 
 namespace mrt::tools {
@@ -247,7 +248,6 @@ RangedOptionSpec<Options> noting_given(bool Options::*given, const RangedOptionS
   return s;
 }
 
-enum class ParseOutcome { kRun, kHelp, kVersion, kError };
 
 // The command-line loop every table-driven tool shares: `--name value`,
 // `--name=value`, switches, `-h`/`--help`, `--version`, `--` ending the

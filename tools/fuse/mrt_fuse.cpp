@@ -18,6 +18,7 @@
 #include "fuse_options.hpp"
 #include "mrt/mrt.h"
 #include "ssl_publisher.hpp"
+#include "tool_exit.hpp"
 #include "tracked_packet.hpp"
 #include "world_frame.hpp"
 
@@ -129,19 +130,9 @@ double now_s() {
 int main(int argc, char** argv) {
   mrt::fuse::FuseOptions opt;
   std::string error;
-  switch (mrt::fuse::parse_fuse_options(std::vector<std::string>(argv + 1, argv + argc), opt, error)) {
-    case mrt::tools::ParseOutcome::kHelp:
-      std::printf("%s", mrt::fuse::fuse_help_text().c_str());
-      return 0;
-    case mrt::tools::ParseOutcome::kVersion:
-      std::printf("mrt-fuse %s\n", mrt_version_string());
-      return 0;
-    case mrt::tools::ParseOutcome::kError:
-      std::fprintf(stderr, "mrt-fuse: error: %s (see mrt-fuse --help)\n", error.c_str());
-      return 2;
-    case mrt::tools::ParseOutcome::kRun:
-      break;
-  }
+  const mrt::tools::ParseOutcome outcome =
+      mrt::fuse::parse_fuse_options(std::vector<std::string>(argv + 1, argv + argc), opt, error);
+  if (auto status = mrt::tools::exit_before_run(outcome, "mrt-fuse", mrt::fuse::fuse_help_text, error)) return *status;
   mrt_filter* filter = nullptr;
   if (mrt_filter_create(&opt.filter, &filter) != MRT_SUCCESS) {
     std::fprintf(stderr, "mrt-fuse: error: %s\n", mrt_last_error());

@@ -7,6 +7,7 @@
 
 #include "live_options.hpp"
 #include "live_run.hpp"
+#include "tool_exit.hpp"
 
 namespace {
 
@@ -20,19 +21,8 @@ int main(int argc, char** argv) {
   using namespace mrt::live;
   const std::vector<std::string> args(argv + 1, argv + argc);
   ParseResult parsed = parse_live_options(args);
-  switch (parsed.outcome) {
-    case ParseOutcome::kHelp:
-      std::fputs(live_help_text().c_str(), stdout);
-      return 0;
-    case ParseOutcome::kVersion:
-      std::printf("mrt-live %s (libmrt %s)\n", MRT_VERSION_STRING, mrt_version_string());
-      return 0;
-    case ParseOutcome::kError:
-      std::fprintf(stderr, "mrt-live: error: %s (see mrt-live --help)\n", parsed.error.c_str());
-      return 2;
-    case ParseOutcome::kRun:
-      break;
-  }
+  if (auto status = mrt::tools::exit_before_run(parsed.outcome, "mrt-live", live_help_text, parsed.error))
+    return *status;
   // Ctrl-C ends the session cleanly (cameras stopped, summary printed); a
   // second one still does, as the loop checks the flag at least every 20 ms.
   struct sigaction sa {};

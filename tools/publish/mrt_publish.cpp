@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "mrt_publish_options.hpp"
-#include "tool_version.hpp"
+#include "tool_exit.hpp"
 
 namespace {
 
@@ -68,19 +68,9 @@ int main(int argc, char** argv) {
   using namespace mrt::publish;
   MrtPublishOptions options;
   std::string error;
-  switch (parse_mrt_publish_options(std::vector<std::string>(argv + 1, argv + argc), options, error)) {
-    case mrt::tools::ParseOutcome::kHelp:
-      std::printf("%s", mrt_publish_help_text().c_str());
-      return 0;
-    case mrt::tools::ParseOutcome::kVersion:
-      std::printf("%s", mrt::tools::version_line("mrt-publish").c_str());
-      return 0;
-    case mrt::tools::ParseOutcome::kError:
-      std::fprintf(stderr, "mrt-publish: error: %s (see mrt-publish --help)\n", error.c_str());
-      return 2;
-    case mrt::tools::ParseOutcome::kRun:
-      break;
-  }
+  const mrt::tools::ParseOutcome outcome =
+      parse_mrt_publish_options(std::vector<std::string>(argv + 1, argv + argc), options, error);
+  if (auto status = mrt::tools::exit_before_run(outcome, "mrt-publish", mrt_publish_help_text, error)) return *status;
   // --pace FPS: one line every 1/FPS s, as a recording's frames came from
   // the cameras (another host's mrt-fuse then sees a live rate), each with the
   // capture time it is due at (not the time the send got the CPU: a capture

@@ -9,24 +9,14 @@
 #include "mrt/mrt.h"
 #include "replay_options.hpp"
 #include "replay_run.hpp"
+#include "tool_exit.hpp"
 
 int main(int argc, char** argv) {
   using namespace mrt::replay;
   const std::vector<std::string> args(argv + 1, argv + argc);
   ParseResult parsed = parse_replay_options(args);
-  switch (parsed.outcome) {
-    case ParseOutcome::kHelp:
-      std::fputs(replay_help_text().c_str(), stdout);
-      return 0;
-    case ParseOutcome::kVersion:
-      std::printf("mrt-replay %s (libmrt %s)\n", MRT_VERSION_STRING, mrt_version_string());
-      return 0;
-    case ParseOutcome::kError:
-      std::fprintf(stderr, "mrt-replay: error: %s (see mrt-replay --help)\n", parsed.error.c_str());
-      return 2;
-    case ParseOutcome::kRun:
-      break;
-  }
+  if (auto status = mrt::tools::exit_before_run(parsed.outcome, "mrt-replay", replay_help_text, parsed.error))
+    return *status;
   // OpenCV's own warnings (video backends probing a file) would bury the
   // one error line this tool promises; its failures reach us as results.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
