@@ -6,6 +6,10 @@ namespace mrt::track {
 
 double wrap_angle(double a) {
   constexpr double kPi = 3.14159265358979323846;
+  // Most angles are in range already (a heading, a frame's innovation):
+  // std::remainder would return them unchanged, at a library call's cost
+  // (7 % of the filter's instructions at 256 robots).
+  if (a > -kPi && a <= kPi) return a;
   a = std::remainder(a, 2 * kPi);  // [-pi, pi]
   return a <= -kPi ? a + 2 * kPi : a;
 }

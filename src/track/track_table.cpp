@@ -51,7 +51,7 @@ void TrackTable::gate(const std::vector<Measurement> &frame) {
     // further from its prediction than the predicted step plus its own
     // largest step.
     const double swerve = std::min(0.5 * config_.max_acceleration * unseen * unseen,
-                                   (std::hypot(t.x.rate, t.y.rate) + config_.max_speed) * unseen);
+                                   (std::sqrt(t.x.rate * t.x.rate + t.y.rate * t.y.rate) + config_.max_speed) * unseen);
     const double reach = swerve + config_.gate_sigmas * std::sqrt(spread);
     const double sx = t.x.innovation_var(meas_var), sy = t.y.innovation_var(meas_var);
     const double log_det = std::log(sx * sy);
