@@ -7,6 +7,9 @@
 #   tests/live/soak.sh [BUILD_DIR]        (default: build)
 #   MRT_LIVE_SOAK_S=20 tests/live/soak.sh  (a shorter run)
 #   MRT_LIVE_SOAK_DEVICE=gpu tests/live/soak.sh
+#   MRT_LIVE_SOAK_TRIGGER=software tests/live/soak.sh  (the cameras triggered
+#     together at 30 Hz; fails unless >= 99 % of the rounds every camera
+#     took become arena frames)
 # The hardening run (issue 6), ten minutes with 1 % of the packets lost:
 #   MRT_LIVE_SOAK_S=600 MRT_LIVE_SOAK_LOSS=0.01 nice tests/live/soak.sh
 # It prints mrt-live's summary (per camera completed/dropped frames, tracker
@@ -28,7 +31,7 @@ rc=0
 # tee hides the test's status: Catch2's last line says whether it passed.
 grep -q "^All tests passed" "$log" || rc=1
 echo "== soak summary (${MRT_LIVE_SOAK_S:-60} s, packet loss ${MRT_LIVE_SOAK_LOSS:-0})"
-grep -E "camera [0-9]: [0-9]+ frames completed|^ +tracker: |^soak: |^camera [0-9]: sent" "$log" | sed 's/^ *//'
+grep -E "camera [0-9]: [0-9]+ frames completed|^ +tracker: |^ +trigger: |^soak: |^camera [0-9]: sent" "$log" | sed 's/^ *//'
 [ "$rc" = 0 ] && echo "soak: passed" || echo "soak: FAILED (see $log)"
 [ "$rc" = 0 ] && rm -f "$log"
 exit "$rc"

@@ -368,6 +368,30 @@ class UdpSink {
   std::vector<std::vector<uint8_t>> packets_;
 };
 
+// The software-trigger rounds every camera took a frame of: a round is
+// whole when every camera sent a frame within 15 ms of camera 0's (under a
+// quarter of the period at 15 Hz, under half at 30). Two frames of camera 0
+// within 15 ms are one round: the simulators now and then send an extra
+// frame right at the start (4 ms apart seen).
+long whole_trigger_rounds(const std::vector<std::vector<EmittedFrame>>& sent) {
+  constexpr uint64_t kSameRoundNs = 15000000;
+  long whole_rounds = 0;
+  uint64_t last_round_ns = 0;
+  for (const EmittedFrame& f : sent[0]) {
+    if (last_round_ns && f.timestamp_ns - last_round_ns < kSameRoundNs) continue;
+    last_round_ns = f.timestamp_ns;
+    bool whole = true;
+    for (size_t c = 1; c < sent.size() && whole; ++c) {
+      whole = false;
+      for (const EmittedFrame& g : sent[c])
+        whole = whole || (g.timestamp_ns > f.timestamp_ns ? g.timestamp_ns - f.timestamp_ns
+                                                          : f.timestamp_ns - g.timestamp_ns) < kSameRoundNs;
+    }
+    whole_rounds += whole;
+  }
+  return whole_rounds;
+}
+
 }  // namespace
 
 TEST_CASE("live: four simulated cameras give the rendered poses and recordings replay the same",
@@ -754,22 +778,7 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   // 15 ms of camera 0's (under a quarter of the period).
   std::vector<std::vector<EmittedFrame>> sent;
   for (int c = 0; c < kCameras; ++c) sent.push_back(arena.emitted(c));
-  // Two frames of camera 0 within 15 ms are one round: the simulators
-  // now and then send an extra frame right at the start (4 ms apart seen).
-  long whole_rounds = 0;
-  uint64_t last_round_ns = 0;
-  for (const EmittedFrame& f : sent[0]) {
-    if (last_round_ns && f.timestamp_ns - last_round_ns < 15000000) continue;
-    last_round_ns = f.timestamp_ns;
-    bool whole = true;
-    for (int c = 1; c < kCameras && whole; ++c) {
-      whole = false;
-      for (const EmittedFrame& g : sent[c])
-        whole = whole || (g.timestamp_ns > f.timestamp_ns ? g.timestamp_ns - f.timestamp_ns
-                                                          : f.timestamp_ns - g.timestamp_ns) < 15000000;
-    }
-    whole_rounds += whole;
-  }
+  const long whole_rounds = whole_trigger_rounds(sent);
   std::string taken;
   for (int c = 0; c < kCameras; ++c) taken += " " + std::to_string(sent[c].size());
   std::printf("software trigger: %ld rounds sent, frames taken per camera%s, %ld rounds whole, "
@@ -969,6 +978,10 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
                                   std::to_string(seconds), "--output", tmp / "poses.jsonl"};
   if (const char* dev = std::getenv("MRT_LIVE_SOAK_DEVICE")) cmd.insert(cmd.end(), {"--device", dev});
   if (loss > 0) cmd.insert(cmd.end(), {"--gv-packet-resend", "never"});
+  // MRT_LIVE_SOAK_TRIGGER=software: the cameras triggered together at 30 Hz
+  // (issue 15: >= 99 % of the triggered rounds become arena frames).
+  const std::string trigger = std::getenv("MRT_LIVE_SOAK_TRIGGER") ? std::getenv("MRT_LIVE_SOAK_TRIGGER") : "";
+  if (!trigger.empty()) cmd.insert(cmd.end(), {"--trigger", trigger});
   // MRT_LIVE_SOAK_RECORD=DIR keeps a recording (and the reference tiles) to look into.
   const char* keep = std::getenv("MRT_LIVE_SOAK_RECORD");
   if (keep) cmd.insert(cmd.end(), {"--record", std::string(keep) + "/rec"});
@@ -1084,4 +1097,19 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   CHECK(differing == 0);
   CHECK(s.precision >= 98.0);
   CHECK(s.recall >= 98.0);
+  if (trigger == "software") {
+    // As the 3.5 s trigger test counts them: the rounds every simulator
+    // answered, less those the busy tracker superseded (the newest round
+    // wins, as promised), against the arena frames.
+    std::vector<std::vector<EmittedFrame>> sent;
+    for (int c = 0; c < kCameras; ++c) sent.push_back(arena.emitted(c));
+    const long whole_rounds = whole_trigger_rounds(sent);
+    long busy = 0;
+    for (const auto& [c, summary] : cams) busy = std::max(busy, summary.busy);
+    const long arena_frames = static_cast<long>(lines.size());
+    std::printf("soak: software trigger: %ld rounds every camera took, %ld arena frames (%.2f %%), "
+                "%ld rounds superseded while the tracker was busy\n",
+                whole_rounds, arena_frames, whole_rounds ? 100.0 * arena_frames / whole_rounds : 0.0, busy);
+    CHECK(static_cast<double>(arena_frames + busy) >= 0.99 * static_cast<double>(whole_rounds));
+  }
 }
