@@ -98,6 +98,7 @@ struct CameraSummary {
   std::vector<std::pair<long, long>> spans;
   long outside = -1;
   long unmatched = -1, busy = -1, unpaired = -1;
+  long tracked = -1;  // frames in arena frames
 };
 std::map<int, CameraSummary> summary_of(const std::string& err) {
   std::map<int, CameraSummary> out;
@@ -118,6 +119,7 @@ std::map<int, CameraSummary> summary_of(const std::string& err) {
         c.spans.emplace_back(std::stol((*k)[1]), std::stol((*k)[2]));
       c.outside = std::stol(m[2]);
     }
+    if (std::regex_search(rest, m, std::regex(R"(, (\d+) tracked)"))) c.tracked = std::stol(m[1]);
     if (std::regex_search(rest, m, unmatched)) {
       c.unmatched = std::stol(m[1]);
       c.busy = std::stol(m[2]);
@@ -821,15 +823,37 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   // (median well under free running's) and come from one round (a tile of
   // the next round lies a whole 66.7 ms period away), not how fast this
   // host writes.
+  // A round some camera let pass is an arena frame of the others (its
+  // tile black); the spread is of the rounds every camera took.
   std::vector<double> spread_ms;
+  long partial = 0;
   for (const auto& l : lines) {
     uint64_t lo = UINT64_MAX, hi = 0;
+    bool whole = true;
     for (const auto& cam : l["cameras"]) {
-      REQUIRE_FALSE(cam.is_null());
+      if (cam.is_null()) {
+        whole = false;
+        continue;
+      }
       lo = std::min(lo, cam["timestamp_ns"].get<uint64_t>());
       hi = std::max(hi, cam["timestamp_ns"].get<uint64_t>());
     }
+    if (!whole) {
+      ++partial;
+      continue;
+    }
     spread_ms.push_back(static_cast<double>(hi - lo) * 1e-6);
+  }
+  std::printf("software trigger: %ld arena frames with a camera's tile black (a round it let pass)\n", partial);
+  // Whole rounds are whole arena frames: a camera is left out of a round
+  // only when its frame has not come 3/4 of a period after the first.
+  CHECK(static_cast<double>(arena_frames - partial + busy) >= 0.99 * static_cast<double>(whole_rounds));
+  // And a round some camera missed is not lost for the others: their frames
+  // are in arena frames, not "with no frame of every other camera".
+  for (const auto& [camera, summary] : summaries) {
+    INFO("camera " << camera << ": " << summary.unpaired << " of " << summary.completed
+                   << " frames with no frame of every other camera");
+    CHECK(static_cast<double>(summary.unpaired) <= 0.01 * static_cast<double>(summary.completed) + 1);
   }
   std::sort(spread_ms.begin(), spread_ms.end());
   REQUIRE_FALSE(spread_ms.empty());
@@ -840,7 +864,12 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
               median, p90, widest);
   CHECK(median < 8);
   CHECK(widest < 0.75 * 1000.0 / 15);
-  const Score sc = score_lines(lines);
+  // Scored on the whole rounds: a black tile's robots are not there to find.
+  std::vector<nlohmann::json> whole_lines;
+  for (const auto& l : lines)
+    if (std::none_of(l["cameras"].begin(), l["cameras"].end(), [](const auto& c) { return c.is_null(); }))
+      whole_lines.push_back(l);
+  const Score sc = score_lines(whole_lines);
   INFO(sc.bad_lines);
   CHECK(sc.mixed <= static_cast<int>(lines.size() / 10));
   CHECK(sc.summary.precision >= 99.0);
@@ -1084,7 +1113,8 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   CHECK(mixed <= static_cast<int>(lines.size() / 5));
   // With loss, arena frames go on with a camera left out (null in the line)
   // rather than wait for four intact frames at once.
-  if (loss == 0) CHECK(partial == 0);
+  // Triggered, a round one camera let pass is an arena frame of the others.
+  if (loss == 0 && trigger.empty()) CHECK(partial == 0);
   // Live poses equal mrt-replay's on the same tiles: whatever the tracker
   // itself misses, live capture adds no error of its own.
   std::string shown;
@@ -1107,9 +1137,16 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
     long busy = 0;
     for (const auto& [c, summary] : cams) busy = std::max(busy, summary.busy);
     const long arena_frames = static_cast<long>(lines.size());
-    std::printf("soak: software trigger: %ld rounds every camera took, %ld arena frames (%.2f %%), "
-                "%ld rounds superseded while the tracker was busy\n",
-                whole_rounds, arena_frames, whole_rounds ? 100.0 * arena_frames / whole_rounds : 0.0, busy);
-    CHECK(static_cast<double>(arena_frames + busy) >= 0.99 * static_cast<double>(whole_rounds));
+    std::printf("soak: software trigger: %ld rounds every camera took, %ld arena frames (%d with a camera's "
+                "tile black: a round it let pass), %ld rounds superseded while the tracker was busy\n",
+                whole_rounds, arena_frames, partial, busy);
+    CHECK(static_cast<double>(arena_frames - partial + busy) >= 0.99 * static_cast<double>(whole_rounds));
+    // Issue 15: >= 99 % of each camera's triggered frames in arena frames.
+    for (const auto& [c, summary] : cams) {
+      const double share = summary.completed > 0 ? 100.0 * summary.tracked / summary.completed : 0;
+      std::printf("soak: camera %d: %ld of its %ld triggered frames in arena frames (%.2f %%)\n", c,
+                  summary.tracked, summary.completed, share);
+      CHECK(share >= 99.0);
+    }
   }
 }

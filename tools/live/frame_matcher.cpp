@@ -1,6 +1,7 @@
 #include "frame_matcher.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace mrt::live {
 
@@ -32,17 +33,23 @@ MatchTiming match_timing(const std::vector<double>& measured, const std::vector<
   t.tolerance_ns = static_cast<uint64_t>(tolerance_s * 1e9);
   t.stale_ns = static_cast<int64_t>(
       std::max(config.stale_periods * t.period_s, config.min_stale_s) * 1e9);
+  t.missed_round_wait_ns = static_cast<int64_t>(config.missed_round_wait_periods * t.period_s * 1e9);
   return t;
 }
 
 std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per_camera,
                                   uint64_t tolerance_ns, const std::vector<uint64_t>& last_used_ns,
-                                  int64_t now_steady_ns, int64_t stale_ns) {
+                                  int64_t now_steady_ns, int64_t stale_ns, const MissedRounds& missed,
+                                  int64_t* retry_at_steady_ns) {
+  if (retry_at_steady_ns) *retry_at_steady_ns = 0;
   Match m;
   m.picks.assign(per_camera.size(), Candidate{-1, 0, 0, 0});
   bool any = false;
   uint64_t reference = 0;
   std::vector<bool> fresh(per_camera.size(), false);
+  // Per camera its newest frame's timestamp.
+  std::vector<uint64_t> newest_ns(per_camera.size(), 0);
+  uint64_t top = 0;
   for (size_t c = 0; c < per_camera.size(); ++c) {
     const auto& list = per_camera[c];
     if (list.empty()) continue;
@@ -51,10 +58,30 @@ std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per
     });
     if (now_steady_ns - newest->arrival_steady_ns > stale_ns) continue;
     fresh[c] = true;
+    newest_ns[c] = newest->timestamp_ns;
+    top = std::max(top, newest->timestamp_ns);
     reference = any ? std::min(reference, newest->timestamp_ns) : newest->timestamp_ns;
     any = true;
   }
   if (!any) return std::nullopt;
+  // A round some triggered camera missed: a camera whose newest frame is of
+  // an earlier round than the newest one (older by more than the
+  // tolerance) is left out of it, once wait_ns says its frame is not
+  // coming; the others set the reference.
+  bool leave_out_behind = false;
+  if (missed.enabled) {
+    uint64_t ready_reference = top;
+    for (size_t c = 0; c < per_camera.size(); ++c) {
+      if (!fresh[c]) continue;
+      if (newest_ns[c] + tolerance_ns < top) {
+        fresh[c] = false;
+        leave_out_behind = true;
+      } else {
+        ready_reference = std::min(ready_reference, newest_ns[c]);
+      }
+    }
+    if (leave_out_behind) reference = ready_reference;
+  }
   for (size_t c = 0; c < per_camera.size(); ++c) {
     if (!fresh[c]) continue;
     // Only frames no earlier arena frame used: of two cameras half a period
@@ -73,6 +100,16 @@ std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per
       }
     }
     if (best > tolerance_ns) return std::nullopt;  // none new, or none near enough yet
+  }
+  if (leave_out_behind) {
+    // The round's first frame arrived wait_ns ago: what has not come is not coming.
+    int64_t first_arrival = INT64_MAX;
+    for (const Candidate& k : m.picks)
+      if (k.slot >= 0) first_arrival = std::min(first_arrival, k.arrival_steady_ns);
+    if (now_steady_ns - first_arrival < missed.wait_ns) {
+      if (retry_at_steady_ns) *retry_at_steady_ns = first_arrival + missed.wait_ns;
+      return std::nullopt;
+    }
   }
   m.reference_ns = reference;
   return m;

@@ -321,6 +321,10 @@ class ArenaMatcher {
     for (auto& c : cams) nominal_period_.push_back(c->frequency() > 0 ? 1.0 / c->frequency() : 0);
   }
 
+  // When a round that waits only on a camera that missed it is due (0:
+  // none): no frame arrival wakes the loop for it.
+  int64_t retry_at() const { return retry_at_; }
+
   // nullopt: no arena frame now. The tolerance and period in use go to stats.
   std::optional<Match> next(int64_t now, int64_t last_arena_ns, const FrameAccounting& accounting,
                             TrackerStats& stats) {
@@ -339,7 +343,13 @@ class ArenaMatcher {
     const MatchTiming timing = match_timing(measured, nominal_period_, o_.tolerance_ms);
     stats.tolerance_ms = static_cast<double>(timing.tolerance_ns) * 1e-6;
     stats.period_ms = timing.period_s * 1e3;
-    auto match = match_frames(lists, timing.tolerance_ns, accounting.last_used, now, timing.stale_ns);
+    // Triggered cameras: a round one of them missed is made of the others'
+    // frames (the missing camera's tile black), not lost whole.
+    MissedRounds missed;
+    missed.enabled = o_.camera.trigger != CameraSettings::Trigger::kFreeRunning && timing.missed_round_wait_ns > 0;
+    missed.wait_ns = timing.missed_round_wait_ns;
+    auto match = match_frames(lists, timing.tolerance_ns, accounting.last_used, now, timing.stale_ns, missed,
+                              &retry_at_);
     if (match) return match;
     // Every camera lost: black frames at the cameras' rate, 10 a second
     // when it is unknown.
@@ -360,6 +370,7 @@ class ArenaMatcher {
   const int64_t t0_;
   std::vector<double> nominal_period_;
   bool started_ = false;
+  int64_t retry_at_ = 0;
 };
 
 // The tiles of a match, pinned in their cameras' slots while the tracker
@@ -595,8 +606,11 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     }
     {
       std::unique_lock<std::mutex> l(signal.m);
-      signal.cv.wait_for(l, std::chrono::milliseconds(20),
-                         [&] { return signal.generation != seen_generation; });
+      // 20 ms at most, less when a round some camera missed is due sooner.
+      auto wait = std::chrono::nanoseconds(std::chrono::milliseconds(20));
+      if (const int64_t due = matcher.retry_at(); due > 0)
+        wait = std::min(wait, std::chrono::nanoseconds(std::max<int64_t>(0, due - steady_ns())));
+      signal.cv.wait_for(l, wait, [&] { return signal.generation != seen_generation; });
       seen_generation = signal.generation;
     }
     const int64_t now = steady_ns();
