@@ -849,8 +849,13 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   // only when its frame has not come 3/4 of a period after the first.
   CHECK(static_cast<double>(arena_frames - partial + busy) >= 0.99 * static_cast<double>(whole_rounds));
   // And a round some camera missed is not lost for the others: their frames
-  // are in arena frames, not "with no frame of every other camera".
+  // are in arena frames, not "with no frame of every other camera". Not
+  // where the tracker falls behind the triggers (the ThreadSanitizer build:
+  // 92 ms a frame at 15 Hz): the newest round wins then, and which of the
+  // skipped frames count as superseded or unpaired depends on when each
+  // arrived during the tracking.
   for (const auto& [camera, summary] : summaries) {
+    if (busy > 0) break;
     INFO("camera " << camera << ": " << summary.unpaired << " of " << summary.completed
                    << " frames with no frame of every other camera");
     CHECK(static_cast<double>(summary.unpaired) <= 0.01 * static_cast<double>(summary.completed) + 1);
