@@ -1,19 +1,15 @@
 #!/usr/bin/env bash
 # Issue 15's check of mrt-live's figures against aravis' own tool: the
 # summary's per-camera fps within 1 % of what arv-camera-test counts on the
-# same cameras. Debian's aravis-tools-cli has neither arv-camera-test nor
-# arv-fake-gv-camera, so both are built here from an aravis source tree of
-# the installed version (0.8.26 on Debian 12), their two private headers
-# reduced to the three constants and two exported functions they use.
-# Then, in a private network namespace (unshare -rn, loopback only), N fake
-# cameras (on 127.0.0.2, .3, ...: one GVCP port each) stream at the rate
-# asked; arv-camera-test counts each one's frames
-# for SECONDS, then mrt-live tracks them all for SECONDS.
+# same cameras (both built from an aravis source tree: scripts/aravis-tools.sh).
+# In a private network namespace (unshare -rn, loopback only) N fake cameras
+# stream at the rate asked; arv-camera-test counts each one's frames for
+# SECONDS, then mrt-live tracks them all for SECONDS.
 #
 #   scripts/fps-against-arv-camera-test.sh ARAVIS_SRC [CAMERAS [FPS [SECONDS [SIZE]]]]
 #     ARAVIS_SRC: aravis' src/ folder (arvcameratest.c, arvfakegvcamera.c)
 #     defaults: 1 camera, 30 fps, 20 s, 1024 x 1024
-#   BUILD_DIR=build (where mrt-live is)
+#   BUILD_DIR=build (where mrt-live is), KEEP=1 keeps the logs
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$(cd "${1:?usage: $0 ARAVIS_SRC [CAMERAS [FPS [SECONDS [SIZE]]]]}" && pwd)
@@ -22,32 +18,14 @@ live="$PWD/${BUILD_DIR:-build}/tools/live/mrt-live"
 [ -x "$live" ] || { echo "fps-against-arv-camera-test: $live not built (aravis missing?)" >&2; exit 1; }
 work=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
-cat > "$work/private_shim.h" <<'EOF'
-/* What arvcameratest.c and arvfakegvcamera.c take from aravis' private
- * arvdebugprivate.h and arvgvstreamprivate.h (values as of 0.8.26). */
-#include <arv.h>
-#define ARV_GV_STREAM_INITIAL_PACKET_TIMEOUT_US_DEFAULT 1000
-#define ARV_GV_STREAM_PACKET_TIMEOUT_US_DEFAULT 20000
-#define ARV_GV_STREAM_FRAME_RETENTION_US_DEFAULT 100000
-gboolean arv_debug_enable (const char *category_selection);
-void arv_debug_print_infos (void);
-EOF
-for tool in arvcameratest arvfakegvcamera; do
-  sed -e 's|#include <arvdebugprivate.h>|#include "private_shim.h"|' -e '/#include <arvgvstreamprivate.h>/d' \
-    "$src/$tool.c" > "$work/$tool.c"
-  gcc -O2 -o "$work/$tool" "$work/$tool.c" $(pkg-config --cflags --libs aravis-0.8)
-done
-cat > "$work/run.sh" <<EOF
-set -u
-cd "$work"
-ip link set lo up
-fakes=()
-for i in \$(seq 0 $((cameras - 1))); do
-  ip addr add 127.0.0.\$((i + 2))/32 dev lo
-  ./arvfakegvcamera -i 127.0.0.\$((i + 2)) -s FPS\$i > fake\$i.log 2>&1 &
-  fakes+=(\$!)
-done
-sleep 1.5
+# shellcheck source=aravis-tools.sh
+source scripts/aravis-tools.sh
+build_aravis_tools "$src" "$work"
+{
+  echo "set -u"
+  echo "cd '$work'"
+  fake_cameras_script "$work" "$cameras" FPS
+  cat <<EOF
 # arv-camera-test on every camera at once, as mrt-live takes them.
 acts=()
 for i in \$(seq 0 $((cameras - 1))); do
@@ -65,6 +43,7 @@ timeout $((seconds + 30)) "$live" --frequency $fps --width $size --height $size 
 echo "mrt-live rc=\$?"
 kill "\${fakes[@]}"
 EOF
+} > "$work/run.sh"
 unshare -rn bash "$work/run.sh"
 status=0
 for i in $(seq 0 $((cameras - 1))); do
