@@ -234,7 +234,12 @@ int scene_of(const nlohmann::json& line, const ArenaScenes& set = scenes()) {
 }
 
 struct Score {
+  // Over the lines with every camera's tile; a line with a camera left out
+  // (a black tile: a late or lost camera) has no truth for that tile, so
+  // only its poses' precision is scored (partial_summary).
   mrt::tools::Summary summary;
+  mrt::tools::Summary partial_summary;
+  int partial = 0;
   int mixed = 0;         // lines taken at a scene change: cameras showed different scenes
   int out_of_step = 0;   // lines with a camera beyond the tolerance of every tile's timestamp
   std::string bad_lines;  // the cameras of both kinds, to show when a check fails
@@ -264,8 +269,12 @@ uint64_t timestamp_reach(const nlohmann::json& line) {
   }
   return best;
 }
+bool whole_line(const nlohmann::json& line) {
+  return std::none_of(line["cameras"].begin(), line["cameras"].end(), [](const auto& c) { return c.is_null(); });
+}
+
 Score score_lines(const std::vector<nlohmann::json>& lines) {
-  mrt::tools::Scorer scorer;
+  mrt::tools::Scorer scorer, partial_scorer;
   Score s;
   for (const auto& l : lines) {
     if (timestamp_reach(l) > kToleranceNs) {
@@ -278,9 +287,15 @@ Score score_lines(const std::vector<nlohmann::json>& lines) {
       s.bad_lines += l["cameras"].dump() + "\n";
       continue;
     }
-    scorer.add_frame(scenes().truths[scene], scored_poses(l));
+    if (whole_line(l)) {
+      scorer.add_frame(scenes().truths[scene], scored_poses(l));
+    } else {
+      ++s.partial;
+      partial_scorer.add_frame(scenes().truths[scene], scored_poses(l));
+    }
   }
   s.summary = scorer.summary();
+  s.partial_summary = partial_scorer.summary();
   return s;
 }
 
@@ -447,7 +462,7 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     std::vector<uint64_t> last(kCameras, 0), raw_last(kCameras, 0), wraps(kCameras, 0);
     for (const auto& l : lines)
       for (int c = 0; c < kCameras; ++c) {
-        REQUIRE_FALSE(l["cameras"][c].is_null());
+        if (l["cameras"][c].is_null()) continue;  // left out while late (a stalled simulator)
         const uint64_t raw = l["cameras"][c]["frame_id"].get<uint64_t>();
         if (raw < raw_last[c] && raw_last[c] - raw > 32768) ++wraps[c];
         raw_last[c] = raw;
@@ -464,6 +479,10 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     CHECK(s.summary.recall >= 99.0);
     CHECK(s.summary.id_accuracy >= 99.0);
     CHECK(s.summary.pos_rms_px < 0.5);
+    // A camera is left out only while it is late (a simulator stalled on
+    // a loaded host): few lines, and their poses still true.
+    CHECK(s.partial <= static_cast<int>(lines.size() / 5));
+    if (s.partial > 0) CHECK(s.partial_summary.precision >= 99.0);
     CHECK(err.find("latency mean") != std::string::npos);
     std::string shown;
     const int differing = differing_lines(lines, scenes(), replay_reference(scenes(), tmp), shown);
@@ -575,13 +594,17 @@ TEST_CASE("live: lost packets give dropped frames and never wrong poses", "[live
   const DropCheck drops = check_drops(arena, cams, lines);
   std::printf("%s", drops.text.c_str());
   const Score s = score_lines(lines);
-  // Whatever frames were tracked were whole: no pose from a torn tile.
+  // Whatever frames were tracked were whole: no pose from a torn tile (a
+  // camera whose frame was torn is left out of the others' arena frame).
   INFO(s.bad_lines);
   CHECK(s.out_of_step == 0);
   CHECK(s.mixed <= static_cast<int>(lines.size() / 10));
-  CHECK(s.summary.precision >= 99.0);
-  CHECK(s.summary.recall >= 99.0);
-  CHECK(s.summary.id_accuracy >= 99.0);
+  if (s.partial < static_cast<int>(lines.size())) {
+    CHECK(s.summary.precision >= 99.0);
+    CHECK(s.summary.recall >= 99.0);
+    CHECK(s.summary.id_accuracy >= 99.0);
+  }
+  if (s.partial > 0) CHECK(s.partial_summary.precision >= 99.0);
   std::string shown;
   const int differing = differing_lines(lines, scenes(), replay_reference(scenes(), tmp), shown);
   INFO(shown);
@@ -609,9 +632,15 @@ TEST_CASE("live: a stopped camera is reported and reopened while the others keep
   const auto lines = json_lines(tmp / "poses.jsonl");
   size_t without3 = 0, with3_after = 0;
   bool seen_gap = false;
+  size_t others_late = 0;
   for (const auto& l : lines) {
     const bool has3 = !l["cameras"][3].is_null();
-    for (int c = 0; c < 3; ++c) REQUIRE_FALSE(l["cameras"][c].is_null());
+    bool others = true;
+    for (int c = 0; c < 3; ++c) others = others && !l["cameras"][c].is_null();
+    if (!others) {  // one of the others left out while late (a stalled simulator)
+      ++others_late;
+      continue;
+    }
     if (!has3) {
       ++without3;
       seen_gap = true;
@@ -623,6 +652,7 @@ TEST_CASE("live: a stopped camera is reported and reopened while the others keep
   // declared lost and the time the reopen takes.
   CHECK(without3 >= 15);
   CHECK(with3_after >= 5);
+  CHECK(others_late <= lines.size() / 10);
   const auto cams = summary_of(err);
   REQUIRE(cams.size() == kCameras);
   for (int c = 0; c < 3; ++c) CHECK(cams.at(c).completed >= 100);  // kept their rate throughout
@@ -632,10 +662,7 @@ TEST_CASE("live: a stopped camera is reported and reopened while the others keep
   const DropCheck drops = check_drops(arena, cams, lines);
   INFO(drops.text);
   // Frames with all four tiles still give the true poses.
-  std::vector<nlohmann::json> whole;
-  for (const auto& l : lines)
-    if (!l["cameras"][3].is_null()) whole.push_back(l);
-  const Score s = score_lines(whole);
+  const Score s = score_lines(lines);
   INFO(s.bad_lines);
   CHECK(s.out_of_step == 0);
   CHECK(s.summary.precision >= 99.0);
@@ -870,15 +897,12 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   CHECK(median < 8);
   CHECK(widest < 0.75 * 1000.0 / 15);
   // Scored on the whole rounds: a black tile's robots are not there to find.
-  std::vector<nlohmann::json> whole_lines;
-  for (const auto& l : lines)
-    if (std::none_of(l["cameras"].begin(), l["cameras"].end(), [](const auto& c) { return c.is_null(); }))
-      whole_lines.push_back(l);
-  const Score sc = score_lines(whole_lines);
+  const Score sc = score_lines(lines);
   INFO(sc.bad_lines);
   CHECK(sc.mixed <= static_cast<int>(lines.size() / 10));
   CHECK(sc.summary.precision >= 99.0);
   CHECK(sc.summary.recall >= 99.0);
+  if (sc.partial > 0) CHECK(sc.partial_summary.precision >= 99.0);
 }
 
 TEST_CASE("live: a single lost camera still gives lines (a black arena) and its span", "[live]") {
@@ -1118,8 +1142,9 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   CHECK(mixed <= static_cast<int>(lines.size() / 5));
   // With loss, arena frames go on with a camera left out (null in the line)
   // rather than wait for four intact frames at once.
-  // Triggered, a round one camera let pass is an arena frame of the others.
-  if (loss == 0 && trigger.empty()) CHECK(partial == 0);
+  // A camera that missed a frame (a trigger let pass, a stalled simulator)
+  // is left out of the others' arena frame: partial lines are counted, not
+  // scored against the whole truth.
   // Live poses equal mrt-replay's on the same tiles: whatever the tracker
   // itself misses, live capture adds no error of its own.
   std::string shown;
@@ -1152,6 +1177,15 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
       std::printf("soak: camera %d: %ld of its %ld triggered frames in arena frames (%.2f %%)\n", c,
                   summary.tracked, summary.completed, share);
       CHECK(share >= 99.0);
+    }
+  } else if (loss == 0) {
+    // Issue 15: free running, >= 95 % of each camera's frames in arena
+    // frames (a simulator that stalls is left out of the others' meanwhile).
+    for (const auto& [c, summary] : cams) {
+      const double share = summary.completed > 0 ? 100.0 * summary.tracked / summary.completed : 0;
+      std::printf("soak: camera %d: %ld of its %ld frames in arena frames (%.2f %%)\n", c, summary.tracked,
+                  summary.completed, share);
+      CHECK(share >= 95.0);
     }
   }
 }

@@ -143,44 +143,50 @@ TEST_CASE("frame matcher: out of tolerance waits, a stale camera is left out", "
   CHECK_FALSE(match_frames({{}, {}}, 10 * 1000000, {}, kNow, kStale));
 }
 
-TEST_CASE("frame matcher: a round a triggered camera missed is made of the others' frames", "[live]") {
+TEST_CASE("frame matcher: a camera that missed a frame is left out once its next one is late", "[live]") {
   // Round 200 was used; round 233 came from cameras 0 and 1, camera 2 let
-  // its trigger pass (its newest is round 200's, used).
+  // its trigger pass (its newest is round 200's, used), or stalled.
   const std::vector<uint64_t> used = {200 * 1000000ULL, 201 * 1000000ULL, 199 * 1000000ULL};
-  const MissedRounds wait_a_period{true, 33 * 1000000LL};
-  auto round = [](int64_t arrival_ms) {
-    return std::vector<std::vector<Candidate>>{{at(0, 200), at(1, 233, arrival_ms)},
-                                               {at(0, 201), at(1, 234, arrival_ms + 1)},
-                                               {at(0, 199)}};
+  const LateCameras late_after_50_ms{true, 50 * 1000000LL};
+  auto frames = [](int64_t camera2_arrival_ms) {
+    return std::vector<std::vector<Candidate>>{{at(0, 200, 940), at(1, 233, 975)},
+                                               {at(0, 201, 941), at(1, 234, 976)},
+                                               {at(0, 199, camera2_arrival_ms)}};
   };
-  // Free running (or triggered, but not yet a period since the round's
-  // first frame): camera 2's frame may still come.
-  CHECK_FALSE(match_frames(round(960), 10 * 1000000, used, kNow, kStale));
+  // Without the rule (or before camera 2's next frame is late: its newest
+  // arrived 40 ms ago), camera 2's frame may still come.
+  CHECK_FALSE(match_frames(frames(940), 10 * 1000000, used, kNow, kStale));
   int64_t retry_at = -1;
-  CHECK_FALSE(match_frames(round(990), 10 * 1000000, used, kNow, kStale, wait_a_period, &retry_at));
-  CHECK(retry_at == (990 + 33) * 1000000LL);  // due a wait after the round's first frame, which no arrival signals
-  // A period on: the round is made without camera 2 (a black tile).
-  auto m = match_frames(round(960), 10 * 1000000, used, kNow, kStale, wait_a_period, &retry_at);
+  CHECK_FALSE(match_frames(frames(960), 10 * 1000000, used, kNow, kStale, late_after_50_ms, &retry_at));
+  CHECK(retry_at == (960 + 50) * 1000000LL);  // when it will be late, which no arrival signals
+  // Late: the arena frame is made without camera 2 (a black tile).
+  auto m = match_frames(frames(940), 10 * 1000000, used, kNow, kStale, late_after_50_ms, &retry_at);
   REQUIRE(m);
   CHECK(retry_at == 0);
   CHECK(m->reference_ns == 233 * 1000000ULL);
   CHECK(m->picks[0].slot == 1);
   CHECK(m->picks[1].slot == 1);
   CHECK(m->picks[2].slot == -1);
-  // Camera 2's frame of that round comes late after all: it is of the round
+  // Camera 2's frame of that moment comes after all: it is of the moment
   // the others gave already, so it makes no arena frame of its own.
   const std::vector<uint64_t> after = {233 * 1000000ULL, 234 * 1000000ULL, 199 * 1000000ULL};
-  CHECK_FALSE(match_frames({{at(1, 233)}, {at(1, 234)}, {at(0, 199), at(1, 232)}}, 10 * 1000000, after, kNow,
-                           kStale, wait_a_period));
-  // Camera 2's frame before the round it missed made no arena frame
-  // either (never used): it is still of an earlier round, left out.
-  m = match_frames({{at(0, 200), at(1, 233, 960)}, {at(0, 201), at(1, 234, 960)}, {at(0, 199)}}, 10 * 1000000,
-                   {200 * 1000000ULL, 201 * 1000000ULL, 166 * 1000000ULL}, kNow, kStale, wait_a_period);
+  CHECK_FALSE(match_frames({{at(1, 233, 975)}, {at(1, 234, 976)}, {at(0, 199, 940), at(1, 232, 995)}}, 10 * 1000000,
+                           after, kNow, kStale, late_after_50_ms));
+  // Camera 2's frame before the one it missed made no arena frame either
+  // (never used): it is still of an earlier moment, left out.
+  m = match_frames(frames(940), 10 * 1000000, {200 * 1000000ULL, 201 * 1000000ULL, 166 * 1000000ULL}, kNow,
+                   kStale, late_after_50_ms);
   REQUIRE(m);
   CHECK(m->picks[2].slot == -1);
+  // Free-running cameras out of phase: the laggard's newest frame is the
+  // reference as ever, nobody is left out.
+  m = match_frames({{at(0, 200, 990)}, {at(0, 203, 993)}, {at(0, 185, 985)}}, 20 * 1000000, {}, kNow, kStale,
+                   late_after_50_ms);
+  REQUIRE(m);
+  CHECK(m->picks[2].slot == 0);
   // The next round from every camera is matched as ever.
   m = match_frames({{at(0, 266)}, {at(0, 267)}, {at(1, 232), at(0, 265)}}, 10 * 1000000, after, kNow, kStale,
-                   wait_a_period);
+                   late_after_50_ms);
   REQUIRE(m);
   CHECK(m->reference_ns == 265 * 1000000ULL);
   CHECK(m->picks[2].slot == 0);
@@ -267,9 +273,9 @@ TEST_CASE("frame matcher: the tolerance follows the period the cameras reach", "
   t = match_timing({0, 0}, {0.1, 0}, -1);
   CHECK(t.tolerance_ns == 60000000);
   CHECK(t.stale_ns == 1000000000);
-  CHECK(t.missed_round_wait_ns == 75000000);  // a triggered round given up 3/4 of a period on
+  CHECK(t.late_camera_ns == 150000000);  // a camera's next frame half a period overdue
   CHECK(match_timing({0}, {0}, -1).tolerance_ns == 15000000);
-  CHECK(match_timing({0}, {0}, -1).missed_round_wait_ns == 0);  // no period, no round given up
+  CHECK(match_timing({0}, {0}, -1).late_camera_ns == 0);  // no period, no camera left out as late
   CHECK(match_timing({0.009}, {0}, 2.5).tolerance_ns == 2500000);  // --tolerance wins
   // Every camera lost: no fresh frame, the arena goes black.
   CHECK_FALSE(any_fresh_camera({{}, {at(0, 200, 500)}}, kNow, kStale));

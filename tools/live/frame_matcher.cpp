@@ -33,57 +33,21 @@ MatchTiming match_timing(const std::vector<double>& measured, const std::vector<
   t.tolerance_ns = static_cast<uint64_t>(tolerance_s * 1e9);
   t.stale_ns = static_cast<int64_t>(
       std::max(config.stale_periods * t.period_s, config.min_stale_s) * 1e9);
-  t.missed_round_wait_ns = static_cast<int64_t>(config.missed_round_wait_periods * t.period_s * 1e9);
+  t.late_camera_ns = static_cast<int64_t>(config.late_camera_periods * t.period_s * 1e9);
   return t;
 }
 
-std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per_camera,
-                                  uint64_t tolerance_ns, const std::vector<uint64_t>& last_used_ns,
-                                  int64_t now_steady_ns, int64_t stale_ns, const MissedRounds& missed,
-                                  int64_t* retry_at_steady_ns) {
-  if (retry_at_steady_ns) *retry_at_steady_ns = 0;
+namespace {
+
+// Every camera in `in`'s frame nearest `reference` among those no earlier
+// arena frame used, each within the tolerance; nullopt when some has none.
+std::optional<Match> match_around(const std::vector<std::vector<Candidate>>& per_camera, const std::vector<bool>& in,
+                                  uint64_t reference, uint64_t tolerance_ns,
+                                  const std::vector<uint64_t>& last_used_ns) {
   Match m;
   m.picks.assign(per_camera.size(), Candidate{-1, 0, 0, 0});
-  bool any = false;
-  uint64_t reference = 0;
-  std::vector<bool> fresh(per_camera.size(), false);
-  // Per camera its newest frame's timestamp.
-  std::vector<uint64_t> newest_ns(per_camera.size(), 0);
-  uint64_t top = 0;
   for (size_t c = 0; c < per_camera.size(); ++c) {
-    const auto& list = per_camera[c];
-    if (list.empty()) continue;
-    const auto newest = std::max_element(list.begin(), list.end(), [](const auto& a, const auto& b) {
-      return a.timestamp_ns < b.timestamp_ns;
-    });
-    if (now_steady_ns - newest->arrival_steady_ns > stale_ns) continue;
-    fresh[c] = true;
-    newest_ns[c] = newest->timestamp_ns;
-    top = std::max(top, newest->timestamp_ns);
-    reference = any ? std::min(reference, newest->timestamp_ns) : newest->timestamp_ns;
-    any = true;
-  }
-  if (!any) return std::nullopt;
-  // A round some triggered camera missed: a camera whose newest frame is of
-  // an earlier round than the newest one (older by more than the
-  // tolerance) is left out of it, once wait_ns says its frame is not
-  // coming; the others set the reference.
-  bool leave_out_behind = false;
-  if (missed.enabled) {
-    uint64_t ready_reference = top;
-    for (size_t c = 0; c < per_camera.size(); ++c) {
-      if (!fresh[c]) continue;
-      if (newest_ns[c] + tolerance_ns < top) {
-        fresh[c] = false;
-        leave_out_behind = true;
-      } else {
-        ready_reference = std::min(ready_reference, newest_ns[c]);
-      }
-    }
-    if (leave_out_behind) reference = ready_reference;
-  }
-  for (size_t c = 0; c < per_camera.size(); ++c) {
-    if (!fresh[c]) continue;
+    if (!in[c]) continue;
     // Only frames no earlier arena frame used: of two cameras half a period
     // out of phase, the frame nearest the reference is now and then the one
     // the last arena frame took, and waiting for a better one then lost a
@@ -101,18 +65,67 @@ std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per
     }
     if (best > tolerance_ns) return std::nullopt;  // none new, or none near enough yet
   }
-  if (leave_out_behind) {
-    // The round's first frame arrived wait_ns ago: what has not come is not coming.
-    int64_t first_arrival = INT64_MAX;
-    for (const Candidate& k : m.picks)
-      if (k.slot >= 0) first_arrival = std::min(first_arrival, k.arrival_steady_ns);
-    if (now_steady_ns - first_arrival < missed.wait_ns) {
-      if (retry_at_steady_ns) *retry_at_steady_ns = first_arrival + missed.wait_ns;
-      return std::nullopt;
-    }
-  }
   m.reference_ns = reference;
   return m;
+}
+
+}  // namespace
+
+std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per_camera,
+                                  uint64_t tolerance_ns, const std::vector<uint64_t>& last_used_ns,
+                                  int64_t now_steady_ns, int64_t stale_ns, const LateCameras& late,
+                                  int64_t* retry_at_steady_ns) {
+  if (retry_at_steady_ns) *retry_at_steady_ns = 0;
+  const size_t n = per_camera.size();
+  std::vector<bool> fresh(n, false);
+  std::vector<const Candidate*> newest(n, nullptr);
+  uint64_t reference = 0, top = 0;
+  bool any = false;
+  for (size_t c = 0; c < n; ++c) {
+    const auto& list = per_camera[c];
+    if (list.empty()) continue;
+    const auto it = std::max_element(list.begin(), list.end(), [](const auto& a, const auto& b) {
+      return a.timestamp_ns < b.timestamp_ns;
+    });
+    if (now_steady_ns - it->arrival_steady_ns > stale_ns) continue;
+    fresh[c] = true;
+    newest[c] = &*it;
+    reference = any ? std::min(reference, it->timestamp_ns) : it->timestamp_ns;
+    top = std::max(top, it->timestamp_ns);
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  // The reference is the laggard's newest frame.
+  if (auto m = match_around(per_camera, fresh, reference, tolerance_ns, last_used_ns)) return m;
+  if (!late.enabled) return std::nullopt;
+  // No arena frame of every fresh camera: the cameras whose newest frame is
+  // of an earlier moment than the newest camera's are left out once their
+  // next frame is late, and the others make the arena frame.
+  std::vector<bool> on_time = fresh;
+  bool left_out = false, waiting = false;
+  int64_t retry_at = INT64_MAX;
+  uint64_t on_time_reference = top;
+  for (size_t c = 0; c < n; ++c) {
+    if (!fresh[c]) continue;
+    if (newest[c]->timestamp_ns + tolerance_ns >= top) {
+      on_time_reference = std::min(on_time_reference, newest[c]->timestamp_ns);
+      continue;
+    }
+    const int64_t give_up_at = newest[c]->arrival_steady_ns + late.late_ns;
+    if (now_steady_ns >= give_up_at) {
+      on_time[c] = false;
+      left_out = true;
+    } else {
+      waiting = true;
+      retry_at = std::min(retry_at, give_up_at);
+    }
+  }
+  if (waiting) {
+    if (retry_at_steady_ns) *retry_at_steady_ns = retry_at;
+    return std::nullopt;
+  }
+  if (!left_out) return std::nullopt;
+  return match_around(per_camera, on_time, on_time_reference, tolerance_ns, last_used_ns);
 }
 
 }  // namespace mrt::live

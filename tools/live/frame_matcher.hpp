@@ -44,19 +44,19 @@ struct MatchConfig {
   double unmeasured_tolerance_ms = 15;  // before any period is measured, and no rate known
   double stale_periods = 10;          // a camera is left out after this many periods...
   double min_stale_s = 0.25;          // ...and never sooner than this
-  // Triggered: a camera's frame of a round is given up this many periods
-  // after the round's first frame arrived (MissedRounds). Under one period,
-  // or the next round's frames come first and the round is lost anyway;
-  // well over the few ms one round's frames spread over (30 ms seen when
-  // the host delays one trigger).
-  double missed_round_wait_periods = 0.75;
+  // A camera whose next frame is this many periods overdue (since its
+  // newest arrived) is left out of the arena frame the others make
+  // (LateCameras): over one period plus the jitter of arrivals, so that
+  // a camera on time is never left out; well under stale_periods, so
+  // that a stall of a few frames costs only that camera's tiles.
+  double late_camera_periods = 1.5;
 };
 
 struct MatchTiming {
   double period_s = 0;  // the longest camera period in use (0: unknown)
   uint64_t tolerance_ns = 0;
   int64_t stale_ns = 0;
-  int64_t missed_round_wait_ns = 0;  // 0: unknown period (no round is given up)
+  int64_t late_camera_ns = 0;  // 0: unknown period (no camera is left out as late)
 };
 
 // A camera's frame period from the intervals between its consecutive
@@ -72,26 +72,26 @@ MatchTiming match_timing(const std::vector<double>& measured_period_s,
                          const std::vector<double>& nominal_period_s, double user_tolerance_ms,
                          const MatchConfig& config = MatchConfig{});
 
-// Triggered cameras take a frame per trigger, and a camera now and then
-// lets one pass (aravis' simulator does; real cameras do when a trigger
-// comes while they still read out). Such a round's other frames would then
-// never make an arena frame: every robot lost for that instant, where only
-// the missing camera's need be. With `enabled`, a camera whose newest frame
-// is of an earlier round (older than the newest camera's by more than the
-// tolerance) is left out of the round (black tile) once
-// `wait_ns` has passed since the round's first frame arrived
-// (MatchTiming::missed_round_wait_ns): a frame that late is not coming.
-struct MissedRounds {
+// A camera that misses a frame (a trigger it let pass: aravis' simulator
+// does, real cameras do when a trigger comes during their readout; a
+// simulator or camera stalled for a few frames) would hold back every
+// other camera's frames until it is stale: every robot lost for those
+// instants where only its own need be. With `enabled`, when no arena frame
+// can be made of every fresh camera, a camera whose newest frame is older
+// than the newest camera's by more than the tolerance and arrived
+// `late_ns` ago or more (MatchTiming::late_camera_ns) is left out (black
+// tile) and the others make the arena frame.
+struct LateCameras {
   bool enabled = false;
-  int64_t wait_ns = 0;
+  int64_t late_ns = 0;
 };
 
-// retry_at_steady_ns (if given) is set to when a round waiting only on a
-// missed camera is due, 0 when none is: the caller wakes then, as no frame
+// retry_at_steady_ns (if given) is set to when a late camera will be left
+// out, 0 when none is waited for: the caller wakes then, as no frame
 // arrival will wake it.
 std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per_camera,
                                   uint64_t tolerance_ns, const std::vector<uint64_t>& last_used_ns,
-                                  int64_t now_steady_ns, int64_t stale_ns, const MissedRounds& missed = {},
+                                  int64_t now_steady_ns, int64_t stale_ns, const LateCameras& late = {},
                                   int64_t* retry_at_steady_ns = nullptr);
 
 }  // namespace mrt::live

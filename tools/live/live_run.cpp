@@ -321,8 +321,8 @@ class ArenaMatcher {
     for (auto& c : cams) nominal_period_.push_back(c->frequency() > 0 ? 1.0 / c->frequency() : 0);
   }
 
-  // When a round that waits only on a camera that missed it is due (0:
-  // none): no frame arrival wakes the loop for it.
+  // When a late camera will be left out (0: none is waited for): no frame
+  // arrival wakes the loop for it.
   int64_t retry_at() const { return retry_at_; }
 
   // nullopt: no arena frame now. The tolerance and period in use go to stats.
@@ -343,12 +343,12 @@ class ArenaMatcher {
     const MatchTiming timing = match_timing(measured, nominal_period_, o_.tolerance_ms);
     stats.tolerance_ms = static_cast<double>(timing.tolerance_ns) * 1e-6;
     stats.period_ms = timing.period_s * 1e3;
-    // Triggered cameras: a round one of them missed is made of the others'
-    // frames (the missing camera's tile black), not lost whole.
-    MissedRounds missed;
-    missed.enabled = o_.camera.trigger != CameraSettings::Trigger::kFreeRunning && timing.missed_round_wait_ns > 0;
-    missed.wait_ns = timing.missed_round_wait_ns;
-    auto match = match_frames(lists, timing.tolerance_ns, accounting.last_used, now, timing.stale_ns, missed,
+    // A camera that missed a frame (a trigger let pass, a stall) is left
+    // out of the arena frame the others make once its next frame is late.
+    LateCameras late;
+    late.enabled = timing.late_camera_ns > 0;
+    late.late_ns = timing.late_camera_ns;
+    auto match = match_frames(lists, timing.tolerance_ns, accounting.last_used, now, timing.stale_ns, late,
                               &retry_at_);
     if (match) return match;
     // Every camera lost: black frames at the cameras' rate, 10 a second
@@ -606,7 +606,7 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
     }
     {
       std::unique_lock<std::mutex> l(signal.m);
-      // 20 ms at most, less when a round some camera missed is due sooner.
+      // 20 ms at most, less when a late camera is to be left out sooner.
       auto wait = std::chrono::nanoseconds(std::chrono::milliseconds(20));
       if (const int64_t due = matcher.retry_at(); due > 0)
         wait = std::min(wait, std::chrono::nanoseconds(std::max<int64_t>(0, due - steady_ns())));
