@@ -2,13 +2,24 @@
 // rate), white-noise acceleration. x, y and heading each have one; with an
 // isotropic pose noise the axes are independent, so three 2-state filters
 // are the 6-state filter exactly, at a fraction of its cost. Heading is the
-// same model with innovations wrapped to (-pi, pi].
+// same model with innovations wrapped to (-pi, pi]. Inline: the filter
+// calls these three times per track and frame.
 #pragma once
+
+#include <cmath>
 
 namespace mrt::track {
 
 // Wraps an angle to (-pi, pi].
-double wrap_angle(double a);
+inline double wrap_angle(double a) {
+  constexpr double kPi = 3.14159265358979323846;
+  // Most angles are in range already (a heading, a frame's innovation):
+  // std::remainder would return them unchanged, at a library call's cost
+  // (7 % of the filter's instructions at 256 robots).
+  if (a > -kPi && a <= kPi) return a;
+  a = std::remainder(a, 2 * kPi);  // [-pi, pi]
+  return a <= -kPi ? a + 2 * kPi : a;
+}
 
 struct CvAxis {
   double value = 0, rate = 0;
@@ -17,14 +28,41 @@ struct CvAxis {
 
   // Starts at a measured value with variance value_var and an unknown rate
   // of variance rate_var.
-  void start(double measured, double value_var, double rate_var);
+  void start(double measured, double value_var, double rate_var) {
+    value = measured;
+    rate = 0;
+    p_vv = value_var;
+    p_vr = 0;
+    p_rr = rate_var;
+  }
   // Moves the state dt seconds on, adding the discrete white-noise
   // acceleration of RMS accel_rms (its variance over dt).
-  void predict(double dt, double accel_rms);
+  void predict(double dt, double accel_rms) {
+    value += rate * dt;
+    // P = F P F' + Q, F = [1 dt; 0 1], Q = a^2 [dt^4/4 dt^3/2; dt^3/2 dt^2].
+    const double q = accel_rms * accel_rms;
+    const double dt2 = dt * dt;
+    p_vv += 2 * dt * p_vr + dt2 * p_rr + q * dt2 * dt2 / 4;
+    p_vr += dt * p_rr + q * dt2 * dt / 2;
+    p_rr += q * dt2;
+  }
   // The innovation variance of a measurement with variance meas_var.
   double innovation_var(double meas_var) const { return p_vv + meas_var; }
   // Takes a measurement; `wrapped` treats value as an angle.
-  void update(double measured, double meas_var, bool wrapped);
+  void update(double measured, double meas_var, bool wrapped) {
+    double innovation = measured - value;
+    if (wrapped) innovation = wrap_angle(innovation);
+    const double s = p_vv + meas_var;
+    const double k_value = p_vv / s, k_rate = p_vr / s;
+    value += k_value * innovation;
+    rate += k_rate * innovation;
+    if (wrapped) value = wrap_angle(value);
+    // P = (I - K H) P, in the order that reads each term before it changes.
+    const double vv = p_vv, vr = p_vr;
+    p_rr -= k_rate * vr;
+    p_vr -= k_value * vr;
+    p_vv -= k_value * vv;
+  }
   // The variance of value dt seconds on without process noise: how far the
   // prediction alone can be off (the gate's statistical part).
   double predicted_var(double dt) const { return p_vv + 2 * dt * p_vr + dt * dt * p_rr; }

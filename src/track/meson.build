@@ -1,7 +1,7 @@
 # The multi-robot filter: tracks over time from each frame's poses (no
 # OpenCL, no OpenCV: plain C++ the C API wraps in src/api/filter.cpp).
 mrt_track = static_library('mrt_track',
-  files('cv_kalman.cpp', 'min_cost_assignment.cpp', 'association.cpp', 'id_vote.cpp', 'track_table.cpp'),
+  files('min_cost_assignment.cpp', 'association.cpp', 'id_vote.cpp', 'track_table.cpp'),
   include_directories : [src_inc],
   cpp_args : fuzz_coverage_args,
   gnu_symbol_visibility : 'hidden',

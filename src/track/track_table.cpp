@@ -166,14 +166,35 @@ void TrackTable::settle_ids() {
   constexpr int kIds = 128;  // 0..63 red, 64..127 blue
   std::array<int, kIds> owner;
   owner.fill(-1);
-  // Tracks by their held ID's support, strongest first (ties by table order).
-  id_order_.resize(tracks_.size());
-  for (uint32_t i = 0; i < tracks_.size(); ++i) id_order_[i] = {-tracks_[i].vote.support(tracks_[i].vote.held()), i};
-  std::sort(id_order_.begin(), id_order_.end());
   for (Track &t : tracks_) {
     t.reported_id = IdVote::kUnknown;
     t.reported_support = 0;
   }
+  // The usual frame: no two tracks hold one ID. Then every track reports
+  // the ID it holds, in any order, and no track is left to take a runner-up
+  // (the sort below, 12 % of the filter's instructions at 256 robots, only
+  // orders conflicts).
+  bool conflict = false;
+  for (uint32_t i = 0; i < tracks_.size() && !conflict; ++i) {
+    const int held = tracks_[i].vote.held();
+    if (held == IdVote::kUnknown || held >= kIds) continue;
+    conflict = owner[size_t(held)] >= 0;
+    owner[size_t(held)] = int(i);
+  }
+  if (!conflict) {
+    for (Track &t : tracks_) {
+      const int held = t.vote.held();
+      if (held == IdVote::kUnknown || held >= kIds) continue;
+      t.reported_id = held;
+      t.reported_support = t.vote.support(held);
+    }
+    return;
+  }
+  owner.fill(-1);
+  // Tracks by their held ID's support, strongest first (ties by table order).
+  id_order_.resize(tracks_.size());
+  for (uint32_t i = 0; i < tracks_.size(); ++i) id_order_[i] = {-tracks_[i].vote.support(tracks_[i].vote.held()), i};
+  std::sort(id_order_.begin(), id_order_.end());
   for (const auto &[minus_support, i] : id_order_) {
     Track &t = tracks_[i];
     const int held = t.vote.held();
