@@ -334,9 +334,7 @@ int differing_lines(const std::vector<nlohmann::json>& lines, const ArenaScenes&
                     const std::vector<nlohmann::json>& reference, std::string& shown) {
   int n = 0;
   for (const auto& l : lines) {
-    bool all = true;
-    for (const auto& c : l["cameras"]) all = all && !c.is_null();
-    if (!all) continue;
+    if (!whole_line(l)) continue;
     const int scene = scene_of(l, set);
     if (scene < 0 || l["robots"] == reference.at(scene)) continue;
     if (++n <= 3) shown += "frame " + l["frame"].dump() + " scene " + std::to_string(scene) + "\n";
@@ -1121,9 +1119,7 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
   mrt::tools::Scorer scorer;
   int mixed = 0, partial = 0;
   for (const auto& l : lines) {
-    bool all = true;
-    for (const auto& c : l["cameras"]) all = all && !c.is_null();
-    if (!all) {  // a camera was left out: its robots are not there to find
+    if (!whole_line(l)) {  // a camera was left out: its robots are not there to find
       ++partial;
       continue;
     }
@@ -1171,21 +1167,17 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
                 "tile black: a round it let pass), %ld rounds superseded while the tracker was busy\n",
                 whole_rounds, arena_frames, partial, busy);
     CHECK(static_cast<double>(arena_frames - partial + busy) >= 0.99 * static_cast<double>(whole_rounds));
-    // Issue 15: >= 99 % of each camera's triggered frames in arena frames.
+  }
+  // Issue 15: each camera's frames in arena frames, >= 99 % triggered, >=
+  // 95 % free running (a camera that stalls is left out of the others'
+  // arena frames meanwhile). With loss, torn frames are dropped instead.
+  if (loss == 0) {
+    const double target = trigger == "software" ? 99.0 : 95.0;
     for (const auto& [c, summary] : cams) {
       const double share = summary.completed > 0 ? 100.0 * summary.tracked / summary.completed : 0;
-      std::printf("soak: camera %d: %ld of its %ld triggered frames in arena frames (%.2f %%)\n", c,
-                  summary.tracked, summary.completed, share);
-      CHECK(share >= 99.0);
-    }
-  } else if (loss == 0) {
-    // Issue 15: free running, >= 95 % of each camera's frames in arena
-    // frames (a simulator that stalls is left out of the others' meanwhile).
-    for (const auto& [c, summary] : cams) {
-      const double share = summary.completed > 0 ? 100.0 * summary.tracked / summary.completed : 0;
-      std::printf("soak: camera %d: %ld of its %ld frames in arena frames (%.2f %%)\n", c, summary.tracked,
-                  summary.completed, share);
-      CHECK(share >= 95.0);
+      std::printf("soak: camera %d: %ld of its %ld frames in arena frames (%.2f %%, needs %.0f %%)\n", c,
+                  summary.tracked, summary.completed, share, target);
+      CHECK(share >= target);
     }
   }
 }

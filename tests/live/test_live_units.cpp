@@ -147,7 +147,7 @@ TEST_CASE("frame matcher: a camera that missed a frame is left out once its next
   // Round 200 was used; round 233 came from cameras 0 and 1, camera 2 let
   // its trigger pass (its newest is round 200's, used), or stalled.
   const std::vector<uint64_t> used = {200 * 1000000ULL, 201 * 1000000ULL, 199 * 1000000ULL};
-  const LateCameras late_after_50_ms{true, 50 * 1000000LL};
+  constexpr int64_t late_after_50_ms = 50 * 1000000LL;
   auto frames = [](int64_t camera2_arrival_ms) {
     return std::vector<std::vector<Candidate>>{{at(0, 200, 940), at(1, 233, 975)},
                                                {at(0, 201, 941), at(1, 234, 976)},

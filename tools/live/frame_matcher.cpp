@@ -73,7 +73,7 @@ std::optional<Match> match_around(const std::vector<std::vector<Candidate>>& per
 
 std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per_camera,
                                   uint64_t tolerance_ns, const std::vector<uint64_t>& last_used_ns,
-                                  int64_t now_steady_ns, int64_t stale_ns, const LateCameras& late,
+                                  int64_t now_steady_ns, int64_t stale_ns, int64_t late_camera_ns,
                                   int64_t* retry_at_steady_ns) {
   if (retry_at_steady_ns) *retry_at_steady_ns = 0;
   const size_t n = per_camera.size();
@@ -97,7 +97,7 @@ std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per
   if (!any) return std::nullopt;
   // The reference is the laggard's newest frame.
   if (auto m = match_around(per_camera, fresh, reference, tolerance_ns, last_used_ns)) return m;
-  if (!late.enabled) return std::nullopt;
+  if (late_camera_ns <= 0) return std::nullopt;
   // No arena frame of every fresh camera: the cameras whose newest frame is
   // of an earlier moment than the newest camera's are left out once their
   // next frame is late, and the others make the arena frame.
@@ -111,7 +111,7 @@ std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per
       on_time_reference = std::min(on_time_reference, newest[c]->timestamp_ns);
       continue;
     }
-    const int64_t give_up_at = newest[c]->arrival_steady_ns + late.late_ns;
+    const int64_t give_up_at = newest[c]->arrival_steady_ns + late_camera_ns;
     if (now_steady_ns >= give_up_at) {
       on_time[c] = false;
       left_out = true;

@@ -46,7 +46,7 @@ struct MatchConfig {
   double min_stale_s = 0.25;          // ...and never sooner than this
   // A camera whose next frame is this many periods overdue (since its
   // newest arrived) is left out of the arena frame the others make
-  // (LateCameras): over one period plus the jitter of arrivals, so that
+  // (match_frames' late_camera_ns): over one period plus the jitter of arrivals, so that
   // a camera on time is never left out; well under stale_periods, so
   // that a stall of a few frames costs only that camera's tiles.
   double late_camera_periods = 1.5;
@@ -76,22 +76,17 @@ MatchTiming match_timing(const std::vector<double>& measured_period_s,
 // does, real cameras do when a trigger comes during their readout; a
 // simulator or camera stalled for a few frames) would hold back every
 // other camera's frames until it is stale: every robot lost for those
-// instants where only its own need be. With `enabled`, when no arena frame
-// can be made of every fresh camera, a camera whose newest frame is older
-// than the newest camera's by more than the tolerance and arrived
-// `late_ns` ago or more (MatchTiming::late_camera_ns) is left out (black
-// tile) and the others make the arena frame.
-struct LateCameras {
-  bool enabled = false;
-  int64_t late_ns = 0;
-};
-
+// instants where only its own need be. With late_camera_ns > 0
+// (MatchTiming's), when no arena frame can be made of every fresh camera,
+// a camera whose newest frame is older than the newest camera's by more
+// than the tolerance and arrived late_camera_ns ago or more is left out
+// (black tile) and the others make the arena frame.
 // retry_at_steady_ns (if given) is set to when a late camera will be left
 // out, 0 when none is waited for: the caller wakes then, as no frame
 // arrival will wake it.
 std::optional<Match> match_frames(const std::vector<std::vector<Candidate>>& per_camera,
                                   uint64_t tolerance_ns, const std::vector<uint64_t>& last_used_ns,
-                                  int64_t now_steady_ns, int64_t stale_ns, const LateCameras& late = {},
+                                  int64_t now_steady_ns, int64_t stale_ns, int64_t late_camera_ns = 0,
                                   int64_t* retry_at_steady_ns = nullptr);
 
 }  // namespace mrt::live

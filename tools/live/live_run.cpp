@@ -345,11 +345,8 @@ class ArenaMatcher {
     stats.period_ms = timing.period_s * 1e3;
     // A camera that missed a frame (a trigger let pass, a stall) is left
     // out of the arena frame the others make once its next frame is late.
-    LateCameras late;
-    late.enabled = timing.late_camera_ns > 0;
-    late.late_ns = timing.late_camera_ns;
-    auto match = match_frames(lists, timing.tolerance_ns, accounting.last_used, now, timing.stale_ns, late,
-                              &retry_at_);
+    auto match = match_frames(lists, timing.tolerance_ns, accounting.last_used, now, timing.stale_ns,
+                              timing.late_camera_ns, &retry_at_);
     if (match) return match;
     // Every camera lost: black frames at the cameras' rate, 10 a second
     // when it is unknown.
