@@ -17,7 +17,6 @@ struct mrt_filter {
   explicit mrt_filter(const mrt::track::FilterConfig &config) : table(config) {}
   mrt::track::TrackTable table;
   std::vector<mrt::track::Measurement> frame;  // reused from call to call
-  std::vector<mrt_pose> poses;                 // the caller's poses in this header's struct
   size_t pose_size = sizeof(mrt_pose), track_size = sizeof(mrt_track);  // the caller's strides
   bool has_update = false;
 };
@@ -113,14 +112,15 @@ std::string params_problem(const mrt_filter_params &p) {
   return {};
 }
 
-// An empty string, or what is wrong with poses[i].
+// Whether a pose is one the filter takes (pose_problem says why not).
+bool pose_good(const mrt_pose &pose) {
+  return std::abs(pose.x) <= kMaxCoordinate && std::abs(pose.y) <= kMaxCoordinate && !std::isinf(pose.heading) &&
+         pose.id >= MRT_ID_UNKNOWN && pose.id <= 127 && pose.confidence >= 0 && pose.confidence <= 1 &&
+         (enum_value(pose.color) == MRT_COLOR_RED || enum_value(pose.color) == MRT_COLOR_BLUE);
+}
+
+// What is wrong with poses[i], a pose that is not pose_good.
 std::string pose_problem(const mrt_pose &pose, size_t i) {
-  // The message is made only for a bad pose: a frame of good ones costs no allocation.
-  const bool good = std::abs(pose.x) <= kMaxCoordinate && std::abs(pose.y) <= kMaxCoordinate &&
-                    !std::isinf(pose.heading) &&
-                    pose.id >= MRT_ID_UNKNOWN && pose.id <= 127 && pose.confidence >= 0 && pose.confidence <= 1 &&
-                    (enum_value(pose.color) == MRT_COLOR_RED || enum_value(pose.color) == MRT_COLOR_BLUE);
-  if (good) return {};
   const std::string at = "poses[" + std::to_string(i) + "].";
   if (!(std::abs(pose.x) <= kMaxCoordinate)) return at + "x is " + std::to_string(pose.x) + ", must be finite, |x| <= 1e7";
   if (!(std::abs(pose.y) <= kMaxCoordinate)) return at + "y is " + std::to_string(pose.y) + ", must be finite, |y| <= 1e7";
@@ -129,9 +129,8 @@ std::string pose_problem(const mrt_pose &pose, size_t i) {
     return at + "id is " + std::to_string(pose.id) + ", must be -1 (unknown) .. 127";
   if (!(pose.confidence >= 0 && pose.confidence <= 1))
     return at + "confidence is " + std::to_string(pose.confidence) + ", must be in 0 .. 1";
-  if (const int color = enum_value(pose.color); color != MRT_COLOR_RED && color != MRT_COLOR_BLUE)
-    return at + "color is " + std::to_string(color) + ", not an mrt_color";
-  return {};
+  const int color = enum_value(pose.color);
+  return at + "color is " + std::to_string(color) + ", not an mrt_color";
 }
 
 mrt_track track_out(const mrt::track::TrackTable &table, const mrt::track::Track &t) {
@@ -202,18 +201,19 @@ mrt_status mrt_filter_update(mrt_filter *filter, const mrt_pose *poses, size_t c
       return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: timestamp_s " + std::to_string(timestamp_s) +
                                               " is not after the last update's " +
                                               std::to_string(filter->table.time_s()));
-    // The caller's poses, pose_size bytes apart (its header's mrt_pose).
+    // The caller's poses, pose_size bytes apart (its header's mrt_pose), each
+    // checked and converted in one pass; the table changes only after all
+    // of them passed.
     const size_t stride = filter->pose_size, taken = std::min(stride, sizeof(mrt_pose));
-    filter->poses.assign(count, mrt_pose{});
-    for (size_t i = 0; i < count; ++i)
-      std::memcpy(&filter->poses[i], reinterpret_cast<const unsigned char *>(poses) + i * stride, taken);
-    for (size_t i = 0; i < count; ++i) {
-      const std::string problem = pose_problem(filter->poses[i], i);
-      if (!problem.empty()) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: " + problem);
-    }
+    const auto *bytes = reinterpret_cast<const unsigned char *>(poses);
     filter->frame.resize(count);
     for (size_t i = 0; i < count; ++i) {
-      const mrt_pose &p = filter->poses[i];
+      mrt_pose p{};
+      if (taken == sizeof p)
+        std::memcpy(&p, bytes + i * stride, sizeof p);  // a constant size: no library call
+      else
+        std::memcpy(&p, bytes + i * stride, taken);  // an older header's shorter struct
+      if (!pose_good(p)) return mrt::fail(MRT_INVALID_VALUE, "mrt_filter_update: " + pose_problem(p, i));
       filter->frame[i] = mrt::track::Measurement{p.x, p.y, p.heading, p.id, enum_value(p.color) == MRT_COLOR_BLUE ? 1 : 0,
                                                   p.confidence};
     }
@@ -235,7 +235,11 @@ mrt_status mrt_filter_tracks(const mrt_filter *filter, mrt_track *out, size_t ca
     const size_t stride = filter->track_size, written = std::min(stride, sizeof(mrt_track));
     for (size_t i = 0; i < n && i < capacity; ++i) {
       const mrt_track t = track_out(filter->table, tracks[i]);
-      std::memcpy(reinterpret_cast<unsigned char *>(out) + i * stride, &t, written);
+      unsigned char *to = reinterpret_cast<unsigned char *>(out) + i * stride;
+      if (written == sizeof t)
+        std::memcpy(to, &t, sizeof t);  // a constant size: no library call
+      else
+        std::memcpy(to, &t, written);  // an older header's shorter struct
     }
     if (capacity < n)
       return mrt::fail(MRT_CAPACITY_TOO_SMALL, "mrt_filter_tracks: the array holds " + std::to_string(capacity) +

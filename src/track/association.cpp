@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 
 #include "track/filter_config.hpp"
 
@@ -21,9 +22,31 @@ uint32_t Association::root(uint32_t node) {
 }
 
 void Association::assign(uint32_t tracks, uint32_t poses, std::vector<GatedPair> &pairs,
-                         std::vector<int> &pose_of_track, std::vector<int> &track_of_pose) {
+                         const std::function<double(uint32_t)> &track_cost, std::vector<int> &pose_of_track,
+                         std::vector<int> &track_of_pose) {
   pose_of_track.assign(tracks, -1);
   track_of_pose.assign(poses, -1);
+  // The usual pair: its track gates no other pose and its pose no other
+  // track, so it is a group of its own and taken as it is; only the rest
+  // (touching, crossing or coasting robots) go through the groups below.
+  pairs_of_track_.assign(tracks, 0);
+  pairs_of_pose_.assign(poses, 0);
+  for (const GatedPair &p : pairs) {
+    ++pairs_of_track_[p.track];
+    ++pairs_of_pose_[p.pose];
+  }
+  size_t competing = 0;
+  for (const GatedPair &p : pairs) {
+    if (pairs_of_track_[p.track] == 1 && pairs_of_pose_[p.pose] == 1) {
+      pose_of_track[p.track] = int(p.pose);
+      track_of_pose[p.pose] = int(p.track);
+    } else {
+      pairs[competing++] = p;
+    }
+  }
+  pairs.resize(competing);
+  if (pairs.empty()) return;
+  for (GatedPair &p : pairs) p.cost = std::min(p.cost + track_cost(p.track), 0.5 * FilterConfig::kMissCost);
   // Nodes: tracks 0 .. tracks-1, then poses.
   parent_.resize(size_t(tracks) + poses);
   for (uint32_t i = 0; i < tracks + poses; ++i) parent_[i] = i;
@@ -51,11 +74,6 @@ void Association::assign(uint32_t tracks, uint32_t poses, std::vector<GatedPair>
 
 void Association::solve_group(const GatedPair *begin, const GatedPair *end, std::vector<int> &pose_of_track,
                               std::vector<int> &track_of_pose) {
-  if (end - begin == 1) {  // one track, one pose: nothing competes
-    pose_of_track[begin->track] = int(begin->pose);
-    track_of_pose[begin->pose] = int(begin->track);
-    return;
-  }
   group_tracks_.clear();
   group_poses_.clear();
   for (const GatedPair *p = begin; p != end; ++p) {

@@ -35,16 +35,25 @@ struct CvAxis {
     p_vr = 0;
     p_rr = rate_var;
   }
-  // Moves the state dt seconds on, adding the discrete white-noise
-  // acceleration of RMS accel_rms (its variance over dt).
-  void predict(double dt, double accel_rms) {
-    value += rate * dt;
-    // P = F P F' + Q, F = [1 dt; 0 1], Q = a^2 [dt^4/4 dt^3/2; dt^3/2 dt^2].
-    const double q = accel_rms * accel_rms;
-    const double dt2 = dt * dt;
-    p_vv += 2 * dt * p_vr + dt2 * p_rr + q * dt2 * dt2 / 4;
-    p_vr += dt * p_rr + q * dt2 * dt / 2;
-    p_rr += q * dt2;
+  // One step of dt seconds under white-noise acceleration of RMS accel_rms:
+  // the same for every track of a frame, so the table makes it once.
+  struct Step {
+    double dt, dt2;
+    // Q = a^2 [dt^4/4 dt^3/2; dt^3/2 dt^2], the noise the step adds.
+    double q_vv, q_vr, q_rr;
+    Step(double dt_s, double accel_rms) : dt(dt_s), dt2(dt_s * dt_s) {
+      const double q = accel_rms * accel_rms;
+      q_vv = q * dt2 * dt2 / 4;
+      q_vr = q * dt2 * dt / 2;
+      q_rr = q * dt2;
+    }
+  };
+  // Moves the state one step on: P = F P F' + Q, F = [1 dt; 0 1].
+  void predict(const Step &step) {
+    value += rate * step.dt;
+    p_vv += 2 * step.dt * p_vr + step.dt2 * p_rr + step.q_vv;
+    p_vr += step.dt * p_rr + step.q_vr;
+    p_rr += step.q_rr;
   }
   // The innovation variance of a measurement with variance meas_var.
   double innovation_var(double meas_var) const { return p_vv + meas_var; }

@@ -30,6 +30,15 @@ int IdVote::runner_up(int except, double min_support, double &support_out) const
 
 void IdVote::add(int id, double confidence, const IdVoteRules &rules) {
   if (id == kUnknown) return;
+  // The usual read, the held ID again: it gains support, and no challenger
+  // gains, so the election below could not change the held ID.
+  if (id == held_) {
+    for (Entry &e : entries_)
+      if (e.id == id) {
+        e.support += confidence;
+        return;
+      }
+  }
   Entry *slot = nullptr;
   for (Entry &e : entries_)
     if (e.id == id) slot = &e;

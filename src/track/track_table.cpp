@@ -16,10 +16,12 @@ double TrackTable::visibility(const Track &t) const {
 
 void TrackTable::predict_all(double dt) {
   const double keep = IdVote::keep_over(dt, id_rules_);
+  const CvAxis::Step position_step(dt, config_.acceleration_noise);
+  const CvAxis::Step heading_step(dt, config_.angular_acceleration_noise);
   for (Track &t : tracks_) {
-    t.x.predict(dt, config_.acceleration_noise);
-    t.y.predict(dt, config_.acceleration_noise);
-    if (t.has_heading) t.heading.predict(dt, config_.angular_acceleration_noise);
+    t.x.predict(position_step);
+    t.y.predict(position_step);
+    if (t.has_heading) t.heading.predict(heading_step);
     t.vote.decay(keep);
   }
 }
@@ -36,12 +38,20 @@ void TrackTable::end_expired() {
 // speed's step), plus gate_sigmas of the prediction's and the
 // pose's noise (a track of one pose has a rate variance of
 // (max_speed / gate_sigmas)^2, so its gate holds the largest speed's step).
-// Its cost is the pair's negative log-likelihood, plus the ID mismatch.
+// Its cost is the pair's squared Mahalanobis distance, plus the ID
+// mismatch; with the track's log determinant (update()) it is the pair's
+// negative log-likelihood.
 void TrackTable::gate(const std::vector<Measurement> &frame) {
   pairs_.clear();
+  // The poses by x, with what the gate reads of them side by side: the
+  // search and the scan below read one array in order. (A hashed grid of
+  // cells twice the median reach read 3 poses a track instead of 12 on
+  // bench_filter's world, whose parked robots share columns, but its
+  // build and cell lookups cost more: 140 k instructions a frame against
+  // 119 k at 256 robots.)
   by_x_.resize(frame.size());
-  for (uint32_t i = 0; i < frame.size(); ++i) by_x_[i] = i;
-  std::sort(by_x_.begin(), by_x_.end(), [&](uint32_t a, uint32_t b) { return frame[a].x < frame[b].x; });
+  for (uint32_t i = 0; i < frame.size(); ++i) by_x_[i] = GatePose{frame[i].x, frame[i].y, i, frame[i].color, frame[i].id};
+  std::sort(by_x_.begin(), by_x_.end(), [](const GatePose &a, const GatePose &b) { return a.x < b.x; });
   const double meas_var = config_.position_noise * config_.position_noise;
   for (uint32_t ti = 0; ti < tracks_.size(); ++ti) {
     const Track &t = tracks_[ti];
@@ -54,18 +64,16 @@ void TrackTable::gate(const std::vector<Measurement> &frame) {
                                    (std::sqrt(t.x.rate * t.x.rate + t.y.rate * t.y.rate) + config_.max_speed) * unseen);
     const double reach = swerve + config_.gate_sigmas * std::sqrt(spread);
     const double sx = t.x.innovation_var(meas_var), sy = t.y.innovation_var(meas_var);
-    const double log_det = std::log(sx * sy);
     const int held = t.vote.held();
-    auto first = std::lower_bound(by_x_.begin(), by_x_.end(), t.x.value - reach,
-                                  [&](uint32_t i, double x) { return frame[i].x < x; });
-    for (auto it = first; it != by_x_.end() && frame[*it].x <= t.x.value + reach; ++it) {
-      const Measurement &m = frame[*it];
-      if (m.color != t.color) continue;  // a ring's colour is the robot's
-      const double dx = m.x - t.x.value, dy = m.y - t.y.value;
+    auto it = std::lower_bound(by_x_.begin(), by_x_.end(), t.x.value - reach,
+                               [](const GatePose &p, double x) { return p.x < x; });
+    for (; it != by_x_.end() && it->x <= t.x.value + reach; ++it) {
+      if (it->color != t.color) continue;  // a ring's colour is the robot's
+      const double dx = it->x - t.x.value, dy = it->y - t.y.value;
       if (dx * dx + dy * dy > reach * reach) continue;
-      double cost = dx * dx / sx + dy * dy / sy + log_det;
-      if (m.id != IdVote::kUnknown && held != IdVote::kUnknown && m.id != held) cost += config_.id_mismatch_cost;
-      pairs_.push_back(GatedPair{ti, *it, std::min(cost, 0.5 * FilterConfig::kMissCost)});
+      double cost = dx * dx / sx + dy * dy / sy;
+      if (it->id != IdVote::kUnknown && held != IdVote::kUnknown && it->id != held) cost += config_.id_mismatch_cost;
+      pairs_.push_back(GatedPair{ti, it->index, cost});
     }
   }
 }
@@ -160,58 +168,60 @@ void TrackTable::start_track(const Measurement &m) {
   tracks_.push_back(t);
 }
 
-// An ID held by two tracks goes to the better supported one; the other
-// reports its next best ID if no one holds that, else none.
+// An ID held by two tracks goes to the better supported one (the first in
+// the table on a tie); the other reports its next best ID if no one holds
+// that, else none. Losers take their next best IDs strongest first. At 256
+// robots the marker's 128 IDs have two holders each, so this runs every
+// frame: one pass picks each ID's holder, and only the losers that have a
+// next best ID are sorted (a sort of all tracks by support took 12 % of
+// the filter's instructions).
 void TrackTable::settle_ids() {
   constexpr int kIds = 128;  // 0..63 red, 64..127 blue
   std::array<int, kIds> owner;
+  std::array<double, kIds> owner_support;
   owner.fill(-1);
-  for (Track &t : tracks_) {
+  bool conflict = false;
+  for (uint32_t i = 0; i < tracks_.size(); ++i) {
+    Track &t = tracks_[i];
     t.reported_id = IdVote::kUnknown;
     t.reported_support = 0;
-  }
-  // The usual frame: no two tracks hold one ID. Then every track reports
-  // the ID it holds, in any order, and no track is left to take a runner-up
-  // (the sort below, 12 % of the filter's instructions at 256 robots, only
-  // orders conflicts).
-  bool conflict = false;
-  for (uint32_t i = 0; i < tracks_.size() && !conflict; ++i) {
-    const int held = tracks_[i].vote.held();
-    if (held == IdVote::kUnknown || held >= kIds) continue;
-    conflict = owner[size_t(held)] >= 0;
-    owner[size_t(held)] = int(i);
-  }
-  if (!conflict) {
-    for (Track &t : tracks_) {
-      const int held = t.vote.held();
-      if (held == IdVote::kUnknown || held >= kIds) continue;
-      t.reported_id = held;
-      t.reported_support = t.vote.support(held);
-    }
-    return;
-  }
-  owner.fill(-1);
-  // Tracks by their held ID's support, strongest first (ties by table order).
-  id_order_.resize(tracks_.size());
-  for (uint32_t i = 0; i < tracks_.size(); ++i) id_order_[i] = {-tracks_[i].vote.support(tracks_[i].vote.held()), i};
-  std::sort(id_order_.begin(), id_order_.end());
-  for (const auto &[minus_support, i] : id_order_) {
-    Track &t = tracks_[i];
     const int held = t.vote.held();
-    if (held == IdVote::kUnknown || held >= kIds || owner[size_t(held)] >= 0) continue;
-    owner[size_t(held)] = int(i);
-    t.reported_id = held;
-    t.reported_support = t.vote.support(held);
+    if (held == IdVote::kUnknown || held >= kIds) continue;
+    const double support = t.vote.support(held);
+    int &o = owner[size_t(held)];
+    if (o >= 0) {
+      conflict = true;
+      if (!(support > owner_support[size_t(held)])) continue;
+    }
+    o = int(i);
+    owner_support[size_t(held)] = support;
   }
-  for (const auto &[minus_support, i] : id_order_) {
-    Track &t = tracks_[i];
-    if (t.vote.held() == IdVote::kUnknown || t.reported_id != IdVote::kUnknown) continue;
+  for (int id = 0; id < kIds; ++id)
+    if (owner[size_t(id)] >= 0) {
+      Track &t = tracks_[size_t(owner[size_t(id)])];
+      t.reported_id = id;
+      t.reported_support = owner_support[size_t(id)];
+    }
+  if (!conflict) return;
+  runner_ups_.clear();
+  for (uint32_t i = 0; i < tracks_.size(); ++i) {
+    const Track &t = tracks_[i];
+    const int held = t.vote.held();
+    if (held == IdVote::kUnknown || held >= kIds || owner[size_t(held)] == int(i)) continue;
     double support = 0;
-    const int other = t.vote.runner_up(t.vote.held(), config_.id_min_support, support);
-    if (other == IdVote::kUnknown || other >= kIds || owner[size_t(other)] >= 0) continue;
-    owner[size_t(other)] = int(i);
-    t.reported_id = other;
-    t.reported_support = support;
+    const int other = t.vote.runner_up(held, config_.id_min_support, support);
+    if (other == IdVote::kUnknown || other >= kIds) continue;
+    runner_ups_.push_back(RunnerUp{-t.vote.support(held), i, other, support});
+  }
+  std::sort(runner_ups_.begin(), runner_ups_.end(), [](const RunnerUp &a, const RunnerUp &b) {
+    return a.minus_held_support != b.minus_held_support ? a.minus_held_support < b.minus_held_support
+                                                        : a.track < b.track;
+  });
+  for (const RunnerUp &r : runner_ups_) {
+    if (owner[size_t(r.id)] >= 0) continue;
+    owner[size_t(r.id)] = int(r.track);
+    tracks_[r.track].reported_id = r.id;
+    tracks_[r.track].reported_support = r.support;
   }
 }
 
@@ -222,7 +232,17 @@ void TrackTable::update(const std::vector<Measurement> &frame, double time_s) {
   if (dt > 0) predict_all(dt);
   end_expired();
   gate(frame);
-  association_.assign(uint32_t(tracks_.size()), uint32_t(frame.size()), pairs_, pose_of_track_, track_of_pose_);
+  // A pair's cost is its negative log-likelihood; the log determinant of
+  // its track's innovation covariance is the part all of the track's pairs
+  // share, made only for tracks whose pairs compete (a log per track and
+  // frame was 4 % of the filter's instructions).
+  const double meas_var = config_.position_noise * config_.position_noise;
+  const auto log_det = [&](uint32_t ti) {
+    const Track &t = tracks_[ti];
+    return std::log(t.x.innovation_var(meas_var) * t.y.innovation_var(meas_var));
+  };
+  association_.assign(uint32_t(tracks_.size()), uint32_t(frame.size()), pairs_, log_det, pose_of_track_,
+                      track_of_pose_);
   for (size_t ti = 0; ti < tracks_.size(); ++ti)
     if (pose_of_track_[ti] >= 0) take(tracks_[ti], frame[size_t(pose_of_track_[ti])]);
   if (config_.reacquire_by_id) reacquire(frame);

@@ -11,17 +11,9 @@
 #include "track/cv_kalman.hpp"
 #include "track/filter_config.hpp"
 #include "track/id_vote.hpp"
+#include "track/measurement.hpp"
 
 namespace mrt::track {
-
-// One frame's pose, as the filter needs it.
-struct Measurement {
-  double x, y;
-  double heading;  // NaN: none (position only)
-  int id;          // -1: unknown
-  int color;
-  double confidence;
-};
 
 struct Track {
   uint32_t number = 0;
@@ -74,10 +66,24 @@ class TrackTable {
   double now_s_ = 0;
   bool started_ = false;
   // Scratch, kept from frame to frame so a steady state does not allocate.
-  std::vector<uint32_t> by_x_;
+  // A pose as the gate reads it (gate()).
+  struct GatePose {
+    double x, y;
+    uint32_t index;  // in the frame
+    int color, id;
+  };
+  std::vector<GatePose> by_x_;
   std::vector<GatedPair> pairs_;
   std::vector<int> pose_of_track_, track_of_pose_;
-  std::vector<std::pair<double, uint32_t>> id_order_;
+  // A track that lost its held ID to a better supported one, and the ID it
+  // would report instead (settle_ids()).
+  struct RunnerUp {
+    double minus_held_support;  // the order: strongest first
+    uint32_t track;
+    int id;
+    double support;
+  };
+  std::vector<RunnerUp> runner_ups_;
   std::vector<int> track_of_id_;
   Association association_;
 };

@@ -5,12 +5,16 @@
 //
 //   bench_filter [FRAMES [TILES_X TILES_Y]]   (default 1000 2 2)
 //
-// Prints one JSON line: robots, frames, mean / median / p99 ms per frame.
+// Prints one JSON line: robots, frames, mean / median / p99 ms per frame,
+// and a digest of every frame's tracks (FNV-1a of the mrt_track bytes,
+// outside the timed part): a speed-up that leaves it unchanged changes no
+// output of the filter.
 // Under callgrind (valgrind --tool=callgrind bench_filter 100) it gives
 // instruction counts that do not drift with the machine's load.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -47,6 +51,7 @@ int main(int argc, char **argv) {
   // bench for whole scheduler slices (4 ms), which CPU time leaves out.
   std::vector<double> ms, cpu_ms;
   size_t last_count = 0;
+  uint64_t digest = 1469598103934665603ull;
   auto thread_ms = [] {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -62,6 +67,8 @@ int main(int argc, char **argv) {
     }
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     cpu_ms.push_back(thread_ms() - c0);
+    const auto *bytes = reinterpret_cast<const unsigned char *>(tracks.data());
+    for (size_t b = 0; b < last_count * sizeof(mrt_track); ++b) digest = (digest ^ bytes[b]) * 1099511628211ull;
   }
   mrt_filter_destroy(filter);
   if (std::getenv("BENCH_FILTER_SLOW"))
@@ -78,8 +85,9 @@ int main(int argc, char **argv) {
   };
   std::printf("{\"robots\": %d, \"frames\": %d, \"tracks_at_end\": %zu, \"filter_ms_mean\": %.4f, "
               "\"filter_ms_median\": %.4f, \"filter_ms_p99\": %.4f, \"filter_cpu_ms_mean\": %.4f, "
-              "\"filter_cpu_ms_median\": %.4f, \"filter_cpu_ms_p99\": %.4f, \"filter_cpu_ms_max\": %.4f}\n",
+              "\"filter_cpu_ms_median\": %.4f, \"filter_cpu_ms_p99\": %.4f, \"filter_cpu_ms_max\": %.4f, "
+              "\"tracks_digest\": \"%016llx\"}\n",
               world.robots(), frames, last_count, mean(ms), at(ms, 0.5), at(ms, 0.99), mean(cpu_ms),
-              at(cpu_ms, 0.5), at(cpu_ms, 0.99), at(cpu_ms, 1.0));
+              at(cpu_ms, 0.5), at(cpu_ms, 0.99), at(cpu_ms, 1.0), static_cast<unsigned long long>(digest));
   return 0;
 }

@@ -231,6 +231,39 @@ TEST_CASE("IDs: a misread or an unknown read never moves a track's ID; two track
   CHECK(t[1].id == MRT_ID_UNKNOWN);
 }
 
+TEST_CASE("an ID held by several tracks: the best supported keeps it, the others take their next best IDs strongest first") {
+  // Three robots far apart. A reads 5 throughout. B reads 9 twice, then 5:
+  // it comes to hold 5 with 9 as its next best. C does the same later, so
+  // it holds 5 and 9 with less support than B. A keeps 5 (most support), B
+  // gets 9 (free, and B ranks before C), C gets nothing (9 is B's now).
+  Filter filter;
+  for (int f = 0; f < 12; ++f) {
+    const int b = f < 2 ? 9 : 5, c = f < 5 ? MRT_ID_UNKNOWN : f < 7 ? 9 : 5;
+    const mrt_pose frame[3] = {pose_at(100, 100, 5), pose_at(600, 600, b), pose_at(1100, 1100, c)};
+    REQUIRE(mrt_filter_update(filter.f, frame, 3, f / 30.0) == MRT_SUCCESS);
+  }
+  std::vector<mrt_track> t = filter.tracks();
+  REQUIRE(t.size() == 3);
+  CHECK(t[0].id == 5);
+  CHECK(t[1].id == 9);
+  CHECK(t[2].id == MRT_ID_UNKNOWN);
+  CHECK(t[0].id_support > t[1].id_support);
+
+  // A tie (two robots read alike from the first frame) goes to the track
+  // made first, every frame.
+  Filter tie;
+  for (int f = 0; f < 6; ++f) {
+    const mrt_pose frame[2] = {pose_at(100, 100, 4), pose_at(600, 600, 4)};
+    REQUIRE(mrt_filter_update(tie.f, frame, 2, f / 30.0) == MRT_SUCCESS);
+    t = tie.tracks();
+    REQUIRE(t.size() == 2);
+    INFO("frame " << f);
+    CHECK(t[0].track < t[1].track);
+    CHECK(t[0].id == 4);
+    CHECK(t[1].id == MRT_ID_UNKNOWN);
+  }
+}
+
 TEST_CASE("a robot reversed by a wall within one frame keeps its track and ID") {
   // 340 px/s down to a wall at y = 500, back up at the same speed, the wall
   // hit just after a frame: the next pose is 18 px off the
