@@ -13,26 +13,75 @@ jobs="$(nproc)"
 # shellcheck source=sanitizer-builds.sh
 source scripts/sanitizer-builds.sh
 
+# The live tests of the normal build (scripts/run-tests.sh builds it first)
+# with mrt-live from a sanitizer build: camera channels, the session loop
+# that matches, tracks and writes, libmrt's decode threads, the publisher.
+# The test program itself, which runs the aravis simulators, stays
+# uninstrumented: that is aravis and GLib, not ours. mrt-live runs as a
+# child of the test with its stderr captured, so the sanitizer writes its
+# reports to files in BUILD/live-reports (the caller's *SAN_OPTIONS
+# log_path), and any report fails the run.
+#   run_live_tests BUILD NAME CATCH_FILTER
+run_live_tests() {
+  local build="$1" name="$2" filter="$3"
+  if ! has_target "$build" mrt-live; then
+    echo "== $name: mrt-live not built (aravis missing), live run skipped"
+    # In CI every suite is required.
+    if [ "${MRT_REQUIRE_ALL:-0}" = 1 ]; then
+      echo "run-sanitizers: mrt-live is required (MRT_REQUIRE_ALL=1) but aravis is missing" >&2
+      exit 1
+    fi
+    return 0
+  fi
+  [ -x build/tests/live/test_live_cameras ] || ninja -C build -j"$jobs" tests/live/test_live_cameras \
+    tools/replay/mrt-replay
+  echo "== $name: mrt-live in the live tests"
+  local live_env=(MRT_TESTDATA="$(cd .. && pwd)/shared/testdata"
+                  MRT_LIVE_BIN="$PWD/$build/tools/live/mrt-live"
+                  MRT_REPLAY_BIN="$PWD/build/tools/replay/mrt-replay"
+                  MRT_SSL_PROTO="$PWD/tools/publish/ssl_vision.proto"
+                  POCL_CACHE_DIR="$PWD/build/pocl-cache")
+  if command -v protoc >/dev/null; then live_env+=(MRT_PROTOC="$(command -v protoc)"); fi
+  local rc=0
+  env "${live_env[@]}" build/tests/live/test_live_cameras "$filter" || rc=$?
+  if ls "$build"/live-reports/* >/dev/null 2>&1; then
+    cat "$build"/live-reports/*
+    echo "$name reported in mrt-live (above)" >&2
+    exit 1
+  fi
+  [ "$rc" = 0 ] || { echo "live tests failed with mrt-live under $name" >&2; exit 1; }
+}
+
 if [ "$what" = all ] || [ "$what" = asan ]; then
   setup_asan_build
-  # Every host-side suite but the live cameras' (real time, and aravis's
-  # simulators in the test program itself; TSan runs mrt-live in them below),
-  # the checks of installed files (libmrt-deps, docs-marker) and the
-  # robustness sweep: it runs mrt-render and mrt-replay, which replay-cli,
-  # render and hardening-cli run here, over many imperfections (33 s under
-  # ASan, which CI's 30 minutes could not spare; the normal run sweeps them).
-  # Also left out: live-units, publish-options and publish. They pass under
-  # ASan + UBSan with leak detection (measured here), but the build with
-  # aravis and protobuf-c they need adds to a CI run that is already near
-  # its 30 minutes on a slow hour here (1352 s and 1506 s for one tree, an
-  # hour apart; 1450 s with them): back once a side-by-side run says what
-  # they cost. The normal run and TSan's cover them.
+  # Every host-side suite but three. The checks of installed files
+  # (libmrt-deps, docs-marker: Python reading files). The robustness sweep:
+  # it runs mrt-render and mrt-replay, which replay-cli, render and
+  # hardening-cli run here, over many imperfections (33 s under ASan, which
+  # CI's 30 minutes could not spare; the normal run sweeps them). And the
+  # live cameras' session (mrt-live under ASan in the live tests, as TSan
+  # runs it below): it passes its memory checks, but the ASan-slowed
+  # mrt-live misses the suite's real-time margins on this 2-core machine
+  # (two runs of three failed here: a camera late in 13 lines of 120
+  # against the 12 allowed, a round of software triggers left out), which
+  # CI cannot afford as flakes; its units (live-units) and the publishing
+  # suites run here, mrt-live's threads under TSan.
   tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
          render-sequence-decode render-seq-small replay-cli replay-rig4-field track track-seq16 track-rendered
          rig-file field-mapping rig-scene calibrate-options calibrate-cli kernels stream programs clc-options bench-options
          robustness-tool
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter
          fuzz-corpus-png fuzz-corpus-video fuzz-corpus-track)
+  # mrt-live's units and the publishing suites, where the build has them
+  # (aravis, protobuf-c and protoc found; in CI they must be).
+  for t in live-units publish-options publish; do
+    if has_test build-asan "$t"; then
+      tests+=("$t")
+    elif [ "${MRT_REQUIRE_ALL:-0}" = 1 ]; then
+      echo "run-sanitizers: suite $t is required (MRT_REQUIRE_ALL=1) but build-asan has none" >&2
+      exit 1
+    fi
+  done
   mapfile -t targets < <(targets_of_tests build-asan "${tests[@]}")
   ninja -C build-asan -j"$jobs" "${targets[@]}"
   seed_kernel_caches build-asan
@@ -52,16 +101,12 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   # would drown the report, and the decode is where our threads are.
   # The same build holds mrt-live (aravis and publishing on) for the live run
   # below.
-  live_features=(-Daravis=auto -Dpublish=auto)
-  [ "${MRT_REQUIRE_ALL:-0}" = 1 ] && live_features=(-Daravis=enabled -Dpublish=enabled)
-  [ -d build-tsan ] || meson setup build-tsan "${sanitizer_setup_opts[@]}" "${live_features[@]}" \
+  [ -d build-tsan ] || meson setup build-tsan "${sanitizer_setup_opts[@]}" "${sanitizer_live_features[@]}" \
     -Db_sanitize=thread
-  live_targets=()
-  if meson introspect build-tsan --targets | grep -q '"name": "mrt-live"'; then
-    live_targets=(tools/live/mrt-live)
-  fi
+  live_target=()
+  if has_target build-tsan mrt-live; then live_target=(tools/live/mrt-live); fi
   mapfile -t targets < <(targets_of_tests build-tsan decode-threads tracker-threads)
-  ninja -C build-tsan -j"$jobs" "${targets[@]}" "${live_targets[@]}"
+  ninja -C build-tsan -j"$jobs" "${targets[@]}" "${live_target[@]}"
   seed_kernel_caches build-tsan
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   echo "== ThreadSanitizer"
@@ -73,50 +118,19 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   echo "== ThreadSanitizer: trackers on separate threads"
   meson test -C build-tsan --no-rebuild --print-errorlogs tracker-threads
 
-  # mrt-live's threads under TSan (camera channels, the session loop that
-  # matches, tracks and writes, libmrt's decode threads, the publisher):
-  # the live tests of the normal build (scripts/run-tests.sh builds it
-  # first) with mrt-live from build-tsan. The test program itself, which
-  # runs the aravis simulators, stays uninstrumented: that is aravis and
-  # GLib, not ours. Suppressions (tsan.supp) name only aravis, GLib and
-  # the OpenCL stack, each with its reason.
-  if [ "${#live_targets[@]}" -gt 0 ]; then
-    [ -x build/tests/live/test_live_cameras ] || ninja -C build -j"$jobs" tests/live/test_live_cameras \
-      tools/replay/mrt-replay
-    echo "== ThreadSanitizer: mrt-live in the live tests"
-    # Reports go to files (mrt-live runs as a child of the test, with its
-    # stderr captured), and any report fails the run.
-    rm -rf build-tsan/live-reports && mkdir -p build-tsan/live-reports
-    export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0:log_path=$PWD/build-tsan/live-reports/tsan"
-    export POCL_CACHE_DIR="$PWD/build/pocl-cache"
-    live_env=(MRT_TESTDATA="$(cd .. && pwd)/shared/testdata"
-              MRT_LIVE_BIN="$PWD/build-tsan/tools/live/mrt-live"
-              MRT_REPLAY_BIN="$PWD/build/tools/replay/mrt-replay"
-              MRT_SSL_PROTO="$PWD/tools/publish/ssl_vision.proto")
-    if command -v protoc >/dev/null; then live_env+=(MRT_PROTOC="$(command -v protoc)"); fi
-    rc=0
-    # Every live case but the lossy network's ([lossy]). Its accounting holds
-    # each frame mrt-live completes to one the simulator sent whole; once, in
-    # CI, under TSan, camera 1's first frame (its leader left out by the
-    # simulator) came through as complete, so completed was one over the
-    # frames sent whole (no pose came from it). That did not happen again in
-    # 9 runs here, 4 of them on a loaded machine, and aravis 0.8.26's stream
-    # code has no path that completes a frame without its leader; until it is
-    # understood, the normal build's run checks that accounting; the threads
-    # it uses in mrt-live run here in the other cases.
-    env "${live_env[@]}" build/tests/live/test_live_cameras "[live]~[lossy]" || rc=$?
-    if ls build-tsan/live-reports/tsan* >/dev/null 2>&1; then
-      cat build-tsan/live-reports/tsan*
-      echo "ThreadSanitizer reported in mrt-live (above)" >&2
-      exit 1
-    fi
-    [ "$rc" = 0 ] || { echo "live tests failed with mrt-live under ThreadSanitizer" >&2; exit 1; }
-  else
-    echo "== ThreadSanitizer: mrt-live not built (aravis missing), live run skipped"
-    # In CI every suite is required.
-    if [ "${MRT_REQUIRE_ALL:-0}" = 1 ]; then
-      echo "run-sanitizers: mrt-live is required (MRT_REQUIRE_ALL=1) but aravis is missing" >&2
-      exit 1
-    fi
-  fi
+  # mrt-live's threads under TSan in the live tests (run_live_tests above).
+  # Suppressions (tsan.supp) name only aravis, GLib and the OpenCL stack,
+  # each with its reason.
+  rm -rf build-tsan/live-reports && mkdir -p build-tsan/live-reports
+  export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0:log_path=$PWD/build-tsan/live-reports/tsan"
+  # Every live case but the lossy network's ([lossy]). Its accounting holds
+  # each frame mrt-live completes to one the simulator sent whole; once, in
+  # CI, under TSan, camera 1's first frame (its leader left out by the
+  # simulator) came through as complete, so completed was one over the
+  # frames sent whole (no pose came from it). That did not happen again in
+  # 9 runs here, 4 of them on a loaded machine, and aravis 0.8.26's stream
+  # code has no path that completes a frame without its leader; until it is
+  # understood, the normal build's run checks that accounting; the threads
+  # it uses in mrt-live run here in the other cases.
+  run_live_tests build-tsan ThreadSanitizer "[live]~[lossy]"
 fi

@@ -9,14 +9,20 @@
 sanitizer_setup_opts=(-Dbuildtype=custom -Doptimization=1 -Ddebug=false -Dc_args=-g1 -Dcpp_args=-g1
                       -Db_lundef=false)
 
-# ASan + UBSan (GCC), without the features the sanitized tests do not use.
+# mrt-live (aravis) and publishing (protobuf-c) in a sanitizer build: their
+# own suites and mrt-live in the live tests run there. In CI
+# (MRT_REQUIRE_ALL=1) they must be there; elsewhere where found.
+sanitizer_live_features=(-Daravis=auto -Dpublish=auto)
+[ "${MRT_REQUIRE_ALL:-0}" = 1 ] && sanitizer_live_features=(-Daravis=enabled -Dpublish=enabled)
+
+# ASan + UBSan (GCC).
 # GCC, not clang: measured here, a clang build of the same (with the fuzz
 # targets' coverage) compiled about as long and ran the sanitized tests at
 # half the speed (decode 61 s against 29 s). Not a unity build either
 # (-Dunity=on, 8 files a unit): 759 s of CPU against 714 s for the same
 # targets, the large units optimising slower than the files apart.
 setup_asan_build() {
-  [ -d build-asan ] || meson setup build-asan "${sanitizer_setup_opts[@]}" -Daravis=disabled -Dpublish=disabled \
+  [ -d build-asan ] || meson setup build-asan "${sanitizer_setup_opts[@]}" "${sanitizer_live_features[@]}" \
     -Db_sanitize=address,undefined
 }
 
@@ -29,6 +35,15 @@ setup_fuzz_build() {
     -Doptimization=0 -Dc_args="-g1 -fno-sanitize-recover=undefined" \
     -Dcpp_args="-g1 -fno-sanitize-recover=undefined" -Daravis=disabled -Dpublish=disabled \
     -Db_sanitize=address,undefined -Dfuzzing=true
+}
+
+# Whether a build has a target, or a test, of this name (mrt-live and its
+# suites only where aravis was found).
+has_target() {
+  meson introspect "$1" --targets | grep -q "\"name\": \"$2\""
+}
+has_test() {
+  meson introspect "$1" --tests | grep -q "\"name\": \"$2\""
 }
 
 # The kernel caches (PoCL's and mrt's program cache) seeded from the normal

@@ -39,7 +39,7 @@ if aravis.found()
 
   test_live_cameras = executable('test_live_cameras',
     files('test_live_main.cpp', 'test_live_cameras.cpp'),
-    dependencies : [test_support_dep, threads],
+    dependencies : [catch_dep, test_support_dep, threads],
   override_options : test_build_options)
   # Suite 'realtime': run alone, last (scripts/run-tests.sh).
   test('live-cameras', test_live_cameras, env : live_test_env, timeout : 300,

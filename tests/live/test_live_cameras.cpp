@@ -432,8 +432,12 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
   REQUIRE(rc == 0);
   const auto lines = json_lines(tmp / "poses.jsonl");
   REQUIRE(lines.size() >= 20);
+  // One 6 s session, then each of its checks below in turn: as SECTIONs,
+  // Catch would run the session again for each (4 x 8 s, in the normal,
+  // TSan and ASan runs alike).
 
-  SECTION("every camera delivered every frame and each arena frame is one moment") {
+  {
+    INFO("every camera delivered every frame and each arena frame is one moment");
     const auto cams = summary_of(err);
     REQUIRE(cams.size() == kCameras);
     for (const auto& [c, s] : cams) {
@@ -488,7 +492,8 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     CHECK(differing == 0);
   }
 
-  SECTION("--track: every line has tracks, timed by the capture clock in seconds") {
+  {
+    INFO("--track: every line has tracks, timed by the capture clock in seconds");
     // The fake cameras cycle through still scenes (robots jump between
     // them), so this checks the output and its clock, not the following:
     // tests/track does that on moving robots.
@@ -508,7 +513,8 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     CHECK(oldest < 10.0);
   }
 
-  SECTION("the recording replays to the same poses and tracks, with every frame's metadata") {
+  {
+    INFO("the recording replays to the same poses and tracks, with every frame's metadata");
     const std::string rec = tmp / "rec";
     Child replay({env_or_die("MRT_REPLAY_BIN"), "--quiet", "--bayer", "GRBG", "--track", "--tiles",
                   rec + "/cam0", rec + "/cam1", rec + "/cam2", rec + "/cam3", "--output",
@@ -534,28 +540,27 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
   }
 
   if (publish) {
-    SECTION("SSL-Vision packets decode with protoc to the printed poses") {
-      const auto& packets = sink.packets();
-      REQUIRE(packets.size() == lines.size());
-      const std::vector<size_t> picks = {0, packets.size() / 2, packets.size() - 1};
-      for (size_t i : picks) {
-        const SslFrame f = decode_with_protoc(packets[i], tmp / "pkt.bin");
-        const auto& line = lines.at(f.frame_number);
-        INFO("packet " << i << " frame " << f.frame_number);
-        REQUIRE(f.robots.size() == line["robots"].size());
-        CHECK(f.camera_id == 0);
-        CHECK(f.t_sent >= f.t_capture);
-        for (size_t r = 0; r < f.robots.size(); ++r) {
-          const auto& want = line["robots"][r];
-          const SslRobot& got = f.robots[r];
-          CHECK(got.team == "robots_yellow");
-          CHECK(got.robot_id == want["id"].get<int>());
-          CHECK(got.pixel_x == Approx(want["x"].get<double>()).margin(1e-3));
-          CHECK(got.pixel_y == Approx(want["y"].get<double>()).margin(1e-3));
-          CHECK(got.x == Approx((want["x"].get<double>() - kTile) * 2).margin(1e-2));
-          CHECK(got.y == Approx(-(want["y"].get<double>() - kTile) * 2).margin(1e-2));
-          CHECK(got.orientation == Approx(-want["heading"].get<double>()).margin(1e-3));
-        }
+    INFO("SSL-Vision packets decode with protoc to the printed poses");
+    const auto& packets = sink.packets();
+    REQUIRE(packets.size() == lines.size());
+    const std::vector<size_t> picks = {0, packets.size() / 2, packets.size() - 1};
+    for (size_t i : picks) {
+      const SslFrame f = decode_with_protoc(packets[i], tmp / "pkt.bin");
+      const auto& line = lines.at(f.frame_number);
+      INFO("packet " << i << " frame " << f.frame_number);
+      REQUIRE(f.robots.size() == line["robots"].size());
+      CHECK(f.camera_id == 0);
+      CHECK(f.t_sent >= f.t_capture);
+      for (size_t r = 0; r < f.robots.size(); ++r) {
+        const auto& want = line["robots"][r];
+        const SslRobot& got = f.robots[r];
+        CHECK(got.team == "robots_yellow");
+        CHECK(got.robot_id == want["id"].get<int>());
+        CHECK(got.pixel_x == Approx(want["x"].get<double>()).margin(1e-3));
+        CHECK(got.pixel_y == Approx(want["y"].get<double>()).margin(1e-3));
+        CHECK(got.x == Approx((want["x"].get<double>() - kTile) * 2).margin(1e-2));
+        CHECK(got.y == Approx(-(want["y"].get<double>() - kTile) * 2).margin(1e-2));
+        CHECK(got.orientation == Approx(-want["heading"].get<double>()).margin(1e-3));
       }
     }
   }
@@ -871,8 +876,12 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   }
   std::printf("software trigger: %ld arena frames with a camera's tile black (a round it let pass)\n", partial);
   // Whole rounds are whole arena frames: a camera is left out of a round
-  // only when its frame has not come 3/4 of a period after the first.
-  CHECK(static_cast<double>(arena_frames - partial + busy) >= 0.99 * static_cast<double>(whole_rounds));
+  // only when its frame has not come 3/4 of a period after the first. 99 %,
+  // and one round more (as for the unpaired frames below): 1 % of this
+  // run's ~50 rounds is half a round, and a host that takes a frame in late
+  // (once in a run with mrt-live under ASan) rightly leaves it out; the
+  // soak (tests/live/soak.sh) holds 1800 rounds to the 99 %.
+  CHECK(static_cast<double>(arena_frames - partial + busy) >= 0.99 * static_cast<double>(whole_rounds) - 1);
   // And a round some camera missed is not lost for the others: their frames
   // are in arena frames, not "with no frame of every other camera". Not
   // where the tracker falls behind the triggers (the ThreadSanitizer build:
