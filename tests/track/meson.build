@@ -6,7 +6,7 @@ track_support = static_library('track_support',
   override_options : test_build_options)
 track_support_dep = declare_dependency(link_with : track_support, dependencies : [mrt_dep])
 test_track = executable('test_track',
-  files('test_filter_synthetic.cpp', 'test_filter_api.cpp'),
+  files('test_filter_synthetic.cpp', 'test_filter_api.cpp', 'test_association.cpp'),
   dependencies : [catch_dep, track_support_dep, mrt_track_dep],
   override_options : test_build_options)
 test('track', test_track, env : test_env, timeout : 120, suite : 'track')
