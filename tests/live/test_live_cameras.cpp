@@ -40,25 +40,27 @@ const ArenaScenes& scenes() {
 }
 
 // Two JSON values equal but for numbers one or two units apart in their
-// last printed digit (3 decimals): the tracks of mrt-live and of
-// mrt-replay on its recording come from the same filter on the same poses
-// and times, but under ThreadSanitizer mrt-live is another build (no SIMD
-// clones, other float contraction) than mrt-replay, and a velocity or
-// angular rate then rounds the other way now and then.
-bool json_close(const nlohmann::json& a, const nlohmann::json& b) {
+// last printed digit: the tracks of mrt-live and of mrt-replay on its
+// recording come from the same filter on the same poses and times, but
+// under ThreadSanitizer mrt-live is another build (no SIMD clones, other
+// float contraction) than mrt-replay, and a velocity or angular rate then
+// rounds the other way now and then. Velocities are printed to 2 decimals
+// (tools/replay/pose_writer.cpp), everything else to 3 or more.
+bool json_close(const nlohmann::json& a, const nlohmann::json& b, const std::string& key = "") {
   if (a.is_number() && b.is_number()) {
     const double x = a.get<double>(), y = b.get<double>();
-    return std::fabs(x - y) <= 2.5e-3 + 1e-6 * std::max(std::fabs(x), std::fabs(y));
+    const double last_digit = key == "vx" || key == "vy" ? 1e-2 : 1e-3;
+    return std::fabs(x - y) <= 2.5 * last_digit + 1e-6 * std::max(std::fabs(x), std::fabs(y));
   }
   if (a.type() != b.type() || a.size() != b.size()) return false;
   if (a.is_array()) {
     for (size_t i = 0; i < a.size(); ++i)
-      if (!json_close(a[i], b[i])) return false;
+      if (!json_close(a[i], b[i], key)) return false;
     return true;
   }
   if (a.is_object()) {
     for (auto it = a.begin(); it != a.end(); ++it)
-      if (!b.contains(it.key()) || !json_close(it.value(), b[it.key()])) return false;
+      if (!b.contains(it.key()) || !json_close(it.value(), b[it.key()], it.key())) return false;
     return true;
   }
   return a == b;
