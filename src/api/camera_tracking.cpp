@@ -7,7 +7,6 @@
 #include <cmath>
 #include <map>
 #include <string>
-#include <thread>
 
 #include "api/calibrated_rig.hpp"
 #include "api/guard.hpp"
@@ -50,31 +49,47 @@ struct CameraPoses {
   mrt_frame_info info{};
   size_t count = 0;
   mrt_status status = MRT_SUCCESS;
-  std::string error;  // the camera thread's mrt_last_error() when status failed
+  std::string error;  // mrt_last_error() of the call that failed
 };
 
-// Tracks one camera's frame into `c` (on whichever thread: trackers are
-// separate, so the cameras run at once, one's kernels beside another's
-// decoding). Nothing here may throw: it may run on its own thread.
-void track_camera(mrt_tracker *tracker, const uint8_t *frame, size_t size, CameraPoses &c) noexcept {
-  c.status = mrt_track_frame(tracker, frame, size, c.poses.data(), c.poses.size(), &c.count, &c.info);
-  if (c.status != MRT_SUCCESS && c.status != MRT_CAPACITY_TOO_SMALL) {
-    try {
-      c.error = mrt_last_error();
-    } catch (...) {
-      // Out of memory for the message: the status still says what failed.
-    }
+// Records a failed call's message in `c` (the status says what failed if
+// even the message cannot be kept).
+void keep_error(CameraPoses &c) noexcept {
+  try {
+    c.error = mrt_last_error();
+  } catch (...) {
   }
 }
 
-// Joins the camera threads on every way out of the call.
-struct JoinAll {
-  std::vector<std::thread> threads;
-  ~JoinAll() {
-    for (auto &t : threads)
-      if (t.joinable()) t.join();
+// Every camera's frame into seen[], on this thread: each camera's detection
+// is submitted to the device first, then each is collected (decoded) in
+// turn, so the host decodes camera i while the device detects the cameras
+// after it. Every submitted frame is collected, on failure too: no camera's
+// tracker keeps a frame in flight past the call. (One thread per camera
+// instead, three started per call, took 9-13 % more CPU a frame than one
+// tracker on the same 2048 x 2048 frame and 27-33 % more at 1024 x 1024,
+// against 5-6 % and 10-21 % this way; mrt-bench --calibrated, run
+// alternately with it.)
+void track_cameras_pipelined(std::vector<mrt::TrackerPtr> &trackers, const uint8_t *const frames[],
+                             const size_t sizes[], std::vector<CameraPoses> &seen) noexcept {
+  size_t submitted = 0;
+  for (; submitted < seen.size(); ++submitted) {
+    CameraPoses &c = seen[submitted];
+    c.status = mrt_tracker_submit(trackers[submitted].get(), frames[submitted], sizes[submitted]);
+    if (c.status != MRT_SUCCESS) {
+      keep_error(c);
+      break;
+    }
   }
-};
+  for (size_t i = 0; i < submitted; ++i) {
+    CameraPoses &c = seen[i];
+    c.status = mrt_tracker_collect(trackers[i].get(), c.poses.data(), c.poses.size(), &c.count, &c.info);
+    // c.poses holds max_robots, the most a tracker reports (finalize()), so
+    // a collect takes its frame whole; the caller still checks that none
+    // stayed in flight.
+    if (c.status != MRT_SUCCESS) keep_error(c);
+  }
+}
 
 // The field pose of every ring of every camera, as sightings; `sources`
 // says which camera's pose each came from.
@@ -175,7 +190,7 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
                              " (its calibration's image size) with stride " + std::to_string(stride) + ": needs " +
                              std::to_string(need));
     }
-    // Each camera's own view, through its own tracker, all cameras at once.
+    // Each camera's own view, through its own tracker: all submitted, then collected in turn.
     std::vector<CameraPoses> seen(n_cameras);
     for (size_t i = 0; i < n_cameras; ++i) {
       const int stride = strides ? int(strides[i]) : rig.cameras[i].width;
@@ -187,12 +202,15 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
       }
       seen[i].poses.resize(size_t(p.max_robots));
     }
-    {
-      JoinAll workers;
-      for (size_t i = 1; i < n_cameras; ++i)
-        workers.threads.emplace_back(track_camera, rig.trackers[i].get(), frames[i], sizes[i], std::ref(seen[i]));
-      track_camera(rig.trackers[0].get(), frames[0], sizes[0], seen[0]);
-    }
+    track_cameras_pipelined(rig.trackers, frames, sizes, seen);
+    // A frame left in a camera's pipeline would be the next call's: that
+    // camera's tracker starts afresh (never seen: every collect takes its
+    // frame whole).
+    for (size_t i = 0; i < n_cameras; ++i)
+      if (!rig.trackers[i]->in_flight.empty()) {
+        const mrt_status s = make_camera_tracker(t->runtime, rig.camera_params[i], rig.trackers[i]);
+        if (s != MRT_SUCCESS) return mrt::fail(s, fn + "camera " + std::to_string(i) + ": " + mrt_last_error());
+      }
     mrt_timings sum{};
     t->rejections.clear();
     for (size_t i = 0; i < n_cameras; ++i) {
