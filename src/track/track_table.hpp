@@ -4,16 +4,23 @@
 #pragma once
 
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "track/association.hpp"
 #include "track/cv_kalman.hpp"
 #include "track/filter_config.hpp"
 #include "track/id_vote.hpp"
-#include "track/measurement.hpp"
 
 namespace mrt::track {
+
+// One frame's pose, as the filter needs it.
+struct Measurement {
+  double x, y;
+  double heading;  // NaN: none (position only)
+  int id;          // -1: unknown
+  int color;
+  double confidence;
+};
 
 struct Track {
   uint32_t number = 0;
