@@ -253,51 +253,83 @@ MRT_INLINE mrt_vint mrt_apply_gain(mrt_vint c, int gain) {
   return v < 255 ? v : (mrt_vint)(255);
 }
 
-// The least max - min a pixel of range (lo, hi) can have: with V >= v_lo
-// and S = round(255 d / V) >= s_lo, d >= V (2 s_lo - 1) / 510 >= v_lo (2 s_lo
-// - 1) / 510.
-MRT_INLINE int mrt_range_min_spread(uint lo) {
-  int s_lo = (int)((lo >> 8) & 0xffu), v_lo = (int)((lo >> 16) & 0xffu);
-  return s_lo == 0 ? 0 : (v_lo * (2 * s_lo - 1) + 509) / 510;
+// What a pixel of any of the frame's colour ranges must have, however it
+// is debayered: V >= v_min and, from S = round(255 d / V) >= s_lo, 510 d >=
+// V (2 s_lo - 1), so d >= v_min k / 510 (d_min) and, per pixel, d >= V k /
+// 510 with k = 2 s_lo - 1 (the least over the ranges; 0 where a range takes
+// any saturation). The second bound is the per-lane one: a bright floor's
+// noise spreads a window's bytes by more than d_min, but not by a quarter
+// of its brightness as a ring colour (s_lo = 70) needs.
+typedef struct mrt_colour_bound {
+  int v_min;  // least v_lo of the ranges
+  int d_min;  // least max - min: ceil(v_min k / 510)
+  int k;      // least 2 s_lo - 1 of the ranges, >= 0
+} mrt_colour_bound;
+
+MRT_INLINE int mrt_range_spread_slope(uint lo) {
+  int s_lo = (int)((lo >> 8) & 0xffu);
+  return s_lo == 0 ? 0 : 2 * s_lo - 1;
 }
 
-// Whether any site may hold a colour with V >= v_min and max - min >=
-// d_min, given the greatest (hi) and least (lo) byte of each lane's 3 x 3
-// window. Each debayered channel is a rounded mean of window bytes, so it
-// lies between them: where their spread or the greatest byte is too small,
-// no lane can be in any range. Grey, white and black floor fail this byte
-// test, and the int32 debayer and HSV tests run only where colour may be.
-MRT_INLINE int mrt_may_hold_colour(mrt_vuchar hi, mrt_vuchar lo, uchar v_min, uchar d_min) {
+MRT_INLINE mrt_colour_bound mrt_colour_bound_of(uint range0_lo, uint range1_lo, int num_colors) {
+  mrt_colour_bound b;
+  b.v_min = (int)((range0_lo >> 16) & 0xffu);
+  b.k = mrt_range_spread_slope(range0_lo);
+  if (num_colors == 2) {
+    b.v_min = mrt_min(b.v_min, (int)((range1_lo >> 16) & 0xffu));
+    b.k = mrt_min(b.k, mrt_range_spread_slope(range1_lo));
+  }
+  b.d_min = (b.v_min * b.k + 509) / 510;
+  return b;
+}
+
+// Whether any site may hold a colour of the ranges, given the greatest (hi)
+// and least (lo) byte of each lane's 3 x 3 window. Each debayered channel
+// is a rounded mean of window bytes, so it lies between them: V <= hi, V >=
+// lo and max - min <= hi - lo. Where the spread is too small for V (or hi
+// too dark), no lane can be in any range. Grey, white and black floor fail
+// this byte test, and the int32 debayer and HSV tests run only where colour
+// may be. The per-lane bound, spread >= max(lo, v_min) k / 510, is taken
+// as spread >= (max(lo, v_min) slope) >> 8 with slope = floor(256 k / 510)
+// <= 255, never above it: it passes every lane the exact bound passes.
+MRT_INLINE int mrt_may_hold_colour(mrt_vuchar hi, mrt_vuchar lo, mrt_colour_bound b) {
   mrt_vuchar spread = hi - lo;
-  return mrt_any_vuchar(MRT_AS_VUCHAR((hi >= (mrt_vuchar)v_min) & (spread >= (mrt_vuchar)d_min)));
+  mrt_vuchar v_floor = max(lo, (mrt_vuchar)((uchar)b.v_min));
+  mrt_vuchar need = mul_hi(v_floor, (mrt_vuchar)((uchar)((256 * b.k) / 510)));
+  need = max(need, (mrt_vuchar)((uchar)b.d_min));
+  return mrt_any_vuchar(MRT_AS_VUCHAR((hi >= (mrt_vuchar)((uchar)b.v_min)) & (spread >= need)));
 }
 
-// The same bound after white balance gains between g_min and g_max: each
-// balanced channel lies in [(lo g_min + half) >> shift, (hi g_max + half) >>
-// shift], so V <= that upper end and max - min < (hi g_max - lo g_min) / one
-// + 1.
-MRT_INLINE int mrt_may_hold_balanced_colour(mrt_vuchar hi, mrt_vuchar lo, int v_min, int d_min, int g_min,
+// The same bound after white balance gains between g_min and g_max, in
+// units of 1 / MRT_WB_ONE: each balanced channel lies in [(lo g_min + half)
+// >> shift, (hi g_max + half) >> shift] (then clipped at 255), so V <= the
+// upper end, V > lo g_min / one - 1/2 and max - min < (hi g_max - lo g_min)
+// / one + 1. The products stay below 2^28.
+MRT_INLINE int mrt_may_hold_balanced_colour(mrt_vuchar hi, mrt_vuchar lo, mrt_colour_bound b, int g_min,
                                             int g_max) {
   mrt_vint h = MRT_CONVERT(int)(hi) * g_max, l = MRT_CONVERT(int)(lo) * g_min;
-  return mrt_any((h + MRT_WB_ONE / 2 >= v_min * MRT_WB_ONE) & (h - l + MRT_WB_ONE >= d_min * MRT_WB_ONE));
+  mrt_vint spread_scaled = h - l + MRT_WB_ONE;  // > (max - min) one
+  mrt_vint v_floor = max(l - MRT_WB_ONE / 2, (mrt_vint)(b.v_min * MRT_WB_ONE));
+  v_floor = min(v_floor, (mrt_vint)(255 * MRT_WB_ONE));
+  return mrt_any((h + MRT_WB_ONE / 2 >= b.v_min * MRT_WB_ONE) & (spread_scaled >= b.d_min * MRT_WB_ONE) &
+                 (510 * spread_scaled >= v_floor * b.k));
 }
 
 // The pre-test for a region's gains wb (the plain byte test without gains).
-MRT_INLINE int mrt_may_hold_colour_wb(mrt_vuchar hi, mrt_vuchar lo, int v_min, int d_min, uint wb) {
-  if (wb == MRT_WB_IDENTITY) return mrt_may_hold_colour(hi, lo, (uchar)v_min, (uchar)d_min);
+MRT_INLINE int mrt_may_hold_colour_wb(mrt_vuchar hi, mrt_vuchar lo, mrt_colour_bound b, uint wb) {
+  if (wb == MRT_WB_IDENTITY) return mrt_may_hold_colour(hi, lo, b);
   int g0 = mrt_wb_gain(wb, 0), g1 = mrt_wb_gain(wb, 1), g2 = mrt_wb_gain(wb, 2);
-  return mrt_may_hold_balanced_colour(hi, lo, v_min, d_min, mrt_min(g0, mrt_min(g1, g2)),
-                                      mrt_max(g0, mrt_max(g1, g2)));
+  return mrt_may_hold_balanced_colour(hi, lo, b, mrt_min(g0, mrt_min(g1, g2)), mrt_max(g0, mrt_max(g1, g2)));
 }
 
-MRT_INLINE int mrt_window_may_hold_colour(mrt_window w, int v_min, int d_min, uint wb) {
+MRT_INLINE int mrt_window_may_hold_colour(mrt_window w, mrt_colour_bound b, uint wb) {
   mrt_vuchar hi0, lo0, hi1, lo1, hi2, lo2;
   mrt_minmax3(w.ul, w.u, w.ur, &hi0, &lo0);
   mrt_minmax3(w.l, w.c, w.r, &hi1, &lo1);
   mrt_minmax3(w.dl, w.d, w.dr, &hi2, &lo2);
   mrt_minmax3(hi0, hi1, hi2, &hi0, &hi1);
   mrt_minmax3(lo0, lo1, lo2, &lo1, &lo0);
-  return mrt_may_hold_colour_wb(hi0, lo0, v_min, d_min, wb);
+  return mrt_may_hold_colour_wb(hi0, lo0, b, wb);
 }
 
 // The mask bits of one row of sites from their window (pre-test first),
@@ -328,7 +360,7 @@ MRT_INLINE mrt_vint mrt_segment_sites(mrt_window w, int may, int bayer, int step
 MRT_INLINE int mrt_segment_inner_item(__global const uchar* mosaic, int stride, int height, int bayer,
                                       int step, int ox0, int oy0, int out_width, int out_height,
                                       uint range0_lo, uint range0_hi, uint range1_lo, uint range1_hi,
-                                      int num_colors, int v_min, int d_min, uint wb, int aligned,
+                                      int num_colors, mrt_colour_bound bound, uint wb, int aligned,
                                       __global uchar* mask) {
   mrt_vint x = (ox0 + MRT_LANES) * step;
   __global const uchar* col = mosaic + ox0 * step - 1;
@@ -350,7 +382,7 @@ MRT_INLINE int mrt_segment_inner_item(__global const uchar* mosaic, int stride, 
     mrt_vuchar hi, lo, unused;
     mrt_minmax3(top.hi, mid.hi, bot.hi, &hi, &unused);
     mrt_minmax3(top.lo, mid.lo, bot.lo, &unused, &lo);
-    if (!mrt_may_hold_colour_wb(hi, lo, v_min, d_min, wb)) {
+    if (!mrt_may_hold_colour_wb(hi, lo, bound, wb)) {
       mrt_store_vuchar((mrt_vuchar)(0), dst, aligned);
     } else {
       mrt_vuchar bits = MRT_CONVERT(uchar)(mrt_segment_sites(mrt_window_at(up, at, dn, step), 1, bayer, step,
@@ -394,11 +426,7 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
   if (ox0 >= out_width || oy0 >= out_height) return;
   int aligned = out_width % MRT_PIXEL_VEC == 0;
   mrt_vint x = (ox0 + MRT_LANES) * step;
-  int v_min = (int)((range0_lo >> 16) & 0xffu), d_min = mrt_range_min_spread(range0_lo);
-  if (num_colors == 2) {
-    v_min = mrt_min(v_min, (int)((range1_lo >> 16) & 0xffu));
-    d_min = mrt_min(d_min, mrt_range_min_spread(range1_lo));
-  }
+  mrt_colour_bound bound = mrt_colour_bound_of(range0_lo, range1_lo, num_colors);
   int x0 = ox0 * step;
   uint wb = mrt_region_gains(wb_gains, wb_cols, wb_rows, wb_region_width, wb_region_height, x0, oy0 * step);
   int any_set;
@@ -408,15 +436,15 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
     // step and colour counts, so each call is compiled for its own.
     if (step == 2 && num_colors == 1)
       any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 2, ox0, oy0, out_width, out_height,
-                                       range0_lo, range0_hi, range1_lo, range1_hi, 1, v_min, d_min, wb,
+                                       range0_lo, range0_hi, range1_lo, range1_hi, 1, bound, wb,
                                        aligned, mask);
     else if (step == 2)
       any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 2, ox0, oy0, out_width, out_height,
-                                       range0_lo, range0_hi, range1_lo, range1_hi, 2, v_min, d_min, wb,
+                                       range0_lo, range0_hi, range1_lo, range1_hi, 2, bound, wb,
                                        aligned, mask);
     else
       any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 1, ox0, oy0, out_width, out_height,
-                                       range0_lo, range0_hi, range1_lo, range1_hi, num_colors, v_min, d_min,
+                                       range0_lo, range0_hi, range1_lo, range1_hi, num_colors, bound,
                                        wb, aligned, mask);
   } else {
     mrt_vint seen = (mrt_vint)(0);
@@ -425,7 +453,7 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
       if (oy >= out_height) break;
       int y = oy * step;
       mrt_window w = mrt_load_window(mosaic, stride, width, height, step, ox0, out_width, y);
-      int may = mrt_window_may_hold_colour(w, v_min, d_min, wb);
+      int may = mrt_window_may_hold_colour(w, bound, wb);
       mrt_vint bits = mrt_segment_sites(w, may, bayer, step, ox0, x, y, range0_lo, range0_hi, range1_lo,
                                         range1_hi, num_colors, wb);
       // Lanes past out_width hold no site (their debayer used the wrong

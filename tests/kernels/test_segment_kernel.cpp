@@ -1,5 +1,7 @@
 // segment_colors and debayer_rgb against the host reference (exact) and the
 // debayer against OpenCV's bilinear demosaic.
+#include <algorithm>
+
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -298,6 +300,45 @@ TEST_CASE("segment_colors balances each region by its own gains, as the referenc
           }
         }
       }
+}
+
+TEST_CASE("segment_colors' pre-test keeps every pale pixel the ranges take", "[kernels][segment][white-balance]") {
+  // Where the pre-test decides: floor of every brightness with small
+  // per-byte noise, and faint tints whose saturation sits at the ranges'
+  // s_low (the spread a window needs grows with its brightness). Ranges
+  // with s_low from 0 to 255 and V from dark to bright, with and without
+  // white balance gains: the mask is the reference's exactly.
+  const int w = 192, h = 130;
+  std::mt19937 rng(91);
+  std::vector<uint8_t> pale(static_cast<size_t>(w) * h);
+  std::uniform_int_distribution<int> noise(-6, 6), tint(0, 40);
+  for (int y = 0; y < h; ++y) {
+    const int base = 2 * y;  // 0 .. 258, clipped
+    const int t = (y / 8) % 2 ? tint(rng) : 0;  // tinted bands between plain ones
+    for (int x = 0; x < w; ++x) {
+      const int tinted = (x + y) % 2 ? t : 0;  // one Bayer colour of two lifted
+      pale[size_t(y) * w + x] = uint8_t(std::clamp(base + tinted + noise(rng), 0, 255));
+    }
+  }
+  const uint8_t s_lows[] = {0, 1, 20, 70, 135, 255};
+  const uint8_t v_lows[] = {0, 40, 128};
+  for (mrt_bayer bayer : kPatterns)
+    for (uint8_t s_low : s_lows)
+      for (uint8_t v_low : v_lows)
+        for (int step : {1, 2}) {
+          INFO("bayer " << mrt_bayer_name(bayer) << " s_low " << int(s_low) << " v_low " << int(v_low) << " step "
+                        << step);
+          const mrt_hsv_range ranges[2] = {{0, 179, s_low, 255, v_low, 255},
+                                           {100, 20, uint8_t(std::min(255, s_low + 10)), 255, 20, 255}};
+          for (int num_colors : {1, 2}) {
+            auto want = reference::segment(pale, w, w, h, bayer, step, ranges, num_colors);
+            CHECK(run_segment(builds()[0], pale, w, w, h, bayer, step, ranges, num_colors) == want);
+          }
+          const decode::WhiteBalance wb = random_white_balance(w, h, 3, 1, 0.7, 1.4, rng);
+          const reference::RegionGains ref = reference_gains(wb);
+          CHECK(run_segment(builds()[0], pale, w, w, h, bayer, step, ranges, 2, &wb) ==
+                reference::segment(pale, w, w, h, bayer, step, ranges, 2, &ref));
+        }
 }
 
 TEST_CASE("segment_colors with gains 1 in every region is the unbalanced mask", "[kernels][segment][white-balance]") {
