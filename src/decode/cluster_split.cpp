@@ -103,6 +103,28 @@ void orphans_of(const std::vector<Candidate>& kept, const std::vector<Candidate>
   }
 }
 
+// Whether a candidate of `members` scoring exactly `weakest` links to none
+// of `kept`. An orphan robot is kept only as a cluster whose best score is
+// `weakest` (split_cluster), so it holds such a candidate: without one, no
+// orphan is kept and the search for them can be skipped (most levels drop
+// only the fringe of the kept votes). A few dropped candidates against the
+// kept ones, pair by pair, cost less than the cells orphans_of builds.
+bool drops_unlinked(const std::vector<Candidate>& members, const std::vector<Candidate>& kept, int weakest,
+                    int max_link) {
+  if (max_link < 0) return false;
+  for (const Candidate& d : members) {
+    if (d.score != weakest) continue;
+    bool linked = false;
+    for (const Candidate& k : kept)
+      if (std::abs(k.x - d.x) <= max_link && std::abs(k.y - d.y) <= max_link) {
+        linked = true;
+        break;
+      }
+    if (!linked) return true;
+  }
+  return false;
+}
+
 // The median of the candidates' scores (a histogram of the byte).
 int median_score(const std::vector<Candidate>& c) {
   int hist[256] = {};
@@ -154,7 +176,7 @@ void split_cluster(const Cluster& wide, const CandidateIndex& index, int scale, 
     // (Looked for in chains of a few robots: a flood of floor votes comes
     // apart level by level into thousands of parts, none a lost robot.)
     orphans.clear();
-    if (!flood) {
+    if (!flood && drops_unlinked(members, kept, weakest, max_link)) {
       index.query(p.c, 0, all);
       orphans_of(kept, all, p.c, next, max_link, orphans);
     }

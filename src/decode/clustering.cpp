@@ -16,7 +16,10 @@ class CellTable {
  public:
   static constexpr uint64_t kEmpty = ~0ull;
 
-  explicit CellTable(size_t expected) {
+  // Over the caller's storage (kept between calls: split_cluster clusters
+  // each level of a touching pair anew, and allocations were most of that).
+  CellTable(size_t expected, std::vector<uint64_t>& keys, std::vector<uint32_t>& values)
+      : keys_(keys), values_(values) {
     size_t cap = 16;
     while (cap < 2 * expected) cap <<= 1;
     keys_.assign(cap, kEmpty);
@@ -66,8 +69,8 @@ class CellTable {
     return static_cast<size_t>(key) & mask_;
   }
 
-  std::vector<uint64_t> keys_;
-  std::vector<uint32_t> values_;
+  std::vector<uint64_t>& keys_;
+  std::vector<uint32_t>& values_;
   size_t mask_ = 0;
 };
 
@@ -96,6 +99,24 @@ struct Box {
   int x0 = 65536, y0 = 65536, x1 = -1, y1 = -1;
 };
 
+// Integer sums keep the means exact, hence independent of input order.
+struct ClusterSums {
+  int64_t wx = 0, wy = 0, x = 0, y = 0, w = 0, n = 0;
+  int color = 0;
+  int x0 = 65535, y0 = 65535, x1 = 0, y1 = 0, max_score = 0;
+};
+
+// One thread's working storage of cluster_candidates, kept from call to
+// call; every vector is sized (and where read before written, filled)
+// anew by each call.
+struct ClusterScratch {
+  std::vector<uint32_t> cell_of, start, order, fill, parent, table_values;
+  std::vector<uint64_t> cell_keys, table_keys;
+  std::vector<Box> box;
+  std::vector<int64_t> slot_of_root;
+  std::vector<ClusterSums> sums;
+};
+
 int box_gap(const Box& a, const Box& b) {
   const int gx = std::max({0, a.x0 - b.x1, b.x0 - a.x1});
   const int gy = std::max({0, a.y0 - b.y1, b.y0 - a.y1});
@@ -121,10 +142,13 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
   const int side = max_link >= 0 ? max_link + 1 : 1;
 
   // Cell of each candidate; with no linking at all every candidate is its own cell.
-  std::vector<uint32_t> cell_of(n);
+  static thread_local ClusterScratch scratch;
+  std::vector<uint32_t>& cell_of = scratch.cell_of;
+  cell_of.resize(n);
   uint32_t cells = 0;
-  std::vector<uint64_t> cell_keys;
-  CellTable table(max_link >= 0 ? n : 0);
+  std::vector<uint64_t>& cell_keys = scratch.cell_keys;
+  cell_keys.clear();
+  CellTable table(max_link >= 0 ? n : 0, scratch.table_keys, scratch.table_values);
   if (max_link >= 0) {
     for (size_t i = 0; i < n; ++i) {
       bool inserted = false;
@@ -141,15 +165,19 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
   }
 
   // Counting sort of candidates by cell, and each cell's bounding box.
-  std::vector<uint32_t> start(cells + 1, 0);
+  std::vector<uint32_t>& start = scratch.start;
+  start.assign(cells + 1, 0);
   for (size_t i = 0; i < n; ++i) ++start[cell_of[i] + 1];
   for (uint32_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-  std::vector<uint32_t> order(n);
+  std::vector<uint32_t>& order = scratch.order;
+  order.resize(n);
   {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    std::vector<uint32_t>& fill = scratch.fill;
+    fill.assign(start.begin(), start.end() - 1);
     for (size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
   }
-  std::vector<Box> box(cells);
+  std::vector<Box>& box = scratch.box;
+  box.assign(cells, Box{});
   for (size_t i = 0; i < n; ++i) {
     Box& b = box[cell_of[i]];
     b.x0 = std::min<int>(b.x0, cand[i].x);
@@ -158,7 +186,8 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
     b.y1 = std::max<int>(b.y1, cand[i].y);
   }
 
-  std::vector<uint32_t> parent(cells);
+  std::vector<uint32_t>& parent = scratch.parent;
+  parent.resize(cells);
   std::iota(parent.begin(), parent.end(), 0u);
   uint64_t cell_pairs = 0, candidate_pairs = 0;
   if (max_link >= 0) {
@@ -196,14 +225,10 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
   }
   if (work) *work = {table.lookups, table.probes, cell_pairs, candidate_pairs};
 
-  // Integer sums keep the means exact, hence independent of input order.
-  struct Acc {
-    int64_t wx = 0, wy = 0, x = 0, y = 0, w = 0, n = 0;
-    int color = 0;
-    int x0 = 65535, y0 = 65535, x1 = 0, y1 = 0, max_score = 0;
-  };
-  std::vector<int64_t> slot_of_root(cells, -1);
-  std::vector<Acc> acc;
+  std::vector<int64_t>& slot_of_root = scratch.slot_of_root;
+  slot_of_root.assign(cells, -1);
+  std::vector<ClusterSums>& acc = scratch.sums;
+  acc.clear();
   for (size_t i = 0; i < n; ++i) {
     const uint32_t r = find_root(parent, cell_of[i]);
     if (slot_of_root[r] < 0) {
@@ -211,7 +236,7 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
       acc.emplace_back();
       acc.back().color = cand[i].color;
     }
-    Acc& a = acc[slot_of_root[r]];
+    ClusterSums& a = acc[slot_of_root[r]];
     a.wx += static_cast<int64_t>(cand[i].score) * cand[i].x;
     a.wy += static_cast<int64_t>(cand[i].score) * cand[i].y;
     a.x += cand[i].x;
@@ -225,7 +250,7 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
     a.max_score = std::max<int>(a.max_score, cand[i].score);
   }
   out.reserve(acc.size());
-  for (const Acc& a : acc) {
+  for (const ClusterSums& a : acc) {
     Cluster c;
     const bool weighted = a.w > 0;
     const double denom = static_cast<double>(weighted ? a.w : a.n);
