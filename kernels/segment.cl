@@ -6,8 +6,9 @@
 // MRT_PIXEL_ROWS rows, a row of sites at a time in vector registers
 // (mrt_vuchar / mrt_vint lanes), so the work is SIMD on CPUs without relying
 // on PoCL's work-group vectoriser; GPUs and FPGAs just see short vectors.
-// Only the items at the left and right frame edges gather their
-// neighbourhoods lane by lane (mirrored); all others use plain vector loads.
+// Items use plain vector loads, the left frame edge's with its mirrored
+// neighbour moved in by a shuffle; only items at a right edge that ends
+// mid-vector gather their neighbourhoods lane by lane (mirrored).
 
 MRT_INLINE int mrt_mosaic_at(__global const uchar* mosaic, int stride, int width, int height, int x,
                              int y) {
@@ -19,11 +20,37 @@ typedef struct {
   mrt_vuchar ul, u, ur, l, c, r, dl, d, dr;
 } mrt_window;
 
+// Lane i of a vector to lane i + 1, lane 0 taking lane `first`: the left
+// neighbours of the sites at the frame's left edge, whose first one is
+// mirrored (reflect-101: x = -1 reads x = 1).
+#if MRT_PIXEL_VEC == 16
+#define MRT_SHIFT_IN(first) ((uchar16)(first, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14))
+#elif MRT_PIXEL_VEC == 8
+#define MRT_SHIFT_IN(first) ((uchar8)(first, 0, 1, 2, 3, 4, 5, 6))
+#else
+#define MRT_SHIFT_IN(first) ((uchar4)(first, 0, 1, 2))
+#endif
+
 // Left, centre and right neighbours of the sites x0, x0 + step, ... of one
-// row, q = the row at x0 - 1, for step 1 and step 2 (even and odd lanes of
-// two loads). Reads q[0 .. (MRT_PIXEL_VEC - 1) * step + 2].
-MRT_INLINE void mrt_row3(__global const uchar* q, int step, mrt_vuchar* l, mrt_vuchar* c,
+// row, for step 1 and step 2 (even and odd lanes of two loads). q is the
+// row at x0 - 1 (reads q[0 .. (MRT_PIXEL_VEC - 1) * step + 2]), or, with
+// `left` (x0 = 0), the row at x0 (reads q[0 .. (MRT_PIXEL_VEC - 1) * step +
+// 1]): site 0's left neighbour is then its mirrored right one.
+MRT_INLINE void mrt_row3(__global const uchar* q, int step, int left, mrt_vuchar* l, mrt_vuchar* c,
                          mrt_vuchar* r) {
+  if (left) {
+    if (step == 2) {
+      mrt_vuchar a = mrt_vload(q), b = mrt_vload(q + MRT_PIXEL_VEC);
+      *c = (mrt_vuchar)(a.even, b.even);
+      *r = (mrt_vuchar)(a.odd, b.odd);
+      *l = shuffle(*r, MRT_SHIFT_IN(0));  // x - 1: the odd byte before; x = -1 reads 1
+    } else {
+      *c = mrt_vload(q);
+      *r = mrt_vload(q + 1);
+      *l = shuffle(*c, MRT_SHIFT_IN(1));  // x - 1: the byte before; x = -1 reads 1
+    }
+    return;
+  }
   if (step == 2) {
     mrt_vuchar a = mrt_vload(q), b = mrt_vload(q + MRT_PIXEL_VEC);
     mrt_vuchar e = mrt_vload(q + 1), f = mrt_vload(q + MRT_PIXEL_VEC + 1);
@@ -52,22 +79,23 @@ typedef struct {
   mrt_vuchar hi, lo;
 } mrt_row_range;
 
-MRT_INLINE mrt_row_range mrt_row_range_at(__global const uchar* q, int step) {
+MRT_INLINE mrt_row_range mrt_row_range_at(__global const uchar* q, int step, int left) {
   mrt_vuchar l, c, r;
-  mrt_row3(q, step, &l, &c, &r);
+  mrt_row3(q, step, left, &l, &c, &r);
   mrt_row_range o;
   mrt_minmax3(l, c, r, &o.hi, &o.lo);
   return o;
 }
 
 // The window of the kept sites from the rows above (up), at (at) and below
-// (dn) them, each pointing at the mosaic byte left of the item's first site.
+// (dn) them, each pointing at the mosaic byte left of the item's first site
+// (at the first site itself with `left`, as mrt_row3).
 MRT_INLINE mrt_window mrt_window_at(__global const uchar* up, __global const uchar* at,
-                                    __global const uchar* dn, int step) {
+                                    __global const uchar* dn, int step, int left) {
   mrt_window w;
-  mrt_row3(up, step, &w.ul, &w.u, &w.ur);
-  mrt_row3(at, step, &w.l, &w.c, &w.r);
-  mrt_row3(dn, step, &w.dl, &w.d, &w.dr);
+  mrt_row3(up, step, left, &w.ul, &w.u, &w.ur);
+  mrt_row3(at, step, left, &w.l, &w.c, &w.r);
+  mrt_row3(dn, step, left, &w.dl, &w.d, &w.dr);
   return w;
 }
 
@@ -83,9 +111,9 @@ MRT_INLINE mrt_window mrt_load_window(__global const uchar* mosaic, int stride, 
   // read plain vectors; row mirroring costs nothing either way.
   if ((step == 1 || step == 2) && x0 >= 1 && ox0 + MRT_PIXEL_VEC <= out_width &&
       x0 + (MRT_PIXEL_VEC - 1) * step + 1 < width) {
-    mrt_row3(mosaic + ym * stride + x0 - 1, step, &w.ul, &w.u, &w.ur);
-    mrt_row3(mosaic + y * stride + x0 - 1, step, &w.l, &w.c, &w.r);
-    mrt_row3(mosaic + yp * stride + x0 - 1, step, &w.dl, &w.d, &w.dr);
+    mrt_row3(mosaic + ym * stride + x0 - 1, step, 0, &w.ul, &w.u, &w.ur);
+    mrt_row3(mosaic + y * stride + x0 - 1, step, 0, &w.l, &w.c, &w.r);
+    mrt_row3(mosaic + yp * stride + x0 - 1, step, 0, &w.dl, &w.d, &w.dr);
   } else {
     uchar t[9][MRT_PIXEL_VEC];
     for (int i = 0; i < MRT_PIXEL_VEC; ++i) {
@@ -353,21 +381,23 @@ MRT_INLINE mrt_vint mrt_segment_sites(mrt_window w, int may, int bayer, int step
   return bits;
 }
 
-// The rows of one item away from the left and right frame edges, with
-// plain vector loads; whether any of its mask bits is set. Consecutive
+// The rows of one item whose columns lie in the frame (`left`: the item at
+// the left edge, its first site's left neighbour mirrored), with plain
+// vector loads; whether any of its mask bits is set. Consecutive
 // windows share rows, so each mosaic row is loaded and reduced once (step
 // 2: the previous bottom row is the next top).
 MRT_INLINE int mrt_segment_inner_item(__global const uchar* mosaic, int stride, int height, int bayer,
                                       int step, int ox0, int oy0, int out_width, int out_height,
                                       uint range0_lo, uint range0_hi, uint range1_lo, uint range1_hi,
                                       int num_colors, mrt_colour_bound bound, uint wb, int aligned,
-                                      __global uchar* mask) {
+                                      int left, __global uchar* mask) {
   mrt_vint x = (ox0 + MRT_LANES) * step;
-  __global const uchar* col = mosaic + ox0 * step - 1;
+  // The first byte the rows' loads read (mrt_row3).
+  __global const uchar* col = mosaic + ox0 * step - 1 + left;
   int y = oy0 * step;
   __global const uchar* up = col + mrt_reflect101(y - 1, height) * stride;
   __global const uchar* at = col + y * stride;
-  mrt_row_range top = mrt_row_range_at(up, step), mid = mrt_row_range_at(at, step);
+  mrt_row_range top = mrt_row_range_at(up, step, left), mid = mrt_row_range_at(at, step, left);
   mrt_vuchar seen = (mrt_vuchar)(0);
   int rows = mrt_min(MRT_PIXEL_ROWS, out_height - oy0);
   __global uchar* dst = mask + oy0 * out_width + ox0;
@@ -375,17 +405,17 @@ MRT_INLINE int mrt_segment_inner_item(__global const uchar* mosaic, int stride, 
     y = (oy0 + j) * step;
     if (j > 0 && step == 2) {
       at = col + y * stride;
-      mid = mrt_row_range_at(at, step);
+      mid = mrt_row_range_at(at, step, left);
     }
     __global const uchar* dn = y + 1 < height ? at + stride : col + mrt_reflect101(y + 1, height) * stride;
-    mrt_row_range bot = mrt_row_range_at(dn, step);
+    mrt_row_range bot = mrt_row_range_at(dn, step, left);
     mrt_vuchar hi, lo, unused;
     mrt_minmax3(top.hi, mid.hi, bot.hi, &hi, &unused);
     mrt_minmax3(top.lo, mid.lo, bot.lo, &unused, &lo);
     if (!mrt_may_hold_colour_wb(hi, lo, bound, wb)) {
       mrt_store_vuchar((mrt_vuchar)(0), dst, aligned);
     } else {
-      mrt_vuchar bits = MRT_CONVERT(uchar)(mrt_segment_sites(mrt_window_at(up, at, dn, step), 1, bayer, step,
+      mrt_vuchar bits = MRT_CONVERT(uchar)(mrt_segment_sites(mrt_window_at(up, at, dn, step, left), 1, bayer, step,
                                                              ox0, x, y, range0_lo, range0_hi, range1_lo,
                                                              range1_hi, num_colors, wb));
       mrt_store_vuchar(bits, dst, aligned);
@@ -430,22 +460,30 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
   int x0 = ox0 * step;
   uint wb = mrt_region_gains(wb_gains, wb_cols, wb_rows, wb_region_width, wb_region_height, x0, oy0 * step);
   int any_set;
-  if ((step == 1 || step == 2) && x0 >= 1 && ox0 + MRT_PIXEL_VEC <= out_width &&
+  if ((step == 1 || step == 2) && ox0 + MRT_PIXEL_VEC <= out_width &&
       x0 + (MRT_PIXEL_VEC - 1) * step + 1 < width) {
-    // All items but those at the frame's left and right edges; literal
-    // step and colour counts, so each call is compiled for its own.
-    if (step == 2 && num_colors == 1)
-      any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 2, ox0, oy0, out_width, out_height,
-                                       range0_lo, range0_hi, range1_lo, range1_hi, 1, bound, wb,
-                                       aligned, mask);
-    else if (step == 2)
-      any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 2, ox0, oy0, out_width, out_height,
-                                       range0_lo, range0_hi, range1_lo, range1_hi, 2, bound, wb,
-                                       aligned, mask);
-    else
-      any_set = mrt_segment_inner_item(mosaic, stride, height, bayer, 1, ox0, oy0, out_width, out_height,
-                                       range0_lo, range0_hi, range1_lo, range1_hi, num_colors, bound,
-                                       wb, aligned, mask);
+    // All items but those at a right frame edge that ends mid-vector;
+    // literal step, colour count and left edge, so each call is compiled
+    // for its own.
+#define MRT_INNER_ITEM(step_, colors_, left_)                                                              \
+  mrt_segment_inner_item(mosaic, stride, height, bayer, step_, ox0, oy0, out_width, out_height, range0_lo, \
+                         range0_hi, range1_lo, range1_hi, colors_, bound, wb, aligned, left_, mask)
+    if (x0 == 0) {
+      if (step == 2 && num_colors == 1)
+        any_set = MRT_INNER_ITEM(2, 1, 1);
+      else if (step == 2)
+        any_set = MRT_INNER_ITEM(2, 2, 1);
+      else
+        any_set = MRT_INNER_ITEM(1, num_colors, 1);
+    } else {
+      if (step == 2 && num_colors == 1)
+        any_set = MRT_INNER_ITEM(2, 1, 0);
+      else if (step == 2)
+        any_set = MRT_INNER_ITEM(2, 2, 0);
+      else
+        any_set = MRT_INNER_ITEM(1, num_colors, 0);
+    }
+#undef MRT_INNER_ITEM
   } else {
     mrt_vint seen = (mrt_vint)(0);
     for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
