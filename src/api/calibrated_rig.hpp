@@ -18,6 +18,17 @@ struct TrackerDeleter {
 };
 using TrackerPtr = std::unique_ptr<mrt_tracker, TrackerDeleter>;
 
+// One camera's part of an mrt_track_cameras call: its tracker's poses
+// (the first `count` of `poses`, which holds the tracker's max_robots),
+// info, and the status and message of its collect.
+struct CameraFrameResult {
+  std::vector<mrt_pose> poses;
+  mrt_frame_info info{};
+  size_t count = 0;
+  mrt_status status = MRT_SUCCESS;
+  std::string error;  // mrt_last_error() of the call that failed
+};
+
 struct CalibratedRig {
   double marker_radius_mm = 0;
   field::FieldConfig config;
@@ -26,6 +37,9 @@ struct CalibratedRig {
   // radius) and the tracker, made again when a frame's stride changes.
   std::vector<mrt_params> camera_params;
   std::vector<TrackerPtr> trackers;
+  // The last call's, per camera; kept so that steady-state tracking does
+  // not allocate.
+  std::vector<CameraFrameResult> results;
 };
 
 // The caller's rig read and checked: MRT_SUCCESS with `out` filled (no

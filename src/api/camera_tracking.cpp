@@ -35,22 +35,17 @@ mrt_params camera_params(const mrt_params &base, const mrt::field::FieldCamera &
   return p;
 }
 
-mrt_status make_camera_tracker(const std::shared_ptr<mrt::cl::Runtime> &runtime, const mrt_params &p,
-                               mrt::TrackerPtr &out) {
-  mrt_context ctx{runtime};
+// Camera i's tracker, decoding on the rig tracker's threads.
+mrt_status make_camera_tracker(const mrt_tracker &rig_tracker, const mrt_params &p, mrt::TrackerPtr &out) {
+  mrt_context ctx{rig_tracker.runtime};
   mrt_tracker *t = nullptr;
   const mrt_status s = mrt_tracker_create(&ctx, &p, &t);
   out.reset(t);
+  if (s == MRT_SUCCESS) t->decode_pool = rig_tracker.decode_pool;
   return s;
 }
 
-struct CameraPoses {
-  std::vector<mrt_pose> poses;
-  mrt_frame_info info{};
-  size_t count = 0;
-  mrt_status status = MRT_SUCCESS;
-  std::string error;  // mrt_last_error() of the call that failed
-};
+using CameraPoses = mrt::CameraFrameResult;
 
 // Records a failed call's message in `c` (the status says what failed if
 // even the message cannot be kept).
@@ -136,7 +131,7 @@ mrt_status mrt_tracker_set_calibration(mrt_tracker *t, const mrt_rig_calibration
     for (size_t i = 0; i < calibrated->cameras.size(); ++i) {
       const mrt_params p = camera_params(t->params, calibrated->cameras[i]);
       mrt::TrackerPtr tracker;
-      s = make_camera_tracker(t->runtime, p, tracker);
+      s = make_camera_tracker(*t, p, tracker);
       if (s != MRT_SUCCESS)
         return mrt::fail(s, "mrt_tracker_set_calibration: cameras[" + std::to_string(i) + "] (rings of " +
                                 std::to_string(p.radius_px) + " px predicted): " + mrt_last_error());
@@ -191,16 +186,23 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
                              std::to_string(need));
     }
     // Each camera's own view, through its own tracker: all submitted, then collected in turn.
-    std::vector<CameraPoses> seen(n_cameras);
+    std::vector<CameraPoses> &seen = rig.results;
+    seen.resize(n_cameras);
     for (size_t i = 0; i < n_cameras; ++i) {
       const int stride = strides ? int(strides[i]) : rig.cameras[i].width;
       mrt_params &p = rig.camera_params[i];
       if (mrt::effective_stride(p) != stride) {
         p.stride = stride;
-        mrt_status s = make_camera_tracker(t->runtime, p, rig.trackers[i]);
+        mrt_status s = make_camera_tracker(*t, p, rig.trackers[i]);
         if (s != MRT_SUCCESS) return mrt::fail(s, fn + "camera " + std::to_string(i) + ": " + mrt_last_error());
       }
-      seen[i].poses.resize(size_t(p.max_robots));
+      // Sized once: the most a tracker reports (and kept at that size).
+      CameraPoses &c = seen[i];
+      c.poses.resize(size_t(p.max_robots));
+      c.info = mrt_frame_info{};
+      c.count = 0;
+      c.status = MRT_SUCCESS;
+      c.error.clear();
     }
     track_cameras_pipelined(rig.trackers, frames, sizes, seen);
     // A frame left in a camera's pipeline would be the next call's: that
@@ -208,7 +210,7 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
     // frame whole).
     for (size_t i = 0; i < n_cameras; ++i)
       if (!rig.trackers[i]->in_flight.empty()) {
-        const mrt_status s = make_camera_tracker(t->runtime, rig.camera_params[i], rig.trackers[i]);
+        const mrt_status s = make_camera_tracker(*t, rig.camera_params[i], rig.trackers[i]);
         if (s != MRT_SUCCESS) return mrt::fail(s, fn + "camera " + std::to_string(i) + ": " + mrt_last_error());
       }
     mrt_timings sum{};
@@ -217,18 +219,15 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
       CameraPoses &c = seen[i];
       if (c.status != MRT_SUCCESS && c.status != MRT_CAPACITY_TOO_SMALL)
         return mrt::fail(c.status, fn + "camera " + std::to_string(i) + ": " + c.error);
-      c.poses.resize(std::min(c.count, c.poses.size()));
+      c.count = std::min(c.count, c.poses.size());
       mrt_timings ct{};
       if (mrt_tracker_timings(rig.trackers[i].get(), &ct) == MRT_SUCCESS) {
         double *dst = &sum.upload_ms;
         const double *src = &ct.upload_ms;
         for (size_t k = 0; k < sizeof(mrt_timings) / sizeof(double); ++k) dst[k] += src[k];
       }
-      size_t rejected = 0;
-      mrt_tracker_rejections(rig.trackers[i].get(), nullptr, 0, &rejected);
-      std::vector<mrt_rejection> rej(rejected);
-      if (rejected) mrt_tracker_rejections(rig.trackers[i].get(), rej.data(), rej.size(), &rejected);
-      t->rejections.insert(t->rejections.end(), rej.begin(), rej.end());
+      const std::vector<mrt_rejection> &rejected = rig.trackers[i]->rejections;
+      t->rejections.insert(t->rejections.end(), rejected.begin(), rejected.end());
     }
     // Every ring on the field, then the robots of overlaps merged.
     std::vector<mrt::field::Sighting> sightings;
@@ -236,7 +235,7 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
     std::vector<mrt_pose> found;
     for (size_t i = 0; i < n_cameras; ++i) {
       const auto &cam = rig.cameras[i];
-      for (size_t k = 0; k < seen[i].poses.size(); ++k) {
+      for (size_t k = 0; k < seen[i].count; ++k) {
         mrt_pose &pose = seen[i].poses[k];
         pose.camera = cam.id;
         pose.camera_mask = 1u << i;

@@ -36,7 +36,10 @@ struct mrt_tracker {
   std::unique_ptr<mrt::detect::FrameDetector> pipeline;
   mrt::decode::DecoderConfig decoder{};
   float link_distance = 0;
-  std::unique_ptr<mrt::decode::WorkerPool> decode_pool;
+  // Shared by a calibrated tracker with its cameras' trackers, which
+  // decode one at a time on the caller's thread (mrt_track_cameras): one
+  // set of decode threads for the rig, not one per camera.
+  std::shared_ptr<mrt::decode::WorkerPool> decode_pool;
   mrt_timings timings{};
   bool has_timings = false;
   // Reused from call to call so that steady-state tracking does not allocate.

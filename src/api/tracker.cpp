@@ -385,7 +385,7 @@ mrt_status mrt_tracker_create(mrt_context *ctx, const mrt_params *params, mrt_tr
     t->white_balance.gains.assign(size_t(t->white_balance.grid.count()), mrt::decode::ChannelGains{});
     t->radius_unknown = p.radius_px == 0;
     if (!t->radius_unknown) configure_for_radius(t.get());
-    t->decode_pool = std::make_unique<mrt::decode::WorkerPool>(p.decode_threads);
+    t->decode_pool = std::make_shared<mrt::decode::WorkerPool>(p.decode_threads);
     *out = t.release();
     return MRT_SUCCESS;
   });
