@@ -65,14 +65,22 @@ void csw_votes(__global const uchar* edges, int width, int height, __constant sh
           count1[j] += e & (uchar)2;
         }
       } else {
-        // Near the frame edges: samples outside the frame count 0.
+        // Near the frame edges: samples outside the frame count 0. A run
+        // past the left or right edge is loaded whole from the plane (its
+        // outside lanes read the row before or after, then masked off);
+        // only at the plane's first and last bytes are lanes gathered.
+        int x_out = sx < 0 || sx + MRT_PIXEL_VEC > width;
+        mrt_vuchar x_in = MRT_AS_VUCHAR(MRT_CONVERT(char)((sx + MRT_LANES >= 0) & (sx + MRT_LANES < width)));
         #pragma unroll
         for (int j = 0; j < MRT_PIXEL_ROWS; ++j) {
           if ((uint)(sy0 + j) >= (uint)height) continue;
           __global const uchar* row = edges + (sy0 + j) * width;
+          int start = (sy0 + j) * width + sx;
           mrt_vuchar e;
-          if (sx >= 0 && sx + MRT_PIXEL_VEC <= width) {
+          if (!x_out) {
             e = mrt_vload(row + sx);
+          } else if (start >= 0 && start + MRT_PIXEL_VEC <= plane) {
+            e = mrt_vload(row + sx) & x_in;
           } else {
             uchar t[MRT_PIXEL_VEC];
             for (int i = 0; i < MRT_PIXEL_VEC; ++i) {
