@@ -41,15 +41,14 @@ mrt_status make_camera_tracker(const mrt_tracker &rig_tracker, const mrt_params 
   mrt_tracker *t = nullptr;
   const mrt_status s = mrt_tracker_create(&ctx, &p, &t);
   out.reset(t);
+  // (The threads its own creation started end here.)
   if (s == MRT_SUCCESS) t->decode_pool = rig_tracker.decode_pool;
   return s;
 }
 
-using CameraPoses = mrt::CameraFrameResult;
-
 // Records a failed call's message in `c` (the status says what failed if
 // even the message cannot be kept).
-void keep_error(CameraPoses &c) noexcept {
+void keep_error(mrt::CameraFrameResult &c) noexcept {
   try {
     c.error = mrt_last_error();
   } catch (...) {
@@ -66,10 +65,10 @@ void keep_error(CameraPoses &c) noexcept {
 // against 5-6 % and 10-21 % this way; mrt-bench --calibrated, run
 // alternately with it.)
 void track_cameras_pipelined(std::vector<mrt::TrackerPtr> &trackers, const uint8_t *const frames[],
-                             const size_t sizes[], std::vector<CameraPoses> &seen) noexcept {
+                             const size_t sizes[], std::vector<mrt::CameraFrameResult> &seen) noexcept {
   size_t submitted = 0;
   for (; submitted < seen.size(); ++submitted) {
-    CameraPoses &c = seen[submitted];
+    mrt::CameraFrameResult &c = seen[submitted];
     c.status = mrt_tracker_submit(trackers[submitted].get(), frames[submitted], sizes[submitted]);
     if (c.status != MRT_SUCCESS) {
       keep_error(c);
@@ -77,7 +76,7 @@ void track_cameras_pipelined(std::vector<mrt::TrackerPtr> &trackers, const uint8
     }
   }
   for (size_t i = 0; i < submitted; ++i) {
-    CameraPoses &c = seen[i];
+    mrt::CameraFrameResult &c = seen[i];
     c.status = mrt_tracker_collect(trackers[i].get(), c.poses.data(), c.poses.size(), &c.count, &c.info);
     // c.poses holds max_robots, the most a tracker reports (finalize()), so
     // a collect takes its frame whole; the caller still checks that none
@@ -186,7 +185,7 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
                              std::to_string(need));
     }
     // Each camera's own view, through its own tracker: all submitted, then collected in turn.
-    std::vector<CameraPoses> &seen = rig.results;
+    std::vector<mrt::CameraFrameResult> &seen = rig.results;
     seen.resize(n_cameras);
     for (size_t i = 0; i < n_cameras; ++i) {
       const int stride = strides ? int(strides[i]) : rig.cameras[i].width;
@@ -197,7 +196,7 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
         if (s != MRT_SUCCESS) return mrt::fail(s, fn + "camera " + std::to_string(i) + ": " + mrt_last_error());
       }
       // Sized once: the most a tracker reports (and kept at that size).
-      CameraPoses &c = seen[i];
+      mrt::CameraFrameResult &c = seen[i];
       c.poses.resize(size_t(p.max_robots));
       c.info = mrt_frame_info{};
       c.count = 0;
@@ -216,7 +215,7 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
     mrt_timings sum{};
     t->rejections.clear();
     for (size_t i = 0; i < n_cameras; ++i) {
-      CameraPoses &c = seen[i];
+      mrt::CameraFrameResult &c = seen[i];
       if (c.status != MRT_SUCCESS && c.status != MRT_CAPACITY_TOO_SMALL)
         return mrt::fail(c.status, fn + "camera " + std::to_string(i) + ": " + c.error);
       c.count = std::min(c.count, c.poses.size());
