@@ -468,21 +468,11 @@ void segment_colors(__global const uchar* mosaic, int stride, int width, int hei
 #define MRT_INNER_ITEM(step_, colors_, left_)                                                              \
   mrt_segment_inner_item(mosaic, stride, height, bayer, step_, ox0, oy0, out_width, out_height, range0_lo, \
                          range0_hi, range1_lo, range1_hi, colors_, bound, wb, aligned, left_, mask)
-    if (x0 == 0) {
-      if (step == 2 && num_colors == 1)
-        any_set = MRT_INNER_ITEM(2, 1, 1);
-      else if (step == 2)
-        any_set = MRT_INNER_ITEM(2, 2, 1);
-      else
-        any_set = MRT_INNER_ITEM(1, num_colors, 1);
-    } else {
-      if (step == 2 && num_colors == 1)
-        any_set = MRT_INNER_ITEM(2, 1, 0);
-      else if (step == 2)
-        any_set = MRT_INNER_ITEM(2, 2, 0);
-      else
-        any_set = MRT_INNER_ITEM(1, num_colors, 0);
-    }
+#define MRT_INNER_ITEM_OF_STEP(left_)                                               \
+  (step == 2 && num_colors == 1 ? MRT_INNER_ITEM(2, 1, left_)                       \
+                                : (step == 2 ? MRT_INNER_ITEM(2, 2, left_) : MRT_INNER_ITEM(1, num_colors, left_)))
+    any_set = x0 == 0 ? MRT_INNER_ITEM_OF_STEP(1) : MRT_INNER_ITEM_OF_STEP(0);
+#undef MRT_INNER_ITEM_OF_STEP
 #undef MRT_INNER_ITEM
   } else {
     mrt_vint seen = (mrt_vint)(0);
