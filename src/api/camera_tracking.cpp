@@ -35,13 +35,15 @@ mrt_params camera_params(const mrt_params &base, const mrt::field::FieldCamera &
   return p;
 }
 
-// Camera i's tracker, decoding on the rig tracker's threads.
+// Camera i's tracker, decoding on the rig tracker's threads (made with a
+// pool of the calling thread alone, so that it starts none of its own).
 mrt_status make_camera_tracker(const mrt_tracker &rig_tracker, const mrt_params &p, mrt::TrackerPtr &out) {
   mrt_context ctx{rig_tracker.runtime};
+  mrt_params own = p;
+  own.decode_threads = 1;
   mrt_tracker *t = nullptr;
-  const mrt_status s = mrt_tracker_create(&ctx, &p, &t);
+  const mrt_status s = mrt_tracker_create(&ctx, &own, &t);
   out.reset(t);
-  // (The threads its own creation started end here.)
   if (s == MRT_SUCCESS) t->decode_pool = rig_tracker.decode_pool;
   return s;
 }
