@@ -968,6 +968,7 @@ TEST_CASE("live: --calibration tracks each camera as its rig camera, in field mi
   mrt::render::RenderedFrame frame;
   frame.width = frame.height = 2048;
   frame.mosaic.assign(2048u * 2048u, 0);
+  std::vector<std::vector<uint8_t>> camera_images(kCameras);
   for (int c = 0; c < kCameras; ++c) {
     mrt::tools::GrayImage img;
     std::string error;
@@ -976,15 +977,19 @@ TEST_CASE("live: --calibration tracks each camera as its rig camera, in field mi
     for (int y = 0; y < 1024; ++y)
       std::copy_n(&img.pixels[static_cast<size_t>(y) * 1024], 1024,
                   &frame.mosaic[(static_cast<size_t>(c / 2) * 1024 + y) * 2048 + (c % 2) * 1024]);
+    camera_images[c] = img.pixels;
   }
   rig_scene.frames.push_back(std::move(frame));
   rig_scene.truths.emplace_back();
   FakeArena arena(rig_scene);
   for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
   TempDir tmp;
+  // Recorded too: the tiles each line was tracked from, to tell a frame
+  // that reached the tracker altered from a tracker that read it wrong.
   std::vector<std::string> cmd = {env_or_die("MRT_LIVE_BIN"), "--frequency", "10", "--width", "1024", "--height",
                                   "1024", "--pixel-format", "BayerGR8", "--quiet", "--duration", "3",
-                                  "--calibration", rig4 + "/rig.yaml", "--output", tmp / "poses.jsonl"};
+                                  "--calibration", rig4 + "/rig.yaml", "--output", tmp / "poses.jsonl",
+                                  "--record", tmp / "rec"};
   for (int c = 0; c < kCameras; ++c) cmd.push_back(camera_address(c));
   Child live(cmd, tmp / "out.txt", tmp / "err.txt");
   const int rc = live.wait(90);
@@ -1002,12 +1007,28 @@ TEST_CASE("live: --calibration tracks each camera as its rig camera, in field mi
     for (const auto& c : line["cameras"]) all = all && c.contains("frame_id");
     if (!all) continue;
     ++scored;
+    const std::string source = line["source"].get<std::string>();
+    INFO("arena frame " << source << ": " << line.dump());
+    // Every tile tracked is its camera's image, byte for byte.
+    for (int c = 0; c < kCameras; ++c) {
+      mrt::tools::GrayImage tile;
+      std::string error;
+      REQUIRE(mrt::tools::read_pgm(tmp / ("rec/cam" + std::to_string(c) + "/" + source), tile, error));
+      size_t differ = 0, first = 0;
+      for (size_t i = 0; i < tile.pixels.size() && i < camera_images[c].size(); ++i)
+        if (tile.pixels[i] != camera_images[c][i] && differ++ == 0) first = i;
+      INFO("camera " << c << "'s tile: " << differ << " bytes differ from its image, the first at x "
+                     << first % 1024 << ", y " << first / 1024);
+      CHECK(tile.pixels.size() == camera_images[c].size());
+      CHECK(differ == 0);
+    }
     const auto& robots = line["robots"];
     CHECK(robots.size() == truth_robots.size());
     double sum_sq = 0;
     size_t matched = 0;
     std::set<size_t> taken;
     for (const auto& r : robots) {
+      INFO("robot " << r.dump());
       REQUIRE(r.contains("field"));
       REQUIRE(r.contains("camera"));
       size_t best = truth_robots.size();
@@ -1020,7 +1041,8 @@ TEST_CASE("live: --calibration tracks each camera as its rig camera, in field mi
           best = t;
         }
       }
-      REQUIRE(best < truth_robots.size());
+      CHECK(best < truth_robots.size());  // on the field within half a marker of a robot
+      if (best == truth_robots.size()) continue;
       CHECK(taken.insert(best).second);  // no robot twice
       CHECK(r["id"].get<int>() == truth_robots[best]["id"].get<int>());
       sum_sq += best_d * best_d;

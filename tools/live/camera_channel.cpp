@@ -142,10 +142,15 @@ void CameraChannel::run() {
 
 void CameraChannel::receive(ArvBuffer* buffer) {
   const uint64_t id = arv_buffer_get_frame_id(buffer);
+  size_t size = 0;
+  const void* data = arv_buffer_get_data(buffer, &size);
+  // A payload shorter than its image (one byte a pixel) would leave the
+  // slot's tail as it was: it counts as incomplete.
   const bool ok = arv_buffer_get_status(buffer) == ARV_BUFFER_STATUS_SUCCESS &&
                   arv_buffer_get_payload_type(buffer) == ARV_BUFFER_PAYLOAD_TYPE_IMAGE &&
                   arv_buffer_get_image_width(buffer) == width_ &&
-                  arv_buffer_get_image_height(buffer) == height_;
+                  arv_buffer_get_image_height(buffer) == height_ && data &&
+                  size >= static_cast<size_t>(width_) * height_;
   int slot = -1;
   {
     std::lock_guard<std::mutex> l(m_);
@@ -194,12 +199,10 @@ void CameraChannel::receive(ArvBuffer* buffer) {
     }
     valid_[slot] = false;
   }
-  size_t size = 0;
-  const void* data = arv_buffer_get_data(buffer, &size);
   TileFrame& t = slots_[slot];
   // Copied out so the aravis buffer goes straight back to the stream: the
   // tracker may hold a tile longer than the camera's frame period.
-  std::memcpy(t.pixels.data(), data, std::min(size, t.pixels.size()));
+  std::memcpy(t.pixels.data(), data, t.pixels.size());
   t.frame_id = id;
   t.camera_ns = arv_buffer_get_timestamp(buffer);
   t.host_ns = arv_buffer_get_system_timestamp(buffer);
