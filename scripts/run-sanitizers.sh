@@ -59,13 +59,8 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # it runs mrt-render and mrt-replay, which replay-cli, render and
   # hardening-cli run here, over many imperfections (33 s under ASan, which
   # CI's 30 minutes could not spare; the normal run sweeps them). And the
-  # live cameras' session (mrt-live under ASan in the live tests, as TSan
-  # runs it below): it passes its memory checks, but the ASan-slowed
-  # mrt-live misses the suite's real-time margins on this 2-core machine
-  # (two runs of three failed here: a camera late in 13 lines of 120
-  # against the 12 allowed, a round of software triggers left out), which
-  # CI cannot afford as flakes; its units (live-units) and the publishing
-  # suites run here, mrt-live's threads under TSan.
+  # live cameras' suite, which runs below instead with mrt-live under ASan
+  # (run_live_tests), but for its cases tagged [margins].
   tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
          render-sequence-decode render-seq-small replay-cli replay-rig4-field track track-seq16 track-rendered
          rig-file field-mapping rig-scene calibrate-options calibrate-cli kernels stream programs clc-options bench-options
@@ -94,6 +89,21 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
   # Two at a time, as scripts/run-tests.sh runs them.
   meson test -C build-asan --no-rebuild --print-errorlogs --num-processes 2 "${tests[@]}"
+
+  # mrt-live under ASan + UBSan in the live tests (run_live_tests above):
+  # camera channels, the matcher, the session loop that tracks, records and
+  # writes, a camera stopped and reopened, a lost camera's black tiles,
+  # Ctrl-C, the refusals and the calibrated rig's field poses. Not the
+  # cases tagged [margins]: they hold mrt-live to real-time margins that the
+  # ASan-slowed mrt-live misses on a loaded 2-core machine (two runs of
+  # three failed so once: a camera late in 13 lines of 120 against the 12
+  # allowed, a round of software triggers left out); the normal build runs
+  # them, and TSan their threads. Nor the lossy network's ([lossy]), as TSan.
+  if has_target build-asan mrt-live; then ninja -C build-asan -j"$jobs" tools/live/mrt-live; fi
+  rm -rf build-asan/live-reports && mkdir -p build-asan/live-reports
+  export ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$PWD/build-asan/live-reports/asan"
+  export UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$PWD/build-asan/live-reports/ubsan"
+  run_live_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" "[live]~[lossy]~[margins]"
 fi
 
 if [ "$what" = all ] || [ "$what" = tsan ]; then

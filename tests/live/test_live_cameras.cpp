@@ -411,8 +411,12 @@ long whole_trigger_rounds(const std::vector<std::vector<EmittedFrame>>& sent) {
 
 }  // namespace
 
+// [margins]: cases that hold mrt-live to real-time margins (a camera late
+// in at most 10 % of the lines, every software trigger round an arena
+// frame), which an ASan-slowed mrt-live misses on a loaded 2-core machine;
+// scripts/run-sanitizers.sh runs the others under ASan.
 TEST_CASE("live: four simulated cameras give the rendered poses and recordings replay the same",
-          "[live]") {
+          "[live][margins]") {
   FakeArena arena(scenes());
   for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
   TempDir tmp;
@@ -784,7 +788,7 @@ TEST_CASE("live: a camera another program controls is said so at once", "[live]"
 }
 
 TEST_CASE("live: --trigger software takes every camera's frame at once, by serial number",
-          "[live]") {
+          "[live][margins]") {
   FakeArena arena(scenes());
   for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
   TempDir tmp;
