@@ -54,17 +54,16 @@ run_live_tests() {
 
 if [ "$what" = all ] || [ "$what" = asan ]; then
   setup_asan_build
-  # Every host-side suite but three. The checks of installed files
-  # (libmrt-deps, docs-marker: Python reading files). The robustness sweep:
-  # it runs mrt-render and mrt-replay, which replay-cli, render and
-  # hardening-cli run here, over many imperfections (33 s under ASan, which
-  # CI's 30 minutes could not spare; the normal run sweeps them). And the
-  # live cameras' suite, which runs below instead with mrt-live under ASan
-  # (run_live_tests), but for its cases tagged [margins].
+  # Every host-side suite but two. The checks of installed files
+  # (libmrt-deps, docs-marker: Python reading files, none of our code runs).
+  # And the live cameras' suite, which runs below instead with mrt-live
+  # under ASan (run_live_tests), but for its cases tagged [margins]. The
+  # robustness sweep (mrt-render and mrt-replay over every imperfection)
+  # takes 52 s here, on one core beside the others.
   tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
          render-sequence-decode render-seq-small replay-cli replay-rig4-field track track-seq16 track-rendered
          rig-file field-mapping rig-scene calibrate-options calibrate-cli kernels stream programs clc-options bench-options
-         robustness-tool
+         robustness-tool robustness-sweep
          fuzz-corpus-pgm fuzz-corpus-truth fuzz-corpus-replay_options fuzz-corpus-decode fuzz-corpus-filter
          fuzz-corpus-png fuzz-corpus-video fuzz-corpus-track)
   # mrt-live's units and the publishing suites, where the build has them
