@@ -42,6 +42,9 @@ run_live_tests() {
                   MRT_SSL_PROTO="$PWD/tools/publish/ssl_vision.proto"
                   POCL_CACHE_DIR="$PWD/build/pocl-cache")
   if command -v protoc >/dev/null; then live_env+=(MRT_PROTOC="$(command -v protoc)"); fi
+  # The real-time margins, which a sanitized mrt-live misses on a loaded
+  # machine, are not checked; everything else is (margins_checked() there).
+  live_env+=(MRT_LIVE_SANITIZED=1)
   local rc=0
   env "${live_env[@]}" build/tests/live/test_live_cameras "$filter" || rc=$?
   if ls "$build"/live-reports/* >/dev/null 2>&1; then
@@ -57,7 +60,7 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # Every host-side suite but two. The checks of installed files
   # (libmrt-deps, docs-marker: Python reading files, none of our code runs).
   # And the live cameras' suite, which runs below instead with mrt-live
-  # under ASan (run_live_tests), but for its cases tagged [margins]. The
+  # under ASan (run_live_tests). The
   # robustness sweep (mrt-render and mrt-replay over every imperfection)
   # takes 52 s here, on one core beside the others.
   tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
@@ -90,19 +93,16 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   meson test -C build-asan --no-rebuild --print-errorlogs --num-processes 2 "${tests[@]}"
 
   # mrt-live under ASan + UBSan in the live tests (run_live_tests above):
-  # camera channels, the matcher, the session loop that tracks, records and
-  # writes, a camera stopped and reopened, a lost camera's black tiles,
-  # Ctrl-C, the refusals and the calibrated rig's field poses. Not the
-  # cases tagged [margins]: they hold mrt-live to real-time margins that the
-  # ASan-slowed mrt-live misses on a loaded 2-core machine (two runs of
-  # three failed so once: a camera late in 13 lines of 120 against the 12
-  # allowed, a round of software triggers left out); the normal build runs
-  # them, and TSan their threads. Nor the lossy network's ([lossy]), as TSan.
+  # camera channels, the matcher, the session loop that tracks, records,
+  # filters, publishes and writes, software triggers, a camera stopped and
+  # reopened, a lost camera's black tiles, Ctrl-C, the refusals and the
+  # calibrated rig's field poses; every case but the lossy network's
+  # ([lossy], as under TSan below, for its frame accounting).
   if has_target build-asan mrt-live; then ninja -C build-asan -j"$jobs" tools/live/mrt-live; fi
   rm -rf build-asan/live-reports && mkdir -p build-asan/live-reports
   export ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$PWD/build-asan/live-reports/asan"
   export UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$PWD/build-asan/live-reports/ubsan"
-  run_live_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" "[live]~[lossy]~[margins]"
+  run_live_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" "[live]~[lossy]"
 fi
 
 if [ "$what" = all ] || [ "$what" = tsan ]; then

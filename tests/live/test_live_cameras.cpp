@@ -11,10 +11,13 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <regex>
 #include <set>
+#include <string>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -31,6 +34,23 @@ using namespace live_test;
 namespace {
 
 constexpr int kTile = 320;
+
+// mrt-live built with a sanitizer (scripts/run-sanitizers.sh sets
+// MRT_LIVE_SANITIZED=1) runs several times slower by design: on a loaded
+// 2-core machine it misses the real-time margins below (a camera late in
+// 13 lines of 120 against the 12 allowed, a round of software triggers left
+// out), which measure speed, not correctness. There only those are not
+// checked, and said so; every check of what the poses, frame IDs, counts
+// and recordings must be still is. The normal build checks them all.
+bool margins_checked() {
+  static const bool checked = [] {
+    const char* v = std::getenv("MRT_LIVE_SANITIZED");
+    const bool sanitized = v && *v && std::string(v) != "0";
+    if (sanitized) std::printf("live tests: mrt-live is sanitized, its real-time margins are not checked\n");
+    return !sanitized;
+  }();
+  return checked;
+}
 constexpr double kFps = 10;
 constexpr int kRobots = 16;
 
@@ -411,12 +431,8 @@ long whole_trigger_rounds(const std::vector<std::vector<EmittedFrame>>& sent) {
 
 }  // namespace
 
-// [margins]: cases that hold mrt-live to real-time margins (a camera late
-// in at most 10 % of the lines, every software trigger round an arena
-// frame), which an ASan-slowed mrt-live misses on a loaded 2-core machine;
-// scripts/run-sanitizers.sh runs the others under ASan.
 TEST_CASE("live: four simulated cameras give the rendered poses and recordings replay the same",
-          "[live][margins]") {
+          "[live]") {
   FakeArena arena(scenes());
   for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
   TempDir tmp;
@@ -448,7 +464,7 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     REQUIRE(cams.size() == kCameras);
     for (const auto& [c, s] : cams) {
       INFO("camera " << c);
-      CHECK(s.completed >= 50);
+      if (margins_checked()) CHECK(s.completed >= 50);
       // No loss is simulated here: a frame may only be lost where the
       // kernel dropped a datagram for a full socket buffer (a loaded
       // machine), and each such frame costs at least one of those. Where
@@ -482,14 +498,14 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
     const Score s = score_lines(lines);
     INFO(s.bad_lines);
     CHECK(s.out_of_step == 0);
-    CHECK(s.mixed <= static_cast<int>(lines.size() / 10));
+    if (margins_checked()) CHECK(s.mixed <= static_cast<int>(lines.size() / 10));
     CHECK(s.summary.precision >= 99.0);
     CHECK(s.summary.recall >= 99.0);
     CHECK(s.summary.id_accuracy >= 99.0);
     CHECK(s.summary.pos_rms_px < 0.5);
     // A camera is left out only while it is late (a simulator stalled on
     // a loaded host): few lines, and their poses still true.
-    CHECK(s.partial <= static_cast<int>(lines.size() / 5));
+    if (margins_checked()) CHECK(s.partial <= static_cast<int>(lines.size() / 5));
     if (s.partial > 0) CHECK(s.partial_summary.precision >= 99.0);
     CHECK(err.find("latency mean") != std::string::npos);
     std::string shown;
@@ -607,7 +623,7 @@ TEST_CASE("live: lost packets give dropped frames and never wrong poses", "[live
   // camera whose frame was torn is left out of the others' arena frame).
   INFO(s.bad_lines);
   CHECK(s.out_of_step == 0);
-  CHECK(s.mixed <= static_cast<int>(lines.size() / 10));
+  if (margins_checked()) CHECK(s.mixed <= static_cast<int>(lines.size() / 10));
   if (s.partial < static_cast<int>(lines.size())) {
     CHECK(s.summary.precision >= 99.0);
     CHECK(s.summary.recall >= 99.0);
@@ -661,10 +677,11 @@ TEST_CASE("live: a stopped camera is reported and reopened while the others keep
   // declared lost and the time the reopen takes.
   CHECK(without3 >= 15);
   CHECK(with3_after >= 5);
-  CHECK(others_late <= lines.size() / 10);
+  if (margins_checked()) CHECK(others_late <= lines.size() / 10);
   const auto cams = summary_of(err);
   REQUIRE(cams.size() == kCameras);
-  for (int c = 0; c < 3; ++c) CHECK(cams.at(c).completed >= 100);  // kept their rate throughout
+  if (margins_checked())
+    for (int c = 0; c < 3; ++c) CHECK(cams.at(c).completed >= 100);  // kept their rate throughout
   // Camera 3's counts add up over both opens: one span of frame IDs each,
   // completed + dropped = the frames its two simulators sent in them.
   CHECK(cams.at(3).spans.size() == 2);
@@ -788,7 +805,7 @@ TEST_CASE("live: a camera another program controls is said so at once", "[live]"
 }
 
 TEST_CASE("live: --trigger software takes every camera's frame at once, by serial number",
-          "[live][margins]") {
+          "[live]") {
   FakeArena arena(scenes());
   for (int c = 0; c < kCameras; ++c) REQUIRE(arena.start(c));
   TempDir tmp;
@@ -807,7 +824,7 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   std::smatch m;
   REQUIRE(std::regex_search(err, m, std::regex(R"(trigger: (\d+) software triggers to every camera at 15 Hz \((\d+) rounds late\), (\d+) arena frames of them)")));
   const long rounds = std::stol(m[1]), arena_frames = std::stol(m[3]);
-  CHECK(rounds >= 45);
+  if (margins_checked()) CHECK(rounds >= 45);
   const auto lines = json_lines(tmp / "poses.jsonl");
   REQUIRE(static_cast<long>(lines.size()) == arena_frames);
   // The triggers every camera took: aravis' simulator lets one pass now and
@@ -826,7 +843,7 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   for (int c = 0; c < kCameras; ++c) {
     INFO("camera " << c << " took " << sent[c].size() << " of " << rounds << " triggers");
     CHECK(static_cast<long>(sent[c].size()) <= rounds);  // no frame of its own
-    CHECK(static_cast<double>(sent[c].size()) >= 0.9 * static_cast<double>(rounds));
+    if (margins_checked()) CHECK(static_cast<double>(sent[c].size()) >= 0.9 * static_cast<double>(rounds));
   }
   // >= 99 % of the whole rounds become arena frames (mrt-live waits for the
   // last rounds' frames before it ends), but for the rounds that came while
@@ -847,7 +864,7 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
     busy = std::max(busy, summary.busy);
   }
   INFO(busy << " rounds superseded while the tracker was busy");
-  CHECK(static_cast<double>(arena_frames + busy) >= 0.99 * static_cast<double>(whole_rounds));
+  if (margins_checked()) CHECK(static_cast<double>(arena_frames + busy) >= 0.99 * static_cast<double>(whole_rounds));
   // Every arena frame holds four frames of one trigger round: the simulators
   // answer a trigger within 2 ms and the four triggers go out back to back,
   // so the tiles' timestamps mostly lie within a few ms (free running they
@@ -887,7 +904,8 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   // run's ~50 rounds is half a round, and a host that takes a frame in late
   // (once in a run with mrt-live under ASan) rightly leaves it out; the
   // soak (tests/live/soak.sh) holds 1800 rounds to the 99 %.
-  CHECK(static_cast<double>(arena_frames - partial + busy) >= 0.99 * static_cast<double>(whole_rounds) - 1);
+  if (margins_checked())
+    CHECK(static_cast<double>(arena_frames - partial + busy) >= 0.99 * static_cast<double>(whole_rounds) - 1);
   // And a round some camera missed is not lost for the others: their frames
   // are in arena frames, not "with no frame of every other camera". Not
   // where the tracker falls behind the triggers (the ThreadSanitizer build:
@@ -895,7 +913,7 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   // skipped frames count as superseded or unpaired depends on when each
   // arrived during the tracking.
   for (const auto& [camera, summary] : summaries) {
-    if (busy > 0) break;
+    if (busy > 0 || !margins_checked()) break;
     INFO("camera " << camera << ": " << summary.unpaired << " of " << summary.completed
                    << " frames with no frame of every other camera");
     CHECK(static_cast<double>(summary.unpaired) <= 0.01 * static_cast<double>(summary.completed) + 1);
@@ -907,12 +925,12 @@ TEST_CASE("live: --trigger software takes every camera's frame at once, by seria
   std::printf("software trigger: spread of one arena frame's timestamps: median %.2f ms, 90 %% "
               "within %.2f ms, widest %.2f ms\n",
               median, p90, widest);
-  CHECK(median < 8);
-  CHECK(widest < 0.75 * 1000.0 / 15);
+  if (margins_checked()) CHECK(median < 8);
+  CHECK(widest < 0.75 * 1000.0 / 15);  // one round's tiles: the next round's lie a period away
   // Scored on the whole rounds: a black tile's robots are not there to find.
   const Score sc = score_lines(lines);
   INFO(sc.bad_lines);
-  CHECK(sc.mixed <= static_cast<int>(lines.size() / 10));
+  if (margins_checked()) CHECK(sc.mixed <= static_cast<int>(lines.size() / 10));
   CHECK(sc.summary.precision >= 99.0);
   CHECK(sc.summary.recall >= 99.0);
   if (sc.partial > 0) CHECK(sc.partial_summary.precision >= 99.0);
