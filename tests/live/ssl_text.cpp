@@ -61,10 +61,16 @@ SslFrame decode_with_protoc(const std::vector<uint8_t>& packet, const std::strin
     const double v = std::stod(line.substr(colon + 2));
     if (robot) {
       if (key == "confidence") robot->confidence = v;
-      else if (key == "robot_id") robot->robot_id = static_cast<int>(v);
+      else if (key == "robot_id") {
+        robot->robot_id = static_cast<int>(v);
+        robot->has_robot_id = true;
+      }
       else if (key == "x") robot->x = v;
       else if (key == "y") robot->y = v;
-      else if (key == "orientation") robot->orientation = v;
+      else if (key == "orientation") {
+        robot->orientation = v;
+        robot->has_orientation = true;
+      }
       else if (key == "pixel_x") robot->pixel_x = v;
       else if (key == "pixel_y") robot->pixel_y = v;
     } else if (key == "frame_number") {

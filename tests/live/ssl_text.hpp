@@ -12,6 +12,7 @@ struct SslRobot {
   std::string team;  // "robots_yellow" or "robots_blue"
   double confidence = -1, x = 0, y = 0, orientation = 0, pixel_x = 0, pixel_y = 0;
   int robot_id = -1;
+  bool has_robot_id = false, has_orientation = false;  // the optional fields protoc printed
 };
 
 struct SslFrame {

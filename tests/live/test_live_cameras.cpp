@@ -577,12 +577,19 @@ TEST_CASE("live: four simulated cameras give the rendered poses and recordings r
         const auto& want = line["robots"][r];
         const SslRobot& got = f.robots[r];
         CHECK(got.team == "robots_yellow");
-        CHECK(got.robot_id == want["id"].get<int>());
+        // An unknown ID or heading is left out of the packet.
+        if (want["id"].get<int>() < 0)
+          CHECK_FALSE(got.has_robot_id);
+        else
+          CHECK(got.robot_id == want["id"].get<int>());
         CHECK(got.pixel_x == Approx(want["x"].get<double>()).margin(1e-3));
         CHECK(got.pixel_y == Approx(want["y"].get<double>()).margin(1e-3));
         CHECK(got.x == Approx((want["x"].get<double>() - kTile) * 2).margin(1e-2));
         CHECK(got.y == Approx(-(want["y"].get<double>() - kTile) * 2).margin(1e-2));
-        CHECK(got.orientation == Approx(-want["heading"].get<double>()).margin(1e-3));
+        if (want["heading"].is_null())
+          CHECK_FALSE(got.has_orientation);
+        else
+          CHECK(got.orientation == Approx(-want["heading"].get<double>()).margin(1e-3));
       }
     }
   }

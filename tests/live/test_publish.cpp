@@ -24,7 +24,9 @@ TEST_CASE("mrt-publish: pose lines become SSL-Vision packets that protoc decodes
     std::ofstream in(tmp / "poses.jsonl");
     in << R"({"frame": 7, "source": "000007.pgm", "robots": [{"id": 5, "x": 1124.5, "y": 1000.25, "heading": 1.5, "confidence": 0.875, "color": "red"}, {"id": 70, "x": 24.0, "y": 2024.0, "heading": -3.0, "confidence": 0.5, "color": "blue"}], "flags": 0, "ms": 1.0})"
        << "\n"
-       << R"({"frame": 8, "source": "000008.pgm", "robots": []})" << "\n";
+       << R"({"frame": 8, "source": "000008.pgm", "robots": []})" << "\n"
+       << R"({"frame": 9, "source": "000009.pgm", "robots": [{"id": -1, "x": 1030.0, "y": 1020.0, "heading": null, "confidence": 0.25, "color": "red"}]})"
+       << "\n";
   }
   Child pub({env_or_die("MRT_PUBLISH_BIN"), "--publish",
              rx.target(), "--publish-scale", "4",
@@ -33,7 +35,7 @@ TEST_CASE("mrt-publish: pose lines become SSL-Vision packets that protoc decodes
   REQUIRE(pub.wait(30) == 0);
   std::vector<uint8_t> buf(65536);
   std::vector<SslFrame> frames;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < 3; ++i) {
     const ssize_t got = ::recv(fd, buf.data(), buf.size(), 0);
     REQUIRE(got > 0);
     frames.push_back(decode_with_protoc({buf.begin(), buf.begin() + got}, tmp / "pkt.bin"));
@@ -61,6 +63,16 @@ TEST_CASE("mrt-publish: pose lines become SSL-Vision packets that protoc decodes
   CHECK(blue.y == Approx(-4000.0));
   CHECK(frames[1].frame_number == 8);
   CHECK(frames[1].robots.empty());
+  // A robot whose ID and heading were not read goes out without either
+  // (both optional in SSL-Vision's proto), not as robot_id 4294967295 and
+  // orientation 0.
+  CHECK(frames[2].frame_number == 9);
+  REQUIRE(frames[2].robots.size() == 1);
+  const SslRobot& unread = frames[2].robots[0];
+  CHECK_FALSE(unread.has_robot_id);
+  CHECK_FALSE(unread.has_orientation);
+  CHECK(unread.x == Approx(24.0));   // (1030 - 1024) * 4
+  CHECK(unread.y == Approx(16.0));   // -(1020 - 1024) * 4
 }
 
 TEST_CASE("mrt-publish: a line that is not a pose line stops it with the line number",

@@ -4,6 +4,7 @@
 #include <sys/time.h>
 #include <time.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -43,7 +44,8 @@ bool parse_line(const std::string& line, mrt::publish::DetectionFrame& out, std:
     p.id = r["id"].get<int>();
     p.x = r["x"].get<float>();
     p.y = r["y"].get<float>();
-    p.heading = r.contains("heading") && r["heading"].is_number() ? r["heading"].get<float>() : 0;
+    // null (MARKER.md: the heading was not read) stays unknown: no orientation is sent.
+    p.heading = r.contains("heading") && r["heading"].is_number() ? r["heading"].get<float>() : NAN;
     p.confidence =
         r.contains("confidence") && r["confidence"].is_number() ? r["confidence"].get<float>() : 1;
     p.color = (r.contains("color") && r["color"] == "blue") || p.id >= 64 ? MRT_COLOR_BLUE

@@ -65,8 +65,10 @@ std::vector<uint8_t> encode_wrapper_packet(const DetectionFrame& frame, const Fi
     SSLDetectionRobot& r = robots[i];
     ssl__detection_robot__init(&r);
     r.confidence = p.confidence;
-    r.has_robot_id = 1;
-    r.robot_id = static_cast<uint32_t>(p.id % 64);
+    // An unknown ID is left out (robot_id is optional in SSL-Vision's
+    // proto), as an unknown heading is: -1 % 64 would go out as 4294967295.
+    r.has_robot_id = p.id >= 0 ? 1 : 0;
+    r.robot_id = p.id >= 0 ? static_cast<uint32_t>(p.id % 64) : 0;
     // A calibrated rig's pose carries its field pose (mm, y up): that is what
     // SSL wants, whatever the mapping; pixel_x/pixel_y stay its camera's.
     const bool calibrated = p.camera_mask != 0 && std::isfinite(p.field_x) && std::isfinite(p.field_y);
