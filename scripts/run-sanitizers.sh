@@ -57,12 +57,11 @@ run_live_tests() {
 
 if [ "$what" = all ] || [ "$what" = asan ]; then
   setup_asan_build
-  # Every host-side suite but two. The checks of installed files
+  # Every host-side suite but two: the checks of installed files
   # (libmrt-deps, docs-marker: Python reading files, none of our code runs).
-  # And the live cameras' suite, which runs below instead with mrt-live
-  # under ASan (run_live_tests). The
-  # robustness sweep (mrt-render and mrt-replay over every imperfection)
-  # takes 52 s here, on one core beside the others.
+  # The live cameras' suite runs below, with mrt-live under ASan
+  # (run_live_tests). The robustness sweep (mrt-render and mrt-replay over
+  # every imperfection) takes 52 s here, on one core beside the others.
   tests=(hardening hardening-cli tracker-threads decode-threads decode replay-units api api-abi-c render
          render-sequence-decode render-seq-small replay-cli replay-rig4-field track track-seq16 track-rendered
          rig-file field-mapping rig-scene calibrate-options calibrate-cli kernels stream programs clc-options bench-options
