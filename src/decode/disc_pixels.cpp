@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "decode/simd_loops.hpp"
+
 namespace mrt {
 namespace decode {
 
@@ -35,6 +37,100 @@ template <typename T>
 void size_padded(std::vector<T>& v, size_t n, size_t padded) {
   v.resize(padded);
   std::fill(v.begin() + static_cast<std::ptrdiff_t>(n), v.end(), T{});
+}
+
+// The disc's pixels in scan order, one array per field.
+struct GatheredRows {
+  std::vector<double> dx, dy;     // offset from the centre in the image, px
+  std::vector<float> u, v;        // offset in the marker frame, px
+  std::vector<int> bucket;        // radius bucket
+  std::vector<uint8_t> in_core;   // 1 within the core radius
+  std::vector<uint8_t> value, site;
+  std::vector<int> crop_index;
+  void resize(size_t n) {
+    for (auto* f : {&dx, &dy}) f->resize(n);
+    for (auto* f : {&u, &v}) f->resize(n);
+    for (auto* f : {&bucket, &crop_index}) f->resize(n);
+    for (auto* f : {&in_core, &value, &site}) f->resize(n);
+  }
+};
+
+// The marker frame's map, the core radius and the last bucket, for map_disc.
+struct DiscMap {
+  double m00, m01, m11;
+  double core2;     // core radius squared, px
+  int last_bucket;
+};
+
+// The marker-frame offsets, radius buckets and core flags of n pixels at
+// image offsets (dx, dy) from the centre: MarkerFrame::to_marker's
+// arithmetic, in one vector loop over the whole disc (a row's run is too
+// short for one).
+MRT_SIMD_CLONES void map_disc(const DiscMap& map, const double* __restrict dxs, const double* __restrict dys,
+                              int n, float* __restrict u, float* __restrict v, int* __restrict bucket,
+                              uint8_t* __restrict in_core) {
+  const DiscMap m = map;
+  for (int k = 0; k < n; ++k) {
+    const double dx = dxs[k], dy = dys[k];
+    const double uu = m.m00 * dx + m.m01 * dy, vv = m.m01 * dx + m.m11 * dy;
+    const double rr = uu * uu + vv * vv;
+    u[k] = static_cast<float>(uu);
+    v[k] = static_cast<float>(vv);
+    bucket[k] = vmin(m.last_bucket, static_cast<int>(std::sqrt(rr) * kBucketsPerPx));
+    in_core[k] = rr < m.core2;
+  }
+}
+
+// The unclipped core pixels' value sums and numbers per Bayer site, and
+// the clipped pixels (the raw value at the sensor's top, 254 or 255; rare:
+// glints, overexposure).
+struct SiteSums {
+  int sum[4], num[4];
+  int clipped;
+};
+
+// (Scalar: a vector loop needs a select per site, 8 reductions and the
+// bytes widened, which cost twice the instructions.)
+SiteSums site_sums(const uint8_t* __restrict value, const uint8_t* __restrict site,
+                   const uint8_t* __restrict in_core, int n) {
+  SiteSums out{{0, 0, 0, 0}, {0, 0, 0, 0}, 0};
+  for (int i = 0; i < n; ++i) {
+    const int v = value[i], s = site[i];
+    const int top = v >= 254 ? 1 : 0;
+    const int used = in_core[i] & (1 - top);
+    out.sum[s] += v * used;
+    out.num[s] += used;
+    out.clipped += top;
+  }
+  return out;
+}
+
+// Each Bayer site's gain, and its weight (0 for a site left out).
+struct SiteTerms {
+  float gain[4];
+  float weight[4];
+};
+
+// Raw values to balanced ones in place, with each pixel's at-top flag and
+// weight from its site; returns the clipped pixels of the sites kept.
+MRT_SIMD_CLONES int balance_sites(const SiteTerms& terms, int n, const float* __restrict site,
+                                  float* __restrict value, float* __restrict at_top, float* __restrict weight) {
+  const SiteTerms t = terms;
+  int clipped = 0;
+#pragma omp simd reduction(+ : clipped)
+  for (int i = 0; i < n; ++i) {
+    const float s = site[i];
+    // (A select per site: vectorises where a table lookup would not.)
+    const float gain = s < 0.5f ? t.gain[0] : s < 1.5f ? t.gain[1] : s < 2.5f ? t.gain[2] : t.gain[3];
+    const float w = s < 0.5f ? t.weight[0] : s < 1.5f ? t.weight[1] : s < 2.5f ? t.weight[2] : t.weight[3];
+    const float raw = value[i];
+    const float top = raw >= 254.0f ? 1.0f : 0.0f;
+    value[i] = raw * gain;
+    at_top[i] = top;
+    weight[i] = w;
+    clipped += static_cast<int>(top * w);
+  }
+  return clipped;
 }
 
 }  // namespace
@@ -73,8 +169,8 @@ size_t DiscPixels::within(double r) const {
   return bucket_end[b];
 }
 
-void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame& f, double max_r,
-                         double core_r, DiscPixels& out) {
+MRT_SIMD_CLONES void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame& f,
+                                         double max_r, double core_r, DiscPixels& out) {
   out.dx.clear();
   out.dy.clear();
   out.value.clear();
@@ -102,16 +198,15 @@ void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame&
   if (y1 < y0 || x1 < x0) return;
   const double r2 = max_r * max_r, core2 = core_r * core_r;
   const size_t cap = static_cast<size_t>(y1 - y0 + 1) * static_cast<size_t>(x1 - x0 + 1);
-  // Gathered in scan order, then put in order of their radius (buckets of
-  // 1 / kBucketsPerPx px), so that "the pixels within r" is a prefix.
-  struct Gathered {
-    float u, v, value, site;
-    int bucket, crop_index;
-  };
-  static thread_local std::vector<Gathered> g;
+  // Gathered in scan order (one array per field, so that the whole disc's
+  // offsets are mapped in one vector loop), then put in order of their radius
+  // (buckets of 1 / kBucketsPerPx px), so that "the pixels within r" is a
+  // prefix.
+  static thread_local GatheredRows g;
   g.resize(cap);
   const int buckets = static_cast<int>(std::ceil(max_r * kBucketsPerPx)) + 1;
   out.bucket_end.assign(static_cast<size_t>(buckets), 0);
+  size_t* const bucket_count = out.bucket_end.data();
   // Each site's gain (a camera's white balance, its channels' response):
   // well inside the ring every site samples the same neutral marker, so
   // their means agree once their gains are divided out. Clipped whites make
@@ -127,53 +222,58 @@ void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame&
   const double qa = f.m00 * f.m00 + f.m01 * f.m01;
   const double qb = f.m00 * f.m01 + f.m01 * f.m11;
   const double qc = f.m01 * f.m01 + f.m11 * f.m11;
+  const DiscMap map{f.m00, f.m01, f.m11, core2, buckets - 1};
   for (int y = y0; y <= y1; ++y) {
     const uint8_t* row = raw.ptr<uint8_t>(y);
     const double ddy = y - f.cy;
     const double b = qb * ddy, c = qc * ddy * ddy - r2, disc = b * b - qa * c;
     if (disc <= 0) continue;
     const double root = std::sqrt(disc);
-    auto radius2 = [&](int x, double& u, double& v) {
+    auto radius2 = [&](int x) {
+      double u, v;
       f.to_marker(x - f.cx, ddy, u, v);
       return u * u + v * v;
     };
-    double u, v;
     int xa = std::max(x0, static_cast<int>(std::floor(f.cx + (-b - root) / qa)) - 1);
     int xb = std::min(x1, static_cast<int>(std::ceil(f.cx + (-b + root) / qa)) + 1);
-    while (xa <= xb && radius2(xa, u, v) >= r2) ++xa;
-    while (xb >= xa && radius2(xb, u, v) >= r2) --xb;
+    while (xa <= xb && radius2(xa) >= r2) ++xa;
+    while (xb >= xa && radius2(xb) >= r2) --xb;
+    if (xb < xa) continue;
+    const int run = xb - xa + 1;
     const int row_site = (y & 1) << 1;
-    if (xb >= xa) {
-      // The run's pixels by column parity, counted at once.
-      const int run = xb - xa + 1;
-      at[row_site | (xa & 1)] += (run + 1) / 2;
-      at[row_site | ((xa + 1) & 1)] += run / 2;
-    }
+    // The run's pixels by column parity, counted at once.
+    at[row_site | (xa & 1)] += (run + 1) / 2;
+    at[row_site | ((xa + 1) & 1)] += run / 2;
+    std::memcpy(g.value.data() + n, row + xa, static_cast<size_t>(run));
+    double* const dx = g.dx.data() + n;
+    double* const dy = g.dy.data() + n;
+    uint8_t* const site = g.site.data() + n;
+    int* const crop_index = g.crop_index.data() + n;
     const int row_index = y * raw.cols;
-    size_t* const bucket_end = out.bucket_end.data();
-    for (int x = xa; x <= xb; ++x) {
-      const double rr = radius2(x, u, v);
-      const int s = row_site | (x & 1);
-      const uint8_t value = row[x];
-      Gathered& p = g[n++];
-      p.u = static_cast<float>(u);
-      p.v = static_cast<float>(v);
-      p.value = value;
-      p.site = static_cast<float>(s);
-      p.crop_index = row_index + x;
-      p.bucket = std::min(buckets - 1, static_cast<int>(std::sqrt(rr) * kBucketsPerPx));
-      ++bucket_end[p.bucket];
-      if (value >= 254) {
-        // Clipped: rare (glints, overexposure).
-        ++clipped_at[s];
-        core_clipped[s] += rr < core2;
-      } else if (rr < core2) {
-        sum[s] += value;
-        ++num[s];
-      }
+    for (int k = 0; k < run; ++k) {
+      const int x = xa + k;
+      dx[k] = x - f.cx;
+      dy[k] = ddy;
+      site[k] = static_cast<uint8_t>(row_site | (x & 1));
+      crop_index[k] = row_index + x;
     }
+    n += static_cast<size_t>(run);
   }
   if (n == 0) return;
+  const int count = static_cast<int>(n);
+  map_disc(map, g.dx.data(), g.dy.data(), count, g.u.data(), g.v.data(), g.bucket.data(), g.in_core.data());
+  for (size_t i = 0; i < n; ++i) ++bucket_count[g.bucket[i]];
+  const SiteSums sums = site_sums(g.value.data(), g.site.data(), g.in_core.data(), count);
+  for (int s = 0; s < 4; ++s) {
+    sum[s] = sums.sum[s];
+    num[s] = sums.num[s];
+  }
+  if (sums.clipped > 0)
+    for (size_t i = 0; i < n; ++i) {
+      if (g.value[i] < 254) continue;
+      ++clipped_at[g.site[i]];
+      core_clipped[g.site[i]] += g.in_core[i];
+    }
   // Bucket counts to bucket ends, and the pixels scattered into order.
   size_t start = 0;
   for (size_t& e : out.bucket_end) {
@@ -216,38 +316,41 @@ void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame&
       if (!dropped[s] && num[s] >= 6 && site_sum > 8.0 * num[s]) gain[s] = static_cast<float>(mean * num[s] / site_sum);
     }
   }
+  {
+    // The scatter moves what the gather wrote (raw values for now; the
+    // site's gain and weight follow in one vector pass below).
+    size_t* const next_at = next.data();
+    float *const dx = out.dx.data(), *const dy = out.dy.data(), *const value = out.value.data();
+    float* const site = out.site.data();
+    int* const crop_index = out.crop_index.data();
+    for (size_t i = 0; i < n; ++i) {
+      const size_t at_i = next_at[g.bucket[i]]++;
+      const int idx = g.crop_index[i];
+      dx[at_i] = g.u[i];
+      dy[at_i] = g.v[i];
+      value[at_i] = g.value[i];
+      site[at_i] = g.site[i];
+      crop_index[at_i] = idx;
+    }
+  }
+  const SiteTerms terms{{gain[0], gain[1], gain[2], gain[3]},
+                        {dropped[0] ? 0.0f : 1.0f, dropped[1] ? 0.0f : 1.0f, dropped[2] ? 0.0f : 1.0f,
+                         dropped[3] ? 0.0f : 1.0f}};
+  const int clipped = balance_sites(terms, static_cast<int>(n), out.site.data(), out.value.data(),
+                                    out.at_top.data(), out.weight.data());
   // Raw values are 8-bit: a histogram of the balanced ones gives the
   // percentiles to a level.
   int hist[256];
   std::memset(hist, 0, sizeof hist);
   size_t kept = 0;
-  size_t* const next_at = next.data();
-  float *const dx = out.dx.data(), *const dy = out.dy.data(), *const value = out.value.data();
-  float *const site = out.site.data(), *const at_top = out.at_top.data(), *const weight = out.weight.data();
-  int* const crop_index = out.crop_index.data();
-  int clipped = 0;
-  const bool any_dropped = dropped[0] || dropped[1] || dropped[2] || dropped[3];
-  for (size_t i = 0; i < n; ++i) {
-    const Gathered& p = g[i];
-    const size_t at = next_at[p.bucket]++;
-    const int s = static_cast<int>(p.site);
-    const float balanced = p.value * gain[s];
-    const bool top = p.value >= 254;
-    dx[at] = p.u;
-    dy[at] = p.v;
-    value[at] = balanced;
-    site[at] = p.site;
-    at_top[at] = top ? 1.0f : 0.0f;
-    crop_index[at] = p.crop_index;
-    if (any_dropped && dropped[s]) {
-      weight[at] = 0.0f;
-      continue;
+  {
+    const float *const value = out.value.data(), *const weight = out.weight.data();
+    for (size_t i = 0; i < n; ++i) {
+      if (!(weight[i] > 0)) continue;
+      // (Balanced values are >= 0: only the top needs the clamp.)
+      ++hist[std::min(static_cast<int>(value[i] + 0.5f), 255)];
+      ++kept;
     }
-    weight[at] = 1.0f;
-    clipped += top;
-    // (Balanced values are >= 0: only the top needs the clamp.)
-    ++hist[std::min(static_cast<int>(balanced + 0.5f), 255)];
-    ++kept;
   }
   out.clipped = clipped;
   out.count = n;
