@@ -94,14 +94,15 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # mrt-live under ASan + UBSan in the live tests (run_live_tests above):
   # camera channels, the matcher, the session loop that tracks, records,
   # filters, publishes and writes, software triggers, a camera stopped and
-  # reopened, a lost camera's black tiles, Ctrl-C, the refusals and the
-  # calibrated rig's field poses; every case but the lossy network's
-  # ([lossy], as under TSan below, for its frame accounting).
+  # reopened, a lost camera's black tiles, Ctrl-C, the refusals, the
+  # calibrated rig's field poses and the lossy network's torn frames, with
+  # their exact accounting (every [live] case; ~10 s for the lossy one,
+  # which passed 14 of 14 runs here, 4 beside a busy loop).
   if has_target build-asan mrt-live; then ninja -C build-asan -j"$jobs" tools/live/mrt-live; fi
   rm -rf build-asan/live-reports && mkdir -p build-asan/live-reports
   export ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$PWD/build-asan/live-reports/asan"
   export UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$PWD/build-asan/live-reports/ubsan"
-  run_live_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" "[live]~[lossy]"
+  run_live_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" "[live]"
 fi
 
 if [ "$what" = all ] || [ "$what" = tsan ]; then
@@ -136,9 +137,9 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   # CI, under TSan, camera 1's first frame (its leader left out by the
   # simulator) came through as complete, so completed was one over the
   # frames sent whole (no pose came from it). That did not happen again in
-  # 9 runs here, 4 of them on a loaded machine, and aravis 0.8.26's stream
+  # 15 runs here, 10 of them on a loaded machine, and aravis 0.8.26's stream
   # code has no path that completes a frame without its leader; until it is
-  # understood, the normal build's run checks that accounting; the threads
-  # it uses in mrt-live run here in the other cases.
+  # understood, the normal and the ASan build's runs check that accounting;
+  # the threads it uses in mrt-live run here in the other cases.
   run_live_tests build-tsan ThreadSanitizer "[live]~[lossy]"
 fi
