@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The host code under sanitizers (issues 6, 16): the host-side suites and the
-# fuzz corpora built with -Db_sanitize=address,undefined, then the threaded
+# The host code under sanitizers (issues 6, 16): the host-side suites, the
+# fuzz corpora, mrt-live in the live tests and the Python module's tests
+# built with -Db_sanitize=address,undefined, then the threaded
 # tests (decode, trackers on threads) and mrt-live's threads (in the live
 # tests) under ThreadSanitizer. Only the executables these runs need are built, in
 # build-asan/ and build-tsan/, set up as scripts/sanitizer-builds.sh says.
@@ -55,6 +56,37 @@ run_live_tests() {
   [ "$rc" = 0 ] || { echo "live tests failed with mrt-live under $name" >&2; exit 1; }
 }
 
+# The Python module's tests (tests/python, as scripts/run-python-tests.sh
+# runs them) with its C extension from build-asan-py: the module's own C
+# (argument and buffer checks, frame views, the GIL released around
+# tracking) and libmrt under it. CPython itself is not instrumented, so the
+# sanitizer runtimes are preloaded; its own at-exit allocations are
+# suppressed (python-lsan.supp says which, and what that leaves unchecked).
+#   run_python_tests_asan
+run_python_tests_asan() {
+  if [ ! -x "$python_venv/bin/python" ]; then
+    echo "== AddressSanitizer + UndefinedBehaviorSanitizer: no $python_venv (scripts/run-python-tests.sh makes it), Python module skipped"
+    if [ "${MRT_REQUIRE_ALL:-0}" = 1 ]; then
+      echo "run-sanitizers: the Python module's tests are required (MRT_REQUIRE_ALL=1) but $python_venv is missing" >&2
+      exit 1
+    fi
+    return 0
+  fi
+  echo "== AddressSanitizer + UndefinedBehaviorSanitizer: the Python module's tests"
+  local pkg="$PWD/build-asan-py/package/mrt" extension
+  extension=$(find build-asan-py/python -maxdepth 1 -name '_mrt*.so' | head -1)
+  [ -n "$extension" ] || { echo "run-sanitizers: build-asan-py has no _mrt extension" >&2; exit 1; }
+  rm -rf "$pkg" && mkdir -p "$pkg"
+  cp python/mrt/*.py "$pkg/"
+  cp "$extension" "$pkg/"
+  local root="$PWD"
+  (cd build && env LD_PRELOAD="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)" \
+    PYTHONPATH="$(dirname "$pkg")" POCL_CACHE_DIR="$root/build/pocl-cache" \
+    MRT_PROGRAM_CACHE="$root/build/program-cache" \
+    LSAN_OPTIONS="suppressions=$supp/python-lsan.supp:print_suppressions=0" \
+    "$root/$python_venv/bin/python" -m pytest -q -p no:cacheprovider "$root/tests/python")
+}
+
 if [ "$what" = all ] || [ "$what" = asan ]; then
   setup_asan_build
   # Every host-side suite but two: the checks of installed files
@@ -99,10 +131,26 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # their exact accounting (every [live] case; ~10 s for the lossy one,
   # which passed 14 of 14 runs here, 4 beside a busy loop).
   if has_target build-asan mrt-live; then ninja -C build-asan -j"$jobs" tools/live/mrt-live; fi
+  # The Python module's extension is built beside the live tests, at the
+  # lowest priority (they are real time, but their sanitized run checks no
+  # margins, and leaves a core idle a good part of the time), and tested
+  # after them.
+  python_build=""
+  if [ -x "$python_venv/bin/python" ]; then
+    setup_asan_python_build > build/asan-py-build.log 2>&1 || { cat build/asan-py-build.log >&2; exit 1; }
+    nice -n 19 "$python_venv/bin/ninja" -C build-asan-py -j"$jobs" >> build/asan-py-build.log 2>&1 &
+    python_build=$!
+  fi
   rm -rf build-asan/live-reports && mkdir -p build-asan/live-reports
-  export ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$PWD/build-asan/live-reports/asan"
-  export UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$PWD/build-asan/live-reports/ubsan"
-  run_live_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" "[live]"
+  (
+    export ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$PWD/build-asan/live-reports/asan"
+    export UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$PWD/build-asan/live-reports/ubsan"
+    run_live_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" "[live]"
+  )
+  if [ -n "$python_build" ]; then
+    wait "$python_build" || { cat build/asan-py-build.log >&2; echo "run-sanitizers: the Python extension's ASan build failed" >&2; exit 1; }
+  fi
+  run_python_tests_asan
 fi
 
 if [ "$what" = all ] || [ "$what" = tsan ]; then

@@ -26,6 +26,19 @@ setup_asan_build() {
     -Db_sanitize=address,undefined
 }
 
+# The Python module's C extension (mrt._mrt: python/src with libmrt's own
+# parts) under ASan + UBSan in build-asan-py/, configured by the meson of
+# scripts/run-python-tests.sh's venv (build/py-venv): its interpreter has
+# numpy, whose headers the extension needs (Debian's python3 has none), and
+# the tests then run in that interpreter. Tools and tests off: only the
+# extension is built (~70 s here).
+python_venv=build/py-venv
+setup_asan_python_build() {
+  [ -f build-asan-py/build.ninja ] || "$python_venv/bin/meson" setup build-asan-py "${sanitizer_setup_opts[@]}" \
+    -Db_sanitize=address,undefined -Dpython=enabled -Dtools=false -Dtests=disabled -Daravis=disabled \
+    -Dpublish=disabled
+}
+
 # The libFuzzer targets (tests/fuzz) in build-fuzz/: clang, ASan + UBSan
 # with UBSan's reports fatal at the check, -Dfuzzing=true (libFuzzer's
 # coverage on the libraries they reach). -O0: the build is most of
