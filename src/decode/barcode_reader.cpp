@@ -7,6 +7,7 @@
 
 #include "decode/marker_geometry.hpp"
 #include "decode/simd_loops.hpp"
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -289,6 +290,18 @@ MRT_SIMD_CLONES void weigh_column(const float* __restrict x, const float* __rest
 // matrix holds A, b and vv at once.
 constexpr int kGramColumns = kColumns + 1;
 
+// normal_equations' weighted columns and a column of zeros.
+struct GramBuffers {
+  std::vector<float> weighted, zeros;
+};
+
+// read_barcode's design (column-major), weights, residuals, the first
+// round's weights, values and normal equations.
+struct ReadBuffers {
+  std::vector<float> X, w, e, wbase, v;
+  NormalEquations ne;
+};
+
 // Columns left out (the ring's and the floor's where the pixels used lie
 // beyond their reach) get an identity row: their parameters solve to 0.
 // With `unit_weights` (every weight 1, or 0 on rows where X and v are 0)
@@ -299,11 +312,12 @@ constexpr int kGramColumns = kColumns + 1;
 // SIMD lane).
 void normal_equations(const float* X, const float* v, const float* w, int n, int ring_from, const bool* present,
                       bool unit_weights, NormalEquations& ne) {
-  static thread_local std::vector<float> weighted;
+  GramBuffers& buffers = thread_buffers<GramBuffers>();
+  std::vector<float>& weighted = buffers.weighted;
   weighted.resize(static_cast<size_t>(kGramColumns) * n);
   const float* col[kGramColumns + 3];
   const float* wcol[kGramColumns + 3];
-  static thread_local std::vector<float> zeros;
+  std::vector<float>& zeros = buffers.zeros;
   zeros.assign(static_cast<size_t>(n), 0.0f);
   int used[kGramColumns + 3], m = 0;
   int zero_rows[kGramColumns + 3];  // the column's leading rows of zeros
@@ -536,7 +550,12 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   const size_t count = std::min(px.count, used);
   bool present[kColumns];
   for (int p = 0; p < kColumns; ++p) present[p] = !near_only || p < kRing0;
-  static thread_local std::vector<float> X, w, e, wbase, v;
+  ReadBuffers& buffers = thread_buffers<ReadBuffers>();
+  std::vector<float>& X = buffers.X;  // the design, column-major
+  std::vector<float>& w = buffers.w;
+  std::vector<float>& e = buffers.e;
+  std::vector<float>& wbase = buffers.wbase;
+  std::vector<float>& v = buffers.v;
   X.resize(static_cast<size_t>(kColumns) * n);
   BasisLoop L;
   L.c = static_cast<float>(std::cos(heading));
@@ -582,7 +601,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
   v.assign(px.value.begin(), px.value.begin() + n);
 
   double theta[kColumns];
-  static thread_local NormalEquations ne;
+  NormalEquations& ne = buffers.ne;
   Cholesky<kColumns> chol;  // the last round's factor: its inverse gives the errors and candidates
   const double span_guess = std::max(10.0, px.white - px.black);
   double lambda = 0;

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <tuple>
 
+#include "decode/thread_buffers.hpp"
+
 namespace mrt {
 namespace decode {
 
@@ -142,7 +144,7 @@ std::vector<Cluster> cluster_candidates(const Candidate* cand, size_t n, int sca
   const int side = max_link >= 0 ? max_link + 1 : 1;
 
   // Cell of each candidate; with no linking at all every candidate is its own cell.
-  static thread_local ClusterScratch scratch;
+  ClusterScratch& scratch = thread_buffers<ClusterScratch>();
   std::vector<uint32_t>& cell_of = scratch.cell_of;
   cell_of.resize(n);
   uint32_t cells = 0;

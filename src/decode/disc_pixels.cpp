@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "decode/simd_loops.hpp"
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -47,6 +48,7 @@ struct GatheredRows {
   std::vector<uint8_t> in_core;   // 1 within the core radius
   std::vector<uint8_t> value, site;
   std::vector<int> crop_index;
+  std::vector<size_t> next;       // the next free place of each radius bucket, for the scatter
   void resize(size_t n) {
     for (auto* f : {&dx, &dy}) f->resize(n);
     for (auto* f : {&u, &v}) f->resize(n);
@@ -202,7 +204,7 @@ MRT_SIMD_CLONES void collect_disc_pixels(const Image& raw, const Rect& valid, co
   // offsets are mapped in one vector loop), then put in order of their radius
   // (buckets of 1 / kBucketsPerPx px), so that "the pixels within r" is a
   // prefix.
-  static thread_local GatheredRows g;
+  GatheredRows& g = thread_buffers<GatheredRows>();
   g.resize(cap);
   const int buckets = static_cast<int>(std::ceil(max_r * kBucketsPerPx)) + 1;
   out.bucket_end.assign(static_cast<size_t>(buckets), 0);
@@ -280,7 +282,7 @@ MRT_SIMD_CLONES void collect_disc_pixels(const Image& raw, const Rect& valid, co
     start += e;
     e = start;
   }
-  static thread_local std::vector<size_t> next;
+  std::vector<size_t>& next = g.next;
   next.resize(out.bucket_end.size());
   for (size_t b = 0; b < next.size(); ++b) next[b] = b ? out.bucket_end[b - 1] : 0;
   const size_t padded = (n + kPad - 1) / kPad * kPad;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -77,6 +78,11 @@ struct CoarseHeadings {
 };
 const CoarseHeadings kCoarseHeadings;
 
+// fit_heading's subsample of the disc for the coarse search.
+struct CoarsePixels {
+  DiscPixels sub;
+};
+
 }  // namespace
 
 double marker_match(const DiscPixels& px, double radius, double heading, const MarkerInk& ink,
@@ -103,7 +109,7 @@ HeadingFit fit_heading(const DiscPixels& px, double radius, const TemplateBlur& 
   // disc, so the match peak is far wider than the step; 16 steps of 22.5
   // degrees found the same peaks, but left the final headings less precise
   // (small16 0.22 against 0.19 deg RMS).
-  static thread_local DiscPixels sub;
+  DiscPixels& sub = thread_buffers<CoarsePixels>().sub;
   subsample(px, std::clamp(static_cast<int>(px.count / 40), 4, 8), sub);
   double best = -1e9, best_a = 0;
   const CoarseHeadings& coarse = kCoarseHeadings;

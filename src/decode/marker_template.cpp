@@ -5,6 +5,7 @@
 
 #include "decode/marker_geometry.hpp"
 #include "decode/simd_loops.hpp"
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -111,6 +112,11 @@ MRT_SIMD_CLONES TemplateSums sums_of(const float* __restrict dark, const float* 
   return {w, match, st, stt, ss_, sss, sts};
 }
 
+// The motion smear's per-pixel darkness and use, for template_sums.
+struct MotionBuffers {
+  std::vector<float> dark, use;
+};
+
 }  // namespace
 
 TemplateBlur template_blur(const BlurEstimate& blur, const MarkerFrame& frame) {
@@ -182,7 +188,9 @@ void template_sums(const DiscPixels& px, double radius, const double* cos_headin
       continue;
     }
     // The motion smear as the mean over evenly spaced positions of a box.
-    static thread_local std::vector<float> dark, use;
+    MotionBuffers& buffers = thread_buffers<MotionBuffers>();
+    std::vector<float>& dark = buffers.dark;
+    std::vector<float>& use = buffers.use;
     dark.assign(n, 0.0f);
     use.assign(px.weight.begin(), px.weight.end());
     const float weight = 1.0f / static_cast<float>(k);

@@ -6,6 +6,7 @@
 
 #include "decode/marker_geometry.hpp"
 #include "decode/simd_loops.hpp"
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -149,6 +150,19 @@ constexpr double kChordDarkShare = 0.75;
 // The chord's core tested: this share of its half width.
 constexpr double kChordCoreShare = 0.5;
 
+// mask_glints' map of the clipped pixels' halo, on the crop.
+struct GlintHalo {
+  Image near;
+};
+
+// mask_occluders' region flags, dark and bright pixels, and the points
+// whose principal axis may be a cable.
+struct OccluderBuffers {
+  std::vector<float> flags;
+  std::vector<int> dark, bright;
+  std::vector<Point2d> pts;
+};
+
 }  // namespace
 
 OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, double blur_px,
@@ -173,11 +187,13 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
   t.by = static_cast<float>(marker::kBarcodeHalfY * radius);
   t.dark_level = static_cast<float>(px.black + 0.45 * span);
   t.bright_level = static_cast<float>(px.black + 0.55 * span);
-  static thread_local std::vector<float> flags;
+  OccluderBuffers& buffers = thread_buffers<OccluderBuffers>();
+  std::vector<float>& flags = buffers.flags;
   flags.resize(px.value.size());
   test_regions(px.dx.data(), px.dy.data(), px.value.data(), px.weight.data(), px.at_top.data(),
                static_cast<int>(px.count), t, flags.data());
-  static thread_local std::vector<int> dark, bright;
+  std::vector<int>& dark = buffers.dark;
+  std::vector<int>& bright = buffers.bright;
   dark.clear();
   bright.clear();
   for (size_t i = 0; i < px.count; ++i) {
@@ -194,7 +210,7 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
   out.dark = static_cast<int>(dark.size());
   // Dark pixels and ring gaps together: a cable shows in both, and a cable
   // along the barcode block shows mostly in the gaps.
-  static thread_local std::vector<Point2d> pts;
+  std::vector<Point2d>& pts = buffers.pts;
   pts.clear();
   for (int i : dark) pts.emplace_back(px.dx[i], px.dy[i]);
   for (const Point2d& g : ring_gaps) pts.push_back(g);
@@ -278,7 +294,7 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
 int mask_glints(DiscPixels& px, const Image& raw, double halo) {
   if (px.clipped == 0 || px.white_clips || raw.empty()) return 0;
   // The clipped pixels' halo, on the crop.
-  static thread_local Image near;
+  Image& near = thread_buffers<GlintHalo>().near;
   near.create(raw.size(), kGray8);
   near.setTo(0);
   const int reach = static_cast<int>(std::ceil(halo));

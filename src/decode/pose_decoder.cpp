@@ -10,6 +10,7 @@
 #include "decode/marker_geometry.hpp"
 #include "decode/occluder_mask.hpp"
 #include "decode/ringness_image.hpp"
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -22,10 +23,12 @@ struct Scratch {
   DiscPixels disc;
 };
 
-Scratch& scratch() {
-  static thread_local Scratch s;
-  return s;
-}
+Scratch& scratch() { return thread_buffers<Scratch>(); }
+
+// The ring's broken rays on its mid-line, for read_marker.
+struct RingGaps {
+  std::vector<Point2d> points;
+};
 
 bool reject(DecodeDiagnostics* diag, mrt_reject_reason reason, const char* why) {
   if (diag) {
@@ -161,7 +164,7 @@ MarkerRead read_marker(Scratch& s, const Rect& valid, const RingFit& ring, doubl
   HeadingFit head = fit_heading(s.disc, R, tblur);
   // A cable or a glint over the marker: its pixels out, and the heading
   // again without them.
-  static thread_local std::vector<Point2d> gaps;
+  std::vector<Point2d>& gaps = thread_buffers<RingGaps>().points;
   gaps.clear();
   for (int k = 0; k < kRingRays; ++k) {
     if (!((ring.broken_rays >> k) & 1)) continue;

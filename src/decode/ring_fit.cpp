@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "decode/simd_loops.hpp"
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -299,12 +300,24 @@ void gauss_newton(const KindColumns cols[2], RingEllipses& e, int steps) {
   e.ok = std::isfinite(e.cx) && std::isfinite(e.cy) && std::isfinite(e.radius[0]) && std::isfinite(e.radius[1]);
 }
 
+// select_inliers' residuals of each kind, and the inliers' ones.
+struct InlierBuffers {
+  std::vector<double> res[2], used;
+};
+
+// fit_ring_edges' points by kind.
+struct EdgeColumns {
+  KindColumns kind[2];
+};
+
 // Re-selects the inliers of both kinds against `e`: within 3 robust sigmas
 // of the inliers' residuals, clamped so that sub-pixel noise does not thin
 // them (floor) and a neighbour's ring (>= 0.16 R away) stays out (cap).
 // Returns whether any flag changed.
 bool select_inliers(KindColumns cols[2], const RingEllipses& e, double radius_hint) {
-  static thread_local std::vector<double> res[2], used;
+  InlierBuffers& buffers = thread_buffers<InlierBuffers>();
+  std::vector<double> (&res)[2] = buffers.res;
+  std::vector<double>& used = buffers.used;
   constexpr double kSigmas = 3.0 * 1.4826;  // robust sigmas of the threshold, from the median |residual|
   const double floor_thr = 0.35, cap_thr = std::max(floor_thr, 0.12 * radius_hint);
   // The median residual matters only between these (the threshold is
@@ -358,7 +371,7 @@ bool select_inliers(KindColumns cols[2], const RingEllipses& e, double radius_hi
 
 EdgeFitResult fit_ring_edges(std::vector<RingEdgePoint>& points, double radius_hint, double ox, double oy,
                              int max_rounds) {
-  static thread_local KindColumns cols[2];
+  KindColumns (&cols)[2] = thread_buffers<EdgeColumns>().kind;
   int filled[2] = {0, 0};
   for (KindColumns& c : cols) {
     c.x.resize(points.size());

@@ -7,6 +7,7 @@
 
 #include "decode/marker_geometry.hpp"
 #include "decode/simd_loops.hpp"
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -102,10 +103,7 @@ class FirstPassMemo {
   Pass pass_;
 };
 
-FirstPassMemo& first_pass_memo() {
-  static thread_local FirstPassMemo memo;
-  return memo;
-}
+FirstPassMemo& first_pass_memo() { return thread_buffers<FirstPassMemo>(); }
 
 // The ringness of the pixels within r of a centre: its sum and their
 // number (integers: the sum is exact in any order).

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "decode/simd_loops.hpp"
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -102,6 +103,12 @@ int ring_run_peak(const float* p, int n, float weak, float strong) {
   return best;
 }
 
+// cast_rays' profiles and the complete rays' peaks.
+struct RayBuffers {
+  std::vector<float> prof;
+  std::vector<double> maxima;
+};
+
 }  // namespace
 
 // Filled at start-up (nothing walks the rays during static initialisation).
@@ -120,7 +127,8 @@ void cast_rays(const Image& img, const Rect& valid, const RaySpan& span, RayScan
   const int samples = std::max(4, static_cast<int>((span.r_last - span.r_first) / span.step) + 1);
   const int padded = (samples + kSampleStep - 1) / kSampleStep * kSampleStep;
   const int ray_step = std::max(1, span.ray_step);
-  static thread_local std::vector<float> prof;  // ray-major: ray k / ray_step, then sample
+  RayBuffers& buffers = thread_buffers<RayBuffers>();
+  std::vector<float>& prof = buffers.prof;  // ray-major: ray k / ray_step, then sample
   prof.resize(static_cast<size_t>(kRingRays / ray_step + 1) * padded);
   int len[kRingRays] = {};
   RayLine lines[kRingRays];
@@ -132,7 +140,7 @@ void cast_rays(const Image& img, const Rect& valid, const RaySpan& span, RayScan
   const int stride = static_cast<int>(img.step / sizeof(uint32_t));
   // Where a sample's neighbourhood stays in the image (the padding's).
   const float x_max = static_cast<float>(img.cols - 1), y_max = static_cast<float>(img.rows - 1);
-  static thread_local std::vector<double> maxima;
+  std::vector<double>& maxima = buffers.maxima;
   maxima.clear();
   // Every sample of every ray is inside when the disc they span is (with a
   // margin far above the rounding of their positions): no ray needs its

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "decode/simd_loops.hpp"
+#include "decode/thread_buffers.hpp"
 
 namespace mrt {
 namespace decode {
@@ -89,10 +90,21 @@ MRT_SIMD_CLONES void neighbourhood_rows(const uint8_t* __restrict ring, ptrdiff_
   }
 }
 
+// The alternating mask's bytes, kept from call to call.
+struct RowMask {
+  std::vector<uint8_t> mask;
+};
+
+// ringness_from_mosaic's rows: the ringness bytes and the neighbourhood pairs.
+struct NeighbourhoodBuffers {
+  std::vector<uint8_t> ring;
+  std::vector<uint16_t> pairs;
+};
+
 // 0, 0xFF, 0, 0xFF, ...: other_site of a row whose green sites are the
 // even columns; one entry further on, of a row whose green sites are odd.
 const uint8_t* alternating_mask(int width) {
-  static thread_local std::vector<uint8_t> mask;
+  std::vector<uint8_t>& mask = thread_buffers<RowMask>().mask;
   if (mask.size() < static_cast<size_t>(width) + 1) {
     mask.resize(static_cast<size_t>(width) + 1);
     for (size_t i = 0; i < mask.size(); ++i) mask[i] = (i & 1) ? 0xFF : 0;
@@ -141,8 +153,9 @@ void ringness_from_mosaic(const Image& raw, mrt_bayer pattern, int color, Image&
   // outside the crop's interior are 0.
   const int rows = box.height;
   const ptrdiff_t ring_step = w + 1;
-  static thread_local std::vector<uint8_t> ring;
-  static thread_local std::vector<uint16_t> pairs;
+  NeighbourhoodBuffers& buffers = thread_buffers<NeighbourhoodBuffers>();
+  std::vector<uint8_t>& ring = buffers.ring;
+  std::vector<uint16_t>& pairs = buffers.pairs;
   ring.resize(static_cast<size_t>(rows + 1) * static_cast<size_t>(ring_step));
   pairs.resize(static_cast<size_t>(rows + 1) * static_cast<size_t>(w));
   for (int r = 0; r <= rows; ++r) {
