@@ -33,6 +33,14 @@ class MosaicSource {
   // balance statistics read thousands a frame).
   uint8_t at(int x, int y) const { return *row_ptr(y, x); }
 
+  // Pointer to pixel (x, y), inside the frame, and in `run` how many pixels
+  // from x on lie in one buffer: to the frame's right edge, or in tiled mode
+  // to the tile's.
+  const uint8_t* row_run(int y, int x, int& run) const {
+    run = (tiled_ && x < width_ / 2 ? width_ / 2 : width_) - x;
+    return row_ptr(y, x);
+  }
+
   // Fills `out` (kGray8, h x w) with the frame from (x0, y0). Pixels outside
   // the frame are mirrored reflect-101, which keeps the Bayer parity, so a
   // crop with even (x0, y0) always has the frame's pattern.

@@ -110,41 +110,82 @@ int WhiteBalance::corrected_regions() const {
   return int(std::count_if(gains.begin(), gains.end(), [](const ChannelGains& g) { return !g.identity(); }));
 }
 
+namespace {
+
+// One region's red and blue ratio histograms (their bins) and the number
+// of cells in them.
+struct RatioHistograms {
+  std::vector<int> red, blue;
+  int cells = 0;
+};
+
+// The grey-world cells of one region (`box`) into `h`: each cell's red and
+// blue against the mean of its greens, where no channel is dark or clipped.
+// Sites 0 TL, 1 TR, 2 BL, 3 BR; the pattern's as template arguments, so
+// that a cell's four values stay in registers.
+template <int kRed, int kGreen0, int kGreen1, int kBlue>
+void add_region_cells(const MosaicSource& src, const Rect& box, RatioHistograms& h) {
+  const auto& lg = log_bins();
+  auto add_cell = [&](int tl, int tr, int bl, int br) {
+    const int v[4] = {tl, tr, bl, br};
+    // (Unsigned: one compare for both ends of [kDarkLevel, kClipLevel).)
+    const unsigned span = kClipLevel - kDarkLevel;
+    if (unsigned(v[0] - kDarkLevel) >= span || unsigned(v[1] - kDarkLevel) >= span ||
+        unsigned(v[2] - kDarkLevel) >= span || unsigned(v[3] - kDarkLevel) >= span)
+      return;
+    // Twice each level: green is the sum of its two sites.
+    const int green = lg[size_t(v[kGreen0] + v[kGreen1])] + kOctaves * kBinsPerOctave;
+    ++h.red[size_t(std::clamp(green - lg[size_t(2 * v[kRed])], 0, kBins - 1))];
+    ++h.blue[size_t(std::clamp(green - lg[size_t(2 * v[kBlue])], 0, kBins - 1))];
+    ++h.cells;
+  };
+  constexpr int step = 2 * kSampleColumnCells;
+  // Cells start on even pixels, so their sites have the frame's pattern.
+  const int x_first = (box.x + 1) & ~1, y_first = (box.y + 1) & ~1;
+  const int x_limit = box.x + box.width;  // a cell's right column lies before it
+  for (int y = y_first; y + 1 < box.y + box.height; y += 2 * kSampleRowCells)
+    for (int x = x_first; x + 1 < x_limit;) {
+      // The row pair read along, a buffer's run at a time (a tiled source's
+      // rows end at its tile's edge).
+      int run_top = 0, run_bottom = 0;
+      const uint8_t* top = src.row_run(y, x, run_top);
+      const uint8_t* bottom = src.row_run(y + 1, x, run_bottom);
+      const int run = std::min({run_top, run_bottom, x_limit - x});
+      if (run < 2) {
+        // A cell across the tiles' edge (tiles of an odd width).
+        add_cell(src.at(x, y), src.at(x + 1, y), src.at(x, y + 1), src.at(x + 1, y + 1));
+        x += step;
+        continue;
+      }
+      const int whole = (run - 2) / step + 1;  // the cells wholly in the run
+      for (int k = 0, off = 0; k < whole; ++k, off += step) add_cell(top[off], top[off + 1], bottom[off], bottom[off + 1]);
+      x += whole * step;
+    }
+}
+
+}  // namespace
+
 std::vector<ChannelGains> grey_world_gains(const MosaicSource& src, mrt_bayer bayer, const RegionGrid& grid) {
   std::vector<ChannelGains> out(size_t(grid.count()));
   if (src.empty()) return out;
-  const int* colours = kSiteColours[std::clamp(int(bayer), 0, 3)];
-  const auto& lg = log_bins();
-  std::vector<int> red_hist(kBins), blue_hist(kBins);
+  RatioHistograms h;
+  h.red.resize(kBins);
+  h.blue.resize(kBins);
   for (int i = 0; i < grid.count(); ++i) {
     const Rect box = grid.bounds(i) & Rect(0, 0, src.width(), src.height());
-    std::fill(red_hist.begin(), red_hist.end(), 0);
-    std::fill(blue_hist.begin(), blue_hist.end(), 0);
-    int cells = 0;
-    // Cells start on even pixels, so their sites have the frame's pattern.
-    const int x_first = (box.x + 1) & ~1, y_first = (box.y + 1) & ~1;
-    for (int y = y_first; y + 1 < box.y + box.height; y += 2 * kSampleRowCells)
-      for (int x = x_first; x + 1 < box.x + box.width; x += 2 * kSampleColumnCells) {
-        const int v[4] = {src.at(x, y), src.at(x + 1, y), src.at(x, y + 1), src.at(x + 1, y + 1)};
-        int sum[3] = {0, 0, 0};
-        bool usable = true;
-        for (int k = 0; k < 4; ++k) {
-          usable &= v[k] >= kDarkLevel && v[k] < kClipLevel;
-          sum[colours[k]] += v[k];
-        }
-        if (!usable) continue;
-        // Twice each level: green is the sum of its two sites.
-        const int green = lg[size_t(sum[1])];
-        auto bin = [&](int twice) {
-          return std::clamp(green - lg[size_t(twice)] + kOctaves * kBinsPerOctave, 0, kBins - 1);
-        };
-        ++red_hist[size_t(bin(2 * sum[0]))];
-        ++blue_hist[size_t(bin(2 * sum[2]))];
-        ++cells;
-      }
-    if (cells < kMinCells) continue;
-    out[size_t(i)].r = gain_of_bin(median_bin(red_hist, cells));
-    out[size_t(i)].b = gain_of_bin(median_bin(blue_hist, cells));
+    std::fill(h.red.begin(), h.red.end(), 0);
+    std::fill(h.blue.begin(), h.blue.end(), 0);
+    h.cells = 0;
+    // The sites of red, the greens and blue (kSiteColours).
+    switch (std::clamp(int(bayer), 0, 3)) {
+      case MRT_BAYER_GRBG: add_region_cells<1, 0, 3, 2>(src, box, h); break;
+      case MRT_BAYER_RGGB: add_region_cells<0, 1, 2, 3>(src, box, h); break;
+      case MRT_BAYER_BGGR: add_region_cells<3, 1, 2, 0>(src, box, h); break;
+      default: add_region_cells<2, 0, 3, 1>(src, box, h); break;  // GBRG
+    }
+    if (h.cells < kMinCells) continue;
+    out[size_t(i)].r = gain_of_bin(median_bin(h.red, h.cells));
+    out[size_t(i)].b = gain_of_bin(median_bin(h.blue, h.cells));
   }
   return out;
 }

@@ -104,3 +104,40 @@ TEST_CASE("balancing a crop scales each site by its own region's gain of its col
   for (int r = 0; r < same.rows; ++r)
     for (int c = 0; c < same.cols; ++c) CHECK(int(same.at<uint8_t>(r, c)) == 77);
 }
+
+TEST_CASE("grey-world gains of a frame held as four tiles are the whole frame's, tiles of odd width too",
+          "[white-balance]") {
+  // 1030 x 1030: tiles of 515 x 515, so the cells at the tiles' vertical
+  // edge straddle two buffers; rows padded to 520 bytes.
+  const int w = 1030, h = 1030, half = w / 2;
+  const size_t tile_stride = 520;
+  const double tint[4][3] = {{1.3, 1.0, 0.7}, {1.0, 1.0, 1.0}, {0.75, 1.0, 1.25}, {1.2, 1.0, 1.15}};
+  const std::vector<uint8_t> frame = tinted_floor(w, h, tint, 90, 7);
+  std::vector<uint8_t> tiles[4];
+  const uint8_t* tile_ptrs[4];
+  for (int t = 0; t < 4; ++t) {
+    tiles[t].assign(tile_stride * half, 0);
+    const int x0 = (t & 1) * half, y0 = (t >> 1) * half;
+    for (int y = 0; y < half; ++y)
+      std::copy_n(&frame[static_cast<size_t>(y0 + y) * w + x0], half, &tiles[t][static_cast<size_t>(y) * tile_stride]);
+    tile_ptrs[t] = tiles[t].data();
+  }
+  const MosaicSource whole(frame.data(), w, h, w), tiled(tile_ptrs, w, h, tile_stride);
+  for (const mrt_bayer bayer : {MRT_BAYER_GRBG, MRT_BAYER_RGGB, MRT_BAYER_BGGR, MRT_BAYER_GBRG})
+    for (const int cells : {1, 2, 3}) {
+      INFO("pattern " << bayer << ", grid " << cells << " x " << cells);
+      const RegionGrid grid = make_region_grid(w, h, cells, cells);
+      const std::vector<ChannelGains> a = grey_world_gains(whole, bayer, grid), b = grey_world_gains(tiled, bayer, grid);
+      REQUIRE(a.size() == b.size());
+      int corrected = 0;
+      for (size_t i = 0; i < a.size(); ++i) {
+        CHECK(a[i].r == b[i].r);
+        CHECK(a[i].g == b[i].g);
+        CHECK(a[i].b == b[i].b);
+        corrected += !a[i].identity();
+      }
+      // Read in its own pattern, the tints are measured (not every region
+      // left at 1); in another, the channels mix and may average out.
+      if (bayer == MRT_BAYER_GRBG) CHECK(corrected > 0);
+    }
+}
