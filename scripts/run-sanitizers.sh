@@ -2,8 +2,8 @@
 # The host code under sanitizers (issues 6, 16): the host-side suites, the
 # fuzz corpora, mrt-live in the live tests and the Python module's tests
 # built with -Db_sanitize=address,undefined, then the threaded
-# tests (decode, trackers on threads) and mrt-live's threads (in the live
-# tests) under ThreadSanitizer. Only the executables these runs need are built, in
+# tests (decode, trackers on threads), mrt-live's threads (in the live
+# tests) and the Python module's tests under ThreadSanitizer. Only the executables these runs need are built, in
 # build-asan/ and build-tsan/, set up as scripts/sanitizer-builds.sh says.
 #   scripts/run-sanitizers.sh [asan|tsan|all]   (default all)
 set -euo pipefail
@@ -57,34 +57,45 @@ run_live_tests() {
 }
 
 # The Python module's tests (tests/python, as scripts/run-python-tests.sh
-# runs them) with its C extension from build-asan-py: the module's own C
-# (argument and buffer checks, frame views, the GIL released around
-# tracking) and libmrt under it. CPython itself is not instrumented, so the
-# sanitizer runtimes are preloaded; its own at-exit allocations are
-# suppressed (python-lsan.supp says which, and what that leaves unchecked).
-#   run_python_tests_asan
-run_python_tests_asan() {
+# runs them) with its C extension from a sanitizer build (build-asan-py,
+# build-tsan-py; scripts/sanitizer-builds.sh): the module's own C (argument
+# and buffer checks, frame views, the tracker's lock and the GIL released
+# around tracking) and libmrt under it. CPython is not instrumented, so the
+# sanitizer runtimes are preloaded. pytest holds the tests' stderr, so the
+# reports go to files in BUILD/python-reports (the *SAN_OPTIONS log_path
+# set here), and any report fails the run.
+#   run_python_tests BUILD NAME RUNTIME... [-- VAR=VALUE...]
+run_python_tests() {
+  local build="$1" name="$2"; shift 2
+  local runtimes=() env_extra=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do runtimes+=("$(gcc -print-file-name="$1")"); shift; done
+  [ $# -gt 0 ] && shift
+  env_extra=("$@")
   if [ ! -x "$python_venv/bin/python" ]; then
-    echo "== AddressSanitizer + UndefinedBehaviorSanitizer: no $python_venv (scripts/run-python-tests.sh makes it), Python module skipped"
+    echo "== $name: no $python_venv (scripts/run-python-tests.sh makes it), Python module skipped"
     if [ "${MRT_REQUIRE_ALL:-0}" = 1 ]; then
       echo "run-sanitizers: the Python module's tests are required (MRT_REQUIRE_ALL=1) but $python_venv is missing" >&2
       exit 1
     fi
     return 0
   fi
-  echo "== AddressSanitizer + UndefinedBehaviorSanitizer: the Python module's tests"
-  local pkg="$PWD/build-asan-py/package/mrt" extension
-  extension=$(find build-asan-py/python -maxdepth 1 -name '_mrt*.so' | head -1)
-  [ -n "$extension" ] || { echo "run-sanitizers: build-asan-py has no _mrt extension" >&2; exit 1; }
-  rm -rf "$pkg" && mkdir -p "$pkg"
-  cp python/mrt/*.py "$pkg/"
-  cp "$extension" "$pkg/"
-  local root="$PWD"
-  (cd build && env LD_PRELOAD="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)" \
-    PYTHONPATH="$(dirname "$pkg")" POCL_CACHE_DIR="$root/build/pocl-cache" \
-    MRT_PROGRAM_CACHE="$root/build/program-cache" \
-    LSAN_OPTIONS="suppressions=$supp/python-lsan.supp:print_suppressions=0" \
-    "$root/$python_venv/bin/python" -m pytest -q -p no:cacheprovider "$root/tests/python")
+  echo "== $name: the Python module's tests"
+  local root="$PWD" pkg="$PWD/$build/package/mrt" reports="$PWD/$build/python-reports" extension rc=0
+  extension=$(find "$build/python" -maxdepth 1 -name '_mrt*.so' | head -1)
+  [ -n "$extension" ] || { echo "run-sanitizers: $build has no _mrt extension" >&2; exit 1; }
+  rm -rf "$pkg" "$reports" && mkdir -p "$pkg" "$reports"
+  cp python/mrt/*.py "$extension" "$pkg/"
+  (cd build && env LD_PRELOAD="${runtimes[*]}" PYTHONPATH="$(dirname "$pkg")" \
+    POCL_CACHE_DIR="$root/build/pocl-cache" MRT_PROGRAM_CACHE="$root/build/program-cache" \
+    ASAN_OPTIONS="${ASAN_OPTIONS:-}:log_path=$reports/asan" UBSAN_OPTIONS="${UBSAN_OPTIONS:-}:log_path=$reports/ubsan" \
+    TSAN_OPTIONS="${TSAN_OPTIONS:-}:log_path=$reports/tsan" "${env_extra[@]}" \
+    "$root/$python_venv/bin/python" -m pytest -q -p no:cacheprovider "$root/tests/python") || rc=$?
+  if ls "$reports"/* >/dev/null 2>&1; then
+    cat "$reports"/*
+    echo "$name reported in the Python module's tests (above)" >&2
+    exit 1
+  fi
+  [ "$rc" = 0 ] || { echo "the Python module's tests failed under $name" >&2; exit 1; }
 }
 
 if [ "$what" = all ] || [ "$what" = asan ]; then
@@ -131,26 +142,20 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # their exact accounting (every [live] case; ~10 s for the lossy one,
   # which passed 14 of 14 runs here, 4 beside a busy loop).
   if has_target build-asan mrt-live; then ninja -C build-asan -j"$jobs" tools/live/mrt-live; fi
-  # The Python module's extension is built beside the live tests, at the
-  # lowest priority (they are real time, but their sanitized run checks no
-  # margins, and leaves a core idle a good part of the time), and tested
-  # after them.
-  python_build=""
-  if [ -x "$python_venv/bin/python" ]; then
-    setup_asan_python_build > build/asan-py-build.log 2>&1 || { cat build/asan-py-build.log >&2; exit 1; }
-    nice -n 19 "$python_venv/bin/ninja" -C build-asan-py -j"$jobs" >> build/asan-py-build.log 2>&1 &
-    python_build=$!
-  fi
+  # The Python module's extension is built beside the live tests and
+  # tested after them (start_python_build).
+  start_python_build build-asan-py address,undefined
   rm -rf build-asan/live-reports && mkdir -p build-asan/live-reports
   (
     export ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$PWD/build-asan/live-reports/asan"
     export UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$PWD/build-asan/live-reports/ubsan"
     run_live_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" "[live]"
   )
-  if [ -n "$python_build" ]; then
-    wait "$python_build" || { cat build/asan-py-build.log >&2; echo "run-sanitizers: the Python extension's ASan build failed" >&2; exit 1; }
-  fi
-  run_python_tests_asan
+  finish_python_build build-asan-py
+  # CPython's and numpy's own at-exit allocations are suppressed
+  # (python-lsan.supp says which, and what that leaves unchecked).
+  run_python_tests build-asan-py "AddressSanitizer + UndefinedBehaviorSanitizer" libasan.so libubsan.so -- \
+    LSAN_OPTIONS="suppressions=$supp/python-lsan.supp:print_suppressions=0"
 fi
 
 if [ "$what" = all ] || [ "$what" = tsan ]; then
@@ -178,8 +183,10 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   # mrt-live's threads under TSan in the live tests (run_live_tests above).
   # Suppressions (tsan.supp) name only aravis, GLib and the OpenCL stack,
   # each with its reason.
+  # The Python module's extension is built beside them and tested after.
+  start_python_build build-tsan-py thread
   rm -rf build-tsan/live-reports && mkdir -p build-tsan/live-reports
-  export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0:log_path=$PWD/build-tsan/live-reports/tsan"
+  export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0"
   # Every live case but the lossy network's ([lossy]). Its accounting holds
   # each frame mrt-live completes to one the simulator sent whole; once, in
   # CI, under TSan, camera 1's first frame (its leader left out by the
@@ -189,5 +196,13 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   # code has no path that completes a frame without its leader; until it is
   # understood, the normal and the ASan build's runs check that accounting;
   # the threads it uses in mrt-live run here in the other cases.
-  run_live_tests build-tsan ThreadSanitizer "[live]~[lossy]"
+  (
+    export TSAN_OPTIONS="$TSAN_OPTIONS:log_path=$PWD/build-tsan/live-reports/tsan"
+    run_live_tests build-tsan ThreadSanitizer "[live]~[lossy]"
+  )
+  finish_python_build build-tsan-py
+  # Trackers on Python threads (test_threads.py: two trackers at once, one
+  # tracker shared, taking turns by its lock with the GIL released) and the
+  # rest of the module's tests. Removing the tracker's lock gives 66 reports.
+  run_python_tests build-tsan-py ThreadSanitizer libtsan.so
 fi

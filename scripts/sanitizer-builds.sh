@@ -27,16 +27,39 @@ setup_asan_build() {
 }
 
 # The Python module's C extension (mrt._mrt: python/src with libmrt's own
-# parts) under ASan + UBSan in build-asan-py/, configured by the meson of
+# parts) under a sanitizer, in build-asan-py/ (address,undefined) and
+# build-tsan-py/ (thread), configured by the meson of
 # scripts/run-python-tests.sh's venv (build/py-venv): its interpreter has
 # numpy, whose headers the extension needs (Debian's python3 has none), and
 # the tests then run in that interpreter. Tools and tests off: only the
-# extension is built (~70 s here).
+# extension and libmrt are built (~60 s here under ASan, ~20 s under TSan).
+#   setup_python_build DIR SANITIZERS
 python_venv=build/py-venv
-setup_asan_python_build() {
-  [ -f build-asan-py/build.ninja ] || "$python_venv/bin/meson" setup build-asan-py "${sanitizer_setup_opts[@]}" \
-    -Db_sanitize=address,undefined -Dpython=enabled -Dtools=false -Dtests=disabled -Daravis=disabled \
-    -Dpublish=disabled
+setup_python_build() {
+  [ -f "$1/build.ninja" ] || "$python_venv/bin/meson" setup "$1" "${sanitizer_setup_opts[@]}" \
+    -Db_sanitize="$2" -Dpython=enabled -Dtools=false -Dtests=disabled -Daravis=disabled -Dpublish=disabled
+}
+
+# The extension built in the background at the lowest priority (beside the
+# live tests, which are real time but checked for no margins under a
+# sanitizer and leave a core idle a good part of the time), its log in
+# build/DIR.log, its PID in python_build_pid (empty when there is no venv:
+# run_python_tests then says so). Not in a subshell: finish_python_build
+# waits for it.
+#   start_python_build DIR SANITIZERS
+start_python_build() {
+  python_build_pid=""
+  [ -x "$python_venv/bin/python" ] || return 0
+  setup_python_build "$1" "$2" > "build/$1.log" 2>&1 || { cat "build/$1.log" >&2; exit 1; }
+  nice -n 19 "$python_venv/bin/ninja" -C "$1" -j"$(nproc)" >> "build/$1.log" 2>&1 &
+  python_build_pid=$!
+}
+
+# Waits for start_python_build's build (if any); fails with its log.
+#   finish_python_build DIR
+finish_python_build() {
+  [ -n "${python_build_pid:-}" ] || return 0
+  wait "$python_build_pid" || { cat "build/$1.log" >&2; echo "run-sanitizers: the Python extension's build in $1 failed" >&2; exit 1; }
 }
 
 # The libFuzzer targets (tests/fuzz) in build-fuzz/: clang, ASan + UBSan
