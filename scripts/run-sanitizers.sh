@@ -187,18 +187,14 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   start_python_build build-tsan-py thread
   rm -rf build-tsan/live-reports && mkdir -p build-tsan/live-reports
   export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0"
-  # Every live case but the lossy network's ([lossy]). Its accounting holds
-  # each frame mrt-live completes to one the simulator sent whole; once, in
-  # CI, under TSan, camera 1's first frame (its leader left out by the
-  # simulator) came through as complete, so completed was one over the
-  # frames sent whole (no pose came from it). That did not happen again in
-  # 15 runs here, 10 of them on a loaded machine, and aravis 0.8.26's stream
-  # code has no path that completes a frame without its leader; until it is
-  # understood, the normal and the ASan build's runs check that accounting;
-  # the threads it uses in mrt-live run here in the other cases.
+  # Every live case, the lossy network's too; there one bound is left out
+  # (MRT_LIVE_TSAN=1, completion_bound_checked() in the test says which and
+  # why: it failed once under TSan for a frame aravis handed over), and the
+  # normal and the ASan build's runs check it.
   (
     export TSAN_OPTIONS="$TSAN_OPTIONS:log_path=$PWD/build-tsan/live-reports/tsan"
-    run_live_tests build-tsan ThreadSanitizer "[live]~[lossy]"
+    export MRT_LIVE_TSAN=1
+    run_live_tests build-tsan ThreadSanitizer "[live]"
   )
   finish_python_build build-tsan-py
   # Trackers on Python threads (test_threads.py: two trackers at once, one
