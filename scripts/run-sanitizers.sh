@@ -42,7 +42,13 @@ run_live_tests() {
                   MRT_REPLAY_BIN="$PWD/build/tools/replay/mrt-replay"
                   MRT_SSL_PROTO="$PWD/tools/publish/ssl_vision.proto"
                   POCL_CACHE_DIR="$PWD/build/pocl-cache")
-  if command -v protoc >/dev/null; then live_env+=(MRT_PROTOC="$(command -v protoc)"); fi
+  if command -v protoc >/dev/null; then
+    live_env+=(MRT_PROTOC="$(command -v protoc)")
+  elif [ "${MRT_REQUIRE_ALL:-0}" = 1 ]; then
+    # (Without it the live tests leave their SSL-Vision checks out.)
+    echo "run-sanitizers: protoc is required (MRT_REQUIRE_ALL=1) but missing (protobuf-compiler)" >&2
+    exit 1
+  fi
   # The real-time margins, which a sanitized mrt-live misses on a loaded
   # machine, are not checked; everything else is (margins_checked() there).
   live_env+=(MRT_LIVE_SANITIZED=1)

@@ -9,7 +9,10 @@ if publish_found
   test('publish-options', test_mrt_publish_options, env : test_env, timeout : 30)
 endif
 if aravis.found()
-  protoc = find_program('protoc', required : false)
+  # protoc decodes the published packets in the live tests: required where
+  # publishing is (-Dpublish=enabled, as CI builds), so that their SSL-Vision
+  # checks cannot drop out unseen.
+  protoc = find_program('protoc', required : get_option('publish').enabled())
   live_test_env = environment({
     'MRT_TESTDATA' : testdata_dir,
     'POCL_CACHE_DIR' : meson.project_build_root() / 'pocl-cache',
