@@ -8,7 +8,14 @@
 # that the process may load. Its version script exports PyInit__mrt only,
 # so the C API it carries cannot interpose on (or be interposed by) a
 # libmrt.so in the same process.
-py = import('python').find_installation(pure : false)
+# The interpreter running meson (pip install .), or one named: the sanitizer
+# builds (scripts/sanitizer-builds.sh) build the extension beside the rest,
+# from the same instrumented objects, for the tests' venv.
+if get_option('python_interpreter') == ''
+  py = import('python').find_installation(pure : false)
+else
+  py = import('python').find_installation(get_option('python_interpreter'), pure : false)
+endif
 # numpy's headers by the interpreter's own numpy (meson's dependency('numpy')
 # needs meson 1.4; Debian 12 has 1.0). As a plain -I: the venv holding numpy
 # may sit inside the source tree (build/py-venv), which include_directories

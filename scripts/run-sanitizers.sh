@@ -63,8 +63,8 @@ run_live_tests() {
 }
 
 # The Python module's tests (tests/python, as scripts/run-python-tests.sh
-# runs them) with its C extension from a sanitizer build (build-asan-py,
-# build-tsan-py; scripts/sanitizer-builds.sh): the module's own C (argument
+# runs them) with its C extension from a sanitizer build (build-asan,
+# build-tsan; python_extension_target): the module's own C (argument
 # and buffer checks, frame views, the tracker's lock and the GIL released
 # around tracking) and libmrt under it. CPython is not instrumented, so the
 # sanitizer runtimes are preloaded. pytest holds the tests' stderr, so the
@@ -128,7 +128,9 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
     fi
   done
   mapfile -t targets < <(targets_of_tests build-asan "${tests[@]}")
-  ninja -C build-asan -j"$jobs" "${targets[@]}"
+  # The Python module's extension too, from the same objects.
+  mapfile -t python_target < <(python_extension_target build-asan)
+  ninja -C build-asan -j"$jobs" "${targets[@]}" "${python_target[@]}"
   seed_kernel_caches build-asan
   export POCL_CACHE_DIR="$PWD/build-asan/pocl-cache"
   # Leaks and UB are failures; the suppressions name only the OpenCL stack.
@@ -148,19 +150,29 @@ if [ "$what" = all ] || [ "$what" = asan ]; then
   # their exact accounting (every [live] case; ~10 s for the lossy one,
   # which passed 14 of 14 runs here, 4 beside a busy loop).
   if has_target build-asan mrt-live; then ninja -C build-asan -j"$jobs" tools/live/mrt-live; fi
-  # The Python module's extension is built beside the live tests and
-  # tested after them (start_python_build).
-  start_python_build build-asan-py address,undefined
+  # With MRT_TSAN_BUILD_BESIDE=1 (.ci/run, whose next phase is tsan) the
+  # TSan build starts now, at the lowest priority, beside the live tests:
+  # they are real time and leave a core idle much of the time (and check no
+  # margins under a sanitizer). It holds build/tsan-build.lock, which the
+  # tsan phase takes before it builds what is left; its log is
+  # build/tsan-build-beside.log (a failure shows again in the tsan phase).
+  if [ "${MRT_TSAN_BUILD_BESIDE:-0}" = 1 ]; then
+    setup_tsan_build
+    mapfile -t tsan_build_targets < <(tsan_targets)
+    (
+      flock 9
+      nice -n 19 ninja -C build-tsan -j"$jobs" "${tsan_build_targets[@]}" > build/tsan-build-beside.log 2>&1 || true
+    ) 9> build/tsan-build.lock &
+  fi
   rm -rf build-asan/live-reports && mkdir -p build-asan/live-reports
   (
     export ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$PWD/build-asan/live-reports/asan"
     export UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$PWD/build-asan/live-reports/ubsan"
     run_live_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" "[live]"
   )
-  finish_python_build build-asan-py
   # CPython's and numpy's own at-exit allocations are suppressed
   # (python-lsan.supp says which, and what that leaves unchecked).
-  run_python_tests build-asan-py "AddressSanitizer + UndefinedBehaviorSanitizer" libasan.so libubsan.so -- \
+  run_python_tests build-asan "AddressSanitizer + UndefinedBehaviorSanitizer" libasan.so libubsan.so -- \
     LSAN_OPTIONS="suppressions=$supp/python-lsan.supp:print_suppressions=0"
 fi
 
@@ -169,12 +181,14 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   # would drown the report, and the decode is where our threads are.
   # The same build holds mrt-live (aravis and publishing on) for the live run
   # below.
-  [ -d build-tsan ] || meson setup build-tsan "${sanitizer_setup_opts[@]}" "${sanitizer_live_features[@]}" \
-    -Db_sanitize=thread
-  live_target=()
-  if has_target build-tsan mrt-live; then live_target=(tools/live/mrt-live); fi
-  mapfile -t targets < <(targets_of_tests build-tsan decode-threads tracker-threads)
-  ninja -C build-tsan -j"$jobs" "${targets[@]}" "${live_target[@]}"
+  setup_tsan_build
+  # After the build started beside the ASan phase's live tests, if any
+  # (MRT_TSAN_BUILD_BESIDE): it holds build/tsan-build.lock while it runs.
+  exec 9> build/tsan-build.lock
+  flock 9
+  mapfile -t targets < <(tsan_targets)
+  ninja -C build-tsan -j"$jobs" "${targets[@]}"
+  flock -u 9
   seed_kernel_caches build-tsan
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   echo "== ThreadSanitizer"
@@ -189,8 +203,6 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
   # mrt-live's threads under TSan in the live tests (run_live_tests above).
   # Suppressions (tsan.supp) name only aravis, GLib and the OpenCL stack,
   # each with its reason.
-  # The Python module's extension is built beside them and tested after.
-  start_python_build build-tsan-py thread
   rm -rf build-tsan/live-reports && mkdir -p build-tsan/live-reports
   export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0"
   # Every live case, the lossy network's too; there one bound is left out
@@ -202,9 +214,8 @@ if [ "$what" = all ] || [ "$what" = tsan ]; then
     export MRT_LIVE_TSAN=1
     run_live_tests build-tsan ThreadSanitizer "[live]"
   )
-  finish_python_build build-tsan-py
   # Trackers on Python threads (test_threads.py: two trackers at once, one
   # tracker shared, taking turns by its lock with the GIL released) and the
   # rest of the module's tests. Removing the tracker's lock gives 66 reports.
-  run_python_tests build-tsan-py ThreadSanitizer libtsan.so
+  run_python_tests build-tsan ThreadSanitizer libtsan.so
 fi

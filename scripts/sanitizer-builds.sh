@@ -26,40 +26,45 @@ setup_asan_build() {
     -Db_sanitize=address,undefined
 }
 
+# ThreadSanitizer (GCC), in build-tsan/: the decode's and the trackers'
+# threads, mrt-live (aravis and publishing on) and the Python extension.
+setup_tsan_build() {
+  [ -d build-tsan ] || meson setup build-tsan "${sanitizer_setup_opts[@]}" "${sanitizer_live_features[@]}" \
+    -Db_sanitize=thread
+}
+
+# The ninja targets of build-tsan's runs, one a line.
+tsan_targets() {
+  targets_of_tests build-tsan decode-threads tracker-threads
+  if has_target build-tsan mrt-live; then echo tools/live/mrt-live; fi
+  python_extension_target build-tsan
+}
+
 # The Python module's C extension (mrt._mrt: python/src with libmrt's own
-# parts) under a sanitizer, in build-asan-py/ (address,undefined) and
-# build-tsan-py/ (thread), configured by the meson of
-# scripts/run-python-tests.sh's venv (build/py-venv): its interpreter has
-# numpy, whose headers the extension needs (Debian's python3 has none), and
-# the tests then run in that interpreter. Tools and tests off: only the
-# extension and libmrt are built (~60 s here under ASan, ~20 s under TSan).
-#   setup_python_build DIR SANITIZERS
+# parts) in a sanitizer build, from the same instrumented objects as the rest:
+# built for the interpreter of scripts/run-python-tests.sh's venv
+# (build/py-venv), which has numpy, whose headers the extension needs
+# (Debian's python3 has none); the tests then run in that interpreter.
+# Turns the module on in BUILD (once) and prints its ninja target; prints
+# nothing when there is no venv (run_python_tests then says so).
+#   python_extension_target BUILD
 python_venv=build/py-venv
-setup_python_build() {
-  [ -f "$1/build.ninja" ] || "$python_venv/bin/meson" setup "$1" "${sanitizer_setup_opts[@]}" \
-    -Db_sanitize="$2" -Dpython=enabled -Dtools=false -Dtests=disabled -Daravis=disabled -Dpublish=disabled
-}
-
-# The extension built in the background at the lowest priority (beside the
-# live tests, which are real time but checked for no margins under a
-# sanitizer and leave a core idle a good part of the time), its log in
-# build/DIR.log, its PID in python_build_pid (empty when there is no venv:
-# run_python_tests then says so). Not in a subshell: finish_python_build
-# waits for it.
-#   start_python_build DIR SANITIZERS
-start_python_build() {
-  python_build_pid=""
+python_extension_target() {
   [ -x "$python_venv/bin/python" ] || return 0
-  setup_python_build "$1" "$2" > "build/$1.log" 2>&1 || { cat "build/$1.log" >&2; exit 1; }
-  nice -n 19 "$python_venv/bin/ninja" -C "$1" -j"$(nproc)" >> "build/$1.log" 2>&1 &
-  python_build_pid=$!
-}
-
-# Waits for start_python_build's build (if any); fails with its log.
-#   finish_python_build DIR
-finish_python_build() {
-  [ -n "${python_build_pid:-}" ] || return 0
-  wait "$python_build_pid" || { cat "build/$1.log" >&2; echo "run-sanitizers: the Python extension's build in $1 failed" >&2; exit 1; }
+  local interpreter="$PWD/$python_venv/bin/python"
+  if ! meson introspect "$1" --buildoptions | python3 -c '
+import json, sys
+opts = {o["name"]: o["value"] for o in json.load(sys.stdin)}
+sys.exit(0 if opts.get("python") == "enabled" and opts.get("python_interpreter") == sys.argv[1] else 1)' "$interpreter"; then
+    meson configure "$1" -Dpython=enabled -Dpython_interpreter="$interpreter" > /dev/null
+  fi
+  # (Regenerated where the options changed, so that the target is there.)
+  ninja -C "$1" build.ninja > /dev/null
+  meson introspect "$1" --targets | python3 -c '
+import json, os, sys
+for t in json.load(sys.stdin):
+    if t["name"] == "_mrt" or t["name"].startswith("_mrt."):
+        print(os.path.relpath(t["filename"][0], os.path.abspath(sys.argv[1])))' "$1"
 }
 
 # The libFuzzer targets (tests/fuzz) in build-fuzz/: clang, ASan + UBSan
