@@ -35,6 +35,15 @@ namespace {
 
 constexpr int kTile = 320;
 
+// Whether a group of checks runs: not where the environment flag `flag` is
+// set (to anything but "" or "0"), which is said once, naming `left_out`.
+bool checked_unless(const char* flag, const char* left_out) {
+  const char* v = std::getenv(flag);
+  const bool set = v && *v && std::string(v) != "0";
+  if (set) std::printf("live tests: %s=%s, %s\n", flag, v, left_out);
+  return !set;
+}
+
 // mrt-live built with a sanitizer (scripts/run-sanitizers.sh sets
 // MRT_LIVE_SANITIZED=1) runs several times slower by design: on a loaded
 // 2-core machine it misses the real-time margins below (a camera late in
@@ -43,12 +52,8 @@ constexpr int kTile = 320;
 // checked, and said so; every check of what the poses, frame IDs, counts
 // and recordings must be still is. The normal build checks them all.
 bool margins_checked() {
-  static const bool checked = [] {
-    const char* v = std::getenv("MRT_LIVE_SANITIZED");
-    const bool sanitized = v && *v && std::string(v) != "0";
-    if (sanitized) std::printf("live tests: mrt-live is sanitized, its real-time margins are not checked\n");
-    return !sanitized;
-  }();
+  static const bool checked =
+      checked_unless("MRT_LIVE_SANITIZED", "mrt-live is sanitized: its real-time margins are not checked");
   return checked;
 }
 // Under ThreadSanitizer (MRT_LIVE_TSAN=1, set by scripts/run-sanitizers.sh
@@ -62,12 +67,8 @@ bool margins_checked() {
 // every frame counted once, and every line as mrt-replay tracks its tiles.
 // The normal and the ASan build check the bound too.
 bool completion_bound_checked() {
-  static const bool checked = [] {
-    const char* v = std::getenv("MRT_LIVE_TSAN");
-    const bool tsan = v && *v && std::string(v) != "0";
-    if (tsan) std::printf("live tests: mrt-live runs under TSan, completed <= sent whole is not checked\n");
-    return !tsan;
-  }();
+  static const bool checked =
+      checked_unless("MRT_LIVE_TSAN", "mrt-live runs under TSan: completed <= frames sent whole is not checked");
   return checked;
 }
 constexpr double kFps = 10;
