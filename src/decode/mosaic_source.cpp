@@ -53,10 +53,13 @@ void MosaicSource::copy_crop(int x0, int y0, int w, int h, Image& out) const {
     return;
   }
   // Columns [in0, in1) of the crop lie inside the frame; they are copied in
-  // runs that never cross a tile seam, the rest pixel by pixel.
+  // runs that never cross a tile seam (row_run's, the same on every row),
+  // the rest pixel by pixel.
   const int in0 = std::clamp(-x0, 0, w);
   const int in1 = std::clamp(width_ - x0, in0, w);
-  const int seam = tiled_ ? std::clamp(width_ / 2 - x0, in0, in1) : in1;
+  int first_run = 0;
+  if (in1 > in0) row_run(0, x0 + in0, first_run);
+  const int seam = std::min(in1, in0 + first_run);
   for (int r = 0; r < h; ++r) {
     const int y = reflect101(y0 + r, height_);
     uint8_t* dst = out.ptr<uint8_t>(r);
