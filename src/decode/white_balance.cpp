@@ -163,6 +163,20 @@ void add_region_cells(const MosaicSource& src, const Rect& box, RatioHistograms&
     }
 }
 
+// The `nth` site (0 TL, 1 TR, 2 BL, 3 BR) of `colour` in `pattern`'s 2 x 2
+// cell (kSiteColours).
+constexpr int site_of(int pattern, int colour, int nth = 0) {
+  for (int k = 0; k < 4; ++k)
+    if (kSiteColours[pattern][k] == colour && nth-- == 0) return k;
+  return -1;
+}
+
+template <int kPattern>
+void add_pattern_cells(const MosaicSource& src, const Rect& box, RatioHistograms& h) {
+  add_region_cells<site_of(kPattern, 0), site_of(kPattern, 1, 0), site_of(kPattern, 1, 1), site_of(kPattern, 2)>(
+      src, box, h);
+}
+
 }  // namespace
 
 std::vector<ChannelGains> grey_world_gains(const MosaicSource& src, mrt_bayer bayer, const RegionGrid& grid) {
@@ -176,12 +190,11 @@ std::vector<ChannelGains> grey_world_gains(const MosaicSource& src, mrt_bayer ba
     std::fill(h.red.begin(), h.red.end(), 0);
     std::fill(h.blue.begin(), h.blue.end(), 0);
     h.cells = 0;
-    // The sites of red, the greens and blue (kSiteColours).
     switch (std::clamp(int(bayer), 0, 3)) {
-      case MRT_BAYER_GRBG: add_region_cells<1, 0, 3, 2>(src, box, h); break;
-      case MRT_BAYER_RGGB: add_region_cells<0, 1, 2, 3>(src, box, h); break;
-      case MRT_BAYER_BGGR: add_region_cells<3, 1, 2, 0>(src, box, h); break;
-      default: add_region_cells<2, 0, 3, 1>(src, box, h); break;  // GBRG
+      case MRT_BAYER_GRBG: add_pattern_cells<MRT_BAYER_GRBG>(src, box, h); break;
+      case MRT_BAYER_RGGB: add_pattern_cells<MRT_BAYER_RGGB>(src, box, h); break;
+      case MRT_BAYER_BGGR: add_pattern_cells<MRT_BAYER_BGGR>(src, box, h); break;
+      default: add_pattern_cells<MRT_BAYER_GBRG>(src, box, h); break;
     }
     if (h.cells < kMinCells) continue;
     out[size_t(i)].r = gain_of_bin(median_bin(h.red, h.cells));
