@@ -522,6 +522,28 @@ MRT_SIMD_CLONES CorrelationSums correlation_sums(const float* __restrict w, cons
   return {sw, sv, sm, svv, smm, svm};
 }
 
+// Each side's values over the model's (v = model + e) per Bayer site, for
+// BarcodeRead::side_scale: sum w v m / sum w m^2. (Scalar: only discs across
+// a camera edge.)
+void side_scales(const DiscPixels& px, const float* v, const float* e, const float* w, size_t count,
+                 BarcodeRead& out) {
+  double vm[4][4] = {}, mm[4][4] = {};
+  int num[4][4] = {};
+  for (size_t i = 0; i < count; ++i) {
+    const int side = px.side[i], site = static_cast<int>(px.site[i]);
+    ++out.side_pixels[side];
+    if (!(w[i] > 0) || px.at_top[i] > 0) continue;
+    const double m = static_cast<double>(v[i]) - e[i];
+    vm[side][site] += w[i] * v[i] * m;
+    mm[side][site] += w[i] * m * m;
+    ++num[side][site];
+  }
+  for (int side = 0; side < 4; ++side)
+    for (int site = 0; site < 4; ++site)
+      if (num[side][site] >= BarcodeRead::kMinSideSitePixels && mm[side][site] > 0)
+        out.side_scale[side][site] = static_cast<float>(vm[side][site] / mm[side][site]);
+}
+
 }  // namespace
 
 CellBlur cell_blur(const BlurEstimate& blur, const TemplateBlur& tblur) {
@@ -652,6 +674,7 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     const double cvm = svm - sv * sm / std::max(sw, 1e-9);
     out.fit_correlation = cvv > 0 && cmm > 0 ? cvm / std::sqrt(cvv * cmm) : 0;
   }
+  if (!px.side.empty()) side_scales(px, v.data(), e.data(), w.data(), count, out);
   // The inverse normal matrix of the final fit (the last round's, whose
   // theta this is): the cells' errors, and the binary candidates' costs.
   // Only the span's and the cells' columns are ever read.

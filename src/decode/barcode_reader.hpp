@@ -56,6 +56,13 @@ struct BarcodeRead {
   int num_candidates = 0;
   double unlisted_behind = HUGE_VAL;
   bool ok = false;        // the fit ran (a read, maybe with ambiguous cells)
+  // Where the disc crosses a camera edge (DiscPixels::side): each side's
+  // values at each Bayer site over the fitted model's, by least squares
+  // with the fit's weights (0: not measured, where a side's site had fewer
+  // than kMinSideSitePixels), and how many pixels each side had.
+  static constexpr int kMinSideSitePixels = 8;
+  float side_scale[4][4] = {};
+  int side_pixels[4] = {0, 0, 0, 0};
 };
 
 // The blur the cells are modelled with.

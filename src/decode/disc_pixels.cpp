@@ -31,6 +31,9 @@ constexpr double kBlackShare = 0.10, kWhiteShare = 0.85;
 // the top: lit a little more somewhere on the disc, it clips there), or
 // when one site clips over this share of its pixels.
 constexpr double kClippedWhite = 235, kClippedSiteShare = 0.3;
+// A side of a camera edge clips where its white percentile would: over
+// 1 - kWhiteShare of its pixels at the top, of at least this many.
+constexpr int kMinClippingSidePixels = 16;
 
 // Resized to `n` real entries plus zeros up to `padded` (only the padding
 // is written here: the caller fills every real entry).
@@ -150,7 +153,12 @@ void subsample(const DiscPixels& in, int step, DiscPixels& out) {
   size_padded(out.site, n, padded);
   size_padded(out.at_top, n, padded);
   size_padded(out.crop_index, n, padded);
+  if (in.side.empty())
+    out.side.clear();
+  else
+    size_padded(out.side, n, padded);
   for (size_t j = 0, i = 0; j < n; ++j, i += stride) {
+    if (!in.side.empty()) out.side[j] = in.side[i];
     out.site[j] = in.site[i];
     out.at_top[j] = in.at_top[i];
     out.crop_index[j] = in.crop_index[i];
@@ -172,7 +180,7 @@ size_t DiscPixels::within(double r) const {
 }
 
 MRT_SIMD_CLONES void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame& f,
-                                         double max_r, double core_r, DiscPixels& out) {
+                                         double max_r, double core_r, DiscPixels& out, const RegionSplit& split) {
   out.dx.clear();
   out.dy.clear();
   out.value.clear();
@@ -180,6 +188,7 @@ MRT_SIMD_CLONES void collect_disc_pixels(const Image& raw, const Rect& valid, co
   out.site.clear();
   out.at_top.clear();
   out.crop_index.clear();
+  out.side.clear();
   out.bucket_end.clear();
   out.count = 0;
   out.black = out.white = 0;
@@ -340,6 +349,29 @@ MRT_SIMD_CLONES void collect_disc_pixels(const Image& raw, const Rect& valid, co
                          dropped[3] ? 0.0f : 1.0f}};
   const int clipped = balance_sites(terms, static_cast<int>(n), out.site.data(), out.value.data(),
                                     out.at_top.data(), out.weight.data());
+  // A disc across a camera edge: each pixel's side, and the sides' levels
+  // as a read measured them. A side whose white clips makes the disc's
+  // white clip whatever its levels moved it to (else its clipped white
+  // would pass for glints).
+  bool side_white_clips = false;
+  if ((split.x > x0 && split.x <= x1) || (split.y > y0 && split.y <= y1)) {
+    size_padded(out.side, n, padded);
+    float* const value = out.value.data();
+    const float* const site = out.site.data();
+    const float* const at_top = out.at_top.data();
+    int side_count[4] = {0, 0, 0, 0}, side_clipped[4] = {0, 0, 0, 0};
+    for (size_t i = 0; i < n; ++i) {
+      const int idx = out.crop_index[i];
+      const int side = split.group_of(idx % raw.cols, idx / raw.cols);
+      out.side[i] = static_cast<uint8_t>(side);
+      value[i] /= split.level[side][static_cast<int>(site[i])];
+      ++side_count[side];
+      side_clipped[side] += at_top[i] > 0;
+    }
+    for (int side = 0; side < 4; ++side)
+      side_white_clips |= side_count[side] >= kMinClippingSidePixels &&
+                          side_clipped[side] > (1 - kWhiteShare) * side_count[side];
+  }
   // Raw values are 8-bit: a histogram of the balanced ones gives the
   // percentiles to a level.
   int hist[256];
@@ -361,7 +393,7 @@ MRT_SIMD_CLONES void collect_disc_pixels(const Image& raw, const Rect& valid, co
   out.white = kth_value(hist, static_cast<size_t>(kept * kWhiteShare));
   // The white clips when its percentile is near the top, or when every site
   // clips over a good part of the disc; a glint clips a few pixels only.
-  out.white_clips = out.white >= kClippedWhite || clipping_sites == 4;
+  out.white_clips = out.white >= kClippedWhite || clipping_sites == 4 || side_white_clips;
   // The sensor's noise, from differences of same-site neighbours two
   // pixels apart inside the disc's core: in the flat white and black most
   // of them are noise alone (sqrt 2 of it), so their median gives it

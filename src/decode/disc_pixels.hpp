@@ -6,6 +6,7 @@
 #ifndef MRT_DECODE_DISC_PIXELS_HPP
 #define MRT_DECODE_DISC_PIXELS_HPP
 
+#include <cstdint>
 #include <vector>
 
 #include "decode/image.hpp"
@@ -37,6 +38,9 @@ struct DiscPixels {
   // pixels are this marker's white. Otherwise they are glints.
   bool white_clips = false;
   double noise = 0;                 // the pixels' noise sigma, levels (from same-site neighbours)
+  // Where the disc crosses a camera edge (RegionSplit): each pixel's side,
+  // 0..3 (empty otherwise).
+  std::vector<uint8_t> side;
   std::vector<size_t> bucket_end;   // pixels [0, bucket_end[b]) lie within (b + 1) / kBucketsPerPx px
 
   // How many of the first pixels lie within r px (to the bucket: at most
@@ -44,14 +48,32 @@ struct DiscPixels {
   size_t within(double r) const;
 };
 
+// Where a crop's pixels change camera: the first crop column of the
+// region to the right and the first crop row of the region below (-1: the
+// crop holds no such edge). Cameras on either side may differ in exposure
+// and white balance, so the pixels of a disc across the edge carry their
+// side, and a read measures each side's levels against the marker model.
+struct RegionSplit {
+  int x = -1, y = -1;
+  // What each side's values at each Bayer site are divided by once
+  // balanced (side as group_of): 1 until a read of the marker measured
+  // them (BarcodeRead::side_scale).
+  float level[4][4] = {{1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}};
+  bool any() const { return x >= 0 || y >= 0; }
+  // 0..3: right of x adds 1, below y adds 2.
+  int group_of(int cx, int cy) const { return (x >= 0 && cx >= x ? 1 : 0) | (y >= 0 && cy >= y ? 2 : 0); }
+};
+
 // Pixels of `raw` (kGray8, even crop origin: pixel parity is Bayer site
 // parity) within `max_r` px of the ring centre in `frame`'s normalised
 // coordinates and inside `valid`, each Bayer site's values divided by its
 // gain (measured within `core_r` px, where no blurred ring colour reaches),
 // with percentile black / white levels (the pentagon covers about a
-// quarter of the disc, white well over half).
+// quarter of the disc, white well over half). Where the disc crosses a
+// camera edge of `split`, each pixel's side is kept, and each side's values
+// are divided by split.level.
 void collect_disc_pixels(const Image& raw, const Rect& valid, const MarkerFrame& frame, double max_r,
-                         double core_r, DiscPixels& out);
+                         double core_r, DiscPixels& out, const RegionSplit& split = RegionSplit{});
 
 // Every `step`-th real pixel of `in`, padded again (no radius order).
 void subsample(const DiscPixels& in, int step, DiscPixels& out);

@@ -146,13 +146,78 @@ void read_cells(const DiscPixels& disc, double R, const HeadingFit& head, const 
   }
 }
 
-MarkerRead read_marker(Scratch& s, const Rect& valid, const RingFit& ring, double R, const DecodeThresholds& th) {
+// The camera edges in a crop whose top-left is frame pixel (x0, y0): the
+// white balance grid's region edges (by default the 2 x 2 camera tiles).
+// A crop holds at most one of each way but where regions are narrower than
+// it; then the one nearest its centre.
+RegionSplit region_split(const DecoderConfig& cfg, int x0, int y0, int size) {
+  RegionSplit split;
+  if (!cfg.white_balance) return split;
+  const RegionGrid& grid = cfg.white_balance->grid;
+  auto nearest_edge = [size](int origin, int side, int parts) {
+    int best = -1;
+    for (int k = 1; k < parts; ++k) {
+      const int at = k * side - origin;
+      if (at <= 0 || at >= size) continue;
+      if (best < 0 || std::abs(2 * at - size) < std::abs(2 * best - size)) best = at;
+    }
+    return best;
+  };
+  split.x = nearest_edge(x0, grid.region_width, grid.cols);
+  split.y = nearest_edge(y0, grid.region_height, grid.rows);
+  return split;
+}
+
+// The levels each side's pixels are to be divided by, from a read across
+// a camera edge: each side's site values over the fitted model's. False
+// where every side's are within th.side_level_deadband of the side with
+// the most pixels, site by site (two matched cameras, or one camera's grid
+// regions): the read stands. (The sites' own levels stray a few per cent
+// from the model alike on both sides: the disc's site gains as measured.)
+// The levels are taken relative to the darkest, so that no value grows: a
+// clipped pixel stays the brightest of its side, and every value stays
+// within the sensor's range.
+bool side_levels_of(const BarcodeRead& code, const DecodeThresholds& th, RegionSplit& split) {
+  int ref = 0;
+  for (int side = 1; side < 4; ++side)
+    if (code.side_pixels[side] > code.side_pixels[ref]) ref = side;
+  auto measured = [](float k) { return k > 0.25f && k < 4.0f; };
+  bool differ = false;
+  float darkest = 1.0f;
+  for (int side = 0; side < 4; ++side) {
+    if (code.side_pixels[side] == 0) continue;
+    for (int site = 0; site < 4; ++site) {
+      const float k = code.side_scale[side][site], k_ref = code.side_scale[ref][site];
+      if (!measured(k)) continue;
+      split.level[side][site] = k;
+      darkest = std::min(darkest, k);
+      if (side != ref && measured(k_ref)) differ |= std::abs(k / k_ref - 1.0) > th.side_level_deadband;
+    }
+  }
+  for (auto& side : split.level)
+    for (float& level : side) level /= darkest;
+  return differ;
+}
+
+// A read again on levelled sides replaces the first where it reads an ID
+// the first did not, or the same or another more surely; where neither
+// reads one, where its model fits better. Its ID must clear
+// th.second_read_evidence_factor times the evidence it needs.
+bool better_levelled(const MarkerRead& first, const MarkerRead& again, const DecodeThresholds& th) {
+  if (!again.code.ok) return false;
+  if (again.id >= 0 && again.code.evidence >= th.second_read_evidence_factor * again.needed_evidence)
+    return first.id < 0 || again.code.evidence > first.code.evidence;
+  return first.id < 0 && again.id < 0 && again.model_correlation > first.model_correlation;
+}
+
+MarkerRead read_marker(Scratch& s, const Rect& valid, const RegionSplit& split, const RingFit& ring, double R,
+                       const DecodeThresholds& th) {
   MarkerRead m;
   m.radius = R;
   const MarkerFrame& frame = ring.frame;
   // Site gains from where the blurred ring colour does not reach.
   const double core_r = std::max(0.3 * R, marker::kRingInner * R - 1.0 - 2.5 * ring.blur.sigma);
-  collect_disc_pixels(s.raw, valid, frame, kDiscRadius * R, core_r, s.disc);
+  collect_disc_pixels(s.raw, valid, frame, kDiscRadius * R, core_r, s.disc, split);
   m.black = s.disc.black;
   m.white = s.disc.white;
   m.contrast = static_cast<int>(s.disc.count) >= th.min_disc_pixels && s.disc.white - s.disc.black >= th.min_disc_contrast;
@@ -341,17 +406,33 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
   out.color = cluster.color == 1 ? MRT_COLOR_BLUE : MRT_COLOR_RED;
   out.radius = static_cast<float>(R);
 
-  MarkerRead read = read_marker(s, valid, ring, R, th);
+  const RegionSplit split = region_split(cfg, x0, y0, size);
+  MarkerRead read = read_marker(s, valid, split, ring, R, th);
   // The ring's edges sit where its colour reaches half its peak, and a
   // clipped white or a smeared ring moves them: the marker's own scale then
   // differs from the ring's by a few per cent, enough to put cells where
   // they are not. Where the white clips or the model fits poorly, the
-  // marker is read again at the scale whose model matches it best.
+  // marker is read again at the scale whose model matches it best. A read
+  // with an ID is never traded for one without: without an ID the model is
+  // drawn with the cells' darkness as read, which fits the pixels better for
+  // that alone (exposure 2.0 x, 16 frames of 64 robots: 97.85 % read right
+  // when it was traded, 98.63 % now, none wrong either way).
   if (read.code.ok && (s.disc.white_clips || read.model_correlation < th.poor_fit_correlation)) {
     const double scale = best_marker_scale(s.disc, R, read);
     if (scale != 1.0) {
-      MarkerRead again = read_marker(s, valid, ring, R * scale, th);
-      if (again.code.ok && again.model_correlation > read.model_correlation) read = again;
+      MarkerRead again = read_marker(s, valid, split, ring, R * scale, th);
+      const bool loses_id = read.id >= 0 && again.id < 0;
+      if (again.code.ok && again.model_correlation > read.model_correlation && !loses_id) read = again;
+    }
+  }
+  // A marker across a camera edge is read again with each side on the
+  // levels its camera gave it (exposure and white balance differ between
+  // cameras), where the read found them to differ.
+  if (split.any() && read.code.ok) {
+    RegionSplit levelled = split;
+    if (side_levels_of(read.code, th, levelled)) {
+      MarkerRead again = read_marker(s, valid, levelled, ring, read.radius, th);
+      if (better_levelled(read, again, th)) read = again;
     }
   }
   if (diag) {

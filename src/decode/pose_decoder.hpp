@@ -84,6 +84,16 @@ struct DecodeThresholds {
   // correlates below poor_fit_correlation.
   double evidence_outlier_factor = 4, outlier_share = 0.05;
   double evidence_poor_fit_factor = 4, poor_fit_correlation = 0.88;
+  // A marker across a camera edge (the white balance grid's regions) is
+  // read again with each side on its own levels where a side's differ from
+  // the side with the most pixels by over side_level_deadband at a Bayer
+  // site (cameras' exposure and white balance). An ID of that second read
+  // must clear second_read_evidence_factor times the evidence it needs: a
+  // second read is a second chance for a misread to pass (overexposed seam
+  // robots: one of 27 read again passed the plain bar, with a cell at 0.45,
+  // wrongly).
+  double side_level_deadband = 0.04;
+  double second_read_evidence_factor = 2;
 };
 
 struct DecoderConfig {

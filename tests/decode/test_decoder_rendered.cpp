@@ -9,6 +9,7 @@
 
 #include "decode/decode_all.hpp"
 #include "decode/pose_decoder.hpp"
+#include "decode/white_balance.hpp"
 #include "marker_renderer.hpp"
 #include "robot_once.hpp"
 #include "test_support.hpp"
@@ -372,6 +373,117 @@ TEST_CASE("rendered: tiled source decodes robots on the camera seams", "[decode]
   std::vector<mrt_test::TruthRobot> truth;
   for (const auto& r : s.robots) truth.push_back({r.id, r.x, r.y, r.heading, 0});
   mrt_test::check_each_robot_once(truth, b, 1.0, 5.0);
+}
+
+namespace {
+
+// 32 robots across the 2 x 2 camera seams of a 2048 x 2048 frame: 15 on
+// the vertical seam, 16 on the horizontal one, one on the corner of all
+// four cameras, 62 px apart along each seam.
+render::SceneSpec seam_scene(uint64_t seed) {
+  render::SceneSpec s;
+  s.width = s.height = 2048;
+  s.radius_px = 13;
+  s.seed = seed;
+  s.noise_sigma = 3;
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  std::uniform_real_distribution<double> ang(-M_PI, M_PI), jitter(-6, 6);
+  auto add = [&](double x, double y) {
+    render::RobotSpec r;
+    r.id = (static_cast<int>(s.robots.size()) * 7 + 3) % 64;
+    r.x = x;
+    r.y = y;
+    r.heading = ang(rng);
+    s.robots.push_back(r);
+  };
+  add(1024 + 3, 1024 - 4);
+  for (int j = 0, on_vertical = 0, on_horizontal = 0; j < 32; ++j) {
+    const double along = 70 + 62 * j;
+    if (std::abs(along - 1024) < 60) continue;
+    if (on_vertical++ < 15) add(1024 + jitter(rng), along);
+    if (on_horizontal++ < 16) add(along, 1024 + jitter(rng));
+  }
+  return s;
+}
+
+struct SeamReads {
+  int right = 0, unknown = 0, wrong = 0, lost = 0;
+  std::vector<DecodedPose> poses;  // in the scene's order, lost ones default
+};
+
+SeamReads decode_seams(const render::SceneSpec& s, const DecoderConfig& cfg) {
+  const render::RenderedFrame frame = render::render_scene(s);
+  const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
+  SeamReads out;
+  for (const render::RobotSpec& r : s.robots) {
+    DecodedPose p;
+    if (!decode_pose(src, cfg, cluster_at(r.x + 1.5, r.y - 1.0), p)) {
+      ++out.lost;
+      out.poses.push_back(DecodedPose{});
+      continue;
+    }
+    out.poses.push_back(p);
+    if (p.id == r.id)
+      ++out.right;
+    else if (p.id < 0)
+      ++out.unknown;
+    else
+      ++out.wrong;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("rendered: robots across the seams of cameras that differ are read on each camera's levels",
+          "[decode][rendered]") {
+  // Four cameras of one tiled rig, as unlike as a real rig's: exposure
+  // 0.7..1.3 and each channel up to 25 % off. Across a seam the disc's white
+  // then differs by up to 2x between its two sides.
+  render::SceneSpec s = seam_scene(31);
+  const double exposure[4] = {1.0, 0.7, 1.3, 0.85};
+  const double tint[4][3] = {{1.0, 1.0, 1.0}, {1.25, 0.9, 0.8}, {0.8, 1.1, 1.2}, {1.1, 0.8, 1.25}};
+  for (int k = 0; k < 4; ++k) {
+    s.exposure[k] = exposure[k];
+    for (int c = 0; c < 3; ++c) s.white_balance[k][c] = tint[k][c];
+  }
+  const render::RenderedFrame frame = render::render_scene(s);
+  const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
+  // The tracker's white balance: the 2 x 2 camera regions, gains measured on the frame.
+  WhiteBalance wb;
+  wb.grid = make_region_grid(2048, 2048, 2, 2);
+  wb.gains = grey_world_gains(src, MRT_BAYER_GRBG, wb.grid);
+  DecoderConfig cfg;
+  cfg.white_balance = &wb;
+  const SeamReads reads = decode_seams(s, cfg);
+  INFO("right " << reads.right << ", unknown " << reads.unknown << ", wrong " << reads.wrong << ", lost "
+                << reads.lost);
+  CHECK(reads.lost == 0);
+  CHECK(reads.wrong == 0);
+  // Read on one set of levels for the whole disc, 10 of these 32 were
+  // unknown.
+  CHECK(reads.right >= 31);
+}
+
+TEST_CASE("rendered: robots across the seams of matched cameras read as without the seams",
+          "[decode][rendered]") {
+  // Cameras alike: the sides' levels agree within the deadband, so no disc
+  // is read again, and every pose is the one read without camera regions.
+  const render::SceneSpec s = seam_scene(32);
+  WhiteBalance wb;
+  wb.grid = make_region_grid(2048, 2048, 2, 2);
+  wb.gains.assign(4, ChannelGains{});
+  DecoderConfig with_regions, without;
+  with_regions.white_balance = &wb;
+  const SeamReads a = decode_seams(s, with_regions), b = decode_seams(s, without);
+  CHECK(a.right == 32);
+  REQUIRE(a.poses.size() == b.poses.size());
+  for (size_t i = 0; i < a.poses.size(); ++i) {
+    CHECK(a.poses[i].x == b.poses[i].x);
+    CHECK(a.poses[i].y == b.poses[i].y);
+    CHECK(a.poses[i].heading == b.poses[i].heading);
+    CHECK(a.poses[i].id == b.poses[i].id);
+  }
 }
 
 TEST_CASE("rendered: distractors are rejected", "[decode][rendered]") {

@@ -44,11 +44,15 @@ THRESHOLDS = {
     "cable-4": Thresholds(99.5, 99.5, 80.0, 19.5, 1.0),       # measured 100, 100, 80.86, 18.75, 0.39; target ID 95
     "glints-30": Thresholds(99.5, 99.5, 95.5, 4.0, 1.5),      # measured 100, 100, 96.09, 3.12, 0.78; target wrong 1
     "exposure-0.4": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),   # measured 100, 100, 100, 0, 0
-    "exposure-2.0": Thresholds(99.5, 99.5, 96.0, 4.0, 0.5),   # measured 100, 100, 96.48, 3.52, 0; target ID 99
+    # Raised when markers across a camera seam were read on each camera's
+    # levels and a scale re-read no longer traded an ID for a better fit.
+    "exposure-2.0": Thresholds(99.5, 99.5, 97.5, 2.5, 0.5),   # measured 100, 100, 98.05, 1.95, 0; target ID 99
     # With automatic white balance (mrt_params.white_balance; without it:
     # 76.17, 100, 96.92, 3.08, 0, 195 found). The recovered camera's
     # robots are found, some of its white-clipped discs unread.
-    "white-balance-30": Thresholds(99.5, 99.5, 95.5, 4.5, 0.5),  # measured 100, 100, 96.09, 3.91, 0; target ID 99
+    # Raised with the seam levels as exposure-2.0 (16 frames of 64 robots
+    # at 2048^2: 99.41 % ID).
+    "white-balance-30": Thresholds(99.5, 99.5, 98.0, 1.5, 0.5),  # measured 100, 100, 98.83, 1.17, 0; target ID 99
     "noise-10": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),       # measured 100, 100, 100, 0, 0
     "moderate": Thresholds(99.5, 99.5, 92.5, 7.0, 1.0),       # measured 100, 100, 93.36, 6.25, 0.39; target ID 97
     # Blur 1.6 px with motion up to 8 px smears the 2.6 px cells away; the
