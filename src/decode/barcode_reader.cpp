@@ -638,10 +638,14 @@ BarcodeRead read_barcode(const DiscPixels& px, double radius, double heading, co
     const bool unit = count_not_one(w.data(), static_cast<int>(count)) == 0;
     normal_equations(X.data(), v.data(), w.data(), n, ring_from, present, unit, ne);
     if (round == 0) {
-      // The cells' pull towards "undecided": 2 % of a cell's own weight.
+      // The cells' pull towards "undecided": 2 % of a cell's own weight;
+      // where no cell has a pixel, 2 % of one pixel's. (Where the white
+      // clips and every cell is white, the first round leaves all the
+      // cells' pixels out: the fit failed there, and every ID-0 marker at
+      // 2x exposure was unread; the censored rounds after it see them.)
       double trace = 0;
       for (int bit = 0; bit < marker::kCells; ++bit) trace += ne.A[(kCell0 + bit) * kColumns + kCell0 + bit];
-      lambda = 0.02 * trace / marker::kCells;
+      lambda = 0.02 * (trace > 0 ? trace / marker::kCells : 1.0);
     }
     if (!solve_full(ne, lambda, theta, chol)) return out;
     float th[kColumns];

@@ -406,6 +406,7 @@ render::SceneSpec seam_scene(uint64_t seed) {
   return s;
 }
 
+// How the robots of a scene decode from starts next to them (seam scenes and others).
 struct SeamReads {
   int right = 0, unknown = 0, wrong = 0, lost = 0;
   std::vector<DecodedPose> poses;  // in the scene's order, lost ones default
@@ -484,6 +485,42 @@ TEST_CASE("rendered: robots across the seams of matched cameras read as without 
     CHECK(a.poses[i].heading == b.poses[i].heading);
     CHECK(a.poses[i].id == b.poses[i].id);
   }
+}
+
+TEST_CASE("rendered: an all-white barcode is read where the white clips", "[decode][rendered]") {
+  // At 2x exposure the disc's white clips, and the barcode of ID 0 is all
+  // white: every cell pixel is clipped, so the fit's first round (clipped
+  // pixels left out) has no cell pixels at all where none of them escaped
+  // the clip. The fit used to fail there: here 2 of the 9 ID-0 markers were
+  // unread, in the robustness table's 2.0 x exposure set every ID-0 one.
+  render::SceneSpec s;
+  s.width = s.height = 1024;
+  s.radius_px = 13;
+  s.seed = 41;
+  s.noise_sigma = 3;
+  for (double& e : s.exposure) e = 2.0;
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> ang(-M_PI, M_PI), jitter(-8, 8);
+  for (int k = 0; k < 16; ++k) {
+    render::RobotSpec r;
+    r.id = k % 2 ? 0 : k;  // ID 0 at every odd k, and k = 0
+    r.x = 128 + 256 * (k % 4) + jitter(rng);
+    r.y = 128 + 256 * (k / 4) + jitter(rng);
+    r.heading = ang(rng);
+    s.robots.push_back(r);
+  }
+  const SeamReads reads = decode_seams(s, DecoderConfig{});
+  INFO("right " << reads.right << ", unknown " << reads.unknown << ", wrong " << reads.wrong << ", lost "
+                << reads.lost);
+  CHECK(reads.lost == 0);
+  CHECK(reads.wrong == 0);
+  int zeros = 0, zeros_read = 0;
+  for (size_t i = 0; i < s.robots.size(); ++i) {
+    zeros += s.robots[i].id == 0;
+    zeros_read += s.robots[i].id == 0 && reads.poses[i].id == 0;
+  }
+  CHECK(zeros == 9);
+  CHECK(zeros_read == zeros);
 }
 
 TEST_CASE("rendered: distractors are rejected", "[decode][rendered]") {

@@ -45,8 +45,9 @@ THRESHOLDS = {
     "glints-30": Thresholds(99.5, 99.5, 95.5, 4.0, 1.5),      # measured 100, 100, 96.09, 3.12, 0.78; target wrong 1
     "exposure-0.4": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),   # measured 100, 100, 100, 0, 0
     # Raised when markers across a camera seam were read on each camera's
-    # levels and a scale re-read no longer traded an ID for a better fit.
-    "exposure-2.0": Thresholds(99.5, 99.5, 97.5, 2.5, 0.5),   # measured 100, 100, 98.05, 1.95, 0; target ID 99
+    # levels, a scale re-read no longer traded an ID for a better fit, and
+    # an all-white barcode was read where every cell pixel clips.
+    "exposure-2.0": Thresholds(99.5, 99.5, 99.0, 1.0, 0.5),   # measured 100, 100, 99.61, 0.39, 0
     # With automatic white balance (mrt_params.white_balance; without it:
     # 76.17, 100, 96.92, 3.08, 0, 195 found). The recovered camera's
     # robots are found, some of its white-clipped discs unread.
