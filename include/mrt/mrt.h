@@ -146,9 +146,9 @@ typedef struct mrt_hsv_range {
 #define MRT_RADIUS_MAX_PX 200.0f
 /* The default range of ring radii around radius_px: a lab's cameras hang
  * at slightly different heights and their lenses shrink rings towards the
- * image corners (a 12 % barrel lens: 0.73 x at a tile's corner), so rings
- * from 0.75 to 1.25 x radius_px are all found. */
-#define MRT_RADIUS_RANGE_LOW 0.75f
+ * image corners (a barrel lens 8 % short at a tile's edge: 0.70 x at its
+ * corner), so rings from 0.68 to 1.25 x radius_px are all found. */
+#define MRT_RADIUS_RANGE_LOW 0.68f
 #define MRT_RADIUS_RANGE_HIGH 1.25f
 
 /* Tracker parameters. Always start from mrt_params_default(), which sets the

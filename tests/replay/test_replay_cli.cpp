@@ -330,7 +330,7 @@ TEST_CASE("--radius 9 on rings of 13 px: rejected for their radius, and the summ
   CHECK_THAT(r.err, Catch::Contains("robots: 0 found in 2 frames (2 without robots)"));
   CHECK_THAT(r.err, Catch::Contains("rejected clusters: ") && Catch::Contains(" radius out of range, "));
   CHECK_THAT(r.err, Catch::Contains("most rings were rejected as \"radius out of range\": fitted radii ") &&
-                        Catch::Contains("against the range 6.8..11.2 px from --radius 9: try --radius "));
+                        Catch::Contains("against the range 6.1..11.2 px from --radius 9: try --radius "));
   // The hint points at the rings' own radius.
   std::smatch m;
   REQUIRE(std::regex_search(r.err, m, std::regex("try --radius ([0-9]+)")));

@@ -158,7 +158,7 @@ TEST_CASE("bad command lines give one reason", "[replay][options]") {
       {{"--radius-min", "20", "--radius-max", "15", "x"}, "--radius-min 20 is above --radius-max 15"},
       // The range must hold --radius, whether it is given or 0.75 / 1.25 x R.
       {{"--radius", "13", "--radius-min", "14", "x"}, "--radius 13 lies outside the radius range 14..16.25"},
-      {{"--radius", "13", "--radius-max", "12", "x"}, "--radius 13 lies outside the radius range 9.75..12"},
+      {{"--radius", "13", "--radius-max", "12", "x"}, "--radius 13 lies outside the radius range 8.84..12"},
       {{"--explain", "x"}, "--explain needs --overlay"},
       {{"--colors", "green", "x"}, "red,blue"},
       {{"--detector", "sift", "x"}, "csw"},
@@ -207,7 +207,7 @@ TEST_CASE("help lists the library defaults", "[replay][options]") {
   CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.votes) + "]"));
   CHECK_THAT(h, Catch::Contains("[" + std::to_string(d.sobel_threshold) + "]"));
   CHECK_THAT(h, Catch::Contains("or 0: estimated from the first frame"));
-  CHECK_THAT(h, Catch::Contains("--radius-min PX       smallest ring radius reported, 4..200, 0 = 0.75 x R"));
+  CHECK_THAT(h, Catch::Contains("--radius-min PX       smallest ring radius reported, 4..200, 0 = 0.68 x R"));
   CHECK_THAT(h, Catch::Contains("--radius-max PX       largest ring radius reported, 4..200, 0 = 1.25 x R"));
   for (const char* opt : {"--radius", "--radius-min", "--radius-max", "--explain", "--bayer", "--colors", "--detector", "--votes",
                           "--no-downscale", "--repeated-ids", "--no-white-balance", "--white-balance-grid", "--device", "--sobel-threshold", "--threads", "--inflight", "--tiles",

@@ -100,14 +100,14 @@ TEST_CASE("no cause line when the frames are fine", "[replay][summary]") {
 }
 
 TEST_CASE("rings rejected for their radius: the range and a radius to try", "[replay][summary]") {
-  // Rings of 12.61 .. 13.41 px tracked with --radius 9 (range 6.75 .. 11.25);
+  // Rings of 12.61 .. 13.41 px tracked with --radius 9 (range 6.12 .. 11.25);
   // the middle 80 % of them run 12.66 .. 13.36.
   TrackingTally t;
   for (int f = 0; f < 3; ++f)
     t.add(frame(0, MRT_REJECT_RADIUS, 17, [](int i) { return 12.61f + 0.05f * i; }));
   CHECK(likely_cause(t, requested(9)) ==
         "most rings were rejected as \"radius out of range\": fitted radii 12.7..13.4 px (median 13.0) "
-        "against the range 6.8..11.2 px from --radius 9: try --radius 13");
+        "against the range 6.1..11.2 px from --radius 9: try --radius 13");
 
   // All alike: one value. A given range is named, and spelt out in the hint.
   TrackingTally same;
@@ -115,8 +115,8 @@ TEST_CASE("rings rejected for their radius: the range and a radius to try", "[re
   mrt_params p = requested(13);
   p.radius_max_px = 14;
   CHECK(likely_cause(same, p) ==
-        "most rings were rejected as \"radius out of range\": fitted radii 15.3 px against the range 9.8..14.0 px "
-        "from --radius 13 --radius-max 14: try --radius 15 --radius-min 11 --radius-max 19");
+        "most rings were rejected as \"radius out of range\": fitted radii 15.3 px against the range 8.8..14.0 px "
+        "from --radius 13 --radius-max 14: try --radius 15 --radius-min 10 --radius-max 19");
 }
 
 TEST_CASE("radii too spread for one radius's range get a range of their own", "[replay][summary]") {
@@ -126,8 +126,8 @@ TEST_CASE("radii too spread for one radius's range get a range of their own", "[
   t.add(frame(0, MRT_REJECT_RADIUS, 101, [](int i) { return 10.01f + 0.1f * i; }, 30));
   const std::string cause = likely_cause(t, requested(0));
   CHECK_THAT(cause, Catch::Contains("fitted radii 11.0..19.0 px (median 15.0)"));
-  CHECK_THAT(cause, Catch::Contains("against the range 22.5..37.5 px from --radius 0 (estimated 30.0)"));
-  CHECK_THAT(cause, Catch::EndsWith("try --radius 15 --radius-min 11 --radius-max 20"));
+  CHECK_THAT(cause, Catch::Contains("against the range 20.4..37.5 px from --radius 0 (estimated 30.0)"));
+  CHECK_THAT(cause, Catch::EndsWith("try --radius 15 --radius-min 10 --radius-max 20"));
 }
 
 TEST_CASE("a small radius on the downscaled frame asks for --no-downscale", "[replay][summary]") {

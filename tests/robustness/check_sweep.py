@@ -35,9 +35,10 @@ THRESHOLDS = {
     "ideal": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),          # measured 100, 100, 100, 0, 0
     # Ring radius 0.8 x radius_px, the low end of the default radius range.
     "radius-0.8": Thresholds(98.0, 99.5, 99.0, 1.0, 0.5),     # measured 98.83, 100, 99.61, 0.40, 0; target recall 99.5
-    # The tiles' corners squash rings to axis ratio ~0.7 at ~0.7 R, past
-    # what the 0.92 R voting circle sees.
-    "distortion-12": Thresholds(95.0, 99.5, 99.5, 0.5, 0.5),  # measured 95.70, 100, 100, 0, 0; target recall 99.5
+    # The tiles' corners squash rings to axis ratio ~0.7 at ~0.7 R. With the
+    # default radius range down to 0.68 R (it was 0.75 R: 95.70, 100, 100,
+    # 0, 0) all are found, the corners' squashed cells not always read.
+    "distortion-12": Thresholds(99.5, 99.5, 98.5, 1.5, 0.5),  # measured 100, 100, 99.22, 0.78, 0; target ID 99
     "tilt-30": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),        # measured 100, 100, 100, 0, 0
     "blur-2.0": Thresholds(99.5, 99.5, 90.5, 9.0, 1.0),       # measured 100, 100, 91.02, 8.59, 0.39; target ID 99, wrong 0.5
     "motion-8": Thresholds(99.5, 99.5, 98.0, 1.5, 1.5),       # measured 100, 100, 98.44, 0.78, 0.78; target ID 99, wrong 0.5

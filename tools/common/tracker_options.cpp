@@ -1,5 +1,7 @@
 #include "tracker_options.hpp"
 
+#include <cstdio>
+
 namespace mrt::tools {
 namespace {
 
@@ -82,17 +84,25 @@ OptionList<TrackerOptions> tracker_option_list() {
   const char* bayer = mrt_bayer_name(d.bayer);
   const auto params = &TrackerOptions::params;
   const auto number = option_number_text;
+  // The range's factors are floats: their own digits, not a double's.
+  const auto factor = [](float v) {
+    char b[16];
+    std::snprintf(b, sizeof b, "%.6g", static_cast<double>(v));
+    return std::string(b);
+  };
   OptionList<TrackerOptions> l;
   l.add("--radius", "R", radius_spec(&mrt_params::radius_px, "or 0 to estimate it from the frames"),
         "outer ring radius in px at full resolution, {range},\n"
         "or 0: estimated from the first frame with rings in it\n"
         "(each line's radius_px says what was used) [" +
             number(d.radius_px) + "]");
-  l.add("--radius-min", "PX", radius_spec(&mrt_params::radius_min_px, "or 0 for 0.75 x --radius"),
-        "smallest ring radius reported, {range}, 0 = " + number(MRT_RADIUS_RANGE_LOW) + " x R [" +
+  l.add("--radius-min", "PX",
+        radius_spec(&mrt_params::radius_min_px, "or 0 for " + factor(MRT_RADIUS_RANGE_LOW) + " x --radius"),
+        "smallest ring radius reported, {range}, 0 = " + factor(MRT_RADIUS_RANGE_LOW) + " x R [" +
             number(d.radius_min_px) + "]");
-  l.add("--radius-max", "PX", radius_spec(&mrt_params::radius_max_px, "or 0 for 1.25 x --radius"),
-        "largest ring radius reported, {range}, 0 = " + number(MRT_RADIUS_RANGE_HIGH) + " x R [" +
+  l.add("--radius-max", "PX",
+        radius_spec(&mrt_params::radius_max_px, "or 0 for " + factor(MRT_RADIUS_RANGE_HIGH) + " x --radius"),
+        "largest ring radius reported, {range}, 0 = " + factor(MRT_RADIUS_RANGE_HIGH) + " x R [" +
             number(d.radius_max_px) + "]");
   l.add("--bayer", "PATTERN", bayer_spec(),
         std::string("GRBG, RGGB, BGGR or GBRG [") + (bayer ? bayer : "?") + "]");
