@@ -50,8 +50,12 @@ struct BarcodeRead {
   // The best-fitting IDs of those compared, best first (candidates[0].id is
   // the best's, read or not). Every ID compared but not listed is at least
   // `unlisted_behind` behind the best: +inf when the list holds them all
-  // (the IDs not compared differ from the best in a sure cell).
-  static constexpr int kMaxCandidates = 8;
+  // (the IDs not compared differ from the best in a sure cell). Sixteen: a
+  // cable that hides four cells leaves 16 IDs alike, of which the frame's
+  // other robots may hold all but one (16 frames of 64 robots: 8 listed,
+  // 96.78 % read under 2 px blur, 90.53 % in the moderate mix; 16: 97.07
+  // and 90.82 %, none more wrong; 32 gave one more wrong ID under cables).
+  static constexpr int kMaxCandidates = 16;
   IdCandidate candidates[kMaxCandidates];
   int num_candidates = 0;
   double unlisted_behind = HUGE_VAL;
