@@ -67,9 +67,14 @@ TEST_CASE("ID conflicts: one ID on two robots is kept only by a far better fit",
                                 with_evidence(pose(300, 300, 9, 0.9f), 80),
                                 with_evidence(pose(500, 300, 9, 0.9f), 20),
                                 with_evidence(pose(500, 500, 12, 0.9f), 30),  // 12: once, kept
-                                with_evidence(pose(700, 500, MRT_ID_UNKNOWN, 0.2f), 0)};
-  CHECK(resolve_id_conflicts(v) == 4);
-  REQUIRE(v.size() == 7);  // the robots stay, only their IDs go
+                                with_evidence(pose(700, 500, MRT_ID_UNKNOWN, 0.2f), 0),
+                                with_evidence(pose(900, 500, 7, 0.9f), 250),  // 7: 2.5 x its twin's, kept
+                                with_evidence(pose(900, 700, 7, 0.9f), 100)};
+  CHECK(resolve_id_conflicts(v) == 5);
+  REQUIRE(v.size() == 9);  // the robots stay, only their IDs go
+  CHECK(v[7].id == 7);
+  CHECK(v[8].id == MRT_ID_UNKNOWN);
+  CHECK(v[8].id_conflict);
   CHECK(v[0].id == 5);
   CHECK(v[1].id == MRT_ID_UNKNOWN);
   for (int k = 2; k < 5; ++k) CHECK(v[k].id == MRT_ID_UNKNOWN);
