@@ -195,7 +195,7 @@ typedef struct mrt_params {
   float radius_min_px;  /* smallest ring radius reported, px; 0 = MRT_RADIUS_RANGE_LOW x radius_px: 0 */
   float radius_max_px;  /* largest ring radius reported, px; 0 = MRT_RADIUS_RANGE_HIGH x radius_px: 0 */
   int unique_ids;       /* 1: each ID is on one robot at most, so two robots read as one ID are at
-                           least one misread: the one that fits it far better keeps it, the other(s)
+                           least one misread: one read twice as surely as each other keeps it, the other(s)
                            become MRT_ID_UNKNOWN (mrt_frame_info.id_conflicts); and a robot whose
                            cells leave a few IDs, all but one held surely by other robots of the
                            frame, carries that one (mrt_frame_info.ids_by_elimination); 0: IDs
