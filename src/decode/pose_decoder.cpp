@@ -129,11 +129,16 @@ void read_cells(const DiscPixels& disc, double R, const HeadingFit& head, const 
   m.id = code.ok ? code.id : -1;
   m.correlation = m.model_correlation;
   double needed = th.cells.min_evidence;
-  if (code.outliers > th.outlier_share) needed *= th.evidence_outlier_factor;
+  const bool contaminated = code.outliers > th.outlier_share;
+  if (contaminated) needed *= th.evidence_outlier_factor;
   // (Without a read ID the model correlated is the pentagon's: the cells'
   // own fit says how well the marker model holds.)
   const double model_fit = m.id >= 0 ? m.model_correlation : code.fit_correlation;
-  if (model_fit < th.poor_fit_correlation) needed *= th.evidence_poor_fit_factor;
+  // Where outliers already raised the bar, the fit is judged without them
+  // (the cells' robust fit): the whole model's correlation counts the same
+  // glint or cable pixels a second time.
+  const double fit_for_bar = contaminated ? code.fit_correlation : model_fit;
+  if (fit_for_bar < th.poor_fit_correlation) needed *= th.evidence_poor_fit_factor;
   m.needed_evidence = needed;
   m.cells_fit = code.ok && model_fit >= th.min_marker_correlation;
   if (m.id >= 0) {
