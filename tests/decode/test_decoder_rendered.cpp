@@ -406,16 +406,16 @@ render::SceneSpec seam_scene(uint64_t seed) {
   return s;
 }
 
-// How the robots of a scene decode from starts next to them (seam scenes and others).
-struct SeamReads {
+// How the robots of a scene decode, each from a start 1.8 px off it.
+struct RobotReads {
   int right = 0, unknown = 0, wrong = 0, lost = 0;
   std::vector<DecodedPose> poses;  // in the scene's order, lost ones default
 };
 
-SeamReads decode_seams(const render::SceneSpec& s, const DecoderConfig& cfg) {
+RobotReads read_robots(const render::SceneSpec& s, const DecoderConfig& cfg) {
   const render::RenderedFrame frame = render::render_scene(s);
   const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
-  SeamReads out;
+  RobotReads out;
   for (const render::RobotSpec& r : s.robots) {
     DecodedPose p;
     if (!decode_pose(src, cfg, cluster_at(r.x + 1.5, r.y - 1.0), p)) {
@@ -456,7 +456,7 @@ TEST_CASE("rendered: robots across the seams of cameras that differ are read on 
   wb.gains = grey_world_gains(src, MRT_BAYER_GRBG, wb.grid);
   DecoderConfig cfg;
   cfg.white_balance = &wb;
-  const SeamReads reads = decode_seams(s, cfg);
+  const RobotReads reads = read_robots(s, cfg);
   INFO("right " << reads.right << ", unknown " << reads.unknown << ", wrong " << reads.wrong << ", lost "
                 << reads.lost);
   CHECK(reads.lost == 0);
@@ -476,7 +476,7 @@ TEST_CASE("rendered: robots across the seams of matched cameras read as without 
   wb.gains.assign(4, ChannelGains{});
   DecoderConfig with_regions, without;
   with_regions.white_balance = &wb;
-  const SeamReads a = decode_seams(s, with_regions), b = decode_seams(s, without);
+  const RobotReads a = read_robots(s, with_regions), b = read_robots(s, without);
   CHECK(a.right == 32);
   REQUIRE(a.poses.size() == b.poses.size());
   for (size_t i = 0; i < a.poses.size(); ++i) {
@@ -509,7 +509,7 @@ TEST_CASE("rendered: an all-white barcode is read where the white clips", "[deco
     r.heading = ang(rng);
     s.robots.push_back(r);
   }
-  const SeamReads reads = decode_seams(s, DecoderConfig{});
+  const RobotReads reads = read_robots(s, DecoderConfig{});
   INFO("right " << reads.right << ", unknown " << reads.unknown << ", wrong " << reads.wrong << ", lost "
                 << reads.lost);
   CHECK(reads.lost == 0);
