@@ -9,6 +9,7 @@
 
 #include "field/field_camera.hpp"
 #include "field/field_config.hpp"
+#include "field/overlap_fusion.hpp"
 #include "mrt/mrt.h"
 
 namespace mrt {
@@ -29,6 +30,13 @@ struct CameraFrameResult {
   std::string error;  // mrt_last_error() of the call that failed
 };
 
+// Which camera's pose (its index in that camera's results) a sighting
+// came from.
+struct SightingSource {
+  size_t camera = 0;
+  size_t pose = 0;
+};
+
 struct CalibratedRig {
   double marker_radius_mm = 0;
   field::FieldConfig config;
@@ -37,9 +45,13 @@ struct CalibratedRig {
   // radius) and the tracker, made again when a frame's stride changes.
   std::vector<mrt_params> camera_params;
   std::vector<TrackerPtr> trackers;
-  // The last call's, per camera; kept so that steady-state tracking does
-  // not allocate.
+  // The last call's, per camera, and its field sightings (with the pose
+  // each came from) and reported poses; kept so that steady-state tracking
+  // does not allocate them again.
   std::vector<CameraFrameResult> results;
+  std::vector<field::Sighting> sightings;
+  std::vector<SightingSource> sighting_sources;
+  std::vector<mrt_pose> found;
 };
 
 // The caller's rig read and checked: MRT_SUCCESS with `out` filled (no

@@ -111,8 +111,14 @@ def main():
     cal = mrt.get("calibrated")
     if not isinstance(cal, dict):
         fail("mrt.calibrated (--calibrated) missing")
-    if number(cal, "frames", "mrt.calibrated", 1) != 2 * 3:
-        fail("mrt.calibrated.frames != reps * 3 blocks")
+    if number(cal, "frames", "mrt.calibrated", 1) != 2 * 12:
+        fail("mrt.calibrated.frames != reps * 12 pairs of blocks")
+    pairs = cal.get("pair_ratio")
+    if not isinstance(pairs, dict) or pairs.get("pairs") != 12:
+        fail("mrt.calibrated.pair_ratio: 12 pairs expected")
+    lo, med, hi = (number(pairs, k, "mrt.calibrated.pair_ratio", 0.0) for k in ("min", "median", "max"))
+    if not 0 < lo <= med <= hi:
+        fail(f"mrt.calibrated.pair_ratio: min {lo}, median {med}, max {hi} out of order")
     unc = number(cal, "uncalibrated_fps", "mrt.calibrated", 0.0)
     calf = number(cal, "calibrated_fps", "mrt.calibrated", 0.0)
     if unc <= 0 or calf <= 0:

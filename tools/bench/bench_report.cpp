@@ -146,15 +146,17 @@ void print_table(std::ostream& out, const BenchRun& run) {
   for (const SetResult& s : run.sets) any_calibrated |= s.mrt.has_calibrated;
   if (any_calibrated) {
     out << "\nmrt: the same frames uncalibrated (mrt_track_frame) vs through a calibrated 2 x 2 rig of pinhole\n"
-           "     cameras, one per quadrant (mrt_track_cameras: field mapping and fusion), alternating blocks\n"
-           "     (frames/s), CPU time per frame (ms), robots per frame, and the calibrated poses' accuracy (%)\n";
-    out << fmt("%-11s %7s %8s %8s %6s | %9s %9s | %6s %6s | %6s %6s %6s\n", "set", "frames", "uncal", "calib",
-               "ratio", "cpu.uncal", "cpu.calib", "n.unc", "n.cal", "P", "R", "ID");
+           "     cameras, one per quadrant (mrt_track_cameras: field mapping and fusion), pairs of blocks in\n"
+           "     alternating order (frames/s over all pairs; the ratio's median, min and max over the pairs),\n"
+           "     CPU time per frame (ms), robots per frame, and the calibrated poses' accuracy (%)\n";
+    out << fmt("%-11s %7s %8s %8s %6s %6s %11s | %9s %9s | %6s %6s | %6s %6s %6s\n", "set", "frames", "uncal",
+               "calib", "ratio", "r.med", "r.range", "cpu.uncal", "cpu.calib", "n.unc", "n.cal", "P", "R", "ID");
     for (const SetResult& s : run.sets) {
       if (!s.mrt.has_calibrated) continue;
       const CalibratedThroughput& c = s.mrt.calibrated;
-      out << fmt("%-11s %7d %8.1f %8.1f %6.2f | %9.2f %9.2f | %6.1f %6.1f | %s\n", s.spec.name().c_str(), c.frames,
-                 c.uncalibrated_fps, c.calibrated_fps, c.ratio(), c.uncalibrated_cpu_ms, c.calibrated_cpu_ms,
+      out << fmt("%-11s %7d %8.1f %8.1f %6.3f %6.3f %5.3f-%5.3f | %9.2f %9.2f | %6.1f %6.1f | %s\n",
+                 s.spec.name().c_str(), c.frames, c.uncalibrated_fps, c.calibrated_fps, c.ratio(), c.pair_ratio.median,
+                 c.pair_ratio.min, c.pair_ratio.max, c.uncalibrated_cpu_ms, c.calibrated_cpu_ms,
                  c.uncalibrated_robots, c.calibrated_robots, accuracy_text(c.calibrated_accuracy).c_str());
     }
   }
@@ -258,6 +260,10 @@ std::string format_json(const BenchRun& run) {
       js["mrt"]["calibrated"] = {{"frames", c.frames},
                                  {"uncalibrated_fps", c.uncalibrated_fps},
                                  {"calibrated_fps", c.calibrated_fps},
+                                 {"pair_ratio", {{"median", c.pair_ratio.median},
+                                                 {"min", c.pair_ratio.min},
+                                                 {"max", c.pair_ratio.max},
+                                                 {"pairs", c.pair_ratio.n}}},
                                  {"ratio", c.ratio()},
                                  {"uncalibrated_cpu_ms", c.uncalibrated_cpu_ms},
                                  {"calibrated_cpu_ms", c.calibrated_cpu_ms},

@@ -62,6 +62,10 @@ struct CalibratedThroughput {
   // offset added): the quadrants' seams cut robots no uncalibrated frame
   // loses, as cameras that abut without overlap would.
   mrt::tools::Summary calibrated_accuracy;
+  // Each pair of blocks' frame rate ratio (calibrated / uncalibrated, the
+  // pair's two blocks run back to back in alternating order): a burst of
+  // other load moves a pair or two, not the median.
+  Stat pair_ratio;
   double ratio() const { return uncalibrated_fps > 0 ? calibrated_fps / uncalibrated_fps : 0; }
 };
 

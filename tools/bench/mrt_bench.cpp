@@ -30,6 +30,10 @@ namespace {
 // (each options.reps frames): three, so that a burst of other load lands
 // on both modes rather than on one.
 constexpr int kPipelinedBlocks = 3;
+// Pairs of blocks, uncalibrated and calibrated (--calibrated): the 5 %
+// the two may differ by (issue 12) is the size of this machine's drift
+// over a few blocks, so the ratio takes many pairs and their median.
+constexpr int kCalibratedPairs = 12;
 
 std::string env_or_empty(const char* name) {
   const char* v = std::getenv(name);
@@ -108,9 +112,9 @@ int run(const BenchOptions& o) {
                  sets[k]->spec.name().c_str(), kPipelinedBlocks);
     mrt_runs[k]->measure_pipelined(kPipelinedBlocks);
     if (o.calibrated) {
-      std::fprintf(stderr, "mrt-bench: %s: uncalibrated vs a calibrated 2 x 2 rig, %d blocks each\n",
-                   sets[k]->spec.name().c_str(), kPipelinedBlocks);
-      mrt_runs[k]->measure_calibrated(kPipelinedBlocks);
+      std::fprintf(stderr, "mrt-bench: %s: uncalibrated vs a calibrated 2 x 2 rig, %d pairs of blocks\n",
+                   sets[k]->spec.name().c_str(), kCalibratedPairs);
+      mrt_runs[k]->measure_calibrated(kCalibratedPairs);
     }
     SetResult r;
     r.spec = sets[k]->spec;

@@ -37,6 +37,10 @@ struct BlockTimes {
     wall_s += std::chrono::duration<double>(Clock::now() - t0).count();
     cpu_ms += process_cpu_ms() - c0;
   }
+  void add(const BlockTimes& o) {
+    wall_s += o.wall_s;
+    cpu_ms += o.cpu_ms;
+  }
 };
 
 [[noreturn]] void fail(const std::string& what, mrt_status s) {
@@ -223,7 +227,7 @@ void MrtSetRunner::measure_pipelined(int blocks) {
   pipelined_.submit_collect_fps = pipelined.wall_s > 0 ? pipelined_.frames / pipelined.wall_s : 0;
 }
 
-void MrtSetRunner::measure_calibrated(int blocks) {
+void MrtSetRunner::measure_calibrated(int pairs) {
   Worker& w = *workers_[0];
   const QuadrantRig q = quadrant_rig(set_.width, set_.height, set_.radius_px);
   mrt_params params = params_for(set_);
@@ -260,39 +264,55 @@ void MrtSetRunner::measure_calibrated(int blocks) {
   double plain_robots = 0, calibrated_robots = 0;
   mrt::tools::Scorer scorer;
   std::vector<bool> scored(w.frames.size(), false);
-  for (int b = 0; b < blocks; ++b) {
-    plain.time([&] {
-      for (size_t i = 0; i < reps; ++i) {
-        size_t n = 0;
-        w.track(i, n, nullptr);
-        plain_robots += static_cast<double>(n);
-      }
-    });
-    // Each distinct frame's poses kept (a copy) and scored after the block.
-    std::vector<std::pair<size_t, std::vector<mrt_pose>>> to_score;
-    calibrated_times.time([&] {
-      for (size_t i = 0; i < reps; ++i) {
-        size_t n = 0;
-        track_calibrated(i, n);
-        calibrated_robots += static_cast<double>(n);
-        const size_t fi = i % w.frames.size();
-        if (scored[fi]) continue;
-        scored[fi] = true;
-        to_score.emplace_back(fi, std::vector<mrt_pose>(w.poses.begin(), w.poses.begin() + std::min(n, w.poses.size())));
-      }
-    });
+  auto plain_block = [&] {
+    for (size_t i = 0; i < reps; ++i) {
+      size_t n = 0;
+      w.track(i, n, nullptr);
+      plain_robots += static_cast<double>(n);
+    }
+  };
+  // Each distinct frame's poses kept (a copy) and scored after the block.
+  std::vector<std::pair<size_t, std::vector<mrt_pose>>> to_score;
+  auto calibrated_block = [&] {
+    for (size_t i = 0; i < reps; ++i) {
+      size_t n = 0;
+      track_calibrated(i, n);
+      calibrated_robots += static_cast<double>(n);
+      const size_t fi = i % w.frames.size();
+      if (scored[fi]) continue;
+      scored[fi] = true;
+      to_score.emplace_back(fi, std::vector<mrt_pose>(w.poses.begin(), w.poses.begin() + std::min(n, w.poses.size())));
+    }
+  };
+  std::vector<double> pair_ratios;
+  for (int b = 0; b < pairs; ++b) {
+    // A B, then B A: a load that rises or falls through one pair of blocks
+    // favours each mode in turn.
+    BlockTimes p, c;
+    if (b % 2 == 0) {
+      p.time(plain_block);
+      c.time(calibrated_block);
+    } else {
+      c.time(calibrated_block);
+      p.time(plain_block);
+    }
+    plain.add(p);
+    calibrated_times.add(c);
+    if (c.wall_s > 0) pair_ratios.push_back(p.wall_s / c.wall_s);
     for (const auto& [fi, poses] : to_score) {
       std::vector<mrt::tools::ScoredPose> sp;
-      for (const mrt_pose& p : poses) {
-        if (p.camera < 0 || p.camera > 3) continue;  // the rig's camera ids are 0..3
-        sp.push_back({p.id, p.x + static_cast<float>((p.camera % 2) * q.tile_width),
-                      p.y + static_cast<float>((p.camera / 2) * q.tile_height), p.heading, true});
+      for (const mrt_pose& pose : poses) {
+        if (pose.camera < 0 || pose.camera > 3) continue;  // the rig's camera ids are 0..3
+        sp.push_back({pose.id, pose.x + static_cast<float>((pose.camera % 2) * q.tile_width),
+                      pose.y + static_cast<float>((pose.camera / 2) * q.tile_height), pose.heading, true});
       }
       scorer.add_frame(set_.frames[w.truth_index[fi]].truth, sp);
     }
+    to_score.clear();
   }
   CalibratedThroughput& r = calibrated_;
-  r.frames = static_cast<int>(reps) * blocks;
+  r.frames = static_cast<int>(reps) * pairs;
+  r.pair_ratio = summarize(pair_ratios);
   r.uncalibrated_fps = plain.wall_s > 0 ? r.frames / plain.wall_s : 0;
   r.calibrated_fps = calibrated_times.wall_s > 0 ? r.frames / calibrated_times.wall_s : 0;
   r.uncalibrated_cpu_ms = plain.cpu_ms / r.frames;

@@ -34,8 +34,9 @@ class MrtSetRunner {
   void measure_pipelined(int blocks);
   // The first tracker's frames one at a time, uncalibrated and through a
   // calibrated tracker of bench_rig.hpp's 2 x 2 rig, side by side:
-  // `blocks` alternating blocks of options.reps frames each.
-  void measure_calibrated(int blocks);
+  // `pairs` pairs of blocks of options.reps frames each, one block of each
+  // mode a pair, the pairs in alternating order (A B, B A, ...).
+  void measure_calibrated(int pairs);
   MrtResult result() const;
 
  private:
