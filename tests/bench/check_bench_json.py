@@ -46,7 +46,8 @@ def check_accuracy(acc, where, min_pct, robots):
 
 def main():
     exe = sys.argv[1]
-    run = subprocess.run([exe, "--quick", "--sets", "1024x16", "--reps", "2", "--calibrated", "--json", "-"],
+    run = subprocess.run([exe, "--quick", "--sets", "1024x16", "--reps", "2", "--calibrated", "--paced", "2",
+                          "--json", "-"],
                          capture_output=True, text=True, timeout=580)
     if run.returncode != 0:
         fail(f"exit {run.returncode}\n{run.stderr}")
@@ -135,6 +136,21 @@ def main():
     check_accuracy(cal["calibrated_accuracy"], "mrt.calibrated.calibrated_accuracy", 90.0, 16)
     if cal["calibrated_accuracy"]["recall"] < 50:
         fail(f"mrt.calibrated: recall {cal['calibrated_accuracy']['recall']} %: the quadrants lost more than the seams")
+
+    # --paced: latency after idle pauses, cores asleep and kept awake.
+    paced = mrt.get("paced")
+    if not isinstance(paced, dict):
+        fail("mrt.paced (--paced) missing")
+    if paced.get("pause_ms") != 2 or paced.get("frames") != 2 * 4:
+        fail(f"mrt.paced: pause_ms {paced.get('pause_ms')} (2 expected), frames {paced.get('frames')} (reps * 4 pairs)")
+    number(paced, "keep_awake_threads", "mrt.paced", 0)
+    for mode in ("asleep_ms", "awake_ms"):
+        st = paced.get(mode)
+        if not isinstance(st, dict) or st.get("n") != 8:
+            fail(f"mrt.paced.{mode}: 8 frames expected")
+        if not 0 < number(st, "min", f"mrt.paced.{mode}", 0.0) <= number(st, "mean", f"mrt.paced.{mode}", 0.0) \
+                <= number(st, "max", f"mrt.paced.{mode}", 0.0):
+            fail(f"mrt.paced.{mode}: min, mean, max out of order")
 
     cv = s["opencv"]
     if cv is None:

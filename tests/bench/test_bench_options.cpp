@@ -13,8 +13,9 @@ ParseResult parse(std::vector<std::string> args) { return parse_bench_options(ar
 TEST_CASE("mrt-bench: good values reach the options", "[bench][options]") {
   const ParseResult r = parse({"--device", "pocl", "--reps", "7", "--warmup=0", "--frames", "3", "--inflight", "4",
                                "--seed", "1099511627776", "--sets", "1024x16,2048x256b", "--no-opencv",
-                               "--no-white-balance", "--json", "-"});
+                               "--no-white-balance", "--paced", "33", "--json", "-"});
   REQUIRE(r.outcome == ParseOutcome::kRun);
+  CHECK(r.options.paced_ms == 33);
   CHECK(r.options.device == "pocl");
   CHECK(r.options.reps == 7);
   CHECK(r.options.warmup == 0);
@@ -57,6 +58,7 @@ TEST_CASE("mrt-bench: bad values name the option, the value and what it expects"
       {{"--reps", "0"}, "--reps '0': expects a count in 1..100000"},
       {{"--reps", "2.5"}, "--reps '2.5': expects a count in 1..100000"},
       {{"--warmup", "1001"}, "--warmup '1001': expects a count in 0..1000"},
+      {{"--paced", "0"}, "--paced '0': expects milliseconds in 1..1000"},
       {{"--frames", "65"}, "--frames '65': expects a count in 1..64"},
       {{"--inflight", "x"}, "--inflight 'x': expects a count in 1..64"},
       {{"--seed", "-1"}, "--seed '-1': expects a number in 0..1099511627776"},

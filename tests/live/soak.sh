@@ -7,6 +7,8 @@
 #   tests/live/soak.sh [BUILD_DIR]        (default: build)
 #   MRT_LIVE_SOAK_S=20 tests/live/soak.sh  (a shorter run)
 #   MRT_LIVE_SOAK_DEVICE=gpu tests/live/soak.sh
+#   MRT_LIVE_SOAK_KEEP_AWAKE=0 tests/live/soak.sh  (mrt-live --keep-awake 0:
+#     the cores sleep between frames)
 #   MRT_LIVE_SOAK_TRIGGER=software tests/live/soak.sh  (the cameras triggered
 #     together at 30 Hz; fails unless >= 99 % of the rounds every camera
 #     took become arena frames)

@@ -1117,6 +1117,8 @@ TEST_CASE("live soak: four 1024 x 1024 cameras at 30 fps", "[.soak]") {
                                   "1024", "--height", "1024", "--packet-size", "8192", "--duration",
                                   std::to_string(seconds), "--output", tmp / "poses.jsonl"};
   if (const char* dev = std::getenv("MRT_LIVE_SOAK_DEVICE")) cmd.insert(cmd.end(), {"--device", dev});
+  // MRT_LIVE_SOAK_KEEP_AWAKE=N: mrt-live's --keep-awake (0: the cores sleep between frames).
+  if (const char* n = std::getenv("MRT_LIVE_SOAK_KEEP_AWAKE")) cmd.insert(cmd.end(), {"--keep-awake", n});
   if (loss > 0) cmd.insert(cmd.end(), {"--gv-packet-resend", "never"});
   // MRT_LIVE_SOAK_TRIGGER=software: the cameras triggered together at 30 Hz
   // (issue 15: >= 99 % of the triggered rounds become arena frames).

@@ -1,9 +1,18 @@
-// mrt-live's parts that need no camera: the command line and frame matching.
+// mrt-live's parts that need no camera: the command line, frame matching and
+// the threads that keep the cores awake.
 #include <catch2/catch.hpp>
 
+#include <sched.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "camera_limits.hpp"
+#include "core_keep_awake.hpp"
 #include "frame_matcher.hpp"
 #include "live_options.hpp"
 
@@ -16,6 +25,7 @@ TEST_CASE("live options: defaults, layouts and camera settings", "[live]") {
   CHECK(r.options.rows == 2);
   CHECK(r.options.tracker.params.bayer == MRT_BAYER_GRBG);
   CHECK(r.options.camera.packet_resend);
+  CHECK(r.options.keep_awake < 0);  // one spinning thread per CPU
 
   r = parse_live_options({"--pixel-format", "BayerRG8", "--frequency=30", "--packet-size", "8192",
                           "--gv-packet-resend", "never", "--radius", "9", "cam"});
@@ -341,6 +351,7 @@ TEST_CASE("live options: every number's range is checked, printed in the error a
       {"--duration", "0.1", "0", "10000000", "1e8", "0.1..10000000"},
       {"--sobel-threshold", "1", "0", "255", "256", "1..255"},
       {"--threads", "0", "-1", "256", "257", "0..256"},
+      {"--keep-awake", "0", "-1", "1024", "1025", "0..1024"},
   };
   const std::string h = live_help_text();
   for (const Case& c : cases) {
@@ -386,4 +397,52 @@ TEST_CASE("live options: the tracker options are mrt-replay's, white balance inc
   CHECK(r.error == "--votes '24': expects 16 or 32");
   CHECK(parse_live_options({"--version", "cam"}).outcome == ParseOutcome::kVersion);
   CHECK(parse_live_options({"--", "-odd-name"}).options.cameras == std::vector<std::string>{"-odd-name"});
+}
+
+namespace {
+
+// The scheduling policy of each of this process's threads (field 41 of
+// /proc/self/task/TID/stat).
+std::vector<int> thread_policies() {
+  std::vector<int> out;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream f(task.path() / "stat");
+    std::string stat((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    // The name (field 2) may hold spaces: count fields after its ')'.
+    std::istringstream rest(stat.substr(stat.rfind(')') + 2));
+    std::string field;
+    for (int i = 3; i <= 41 && rest >> field; ++i)
+      if (i == 41) out.push_back(std::stoi(field));
+  }
+  return out;
+}
+
+int threads_with_policy(int policy) {
+  int n = 0;
+  for (int p : thread_policies()) n += p == policy;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("keep awake: one idle-priority thread per CPU asked for, gone with it", "[live]") {
+  const int before = threads_with_policy(SCHED_IDLE);
+  {
+    const mrt::tools::CoreKeepAwake none(0);
+    CHECK(none.spinning() == 0);
+    CHECK(none.error().empty());
+    CHECK(threads_with_policy(SCHED_IDLE) == before);
+  }
+  const int cpus = mrt::tools::CoreKeepAwake::available_cpus();
+  REQUIRE(cpus >= 1);
+  {
+    // More threads than CPUs share them in turn; each runs at SCHED_IDLE
+    // (an unprivileged process may always lower its own priority).
+    const mrt::tools::CoreKeepAwake awake(cpus + 1);
+    CHECK(awake.error().empty());
+    CHECK(awake.spinning() == cpus + 1);
+    CHECK(threads_with_policy(SCHED_IDLE) == before + cpus + 1);
+  }
+  // The destructor stopped and joined them.
+  CHECK(threads_with_policy(SCHED_IDLE) == before);
 }

@@ -133,6 +133,12 @@ std::vector<Row> option_rows() {
                                                   c.options.calibrated = true;
                                                   return "";
                                                 }}),
+      tools::option_row<C>({"--paced"}, "MS",
+                           "also each set's latency one frame at a time with MS ({range}) of idle before "
+                           "each frame, as frames at a camera's rate come: the cores left to sleep in the "
+                           "pause, and kept awake by idle-priority spinning threads (mrt-live --keep-awake), "
+                           "in alternating blocks",
+                           count(&BenchOptions::paced_ms, 1, 1000, "milliseconds")),
       tools::option_row<C>({"--quick"}, "",
                            "CI smoke run: sets " + set_list(quick_sets()) + ", 3 reps, 1 warm-up, 2 frames (explicit "
                            "options still win)",

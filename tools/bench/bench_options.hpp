@@ -30,6 +30,7 @@ struct BenchOptions {
   bool white_balance = true;  // mrt_params.white_balance
   bool quick = false;
   bool calibrated = false;   // also time each set through a 2 x 2 calibrated rig (bench_rig.hpp)
+  int paced_ms = 0;          // > 0: also each set's latency with this idle pause before each frame
   std::string json;          // "" = none, "-" = stdout
   unsigned long long seed = 1;
 };

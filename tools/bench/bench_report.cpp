@@ -142,6 +142,24 @@ void print_table(std::ostream& out, const BenchRun& run) {
                p.submit_collect_fps, p.ratio(), p.serial_cpu_ms, p.submit_collect_cpu_ms);
   }
 
+  bool any_paced = false;
+  for (const SetResult& s : run.sets) any_paced |= s.mrt.has_paced;
+  if (any_paced) {
+    out << "\nmrt: one frame at a time after an idle pause (--paced), the cores left to sleep in it vs kept\n"
+           "     awake by idle-priority spinning threads (mrt-live --keep-awake), alternating blocks: latency\n"
+           "     (ms, mean and median), and against back to back (the latency table's mean)\n";
+    out << fmt("%-11s %6s %7s %7s | %8s %8s | %8s %8s | %7s | %6s %6s\n", "set", "pause", "frames", "threads",
+               "asleep", "med", "awake", "med", "b2b", "asleep", "awake");
+    for (const SetResult& s : run.sets) {
+      if (!s.mrt.has_paced) continue;
+      const PacedLatency& p = s.mrt.paced;
+      const double b2b = s.mrt.latency_ms.mean;
+      out << fmt("%-11s %6d %7d %7d | %8.2f %8.2f | %8.2f %8.2f | %7.2f | %5.2fx %5.2fx\n", s.spec.name().c_str(),
+                 p.pause_ms, p.frames, p.keep_awake_threads, p.asleep_ms.mean, p.asleep_ms.median, p.awake_ms.mean,
+                 p.awake_ms.median, b2b, b2b > 0 ? p.asleep_ms.mean / b2b : 0, b2b > 0 ? p.awake_ms.mean / b2b : 0);
+    }
+  }
+
   bool any_calibrated = false;
   for (const SetResult& s : run.sets) any_calibrated |= s.mrt.has_calibrated;
   if (any_calibrated) {
@@ -216,7 +234,8 @@ std::string format_json(const BenchRun& run) {
                   {"load_after", m.load_after}};
   j["options"] = {{"reps", o.reps},         {"warmup", o.warmup}, {"frames", o.frames},
                   {"inflight", o.inflight}, {"seed", o.seed},     {"opencv", o.opencv},
-                  {"quick", o.quick},       {"device", o.device}, {"calibrated", o.calibrated}};
+                  {"quick", o.quick},       {"device", o.device}, {"calibrated", o.calibrated},
+                  {"paced_ms", o.paced_ms}};
   json sets = json::array();
   for (const SetResult& s : run.sets) {
     const MrtResult& r = s.mrt;
@@ -255,6 +274,14 @@ std::string format_json(const BenchRun& run) {
                  {"clusters", r.clusters},
                  {"flags", r.flags},
                  {"accuracy", accuracy_json(r.accuracy)}};
+    if (r.has_paced) {
+      const PacedLatency& p = r.paced;
+      js["mrt"]["paced"] = {{"pause_ms", p.pause_ms},
+                            {"frames", p.frames},
+                            {"keep_awake_threads", p.keep_awake_threads},
+                            {"asleep_ms", stat_json(p.asleep_ms)},
+                            {"awake_ms", stat_json(p.awake_ms)}};
+    }
     if (r.has_calibrated) {
       const CalibratedThroughput& c = r.calibrated;
       js["mrt"]["calibrated"] = {{"frames", c.frames},

@@ -69,6 +69,18 @@ struct CalibratedThroughput {
   double ratio() const { return uncalibrated_fps > 0 ? calibrated_fps / uncalibrated_fps : 0; }
 };
 
+// One frame at a time with an idle pause before each (--paced), the cores
+// left to sleep in the pause and kept awake by tools/common/
+// core_keep_awake.hpp's threads, in alternating blocks of options.reps
+// frames: what a frame at a camera's rate costs against one that follows
+// another at once (MrtResult::latency_ms).
+struct PacedLatency {
+  int pause_ms = 0;
+  int frames = 0;            // per mode, over all blocks
+  int keep_awake_threads = 0;  // spinning in the awake blocks
+  Stat asleep_ms, awake_ms;  // wall time of mrt_track_frame
+};
+
 struct MrtResult {
   // Means over the timed frames of mrt_tracker_timings.
   double upload_ms = 0, segment_ms = 0, sobel_ms = 0, detect_ms = 0, compact_ms = 0, readback_ms = 0;
@@ -82,6 +94,8 @@ struct MrtResult {
   Stat latency_ms;  // wall time of mrt_track_frame, one tracker, one frame at a time
   std::vector<Throughput> throughput;
   PipelinedThroughput pipelined;
+  bool has_paced = false;  // --paced
+  PacedLatency paced;
   bool has_calibrated = false;  // --calibrated
   CalibratedThroughput calibrated;
   double candidates = 0, clusters = 0;  // means per frame

@@ -7,5 +7,5 @@ bench_options_dep = declare_dependency(link_with : mrt_bench_options_lib,
 mrt_bench_exe = executable('mrt-bench',
   files('mrt_bench.cpp', 'bench_frames.cpp', 'mrt_runner.cpp',
         'opencv_baseline.cpp', 'bench_report.cpp', 'bench_rig.cpp'),
-  dependencies : [bench_options_dep, mrt_dep, render_dep, tools_common_dep, mrt_decode_opencv_dep, opencv, threads, json],
+  dependencies : [bench_options_dep, mrt_dep, render_dep, tools_common_dep, core_keep_awake_dep, mrt_decode_opencv_dep, opencv, threads, json],
   install : true)

@@ -34,6 +34,9 @@ constexpr int kPipelinedBlocks = 3;
 // the two may differ by (issue 12) is the size of this machine's drift
 // over a few blocks, so the ratio takes many pairs and their median.
 constexpr int kCalibratedPairs = 12;
+// Pairs of blocks, cores asleep and kept awake (--paced): the two differ by
+// 1.5-2 x, so fewer pairs tell them apart.
+constexpr int kPacedPairs = 4;
 
 std::string env_or_empty(const char* name) {
   const char* v = std::getenv(name);
@@ -111,6 +114,11 @@ int run(const BenchOptions& o) {
     std::fprintf(stderr, "mrt-bench: %s: one tracker, one frame at a time vs submit/collect, %d blocks each\n",
                  sets[k]->spec.name().c_str(), kPipelinedBlocks);
     mrt_runs[k]->measure_pipelined(kPipelinedBlocks);
+    if (o.paced_ms > 0) {
+      std::fprintf(stderr, "mrt-bench: %s: one frame every %d ms, cores asleep vs kept awake, %d pairs of blocks\n",
+                   sets[k]->spec.name().c_str(), o.paced_ms, kPacedPairs);
+      mrt_runs[k]->measure_paced(kPacedPairs, o.paced_ms);
+    }
     if (o.calibrated) {
       std::fprintf(stderr, "mrt-bench: %s: uncalibrated vs a calibrated 2 x 2 rig, %d pairs of blocks\n",
                    sets[k]->spec.name().c_str(), kCalibratedPairs);

@@ -1,6 +1,7 @@
 #include "mrt_runner.hpp"
 
 #include "bench_rig.hpp"
+#include "core_keep_awake.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -323,6 +324,44 @@ void MrtSetRunner::measure_calibrated(int pairs) {
   has_calibrated_ = true;
 }
 
+void MrtSetRunner::measure_paced(int pairs, int pause_ms) {
+  Worker& w = *workers_[0];
+  const size_t reps = static_cast<size_t>(std::max(options_.reps, 1));
+  const int threads = mrt::tools::CoreKeepAwake::available_cpus();
+  std::vector<double> asleep, awake;
+  size_t frame = 0;
+  auto paced_block = [&](std::vector<double>& into) {
+    for (size_t k = 0; k < reps; ++k, ++frame) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms));
+      size_t n = 0;
+      const Clock::time_point t0 = Clock::now();
+      w.track(frame, n, nullptr);
+      into.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+  };
+  int spinning = 0;
+  auto awake_block = [&] {
+    const mrt::tools::CoreKeepAwake keep_awake(threads);
+    spinning = keep_awake.spinning();
+    paced_block(awake);
+  };
+  for (int b = 0; b < pairs; ++b) {
+    if (b % 2 == 0) {
+      paced_block(asleep);
+      awake_block();
+    } else {
+      awake_block();
+      paced_block(asleep);
+    }
+  }
+  paced_.pause_ms = pause_ms;
+  paced_.frames = static_cast<int>(reps) * pairs;
+  paced_.keep_awake_threads = spinning;
+  paced_.asleep_ms = summarize(asleep);
+  paced_.awake_ms = summarize(awake);
+  has_paced_ = true;
+}
+
 MrtResult MrtSetRunner::result() const {
   MrtResult r;
   const double reps = std::max<size_t>(lat_.size(), 1);
@@ -343,6 +382,8 @@ MrtResult MrtSetRunner::result() const {
   r.accuracy = scorer_.summary();
   r.throughput = throughput_;
   r.pipelined = pipelined_;
+  r.has_paced = has_paced_;
+  r.paced = paced_;
   r.has_calibrated = has_calibrated_;
   r.calibrated = calibrated_;
   return r;

@@ -37,6 +37,10 @@ class MrtSetRunner {
   // `pairs` pairs of blocks of options.reps frames each, one block of each
   // mode a pair, the pairs in alternating order (A B, B A, ...).
   void measure_calibrated(int pairs);
+  // The first tracker one frame at a time, `pause_ms` of idle before each,
+  // with the cores left to sleep and kept awake: `pairs` pairs of blocks
+  // of options.reps frames, in alternating order.
+  void measure_paced(int pairs, int pause_ms);
   MrtResult result() const;
 
  private:
@@ -61,6 +65,8 @@ class MrtSetRunner {
   PipelinedThroughput pipelined_;
   bool has_calibrated_ = false;
   CalibratedThroughput calibrated_;
+  bool has_paced_ = false;
+  PacedLatency paced_;
 };
 
 }  // namespace mrt::bench

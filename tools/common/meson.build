@@ -26,3 +26,11 @@ mrt_tracker_options = static_library('mrt_tracker_options', files('tracker_optio
   dependencies : [mrt_dep, tools_common_dep])
 tracker_options_dep = declare_dependency(link_with : mrt_tracker_options,
   dependencies : [mrt_dep, tools_common_dep])
+# Idle-priority threads that keep the cores from sleeping between frames
+# (mrt-live --keep-awake, mrt-bench --paced; issue 15).
+mrt_core_keep_awake = static_library('mrt_core_keep_awake', files('core_keep_awake.cpp'),
+  override_options : sanitized_cold_options,
+  dependencies : [threads])
+core_keep_awake_dep = declare_dependency(link_with : mrt_core_keep_awake,
+  include_directories : include_directories('.'),
+  dependencies : [threads])

@@ -165,6 +165,12 @@ void add_output_options(OptionList<LiveOptions>& l) {
   l.add("--duration", "S", real_in(&LiveOptions::duration_s, {0.1, 1e7}, "expects seconds ({range})"),
         "stop after S seconds ({range}) [until Ctrl-C]");
   l.add_switch("--quiet", flag_option(&LiveOptions::quiet), "no status line each second (the summary stays)");
+  l.add("--keep-awake", "N", integer_in(&LiveOptions::keep_awake, {0, 1024}, "expects a thread count in {range}"),
+        "N idle-priority (SCHED_IDLE) threads spin between\n"
+        "frames so that the cores never sleep: a frame on cores\n"
+        "that slept takes 1.5-2 x as long. 0: none, the cores\n"
+        "idle (less power) ({range}) [one per CPU mrt-live may\n"
+        "run on]");
   l.add_switch("--track", flag_option(&LiveOptions::track),
                "also filter the poses over time (the library's\n"
                "mrt_filter, at each frame's capture time): a \"tracks\"\n"

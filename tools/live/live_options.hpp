@@ -51,6 +51,7 @@ struct LiveOptions {
   std::string output;                // "" = stdout
   tools::TrackerOptions tracker;     // mrt_params and --device, as mrt-replay takes them
   bool quiet = false;                // no status lines
+  int keep_awake = -1;               // --keep-awake: spinning idle threads; < 0: one per CPU
   bool track = false;                // --track: the filter's tracks on every line, timed by capture
   mrt_filter_params filter{};        // mrt_filter_params_default() (--track)
 #if MRT_LIVE_PUBLISH

@@ -14,6 +14,7 @@
 
 #include "arena_tracker.hpp"
 #include "camera_channel.hpp"
+#include "core_keep_awake.hpp"
 #include "frame_matcher.hpp"
 #include "live_record.hpp"
 #include "live_status.hpp"
@@ -541,6 +542,12 @@ int run_live(const LiveOptions& o, const std::atomic<bool>& stop) {
   if (!publishers.open(o, tracker, rig_file, error)) return fail(error);
   FILE* out = nullptr;
   if (!open_output(o, out, error)) return fail(error);
+  // From here frames come: the cores are kept from sleeping between them
+  // (core_keep_awake.hpp says why), until the session's end.
+  const mrt::tools::CoreKeepAwake keep_awake(o.keep_awake < 0 ? mrt::tools::CoreKeepAwake::available_cpus()
+                                                             : o.keep_awake);
+  if (!keep_awake.error().empty())
+    say("mrt-live: --keep-awake: " + keep_awake.error() + "; the cores may sleep between frames");
   struct CloseOut {
     FILE* f;
     ~CloseOut() {
