@@ -69,6 +69,7 @@ int resolve_id_conflicts(std::vector<DecodedPose>& poses) {
     const bool first_holds = poses[claim[0]].id_evidence >= kConflictEvidenceRatio * poses[claim[1]].id_evidence;
     for (size_t k = first_holds ? 1 : 0; k < claim.size(); ++k) {
       DecodedPose& p = poses[claim[k]];
+      p.lost_id = p.id;
       p.id = MRT_ID_UNKNOWN;
       p.id_evidence = 0;
       p.id_conflict = true;

@@ -14,9 +14,11 @@ namespace mrt {
 namespace decode {
 
 // For each pose of unknown ID with alternatives: the best-fitting ID no
-// other pose holds is given to it when it fits about as well as the read's
-// best (behind it by less than th.elimination_max_behind times the read's
-// needed evidence), every other free ID fits behind it by
+// other pose holds (nor the one a conflict took from it) is given to it
+// when it fits about as well as the read's best (behind it by less than
+// th.elimination_max_behind times the read's needed evidence;
+// th.elimination_max_behind_after_conflict where a conflict gave its read
+// ID to another robot), every other free ID fits behind it by
 // th.elimination_evidence_factor times that evidence, and no other pose is
 // given the same ID in that round. Rounds repeat while IDs are given (an ID
 // given rules it out for the rest). Poses given an ID keep their

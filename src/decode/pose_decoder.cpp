@@ -484,9 +484,11 @@ bool decode_pose(const MosaicSource& src, const DecoderConfig& cfg, const Cluste
                               : std::numeric_limits<float>::quiet_NaN();
   out.id = id < 0 ? MRT_ID_UNKNOWN : id + (cluster.color == 1 ? 64 : 0);
   out.id_evidence = id < 0 ? 0.0f : static_cast<float>(code.evidence);
-  if (id < 0 && heading_known && read.cells_fit) {
+  if (heading_known && read.cells_fit) {
     // The cells were read at a heading that holds: the IDs they allow, for
-    // the frame to rule out those other robots hold.
+    // the frame to rule out those other robots hold (also where an ID was
+    // read: should another robot hold it surely, resolve_id_conflicts takes
+    // it from this one, and the rest of the list may still tell).
     IdAlternatives& alt = out.alternatives;
     const int colour_offset = cluster.color == 1 ? 64 : 0;
     for (int k = 0; k < code.num_candidates; ++k)

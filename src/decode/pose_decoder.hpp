@@ -77,6 +77,15 @@ struct DecodeThresholds {
   // with these, none of 17.
   double elimination_max_behind = 0.25;
   double elimination_evidence_factor = 2;
+  // A read whose ID resolve_id_conflicts gave to another robot (read with
+  // twice the evidence) had its best cells wrong: its next
+  // ID, now the best free one, fits behind the lost one by at least the
+  // read's evidence, so it may lie up to this many times the needed
+  // evidence behind. Measured on 16-frame sets of 64 robots, seeds 1 and 7
+  // (cables 2 and 4 px, glints, exposure 2.0, the moderate mix, optics-mix):
+  // at 1.5, 20 IDs more right and 1 more wrong; at 2, 29 and 2; at 4, 3
+  // more wrong in seed 1 alone.
+  double elimination_max_behind_after_conflict = 1.5;
   // The evidence an ID needs grows where the marker model describes the
   // pixels less well (lens, glare, dirt, a cable): cells.min_evidence times
   // evidence_outlier_factor when over outlier_share of the pixels fitted no
@@ -136,6 +145,10 @@ struct DecodedPose {
   // counted from these on the robots reported, whatever was dropped after.
   bool id_conflict = false;
   bool id_by_elimination = false;
+  // The ID resolve_id_conflicts took from it: another robot's, or (a tie)
+  // no one's; never given back by elimination, which would break the tie
+  // by chance.
+  int lost_id = -1;
 };
 
 // What the decoder measured, for reports, tests and tuning; filled as far

@@ -1,7 +1,8 @@
 // assign_ids_by_elimination (src/decode/id_elimination.hpp): an ID the
 // cells left to a few is given only where every other close one is held,
-// the one given fits about as well as the read's best, and no other robot
-// is left with it.
+// the one given fits about as well as the read's best (or, where another
+// robot holds the read's ID surely, nearly as well as the read's next), and
+// no other robot is left with it.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -10,12 +11,14 @@
 #include <utility>
 #include <vector>
 
+#include "decode/duplicate_filter.hpp"
 #include "decode/id_elimination.hpp"
 
 using mrt::decode::DecodedPose;
 using mrt::decode::DecodeThresholds;
 using mrt::decode::IdCandidate;
 using mrt::decode::assign_ids_by_elimination;
+using mrt::decode::resolve_id_conflicts;
 
 namespace {
 
@@ -37,6 +40,15 @@ DecodedPose narrowed(std::initializer_list<std::pair<int, double>> ids, double n
   p.alternatives.count = k;
   p.alternatives.needed_evidence = needed;
   p.alternatives.unlisted_behind = unlisted;
+  return p;
+}
+
+// A read of `id` with `evidence`, whose cells also allowed `ids` (the read
+// ID first, behind 0), needing `needed`.
+DecodedPose read_as(int id, double evidence, std::initializer_list<std::pair<int, double>> ids, double needed = 16) {
+  DecodedPose p = narrowed(ids, needed);
+  p.id = id;
+  p.id_evidence = static_cast<float>(evidence);
   return p;
 }
 
@@ -101,5 +113,43 @@ TEST_CASE("ID elimination: nothing is given where it would be a guess", "[decode
   SECTION("a read without alternatives") {
     std::vector<DecodedPose> v = {sure(5), narrowed({})};
     CHECK(assign_ids_by_elimination(v, th) == 0);
+  }
+}
+
+TEST_CASE("ID elimination: a read whose ID another robot holds surely may take its next one", "[decode][ids]") {
+  const DecodeThresholds th;
+  const double needed = 16;
+  // Robot 0 reads 5 with 500; robot 1 read 5 with 100, its next ID 9 at
+  // the read's evidence behind, every other far behind.
+  SECTION("the next ID within elimination_max_behind_after_conflict") {
+    const double behind = 0.9 * th.elimination_max_behind_after_conflict * needed;
+    std::vector<DecodedPose> v = {read_as(5, 500, {{5, 0.0}}), read_as(5, behind, {{5, 0.0}, {9, behind}, {12, 300}})};
+    CHECK(resolve_id_conflicts(v) == 1);
+    REQUIRE(v[1].id == MRT_ID_UNKNOWN);
+    CHECK(v[1].lost_id == 5);
+    CHECK(assign_ids_by_elimination(v, th) == 1);
+    CHECK(v[0].id == 5);
+    CHECK(v[1].id == 9);
+    CHECK(v[1].id_by_elimination);
+    CHECK(v[1].id_evidence == Approx(300 - behind));
+  }
+  SECTION("the next ID further behind stays unknown") {
+    const double behind = 1.1 * th.elimination_max_behind_after_conflict * needed;
+    std::vector<DecodedPose> v = {read_as(5, 500, {{5, 0.0}}), read_as(5, behind, {{5, 0.0}, {9, behind}, {12, 300}})};
+    CHECK(resolve_id_conflicts(v) == 1);
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+    CHECK(v[1].id == MRT_ID_UNKNOWN);
+  }
+  SECTION("a tie: neither holds the ID, neither gets it back or its next one") {
+    // One of the two is 5: it must not get it back by chance (the other,
+    // without a heading, proposes nothing), and the one that is 5 would
+    // take a wrong next ID.
+    std::vector<DecodedPose> v = {read_as(5, 40, {{5, 0.0}, {7, 40}, {12, 300}}),
+                                  read_as(5, 30, {{5, 0.0}, {8, 30}, {13, 300}})};
+    v[1].heading = std::numeric_limits<float>::quiet_NaN();
+    CHECK(resolve_id_conflicts(v) == 2);
+    CHECK(assign_ids_by_elimination(v, th) == 0);
+    CHECK(v[0].id == MRT_ID_UNKNOWN);
+    CHECK(v[1].id == MRT_ID_UNKNOWN);
   }
 }
