@@ -80,6 +80,13 @@ void DetectionPipeline::bind_segment() {
   set_white_balance(none);
 }
 
+void DetectionPipeline::wait_for_gains_upload() {
+  if (!wb_write_ev_) return;
+  const cl_event last = wb_write_ev_.get();
+  cl::cl_check(clWaitForEvents(1, &last), "wait for the last white balance upload");
+  wb_write_ev_.reset();
+}
+
 void DetectionPipeline::set_white_balance(const decode::WhiteBalance &wb) {
   using A = cl::SegmentColorsArg;
   const std::vector<uint32_t> table = wb.packed();
@@ -94,25 +101,28 @@ void DetectionPipeline::set_white_balance(const decode::WhiteBalance &wb) {
                                 std::to_string(wb.grid.region_height) + " px cut the segment kernel's " +
                                 std::to_string(item_w) + " x " + std::to_string(item_h) + " px items");
   if (table.size() != wb_regions_) {
+    wait_for_gains_upload();  // it reads wb_table_, cleared below
     wb_gains_ = cl::make_buffer(rt_.context(), CL_MEM_READ_ONLY, sizeof(cl_uint) * table.size());
     wb_regions_ = table.size();
     segment_.set(A::wb_gains, wb_gains_);
+    wb_table_.clear();  // the new buffer holds no table yet
   }
-  // Not blocking (a blocking write waits for every command before it on
-  // the queue, a frame in flight included): the table stays in wb_table_
-  // until the write is done, which the next upload waits for.
-  if (wb_write_ev_) {
-    const cl_event last = wb_write_ev_.get();
-    cl::cl_check(clWaitForEvents(1, &last), "wait for the last white balance upload");
-  }
-  wb_table_ = table;
-  cl::cl_check(clEnqueueWriteBuffer(queue_.get(), wb_gains_.get(), CL_FALSE, 0, sizeof(cl_uint) * wb_table_.size(),
-                                    wb_table_.data(), 0, nullptr, wb_write_ev_.out()),
-               "upload white balance gains");
   segment_.set(A::wb_cols, cl_int(wb.grid.cols));
   segment_.set(A::wb_rows, cl_int(wb.grid.rows));
   segment_.set(A::wb_region_width, cl_int(wb.grid.region_width));
   segment_.set(A::wb_region_height, cl_int(wb.grid.region_height));
+  // The gains of a steady scene are the last frame's: the device holds
+  // them already (a command less a frame, and no wait on the last write;
+  // four calibrated cameras made four of each).
+  if (table == wb_table_) return;
+  // Not blocking (a blocking write waits for every command before it on
+  // the queue, a frame in flight included): the table stays in wb_table_
+  // until the write is done, which the next upload waits for.
+  wait_for_gains_upload();
+  wb_table_ = table;
+  cl::cl_check(clEnqueueWriteBuffer(queue_.get(), wb_gains_.get(), CL_FALSE, 0, sizeof(cl_uint) * wb_table_.size(),
+                                    wb_table_.data(), 0, nullptr, wb_write_ev_.out()),
+               "upload white balance gains");
 }
 
 DetectionPipeline::~DetectionPipeline() {

@@ -71,6 +71,8 @@ class DetectionPipeline : public FrameDetector {
   void set_segment_source(const cl::Buffer &mosaic, cl_int stride);
   // Points the segment kernel back at the device mosaic after a zero-copy frame.
   void use_device_mosaic();
+  // Waits for the gains table's last write (it reads wb_table_), if any.
+  void wait_for_gains_upload();
 
   const cl::Runtime &rt_;
   DetectionConfig cfg_;
@@ -89,8 +91,9 @@ class DetectionPipeline : public FrameDetector {
   cl::Event upload_ev_[4];
   int upload_events_ = 0;
   std::vector<cl_uint2> staging_;
-  // The gains table as last uploaded: its write does not block, so the
-  // table lives here until the next upload waits for that write.
+  // The gains table as last uploaded (empty: none in wb_gains_ yet): its
+  // write does not block, so the table lives here until the next upload
+  // waits for that write; a frame whose gains equal it uploads nothing.
   std::vector<uint32_t> wb_table_;
   cl::Event wb_write_ev_;
   // Between enqueue_run and finish_run: the commands' events, the count
