@@ -142,45 +142,45 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
                              size_t *count, mrt_frame_info *info) {
   return mrt::guard("mrt_track_cameras", [&] {
     const auto start = Clock::now();
-    // A literal: messages are built only on the way out of a failed call.
-    const char *const fn = "mrt_track_cameras: ";
-    if (!count) return mrt::fail(MRT_INVALID_VALUE, std::string(fn) + "count is NULL");
+    // Messages are built only on the way out of a failed call.
+    auto failed = [](mrt_status status, const std::string &why) {
+      return mrt::fail(status, "mrt_track_cameras: " + why);
+    };
+    if (!count) return failed(MRT_INVALID_VALUE, "count is NULL");
     *count = 0;
-    if (!poses && capacity > 0) return mrt::fail(MRT_INVALID_VALUE, std::string(fn) + "poses is NULL but capacity > 0");
-    if (!t) return mrt::fail(MRT_INVALID_VALUE, std::string(fn) + "tracker is NULL");
-    if (!t->rig)
-      return mrt::fail(MRT_INVALID_VALUE, std::string(fn) + "the tracker has no rig calibration (mrt_tracker_set_calibration)");
+    if (!poses && capacity > 0) return failed(MRT_INVALID_VALUE, "poses is NULL but capacity > 0");
+    if (!t) return failed(MRT_INVALID_VALUE, "tracker is NULL");
+    if (!t->rig) return failed(MRT_INVALID_VALUE, "the tracker has no rig calibration (mrt_tracker_set_calibration)");
     mrt::CalibratedRig &rig = *t->rig;
     const size_t n_cameras = rig.cameras.size();
     if (frame_count != n_cameras)
-      return mrt::fail(MRT_INVALID_VALUE, std::string(fn) + "frame_count is " + std::to_string(frame_count) + " but the rig has " +
-                                              std::to_string(n_cameras) + " cameras");
-    if (!frames) return mrt::fail(MRT_INVALID_VALUE, std::string(fn) + "frames is NULL");
-    if (!sizes) return mrt::fail(MRT_INVALID_VALUE, std::string(fn) + "sizes is NULL");
+      return failed(MRT_INVALID_VALUE, "frame_count is " + std::to_string(frame_count) + " but the rig has " +
+                                           std::to_string(n_cameras) + " cameras");
+    if (!frames) return failed(MRT_INVALID_VALUE, "frames is NULL");
+    if (!sizes) return failed(MRT_INVALID_VALUE, "sizes is NULL");
     auto frame_name = [&](size_t i) {
       return "frames[" + std::to_string(i) + "] (camera " + std::to_string(rig.cameras[i].id) + ")";
     };
     // Every frame checked before any is tracked.
     for (size_t i = 0; i < n_cameras; ++i) {
       const auto &cam = rig.cameras[i];
-      if (!frames[i]) return mrt::fail(MRT_INVALID_VALUE, std::string(fn) + frame_name(i) + " is NULL");
+      if (!frames[i]) return failed(MRT_INVALID_VALUE, frame_name(i) + " is NULL");
       const size_t stride = strides ? strides[i] : size_t(cam.width);
       if (stride < size_t(cam.width))
-        return mrt::fail(MRT_INVALID_DIMENSIONS, std::string(fn) + "strides[" + std::to_string(i) + "] is " +
-                                                     std::to_string(stride) + ", below camera " +
-                                                     std::to_string(cam.id) + "'s image_width " +
-                                                     std::to_string(cam.width));
+        return failed(MRT_INVALID_DIMENSIONS, "strides[" + std::to_string(i) + "] is " + std::to_string(stride) +
+                                                  ", below camera " + std::to_string(cam.id) + "'s image_width " +
+                                                  std::to_string(cam.width));
       // Past an int the trackers' stride cannot hold it (and the size below could wrap).
       if (stride > size_t(INT_MAX))
-        return mrt::fail(MRT_INVALID_DIMENSIONS,
-                         std::string(fn) + "strides[" + std::to_string(i) + "] is " + std::to_string(stride) + ", too large");
+        return failed(MRT_INVALID_DIMENSIONS,
+                      "strides[" + std::to_string(i) + "] is " + std::to_string(stride) + ", too large");
       const size_t need = stride * size_t(cam.height - 1) + size_t(cam.width);
       if (sizes[i] < need)
-        return mrt::fail(MRT_INVALID_BUFFER_SIZE,
-                         std::string(fn) + "sizes[" + std::to_string(i) + "] is " + std::to_string(sizes[i]) +
-                             " bytes, but " + frame_name(i) + " is " + std::to_string(cam.width) + " x " + std::to_string(cam.height) +
-                             " (its calibration's image size) with stride " + std::to_string(stride) + ": needs " +
-                             std::to_string(need));
+        return failed(MRT_INVALID_BUFFER_SIZE, "sizes[" + std::to_string(i) + "] is " + std::to_string(sizes[i]) +
+                                                   " bytes, but " + frame_name(i) + " is " + std::to_string(cam.width) +
+                                                   " x " + std::to_string(cam.height) +
+                                                   " (its calibration's image size) with stride " +
+                                                   std::to_string(stride) + ": needs " + std::to_string(need));
     }
     // Each camera's own view, through its own tracker: all submitted, then collected in turn.
     std::vector<mrt::CameraFrameResult> &seen = rig.results;
@@ -191,7 +191,7 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
       if (mrt::effective_stride(p) != stride) {
         p.stride = stride;
         mrt_status s = make_camera_tracker(*t, p, rig.trackers[i]);
-        if (s != MRT_SUCCESS) return mrt::fail(s, std::string(fn) + "camera " + std::to_string(i) + ": " + mrt_last_error());
+        if (s != MRT_SUCCESS) return failed(s, "camera " + std::to_string(i) + ": " + mrt_last_error());
       }
       // Sized once: the most a tracker reports (and kept at that size).
       mrt::CameraFrameResult &c = seen[i];
@@ -208,14 +208,14 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
     for (size_t i = 0; i < n_cameras; ++i)
       if (!rig.trackers[i]->in_flight.empty()) {
         const mrt_status s = make_camera_tracker(*t, rig.camera_params[i], rig.trackers[i]);
-        if (s != MRT_SUCCESS) return mrt::fail(s, std::string(fn) + "camera " + std::to_string(i) + ": " + mrt_last_error());
+        if (s != MRT_SUCCESS) return failed(s, "camera " + std::to_string(i) + ": " + mrt_last_error());
       }
     mrt_timings sum{};
     t->rejections.clear();
     for (size_t i = 0; i < n_cameras; ++i) {
       mrt::CameraFrameResult &c = seen[i];
       if (c.status != MRT_SUCCESS && c.status != MRT_CAPACITY_TOO_SMALL)
-        return mrt::fail(c.status, std::string(fn) + "camera " + std::to_string(i) + ": " + c.error);
+        return failed(c.status, "camera " + std::to_string(i) + ": " + c.error);
       c.count = std::min(c.count, c.poses.size());
       mrt_timings ct{};
       if (mrt_tracker_timings(rig.trackers[i].get(), &ct) == MRT_SUCCESS) {
@@ -326,8 +326,8 @@ mrt_status mrt_track_cameras(mrt_tracker *t, const uint8_t *const frames[], cons
     t->timings = sum;
     t->has_timings = true;
     if (capacity < n)
-      return mrt::fail(MRT_CAPACITY_TOO_SMALL, std::string(fn) + "pose array holds " + std::to_string(capacity) + " but " +
-                                                   std::to_string(n) + " robots were found");
+      return failed(MRT_CAPACITY_TOO_SMALL, "pose array holds " + std::to_string(capacity) + " but " +
+                                                std::to_string(n) + " robots were found");
     return MRT_SUCCESS;
   });
 }

@@ -44,6 +44,20 @@ struct BlockTimes {
   }
 };
 
+// Pair `index` of a side-by-side measurement: `a` then `b` in even pairs,
+// `b` then `a` in odd ones, so that a load rising or falling through a pair
+// favours each side in turn.
+template <class A, class B>
+void run_pair(int index, A&& a, B&& b) {
+  if (index % 2 == 0) {
+    a();
+    b();
+  } else {
+    b();
+    a();
+  }
+}
+
 [[noreturn]] void fail(const std::string& what, mrt_status s) {
   throw std::runtime_error(what + ": " + mrt_status_string(s) + " (" + mrt_last_error() + ")");
 }
@@ -287,16 +301,8 @@ void MrtSetRunner::measure_calibrated(int pairs) {
   };
   std::vector<double> pair_ratios;
   for (int b = 0; b < pairs; ++b) {
-    // A B, then B A: a load that rises or falls through one pair of blocks
-    // favours each mode in turn.
     BlockTimes p, c;
-    if (b % 2 == 0) {
-      p.time(plain_block);
-      c.time(calibrated_block);
-    } else {
-      c.time(calibrated_block);
-      p.time(plain_block);
-    }
+    run_pair(b, [&] { p.time(plain_block); }, [&] { c.time(calibrated_block); });
     plain.add(p);
     calibrated_times.add(c);
     if (c.wall_s > 0) pair_ratios.push_back(p.wall_s / c.wall_s);
@@ -345,15 +351,7 @@ void MrtSetRunner::measure_paced(int pairs, int pause_ms) {
     spinning = keep_awake.spinning();
     paced_block(awake);
   };
-  for (int b = 0; b < pairs; ++b) {
-    if (b % 2 == 0) {
-      paced_block(asleep);
-      awake_block();
-    } else {
-      awake_block();
-      paced_block(asleep);
-    }
-  }
+  for (int b = 0; b < pairs; ++b) run_pair(b, [&] { paced_block(asleep); }, awake_block);
   paced_.pause_ms = pause_ms;
   paced_.frames = static_cast<int>(reps) * pairs;
   paced_.keep_awake_threads = spinning;
