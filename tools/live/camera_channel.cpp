@@ -141,6 +141,11 @@ void CameraChannel::run() {
 }
 
 void CameraChannel::receive(ArvBuffer* buffer) {
+  // A buffer still CLEARED held no frame: aravis hands an input buffer back
+  // unfilled when a packet it cannot start a frame with arrives (a stray or
+  // test packet, as the packet size check on a reopened camera sends). Seen
+  // as four phantom drops (frame ID 0, no payload) on a reopened camera.
+  if (arv_buffer_get_status(buffer) == ARV_BUFFER_STATUS_CLEARED) return;
   const uint64_t id = arv_buffer_get_frame_id(buffer);
   size_t size = 0;
   const void* data = arv_buffer_get_data(buffer, &size);
