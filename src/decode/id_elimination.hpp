@@ -23,8 +23,16 @@ namespace decode {
 // given the same ID in that round. Rounds repeat while IDs are given (an ID
 // given rules it out for the rest). Poses given an ID keep their
 // confidence (which counts the ID as unread) and get the evidence against
-// the free IDs as id_evidence. Returns how many poses got an ID this way.
-// Call after resolve_id_conflicts.
+// the free IDs as id_evidence. Where the rounds stop, robots narrowed
+// alike may still leave one another one ID each: two robots that are 7 or
+// 9 leave 11 to a third that may be 7, 9 or 11. So each unknown robot is
+// taken to be one of the free IDs its cells do not rule out (within
+// elimination_evidence_factor times its needed evidence of the ID it may
+// be given), no two the same; a robot that is the same ID in every such
+// assignment (a bipartite matching) is given it, under the same limit on
+// how far behind its best it may fit. Nothing is given so where no such
+// assignment exists: some robot's true ID is not among its own. Returns
+// how many poses got an ID this way. Call after resolve_id_conflicts.
 int assign_ids_by_elimination(std::vector<DecodedPose>& poses, const DecodeThresholds& th);
 
 }  // namespace decode

@@ -153,3 +153,40 @@ TEST_CASE("ID elimination: a read whose ID another robot holds surely may take i
     CHECK(v[1].id == MRT_ID_UNKNOWN);
   }
 }
+
+TEST_CASE("ID elimination: robots narrowed alike leave one another one ID each", "[decode][ids]") {
+  const DecodeThresholds th;
+  // Two robots are 7 or 9, both fitting alike: whichever is which, 7 and
+  // 9 are theirs, so the third, which fits 7, 9 and 11 alike, is 11.
+  std::vector<DecodedPose> v = {narrowed({{7, 0.0}, {9, 0.1}, {30, 300}}), narrowed({{9, 0.0}, {7, 0.2}, {31, 300}}),
+                                narrowed({{7, 0.0}, {9, 0.5}, {11, 1.0}, {40, 300}})};
+  CHECK(assign_ids_by_elimination(v, th) == 1);
+  CHECK(v[0].id == MRT_ID_UNKNOWN);
+  CHECK(v[1].id == MRT_ID_UNKNOWN);
+  CHECK(v[2].id == 11);
+  CHECK(v[2].id_by_elimination);
+  // Its evidence: against the free IDs its cells ruled out (40).
+  CHECK(v[2].id_evidence == Approx(299));
+}
+
+TEST_CASE("ID elimination: no matching, no ID: a robot's true ID is not among its own", "[decode][ids]") {
+  const DecodeThresholds th;
+  // Three robots that may each be only 7 or 9: one of them was misread,
+  // and what the others leave to the fourth says nothing.
+  std::vector<DecodedPose> v = {narrowed({{7, 0.0}, {9, 0.1}}), narrowed({{9, 0.0}, {7, 0.2}}),
+                                narrowed({{7, 0.0}, {9, 0.3}}), narrowed({{7, 0.0}, {9, 0.5}, {11, 1.0}})};
+  CHECK(assign_ids_by_elimination(v, th) == 0);
+  for (const DecodedPose& p : v) CHECK(p.id == MRT_ID_UNKNOWN);
+}
+
+TEST_CASE("ID elimination: a robot all IDs fit is no constraint", "[decode][ids]") {
+  const DecodeThresholds th;
+  // The third's cells are hidden (every ID fits alike, the list is
+  // full): it may be 7, 9 or any other, so nothing is left to anyone.
+  std::vector<DecodedPose> v = {narrowed({{7, 0.0}, {9, 0.1}, {30, 300}}), narrowed({{7, 0.0}, {9, 0.5}, {11, 1.0}, {40, 300}}),
+                                narrowed({{1, 0.0}, {2, 0.0}, {3, 0.0}}, 16, 0.0)};
+  CHECK(assign_ids_by_elimination(v, th) == 0);
+  // Without it, 7 or 9 is the first's, and the second may still be the other.
+  v.pop_back();
+  CHECK(assign_ids_by_elimination(v, th) == 0);
+}
