@@ -14,6 +14,7 @@
 #include "decode/image.hpp"
 
 #include "decode/disc_pixels.hpp"
+#include "decode/marker_frame.hpp"
 
 namespace mrt {
 namespace decode {
@@ -35,8 +36,20 @@ struct OccluderMask {
 // cable crossing the ring leaves two runs of gaps on its line, which give
 // the line even where the cable hides the pentagon (and so the heading the
 // disc's white regions are found from).
+//
+// The floor around the marker (`floor`; none where its crop is empty): a
+// cable runs on beyond the ring, dark on the floor at both ends, where
+// nothing of the marker is, so ring gaps in runs of any length, and dark
+// crossings of a circle on the floor, give a cable where the floor says
+// so (and the floor gives its line to a pixel where the gaps do to two).
+struct FloorView {
+  const Image* crop = nullptr;  // the crop `px` came from
+  Rect valid;                   // its pixels inside the frame
+  MarkerFrame frame;            // the marker's frame in it
+};
 OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, double blur_px,
-                            const Point2d& motion, const std::vector<Point2d>& ring_gaps);
+                            const Point2d& motion, const std::vector<Point2d>& ring_gaps,
+                            const FloorView& floor = FloorView());
 
 // A glint is a bright spot that clips at its heart and brightens its
 // surroundings: where the disc's white itself does not clip (white_clips

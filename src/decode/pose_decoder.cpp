@@ -243,7 +243,8 @@ MarkerRead read_marker(Scratch& s, const Rect& valid, const RegionSplit& split, 
   }
   if (head.ok) {
     const OccluderMask occluder =
-        mask_occluders(s.disc, R, head.heading, ring.blur.sigma, Point2d(tblur.motion_x, tblur.motion_y), gaps);
+        mask_occluders(s.disc, R, head.heading, ring.blur.sigma, Point2d(tblur.motion_x, tblur.motion_y), gaps,
+                       FloorView{&s.raw, valid, frame});
     if (occluder.line)
       for (const Point2d& g : gaps)
         m.cable_gaps += std::abs(occluder.line_nx * g.x + occluder.line_ny * g.y - occluder.line_offset) <=
