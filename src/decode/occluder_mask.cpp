@@ -481,12 +481,27 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
     out.line = out.dark >= 3 && pts.size() >= 4 && along_hi - along_lo > 0.5 * radius &&
                across < 0.15 * radius + margin;
   }
+  const bool has_floor = floor.crop && !floor.crop->empty() && !floor.valid.empty();
+  if (out.line && has_floor) {
+    // The floor's dips give the line and the cable's width more closely
+    // than the disc's dark pixels (those of its blurred edges widen it).
+    Chord c;
+    c.nx = nx;
+    c.ny = ny;
+    c.offset = offset;
+    c.ok = true;
+    if (cable_on_floor(floor, radius, c)) {
+      nx = c.nx;
+      ny = c.ny;
+      offset = c.offset;
+      across = c.half_width;
+    }
+  }
   if (!out.line) {
     // The ring's gaps alone, where the disc's dark pixels made no line.
     // Any two runs of gaps (of one gap or more) where the floor shows the
     // cable beyond both; else the two longest, whose chord's core must be
     // dark.
-    const bool has_floor = floor.crop && !floor.crop->empty() && !floor.valid.empty();
     Chord chord = has_floor ? floor_chord(ring_gaps, motion, floor, radius) : Chord{};
     // A cable crossing the ring square breaks it at a ray or two each
     // side, which make no runs to pair: the floor alone, where the ring is
