@@ -42,8 +42,10 @@ THRESHOLDS = {
     "tilt-30": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),        # measured 100, 100, 100, 0, 0
     "blur-2.0": Thresholds(99.5, 99.5, 90.5, 9.0, 1.0),       # measured 100, 100, 91.02, 8.59, 0.39; target ID 99, wrong 0.5
     "motion-8": Thresholds(99.5, 99.5, 98.0, 1.5, 1.5),       # measured 100, 100, 98.44, 0.78, 0.78; target ID 99, wrong 0.5
-    "cable-4": Thresholds(99.5, 99.5, 80.0, 19.5, 1.0),       # measured 100, 100, 80.86, 18.75, 0.39; target ID 95
-    "glints-30": Thresholds(99.5, 99.5, 95.5, 4.0, 1.5),      # measured 100, 100, 96.09, 3.12, 0.78; target wrong 1
+    # Raised when cables were found on the floor beyond the ring (80.86,
+    # 18.75, 0.39 before).
+    "cable-4": Thresholds(99.5, 99.5, 82.0, 17.5, 1.0),       # measured 100, 100, 82.81, 16.80, 0.39; target ID 95
+    "glints-30": Thresholds(99.5, 99.5, 95.5, 4.0, 1.5),      # measured 100, 100, 96.48, 2.73, 0.78; target wrong 1
     "exposure-0.4": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),   # measured 100, 100, 100, 0, 0
     # Raised when markers across a camera seam were read on each camera's
     # levels, a scale re-read no longer traded an ID for a better fit, and
@@ -56,11 +58,12 @@ THRESHOLDS = {
     # at 2048^2: 99.41 % ID).
     "white-balance-30": Thresholds(99.5, 99.5, 98.0, 1.5, 0.5),  # measured 100, 100, 98.83, 1.17, 0; target ID 99
     "noise-10": Thresholds(99.5, 99.5, 99.5, 0.5, 0.5),       # measured 100, 100, 100, 0, 0
-    "moderate": Thresholds(99.5, 99.5, 92.5, 7.0, 1.0),       # measured 100, 100, 93.36, 6.25, 0.39; target ID 97
+    # Raised with the floor test of cables (93.36, 6.25, 0.39 before).
+    "moderate": Thresholds(99.5, 99.5, 93.5, 6.5, 1.0),       # measured 100, 100, 94.53, 5.47, 0; target ID 97
     # Blur 1.6 px with motion up to 8 px smears the 2.6 px cells away; the
     # rest of the mix then takes what evidence is left (see the note of
     # issue 11).
-    "harsh": Thresholds(70.5, 99.0, 7.5, 92.5, 1.0),          # measured 71.09, 100, 8.24, 91.76, 0 (182 found); target recall 97, ID 90
+    "harsh": Thresholds(70.5, 99.0, 7.5, 92.5, 1.0),          # measured 72.27, 100, 8.11, 91.89, 0 (185 found); target recall 97, ID 90
 }
 
 # (figure in the tool's JSON, its name, threshold field, whether it is a floor)
