@@ -219,6 +219,17 @@ void principal_axis(const std::vector<Point2d>& pts, double& nx, double& ny, dou
   offset = nx * mx + ny * my;
 }
 
+// A profile's darkest point, its side of the ring (0, 1) and its dip's
+// width; cable_on_floor's dips and the points it fits a line to.
+struct FloorDip {
+  Point2d at;
+  int side, width;
+};
+struct FloorBuffers {
+  std::vector<FloorDip> dips;
+  std::vector<Point2d> on;
+};
+
 // Where the floor shows `c`'s cable beyond both ends of the ring: the
 // line through the profiles' darkest points replaces c's, and its half
 // width is the dips' (half their width below half their depth). False
@@ -227,11 +238,9 @@ bool cable_on_floor(const FloorView& floor, double radius, Chord& c) {
   if (std::abs(c.offset) > 0.8 * radius) return false;
   const double tx = c.ny, ty = -c.nx;  // along the chord
   const double enter = std::sqrt(radius * radius - c.offset * c.offset);
-  struct Dip {
-    Point2d at;
-    int side, width;
-  };
-  std::vector<Dip> dips;
+  FloorBuffers& buffers = thread_buffers<FloorBuffers>();
+  std::vector<FloorDip>& dips = buffers.dips;
+  dips.clear();
   int profiles[2] = {0, 0};
   for (int side = 0; side < 2; ++side) {
     const double sign = side ? 1 : -1;
@@ -277,14 +286,15 @@ bool cable_on_floor(const FloorView& floor, double radius, Chord& c) {
   // fitted again without the dips off it (another cable or a neighbour's
   // ring in a profile), which must leave each side kFloorSureShare of its
   // profiles.
-  std::vector<Point2d> on(dips.size());
+  std::vector<Point2d>& on = buffers.on;
+  on.resize(dips.size());
   for (size_t k = 0; k < dips.size(); ++k) on[k] = dips[k].at;
   double nx, ny, offset;
   principal_axis(on, nx, ny, offset);
   int kept[2] = {0, 0};
   double widths = 0;
   on.clear();
-  for (const Dip& d : dips) {
+  for (const FloorDip& d : dips) {
     if (std::abs(nx * d.at.x + ny * d.at.y - offset) > kFloorSpreadPx) continue;
     on.push_back(d.at);
     ++kept[d.side];
@@ -366,20 +376,22 @@ Chord floor_circle_chord(const FloorView& floor, double radius) {
   for (int k = 0; k < kFloorCirclePoints && start < 0; ++k)
     if (!darker(level[k], median)) start = k;
   if (start < 0) return Chord{};
-  std::vector<Point2d> dips;
+  Point2d dips[kMaxFloorDips];
+  size_t num_dips = 0;
   for (int k = 1, first = -1; k <= kFloorCirclePoints; ++k) {
     const int at = (start + k) % kFloorCirclePoints;
     const bool dark = k < kFloorCirclePoints && darker(level[at], median);
     if (dark && first < 0) first = k;
     if (!dark && first >= 0) {
+      // More: a textured floor, or neighbours all round.
+      if (num_dips == kMaxFloorDips) return Chord{};
       const double a = 2 * M_PI * (start + 0.5 * (first + k - 1)) / kFloorCirclePoints;
-      dips.emplace_back(r * std::cos(a), r * std::sin(a));
+      dips[num_dips++] = Point2d(r * std::cos(a), r * std::sin(a));
       first = -1;
-      if (dips.size() > kMaxFloorDips) return Chord{};  // a textured floor, or neighbours all round
     }
   }
-  for (size_t i = 0; i < dips.size(); ++i)
-    for (size_t j = i + 1; j < dips.size(); ++j) {
+  for (size_t i = 0; i < num_dips; ++i)
+    for (size_t j = i + 1; j < num_dips; ++j) {
       const Point2d d = dips[j] - dips[i];
       const double len = std::hypot(d.x, d.y);
       Chord c;

@@ -199,9 +199,9 @@ TEST_CASE("rendered: a cable across the pentagon is masked, the robot kept, neve
   const double head_rms = std::sqrt(head2 / std::max(headed, 1));
   std::printf("[decode] rendered cable over the pentagon: %d of 128 reported, %d read, %d wrong, heading %d (RMS %.2f deg)\n",
               reported, read, wrong, headed, head_rms);
-  // Measured: 128 reported, 31 read, 2 wrong (cells at the cable's edge
+  // Measured: 128 reported, 30 read, 2 wrong (cells at the cable's edge
   // read black; issue 11 allows 1 % wrong under cables), 108 with a
-  // heading at 2.7 deg RMS. With the ring's gaps alone (before the floor
+  // heading at 2.8 deg RMS. With the ring's gaps alone (before the floor
   // beyond the ring was looked at): 22 read, 1 wrong, 101 headings at 3.5
   // deg; before the ring's gaps gave the cable's line, 26 were wrong and
   // the headings 40 deg RMS.
