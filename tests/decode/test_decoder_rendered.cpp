@@ -162,54 +162,69 @@ TEST_CASE("rendered: markers too small for their blur are unknown, not misread",
   CHECK(wrong == 0);
 }
 
-TEST_CASE("rendered: a cable across the pentagon is masked, the robot kept, never misread", "[decode][rendered]") {
-  // A 4 px cable through each marker's centre hides the pentagon, so the
-  // heading the disc's white regions are found from is unsure: the cable is
-  // found from the two runs of gaps it breaks in the ring.
+// What the decoder makes of robots under cables: those reported, read,
+// misread, and with a heading (and its squared error, deg^2).
+struct CableOutcome {
   int reported = 0, read = 0, wrong = 0, headed = 0;
   double head2 = 0;
+  double head_rms() const { return std::sqrt(head2 / std::max(headed, 1)); }
+};
+
+// Decodes every robot of two variants of the ID grid (variant0 and the
+// next), each under the cable cable_of(robot, R, variant) lays over it,
+// from a start off by (1, -1) px.
+template <typename CableOf>
+CableOutcome decode_under_cables(int variant0, CableOf cable_of) {
+  CableOutcome out;
   for (int variant = 0; variant < 2; ++variant) {
-    render::SceneSpec s = id_grid(13, MRT_BAYER_GRBG, variant + 30);
-    for (const render::RobotSpec& r : s.robots) {
-      render::Cable c;
-      c.x = r.x;
-      c.y = r.y;
-      c.angle = r.heading + 0.6 + 0.05 * r.id;
-      c.half_length = 40;
-      c.width = 4;
-      s.cables.push_back(c);
-    }
+    render::SceneSpec s = id_grid(13, MRT_BAYER_GRBG, variant0 + variant);
+    for (const render::RobotSpec& r : s.robots) s.cables.push_back(cable_of(r, s.radius_px, variant));
     const render::RenderedFrame frame = render::render_scene(s);
     const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
     DecoderConfig cfg;
     for (const auto& r : s.robots) {
       DecodedPose p;
       if (!decode_pose(src, cfg, cluster_at(r.x + 1, r.y - 1), p)) continue;
-      ++reported;
+      ++out.reported;
       CHECK(std::hypot(p.x - r.x, p.y - r.y) < 0.3);
-      read += p.id == r.id;
-      wrong += p.id != MRT_ID_UNKNOWN && p.id != r.id;
+      out.read += p.id == r.id;
+      out.wrong += p.id != MRT_ID_UNKNOWN && p.id != r.id;
       if (!std::isnan(p.heading)) {
-        ++headed;
+        ++out.headed;
         const double d = mrt_test::wrap_angle(p.heading - r.heading) * 180 / M_PI;
-        head2 += d * d;
+        out.head2 += d * d;
       }
     }
   }
-  const double head_rms = std::sqrt(head2 / std::max(headed, 1));
+  return out;
+}
+
+TEST_CASE("rendered: a cable across the pentagon is masked, the robot kept, never misread", "[decode][rendered]") {
+  // A 4 px cable through each marker's centre hides the pentagon, so the
+  // heading the disc's white regions are found from is unsure: the cable is
+  // found from the two runs of gaps it breaks in the ring.
+  const CableOutcome o = decode_under_cables(30, [](const render::RobotSpec& r, double, int) {
+    render::Cable c;
+    c.x = r.x;
+    c.y = r.y;
+    c.angle = r.heading + 0.6 + 0.05 * r.id;
+    c.half_length = 40;
+    c.width = 4;
+    return c;
+  });
   std::printf("[decode] rendered cable over the pentagon: %d of 128 reported, %d read, %d wrong, heading %d (RMS %.2f deg)\n",
-              reported, read, wrong, headed, head_rms);
+              o.reported, o.read, o.wrong, o.headed, o.head_rms());
   // Measured: 128 reported, 30 read, 2 wrong (cells at the cable's edge
   // read black; issue 11 allows 1 % wrong under cables), 108 with a
   // heading at 2.8 deg RMS. With the ring's gaps alone (before the floor
   // beyond the ring was looked at): 22 read, 1 wrong, 101 headings at 3.5
   // deg; before the ring's gaps gave the cable's line, 26 were wrong and
   // the headings 40 deg RMS.
-  CHECK(reported == 128);
-  CHECK(wrong <= 2);
-  CHECK(read >= 26);
-  CHECK(headed >= 90);
-  CHECK(head_rms < 5.0);
+  CHECK(o.reported == 128);
+  CHECK(o.wrong <= 2);
+  CHECK(o.read >= 26);
+  CHECK(o.headed >= 90);
+  CHECK(o.head_rms() < 5.0);
 }
 
 TEST_CASE("rendered: a cable along the marker's axis is found on the floor, never misread", "[decode][rendered]") {
@@ -218,38 +233,24 @@ TEST_CASE("rendered: a cable along the marker's axis is found on the floor, neve
   // breaks the ring at one or two rays, or none: the floor shows it
   // beyond the ring at both ends. Unmasked, it reads white cells black,
   // surely.
-  int reported = 0, read = 0, wrong = 0;
-  for (int variant = 0; variant < 2; ++variant) {
-    render::SceneSpec s = id_grid(13, MRT_BAYER_GRBG, variant + 40);
-    for (const render::RobotSpec& r : s.robots) {
-      render::Cable c;
-      // Across the axis by -0.1, 0 or 0.1 R, turned from it by up to 6 deg.
-      const double across = 0.1 * ((r.id + variant) % 3 - 1) * s.radius_px;
-      c.x = r.x - std::sin(r.heading) * across;
-      c.y = r.y + std::cos(r.heading) * across;
-      c.angle = r.heading + 0.05 * ((r.id % 5) - 2);
-      c.half_length = 2 * s.radius_px;  // (not over the neighbours 4 R away)
-      c.width = 2;
-      s.cables.push_back(c);
-    }
-    const render::RenderedFrame frame = render::render_scene(s);
-    const MosaicSource src(frame.mosaic.data(), frame.width, frame.height, frame.width);
-    DecoderConfig cfg;
-    for (const auto& r : s.robots) {
-      DecodedPose p;
-      if (!decode_pose(src, cfg, cluster_at(r.x + 1, r.y - 1), p)) continue;
-      ++reported;
-      CHECK(std::hypot(p.x - r.x, p.y - r.y) < 0.3);
-      read += p.id == r.id;
-      wrong += p.id != MRT_ID_UNKNOWN && p.id != r.id;
-    }
-  }
-  std::printf("[decode] rendered cable along the axis: %d of 128 reported, %d read, %d wrong\n", reported, read, wrong);
+  const CableOutcome o = decode_under_cables(40, [](const render::RobotSpec& r, double radius, int variant) {
+    render::Cable c;
+    // Across the axis by -0.1, 0 or 0.1 R, turned from it by up to 6 deg.
+    const double across = 0.1 * ((r.id + variant) % 3 - 1) * radius;
+    c.x = r.x - std::sin(r.heading) * across;
+    c.y = r.y + std::cos(r.heading) * across;
+    c.angle = r.heading + 0.05 * ((r.id % 5) - 2);
+    c.half_length = 2 * radius;  // (not over the neighbours 4 R away)
+    c.width = 2;
+    return c;
+  });
+  std::printf("[decode] rendered cable along the axis: %d of 128 reported, %d read, %d wrong\n", o.reported, o.read,
+              o.wrong);
   // Measured: 128 reported, 11 read, 1 wrong (the cells the cable hides
   // are unknown); before the floor was looked at, 13 read and 44 wrong.
-  CHECK(reported == 128);
-  CHECK(wrong <= 1);
-  CHECK(read >= 8);
+  CHECK(o.reported == 128);
+  CHECK(o.wrong <= 1);
+  CHECK(o.read >= 8);
 }
 
 TEST_CASE("rendered: touching pairs, starts pushed towards the neighbour", "[decode][rendered]") {
