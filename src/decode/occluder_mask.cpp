@@ -80,12 +80,11 @@ struct GapRun {
   int count;
 };
 
-// The ring gaps' runs, longest first.
-std::vector<GapRun> gap_runs(const std::vector<Point2d>& gaps) {
-  std::vector<GapRun> runs;
-  if (gaps.size() < 2) return runs;
-  std::vector<double> angle;
-  angle.reserve(gaps.size());
+// The ring gaps' runs, longest first, into `runs` (`angle`: scratch).
+void gap_runs(const std::vector<Point2d>& gaps, std::vector<double>& angle, std::vector<GapRun>& runs) {
+  runs.clear();
+  if (gaps.size() < 2) return;
+  angle.clear();
   for (const Point2d& g : gaps) angle.push_back(std::atan2(g.y, g.x));
   std::sort(angle.begin(), angle.end());
   // Runs of neighbouring angles, around the circle: start after the widest
@@ -115,7 +114,16 @@ std::vector<GapRun> gap_runs(const std::vector<Point2d>& gaps) {
     runs.push_back({a, a, 1});
   }
   std::stable_sort(runs.begin(), runs.end(), [](const GapRun& a, const GapRun& b) { return a.count > b.count; });
-  return runs;
+}
+
+// The line n . (dx, dy) = offset as a chord (half width unknown).
+Chord line_chord(double nx, double ny, double offset) {
+  Chord c;
+  c.nx = nx;
+  c.ny = ny;
+  c.offset = offset;
+  c.ok = true;
+  return c;
 }
 
 // The chord through the middles of two runs of gaps on the circle of
@@ -149,14 +157,13 @@ Chord chord_between(const GapRun& a, const GapRun& b, double r, const Point2d& m
   return c;
 }
 
-// The cable's chord from the two longest runs of gaps (of kMinGapRun or
-// more each; a neighbour or smear adds short ones, and two alike after the
-// longest leave it open).
-Chord chord_from_gaps(const std::vector<Point2d>& gaps, const Point2d& motion) {
-  const std::vector<GapRun> runs = gap_runs(gaps);
+// The cable's chord from the two longest runs of gaps on the circle of
+// radius r (of kMinGapRun or more each; a neighbour or smear adds short
+// ones, and two alike after the longest leave it open).
+Chord chord_from_gaps(const std::vector<GapRun>& runs, double r, const Point2d& motion) {
   if (runs.size() < 2 || (runs.size() > 2 && runs[2].count == runs[1].count) || runs[1].count < kMinGapRun)
     return Chord{};
-  return chord_between(runs[0], runs[1], std::hypot(gaps[0].x, gaps[0].y), motion);
+  return chord_between(runs[0], runs[1], r, motion);
 }
 
 // The floor test of a cable: along the chord beyond both ends of the
@@ -171,6 +178,9 @@ Chord chord_from_gaps(const std::vector<Point2d>& gaps, const Point2d& motion) {
 constexpr double kFloorFrom = 1.2, kFloorTo = 1.7;
 constexpr int kFloorAcross = 5;
 constexpr double kFloorDarkShare = 0.75, kFloorSureShare = 0.7, kFloorSpreadPx = 1.5;
+// A chord further than this from the centre (in R) crosses too little of
+// the disc to be tested (nor to hide a cell).
+constexpr double kMaxChordOffsetR = 0.8;
 
 // The 2 x 2 crop pixels about a marker-frame point (one of each Bayer
 // site, whatever the mosaic): their sum, a grey level, and the brightest,
@@ -235,7 +245,7 @@ struct FloorBuffers {
 // width is the dips' (half their width below half their depth). False
 // where either side does not show it (a dark floor hides a cable too).
 bool cable_on_floor(const FloorView& floor, double radius, Chord& c) {
-  if (std::abs(c.offset) > 0.8 * radius) return false;
+  if (std::abs(c.offset) > kMaxChordOffsetR * radius) return false;
   const double tx = c.ny, ty = -c.nx;  // along the chord
   const double enter = std::sqrt(radius * radius - c.offset * c.offset);
   FloorBuffers& buffers = thread_buffers<FloorBuffers>();
@@ -315,16 +325,14 @@ bool cable_on_floor(const FloorView& floor, double radius, Chord& c) {
 // longest), so at most 6 pairs.
 constexpr size_t kMaxFloorRuns = 4;
 
-// The first chord between two runs of gaps, the runs with the most gaps
-// first, that the floor shows as a cable (cable_on_floor); not ok where
-// none.
-Chord floor_chord(const std::vector<Point2d>& gaps, const Point2d& motion, const FloorView& floor,
+// The first chord between two runs of gaps on the circle of radius r, the
+// runs with the most gaps first, that the floor shows as a cable
+// (cable_on_floor); not ok where none.
+Chord floor_chord(const std::vector<GapRun>& runs, double r, const Point2d& motion, const FloorView& floor,
                   double radius) {
-  std::vector<GapRun> runs = gap_runs(gaps);
-  if (runs.size() > kMaxFloorRuns) runs.resize(kMaxFloorRuns);
-  const double r = gaps.empty() ? 0 : std::hypot(gaps[0].x, gaps[0].y);
-  for (size_t i = 0; i < runs.size(); ++i)
-    for (size_t j = i + 1; j < runs.size(); ++j) {
+  const size_t paired = std::min(runs.size(), kMaxFloorRuns);
+  for (size_t i = 0; i < paired; ++i)
+    for (size_t j = i + 1; j < paired; ++j) {
       Chord c = chord_between(runs[i], runs[j], r, motion);
       if (c.ok && cable_on_floor(floor, radius, c)) return c;
     }
@@ -394,12 +402,9 @@ Chord floor_circle_chord(const FloorView& floor, double radius) {
     for (size_t j = i + 1; j < num_dips; ++j) {
       const Point2d d = dips[j] - dips[i];
       const double len = std::hypot(d.x, d.y);
-      Chord c;
-      c.nx = -d.y / len;
-      c.ny = d.x / len;
-      c.offset = c.nx * dips[i].x + c.ny * dips[i].y;
-      c.ok = true;
-      if (std::abs(c.offset) < 0.8 * radius && cable_on_floor(floor, radius, c)) return c;
+      const double nx = -d.y / len, ny = d.x / len;
+      Chord c = line_chord(nx, ny, nx * dips[i].x + ny * dips[i].y);
+      if (cable_on_floor(floor, radius, c)) return c;
     }
   return Chord{};
 }
@@ -421,6 +426,8 @@ struct OccluderBuffers {
   std::vector<float> flags;
   std::vector<int> dark, bright;
   std::vector<Point2d> pts;
+  std::vector<double> gap_angles;
+  std::vector<GapRun> gap_runs;
 };
 
 }  // namespace
@@ -497,11 +504,7 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
   if (out.line && has_floor) {
     // The floor's dips give the line and the cable's width more closely
     // than the disc's dark pixels (those of its blurred edges widen it).
-    Chord c;
-    c.nx = nx;
-    c.ny = ny;
-    c.offset = offset;
-    c.ok = true;
+    Chord c = line_chord(nx, ny, offset);
     if (cable_on_floor(floor, radius, c)) {
       nx = c.nx;
       ny = c.ny;
@@ -514,19 +517,16 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
     // Any two runs of gaps (of one gap or more) where the floor shows the
     // cable beyond both; else the two longest, whose chord's core must be
     // dark.
-    Chord chord = has_floor ? floor_chord(ring_gaps, motion, floor, radius) : Chord{};
+    std::vector<GapRun>& runs = buffers.gap_runs;
+    gap_runs(ring_gaps, buffers.gap_angles, runs);
+    const double gap_r = ring_gaps.empty() ? 0 : std::hypot(ring_gaps[0].x, ring_gaps[0].y);
+    Chord chord = has_floor ? floor_chord(runs, gap_r, motion, floor, radius) : Chord{};
     // A cable crossing the ring square breaks it at a ray or two each
     // side, which make no runs to pair: the floor alone, where the ring is
     // broken twice or more (as touching neighbours break it too, this
     // adds 2 % to arena64's host decode).
     if (has_floor && !chord.ok && ring_gaps.size() >= 2) chord = floor_circle_chord(floor, radius);
-    if (chord.ok) {
-      out.line = true;
-      nx = chord.nx;
-      ny = chord.ny;
-      offset = chord.offset;
-      across = chord.half_width;
-    } else if ((chord = chord_from_gaps(ring_gaps, motion)).ok) {
+    if (!chord.ok && (chord = chord_from_gaps(runs, gap_r, motion)).ok) {
       // Tested on the chord's core (the gaps make the cable look wider
       // than it is where it crosses the ring aslant).
       const double core = std::max(1.0, kChordCoreShare * chord.half_width);
@@ -538,13 +538,14 @@ OccluderMask mask_occluders(DiscPixels& px, double radius, double heading, doubl
         ++on;
         dark_on += px.value[i] < dark_level;
       }
-        if (on > 0 && dark_on >= kChordDarkShare * on) {
-        out.line = true;
-        nx = chord.nx;
-        ny = chord.ny;
-        offset = chord.offset;
-        across = chord.half_width;
-      }
+      chord.ok = on > 0 && dark_on >= kChordDarkShare * on;
+    }
+    if (chord.ok) {
+      out.line = true;
+      nx = chord.nx;
+      ny = chord.ny;
+      offset = chord.offset;
+      across = chord.half_width;
     }
   }
   if (!out.line) {
